@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Build the wasm package for the web and serve www/ on the built-in case study.
+#   PORT (default 8080), HOST (default 127.0.0.1; HOST=0.0.0.0 to serve on all interfaces).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+export PATH="${CARGO_HOME:-${HOME:-/root}/.cargo}/bin:$PATH"
+
+bash scripts/setup.sh
+bash scripts/wasm-build.sh --release --target web --out-dir www/pkg
+
+port="${PORT:-8080}"
+host="${HOST:-127.0.0.1}"
+echo
+echo "Serving www/ at http://localhost:${port}/  (Ctrl-C to stop)"
+exec python3 -m http.server "$port" --bind "$host" --directory www

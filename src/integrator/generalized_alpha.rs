@@ -1,0 +1,304 @@
+//! Generalized-α time integration of the exact nonlinear equations of motion
+//! `r(x, ẋ, ẍ, t) = I(x, ẍ) + V(x, ẋ) + D ẋ + G(x) − λ cos(Ωt) B(x) = 0` (paper eq. 6).
+//!
+//! Scheme of Chung & Hulbert (J. Appl. Mech. 60, 1993) in the form of Arnold & Brüls
+//! (Multibody Syst. Dyn. 18, 2007, eqs. 11–13), which enforces the equations of motion exactly
+//! at t_{n+1} and carries an auxiliary acceleration `a`:
+//! - `(1 − α_m) a_{n+1} + α_m a_n = (1 − α_f) ẍ_{n+1} + α_f ẍ_n`,
+//! - `x_{n+1} = x_n + h ẋ_n + h² (½ − β) a_n + h² β a_{n+1}`,
+//! - `ẋ_{n+1} = ẋ_n + h (1 − γ) a_n + h γ a_{n+1}`,
+//! - `r(x_{n+1}, ẋ_{n+1}, ẍ_{n+1}, t_{n+1}) = 0`,
+//! with `α_m = (2ρ∞ − 1)/(ρ∞ + 1)`, `α_f = ρ∞/(ρ∞ + 1)`, `γ = ½ + α_f − α_m`,
+//! `β = ¼ (γ + ½)²`: second order, unconditionally stable for linear problems, and damping the
+//! unresolved high-frequency modes (contacts, cable elements; SPEC §7) to the spectral radius
+//! ρ∞ ∈ [0, 1] while leaving the low modes nearly untouched. ρ∞ = 1 is the trapezoidal rule
+//! (no numerical dissipation).
+//!
+//! The unknown is ẍ_{n+1}; with `β' = h² β (1 − α_f)/(1 − α_m)` and
+//! `γ' = h γ (1 − α_f)/(1 − α_m)`, Newton's iteration matrix is `M + γ' C_t + β' K_t`. A
+//! modified Newton method uses the constant `S = M0 + γ' C + β' K0` of the linearized model
+//! (eq. 7), factorized once (LU): each iteration costs one residual and one back substitution,
+//! and converges linearly at a rate set by the size of the nonlinear terms. When a step needs
+//! more than `refresh_after` iterations, the iteration matrix is rebuilt at the current
+//! iterate from the exact tangents `M(x) + γ' (D + ∂V/∂ẋ) + β' ∂G/∂x` (jets, exact) and kept
+//! for the following steps (a standard "modified Newton with Jacobian refresh").
+
+use crate::model::{Linear, System};
+use nalgebra::{DMatrix, DVector, LU, Dyn};
+
+/// Options of the integrator.
+#[derive(Clone, Copy, Debug)]
+pub struct GenAlphaOptions {
+    /// Spectral radius at infinite frequency ρ∞ ∈ [0, 1].
+    pub rho_inf: f64,
+    /// Step size h (nondimensional time).
+    pub h: f64,
+    /// Newton tolerance on ‖Δẍ‖∞ relative to ‖ẍ‖∞.
+    pub tol: f64,
+    /// Absolute Newton tolerance on ‖Δẍ‖∞ (for states near rest).
+    pub atol: f64,
+    /// Newton iteration cap per step.
+    pub max_iter: usize,
+    /// Rebuild the iteration matrix when a step needs more iterations than this.
+    pub refresh_after: usize,
+}
+
+impl Default for GenAlphaOptions {
+    fn default() -> Self {
+        GenAlphaOptions { rho_inf: 0.8, h: 0.01, tol: 1e-10, atol: 1e-12, max_iter: 40, refresh_after: 6 }
+    }
+}
+
+/// Failure of a step.
+#[derive(Clone, Debug, PartialEq)]
+pub enum IntegrationError {
+    /// Newton did not converge.
+    NewtonFailed { t: f64, iterations: usize, residual: f64 },
+    /// A state component became NaN or infinite, or exceeded the divergence bound.
+    Diverged { t: f64, norm: f64 },
+}
+
+impl std::fmt::Display for IntegrationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            IntegrationError::NewtonFailed { t, iterations, residual } => {
+                write!(f, "Newton iteration failed at t = {t:.6} after {iterations} iterations (residual {residual:.3e})")
+            }
+            IntegrationError::Diverged { t, norm } => write!(f, "the response diverged at t = {t:.6} (|x| = {norm:.3e})"),
+        }
+    }
+}
+
+/// Counters.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct StepStats {
+    /// Steps taken.
+    pub steps: usize,
+    /// Newton iterations in total.
+    pub iterations: usize,
+    /// Iteration-matrix rebuilds.
+    pub refreshes: usize,
+}
+
+/// Integrator state.
+pub struct GenAlpha<'a> {
+    sys: &'a System,
+    opt: GenAlphaOptions,
+    lu: LU<f64, Dyn, Dyn>,
+    am: f64,
+    af: f64,
+    bp: f64,
+    gp: f64,
+    beta: f64,
+    gamma: f64,
+    /// Time.
+    pub t: f64,
+    /// Displacements.
+    pub x: Vec<f64>,
+    /// Velocities.
+    pub v: Vec<f64>,
+    /// Accelerations ẍ.
+    pub acc: Vec<f64>,
+    /// Auxiliary acceleration a.
+    pub aux: Vec<f64>,
+    /// Load amplitude λ and circular frequency Ω.
+    pub lambda: f64,
+    /// Excitation frequency Ω.
+    pub big_omega: f64,
+    /// Divergence bound on ‖x‖∞ (nondimensional; angles in rad).
+    pub bound: f64,
+    /// Counters.
+    pub stats: StepStats,
+    res: Vec<f64>,
+    xn: Vec<f64>,
+    vn: Vec<f64>,
+    load: Vec<f64>,
+}
+
+impl<'a> GenAlpha<'a> {
+    /// New integrator at rest at t = 0 (natural initial conditions, paper §2.3), or from (x, v)
+    /// with a consistent initial acceleration.
+    pub fn new(sys: &'a System, lin: &Linear, opt: GenAlphaOptions, lambda: f64, big_omega: f64) -> Self {
+        let rho = opt.rho_inf.clamp(0.0, 1.0);
+        let am = (2.0 * rho - 1.0) / (rho + 1.0);
+        let af = rho / (rho + 1.0);
+        let gamma = 0.5 + af - am;
+        let beta = 0.25 * (gamma + 0.5) * (gamma + 0.5);
+        let h = opt.h;
+        let bp = h * h * beta * (1.0 - af) / (1.0 - am);
+        let gp = h * gamma * (1.0 - af) / (1.0 - am);
+        let s: DMatrix<f64> = &lin.m + &lin.c * gp + &lin.k * bp;
+        let n = sys.n;
+        GenAlpha {
+            sys,
+            opt,
+            lu: s.lu(),
+            am,
+            af,
+            bp,
+            gp,
+            beta,
+            gamma,
+            t: 0.0,
+            x: vec![0.0; n],
+            v: vec![0.0; n],
+            acc: vec![0.0; n],
+            aux: vec![0.0; n],
+            lambda,
+            big_omega,
+            bound: 10.0,
+            stats: StepStats::default(),
+            res: vec![0.0; n],
+            xn: vec![0.0; n],
+            vn: vec![0.0; n],
+            load: vec![0.0; n],
+        }
+    }
+
+    /// Set the state (x, ẋ) at time t with the consistent acceleration ẍ = −M(x)⁻¹ r(x, ẋ, 0, t)
+    /// (the residual is linear in ẍ, with the exact configuration-dependent mass matrix M(x)).
+    pub fn set_state(&mut self, t: f64, x: &[f64], v: &[f64]) -> Result<(), IntegrationError> {
+        let n = self.sys.n;
+        self.t = t;
+        self.x.copy_from_slice(x);
+        self.v.copy_from_slice(v);
+        let zero = vec![0.0; n];
+        let (xs, vs) = (self.x.clone(), self.v.clone());
+        self.residual_at(&xs, &vs, &zero, t);
+        let r = DVector::from_column_slice(&self.res);
+        let d = self.sys.mass_matrix(&xs).lu().solve(&r).ok_or(IntegrationError::NewtonFailed { t, iterations: 0, residual: f64::NAN })?;
+        for i in 0..n {
+            self.acc[i] = -d[i];
+            self.aux[i] = -d[i];
+        }
+        Ok(())
+    }
+
+    /// Rebuild the iteration matrix at (x, ẋ, ẍ):
+    /// `M(x) + γ'(D + ∂V/∂ẋ) + β' ∂(I + V + G − λ cos Ωt B)/∂x`.
+    fn refresh(&mut self, x: &[f64], v: &[f64], a: &[f64], t: f64) {
+        use crate::scalar::Jet;
+        let n = self.sys.n;
+        let mut s = self.sys.mass_matrix(x);
+        let f = self.lambda * (self.big_omega * t).cos();
+        let mut xj: Vec<Jet> = x.iter().map(|&a| Jet::cst_f(a)).collect();
+        let mut vj: Vec<Jet> = v.iter().map(|&a| Jet::cst_f(a)).collect();
+        let aj: Vec<Jet> = a.iter().map(|&a| Jet::cst_f(a)).collect();
+        let mut out = vec![Jet::default(); n];
+        let mut outl = vec![Jet::default(); n];
+        for j in 0..n {
+            xj[j].c[1] = 1.0;
+            out.iter_mut().for_each(|o| *o = Jet::default());
+            self.sys.add_stiffness(&xj, &mut out);
+            self.sys.add_velocity(&xj, &vj, &mut out);
+            self.sys.add_inertia(&xj, &aj, &mut out);
+            if f != 0.0 {
+                outl.iter_mut().for_each(|o| *o = Jet::default());
+                self.sys.add_load(&xj, &mut outl);
+            }
+            for i in 0..n {
+                s[(i, j)] += self.bp * (out[i].c[1] - f * outl[i].c[1]);
+            }
+            xj[j].c[1] = 0.0;
+            vj[j].c[1] = 1.0;
+            out.iter_mut().for_each(|o| *o = Jet::default());
+            self.sys.add_velocity(&xj, &vj, &mut out);
+            for i in 0..n {
+                s[(i, j)] += self.gp * out[i].c[1];
+            }
+            s[(j, j)] += self.gp * self.sys.damping[j];
+            vj[j].c[1] = 0.0;
+        }
+        self.lu = s.lu();
+        self.stats.refreshes += 1;
+    }
+
+    fn residual_at(&mut self, x: &[f64], v: &[f64], a: &[f64], t: f64) {
+        let sys = self.sys;
+        self.res.iter_mut().for_each(|r| *r = 0.0);
+        sys.add_inertia(x, a, &mut self.res);
+        sys.add_velocity(x, v, &mut self.res);
+        sys.add_stiffness(x, &mut self.res);
+        for i in 0..sys.n {
+            self.res[i] += sys.damping[i] * v[i];
+        }
+        if self.lambda != 0.0 {
+            self.load.iter_mut().for_each(|r| *r = 0.0);
+            sys.add_load(x, &mut self.load);
+            let f = self.lambda * (self.big_omega * t).cos();
+            for i in 0..sys.n {
+                self.res[i] -= f * self.load[i];
+            }
+        }
+    }
+
+    /// Advance one step of size h.
+    pub fn step(&mut self) -> Result<(), IntegrationError> {
+        let n = self.sys.n;
+        let h = self.opt.h;
+        let (am, af, beta, gamma) = (self.am, self.af, self.beta, self.gamma);
+        let t1 = self.t + h;
+        // Predictor: ẍ_{n+1} = ẍ_n.
+        let mut acc1 = self.acc.clone();
+        let c = (1.0 - af) / (1.0 - am);
+        let mut x1 = vec![0.0; n];
+        let mut v1 = vec![0.0; n];
+        let mut it = 0;
+        let mut prev = f64::INFINITY;
+        loop {
+            for i in 0..n {
+                let a1 = c * acc1[i] + (af * self.acc[i] - am * self.aux[i]) / (1.0 - am);
+                x1[i] = self.x[i] + h * self.v[i] + h * h * ((0.5 - beta) * self.aux[i] + beta * a1);
+                v1[i] = self.v[i] + h * ((1.0 - gamma) * self.aux[i] + gamma * a1);
+            }
+            self.xn.copy_from_slice(&x1);
+            self.vn.copy_from_slice(&v1);
+            let (xn, vn) = (std::mem::take(&mut self.xn), std::mem::take(&mut self.vn));
+            self.residual_at(&xn, &vn, &acc1, t1);
+            self.xn = xn;
+            self.vn = vn;
+            let r = DVector::from_column_slice(&self.res);
+            let d = self.lu.solve(&r).ok_or(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: f64::NAN })?;
+            let mut dmax: f64 = 0.0;
+            let mut amax: f64 = 0.0;
+            for i in 0..n {
+                acc1[i] -= d[i];
+                dmax = dmax.max(d[i].abs());
+                amax = amax.max(acc1[i].abs());
+            }
+            it += 1;
+            if !dmax.is_finite() {
+                return Err(IntegrationError::Diverged { t: t1, norm: f64::INFINITY });
+            }
+            // Converged, or stagnating at the round-off floor (no progress below 1e3·atol).
+            if dmax <= self.opt.tol * amax || dmax <= self.opt.atol || (dmax > 0.5 * prev && dmax <= 1e3 * self.opt.atol) {
+                break;
+            }
+            prev = dmax;
+            if it >= self.opt.max_iter {
+                return Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: dmax });
+            }
+            if it % self.opt.refresh_after == 0 {
+                let (xs, vs) = (self.xn.clone(), self.vn.clone());
+                self.refresh(&xs, &vs, &acc1, t1);
+            }
+        }
+        // Final update with the converged ẍ_{n+1}.
+        let mut xmax: f64 = 0.0;
+        for i in 0..n {
+            let a1 = c * acc1[i] + (af * self.acc[i] - am * self.aux[i]) / (1.0 - am);
+            self.x[i] += h * self.v[i] + h * h * ((0.5 - beta) * self.aux[i] + beta * a1);
+            self.v[i] += h * ((1.0 - gamma) * self.aux[i] + gamma * a1);
+            self.aux[i] = a1;
+            xmax = xmax.max(self.x[i].abs());
+        }
+        self.acc = acc1;
+        self.t = t1;
+        self.stats.steps += 1;
+        self.stats.iterations += it;
+        if !xmax.is_finite() || xmax > self.bound {
+            return Err(IntegrationError::Diverged { t: t1, norm: xmax });
+        }
+        Ok(())
+    }
+}

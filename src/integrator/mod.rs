@@ -1,0 +1,5 @@
+//! Time integration of the exact equations of motion (paper eq. 6).
+
+pub mod generalized_alpha;
+
+pub use generalized_alpha::{GenAlpha, GenAlphaOptions, IntegrationError, StepStats};

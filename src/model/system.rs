@@ -1,0 +1,468 @@
+//! The nondimensional roller battery system and its exact equations of motion (paper §2.2–2.3).
+//!
+//! DOF order (SPEC §2): `x = [θA1..θA4, θB1, θB2, θC, p2..p_ne, q1..q_Nb]`, N_s = 7 + (ne−1) + N_b.
+//! Lengths are scaled by L_hb, time by `t_c = sqrt(ρA_hb L_hb⁴ / EI_hb)`, forces by
+//! `f_c = ρA_hb L_hb² / t_c²`, energies by `f_c L_hb`.
+//!
+//! Exact kinematics in the battery frame (e1, e2), with `ĝ = e2⁰ = (sin φ_R, cos φ_R)`:
+//! `r_C = v_C ĝ`, `v_C = Σ φ_b(1) q_b`, `r_B = r_C + R(θ_C) b`, `r_A = r_B + R(θ_B) a`,
+//! `r_P = r_A + R(θ_A) p`, where b, a, p are the reference offsets of SPEC §2. Each point is a
+//! chain `r = v_C ĝ + Σ_k R(θ_k) d_k`, hence exactly
+//! `ṙ = v̇_C ĝ + Σ θ̇_k R(θ_k) S d_k` and `r̈ = v̈_C ĝ + Σ (θ̈_k R(θ_k) S d_k − θ̇_k² R(θ_k) d_k)`
+//! with S the rotation by +90°.
+//!
+//! Lagrange's equations (paper eq. 6) for point masses are `Σ m (∂r/∂x)ᵀ r̈` (holonomic chain), so
+//! the exact equations of motion read
+//! `I(x, ẍ) + V(x, ẋ) + D ẋ + G(x) − λ cos(Ωt) B(x) = 0` with
+//! - `I = Σ m Jᵀ (ĝ v̈ + Σ θ̈_k R S d_k) + M_c p̈ + (I + m_tb φ(1)φ(1)ᵀ) q̈` (eqs. 3, 4),
+//! - `V = Σ m Jᵀ (−Σ θ̇_k² R d_k)`,
+//! - `G = Σ K_i Δ_i ∂Δ_i/∂x + K_c p + diag(β_b⁴) q` with `Δ_i = u_Pi·e2 − w_i` (eqs. 1, 2),
+//! - `B = Σ_i J_Pi(x)ᵀ e2`: generalized force of unit loads e2 at the rollers (§2.2).
+//!
+//! All four are generic over [`Scalar`], so the same code is the exact model (f64) and its
+//! Taylor expansion (jets, [`crate::scalar::Jet`]).
+
+use super::beam::cantilever_basis;
+use super::mesh::CableMesh;
+use super::params::{ParamError, Params};
+use crate::scalar::Scalar;
+
+/// Names of the 14 physical points, in the order used by [`System::points`].
+pub const POINT_NAMES: [&str; 15] =
+    ["P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8", "A1", "A2", "A3", "A4", "B1", "B2", "C"];
+
+/// A point of the battery as a chain of rotating offsets `r = v_C ĝ + Σ R(θ_k) d_k`.
+#[derive(Clone, Debug)]
+pub struct Chain {
+    /// Number of links (3 for P, 2 for A, 1 for B, 0 for C).
+    pub len: usize,
+    /// (angle DOF index, nondimensional reference offset in the battery frame).
+    pub links: [(usize, [f64; 2]); 3],
+}
+
+impl Chain {
+    /// Reference position relative to C (nondimensional, battery frame).
+    pub fn reference(&self) -> [f64; 2] {
+        let mut r = [0.0; 2];
+        for &(_, d) in &self.links[..self.len] {
+            r[0] += d[0];
+            r[1] += d[1];
+        }
+        r
+    }
+}
+
+/// Characteristic scales of paper §2.3.
+#[derive(Clone, Copy, Debug)]
+pub struct Scales {
+    /// Characteristic time t_c [s].
+    pub tc: f64,
+    /// Characteristic length L_hb [m].
+    pub length: f64,
+    /// Characteristic force f_c [N].
+    pub force: f64,
+}
+
+/// The assembled nondimensional system.
+#[derive(Clone, Debug)]
+pub struct System {
+    /// Number of DOFs N_s.
+    pub n: usize,
+    /// Number of cable elements.
+    pub ne: usize,
+    /// Number of beam modes.
+    pub nb: usize,
+    /// Scales.
+    pub scales: Scales,
+    /// Points P1..P8, A1..A4, B1, B2 (C is the chain of length 0).
+    pub chains: Vec<Chain>,
+    /// Nondimensional point masses of [`Self::chains`] (mP, mA, mB).
+    pub masses: Vec<f64>,
+    /// Nondimensional contact stiffnesses K_i.
+    pub contact_k: [f64; 8],
+    /// DOF index of the cable node under P_i.
+    pub contact_dof: [usize; 8],
+    /// e2⁰ in the battery frame: (sin φ_R, cos φ_R).
+    pub g: [f64; 2],
+    /// φ_b(1) for b = 1..N_b.
+    pub tip: Vec<f64>,
+    /// β_b⁴ (nondimensional beam modal stiffnesses).
+    pub beta4: Vec<f64>,
+    /// Nondimensional tip mass m_tb.
+    pub m_tb: f64,
+    /// Cable elements: (left DOF or None at a support, right DOF or None, nondimensional length).
+    pub cable_elements: Vec<(Option<usize>, Option<usize>, f64)>,
+    /// Nondimensional pretension N0/f_c.
+    pub tension: f64,
+    /// Nondimensional cable mass ρA_c/ρA_hb.
+    pub cable_mu: f64,
+    /// Nondimensional per-DOF damping d_l.
+    pub damping: Vec<f64>,
+    /// Cable mesh (dimensional abscissae in m).
+    pub mesh: CableMesh,
+}
+
+/// DOF names in SPEC order.
+pub fn dof_names(ne: usize, nb: usize) -> Vec<String> {
+    let mut v: Vec<String> = ["θA1", "θA2", "θA3", "θA4", "θB1", "θB2", "θC"].iter().map(|s| s.to_string()).collect();
+    for i in 2..=ne {
+        v.push(format!("p{i}"));
+    }
+    for b in 1..=nb {
+        v.push(format!("q{b}"));
+    }
+    v
+}
+
+impl System {
+    /// Validate `p` and assemble the nondimensional system.
+    pub fn new(p: &Params) -> Result<System, ParamError> {
+        p.validate()?;
+        let l = p.beam_length;
+        let tc = (p.beam_mass * l.powi(4) / p.beam_ei).sqrt();
+        let fc = p.beam_ei / (l * l);
+        let e0 = fc * l; // energy scale
+        let mscale = p.beam_mass * l; // mass scale
+        let scales = Scales { tc, length: l, force: fc };
+
+        let mut chains = Vec::with_capacity(14);
+        let mut masses = Vec::with_capacity(14);
+        let sgn = |left: bool| if left { -1.0 } else { 1.0 };
+        let off_b = |k: usize| [sgn(k == 0) * p.d_b[k] / l, -p.h_b[k] / l];
+        let off_a = |j: usize| [sgn(j % 2 == 0) * p.d_a[j] / l, -p.h_a[j] / l];
+        let off_p = |i: usize| [sgn(i % 2 == 0) * p.d_p[i] / l, -p.h_p[i] / l];
+        for i in 0..8 {
+            let j = i / 2;
+            let k = j / 2;
+            chains.push(Chain { len: 3, links: [(6, off_b(k)), (4 + k, off_a(j)), (j, off_p(i))] });
+            masses.push(p.m_p[i] / mscale);
+        }
+        for j in 0..4 {
+            let k = j / 2;
+            chains.push(Chain { len: 2, links: [(6, off_b(k)), (4 + k, off_a(j)), (0, [0.0; 2])] });
+            masses.push(p.m_a[j] / mscale);
+        }
+        for k in 0..2 {
+            chains.push(Chain { len: 1, links: [(6, off_b(k)), (0, [0.0; 2]), (0, [0.0; 2])] });
+            masses.push(p.m_b[k] / mscale);
+        }
+
+        let xp = p.contact_abscissae();
+        let mesh = CableMesh::new(&xp, p.span_left, p.span_right, p.ne);
+        let ne = p.ne;
+        let nb = p.nb;
+        let n = 7 + (ne - 1) + nb;
+        let node_dof = |node: usize| if node == 0 || node == ne { None } else { Some(7 + node - 1) };
+        let mut cable_elements = Vec::with_capacity(ne);
+        for e in 0..ne {
+            cable_elements.push((node_dof(e), node_dof(e + 1), (mesh.node_x[e + 1] - mesh.node_x[e]) / l));
+        }
+        let mut contact_dof = [0usize; 8];
+        for i in 0..8 {
+            contact_dof[i] = node_dof(mesh.contact_node[i]).expect("contact nodes are interior");
+        }
+        let (tip, beta4) = cantilever_basis(nb);
+        let mut contact_k = [0.0; 8];
+        for i in 0..8 {
+            contact_k[i] = p.contact_stiffness[i] * l / fc;
+        }
+        // Rayleigh coefficients: angles d/(t_c E0), translations d L²/(t_c E0).
+        let mut damping = vec![0.0; n];
+        for j in 0..4 {
+            damping[j] = p.damping.theta_a[j] / (tc * e0);
+        }
+        for k in 0..2 {
+            damping[4 + k] = p.damping.theta_b[k] / (tc * e0);
+        }
+        damping[6] = p.damping.theta_c / (tc * e0);
+        for d in damping.iter_mut().take(7 + ne - 1).skip(7) {
+            *d = p.damping.cable * l * l / (tc * e0);
+        }
+        for d in damping.iter_mut().skip(7 + ne - 1) {
+            *d = p.damping.beam * l * l / (tc * e0);
+        }
+        let sys = System {
+            n,
+            ne,
+            nb,
+            scales,
+            chains,
+            masses,
+            contact_k,
+            contact_dof,
+            g: [p.phi_r.sin(), p.phi_r.cos()],
+            tip,
+            beta4,
+            m_tb: p.m_tb / mscale,
+            cable_elements,
+            tension: p.cable_tension / fc,
+            cable_mu: p.cable_mass / p.beam_mass,
+            damping,
+            mesh,
+        };
+        Ok(sys)
+    }
+
+    /// First beam DOF index.
+    #[inline]
+    pub fn beam_dof(&self) -> usize {
+        7 + self.ne - 1
+    }
+
+    /// Beam tip displacement `v_C = Σ φ_b(1) q_b`.
+    #[inline]
+    fn tip_of<T: Scalar>(&self, x: &[T]) -> T {
+        let b0 = self.beam_dof();
+        let mut v = T::cst(0.0);
+        for b in 0..self.nb {
+            v += x[b0 + b].scale(self.tip[b]);
+        }
+        v
+    }
+
+    /// sin and cos of the seven angles.
+    #[inline]
+    fn trig<T: Scalar>(x: &[T]) -> [(T, T); 7] {
+        let mut sc = [(T::cst(0.0), T::cst(1.0)); 7];
+        for (k, item) in sc.iter_mut().enumerate() {
+            *item = x[k].sin_cos();
+        }
+        sc
+    }
+
+    /// Adds `I(x, ẍ)`: the inertial generalized forces (configuration-dependent mass matrix
+    /// times ẍ) to `out`.
+    pub fn add_inertia<T: Scalar>(&self, x: &[T], xdd: &[T], out: &mut [T]) {
+        let sc = Self::trig(x);
+        let vdd = self.tip_of(xdd);
+        let b0 = self.beam_dof();
+        for (ch, &m) in self.chains.iter().zip(&self.masses) {
+            if m == 0.0 {
+                continue;
+            }
+            let mut e = [[T::cst(0.0); 2]; 3];
+            let mut acc = [vdd.scale(self.g[0]), vdd.scale(self.g[1])];
+            for (l, &(k, d)) in ch.links[..ch.len].iter().enumerate() {
+                let (s, c) = sc[k];
+                // R(θ) S d = (−c d1 − s d0, c d0 − s d1)
+                e[l] = [-(c.scale(d[1]) + s.scale(d[0])), c.scale(d[0]) - s.scale(d[1])];
+                acc[0] += e[l][0] * xdd[k];
+                acc[1] += e[l][1] * xdd[k];
+            }
+            self.project(ch, &e, &acc, m, out, b0);
+        }
+        // Linear parts: cable mass matrix, beam modal masses and the tip mass m_tb.
+        for &(a, b, le) in &self.cable_elements {
+            let w = self.cable_mu * le / 6.0;
+            let pa = a.map(|i| xdd[i]).unwrap_or(T::cst(0.0));
+            let pb = b.map(|i| xdd[i]).unwrap_or(T::cst(0.0));
+            if let Some(i) = a {
+                out[i] += (pa.scale(2.0) + pb).scale(w);
+            }
+            if let Some(i) = b {
+                out[i] += (pa + pb.scale(2.0)).scale(w);
+            }
+        }
+        for bb in 0..self.nb {
+            out[b0 + bb] += xdd[b0 + bb] + vdd.scale(self.m_tb * self.tip[bb]);
+        }
+    }
+
+    /// Adds `m Jᵀ acc` of one point to `out`.
+    #[inline]
+    fn project<T: Scalar>(&self, ch: &Chain, e: &[[T; 2]; 3], acc: &[T; 2], m: f64, out: &mut [T], b0: usize) {
+        for (l, &(k, _)) in ch.links[..ch.len].iter().enumerate() {
+            out[k] += (e[l][0] * acc[0] + e[l][1] * acc[1]).scale(m);
+        }
+        let ga = (acc[0].scale(self.g[0]) + acc[1].scale(self.g[1])).scale(m);
+        for bb in 0..self.nb {
+            out[b0 + bb] += ga.scale(self.tip[bb]);
+        }
+    }
+
+    /// Adds `V(x, ẋ)`: the velocity-quadratic (centripetal) generalized forces.
+    pub fn add_velocity<T: Scalar>(&self, x: &[T], xd: &[T], out: &mut [T]) {
+        let sc = Self::trig(x);
+        let b0 = self.beam_dof();
+        for (ch, &m) in self.chains.iter().zip(&self.masses) {
+            if m == 0.0 {
+                continue;
+            }
+            let mut e = [[T::cst(0.0); 2]; 3];
+            let mut acc = [T::cst(0.0); 2];
+            for (l, &(k, d)) in ch.links[..ch.len].iter().enumerate() {
+                let (s, c) = sc[k];
+                e[l] = [-(c.scale(d[1]) + s.scale(d[0])), c.scale(d[0]) - s.scale(d[1])];
+                let w2 = xd[k] * xd[k];
+                // −θ̇² R(θ) d, R d = (c d0 − s d1, s d0 + c d1)
+                acc[0] += -(w2 * (c.scale(d[0]) - s.scale(d[1])));
+                acc[1] += -(w2 * (s.scale(d[0]) + c.scale(d[1])));
+            }
+            self.project(ch, &e, &acc, m, out, b0);
+        }
+    }
+
+    /// Adds `G(x) = ∂U/∂x`: contact springs (exact), cable and beam (linear).
+    pub fn add_stiffness<T: Scalar>(&self, x: &[T], out: &mut [T]) {
+        let sc = Self::trig(x);
+        let v = self.tip_of(x);
+        let b0 = self.beam_dof();
+        for i in 0..8 {
+            let ch = &self.chains[i];
+            // Δ = (r_P − r_P0)·e2 − w_i
+            let mut delta = v.scale(self.g[1]) - x[self.contact_dof[i]];
+            let mut e2 = [T::cst(0.0); 3];
+            for (l, &(k, d)) in ch.links[..3].iter().enumerate() {
+                let (s, c) = sc[k];
+                delta += s.scale(d[0]) + c.scale(d[1]) - T::cst(d[1]);
+                e2[l] = c.scale(d[0]) - s.scale(d[1]);
+            }
+            let f = delta.scale(self.contact_k[i]);
+            for (l, &(k, _)) in ch.links[..3].iter().enumerate() {
+                out[k] += f * e2[l];
+            }
+            out[self.contact_dof[i]] += -f;
+            let fg = f.scale(self.g[1]);
+            for bb in 0..self.nb {
+                out[b0 + bb] += fg.scale(self.tip[bb]);
+            }
+        }
+        for &(a, b, le) in &self.cable_elements {
+            let k = self.tension / le;
+            let pa = a.map(|i| x[i]).unwrap_or(T::cst(0.0));
+            let pb = b.map(|i| x[i]).unwrap_or(T::cst(0.0));
+            let d = (pa - pb).scale(k);
+            if let Some(i) = a {
+                out[i] += d;
+            }
+            if let Some(i) = b {
+                out[i] += -d;
+            }
+        }
+        for bb in 0..self.nb {
+            out[b0 + bb] += x[b0 + bb].scale(self.beta4[bb]);
+        }
+    }
+
+    /// Adds `B(x) = Σ_i J_Pi(x)ᵀ e2`, the generalized force of unit loads `e2` at P1..P8.
+    pub fn add_load<T: Scalar>(&self, x: &[T], out: &mut [T]) {
+        let sc = Self::trig(x);
+        let b0 = self.beam_dof();
+        for ch in &self.chains[..8] {
+            for &(k, d) in &ch.links[..3] {
+                let (s, c) = sc[k];
+                out[k] += c.scale(d[0]) - s.scale(d[1]);
+            }
+            for bb in 0..self.nb {
+                out[b0 + bb] += T::cst(self.g[1] * self.tip[bb]);
+            }
+        }
+    }
+
+    /// Exact positions (nondimensional, battery frame, relative to the reference position of
+    /// C) of P1..P8, A1..A4, B1, B2, C for the state `x`.
+    pub fn positions(&self, x: &[f64]) -> [[f64; 2]; 15] {
+        let v = self.tip_of(x);
+        let mut r = [[0.0; 2]; 15];
+        for (pi, ch) in self.chains.iter().enumerate() {
+            let mut p = [v * self.g[0], v * self.g[1]];
+            for &(k, d) in &ch.links[..ch.len] {
+                let (s, c) = x[k].sin_cos();
+                p[0] += c * d[0] - s * d[1];
+                p[1] += s * d[0] + c * d[1];
+            }
+            r[pi] = p;
+        }
+        r[14] = [v * self.g[0], v * self.g[1]];
+        r
+    }
+
+    /// Reference positions (x = 0) of the 15 points.
+    pub fn reference_positions(&self) -> [[f64; 2]; 15] {
+        self.positions(&vec![0.0; self.n])
+    }
+
+    /// Exact configuration-dependent mass matrix M(x), column j = I(x, e_j).
+    pub fn mass_matrix(&self, x: &[f64]) -> nalgebra::DMatrix<f64> {
+        let n = self.n;
+        let mut m = nalgebra::DMatrix::zeros(n, n);
+        let mut e = vec![0.0; n];
+        let mut col = vec![0.0; n];
+        for j in 0..n {
+            e[j] = 1.0;
+            col.iter_mut().for_each(|c| *c = 0.0);
+            self.add_inertia(x, &e, &mut col);
+            m.set_column(j, &nalgebra::DVector::from_column_slice(&col));
+            e[j] = 0.0;
+        }
+        m
+    }
+
+    /// Exact kinetic energy `T = ½ Σ m |ṙ|² + ½ ṗᵀ M_c ṗ + ½ Σ q̇_b² + ½ m_tb v̇_C²` (eqs. 3–4).
+    pub fn kinetic_energy(&self, x: &[f64], xd: &[f64]) -> f64 {
+        let vd = self.tip_of(xd);
+        let mut t = 0.0;
+        for (ch, &m) in self.chains.iter().zip(&self.masses) {
+            let mut v = [vd * self.g[0], vd * self.g[1]];
+            for &(k, d) in &ch.links[..ch.len] {
+                let (s, c) = x[k].sin_cos();
+                v[0] += xd[k] * (-(c * d[1] + s * d[0]));
+                v[1] += xd[k] * (c * d[0] - s * d[1]);
+            }
+            t += 0.5 * m * (v[0] * v[0] + v[1] * v[1]);
+        }
+        for &(a, b, le) in &self.cable_elements {
+            let pa = a.map(|i| xd[i]).unwrap_or(0.0);
+            let pb = b.map(|i| xd[i]).unwrap_or(0.0);
+            t += 0.5 * self.cable_mu * le / 6.0 * (2.0 * pa * pa + 2.0 * pa * pb + 2.0 * pb * pb);
+        }
+        let b0 = self.beam_dof();
+        for bb in 0..self.nb {
+            t += 0.5 * xd[b0 + bb] * xd[b0 + bb];
+        }
+        t + 0.5 * self.m_tb * vd * vd
+    }
+
+    /// Exact potential energy `U = ½ Σ K_i Δ_i² + ½ pᵀ K_c p + ½ Σ β_b⁴ q_b²` (eqs. 1–2).
+    pub fn potential_energy(&self, x: &[f64]) -> f64 {
+        let v = self.tip_of(x);
+        let mut u = 0.0;
+        for i in 0..8 {
+            let mut delta = v * self.g[1] - x[self.contact_dof[i]];
+            for &(k, d) in &self.chains[i].links[..3] {
+                let (s, c) = x[k].sin_cos();
+                delta += s * d[0] + c * d[1] - d[1];
+            }
+            u += 0.5 * self.contact_k[i] * delta * delta;
+        }
+        for &(a, b, le) in &self.cable_elements {
+            let pa = a.map(|i| x[i]).unwrap_or(0.0);
+            let pb = b.map(|i| x[i]).unwrap_or(0.0);
+            u += 0.5 * self.tension / le * (pa - pb) * (pa - pb);
+        }
+        let b0 = self.beam_dof();
+        for bb in 0..self.nb {
+            u += 0.5 * self.beta4[bb] * x[b0 + bb] * x[b0 + bb];
+        }
+        u
+    }
+
+    /// Full exact residual `I + V + D ẋ + G − λ cos(Ωt) B` (for tests and the integrator).
+    pub fn residual(&self, x: &[f64], xd: &[f64], xdd: &[f64], load: f64) -> Vec<f64> {
+        let mut r = vec![0.0; self.n];
+        self.add_inertia(x, xdd, &mut r);
+        self.add_velocity(x, xd, &mut r);
+        self.add_stiffness(x, &mut r);
+        for i in 0..self.n {
+            r[i] += self.damping[i] * xd[i];
+        }
+        if load != 0.0 {
+            let mut b = vec![0.0; self.n];
+            self.add_load(x, &mut b);
+            for i in 0..self.n {
+                r[i] -= load * b[i];
+            }
+        }
+        r
+    }
+}

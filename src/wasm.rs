@@ -1,0 +1,331 @@
+//! WebAssembly bindings (wasm32 only): the JS API of SPEC §5.
+//!
+//! This module only converts and forwards: JS values in → [`crate::api`] → JS values out.
+//! Inputs are read with `serde_wasm_bindgen`, outputs are plain JS objects (not `Map`s) built
+//! with [`serde_wasm_bindgen::Serializer::json_compatible`]. Every failure is a thrown `Error`
+//! whose message starts with the offending field (`params.cableTension: must be > 0 ...`).
+//!
+//! Pattern for a new function (e.g. `nonlinearity(params, options)`):
+//! ```ignore
+//! #[wasm_bindgen]
+//! pub fn nonlinearity(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+//!     let p = params_from(params)?;
+//!     let o: NonlinearityOptions = from_js(options, "options", &NonlinearityOptions::default())?;
+//!     to_js(&api::nonlinearity(&p, &o).map_err(api_error)?)
+//! }
+//! ```
+
+use crate::api::{self, ApiError};
+use crate::model::Params;
+use js_sys::{Array, Float64Array, Object, Reflect};
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use std::sync::Once;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+#[wasm_bindgen]
+extern "C" {
+    #[wasm_bindgen(js_namespace = console, js_name = error)]
+    fn console_error(message: &str);
+}
+
+static INIT: Once = Once::new();
+
+/// Optional one-time setup: installs a panic hook that forwards Rust panic messages to
+/// `console.error` (without it a panic only shows as "unreachable"). Safe to call any number
+/// of times; every other function works without it.
+#[wasm_bindgen]
+pub fn init() {
+    INIT.call_once(|| {
+        // `set_hook` refuses to run while a panic is in flight; on wasm32 (panic = abort, no
+        // unwinding) a trapped earlier panic leaves that state set, so skip the hook then.
+        if std::thread::panicking() {
+            return;
+        }
+        // Chain to the previous hook (e.g. wasm-bindgen-test's) instead of replacing it.
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            console_error(&format!("roller-battery panicked: {info}"));
+            previous(info);
+        }));
+    });
+}
+
+/// `defaultParams()`: the built-in case study (SI units) as a plain JS object.
+#[wasm_bindgen(js_name = defaultParams)]
+pub fn default_params() -> Result<JsValue, JsError> {
+    to_js(&Params::default())
+}
+
+/// `modal(params)`: linear modes `{ omega, freqHz, tc, shapes, dofs, ratios, ... }`;
+/// `shapes` is an Array of Float64Array (one per mode, over the DOFs of `dofs`).
+#[wasm_bindgen]
+pub fn modal(params: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let mut r = api::modal(&p).map_err(api_error)?;
+    let shapes = std::mem::take(&mut r.shapes);
+    let out = to_js(&r)?;
+    set(&out, "shapes", &float64_arrays(&shapes))?;
+    Ok(out)
+}
+
+/// `nonlinearity(params, { modes })`: Γ in the full basis and the one-mode projection, the
+/// Table 2 split and the coefficients of eq. (24) per mode.
+#[wasm_bindgen]
+pub fn nonlinearity(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let o: api::NonlinearityOptions = options_from(options, &["modes"])?;
+    to_js(&api::nonlinearity(&p, &o).map_err(api_error)?)
+}
+
+/// `backbone(params, { mode, basis, aMax, n, shapeSigma })`: ω_nl(a) = ω + Γ a² (Fig. 4a) and
+/// the nonlinear mode shape at σ = shapeSigma (Fig. 4b–c); `a`, `sigma`, `omegaNl` are
+/// Float64Array.
+#[wasm_bindgen]
+pub fn backbone(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let o: api::BackboneOptions = options_from(options, &["mode", "basis", "aMax", "n", "shapeSigma"])?;
+    let mut r = api::backbone(&p, &o).map_err(api_error)?;
+    let a = std::mem::take(&mut r.a);
+    let sigma = std::mem::take(&mut r.sigma);
+    let omega_nl = std::mem::take(&mut r.omega_nl);
+    let out = to_js(&r)?;
+    set(&out, "a", &Float64Array::from(&a[..]))?;
+    set(&out, "sigma", &Float64Array::from(&sigma[..]))?;
+    set(&out, "omegaNl", &Float64Array::from(&omega_nl[..]))?;
+    Ok(out)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Conversion helpers (private; reuse them for every new binding).
+
+/// Rust → plain JS value (objects, arrays, numbers; no `Map`, no `BigInt`).
+fn to_js<T: Serialize + ?Sized>(v: &T) -> Result<JsValue, JsError> {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| {
+            JsError::new(&format!(
+                "internal: cannot convert the result to JS: {}",
+                js_message(e.into())
+            ))
+        })
+}
+
+/// An [`ApiError`] as a thrown JS `Error` (its message already starts with the field).
+fn api_error(e: ApiError) -> JsError {
+    JsError::new(&e.message)
+}
+
+/// Options object (or `undefined` for all defaults) → `T`: only the listed keys are allowed;
+/// errors start with `options` and name the key. Value rules are checked by `crate::api`.
+fn options_from<T: DeserializeOwned>(v: JsValue, known: &[&str]) -> Result<T, JsError> {
+    let v = if v.is_undefined() || v.is_null() { Object::new().into() } else { v };
+    if !is_plain_object(&v) {
+        return Err(JsError::new(&format!("options: must be a plain object (got {})", describe(&v))));
+    }
+    for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
+        let k = key.as_string().unwrap_or_default();
+        if !known.contains(&k.as_str()) {
+            return Err(JsError::new(&format!("options.{k}: unknown option (expected one of: {})", known.join(", "))));
+        }
+    }
+    serde_wasm_bindgen::from_value::<T>(v.clone()).map_err(|e| {
+        let msg = js_message(e.into());
+        // serde names the field in backticks for a missing field; for a wrong value, find the key
+        // whose removal makes the error go away (or turn into "missing field `key`").
+        let mut field = msg.split('`').nth(1).filter(|f| known.contains(f)).map(|f| f.to_string());
+        if field.is_none() {
+            for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
+                let k = key.as_string().unwrap_or_default();
+                let copy = Object::assign(&Object::new(), v.unchecked_ref::<Object>());
+                let _ = Reflect::delete_property(&copy, &key);
+                match serde_wasm_bindgen::from_value::<T>(copy.into()) {
+                    Ok(_) => field = Some(k),
+                    Err(e2) => {
+                        if js_message(e2.into()).contains(&format!("`{k}`")) {
+                            field = Some(k);
+                        }
+                    }
+                }
+                if field.is_some() {
+                    break;
+                }
+            }
+        }
+        let field = field.map(|f| format!("options.{f}")).unwrap_or_else(|| "options".into());
+        JsError::new(&format!("{field}: {msg}"))
+    })
+}
+
+/// JS object → [`Params`], with errors naming the field (`params.hP[3]: invalid type ...`).
+fn params_from(v: JsValue) -> Result<Params, JsError> {
+    from_js(v, "params", &Params::default())
+}
+
+/// JS value → `T`, checked against `template` (a complete value of `T`, e.g. its default):
+/// - `v` must be a plain object;
+/// - no key that `template` lacks (serde_wasm_bindgen reads only the declared fields, so
+///   `deny_unknown_fields` alone would never fire), recursively in nested objects;
+/// - arrays must have the template's length (serde_wasm_bindgen ignores extra elements);
+/// - a serde error is located by substituting the user's values into the template one field
+///   at a time, so that the message names the field even for "invalid type" errors.
+fn from_js<T: DeserializeOwned + Serialize>(
+    v: JsValue,
+    name: &str,
+    template: &T,
+) -> Result<T, JsError> {
+    if !is_plain_object(&v) {
+        return Err(JsError::new(&format!(
+            "{name}: must be a plain object (got {})",
+            describe(&v)
+        )));
+    }
+    let tmpl = to_js(template)?;
+    check_shape(&v, &tmpl, name)?;
+    match serde_wasm_bindgen::from_value::<T>(v.clone()) {
+        Ok(t) => Ok(t),
+        Err(e) => {
+            let msg = js_message(e.into());
+            let mut path = Vec::new();
+            let field = if locate::<T>(&tmpl, &mut path, &v, &tmpl) {
+                format_path(name, &path)
+            } else {
+                name.to_string()
+            };
+            Err(JsError::new(&format!("{field}: {msg}")))
+        }
+    }
+}
+
+/// Unknown keys and array lengths, recursively.
+fn check_shape(v: &JsValue, tmpl: &JsValue, path: &str) -> Result<(), JsError> {
+    if Array::is_array(tmpl) {
+        if let Some(a) = v.dyn_ref::<Array>() {
+            let want = tmpl.unchecked_ref::<Array>().length();
+            if a.length() != want {
+                return Err(JsError::new(&format!(
+                    "{path}: must be an array of length {want} (got length {})",
+                    a.length()
+                )));
+            }
+        }
+        return Ok(());
+    }
+    if !is_plain_object(tmpl) || !is_plain_object(v) {
+        return Ok(());
+    }
+    for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
+        let k = key.as_string().unwrap_or_default();
+        let child = format!("{path}.{k}");
+        let has = Reflect::has(tmpl, &key).unwrap_or(false);
+        if !has {
+            let known: Vec<String> = Object::keys(tmpl.unchecked_ref::<Object>())
+                .iter()
+                .filter_map(|k| k.as_string())
+                .collect();
+            return Err(JsError::new(&format!(
+                "{child}: unknown field (expected one of: {})",
+                known.join(", ")
+            )));
+        }
+        let tv = Reflect::get(tmpl, &key).unwrap_or(JsValue::UNDEFINED);
+        let uv = Reflect::get(v, &key).unwrap_or(JsValue::UNDEFINED);
+        check_shape(&uv, &tv, &child)?;
+    }
+    Ok(())
+}
+
+/// Find the first field of `user` (at `path` below `root`) whose value, put into the template,
+/// makes deserialization fail; descend into objects and arrays. Returns false if none does.
+fn locate<T: DeserializeOwned>(
+    root: &JsValue,
+    path: &mut Vec<String>,
+    user: &JsValue,
+    tmpl: &JsValue,
+) -> bool {
+    if !tmpl.is_object() || !user.is_object() {
+        return false;
+    }
+    for key in Object::keys(tmpl.unchecked_ref::<Object>()).iter() {
+        let k = key.as_string().unwrap_or_default();
+        let uv = Reflect::get(user, &key).unwrap_or(JsValue::UNDEFINED);
+        path.push(k);
+        let candidate = set_path(root, path, &uv);
+        if serde_wasm_bindgen::from_value::<T>(candidate).is_err() {
+            let tv = Reflect::get(tmpl, &key).unwrap_or(JsValue::UNDEFINED);
+            locate::<T>(root, path, &uv, &tv);
+            return true;
+        }
+        path.pop();
+    }
+    false
+}
+
+/// Copy of `root` with the value at `path` replaced (shallow copies along the path only).
+fn set_path(root: &JsValue, path: &[String], value: &JsValue) -> JsValue {
+    let Some((head, rest)) = path.split_first() else {
+        return value.clone();
+    };
+    let copy: JsValue = if Array::is_array(root) {
+        Array::from(root).slice(0, u32::MAX).into()
+    } else {
+        Object::assign(&Object::new(), root.unchecked_ref::<Object>()).into()
+    };
+    let key = JsValue::from_str(head);
+    let inner = Reflect::get(root, &key).unwrap_or(JsValue::UNDEFINED);
+    let _ = Reflect::set(&copy, &key, &set_path(&inner, rest, value));
+    copy
+}
+
+/// `params`, `["hP", "3"]` → `params.hP[3]`.
+fn format_path(name: &str, path: &[String]) -> String {
+    let mut s = name.to_string();
+    for p in path {
+        if !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()) {
+            s.push_str(&format!("[{p}]"));
+        } else {
+            s.push('.');
+            s.push_str(p);
+        }
+    }
+    s
+}
+
+fn is_plain_object(v: &JsValue) -> bool {
+    v.is_object() && !Array::is_array(v) && !v.is_function()
+}
+
+fn describe(v: &JsValue) -> String {
+    if v.is_undefined() {
+        "undefined".into()
+    } else if v.is_null() {
+        "null".into()
+    } else if Array::is_array(v) {
+        "an array".into()
+    } else {
+        v.js_typeof().as_string().unwrap_or_else(|| "?".into())
+    }
+}
+
+/// Message of a JS `Error` (without the "Error: " prefix of `String(err)`).
+fn js_message(e: JsValue) -> String {
+    match e.dyn_ref::<js_sys::Error>() {
+        Some(err) => String::from(err.message()),
+        None => e.as_string().unwrap_or_else(|| format!("{e:?}")),
+    }
+}
+
+fn set(obj: &JsValue, key: &str, value: &JsValue) -> Result<(), JsError> {
+    Reflect::set(obj, &JsValue::from_str(key), value)
+        .map(|_| ())
+        .map_err(|e| JsError::new(&format!("internal: cannot set {key}: {}", js_message(e))))
+}
+
+/// `Vec<Vec<f64>>` → JS Array of Float64Array.
+fn float64_arrays(rows: &[Vec<f64>]) -> JsValue {
+    let arr = Array::new_with_length(rows.len() as u32);
+    for (i, row) in rows.iter().enumerate() {
+        arr.set(i as u32, Float64Array::from(&row[..]).into());
+    }
+    arr.into()
+}

@@ -1,0 +1,210 @@
+//! Headless tests of the JS API (SPEC §5) through the wasm bindings: `wasm-pack test --node`.
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::{Array, Float64Array, Object, Reflect};
+use roller_battery::model::Params;
+use roller_battery::wasm::{default_params, init, modal};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::*;
+
+/// Paper Table 1, ω1..ω8 (nondimensional).
+const TABLE1: [f64; 8] = [0.376, 0.581, 0.734, 0.96, 1.02, 1.109, 1.163, 1.757];
+
+fn get(v: &JsValue, key: &str) -> JsValue {
+    Reflect::get(v, &JsValue::from_str(key)).expect("Reflect.get")
+}
+
+fn set(v: &JsValue, key: &str, value: JsValue) {
+    assert!(Reflect::set(v, &JsValue::from_str(key), &value).expect("Reflect.set"));
+}
+
+fn numbers(v: &JsValue) -> Vec<f64> {
+    Array::from(v)
+        .iter()
+        .map(|x| x.as_f64().expect("number"))
+        .collect()
+}
+
+/// The message of the Error thrown by a binding (panics if the call succeeded).
+fn error_message(r: Result<JsValue, JsError>) -> String {
+    let e: JsValue = match r {
+        Ok(_) => panic!("expected an error"),
+        Err(e) => e.into(),
+    };
+    let e = e.dyn_into::<js_sys::Error>().expect("a JS Error");
+    String::from(e.message())
+}
+
+fn defaults() -> JsValue {
+    default_params().expect("defaultParams")
+}
+
+#[wasm_bindgen_test]
+fn init_twice_is_fine() {
+    init();
+    init();
+    assert!(modal(defaults()).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn default_params_round_trip() {
+    let js = defaults();
+    assert!(js.is_object() && !Array::is_array(&js));
+    assert!(
+        !js.is_instance_of::<js_sys::Map>(),
+        "plain object, not a Map"
+    );
+    assert_eq!(get(&js, "ne").as_f64(), Some(20.0));
+    assert_eq!(get(&js, "nb").as_f64(), Some(4.0));
+    assert!(get(&js, "cableTension").as_f64().unwrap() > 0.0);
+    assert!(Array::is_array(&get(&js, "mP")));
+    assert!(get(&get(&js, "damping"), "thetaA").is_object());
+    let back: Params = serde_wasm_bindgen::from_value(js.clone()).expect("deserialize");
+    assert_eq!(back, Params::default());
+    // Through JSON too (what a user storing parameters would do).
+    let json = js_sys::JSON::stringify(&js).unwrap();
+    let parsed = js_sys::JSON::parse(&String::from(json)).unwrap();
+    assert!(modal(parsed).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn modal_default_structure() {
+    let r = modal(defaults()).expect("modal(defaultParams())");
+    let omega = numbers(&get(&r, "omega"));
+    assert_eq!(omega.len(), 30, "7 + (ne-1) + nb = 7 + 19 + 4");
+    assert!(omega[0] > 0.0);
+    assert!(
+        omega.windows(2).all(|w| w[0] <= w[1]),
+        "omega ascending: {omega:?}"
+    );
+    let hz = numbers(&get(&r, "freqHz"));
+    assert_eq!(hz.len(), 30);
+    let tc = get(&r, "tc").as_f64().unwrap();
+    assert!(tc > 0.0 && tc.is_finite());
+    assert!((hz[0] - omega[0] / (2.0 * std::f64::consts::PI * tc)).abs() <= 1e-9 * hz[0]);
+    let dofs: Vec<String> = Array::from(&get(&r, "dofs"))
+        .iter()
+        .map(|d| d.as_string().unwrap())
+        .collect();
+    assert_eq!(dofs.len(), 30);
+    assert_eq!(dofs[0], "θA1");
+    assert_eq!(dofs[6], "θC");
+    assert_eq!(dofs[7], "p2");
+    assert_eq!(dofs[29], "q4");
+    let shapes = get(&r, "shapes");
+    assert!(Array::is_array(&shapes));
+    let shapes = Array::from(&shapes);
+    assert_eq!(shapes.length(), 30);
+    for s in shapes.iter() {
+        let f = s
+            .dyn_into::<Float64Array>()
+            .expect("shapes[s] is a Float64Array");
+        assert_eq!(f.length(), 30);
+        assert!(f.to_vec().iter().all(|x| x.is_finite()));
+    }
+    let ratios = get(&r, "ratios");
+    assert!(ratios.is_object() && !ratios.is_instance_of::<js_sys::Map>());
+    assert!(Array::is_array(&get(&ratios, "toFirst")));
+    assert!(Array::is_array(&get(&ratios, "pairs")));
+    assert_eq!(Array::from(&get(&r, "symmetry")).length(), 30);
+}
+
+/// Acceptance criterion: the default case study reproduces Table 1 within 1 %.
+#[wasm_bindgen_test]
+fn modal_default_matches_table1() {
+    let r = modal(defaults()).unwrap();
+    let omega = numbers(&get(&r, "omega"));
+    let errs: Vec<f64> = TABLE1
+        .iter()
+        .zip(&omega)
+        .map(|(t, w)| (w - t) / t)
+        .collect();
+    assert!(
+        errs.iter().all(|e| e.abs() <= 0.01),
+        "omega[0..8] = {:?}, relative errors vs Table 1 = {:?}",
+        &omega[..8],
+        errs
+    );
+}
+
+#[wasm_bindgen_test]
+fn negative_cable_tension_is_rejected() {
+    let p = defaults();
+    set(&p, "cableTension", JsValue::from_f64(-1.0));
+    let msg = error_message(modal(p));
+    assert!(msg.contains("cableTension"), "{msg}");
+    assert!(msg.starts_with("params"), "{msg}");
+}
+
+#[wasm_bindgen_test]
+fn unknown_field_is_rejected() {
+    let p = defaults();
+    set(&p, "cableTensionn", JsValue::from_f64(1.0));
+    let msg = error_message(modal(p));
+    assert!(msg.starts_with("params"), "{msg}");
+    assert!(msg.contains("cableTensionn"), "{msg}");
+
+    let p = defaults();
+    set(&get(&p, "damping"), "bogus", JsValue::from_f64(1.0));
+    let msg = error_message(modal(p));
+    assert!(msg.contains("damping.bogus"), "{msg}");
+}
+
+#[wasm_bindgen_test]
+fn nan_is_rejected_naming_the_field() {
+    let p = defaults();
+    set(&p, "cableTension", JsValue::from_f64(f64::NAN));
+    let msg = error_message(modal(p));
+    assert!(msg.contains("cableTension"), "{msg}");
+
+    let p = defaults();
+    Reflect::set_u32(&get(&p, "hP"), 3, &JsValue::from_f64(f64::NAN)).unwrap();
+    let msg = error_message(modal(p));
+    assert!(msg.contains("hP[3]"), "{msg}");
+
+    let p = defaults();
+    set(&p, "ne", JsValue::from_f64(f64::NAN));
+    let msg = error_message(modal(p));
+    assert!(msg.starts_with("params.ne"), "{msg}");
+}
+
+#[wasm_bindgen_test]
+fn malformed_input_names_the_field() {
+    // Wrong type.
+    let p = defaults();
+    set(&p, "beamEi", JsValue::from_str("1e8"));
+    let msg = error_message(modal(p));
+    assert!(msg.starts_with("params.beamEi"), "{msg}");
+
+    // Wrong type inside a nested object / array element.
+    let p = defaults();
+    Reflect::set_u32(&get(&get(&p, "damping"), "thetaB"), 1, &JsValue::NULL).unwrap();
+    let msg = error_message(modal(p));
+    assert!(msg.starts_with("params.damping.thetaB[1]"), "{msg}");
+
+    // Missing field.
+    let p = defaults();
+    Reflect::delete_property(p.unchecked_ref::<Object>(), &JsValue::from_str("spanLeft")).unwrap();
+    let msg = error_message(modal(p));
+    assert!(msg.starts_with("params.spanLeft"), "{msg}");
+
+    // Wrong array length (serde_wasm_bindgen alone would ignore extra elements).
+    let p = defaults();
+    get(&p, "mP")
+        .unchecked_into::<Array>()
+        .push(&JsValue::from_f64(1.0));
+    let msg = error_message(modal(p));
+    assert!(msg.starts_with("params.mP"), "{msg}");
+
+    // Not an object at all.
+    for bad in [
+        JsValue::UNDEFINED,
+        JsValue::NULL,
+        JsValue::from_f64(3.0),
+        Array::new().into(),
+    ] {
+        let msg = error_message(modal(bad));
+        assert!(msg.starts_with("params"), "{msg}");
+    }
+}
