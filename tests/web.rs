@@ -3,7 +3,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use roller_battery::model::Params;
-use roller_battery::wasm::{default_params, init, modal};
+use roller_battery::wasm::{backbone, default_params, init, modal, nonlinearity};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
@@ -206,5 +206,75 @@ fn malformed_input_names_the_field() {
     ] {
         let msg = error_message(modal(bad));
         assert!(msg.starts_with("params"), "{msg}");
+    }
+}
+
+fn obj(pairs: &[(&str, JsValue)]) -> JsValue {
+    let o = Object::new();
+    for (k, v) in pairs {
+        set(&o, k, v.clone());
+    }
+    o.into()
+}
+
+/// Eq. (27) recomputed in the test from the returned coefficients.
+fn eq27(c: &JsValue, w: f64) -> f64 {
+    let g = |k: &str| get(c, k).as_f64().unwrap();
+    let (ci2, cd2, ck2, ci3, cd3, ck3) = (g("ci2"), g("cd2"), g("ck2"), g("ci3"), g("cd3"), g("ck3"));
+    let w2 = w * w;
+    -(10.0 * ck2 * ck2 + ((10.0 * cd2 - 11.0 * ci2) * ck2 - 9.0 * ck3) * w2
+        + (4.0 * cd2 * cd2 - 3.0 * cd3 - 7.0 * cd2 * ci2 + ci2 * ci2 + 9.0 * ci3) * w2 * w2)
+        / (24.0 * w2 * w)
+}
+
+#[wasm_bindgen_test]
+fn nonlinearity_of_the_case_study() {
+    let modes = Array::of4(&1.into(), &2.into(), &3.into(), &4.into());
+    let r = nonlinearity(defaults(), obj(&[("modes", modes.into())])).expect("nonlinearity");
+    let list = Array::from(&get(&r, "modes"));
+    assert_eq!(list.length(), 4);
+    for m in list.iter() {
+        let w = get(&m, "omega").as_f64().unwrap();
+        let g = get(&m, "gammaOneMode").as_f64().unwrap();
+        let gi = get(&m, "gammaInertia").as_f64().unwrap();
+        let gv = get(&m, "gammaVelocity").as_f64().unwrap();
+        let gs = get(&m, "gammaStiffness").as_f64().unwrap();
+        assert!(get(&m, "gammaFull").as_f64().unwrap().is_finite());
+        // eq. (27) from the returned coefficients equals the returned Γ
+        let c = get(&m, "coeffs");
+        assert!((eq27(&c, w) - g).abs() <= 1e-12 * g.abs().max(1e-300));
+        // paper: softening, inertia < 0, velocity > 0, stiffness < 0 and ≥ 10× inertia
+        assert!(g < 0.0, "Gamma one-mode {g} must be softening");
+        assert!(gi < 0.0 && gv > 0.0 && gs < 0.0, "split signs {gi} {gv} {gs}");
+        assert!(gs.abs() >= 10.0 * gi.abs());
+    }
+}
+
+#[wasm_bindgen_test]
+fn nonlinearity_and_backbone_reject_bad_options() {
+    let bad = Array::of1(&0.into());
+    let msg = error_message(nonlinearity(defaults(), obj(&[("modes", bad.into())])));
+    assert!(msg.contains("options.modes[0]"), "{msg}");
+    let msg = error_message(nonlinearity(defaults(), obj(&[("mods", Array::new().into())])));
+    assert!(msg.contains("options.mods"), "{msg}");
+    let msg = error_message(backbone(defaults(), obj(&[("mode", 1.into()), ("aMax", (-1.0).into())])));
+    assert!(msg.contains("options.aMax"), "{msg}");
+    let msg = error_message(backbone(defaults(), obj(&[("mode", 1.into()), ("basis", "half".into())])));
+    assert!(msg.contains("options.basis"), "{msg}");
+    let msg = error_message(backbone(defaults(), obj(&[("mode", "one".into())])));
+    assert!(msg.contains("options.mode"), "{msg}");
+}
+
+#[wasm_bindgen_test]
+fn backbone_is_eq22() {
+    for basis in ["full", "oneMode"] {
+        let r = backbone(defaults(), obj(&[("mode", 1.into()), ("basis", basis.into()), ("n", 11.into())])).expect("backbone");
+        let a = get(&r, "a").dyn_into::<Float64Array>().expect("Float64Array").to_vec();
+        let wnl = get(&r, "omegaNl").dyn_into::<Float64Array>().unwrap().to_vec();
+        let (w, g) = (get(&r, "omega").as_f64().unwrap(), get(&r, "gamma").as_f64().unwrap());
+        assert_eq!(a.len(), 11);
+        for i in 0..11 {
+            assert!((wnl[i] - (w + g * a[i] * a[i])).abs() < 1e-14);
+        }
     }
 }

@@ -1,0 +1,106 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! Generalized-α integrator of the exact equations: energy, numerical dissipation, divergence.
+
+use roller_battery::integrator::{GenAlpha, GenAlphaOptions, IntegrationError};
+use roller_battery::modal::modal_analysis;
+use roller_battery::model::{Linear, Params, System};
+
+fn undamped() -> (System, Linear) {
+    let mut p = Params::default();
+    p.damping.theta_a = [0.0; 4];
+    p.damping.theta_b = [0.0; 2];
+    p.damping.theta_c = 0.0;
+    p.damping.cable = 0.0;
+    p.damping.beam = 0.0;
+    let sys = System::new(&p).unwrap();
+    let lin = Linear::new(&sys);
+    (sys, lin)
+}
+
+#[test]
+fn energy_is_conserved_without_damping_and_forcing() {
+    let (sys, lin) = undamped();
+    let md = modal_analysis(&sys, &lin).unwrap();
+    let t1 = 2.0 * std::f64::consts::PI / md.omega[0];
+    let spp: f64 = std::env::var("SPP").ok().and_then(|s| s.parse().ok()).unwrap_or(200.0);
+    let opt = GenAlphaOptions { rho_inf: 1.0, h: t1 / spp, tol: 1e-12, atol: 1e-14, max_iter: 50, refresh_after: 4 };
+    let mut ig = GenAlpha::new(&sys, &lin, opt, 0.0, 0.0);
+    // Small amplitude in modes 1 and 2 (angles ~1e-4 rad). The trapezoidal rule (ρ∞ = 1)
+    // conserves the energy of the linear part exactly; the nonlinear remainder gives an
+    // O(a h²) error (measured: 1.0e-4 at a = 1e-3, T/100; 2.3e-5 at T/200).
+    let amp: f64 = std::env::var("AMP").ok().and_then(|s| s.parse().ok()).unwrap_or(1e-5);
+    let x0 = md.shape(0) * amp + md.shape(1) * (amp / 2.0);
+    ig.set_state(0.0, x0.as_slice(), &vec![0.0; sys.n]).unwrap();
+    let e0 = sys.kinetic_energy(&ig.x, &ig.v) + sys.potential_energy(&ig.x);
+    let mut worst: f64 = 0.0;
+    for _ in 0..(100.0 * spp) as usize {
+        ig.step().unwrap();
+        let e = sys.kinetic_energy(&ig.x, &ig.v) + sys.potential_energy(&ig.x);
+        worst = worst.max((e - e0).abs() / e0);
+    }
+    println!("max relative energy error over 100 periods: {worst:e}");
+    assert!(worst < 1e-6, "energy drift {worst:e}");
+}
+
+#[test]
+fn high_frequency_dissipation_leaves_low_modes_intact() {
+    let (sys, lin) = undamped();
+    let md = modal_analysis(&sys, &lin).unwrap();
+    let w = md.omega[0];
+    let t1 = 2.0 * std::f64::consts::PI / w;
+    // Paper step Δt = T/40 with ρ∞ = 0.8; mode 1 at small amplitude for 50 periods.
+    let opt = GenAlphaOptions { rho_inf: 0.8, h: t1 / 40.0, ..Default::default() };
+    let mut ig = GenAlpha::new(&sys, &lin, opt, 0.0, 0.0);
+    let a = 1e-3;
+    let x0 = md.shape(0) * a;
+    ig.set_state(0.0, x0.as_slice(), &vec![0.0; sys.n]).unwrap();
+    let mpsi = &lin.m * md.shape(0);
+    for _ in 0..50 * 40 {
+        ig.step().unwrap();
+    }
+    // After exactly 50 periods the modal coordinate is back at its start: amplitude and phase.
+    let q: f64 = mpsi.iter().zip(&ig.x).map(|(m, x)| m * x).sum();
+    let qd: f64 = mpsi.iter().zip(&ig.v).map(|(m, x)| m * x).sum();
+    let amp = (q * q + (qd / w).powi(2)).sqrt();
+    let phase = (-qd / w).atan2(q);
+    println!("after 50 periods: amplitude ratio {:.6}, phase error {:.3e} rad", amp / a, phase);
+    assert!((amp / a - 1.0).abs() < 2e-3, "amplitude ratio {}", amp / a);
+    // Period error of generalized-α at ωh = 2π/40 is O((ωh)²) ≈ 2e-3 (trapezoidal: (ωh)²/12):
+    // the phase lag after 50 periods is 50·2π·2e-3 ≈ 0.65 rad, a frequency error of 0.2 %.
+    let freq_err = phase.abs() / (50.0 * 2.0 * std::f64::consts::PI);
+    println!("relative frequency error at T/40: {freq_err:.3e}");
+    assert!(freq_err < 3e-3, "frequency error {freq_err}");
+    // The highest modes are damped: start in the top mode and watch it decay.
+    let top = sys.n - 1;
+    let mut ig = GenAlpha::new(&sys, &lin, GenAlphaOptions { rho_inf: 0.8, h: t1 / 40.0, ..Default::default() }, 0.0, 0.0);
+    let x0 = md.shape(top) * 1e-6;
+    ig.set_state(0.0, x0.as_slice(), &vec![0.0; sys.n]).unwrap();
+    let e0 = sys.kinetic_energy(&ig.x, &ig.v) + sys.potential_energy(&ig.x);
+    for _ in 0..40 {
+        ig.step().unwrap();
+    }
+    let e1 = sys.kinetic_energy(&ig.x, &ig.v) + sys.potential_energy(&ig.x);
+    println!("top mode (omega {:.1}): energy ratio after one period of mode 1: {:.3e}", md.omega[top], e1 / e0);
+    assert!(e1 / e0 < 1e-3);
+}
+
+#[test]
+fn divergence_is_an_error_not_nan() {
+    let (sys, lin) = undamped();
+    let md = modal_analysis(&sys, &lin).unwrap();
+    let w = md.omega[0];
+    // Undamped, forced at resonance with a huge load: the response runs away.
+    let opt = GenAlphaOptions { rho_inf: 0.8, h: 2.0 * std::f64::consts::PI / w / 40.0, ..Default::default() };
+    let mut ig = GenAlpha::new(&sys, &lin, opt, 50.0, w);
+    let mut err = None;
+    for _ in 0..200_000 {
+        if let Err(e) = ig.step() {
+            err = Some(e);
+            break;
+        }
+        assert!(ig.x.iter().all(|v| v.is_finite()));
+    }
+    let e = err.expect("the run must stop with an error");
+    assert!(matches!(e, IntegrationError::Diverged { .. } | IntegrationError::NewtonFailed { .. }));
+    assert!(e.to_string().contains("t = "), "{e}");
+}
