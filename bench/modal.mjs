@@ -33,4 +33,21 @@ console.log(`modal(defaultParams()) in Node ${process.version}: ${r.omega.length
 console.log(`mean   ${mean.toFixed(3)} ms/call`);
 console.log(`median ${median.toFixed(3)} ms/call`);
 console.log(`min    ${sorted[0].toFixed(3)} ms, max ${sorted[calls - 1].toFixed(3)} ms`);
+
+// nonlinearity(defaultParams(), { modes: [1, 2, 3, 4] }) and primaryResonance at the paper's values
+for (const [name, fn] of [
+  ['nonlinearity(defaultParams(), { modes: [1,2,3,4] })', () => lib.nonlinearity(params, { modes: [1, 2, 3, 4] }).modes[0].gammaFull],
+  ['primaryResonance(defaultParams(), { lambda: 8.27e-3, n: 400 })', () => lib.primaryResonance(params, { lambda: 8.27e-3, n: 400 }).folds.length],
+]) {
+  for (let i = 0; i < 5; i++) sink += fn();
+  const k = 50;
+  const ts = new Float64Array(k);
+  for (let i = 0; i < k; i++) {
+    const t0 = performance.now();
+    sink += fn();
+    ts[i] = performance.now() - t0;
+  }
+  const s = Float64Array.from(ts).sort();
+  console.log(`${name}: median ${s[k >> 1].toFixed(3)} ms, mean ${(ts.reduce((a, b) => a + b, 0) / k).toFixed(3)} ms`);
+}
 if (!Number.isFinite(sink)) process.exitCode = 1;

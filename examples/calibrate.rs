@@ -16,7 +16,7 @@
 
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
-use roller_battery::calibration::{fit_variables, table1_report, FitVariable, TABLE1, VELOCITY_SCALE_BAND};
+use roller_battery::calibration::{fit_variables, fit_variables_grouped, table1_report, FitVariable, TABLE1, VELOCITY_SCALE_BAND};
 use roller_battery::modal::modal_analysis;
 use roller_battery::model::{Linear, Params, System};
 use roller_battery::operators::Operators;
@@ -118,15 +118,14 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Fit {
         Some(self.residuals_at(&self.z))
     }
     fn jacobian(&self) -> Option<DMatrix<f64>> {
+        // Forward differences (half the cost of central ones; LM needs no more).
         let r0 = self.residuals_at(&self.z);
         let mut j = DMatrix::zeros(r0.len(), self.z.len());
         for k in 0..self.z.len() {
-            let h = 1e-6 * (1.0 + self.z[k].abs());
+            let h = 1e-7 * (1.0 + self.z[k].abs());
             let mut zp = self.z.clone();
             zp[k] += h;
-            let mut zm = self.z.clone();
-            zm[k] -= h;
-            let d = (self.residuals_at(&zp) - self.residuals_at(&zm)) / (2.0 * h);
+            let d = (self.residuals_at(&zp) - &r0) / h;
             j.set_column(k, &d);
         }
         Some(j)
@@ -163,6 +162,9 @@ fn z_of(vars: &[FitVariable], p: &Params) -> DVector<f64> {
 fn main() {
     let prior: f64 = arg("prior", 1e-3);
     let w2: f64 = arg("w2", 0.005);
+    let family: String = arg("family", "grouped".to_string());
+    let hmax: f64 = arg("hmax", 0.1);
+    let vars_of = move || if family == "grouped" { fit_variables_grouped(hmax) } else { fit_variables() };
     let starts: usize = arg("starts", 12);
     let t0 = std::time::Instant::now();
     // Deterministic pseudo-random starts (fixed LCG): every rerun gives the same answer.
@@ -184,7 +186,7 @@ fn main() {
         }
     }
     for s in 0..if stage1.is_empty() { starts } else { 0 } {
-        let v = fit_variables();
+        let v = vars_of();
         let zs = if s == 0 { z_of(&v, &base) } else { DVector::from_iterator(v.len(), (0..v.len()).map(|_| 1.5 * rnd())) };
         let (cost, p, line) = run(v, &base, zs, prior, 0.0);
         println!("stage 1 start {s:2}: {line}");
@@ -199,13 +201,18 @@ fn main() {
     // the one-mode Γ are pulled to the paper's values. Table 1 keeps priority (weight 1).
     let keep: usize = arg("keep", 3);
     let mut best2: Option<(f64, Params)> = None;
+    let hscale: f64 = arg("hscale", 0.1);
     for (rank, (_, p1)) in stage1.iter().take(keep).enumerate() {
         let mut p = p1.clone();
+        // Start with the drops shrunk (the one-mode Γ of stiff contacts needs small h).
+        for h in p.h_b.iter_mut().chain(p.h_a.iter_mut()).chain(p.h_p.iter_mut()) {
+            *h *= hscale;
+        }
         let mut cost = f64::INFINITY;
         let mut ladder: Vec<f64> = [0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05].into_iter().filter(|&w| w < w2).collect();
         ladder.push(w2);
         for &w in &ladder {
-            let v = fit_variables();
+            let v = vars_of();
             let zs = z_of(&v, &p);
             let (c, q, line) = run(v, &p, zs, prior, w);
             println!("stage 2 from #{rank} w2={w}: {line}");
@@ -223,7 +230,7 @@ fn main() {
     }
     let p = best2.unwrap().1;
     println!("calibration time {:.1} s", t0.elapsed().as_secs_f64());
-    let vars = fit_variables();
+    let vars = vars_of();
     println!("\nfitted variables:");
     for v in &vars {
         let x = (v.get)(&p);

@@ -36,4 +36,15 @@ fn main() {
     }
     println!("max |rel err| = {:.3e}, sigma2 = {:.5}, mode1 skew = {}, mode2 lowest symmetric = {}",
         r.max_rel_error, r.sigma2, r.mode1_skew, r.mode2_lowest_symmetric);
+    // Convergence of the lowest eight frequencies: ne doubled, Nb 4 -> 6.
+    let mut p2 = p.clone();
+    p2.ne *= 2;
+    let mut p3 = p.clone();
+    p3.nb = 6;
+    let f2 = table1_report(&p2).unwrap().omega;
+    let f3 = table1_report(&p3).unwrap().omega;
+    let d2: Vec<String> = (0..8).map(|s| format!("{:.3}%", 100.0 * (f2[s] - r.omega[s]).abs() / r.omega[s])).collect();
+    let d3: Vec<String> = (0..8).map(|s| format!("{:.3}%", 100.0 * (f3[s] - r.omega[s]).abs() / r.omega[s])).collect();
+    println!("ne {} -> {}: |d omega|/omega = {}", p.ne, p2.ne, d2.join(" "));
+    println!("Nb 4 -> 6:  |d omega|/omega = {}", d3.join(" "));
 }

@@ -339,3 +339,355 @@ pub fn backbone(p: &Params, o: &BackboneOptions) -> Result<BackboneResult, ApiEr
     };
     Ok(BackboneResult { mode: o.mode, basis: o.basis, omega: w, gamma, a, sigma, omega_nl, shape })
 }
+
+use crate::perturbation::primary::{FrcPoint, Modulation};
+
+/// Options of [`primary_resonance`].
+#[derive(Clone, Debug, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct PrimaryOptions {
+    /// 1-based mode (default 1).
+    #[serde(default = "one")]
+    pub mode: usize,
+    /// Nondimensional load amplitude λ = F/f_c per roller (default 8.27e−3, paper §5.1).
+    #[serde(default = "default_lambda")]
+    pub lambda: f64,
+    /// Damping scale ξ ≥ 0 (C_m → ξ C_m, Fig. 7; default 1).
+    #[serde(default = "one_f")]
+    pub xi: f64,
+    /// Detuning window [σ_min, σ_max] (default ±0.06).
+    #[serde(default = "default_window")]
+    pub sigma: [f64; 2],
+    /// Points per branch, in [8, 20000] (default 400).
+    #[serde(default = "default_frc_n")]
+    pub n: usize,
+    /// Basis of Γ: "full" (default, paper §5) or "oneMode".
+    #[serde(default = "default_basis")]
+    pub basis: Basis,
+    /// Return the physical output amplitudes of P8, A2, B1, C (default true).
+    #[serde(default = "yes")]
+    pub outputs: bool,
+}
+
+fn one() -> usize {
+    1
+}
+fn one_f() -> f64 {
+    1.0
+}
+fn yes() -> bool {
+    true
+}
+fn default_lambda() -> f64 {
+    8.27e-3
+}
+fn default_window() -> [f64; 2] {
+    [-0.06, 0.06]
+}
+fn default_frc_n() -> usize {
+    400
+}
+
+/// One branch of the FRC (0: left of the backbone, 1: right).
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct FrcBranch {
+    /// Branch index.
+    pub index: usize,
+    /// Detuning σ per point.
+    pub sigma: Vec<f64>,
+    /// Excitation frequency Ω = ω + σ.
+    pub big_omega: Vec<f64>,
+    /// Modal amplitude a.
+    pub a: Vec<f64>,
+    /// Phase γ.
+    pub phase: Vec<f64>,
+    /// Stability per point (Jacobian of eq. 32).
+    pub stable: Vec<bool>,
+    /// Peak |u·e2| over a period (nondimensional) of P8, A2, B1, C, per point: x1 + x2
+    /// reconstruction through the exact kinematics.
+    pub outputs: Option<PointOutputs>,
+}
+
+/// Output amplitudes at the paper's points (Fig. 6a–d).
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PointOutputs {
+    /// P8.
+    pub p8: Vec<f64>,
+    /// A2.
+    pub a2: Vec<f64>,
+    /// B1.
+    pub b1: Vec<f64>,
+    /// C.
+    pub c: Vec<f64>,
+}
+
+/// A labelled fold point.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct FoldPoint {
+    /// "fold".
+    pub kind: String,
+    /// Branch index and nearest point index on it.
+    pub branch: usize,
+    /// Point index.
+    pub index: usize,
+    /// σ, Ω and a at the fold.
+    pub sigma: f64,
+    /// Ω.
+    pub big_omega: f64,
+    /// Amplitude.
+    pub a: f64,
+    /// |G(a, σ)| of eq. (33) at the fold.
+    pub residual: f64,
+}
+
+/// Result of [`primary_resonance`].
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PrimaryResult {
+    /// Mode.
+    pub mode: usize,
+    /// Modulation data (ω, Γ, C_m, F).
+    pub modulation: Modulation,
+    /// Modal force per unit λ, ψᵀ f0.
+    pub modal_force_per_lambda: f64,
+    /// Peak amplitude F/(ωC).
+    pub a_max: f64,
+    /// The branches.
+    pub branches: Vec<FrcBranch>,
+    /// Fold points.
+    pub folds: Vec<FoldPoint>,
+    /// Backbone σ = Γ a² over the plotted amplitudes.
+    pub backbone_sigma: Vec<f64>,
+    /// Backbone amplitudes.
+    pub backbone_a: Vec<f64>,
+}
+
+fn finite_opt(field: &str, v: f64) -> Result<f64, ApiError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ApiError::option(field, "must be a finite number"))
+    }
+}
+
+/// Modulation data of mode m (0-based) in the given basis, with ξ and λ.
+fn modulation(pr: &Prepared, m: usize, basis: Basis, xi: f64, lambda: f64) -> (Modulation, f64, crate::perturbation::FullBasisGamma) {
+    let ops = Operators::new(&pr.sys);
+    let b: Vec<usize> = match basis {
+        Basis::Full => (0..pr.sys.n).collect(),
+        Basis::OneMode => vec![m],
+    };
+    let fb = full_basis_gamma(&ops, &pr.modal.omega, &pr.modal.shapes, m, &b);
+    let lin = Linear::new(&pr.sys);
+    let psi = pr.modal.shape(m);
+    let cm = (psi.transpose() * &lin.c * &psi)[(0, 0)];
+    let fm = psi.dot(&lin.f0);
+    (Modulation { omega: pr.modal.omega[m], gamma: fb.gamma, damping: xi * cm, force: (lambda * fm).abs() }, fm, fb)
+}
+
+/// Peak |u·e2| over one period of P8, A2, B1, C for x(τ) = aψ cos τ + a²/2 X21 cos 2τ + a²/4 X22.
+fn output_peaks(sys: &System, psi: &nalgebra::DVector<f64>, fb: &crate::perturbation::FullBasisGamma, a: f64) -> [f64; 4] {
+    let refp = sys.reference_positions();
+    let idx = [7usize, 9, 12, 14]; // P8, A2, B1, C in POINT_NAMES
+    let mut peak = [0.0f64; 4];
+    let k = 48;
+    for s in 0..k {
+        let tau = 2.0 * std::f64::consts::PI * s as f64 / k as f64;
+        let x = psi * (a * tau.cos()) + &fb.x21 * (0.5 * a * a * (2.0 * tau).cos()) + &fb.x22 * (0.25 * a * a);
+        let r = sys.positions(x.as_slice());
+        for (j, &i) in idx.iter().enumerate() {
+            peak[j] = peak[j].max((r[i][1] - refp[i][1]).abs());
+        }
+    }
+    peak
+}
+
+/// `primaryResonance(params, { mode, lambda, xi, sigma, n, basis, outputs })`.
+pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult, ApiError> {
+    let pr = prepare(p)?;
+    let m = check_mode("options.mode", o.mode, pr.sys.n)?;
+    let lambda = finite_opt("options.lambda", o.lambda)?;
+    if !(lambda > 0.0) {
+        return Err(ApiError::option("options.lambda", format!("must be > 0 (got {lambda})")));
+    }
+    let xi = finite_opt("options.xi", o.xi)?;
+    if xi < 0.0 {
+        return Err(ApiError::option("options.xi", format!("must be >= 0 (got {xi})")));
+    }
+    let (s0, s1) = (finite_opt("options.sigma[0]", o.sigma[0])?, finite_opt("options.sigma[1]", o.sigma[1])?);
+    if !(s1 > s0) {
+        return Err(ApiError::option("options.sigma", format!("must be [min, max] with max > min (got [{s0}, {s1}])")));
+    }
+    if o.n < 8 || o.n > 20_000 {
+        return Err(ApiError::option("options.n", format!("must lie in [8, 20000] (got {})", o.n)));
+    }
+    let (md, fm, fb) = modulation(&pr, m, o.basis, xi, lambda);
+    if md.force == 0.0 {
+        return Err(ApiError::option("options.mode", "the load has no component on this mode (ψᵀf0 = 0): nothing to plot"));
+    }
+    // Amplitudes: from where the branches leave the σ window (a ≈ F/(2ω|σ|)) up to the peak
+    // (or, without damping, up to the backbone's reach of the window).
+    let smax = s0.abs().max(s1.abs());
+    let a_lo = md.force / (2.0 * md.omega * (smax + md.gamma.abs() * 1.0)) * 0.5;
+    let a_cap = if md.gamma != 0.0 { (2.0 * smax / md.gamma.abs()).sqrt() } else { 10.0 };
+    let raw = md.branches(4 * o.n, a_lo.min(0.5 * md.a_max()), a_cap);
+    let folds_raw = md.folds(&raw);
+    let psi = pr.modal.shape(m);
+    let mut branches = Vec::new();
+    let mut keep_idx: Vec<Vec<usize>> = Vec::new();
+    for (b, br) in raw.iter().enumerate() {
+        let pts: Vec<(usize, &FrcPoint)> = br.iter().enumerate().filter(|(_, q)| q.sigma >= s0 && q.sigma <= s1).collect();
+        // thin to at most n points
+        let stride = (pts.len() + o.n - 1) / o.n.max(1);
+        let pts: Vec<(usize, &FrcPoint)> = pts.into_iter().step_by(stride.max(1)).collect();
+        keep_idx.push(pts.iter().map(|(i, _)| *i).collect());
+        let outputs = if o.outputs {
+            let mut po = PointOutputs { p8: vec![], a2: vec![], b1: vec![], c: vec![] };
+            for (_, q) in &pts {
+                let pk = output_peaks(&pr.sys, &psi, &fb, q.a);
+                po.p8.push(pk[0]);
+                po.a2.push(pk[1]);
+                po.b1.push(pk[2]);
+                po.c.push(pk[3]);
+            }
+            Some(po)
+        } else {
+            None
+        };
+        branches.push(FrcBranch {
+            index: b,
+            sigma: pts.iter().map(|(_, q)| q.sigma).collect(),
+            big_omega: pts.iter().map(|(_, q)| md.omega + q.sigma).collect(),
+            a: pts.iter().map(|(_, q)| q.a).collect(),
+            phase: pts.iter().map(|(_, q)| q.phase).collect(),
+            stable: pts.iter().map(|(_, q)| q.stable).collect(),
+            outputs,
+        });
+    }
+    let folds = folds_raw
+        .iter()
+        .filter(|f| f.sigma >= s0 && f.sigma <= s1)
+        .map(|f| {
+            // index of the nearest kept point on its branch
+            let ks = &keep_idx[f.branch];
+            let index = ks.iter().enumerate().min_by_key(|(_, &i)| (i as i64 - f.index as i64).abs()).map(|(j, _)| j).unwrap_or(0);
+            FoldPoint { kind: "fold".into(), branch: f.branch, index, sigma: f.sigma, big_omega: md.omega + f.sigma, a: f.a, residual: f.residual.abs() }
+        })
+        .collect();
+    let top = md.a_max().min(a_cap);
+    let backbone_a: Vec<f64> = (0..101).map(|i| top * i as f64 / 100.0).collect();
+    Ok(PrimaryResult {
+        mode: o.mode,
+        modulation: md,
+        modal_force_per_lambda: fm,
+        a_max: md.a_max(),
+        branches,
+        folds,
+        backbone_sigma: backbone_a.iter().map(|a| md.gamma * a * a).collect(),
+        backbone_a,
+    })
+}
+
+/// Options of [`fold_loci`].
+#[derive(Clone, Debug, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct FoldLociOptions {
+    /// 1-based mode (default 1).
+    #[serde(default = "one")]
+    pub mode: usize,
+    /// Damping scales ξ (default 0, 0.2, …, 1 as in Fig. 7b).
+    #[serde(default = "default_xis")]
+    pub xi: Vec<f64>,
+    /// Detuning window (default ±0.06).
+    #[serde(default = "default_window")]
+    pub sigma: [f64; 2],
+    /// Points, in [8, 20000] (default 400).
+    #[serde(default = "default_frc_n")]
+    pub n: usize,
+    /// Basis of Γ.
+    #[serde(default = "default_basis")]
+    pub basis: Basis,
+}
+
+fn default_xis() -> Vec<f64> {
+    vec![0.0, 0.2, 0.4, 0.6, 0.8, 1.0]
+}
+
+/// Fold locus (eq. 34) for one ξ: for each σ with 4σ² ≥ 3C², the two amplitudes bounding the
+/// unstable region (Fig. 7a); NaN-free (σ values without real folds are omitted).
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct FoldLocus {
+    /// ξ.
+    pub xi: f64,
+    /// Scaled modal damping ξ C_m.
+    pub damping: f64,
+    /// σ values.
+    pub sigma: Vec<f64>,
+    /// Ω = ω + σ.
+    pub big_omega: Vec<f64>,
+    /// Lower fold amplitude.
+    pub a_low: Vec<f64>,
+    /// Upper fold amplitude.
+    pub a_high: Vec<f64>,
+    /// Cusp: the σ where the two folds are born, σ_c = sign(Γ)·(√3/2)C.
+    pub cusp_sigma: f64,
+}
+
+/// Result of [`fold_loci`].
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct FoldLociResult {
+    /// Mode.
+    pub mode: usize,
+    /// ω, Γ.
+    pub omega: f64,
+    /// Γ.
+    pub gamma: f64,
+    /// One locus per ξ.
+    pub loci: Vec<FoldLocus>,
+}
+
+/// `foldLoci(params, { mode, xi: [...], sigma, n })`: eq. (34) for several damping scales.
+pub fn fold_loci(p: &Params, o: &FoldLociOptions) -> Result<FoldLociResult, ApiError> {
+    let pr = prepare(p)?;
+    let m = check_mode("options.mode", o.mode, pr.sys.n)?;
+    if o.xi.is_empty() || o.xi.len() > 50 {
+        return Err(ApiError::option("options.xi", "must list 1 to 50 values"));
+    }
+    let (s0, s1) = (finite_opt("options.sigma[0]", o.sigma[0])?, finite_opt("options.sigma[1]", o.sigma[1])?);
+    if !(s1 > s0) {
+        return Err(ApiError::option("options.sigma", format!("must be [min, max] with max > min (got [{s0}, {s1}])")));
+    }
+    if o.n < 8 || o.n > 20_000 {
+        return Err(ApiError::option("options.n", format!("must lie in [8, 20000] (got {})", o.n)));
+    }
+    let mut loci = Vec::new();
+    let mut omega = 0.0;
+    let mut gamma = 0.0;
+    for (k, &xi) in o.xi.iter().enumerate() {
+        let xi = finite_opt(&format!("options.xi[{k}]"), xi)?;
+        if xi < 0.0 {
+            return Err(ApiError::option(&format!("options.xi[{k}]"), format!("must be >= 0 (got {xi})")));
+        }
+        let (md, _, _) = modulation(&pr, m, o.basis, xi, 1.0);
+        omega = md.omega;
+        gamma = md.gamma;
+        let mut l = FoldLocus { xi, damping: md.damping, sigma: vec![], big_omega: vec![], a_low: vec![], a_high: vec![], cusp_sigma: md.gamma.signum() * 0.75f64.sqrt() * md.damping };
+        for i in 0..o.n {
+            let s = s0 + (s1 - s0) * i as f64 / (o.n - 1) as f64;
+            let f = md.fold_loci_at(s);
+            if f.len() == 2 {
+                l.sigma.push(s);
+                l.big_omega.push(md.omega + s);
+                l.a_low.push(f[0].min(f[1]));
+                l.a_high.push(f[0].max(f[1]));
+            }
+        }
+        loci.push(l);
+    }
+    Ok(FoldLociResult { mode: o.mode, omega, gamma, loci })
+}

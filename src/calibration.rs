@@ -79,7 +79,8 @@ pub fn fit_variables() -> Vec<FitVariable> {
         FitVariable { name: "dP", unit: "m", lo: 0.12, hi: 0.35, get: |p| p.d_p[0], set: |p, v| {
             let ea = p.d_a[0] - p.d_p[0];
             let eb = p.d_b[0] - p.d_a[0] - p.d_p[0];
-            p.d_p = [v; 8];
+            let r = p.d_p[2] / p.d_p[0];
+            p.d_p = [v, v, r * v, r * v, r * v, r * v, v, v];
             p.d_a = [v + ea; 4];
             p.d_b = [2.0 * v + ea + eb; 2];
         } },
@@ -98,8 +99,14 @@ pub fn fit_variables() -> Vec<FitVariable> {
         // of stiff contacts amplifies by K (SPEC §3), hence this variable and its narrow range.
         FitVariable { name: "hB+hA+hP", unit: "m", lo: -0.15, hi: 0.15, get: |p| p.h_b[0] + p.h_a[0] + p.h_p[0], set: |p, v| p.h_p = [v - p.h_b[0] - p.h_a[0]; 8] },
         FitVariable { name: "phiR", unit: "rad", lo: 0.0, hi: 0.6, get: |p| p.phi_r, set: |p, v| p.phi_r = v },
-        FitVariable { name: "mP", unit: "kg", lo: 8.0, hi: 60.0, get: |p| p.m_p[0], set: |p, v| p.m_p = [v; 8] },
-        FitVariable { name: "mA", unit: "kg", lo: 5.0, hi: 120.0, get: |p| p.m_a[0], set: |p, v| p.m_a = [v; 4] },
+        FitVariable { name: "mP", unit: "kg", lo: 8.0, hi: 60.0, get: |p| p.m_p[1], set: |p, v| {
+            let r = p.m_p[0] / p.m_p[1];
+            p.m_p = [r * v, v, v, v, v, v, v, r * v];
+        } },
+        FitVariable { name: "mA", unit: "kg", lo: 5.0, hi: 120.0, get: |p| p.m_a[0], set: |p, v| {
+            let r = p.m_a[1] / p.m_a[0];
+            p.m_a = [v, r * v, r * v, v];
+        } },
         FitVariable { name: "mB", unit: "kg", lo: 10.0, hi: 250.0, get: |p| p.m_b[0], set: |p, v| p.m_b = [v; 2] },
         FitVariable { name: "mTb", unit: "kg", lo: 20.0, hi: 1000.0, get: |p| p.m_tb, set: |p, v| p.m_tb = v },
         FitVariable { name: "cableTension", unit: "N", lo: 5e4, hi: 6e5, get: |p| p.cable_tension, set: |p, v| p.cable_tension = v },
@@ -110,4 +117,41 @@ pub fn fit_variables() -> Vec<FitVariable> {
         FitVariable { name: "beamLength", unit: "m", lo: 2.0, hi: 3.2, get: |p| p.beam_length, set: |p, v| p.beam_length = v },
         FitVariable { name: "contactStiffness", unit: "N/m", lo: 1e8, hi: 1e10, get: |p| p.contact_stiffness[0], set: |p, v| p.contact_stiffness = [v; 8] },
     ]
+}
+
+/// The symmetric family with per-group values (still symmetric about the battery centre):
+/// [`fit_variables`] plus the inner balancers A2, A3 (their dP and mA) and the outer rollers
+/// P1, P8 (mP) as separate unknowns, and all drops confined to |h| ≤ `hmax`.
+pub fn fit_variables_grouped(hmax: f64) -> Vec<FitVariable> {
+    let mut v: Vec<FitVariable> = fit_variables()
+        .into_iter()
+        .map(|mut f| {
+            if f.name == "hB" || f.name == "hA" {
+                f.lo = -hmax;
+                f.hi = hmax;
+            }
+            if f.name == "hB+hA+hP" {
+                f.lo = -hmax;
+                f.hi = hmax;
+            }
+            f
+        })
+        .collect();
+    v.push(FitVariable { name: "dP(A2,A3)/dP", unit: "-", lo: 0.6, hi: 1.4, get: |p| p.d_p[2] / p.d_p[0], set: |p, r| {
+        let d = p.d_p[0];
+        for i in 2..6 {
+            p.d_p[i] = r * d;
+        }
+    } });
+    v.push(FitVariable { name: "mA(A2,A3)/mA", unit: "-", lo: 0.5, hi: 2.0, get: |p| p.m_a[1] / p.m_a[0], set: |p, r| {
+        let m = p.m_a[0];
+        p.m_a[1] = r * m;
+        p.m_a[2] = r * m;
+    } });
+    v.push(FitVariable { name: "mP(P1,P8)/mP", unit: "-", lo: 0.5, hi: 2.0, get: |p| p.m_p[0] / p.m_p[1], set: |p, r| {
+        let m = p.m_p[1];
+        p.m_p[0] = r * m;
+        p.m_p[7] = r * m;
+    } });
+    v
 }

@@ -97,6 +97,49 @@ pub fn backbone(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
     Ok(out)
 }
 
+/// `primaryResonance(params, { mode, lambda, xi, sigma: [min, max], n, basis, outputs })`:
+/// the closed-form FRC of eq. (33) on both sides of the backbone with stability per point
+/// (Jacobian of eq. 32), the fold points, the backbone, and the peak e2 displacements of
+/// P8, A2, B1, C along the curve. Arrays are Float64Array (stability: Array of booleans).
+#[wasm_bindgen(js_name = primaryResonance)]
+pub fn primary_resonance(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let o: api::PrimaryOptions = options_from(options, &["mode", "lambda", "xi", "sigma", "n", "basis", "outputs"])?;
+    let mut r = api::primary_resonance(&p, &o).map_err(api_error)?;
+    let branches = std::mem::take(&mut r.branches);
+    let out = to_js(&r)?;
+    let arr = Array::new();
+    for b in &branches {
+        let o = Object::new();
+        set(&o, "index", &JsValue::from_f64(b.index as f64))?;
+        set(&o, "sigma", &Float64Array::from(&b.sigma[..]))?;
+        set(&o, "bigOmega", &Float64Array::from(&b.big_omega[..]))?;
+        set(&o, "a", &Float64Array::from(&b.a[..]))?;
+        set(&o, "phase", &Float64Array::from(&b.phase[..]))?;
+        set(&o, "stable", &to_js(&b.stable)?)?;
+        if let Some(po) = &b.outputs {
+            let q = Object::new();
+            set(&q, "p8", &Float64Array::from(&po.p8[..]))?;
+            set(&q, "a2", &Float64Array::from(&po.a2[..]))?;
+            set(&q, "b1", &Float64Array::from(&po.b1[..]))?;
+            set(&q, "c", &Float64Array::from(&po.c[..]))?;
+            set(&o, "outputs", &q)?;
+        }
+        arr.push(&o);
+    }
+    set(&out, "branches", &arr)?;
+    Ok(out)
+}
+
+/// `foldLoci(params, { mode, xi: [...], sigma: [min, max], n, basis })`: eq. (34) per ξ, the
+/// boundaries of the unstable region (Fig. 7).
+#[wasm_bindgen(js_name = foldLoci)]
+pub fn fold_loci(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let o: api::FoldLociOptions = options_from(options, &["mode", "xi", "sigma", "n", "basis"])?;
+    to_js(&api::fold_loci(&p, &o).map_err(api_error)?)
+}
+
 // ---------------------------------------------------------------------------------------------
 // Conversion helpers (private; reuse them for every new binding).
 

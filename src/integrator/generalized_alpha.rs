@@ -238,9 +238,16 @@ impl<'a> GenAlpha<'a> {
         let h = self.opt.h;
         let (am, af, beta, gamma) = (self.am, self.af, self.beta, self.gamma);
         let t1 = self.t + h;
-        // Predictor: ẍ_{n+1} = ẍ_n.
-        let mut acc1 = self.acc.clone();
+        // Predictor: constant displacement, x_{n+1} = x_n. (The constant-acceleration predictor
+        // throws stiff contact/cable modes far out, x1 ≈ x_n (1 − (ωh)²/2), into the nonlinear
+        // range where Newton with the linear iteration matrix diverges.)
         let c = (1.0 - af) / (1.0 - am);
+        let mut acc1: Vec<f64> = (0..n)
+            .map(|i| {
+                let a1 = -(h * self.v[i] + h * h * (0.5 - beta) * self.aux[i]) / (h * h * beta);
+                (a1 - (af * self.acc[i] - am * self.aux[i]) / (1.0 - am)) / c
+            })
+            .collect();
         let mut x1 = vec![0.0; n];
         let mut v1 = vec![0.0; n];
         let mut it = 0;
@@ -267,6 +274,7 @@ impl<'a> GenAlpha<'a> {
                 amax = amax.max(acc1[i].abs());
             }
             it += 1;
+            if std::env::var("GA_DEBUG").is_ok() { eprintln!("it {it} dmax {dmax:e} amax {amax:e}"); }
             if !dmax.is_finite() {
                 return Err(IntegrationError::Diverged { t: t1, norm: f64::INFINITY });
             }

@@ -1,0 +1,122 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! Primary resonance (paper §5.1): eq. (33) points, folds vs stability and eq. (34), stability
+//! against direct integration of the modulation equations (32).
+
+use roller_battery::api::{fold_loci, primary_resonance, Basis, FoldLociOptions, PrimaryOptions};
+use roller_battery::model::Params;
+use roller_battery::perturbation::primary::Modulation;
+
+fn paper_case() -> PrimaryOptions {
+    PrimaryOptions { mode: 1, lambda: 8.27e-3, xi: 1.0, sigma: [-0.1, 0.05], n: 1500, basis: Basis::Full, outputs: true }
+}
+
+#[test]
+fn closed_form_points_satisfy_eq33_and_folds_match_stability_and_eq34() {
+    let r = primary_resonance(&Params::default(), &paper_case()).unwrap();
+    let md = r.modulation;
+    for b in &r.branches {
+        for i in 0..b.a.len() {
+            let g = md.g(b.a[i], b.sigma[i]);
+            assert!(g.abs() < 1e-10, "G = {g:e} at a = {}", b.a[i]);
+        }
+    }
+    assert_eq!(r.folds.len(), 2, "softening FRC with two folds");
+    for f in &r.folds {
+        // eq. (34) at the fold's σ contains the fold amplitude
+        let loci = md.fold_loci_at(f.sigma);
+        assert!(loci.iter().any(|a| (a - f.a).abs() < 1e-8 * f.a), "fold a = {} vs eq. (34) {:?}", f.a, loci);
+        // stability changes across it on its branch
+        let b = &r.branches[f.branch];
+        let i = f.index;
+        let (lo, hi) = (i.saturating_sub(3), (i + 3).min(b.a.len() - 1));
+        assert_ne!(b.stable[lo], b.stable[hi], "stability must change across the fold at index {i}");
+    }
+    // Paper Fig. 6: multistable at Ω = 0.3623 — three branches cross it, stable/unstable/stable.
+    let mut hits = vec![];
+    for b in &r.branches {
+        for i in 1..b.big_omega.len() {
+            if (b.big_omega[i - 1] - 0.3623) * (b.big_omega[i] - 0.3623) <= 0.0 {
+                hits.push((b.a[i], b.stable[i]));
+            }
+        }
+    }
+    hits.sort_by(|x, y| x.0.partial_cmp(&y.0).unwrap());
+    assert_eq!(hits.len(), 3, "{hits:?}");
+    assert!(hits[0].1 && !hits[1].1 && hits[2].1, "{hits:?}");
+    // physical outputs are finite and grow with a on the upper branch
+    let o = r.branches[1].outputs.as_ref().unwrap();
+    assert!(o.p8.iter().chain(&o.a2).chain(&o.b1).chain(&o.c).all(|v| v.is_finite() && *v >= 0.0));
+}
+
+/// RK4 on the modulation equations (32) in Cartesian form (p, q) = a(cos γ, sin γ)… written in
+/// polar form here, from a fixed point perturbed by 1e-4; returns the final distance.
+fn perturbed_distance(md: &Modulation, a0: f64, g0: f64, sigma: f64, t_end: f64) -> f64 {
+    let f = |a: f64, g: f64| {
+        let da = -0.5 * md.damping * a - md.force / (2.0 * md.omega) * g.sin();
+        let dg = sigma - md.gamma * a * a - md.force / (2.0 * md.omega * a) * g.cos();
+        (da, dg)
+    };
+    let (mut a, mut g) = (a0 * (1.0 + 1e-4), g0 + 1e-4);
+    let h = 0.05;
+    let n = (t_end / h) as usize;
+    for _ in 0..n {
+        let k1 = f(a, g);
+        let k2 = f(a + 0.5 * h * k1.0, g + 0.5 * h * k1.1);
+        let k3 = f(a + 0.5 * h * k2.0, g + 0.5 * h * k2.1);
+        let k4 = f(a + h * k3.0, g + h * k3.1);
+        a += h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+        g += h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+    }
+    ((a - a0) / a0).abs() + (g - g0).sin().abs()
+}
+
+#[test]
+fn stability_agrees_with_integration_of_the_modulation_equations() {
+    let r = primary_resonance(&Params::default(), &paper_case()).unwrap();
+    let md = r.modulation;
+    let t_end = 8.0 / md.damping; // several damping times
+    let mut checked = 0;
+    for b in &r.branches {
+        for i in (0..b.a.len()).step_by(97) {
+            if md.det(b.a[i], b.sigma[i]).abs() < 1e-3 * md.damping * md.damping {
+                continue; // too close to a fold to decide in finite time
+            }
+            let d = perturbed_distance(&md, b.a[i], b.phase[i], b.sigma[i], t_end);
+            if b.stable[i] {
+                assert!(d < 1e-3, "stable point a = {} drifted by {d:e}", b.a[i]);
+            } else {
+                assert!(d > 1e-2, "unstable point a = {} stayed ({d:e})", b.a[i]);
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 10);
+}
+
+#[test]
+fn fold_loci_shrink_with_damping() {
+    let o = FoldLociOptions { mode: 1, xi: vec![0.0, 0.5, 1.0], sigma: [-0.1, 0.05], n: 400, basis: Basis::Full };
+    let r = fold_loci(&Params::default(), &o).unwrap();
+    // the cusp σ_c = sign(Γ)(√3/2) ξ C moves away from 0 as ξ grows, so the unstable region shrinks
+    let widths: Vec<usize> = r.loci.iter().map(|l| l.sigma.len()).collect();
+    assert!(widths[0] >= widths[1] && widths[1] >= widths[2], "{widths:?}");
+    for l in &r.loci {
+        for k in 0..l.sigma.len() {
+            assert!(l.a_low[k] <= l.a_high[k]);
+        }
+    }
+}
+
+#[test]
+fn bad_options_name_the_field() {
+    let p = Params::default();
+    let mut o = paper_case();
+    o.lambda = -1.0;
+    assert!(primary_resonance(&p, &o).unwrap_err().message.starts_with("options.lambda"));
+    let mut o = paper_case();
+    o.sigma = [0.1, -0.1];
+    assert!(primary_resonance(&p, &o).unwrap_err().message.starts_with("options.sigma"));
+    let mut o = paper_case();
+    o.mode = 99;
+    assert!(primary_resonance(&p, &o).unwrap_err().message.starts_with("options.mode"));
+}
