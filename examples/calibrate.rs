@@ -164,7 +164,20 @@ fn main() {
     let w2: f64 = arg("w2", 0.005);
     let family: String = arg("family", "grouped".to_string());
     let hmax: f64 = arg("hmax", 0.1);
-    let vars_of = move || if family == "grouped" { fit_variables_grouped(hmax) } else { fit_variables() };
+    // --kmin: lower bound of the contact stiffness [N/m] (default 1e8: contact modes ≥ ~30 ω1).
+    let kmin: f64 = arg("kmin", 1e8);
+    let vars_of = move || {
+        let mut v = if family == "grouped" { fit_variables_grouped(hmax) } else { fit_variables() };
+        for f in v.iter_mut().filter(|f| f.name == "contactStiffness") {
+            f.lo = kmin;
+        }
+        v
+    };
+    // --h0: stage 1 with every drop h = 0 (no quadratic e2 motion of the contacts, Q ≡ 0: the
+    // one-mode stiffness nonlinearity is then the softening of the lever arms, d sin θ).
+    let h0 = std::env::args().any(|a| a == "--h0");
+    let w2_stage1: f64 = arg("stage1-w2", 0.0);
+    let is_h = |v: &FitVariable| matches!(v.name, "hB" | "hA" | "hB+hA+hP");
     let starts: usize = arg("starts", 12);
     let t0 = std::time::Instant::now();
     // Deterministic pseudo-random starts (fixed LCG): every rerun gives the same answer.
@@ -175,7 +188,12 @@ fn main() {
     };
     // Stage 1 — Table 1 only (the linear fit is reachable essentially exactly, SPEC §3):
     // multi-start from the committed defaults and pseudo-random points, keep the best few.
-    let base = Params::default();
+    let mut base = Params::default();
+    if h0 {
+        base.h_b = [0.0; 2];
+        base.h_a = [0.0; 4];
+        base.h_p = [0.0; 8];
+    }
     let mut stage1: Vec<(f64, Params)> = Vec::new();
     // --stage1-cache=FILE: reuse (or write) the stage-1 optima as JSON.
     let cache: String = arg("stage1-cache", String::new());
@@ -185,10 +203,16 @@ fn main() {
             println!("stage 1: {} optima read from {cache}", stage1.len());
         }
     }
+    // --start=FILE: a parameter set (JSON) to continue from; stage 1 is skipped.
+    let start_file: String = arg("start", String::new());
+    if !start_file.is_empty() {
+        let text = std::fs::read_to_string(&start_file).expect("read --start");
+        stage1 = vec![(0.0, serde_json::from_str(&text).expect("--start is a Params JSON"))];
+    }
     for s in 0..if stage1.is_empty() { starts } else { 0 } {
-        let v = vars_of();
+        let v: Vec<FitVariable> = vars_of().into_iter().filter(|v| !(h0 && is_h(v))).collect();
         let zs = if s == 0 { z_of(&v, &base) } else { DVector::from_iterator(v.len(), (0..v.len()).map(|_| 1.5 * rnd())) };
-        let (cost, p, line) = run(v, &base, zs, prior, 0.0);
+        let (cost, p, line) = run(v, &base, zs, prior, w2_stage1);
         println!("stage 1 start {s:2}: {line}");
         stage1.push((cost, p));
     }
@@ -209,7 +233,8 @@ fn main() {
             *h *= hscale;
         }
         let mut cost = f64::INFINITY;
-        let mut ladder: Vec<f64> = [0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05].into_iter().filter(|&w| w < w2).collect();
+        let w2_from: f64 = arg("w2-from", 0.0);
+    let mut ladder: Vec<f64> = [0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5].into_iter().filter(|&w| w < w2 && w >= w2_from).collect();
         ladder.push(w2);
         for &w in &ladder {
             let v = vars_of();
@@ -230,6 +255,10 @@ fn main() {
     }
     let p = best2.unwrap().1;
     println!("calibration time {:.1} s", t0.elapsed().as_secs_f64());
+    let out: String = arg("out", String::new());
+    if !out.is_empty() {
+        std::fs::write(&out, serde_json::to_string_pretty(&p).unwrap()).expect("write --out");
+    }
     let vars = vars_of();
     println!("\nfitted variables:");
     for v in &vars {

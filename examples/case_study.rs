@@ -1,11 +1,15 @@
 //! Prints the default case study against the paper's Table 1.
-//! `cargo run --release --example case_study`
+//! `cargo run --release --example case_study [-- params.json]`
 use roller_battery::api::modal;
 use roller_battery::calibration::{table1_report, TABLE1};
 use roller_battery::model::Params;
 
 fn main() {
-    let p = Params::default();
+    // Optional argument: a parameter set as JSON (e.g. written by `calibrate --out=FILE`).
+    let p: Params = match std::env::args().nth(1) {
+        Some(f) => serde_json::from_str(&std::fs::read_to_string(f).expect("read params")).expect("Params JSON"),
+        None => Params::default(),
+    };
     let r = table1_report(&p).expect("defaults are valid");
     let m = modal(&p).unwrap();
     println!("t_c = {:.6e} s, L_hb/t_c = {:.2} m/s", m.tc, r.velocity_scale);

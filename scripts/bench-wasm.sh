@@ -6,4 +6,5 @@ export PATH="${CARGO_HOME:-${HOME:-/root}/.cargo}/bin:$PATH"
 
 bash scripts/setup.sh
 bash scripts/wasm-build.sh --release --target nodejs --out-dir pkg-node
-exec node bench/modal.mjs "$@"
+node bench/modal.mjs "$@"
+exec node bench/sweep.mjs

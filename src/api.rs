@@ -691,3 +691,111 @@ pub fn fold_loci(p: &Params, o: &FoldLociOptions) -> Result<FoldLociResult, ApiE
     }
     Ok(FoldLociResult { mode: o.mode, omega, gamma, loci })
 }
+
+use crate::integrator::sweep::{self, Direction, Progress, SweepOptions, SweepResult};
+
+/// Options of [`time_sweep`] (nondimensional Ω).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct TimeSweepOptions {
+    /// Ω range [min, max] (default [0.30, 0.40], around ω1).
+    #[serde(default = "default_sweep_omega")]
+    pub omega: [f64; 2],
+    /// Number of frequencies, in [1, 2000] (default 60).
+    #[serde(default = "default_sweep_n")]
+    pub n: usize,
+    /// "up", "down" or "both" (default "both").
+    #[serde(default = "default_direction")]
+    pub direction: Direction,
+    /// Periods per frequency, in [1, 100000] (paper: 500).
+    #[serde(default = "default_periods")]
+    pub periods: usize,
+    /// Steps per period, in [8, 10000] (paper: 40).
+    #[serde(default = "default_spp")]
+    pub steps_per_period: usize,
+    /// Load amplitude λ (default 8.27e−3).
+    #[serde(default = "default_lambda")]
+    pub lambda: f64,
+    /// ρ∞ of generalized-α, in [0, 1] (default 0.8).
+    #[serde(default = "default_rho")]
+    pub rho_inf: f64,
+    /// Periods of the steady-state window (default 10).
+    #[serde(default = "default_measure")]
+    pub measure_periods: usize,
+    /// Early stop on the block-to-block change of the modal amplitude (e.g. 1e−4); absent or
+    /// null: the paper protocol (all periods).
+    #[serde(default)]
+    pub early_stop: Option<f64>,
+    /// 1-based mode whose modal amplitude is reported (default 1).
+    #[serde(default = "one")]
+    pub mode: usize,
+}
+
+fn default_sweep_omega() -> [f64; 2] {
+    [0.30, 0.40]
+}
+fn default_sweep_n() -> usize {
+    60
+}
+fn default_direction() -> Direction {
+    Direction::Both
+}
+fn default_periods() -> usize {
+    500
+}
+fn default_spp() -> usize {
+    40
+}
+fn default_rho() -> f64 {
+    0.8
+}
+fn default_measure() -> usize {
+    10
+}
+
+/// `timeSweep(params, options, onProgress)`: the paper's sweep protocol on the exact equations.
+/// `progress` is called after every frequency and every ~5000 steps; returning false cancels.
+pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Progress) -> bool) -> Result<SweepResult, ApiError> {
+    let pr = prepare(p)?;
+    let m = check_mode("options.mode", o.mode, pr.sys.n)?;
+    let (w0, w1) = (finite_opt("options.omega[0]", o.omega[0])?, finite_opt("options.omega[1]", o.omega[1])?);
+    if !(w0 > 0.0 && w1 >= w0) {
+        return Err(ApiError::option("options.omega", format!("must be [min, max] with 0 < min <= max (got [{w0}, {w1}])")));
+    }
+    if o.n < 1 || o.n > 2000 {
+        return Err(ApiError::option("options.n", format!("must lie in [1, 2000] (got {})", o.n)));
+    }
+    if o.periods < 1 || o.periods > 100_000 {
+        return Err(ApiError::option("options.periods", format!("must lie in [1, 100000] (got {})", o.periods)));
+    }
+    if o.steps_per_period < 8 || o.steps_per_period > 10_000 {
+        return Err(ApiError::option("options.stepsPerPeriod", format!("must lie in [8, 10000] (got {})", o.steps_per_period)));
+    }
+    let lambda = finite_opt("options.lambda", o.lambda)?;
+    let rho = finite_opt("options.rhoInf", o.rho_inf)?;
+    if !(0.0..=1.0).contains(&rho) {
+        return Err(ApiError::option("options.rhoInf", format!("must lie in [0, 1] (got {rho})")));
+    }
+    if o.measure_periods < 1 {
+        return Err(ApiError::option("options.measurePeriods", "must be >= 1"));
+    }
+    if let Some(e) = o.early_stop {
+        if !(e.is_finite() && e > 0.0) {
+            return Err(ApiError::option("options.earlyStop", format!("must be a number > 0 or null (got {e})")));
+        }
+    }
+    let lin = Linear::new(&pr.sys);
+    let so = SweepOptions {
+        omega: [w0, w1],
+        n: o.n,
+        direction: o.direction,
+        periods: o.periods,
+        steps_per_period: o.steps_per_period,
+        lambda,
+        rho_inf: rho,
+        measure_periods: o.measure_periods,
+        early_stop: o.early_stop,
+        mode: m,
+    };
+    sweep::time_sweep(&pr.sys, &lin, &pr.modal.shape(m), &so, progress).map_err(|e| ApiError { field: "timeSweep".into(), message: format!("timeSweep: {e}") })
+}

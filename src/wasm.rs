@@ -140,6 +140,43 @@ pub fn fold_loci(params: JsValue, options: JsValue) -> Result<JsValue, JsError> 
     to_js(&api::fold_loci(&p, &o).map_err(api_error)?)
 }
 
+/// `timeSweep(params, options, onProgress)`: frequency sweep by time integration of the exact
+/// equations (paper protocol: 500 periods, Δt = T/40, state carried over, up and down).
+/// `onProgress(progress)` (optional) is called after every frequency and every ~5000 steps
+/// with `{ done, total, bigOmega, direction, point }`; returning `false` cancels (the call then
+/// throws "timeSweep: time sweep cancelled after k frequencies"). Divergence throws an Error
+/// naming Ω and t.
+#[wasm_bindgen(js_name = timeSweep)]
+pub fn time_sweep(params: JsValue, options: JsValue, on_progress: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let o: api::TimeSweepOptions = options_from(
+        options,
+        &["omega", "n", "direction", "periods", "stepsPerPeriod", "lambda", "rhoInf", "measurePeriods", "earlyStop", "mode"],
+    )?;
+    let cb = if on_progress.is_undefined() || on_progress.is_null() {
+        None
+    } else {
+        Some(on_progress.dyn_into::<js_sys::Function>().map_err(|_| JsError::new("onProgress: must be a function"))?)
+    };
+    let mut callback_error: Option<String> = None;
+    let mut progress = |pr: &crate::integrator::sweep::Progress| -> bool {
+        let Some(f) = &cb else { return true };
+        let Ok(arg) = to_js(pr) else { return true };
+        match f.call1(&JsValue::NULL, &arg) {
+            Ok(v) => v.as_bool() != Some(false),
+            Err(e) => {
+                callback_error = Some(js_message(e));
+                false
+            }
+        }
+    };
+    let r = api::time_sweep(&p, &o, &mut progress);
+    if let Some(m) = callback_error {
+        return Err(JsError::new(&format!("onProgress: threw {m}")));
+    }
+    to_js(&r.map_err(api_error)?)
+}
+
 // ---------------------------------------------------------------------------------------------
 // Conversion helpers (private; reuse them for every new binding).
 

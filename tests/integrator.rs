@@ -104,3 +104,37 @@ fn divergence_is_an_error_not_nan() {
     assert!(matches!(e, IntegrationError::Diverged { .. } | IntegrationError::NewtonFailed { .. }));
     assert!(e.to_string().contains("t = "), "{e}");
 }
+
+#[test]
+fn iteration_matrix_is_the_exact_jacobian_of_the_step_residual() {
+    let sys = System::new(&Params::default()).unwrap();
+    let lin = Linear::new(&sys);
+    let n = sys.n;
+    let opt = GenAlphaOptions { rho_inf: 0.8, h: 0.5, ..Default::default() };
+    let mut ig = GenAlpha::new(&sys, &lin, opt, 8.27e-3, 0.3);
+    // a nonzero state
+    let x: Vec<f64> = (0..n).map(|i| 0.01 * ((i * 7 % 11) as f64 - 5.0) / 5.0).collect();
+    let v: Vec<f64> = (0..n).map(|i| 0.02 * ((i * 3 % 7) as f64 - 3.0) / 3.0).collect();
+    ig.set_state(1.0, &x, &v).unwrap();
+    let acc1: Vec<f64> = (0..n).map(|i| 0.05 * ((i * 5 % 13) as f64 - 6.0) / 6.0).collect();
+    let (r0, x1, v1) = ig.step_residual(&acc1);
+    let s = ig.tangent(&x1, &v1, &acc1, ig.t + 0.5);
+    let mut worst: f64 = 0.0;
+    for j in 0..n {
+        let h: f64 = std::env::var("FDH").ok().and_then(|v| v.parse().ok()).unwrap_or(1e-4);
+        let mut ap = acc1.clone();
+        ap[j] += h;
+        let mut am = acc1.clone();
+        am[j] -= h;
+        let (rp, _, _) = ig.step_residual(&ap);
+        let (rm, _, _) = ig.step_residual(&am);
+        let colmax = (0..n).map(|i| s[(i, j)].abs()).fold(0.0, f64::max);
+        for i in 0..n {
+            let fd = (rp[i] - rm[i]) / (2.0 * h);
+            worst = worst.max((fd - s[(i, j)]).abs() / colmax);
+        }
+    }
+    let _ = r0;
+    // (FD step 1e-4: round-off dominates below it; measured 1.9e-6 at 1e-4, 3.1e-5 at 1e-5)
+    assert!(worst < 1e-5, "tangent vs finite differences: {worst:e}");
+}

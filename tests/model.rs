@@ -270,3 +270,20 @@ fn default_case_reproduces_table1() {
     }
     assert!((r.sigma2 + 0.018).abs() < 3e-3, "sigma2 = {}", r.sigma2);
 }
+
+#[test]
+fn fused_residual_equals_generic_residual() {
+    let (sys, _) = setup(&Params::default());
+    let mut rng = Lcg(5);
+    for _ in 0..5 {
+        let x = rng.vec(sys.n) * 0.3;
+        let v = rng.vec(sys.n) * 0.3;
+        let a = rng.vec(sys.n) * 0.3;
+        let f = rng.next();
+        let r1 = DVector::from_vec(sys.residual(x.as_slice(), v.as_slice(), a.as_slice(), f));
+        let mut r2 = vec![0.0; sys.n];
+        sys.residual_into(x.as_slice(), v.as_slice(), a.as_slice(), f, &mut r2);
+        let r2 = DVector::from_vec(r2);
+        assert!(rel(&r2, &r1) < 1e-13, "{:e}", rel(&r2, &r1));
+    }
+}

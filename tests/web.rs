@@ -3,7 +3,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use roller_battery::model::Params;
-use roller_battery::wasm::{backbone, default_params, init, modal, nonlinearity};
+use roller_battery::wasm::{backbone, default_params, fold_loci, init, modal, nonlinearity, primary_resonance, time_sweep};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
@@ -284,4 +284,60 @@ fn backbone_is_eq22() {
             assert!((wnl[i] - (w + g * a[i] * a[i])).abs() < 1e-14);
         }
     }
+}
+
+#[wasm_bindgen_test]
+fn primary_resonance_and_fold_loci_from_js() {
+    let r = primary_resonance(defaults(), obj(&[("lambda", 8.27e-3.into()), ("n", 300.into())])).expect("primaryResonance");
+    let branches = Array::from(&get(&r, "branches"));
+    assert_eq!(branches.length(), 2);
+    let folds = Array::from(&get(&r, "folds"));
+    assert_eq!(folds.length(), 2, "two folds");
+    // Ω = 0.3623 is crossed three times (stable, unstable, stable): multistability (Fig. 6)
+    let mut hits = vec![];
+    for b in branches.iter() {
+        let w = get(&b, "bigOmega").dyn_into::<Float64Array>().unwrap().to_vec();
+        let a = get(&b, "a").dyn_into::<Float64Array>().unwrap().to_vec();
+        let st: Vec<bool> = Array::from(&get(&b, "stable")).iter().map(|v| v.as_bool().unwrap()).collect();
+        for i in 1..w.len() {
+            if (w[i - 1] - 0.3623) * (w[i] - 0.3623) <= 0.0 {
+                hits.push((a[i], st[i]));
+            }
+        }
+        let out = get(&b, "outputs");
+        assert!(get(&out, "p8").dyn_into::<Float64Array>().is_ok());
+    }
+    hits.sort_by(|x, y| x.0.partial_cmp(&y.0).unwrap());
+    assert_eq!(hits.len(), 3, "{hits:?}");
+    assert!(hits[0].1 && !hits[1].1 && hits[2].1);
+    let loci = fold_loci(defaults(), obj(&[])).expect("foldLoci");
+    assert_eq!(Array::from(&get(&loci, "loci")).length(), 6);
+    let msg = error_message(primary_resonance(defaults(), obj(&[("xi", (-1.0).into())])));
+    assert!(msg.starts_with("options.xi"), "{msg}");
+}
+
+#[wasm_bindgen_test]
+fn time_sweep_runs_reports_progress_and_cancels() {
+    let omega = Array::of2(&0.36.into(), &0.38.into());
+    let opts = || obj(&[("omega", omega.clone().into()), ("n", 2.into()), ("periods", 4.into()), ("lambda", 1e-3.into()), ("measurePeriods", 2.into())]);
+    let calls = std::rc::Rc::new(std::cell::Cell::new(0u32));
+    let c2 = calls.clone();
+    let cb = Closure::<dyn FnMut(JsValue) -> JsValue>::new(move |_p: JsValue| {
+        c2.set(c2.get() + 1);
+        JsValue::TRUE
+    });
+    let r = time_sweep(defaults(), opts(), cb.as_ref().clone()).expect("timeSweep");
+    assert_eq!(Array::from(&get(&r, "up")).length(), 2);
+    assert_eq!(Array::from(&get(&r, "down")).length(), 2);
+    assert!(calls.get() >= 4, "progress called {} times", calls.get());
+    for p in Array::from(&get(&r, "up")).iter() {
+        let a = get(&p, "modalAmplitude").as_f64().unwrap();
+        assert!(a.is_finite() && a > 0.0);
+    }
+    // returning false cancels with an Error
+    let stop = Closure::<dyn FnMut(JsValue) -> JsValue>::new(|_p: JsValue| JsValue::FALSE);
+    let msg = error_message(time_sweep(defaults(), opts(), stop.as_ref().clone()));
+    assert!(msg.contains("cancelled"), "{msg}");
+    let msg = error_message(time_sweep(defaults(), obj(&[("periods", 0.into())]), JsValue::UNDEFINED));
+    assert!(msg.starts_with("options.periods"), "{msg}");
 }

@@ -78,6 +78,8 @@ pub struct StepStats {
     pub iterations: usize,
     /// Iteration-matrix rebuilds.
     pub refreshes: usize,
+    /// Half steps taken after Newton failures.
+    pub substeps: usize,
 }
 
 /// Integrator state.
@@ -110,9 +112,10 @@ pub struct GenAlpha<'a> {
     /// Counters.
     pub stats: StepStats,
     res: Vec<f64>,
+    rhs: DVector<f64>,
+    acc1: Vec<f64>,
     xn: Vec<f64>,
     vn: Vec<f64>,
-    load: Vec<f64>,
 }
 
 impl<'a> GenAlpha<'a> {
@@ -149,9 +152,10 @@ impl<'a> GenAlpha<'a> {
             bound: 10.0,
             stats: StepStats::default(),
             res: vec![0.0; n],
+            rhs: DVector::zeros(n),
+            acc1: vec![0.0; n],
             xn: vec![0.0; n],
             vn: vec![0.0; n],
-            load: vec![0.0; n],
         }
     }
 
@@ -174,9 +178,10 @@ impl<'a> GenAlpha<'a> {
         Ok(())
     }
 
-    /// Rebuild the iteration matrix at (x, ẋ, ẍ):
-    /// `M(x) + γ'(D + ∂V/∂ẋ) + β' ∂(I + V + G − λ cos Ωt B)/∂x`.
-    fn refresh(&mut self, x: &[f64], v: &[f64], a: &[f64], t: f64) {
+    /// Iteration matrix at (x, ẋ, ẍ, t): the exact derivative of the step residual
+    /// `r(x_{n+1}(ẍ), ẋ_{n+1}(ẍ), ẍ, t)` with respect to ẍ_{n+1}:
+    /// `M(x) + γ'(D + ∂V/∂ẋ) + β' ∂(I + V + G − λ cos Ωt B)/∂x` (jets, exact).
+    pub fn tangent(&self, x: &[f64], v: &[f64], a: &[f64], t: f64) -> DMatrix<f64> {
         use crate::scalar::Jet;
         let n = self.sys.n;
         let mut s = self.sys.mass_matrix(x);
@@ -209,31 +214,78 @@ impl<'a> GenAlpha<'a> {
             s[(j, j)] += self.gp * self.sys.damping[j];
             vj[j].c[1] = 0.0;
         }
-        self.lu = s.lu();
+        s
+    }
+
+    /// The step residual at a trial ẍ_{n+1} (for tests): `r(x_{n+1}, ẋ_{n+1}, ẍ_{n+1}, t_{n+1})`.
+    pub fn step_residual(&mut self, acc1: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let n = self.sys.n;
+        let h = self.opt.h;
+        let (am, af, beta, gamma) = (self.am, self.af, self.beta, self.gamma);
+        let c = (1.0 - af) / (1.0 - am);
+        let mut x1 = vec![0.0; n];
+        let mut v1 = vec![0.0; n];
+        for i in 0..n {
+            let a1 = c * acc1[i] + (af * self.acc[i] - am * self.aux[i]) / (1.0 - am);
+            x1[i] = self.x[i] + h * self.v[i] + h * h * ((0.5 - beta) * self.aux[i] + beta * a1);
+            v1[i] = self.v[i] + h * ((1.0 - gamma) * self.aux[i] + gamma * a1);
+        }
+        let t1 = self.t + h;
+        self.residual_at(&x1, &v1, acc1, t1);
+        (self.res.clone(), x1, v1)
+    }
+
+    fn refresh(&mut self, x: &[f64], v: &[f64], a: &[f64], t: f64) {
+        self.lu = self.tangent(x, v, a, t).lu();
         self.stats.refreshes += 1;
     }
 
     fn residual_at(&mut self, x: &[f64], v: &[f64], a: &[f64], t: f64) {
-        let sys = self.sys;
-        self.res.iter_mut().for_each(|r| *r = 0.0);
-        sys.add_inertia(x, a, &mut self.res);
-        sys.add_velocity(x, v, &mut self.res);
-        sys.add_stiffness(x, &mut self.res);
-        for i in 0..sys.n {
-            self.res[i] += sys.damping[i] * v[i];
-        }
-        if self.lambda != 0.0 {
-            self.load.iter_mut().for_each(|r| *r = 0.0);
-            sys.add_load(x, &mut self.load);
-            let f = self.lambda * (self.big_omega * t).cos();
-            for i in 0..sys.n {
-                self.res[i] -= f * self.load[i];
+        let f = if self.lambda != 0.0 { self.lambda * (self.big_omega * t).cos() } else { 0.0 };
+        self.sys.residual_into(x, v, a, f, &mut self.res);
+    }
+
+    /// Advance one step of size h. If Newton fails, the step is retried as two half steps
+    /// (recursively, down to h/8) with iteration matrices rebuilt for the smaller step; the
+    /// error is returned only if that fails too.
+    pub fn step(&mut self) -> Result<(), IntegrationError> {
+        self.step_depth(0)
+    }
+
+    fn set_h(&mut self, h: f64) {
+        self.opt.h = h;
+        let c = (1.0 - self.af) / (1.0 - self.am);
+        self.bp = h * h * self.beta * c;
+        self.gp = h * self.gamma * c;
+        let (x, v, a) = (self.x.clone(), self.v.clone(), self.acc.clone());
+        let t = self.t;
+        self.refresh(&x, &v, &a, t);
+    }
+
+    fn step_depth(&mut self, depth: usize) -> Result<(), IntegrationError> {
+        let saved = (self.t, self.x.clone(), self.v.clone(), self.acc.clone(), self.aux.clone());
+        match self.try_step() {
+            Ok(()) => Ok(()),
+            Err(IntegrationError::NewtonFailed { .. }) if depth < 3 => {
+                let h = self.opt.h;
+                self.t = saved.0;
+                self.x = saved.1;
+                self.v = saved.2;
+                self.acc = saved.3;
+                self.aux = saved.4;
+                self.set_h(0.5 * h);
+                let r = self.step_depth(depth + 1).and_then(|_| self.step_depth(depth + 1));
+                self.stats.substeps += 2;
+                self.set_h(h);
+                // the macro step counts once
+                self.stats.steps -= 1;
+                r
             }
+            Err(e) => Err(e),
         }
     }
 
-    /// Advance one step of size h.
-    pub fn step(&mut self) -> Result<(), IntegrationError> {
+    fn try_step(&mut self) -> Result<(), IntegrationError> {
         let n = self.sys.n;
         let h = self.opt.h;
         let (am, af, beta, gamma) = (self.am, self.af, self.beta, self.gamma);
@@ -242,54 +294,61 @@ impl<'a> GenAlpha<'a> {
         // throws stiff contact/cable modes far out, x1 ≈ x_n (1 − (ωh)²/2), into the nonlinear
         // range where Newton with the linear iteration matrix diverges.)
         let c = (1.0 - af) / (1.0 - am);
-        let mut acc1: Vec<f64> = (0..n)
-            .map(|i| {
-                let a1 = -(h * self.v[i] + h * h * (0.5 - beta) * self.aux[i]) / (h * h * beta);
-                (a1 - (af * self.acc[i] - am * self.aux[i]) / (1.0 - am)) / c
-            })
-            .collect();
-        let mut x1 = vec![0.0; n];
-        let mut v1 = vec![0.0; n];
+        let mut acc1 = std::mem::take(&mut self.acc1);
+        for i in 0..n {
+            let a1 = -(h * self.v[i] + h * h * (0.5 - beta) * self.aux[i]) / (h * h * beta);
+            acc1[i] = (a1 - (af * self.acc[i] - am * self.aux[i]) / (1.0 - am)) / c;
+        }
         let mut it = 0;
         let mut prev = f64::INFINITY;
-        loop {
+        let mut xn = std::mem::take(&mut self.xn);
+        let mut vn = std::mem::take(&mut self.vn);
+        let result = loop {
             for i in 0..n {
                 let a1 = c * acc1[i] + (af * self.acc[i] - am * self.aux[i]) / (1.0 - am);
-                x1[i] = self.x[i] + h * self.v[i] + h * h * ((0.5 - beta) * self.aux[i] + beta * a1);
-                v1[i] = self.v[i] + h * ((1.0 - gamma) * self.aux[i] + gamma * a1);
+                xn[i] = self.x[i] + h * self.v[i] + h * h * ((0.5 - beta) * self.aux[i] + beta * a1);
+                vn[i] = self.v[i] + h * ((1.0 - gamma) * self.aux[i] + gamma * a1);
             }
-            self.xn.copy_from_slice(&x1);
-            self.vn.copy_from_slice(&v1);
-            let (xn, vn) = (std::mem::take(&mut self.xn), std::mem::take(&mut self.vn));
             self.residual_at(&xn, &vn, &acc1, t1);
-            self.xn = xn;
-            self.vn = vn;
-            let r = DVector::from_column_slice(&self.res);
-            let d = self.lu.solve(&r).ok_or(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: f64::NAN })?;
+            self.rhs.as_mut_slice().copy_from_slice(&self.res);
+            if !self.lu.solve_mut(&mut self.rhs) {
+                break Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: f64::NAN });
+            }
             let mut dmax: f64 = 0.0;
             let mut amax: f64 = 0.0;
             for i in 0..n {
-                acc1[i] -= d[i];
-                dmax = dmax.max(d[i].abs());
+                acc1[i] -= self.rhs[i];
+                dmax = dmax.max(self.rhs[i].abs());
                 amax = amax.max(acc1[i].abs());
             }
             it += 1;
-            if std::env::var("GA_DEBUG").is_ok() { eprintln!("it {it} dmax {dmax:e} amax {amax:e}"); }
+            if std::env::var_os("GA_DEBUG").is_some() {
+                eprintln!("t {t1:.4} it {it} dmax {dmax:e} amax {amax:e}");
+            }
             if !dmax.is_finite() {
-                return Err(IntegrationError::Diverged { t: t1, norm: f64::INFINITY });
+                break Err(IntegrationError::Diverged { t: t1, norm: f64::INFINITY });
             }
             // Converged, or stagnating at the round-off floor (no progress below 1e3·atol).
             if dmax <= self.opt.tol * amax || dmax <= self.opt.atol || (dmax > 0.5 * prev && dmax <= 1e3 * self.opt.atol) {
-                break;
+                break Ok(());
             }
+            let growing = dmax > 0.5 * prev;
             prev = dmax;
             if it >= self.opt.max_iter {
-                return Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: dmax });
+                break Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: dmax });
             }
-            if it % self.opt.refresh_after == 0 {
-                let (xs, vs) = (self.xn.clone(), self.vn.clone());
-                self.refresh(&xs, &vs, &acc1, t1);
+            // Rebuild the iteration matrix when the iteration stalls or grows, or every
+            // `refresh_after` iterations.
+            if growing || it % self.opt.refresh_after == 0 {
+                self.refresh(&xn, &vn, &acc1, t1);
+                prev = f64::INFINITY;
             }
+        };
+        self.xn = xn;
+        self.vn = vn;
+        if let Err(e) = result {
+            self.acc1 = acc1;
+            return Err(e);
         }
         // Final update with the converged ẍ_{n+1}.
         let mut xmax: f64 = 0.0;
@@ -300,7 +359,8 @@ impl<'a> GenAlpha<'a> {
             self.aux[i] = a1;
             xmax = xmax.max(self.x[i].abs());
         }
-        self.acc = acc1;
+        std::mem::swap(&mut self.acc, &mut acc1);
+        self.acc1 = acc1;
         self.t = t1;
         self.stats.steps += 1;
         self.stats.iterations += it;

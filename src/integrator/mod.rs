@@ -1,5 +1,6 @@
 //! Time integration of the exact equations of motion (paper eq. 6).
 
 pub mod generalized_alpha;
+pub mod sweep;
 
 pub use generalized_alpha::{GenAlpha, GenAlphaOptions, IntegrationError, StepStats};

@@ -447,6 +447,75 @@ impl System {
         u
     }
 
+    /// The exact residual `r = I(x, ẍ) + V(x, ẋ) + D ẋ + G(x) − f B(x)` in one pass (f64 only,
+    /// no allocation; sin and cos of each angle evaluated once): the time integrator's kernel.
+    /// Same equations as the generic `add_*` functions (checked against them in tests).
+    pub fn residual_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: f64, out: &mut [f64]) {
+        let n = self.n;
+        let b0 = self.beam_dof();
+        let mut sc = [(0.0f64, 1.0f64); 7];
+        for (k, item) in sc.iter_mut().enumerate() {
+            *item = x[k].sin_cos();
+        }
+        let (mut v, mut vdd) = (0.0, 0.0);
+        for b in 0..self.nb {
+            v += self.tip[b] * x[b0 + b];
+            vdd += self.tip[b] * xdd[b0 + b];
+        }
+        for i in 0..n {
+            out[i] = self.damping[i] * xd[i];
+        }
+        let mut gsum = 0.0; // Σ over points of m ĝ·acc (+ contact terms), projected on the beam
+        for (pi, (ch, &m)) in self.chains.iter().zip(&self.masses).enumerate() {
+            let mut e = [[0.0f64; 2]; 3];
+            let mut rd2 = [0.0f64; 3];
+            let mut acc = [vdd * self.g[0], vdd * self.g[1]];
+            for (l, &(k, d)) in ch.links[..ch.len].iter().enumerate() {
+                let (s, c) = sc[k];
+                let rd = [c * d[0] - s * d[1], s * d[0] + c * d[1]];
+                e[l] = [-rd[1], rd[0]]; // R S d = S R d
+                rd2[l] = rd[1];
+                let w2 = xd[k] * xd[k];
+                acc[0] += e[l][0] * xdd[k] - w2 * rd[0];
+                acc[1] += e[l][1] * xdd[k] - w2 * rd[1];
+            }
+            if m != 0.0 {
+                for l in 0..ch.len {
+                    out[ch.links[l].0] += m * (e[l][0] * acc[0] + e[l][1] * acc[1]);
+                }
+                gsum += m * (acc[0] * self.g[0] + acc[1] * self.g[1]);
+            }
+            if pi < 8 {
+                // contact spring i and load at P_i
+                let mut delta = v * self.g[1] - x[self.contact_dof[pi]];
+                for l in 0..3 {
+                    delta += rd2[l] - ch.links[l].1[1];
+                }
+                let fk = self.contact_k[pi] * delta - f;
+                for l in 0..3 {
+                    out[ch.links[l].0] += fk * e[l][1];
+                }
+                out[self.contact_dof[pi]] -= self.contact_k[pi] * delta;
+                gsum += fk * self.g[1];
+            }
+        }
+        for &(a, b, le) in &self.cable_elements {
+            let w = self.cable_mu * le / 6.0;
+            let k = self.tension / le;
+            let (pa, aa) = a.map(|i| (x[i], xdd[i])).unwrap_or((0.0, 0.0));
+            let (pb, ab) = b.map(|i| (x[i], xdd[i])).unwrap_or((0.0, 0.0));
+            if let Some(i) = a {
+                out[i] += w * (2.0 * aa + ab) + k * (pa - pb);
+            }
+            if let Some(i) = b {
+                out[i] += w * (aa + 2.0 * ab) - k * (pa - pb);
+            }
+        }
+        for bb in 0..self.nb {
+            out[b0 + bb] += xdd[b0 + bb] + self.m_tb * self.tip[bb] * vdd + self.beta4[bb] * x[b0 + bb] + self.tip[bb] * gsum;
+        }
+    }
+
     /// Full exact residual `I + V + D ẋ + G − λ cos(Ωt) B` (for tests and the integrator).
     pub fn residual(&self, x: &[f64], xd: &[f64], xdd: &[f64], load: f64) -> Vec<f64> {
         let mut r = vec![0.0; self.n];

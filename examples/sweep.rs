@@ -1,0 +1,45 @@
+//! Paper-protocol frequency sweep of mode 1 (λ = 8.27e-3): up and down, against the closed-form
+//! FRC; prints timings (native). `cargo run --release --example sweep -- [n] [periods] [early]`
+use roller_battery::api::{primary_resonance, Basis, PrimaryOptions};
+use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
+use roller_battery::modal::modal_analysis;
+use roller_battery::model::{Linear, Params, System};
+use std::time::Instant;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let n: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(60);
+    let periods: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(500);
+    let early: Option<f64> = args.get(3).and_then(|s| s.parse().ok()).filter(|v: &f64| *v > 0.0);
+    let lam: f64 = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(8.27e-3);
+    let p = Params::default();
+    let sys = System::new(&p).unwrap();
+    let lin = Linear::new(&sys);
+    let md = modal_analysis(&sys, &lin).unwrap();
+    let o = SweepOptions { omega: [0.30, 0.40], n, direction: Direction::Both, periods, steps_per_period: 40, lambda: lam, rho_inf: args.get(5).and_then(|s| s.parse().ok()).unwrap_or(0.8), measure_periods: 10, early_stop: early, mode: 0 };
+    let t0 = Instant::now();
+    let r = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap();
+    let secs = t0.elapsed().as_secs_f64();
+    println!("sweep: {} + {} frequencies, {} periods each, {} steps, {:.2} Newton it/step, {} refreshes, {:.2} s, {:.0} steps/s",
+        r.up.len(), r.down.len(), periods, r.steps, r.newton_iterations as f64 / r.steps as f64, r.refreshes, secs, r.steps as f64 / secs);
+    let frc = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda: lam, xi: 1.0, sigma: [-0.08, 0.03], n: 4000, basis: Basis::Full, outputs: false }).unwrap();
+    // closed-form stable amplitudes at Ω
+    let stable_at = |w: f64| -> Vec<f64> {
+        let mut v = vec![];
+        for b in &frc.branches {
+            for i in 1..b.big_omega.len() {
+                if (b.big_omega[i - 1] - w) * (b.big_omega[i] - w) <= 0.0 && b.stable[i] {
+                    let t = (w - b.big_omega[i - 1]) / (b.big_omega[i] - b.big_omega[i - 1]);
+                    v.push(b.a[i - 1] + t * (b.a[i] - b.a[i - 1]));
+                }
+            }
+        }
+        v
+    };
+    println!("   Omega     a_up      a_down    asymptotic stable a");
+    for i in 0..r.up.len() {
+        let u = &r.up[i];
+        let d = &r.down[r.down.len() - 1 - i];
+        println!("{:8.5} {:9.5} {:9.5}  {:?}", u.big_omega, u.modal_amplitude, d.modal_amplitude, stable_at(u.big_omega).iter().map(|a| format!("{a:.5}")).collect::<Vec<_>>());
+    }
+}

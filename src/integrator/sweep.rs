@@ -1,0 +1,237 @@
+//! Frequency sweeps by time integration of the exact equations (paper §5.1, Fig. 6 dots).
+//!
+//! Protocol of the paper: at each excitation frequency Ω the exact equations (eq. 6) are
+//! integrated for `t_max = periods · 2π/Ω` with `Δt = (2π/Ω)/steps_per_period`, and the final
+//! state (x, ẋ) is the initial condition at the next Ω; the sweep runs upward, downward or
+//! both. Integrator: generalized-α ([`super::GenAlpha`]) with ρ∞ < 1 to damp the unresolved
+//! contact and cable modes (SPEC §7).
+//!
+//! Steady-state measures over the last `measure_periods` periods (an integer number of
+//! periods, so the discrete Fourier sums are exact for the harmonics of Ω):
+//! - modal amplitude a_m: first-harmonic amplitude of `q_m = ψ_mᵀ M0 x` (the paper's a_m),
+//! - P8, A2, B1, C: peak |u·e2| (nondimensional) of the exact positions.
+//!
+//! Optional early stop: after each block of `measure_periods` periods the block's a_m is
+//! compared with the previous block's; the run at that Ω stops when the relative change is
+//! below `early_stop` (e.g. 1e-4) — with `None` the paper protocol (all periods) is used.
+
+use super::generalized_alpha::{GenAlpha, GenAlphaOptions, IntegrationError};
+use crate::model::{Linear, System};
+use nalgebra::DVector;
+use serde::{Deserialize, Serialize};
+
+/// Sweep direction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Direction {
+    /// Increasing Ω.
+    Up,
+    /// Decreasing Ω.
+    Down,
+    /// Up, then down from the final state of the up sweep.
+    Both,
+}
+
+/// Options of a sweep (nondimensional).
+#[derive(Clone, Debug)]
+pub struct SweepOptions {
+    /// Ω range [min, max].
+    pub omega: [f64; 2],
+    /// Number of frequencies (≥ 1).
+    pub n: usize,
+    /// Direction.
+    pub direction: Direction,
+    /// Periods per frequency (paper: 500).
+    pub periods: usize,
+    /// Steps per period (paper: 40).
+    pub steps_per_period: usize,
+    /// Load amplitude λ per roller.
+    pub lambda: f64,
+    /// ρ∞ of generalized-α.
+    pub rho_inf: f64,
+    /// Periods of the measurement window.
+    pub measure_periods: usize,
+    /// Early-stop tolerance on the block-to-block change of a_m (None: full protocol).
+    pub early_stop: Option<f64>,
+    /// Mode (0-based) whose modal amplitude is reported.
+    pub mode: usize,
+}
+
+/// Steady state at one frequency.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SweepPoint {
+    /// Ω.
+    pub big_omega: f64,
+    /// First-harmonic amplitude of the modal coordinate of the chosen mode.
+    pub modal_amplitude: f64,
+    /// Peak |u·e2| of P8, A2, B1, C over the window (nondimensional).
+    pub p8: f64,
+    /// A2.
+    pub a2: f64,
+    /// B1.
+    pub b1: f64,
+    /// C.
+    pub c: f64,
+    /// Periods integrated at this Ω.
+    pub periods: usize,
+    /// Steps taken at this Ω.
+    pub steps: usize,
+    /// Newton iterations at this Ω.
+    pub newton_iterations: usize,
+}
+
+/// Progress report.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Progress {
+    /// Frequencies done so far (all directions).
+    pub done: usize,
+    /// Total frequencies.
+    pub total: usize,
+    /// Ω being (or just) integrated.
+    pub big_omega: f64,
+    /// "up" or "down".
+    pub direction: String,
+    /// The point just finished, if any.
+    pub point: Option<SweepPoint>,
+}
+
+/// Failure of a sweep.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SweepError {
+    /// Integration failure at Ω.
+    Integration { big_omega: f64, error: IntegrationError },
+    /// Cancelled by the progress callback.
+    Cancelled { done: usize },
+}
+
+impl std::fmt::Display for SweepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SweepError::Integration { big_omega, error } => write!(f, "time sweep stopped at Omega = {big_omega:.6}: {error}"),
+            SweepError::Cancelled { done } => write!(f, "time sweep cancelled after {done} frequencies"),
+        }
+    }
+}
+
+/// Result of a sweep.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SweepResult {
+    /// Points of the upward sweep, in the order integrated.
+    pub up: Vec<SweepPoint>,
+    /// Points of the downward sweep, in the order integrated.
+    pub down: Vec<SweepPoint>,
+    /// Total steps.
+    pub steps: usize,
+    /// Total Newton iterations.
+    pub newton_iterations: usize,
+    /// Iteration-matrix rebuilds.
+    pub refreshes: usize,
+}
+
+/// Run a sweep. `progress` is called after every frequency (and every ~5000 steps with
+/// `point: None`); returning `false` cancels.
+pub fn time_sweep(
+    sys: &System,
+    lin: &Linear,
+    psi: &DVector<f64>,
+    o: &SweepOptions,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Result<SweepResult, SweepError> {
+    let n = sys.n;
+    let freqs: Vec<f64> =
+        (0..o.n).map(|i| if o.n == 1 { o.omega[0] } else { o.omega[0] + (o.omega[1] - o.omega[0]) * i as f64 / (o.n - 1) as f64 }).collect();
+    let mut plan: Vec<(f64, bool)> = Vec::new();
+    match o.direction {
+        Direction::Up => plan.extend(freqs.iter().map(|&w| (w, true))),
+        Direction::Down => plan.extend(freqs.iter().rev().map(|&w| (w, false))),
+        Direction::Both => {
+            plan.extend(freqs.iter().map(|&w| (w, true)));
+            plan.extend(freqs.iter().rev().map(|&w| (w, false)));
+        }
+    }
+    let mpsi = &lin.m * psi;
+    let mut x = vec![0.0; n];
+    let mut v = vec![0.0; n];
+    let mut res = SweepResult { up: vec![], down: vec![], steps: 0, newton_iterations: 0, refreshes: 0 };
+    let total = plan.len();
+    let refp = sys.reference_positions();
+    for (k, &(w, up)) in plan.iter().enumerate() {
+        let period = 2.0 * std::f64::consts::PI / w;
+        let h = period / o.steps_per_period as f64;
+        let opt = GenAlphaOptions { rho_inf: o.rho_inf, h, tol: 1e-9, atol: 1e-13, max_iter: 30, refresh_after: 5 };
+        let mut ig = GenAlpha::new(sys, lin, opt, o.lambda, w);
+        ig.set_state(0.0, &x, &v).map_err(|e| SweepError::Integration { big_omega: w, error: e })?;
+        let spp = o.steps_per_period;
+        let mp = o.measure_periods.max(1).min(o.periods);
+        let mut prev_block: Option<f64> = None;
+        let mut periods_done = 0;
+        let mut last = (0.0, [0.0f64; 4]);
+        let mut steps_here = 0usize;
+        while periods_done < o.periods {
+            let block = mp.min(o.periods - periods_done);
+            let measuring = o.early_stop.is_some() || periods_done + block >= o.periods;
+            let (mut sc, mut ss) = (0.0, 0.0);
+            let mut peak = [0.0f64; 4];
+            for _ in 0..block * spp {
+                ig.step().map_err(|e| SweepError::Integration { big_omega: w, error: e })?;
+                steps_here += 1;
+                if steps_here % 5000 == 0 {
+                    let pr = Progress { done: k, total, big_omega: w, direction: if up { "up" } else { "down" }.into(), point: None };
+                    if !progress(&pr) {
+                        return Err(SweepError::Cancelled { done: k });
+                    }
+                }
+                if measuring {
+                    let q: f64 = mpsi.iter().zip(&ig.x).map(|(a, b)| a * b).sum();
+                    let ph = w * ig.t;
+                    sc += q * ph.cos();
+                    ss += q * ph.sin();
+                    let r = sys.positions(&ig.x);
+                    for (j, &i) in [7usize, 9, 12, 14].iter().enumerate() {
+                        peak[j] = peak[j].max((r[i][1] - refp[i][1]).abs());
+                    }
+                }
+            }
+            periods_done += block;
+            if measuring {
+                let amp = 2.0 * (sc * sc + ss * ss).sqrt() / (block * spp) as f64;
+                last = (amp, peak);
+                if let (Some(tol), Some(p)) = (o.early_stop, prev_block) {
+                    if (amp - p).abs() <= tol * amp.max(1e-300) {
+                        break;
+                    }
+                }
+                prev_block = Some(amp);
+            }
+        }
+        let point = SweepPoint {
+            big_omega: w,
+            modal_amplitude: last.0,
+            p8: last.1[0],
+            a2: last.1[1],
+            b1: last.1[2],
+            c: last.1[3],
+            periods: periods_done,
+            steps: ig.stats.steps,
+            newton_iterations: ig.stats.iterations,
+        };
+        res.steps += ig.stats.steps;
+        res.newton_iterations += ig.stats.iterations;
+        res.refreshes += ig.stats.refreshes;
+        x.copy_from_slice(&ig.x);
+        v.copy_from_slice(&ig.v);
+        let pr = Progress { done: k + 1, total, big_omega: w, direction: if up { "up" } else { "down" }.into(), point: Some(point.clone()) };
+        if up {
+            res.up.push(point);
+        } else {
+            res.down.push(point);
+        }
+        if !progress(&pr) && k + 1 < total {
+            return Err(SweepError::Cancelled { done: k + 1 });
+        }
+    }
+    Ok(res)
+}
