@@ -166,10 +166,26 @@ fn main() {
     let hmax: f64 = arg("hmax", 0.1);
     // --kmin: lower bound of the contact stiffness [N/m] (default 1e8: contact modes ≥ ~30 ω1).
     let kmin: f64 = arg("kmin", 1e8);
+    let relaxed = std::env::args().any(|a| a == "--relaxed");
     let vars_of = move || {
         let mut v = if family == "grouped" { fit_variables_grouped(hmax) } else { fit_variables() };
         for f in v.iter_mut().filter(|f| f.name == "contactStiffness") {
             f.lo = kmin;
+        }
+        // --relaxed: bounds of a large battery (heavier rollers and balancers, stronger cable,
+        // lighter beam section) — still plausible, see README.
+        if relaxed {
+            for f in v.iter_mut() {
+                match f.name {
+                    "mP" => f.hi = 100.0,
+                    "mA" => f.hi = 250.0,
+                    "mB" => f.hi = 500.0,
+                    "mTb" => f.hi = 2000.0,
+                    "cableTension" => f.hi = 1e6,
+                    "beamMass" => f.lo = 50.0,
+                    _ => {}
+                }
+            }
         }
         v
     };

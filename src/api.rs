@@ -465,6 +465,18 @@ pub struct PrimaryResult {
     pub backbone_a: Vec<f64>,
 }
 
+/// `options.sigma` = [min, max] (finite, max > min) and `options.n` in [8, 20000].
+fn sigma_window(sigma: &[f64; 2], n: usize) -> Result<(f64, f64), ApiError> {
+    let (s0, s1) = (finite_opt("options.sigma[0]", sigma[0])?, finite_opt("options.sigma[1]", sigma[1])?);
+    if !(s1 > s0) {
+        return Err(ApiError::option("options.sigma", format!("must be [min, max] with max > min (got [{s0}, {s1}])")));
+    }
+    if !(8..=20_000).contains(&n) {
+        return Err(ApiError::option("options.n", format!("must lie in [8, 20000] (got {n})")));
+    }
+    Ok((s0, s1))
+}
+
 fn finite_opt(field: &str, v: f64) -> Result<f64, ApiError> {
     if v.is_finite() {
         Ok(v)
@@ -517,13 +529,7 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
     if xi < 0.0 {
         return Err(ApiError::option("options.xi", format!("must be >= 0 (got {xi})")));
     }
-    let (s0, s1) = (finite_opt("options.sigma[0]", o.sigma[0])?, finite_opt("options.sigma[1]", o.sigma[1])?);
-    if !(s1 > s0) {
-        return Err(ApiError::option("options.sigma", format!("must be [min, max] with max > min (got [{s0}, {s1}])")));
-    }
-    if o.n < 8 || o.n > 20_000 {
-        return Err(ApiError::option("options.n", format!("must lie in [8, 20000] (got {})", o.n)));
-    }
+    let (s0, s1) = sigma_window(&o.sigma, o.n)?;
     let (md, fm, fb) = modulation(&pr, m, o.basis, xi, lambda);
     if md.force == 0.0 {
         return Err(ApiError::option("options.mode", "the load has no component on this mode (ψᵀf0 = 0): nothing to plot"));
@@ -658,13 +664,7 @@ pub fn fold_loci(p: &Params, o: &FoldLociOptions) -> Result<FoldLociResult, ApiE
     if o.xi.is_empty() || o.xi.len() > 50 {
         return Err(ApiError::option("options.xi", "must list 1 to 50 values"));
     }
-    let (s0, s1) = (finite_opt("options.sigma[0]", o.sigma[0])?, finite_opt("options.sigma[1]", o.sigma[1])?);
-    if !(s1 > s0) {
-        return Err(ApiError::option("options.sigma", format!("must be [min, max] with max > min (got [{s0}, {s1}])")));
-    }
-    if o.n < 8 || o.n > 20_000 {
-        return Err(ApiError::option("options.n", format!("must lie in [8, 20000] (got {})", o.n)));
-    }
+    let (s0, s1) = sigma_window(&o.sigma, o.n)?;
     let mut loci = Vec::new();
     let mut omega = 0.0;
     let mut gamma = 0.0;

@@ -7,11 +7,7 @@ use roller_battery::model::{Linear, Params, System};
 
 fn undamped() -> (System, Linear) {
     let mut p = Params::default();
-    p.damping.theta_a = [0.0; 4];
-    p.damping.theta_b = [0.0; 2];
-    p.damping.theta_c = 0.0;
-    p.damping.cable = 0.0;
-    p.damping.beam = 0.0;
+    p.damping = roller_battery::model::Damping::zero();
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     (sys, lin)

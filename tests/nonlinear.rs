@@ -103,45 +103,21 @@ fn full_basis_gamma_matches_time_integration_of_a_two_dof_chain() {
     }
 }
 
-/// Independent check of the full-basis Γ1 on the exact (untruncated) model: free oscillation
-/// started on the asymptotic nonlinear mode, generalized-α with ρ∞ = 1 (no numerical
-/// dissipation), frequency from zero crossings of the modal coordinate, numerical period error
-/// removed by a reference run at a = 1e-5 (see `examples/gamma_check.rs` for the report).
+/// Independent check of the full-basis Γ1 on the exact (untruncated) model (see
+/// `roller_battery::perturbation::check` and `examples/gamma_check.rs` for the report).
 #[test]
 fn full_basis_gamma1_matches_free_oscillation_of_the_exact_model() {
-    use roller_battery::integrator::{GenAlpha, GenAlphaOptions};
-    use roller_battery::samples::measure_periodic;
+    use roller_battery::perturbation::check::measured_gamma;
     let mut p = Params::default();
-    p.damping = roller_battery::model::Damping { theta_a: [0.0; 4], theta_b: [0.0; 2], theta_c: 0.0, cable: 0.0, beam: 0.0 };
+    p.damping = roller_battery::model::Damping::zero();
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     let md = modal_analysis(&sys, &lin).unwrap();
     let ops = Operators::new(&sys);
     let all: Vec<usize> = (0..sys.n).collect();
-    let m = 0;
-    let fb = full_basis_gamma(&ops, &md.omega, &md.shapes, m, &all);
-    let g1 = gamma_eq27(&one_mode_coefficients(&ops, &md.shape(m)), md.omega[m]);
-    let psi = md.shape(m);
-    let w = md.omega[m];
-    let spp = 400;
-    let h = 2.0 * std::f64::consts::PI / w / spp as f64;
-    let periods = 60;
-    let run = |a: f64| {
-        let x0 = &psi * a + &fb.x21 * (a * a / 2.0) + &fb.x22 * (a * a / 4.0);
-        let opt = GenAlphaOptions { rho_inf: 1.0, h, tol: 1e-12, atol: 1e-12, max_iter: 60, refresh_after: 4 };
-        let mut ig = GenAlpha::new(&sys, &lin, opt, 0.0, 0.0);
-        ig.set_state(0.0, x0.as_slice(), &vec![0.0; sys.n]).unwrap();
-        let mpsi = &lin.m * &psi;
-        let mut q = vec![mpsi.dot(&x0)];
-        for _ in 0..periods * spp {
-            ig.step().unwrap();
-            q.push(mpsi.iter().zip(&ig.x).map(|(a, b)| a * b).sum());
-        }
-        measure_periodic(&q, h)
-    };
-    let bias = run(1e-5).frequency - w;
-    let r = run(0.005);
-    let measured = (r.frequency - w - bias) / (r.amplitude * r.amplitude);
+    let fb = full_basis_gamma(&ops, &md.omega, &md.shapes, 0, &all);
+    let g1 = gamma_eq27(&one_mode_coefficients(&ops, &md.shape(0)), md.omega[0]);
+    let (measured, _, _) = measured_gamma(&sys, &lin, &md.shape(0), md.omega[0], &fb, 0.005, 60, 400).unwrap();
     println!("Gamma1: measured {measured:.4e}, full basis {:.4e}, one-mode {g1:.4e}", fb.gamma);
     assert!((measured - fb.gamma).abs() < 0.03 * fb.gamma.abs(), "measured {measured} vs full basis {}", fb.gamma);
     // …and the one-mode projection is far from it (stiff contacts, SPEC §3).

@@ -266,7 +266,8 @@ impl<'a> GenAlpha<'a> {
         let saved = (self.t, self.x.clone(), self.v.clone(), self.acc.clone(), self.aux.clone());
         match self.try_step() {
             Ok(()) => Ok(()),
-            Err(IntegrationError::NewtonFailed { .. }) if depth < 3 => {
+            // Newton failure or a non-finite / runaway iterate: retry as two half steps.
+            Err(_) if depth < 3 => {
                 let h = self.opt.h;
                 self.t = saved.0;
                 self.x = saved.1;

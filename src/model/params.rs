@@ -25,6 +25,13 @@ pub struct Damping {
     pub beam: f64,
 }
 
+impl Damping {
+    /// No damping at all (undamped free oscillations, energy checks).
+    pub fn zero() -> Self {
+        Damping { theta_a: [0.0; 4], theta_b: [0.0; 2], theta_c: 0.0, cable: 0.0, beam: 0.0 }
+    }
+}
+
 /// Parameters of the 30-DOF roller battery model (default: the identified case study, see
 /// [`crate::model::case_study`]). All lengths in m, masses in kg, forces in N, angles in rad.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

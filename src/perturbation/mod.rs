@@ -2,6 +2,7 @@
 //! one-mode projection (eqs. 23–27) and in the full modal basis (eqs. 9–22).
 
 pub mod full_basis;
+pub mod check;
 pub mod one_mode;
 pub mod primary;
 
