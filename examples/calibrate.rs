@@ -162,7 +162,7 @@ fn z_of(vars: &[FitVariable], p: &Params) -> DVector<f64> {
 fn main() {
     let prior: f64 = arg("prior", 1e-3);
     let w2: f64 = arg("w2", 0.005);
-    let family: String = arg("family", "grouped".to_string());
+    let family: String = arg("family", "symmetric".to_string());
     let hmax: f64 = arg("hmax", 0.1);
     // --kmin: lower bound of the contact stiffness [N/m] (default 1e8: contact modes ≥ ~30 ω1).
     let kmin: f64 = arg("kmin", 1e8);
@@ -241,7 +241,7 @@ fn main() {
     // the one-mode Γ are pulled to the paper's values. Table 1 keeps priority (weight 1).
     let keep: usize = arg("keep", 3);
     let mut best2: Option<(f64, Params)> = None;
-    let hscale: f64 = arg("hscale", 0.1);
+    let hscale: f64 = arg("hscale", 1.0);
     for (rank, (_, p1)) in stage1.iter().take(keep).enumerate() {
         let mut p = p1.clone();
         // Start with the drops shrunk (the one-mode Γ of stiff contacts needs small h).

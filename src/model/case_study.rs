@@ -1,10 +1,15 @@
 //! The default case study (SPEC §3).
 //!
 //! Ref. [13] of the paper holds the real data and is not available, so the defaults are
-//! *identified*: plausible SI values for an 8-roller compression battery, calibrated by
-//! `cargo run --release --example calibrate` (see `examples/calibrate.rs` and the README,
-//! section "Case study"). The residuals of the committed values are printed by that tool and by
-//! `cargo run --release --example case_study`.
+//! *identified*: plausible SI values for an 8-roller compression battery, found by the
+//! calibration tool `examples/calibrate.rs` (Levenberg–Marquardt over the bounds of
+//! `crate::calibration::fit_variables`; this set is the best Table-1-only optimum of its
+//! multi-start, symmetric family, contact stiffness ≥ 1e8 N/m). Residuals against Table 1:
+//! at most 1.2e−8 relative, σ2 = ω3 − 2ω1 = −0.01800; `cargo run --release --example
+//! case_study` prints them, and `cargo run --release --example calibrate -- --starts=1 --w2=0`
+//! refits Table 1 from these values and returns them. Table 2 is not fitted (see the README):
+//! the one-mode Γ of this set is hardening, the full-basis Γ softening. The damping is not from
+//! the paper: chosen for ζ1 ≈ 0.3 %, which puts the multistability of Fig. 6 at Ω = 0.3623.
 
 use super::params::{Damping, Params};
 
@@ -17,25 +22,25 @@ impl Default for Params {
 /// The identified case study.
 pub fn case_study() -> Params {
     Params {
-        d_b: [1.133365316683843; 2],
-        h_b: [0.24139966068521013; 2],
-        d_a: [0.46664424573300467; 4],
-        h_a: [0.42046655463127547; 4],
-        d_p: [0.18833626850704685; 8],
-        h_p: [-0.6561346361749079; 8],
-        phi_r: 0.5550652942354495,
-        m_p: [10.408599970234691; 8],
-        m_a: [103.47610526214902; 4],
-        m_b: [19.486373035485308; 2],
-        m_tb: 65.35738195167478,
-        cable_tension: 289851.1984645028,
-        cable_mass: 3.86853229423991,
-        span_left: 1.8334931950132884,
-        span_right: 1.8334931950132884,
-        beam_ei: 208801833.7361926,
-        beam_mass: 245.7861848212199,
-        beam_length: 2.8803038717333638,
-        contact_stiffness: [1413612482.648886; 8],
+        d_b: [1.131199451012004; 2],
+        h_b: [0.24258204305612163; 2],
+        d_a: [0.4648393821194194; 4],
+        h_a: [0.42112787720406497; 4],
+        d_p: [0.18771108573346895; 8],
+        h_p: [-0.6574256233830875; 8],
+        phi_r: 0.5550929544990097,
+        m_p: [10.36200931929736; 8],
+        m_a: [103.69261082584082; 4],
+        m_b: [19.41364232896816; 2],
+        m_tb: 65.3680757462349,
+        cable_tension: 290108.4738321597,
+        cable_mass: 3.869069824168939,
+        span_left: 1.8356505486286367,
+        span_right: 1.8356505486286367,
+        beam_ei: 208594780.2238918,
+        beam_mass: 245.76353179953975,
+        beam_length: 2.8805070233156833,
+        contact_stiffness: [1413561164.077212; 8],
         damping: Damping { theta_a: [20.0; 4], theta_b: [20.0; 2], theta_c: 20.0, cable: 8.0, beam: 1000.0 },
         ne: 20,
         nb: 4,
