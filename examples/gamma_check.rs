@@ -1,12 +1,12 @@
 //! Independent check of the full-basis Γ (nonlinearity issue): free oscillation of the exact
 //! (untruncated) model started on the asymptotic nonlinear mode, generalized-α with ρ∞ = 1 and
 //! h = T/400, numerical period error removed by a reference run at a tiny amplitude
-//! (`roller_battery::perturbation::check`).
+//! (`roller_battery::perturbation::check::BackboneCheck`).
 //! `cargo run --release --example gamma_check -- [periods] [amps mode 1] [amps mode 2]`
 use roller_battery::modal::modal_analysis;
 use roller_battery::model::{Damping, Linear, Params, System};
 use roller_battery::operators::Operators;
-use roller_battery::perturbation::check::measured_gamma;
+use roller_battery::perturbation::check::BackboneCheck;
 use roller_battery::perturbation::{full_basis_gamma, one_mode_coefficients};
 
 fn main() {
@@ -28,9 +28,11 @@ fn main() {
             .nth(2 + m)
             .map(|s| s.split(',').map(|x| x.parse().unwrap()).collect())
             .unwrap_or(if m == 0 { vec![0.005, 0.01] } else { vec![0.0005, 0.001] });
+        let psi = md.shape(m);
+        let check = BackboneCheck { sys: &sys, lin: &lin, psi: &psi, omega: md.omega[m], fb: &fb };
         for a in amps {
             let t0 = std::time::Instant::now();
-            match measured_gamma(&sys, &lin, &md.shape(m), md.omega[m], &fb, a, periods, 400) {
+            match check.measured_gamma(a, periods, 400) {
                 Ok((g, r, st)) => println!(
                     "  a = {:.4} (measured {:.4}): (omega_nl - omega)/a^2 = {:+.4e} vs Gamma_full {:+.4e} ({:+.1}%), one-mode {:+.4e}; {} steps, {:.2} Newton it/step, {:.2} s",
                     a, r.amplitude, g, fb.gamma, 100.0 * (g - fb.gamma) / fb.gamma.abs(), g1, st.steps, st.iterations as f64 / st.steps as f64, t0.elapsed().as_secs_f64()

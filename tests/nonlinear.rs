@@ -107,7 +107,7 @@ fn full_basis_gamma_matches_time_integration_of_a_two_dof_chain() {
 /// `roller_battery::perturbation::check` and `examples/gamma_check.rs` for the report).
 #[test]
 fn full_basis_gamma1_matches_free_oscillation_of_the_exact_model() {
-    use roller_battery::perturbation::check::measured_gamma;
+    use roller_battery::perturbation::check::BackboneCheck;
     let mut p = Params::default();
     p.damping = roller_battery::model::Damping::zero();
     let sys = System::new(&p).unwrap();
@@ -117,7 +117,9 @@ fn full_basis_gamma1_matches_free_oscillation_of_the_exact_model() {
     let all: Vec<usize> = (0..sys.n).collect();
     let fb = full_basis_gamma(&ops, &md.omega, &md.shapes, 0, &all);
     let g1 = gamma_eq27(&one_mode_coefficients(&ops, &md.shape(0)), md.omega[0]);
-    let (measured, _, _) = measured_gamma(&sys, &lin, &md.shape(0), md.omega[0], &fb, 0.005, 60, 400).unwrap();
+    let psi = md.shape(0);
+    let check = BackboneCheck { sys: &sys, lin: &lin, psi: &psi, omega: md.omega[0], fb: &fb };
+    let (measured, _, _) = check.measured_gamma(0.005, 60, 400).unwrap();
     println!("Gamma1: measured {measured:.4e}, full basis {:.4e}, one-mode {g1:.4e}", fb.gamma);
     assert!((measured - fb.gamma).abs() < 0.03 * fb.gamma.abs(), "measured {measured} vs full basis {}", fb.gamma);
     // …and the one-mode projection is far from it (stiff contacts, SPEC §3).
