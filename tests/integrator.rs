@@ -18,13 +18,13 @@ fn energy_is_conserved_without_damping_and_forcing() {
     let (sys, lin) = undamped();
     let md = modal_analysis(&sys, &lin).unwrap();
     let t1 = 2.0 * std::f64::consts::PI / md.omega[0];
-    let spp: f64 = std::env::var("SPP").ok().and_then(|s| s.parse().ok()).unwrap_or(200.0);
+    let spp = 200.0;
     let opt = GenAlphaOptions { rho_inf: 1.0, h: t1 / spp, tol: 1e-12, atol: 1e-14, max_iter: 50, refresh_after: 4 };
     let mut ig = GenAlpha::new(&sys, &lin, opt, 0.0, 0.0);
     // Small amplitude in modes 1 and 2 (angles ~1e-4 rad). The trapezoidal rule (ρ∞ = 1)
     // conserves the energy of the linear part exactly; the nonlinear remainder gives an
     // O(a h²) error (measured: 1.0e-4 at a = 1e-3, T/100; 2.3e-5 at T/200).
-    let amp: f64 = std::env::var("AMP").ok().and_then(|s| s.parse().ok()).unwrap_or(1e-5);
+    let amp = 1e-5;
     let x0 = md.shape(0) * amp + md.shape(1) * (amp / 2.0);
     ig.set_state(0.0, x0.as_slice(), &vec![0.0; sys.n]).unwrap();
     let e0 = sys.kinetic_energy(&ig.x, &ig.v) + sys.potential_energy(&ig.x);
@@ -117,7 +117,7 @@ fn iteration_matrix_is_the_exact_jacobian_of_the_step_residual() {
     let s = ig.tangent(&x1, &v1, &acc1, ig.t + 0.5);
     let mut worst: f64 = 0.0;
     for j in 0..n {
-        let h: f64 = std::env::var("FDH").ok().and_then(|v| v.parse().ok()).unwrap_or(1e-4);
+        let h = 1e-4;
         let mut ap = acc1.clone();
         ap[j] += h;
         let mut am = acc1.clone();

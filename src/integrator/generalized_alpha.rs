@@ -323,9 +323,6 @@ impl<'a> GenAlpha<'a> {
                 amax = amax.max(acc1[i].abs());
             }
             it += 1;
-            if std::env::var_os("GA_DEBUG").is_some() {
-                eprintln!("t {t1:.4} it {it} dmax {dmax:e} amax {amax:e}");
-            }
             if !dmax.is_finite() {
                 break Err(IntegrationError::Diverged { t: t1, norm: f64::INFINITY });
             }
