@@ -500,19 +500,43 @@ fn modulation(pr: &Prepared, m: usize, basis: Basis, xi: f64, lambda: f64) -> (M
     (Modulation { omega: pr.modal.omega[m], gamma: fb.gamma, damping: xi * cm, force: (lambda * fm).abs() }, fm, fb)
 }
 
-/// Peak |u·e2| over one period of P8, A2, B1, C for x(τ) = aψ cos τ + a²/2 X21 cos 2τ + a²/4 X22.
+/// Peak |u·e2| over one period of P8, A2, B1, C for x(τ) = aψ cos τ + a²/2 X21 cos 2τ + a²/4 X22,
+/// through the exact kinematics (only the seven angles and the beam tip enter): 32 samples per
+/// period, the largest refined by a parabola through it and its neighbours.
 fn output_peaks(sys: &System, psi: &nalgebra::DVector<f64>, fb: &crate::perturbation::FullBasisGamma, a: f64) -> [f64; 4] {
-    let refp = sys.reference_positions();
-    let idx = [7usize, 9, 12, 14]; // P8, A2, B1, C in POINT_NAMES
-    let mut peak = [0.0f64; 4];
-    let k = 48;
-    for s in 0..k {
-        let tau = 2.0 * std::f64::consts::PI * s as f64 / k as f64;
-        let x = psi * (a * tau.cos()) + &fb.x21 * (0.5 * a * a * (2.0 * tau).cos()) + &fb.x22 * (0.25 * a * a);
-        let r = sys.positions(x.as_slice());
-        for (j, &i) in idx.iter().enumerate() {
-            peak[j] = peak[j].max((r[i][1] - refp[i][1]).abs());
+    const IDX: [usize; 4] = [7, 9, 12, 14]; // P8, A2, B1, C in POINT_NAMES
+    const K: usize = 32;
+    let b0 = sys.beam_dof();
+    let tipc = |x: &nalgebra::DVector<f64>| (0..sys.nb).map(|b| sys.tip[b] * x[b0 + b]).sum::<f64>();
+    let (v1, v2, v0) = (tipc(psi) * a, tipc(&fb.x21) * 0.5 * a * a, tipc(&fb.x22) * 0.25 * a * a);
+    let mut th = [[0.0f64; 3]; 7]; // θ_k(τ) = c1 cos τ + c2 cos 2τ + c0
+    for (k, t) in th.iter_mut().enumerate() {
+        *t = [psi[k] * a, fb.x21[k] * 0.5 * a * a, fb.x22[k] * 0.25 * a * a];
+    }
+    let mut u = [[0.0f64; K]; 4];
+    for s in 0..K {
+        let tau = 2.0 * std::f64::consts::PI * s as f64 / K as f64;
+        let (c1, c2) = (tau.cos(), (2.0 * tau).cos());
+        let v = v1 * c1 + v2 * c2 + v0;
+        for (j, &pi) in IDX.iter().enumerate() {
+            let mut w = v * sys.g[1];
+            if pi < 14 {
+                let ch = &sys.chains[pi];
+                for &(k, d) in &ch.links[..ch.len] {
+                    let t = th[k][0] * c1 + th[k][1] * c2 + th[k][2];
+                    let (sn, cs) = t.sin_cos();
+                    w += sn * d[0] + cs * d[1] - d[1];
+                }
+            }
+            u[j][s] = w;
         }
+    }
+    let mut peak = [0.0f64; 4];
+    for j in 0..4 {
+        let (imax, _) = u[j].iter().enumerate().fold((0, 0.0f64), |acc, (i, v)| if v.abs() > acc.1 { (i, v.abs()) } else { acc });
+        let (ym, y0, yp) = (u[j][(imax + K - 1) % K].abs(), u[j][imax].abs(), u[j][(imax + 1) % K].abs());
+        let den = ym - 2.0 * y0 + yp;
+        peak[j] = if den < 0.0 { y0 - 0.125 * (yp - ym) * (yp - ym) / den } else { y0 };
     }
     peak
 }

@@ -120,3 +120,40 @@ fn bad_options_name_the_field() {
     o.mode = 99;
     assert!(primary_resonance(&p, &o).unwrap_err().message.starts_with("options.mode"));
 }
+
+#[test]
+fn output_peaks_match_the_exact_positions_sampled_finely() {
+    // the fast peak (32 samples + parabola, angles only) against 2000 samples of the full
+    // exact kinematics
+    use roller_battery::modal::modal_analysis;
+    use roller_battery::model::{Linear, System};
+    use roller_battery::operators::Operators;
+    use roller_battery::perturbation::full_basis_gamma;
+    let p = Params::default();
+    let r = primary_resonance(&p, &paper_case()).unwrap();
+    let sys = System::new(&p).unwrap();
+    let lin = Linear::new(&sys);
+    let md = modal_analysis(&sys, &lin).unwrap();
+    let ops = Operators::new(&sys);
+    let all: Vec<usize> = (0..sys.n).collect();
+    let fb = full_basis_gamma(&ops, &md.omega, &md.shapes, 0, &all);
+    let psi = md.shape(0);
+    let refp = sys.reference_positions();
+    let b = &r.branches[1];
+    let o = b.outputs.as_ref().unwrap();
+    for i in (0..b.a.len()).step_by(50) {
+        let a = b.a[i];
+        let mut peak = [0.0f64; 4];
+        for s in 0..2000 {
+            let tau = 2.0 * std::f64::consts::PI * s as f64 / 2000.0;
+            let x = &psi * (a * tau.cos()) + &fb.x21 * (0.5 * a * a * (2.0 * tau).cos()) + &fb.x22 * (0.25 * a * a);
+            let pos = sys.positions(x.as_slice());
+            for (j, &k) in [7usize, 9, 12, 14].iter().enumerate() {
+                peak[j] = peak[j].max((pos[k][1] - refp[k][1]).abs());
+            }
+        }
+        for (j, fast) in [o.p8[i], o.a2[i], o.b1[i], o.c[i]].iter().enumerate() {
+            assert!((fast - peak[j]).abs() <= 2e-3 * peak[j].max(1e-12), "point {j} at a = {a}: {fast} vs {}", peak[j]);
+        }
+    }
+}
