@@ -103,7 +103,7 @@ pub struct GenAlpha<'a> {
     pub acc: Vec<f64>,
     /// Auxiliary acceleration a.
     pub aux: Vec<f64>,
-    /// Load amplitude λ and circular frequency Ω.
+    /// Load amplitude λ per roller.
     pub lambda: f64,
     /// Excitation frequency Ω.
     pub big_omega: f64,
@@ -119,8 +119,8 @@ pub struct GenAlpha<'a> {
 }
 
 impl<'a> GenAlpha<'a> {
-    /// New integrator at rest at t = 0 (natural initial conditions, paper §2.3), or from (x, v)
-    /// with a consistent initial acceleration.
+    /// New integrator at rest at t = 0 (natural initial conditions, paper §2.3); other initial
+    /// states go through [`Self::set_state`].
     pub fn new(sys: &'a System, lin: &Linear, opt: GenAlphaOptions, lambda: f64, big_omega: f64) -> Self {
         let rho = opt.rho_inf.clamp(0.0, 1.0);
         let am = (2.0 * rho - 1.0) / (rho + 1.0);
