@@ -7,7 +7,7 @@
 //! multi-start, symmetric family, contact stiffness ≥ 1e8 N/m). Residuals against Table 1:
 //! at most 1.2e−8 relative, σ2 = ω3 − 2ω1 = −0.01800; `cargo run --release --example
 //! case_study` prints them, and `cargo run --release --example calibrate -- --starts=1 --w2=0`
-//! refits Table 1 from these values and returns them. Table 2 is not fitted (see the README):
+//! refits Table 1 from these values and moves no parameter by more than 1.3e−4 (relative). Table 2 is not fitted (see the README):
 //! the one-mode Γ of this set is hardening, the full-basis Γ softening. The damping is not from
 //! the paper: chosen for ζ1 ≈ 0.3 %, which puts the multistability of Fig. 6 at Ω = 0.3623.
 
