@@ -67,9 +67,7 @@ pub struct ModalResult {
 
 /// `modal(params)`: linear modes of the model.
 pub fn modal(p: &Params) -> Result<ModalResult, ApiError> {
-    let sys = System::new(p)?;
-    let lin = Linear::new(&sys);
-    let m = modal_analysis(&sys, &lin)?;
+    let Prepared { sys, lin, modal: m } = prepare(p)?;
     let n = sys.n;
     let tc = sys.scales.tc;
     let mut shapes = Vec::with_capacity(n);
@@ -162,8 +160,10 @@ fn check_mode(field: &str, mode: usize, n: usize) -> Result<usize, ApiError> {
     Ok(mode - 1)
 }
 
+/// A validated system with its linearization and modes: what every API call starts from.
 struct Prepared {
     sys: System,
+    lin: Linear,
     modal: crate::modal::Modal,
 }
 
@@ -171,7 +171,7 @@ fn prepare(p: &Params) -> Result<Prepared, ApiError> {
     let sys = System::new(p)?;
     let lin = Linear::new(&sys);
     let modal = modal_analysis(&sys, &lin)?;
-    Ok(Prepared { sys, modal })
+    Ok(Prepared { sys, lin, modal })
 }
 
 /// `nonlinearity(params, { modes })`: Γ in both bases, the Table 2 split and the coefficients.
@@ -485,19 +485,32 @@ fn finite_opt(field: &str, v: f64) -> Result<f64, ApiError> {
     }
 }
 
-/// Modulation data of mode m (0-based) in the given basis, with ξ and λ.
-fn modulation(pr: &Prepared, m: usize, basis: Basis, xi: f64, lambda: f64) -> (Modulation, f64, crate::perturbation::FullBasisGamma) {
-    let ops = Operators::new(&pr.sys);
-    let b: Vec<usize> = match basis {
-        Basis::Full => (0..pr.sys.n).collect(),
-        Basis::OneMode => vec![m],
-    };
-    let fb = full_basis_gamma(&ops, &pr.modal.omega, &pr.modal.shapes, m, &b);
-    let lin = Linear::new(&pr.sys);
-    let psi = pr.modal.shape(m);
-    let cm = (psi.transpose() * &lin.c * &psi)[(0, 0)];
-    let fm = psi.dot(&lin.f0);
-    (Modulation { omega: pr.modal.omega[m], gamma: fb.gamma, damping: xi * cm, force: (lambda * fm).abs() }, fm, fb)
+/// What the modulation equations of mode m (0-based) need, independent of ξ and λ: Γ with
+/// its second-order solution in the given basis, the modal damping ψᵀCψ and force ψᵀf0.
+struct ModeData {
+    omega: f64,
+    fb: crate::perturbation::FullBasisGamma,
+    cm: f64,
+    fm: f64,
+}
+
+impl ModeData {
+    fn new(pr: &Prepared, m: usize, basis: Basis) -> Self {
+        let ops = Operators::new(&pr.sys);
+        let b: Vec<usize> = match basis {
+            Basis::Full => (0..pr.sys.n).collect(),
+            Basis::OneMode => vec![m],
+        };
+        let fb = full_basis_gamma(&ops, &pr.modal.omega, &pr.modal.shapes, m, &b);
+        let psi = pr.modal.shape(m);
+        let cm = (psi.transpose() * &pr.lin.c * &psi)[(0, 0)];
+        ModeData { omega: pr.modal.omega[m], fb, cm, fm: psi.dot(&pr.lin.f0) }
+    }
+
+    /// Modulation data with damping scale ξ and load λ.
+    fn modulation(&self, xi: f64, lambda: f64) -> Modulation {
+        Modulation { omega: self.omega, gamma: self.fb.gamma, damping: xi * self.cm, force: (lambda * self.fm).abs() }
+    }
 }
 
 /// Peak |u·e2| over one period of P8, A2, B1, C for x(τ) = aψ cos τ + a²/2 X21 cos 2τ + a²/4 X22,
@@ -554,7 +567,8 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
         return Err(ApiError::option("options.xi", format!("must be >= 0 (got {xi})")));
     }
     let (s0, s1) = sigma_window(&o.sigma, o.n)?;
-    let (md, fm, fb) = modulation(&pr, m, o.basis, xi, lambda);
+    let data = ModeData::new(&pr, m, o.basis);
+    let (md, fm, fb) = (data.modulation(xi, lambda), data.fm, &data.fb);
     if md.force == 0.0 {
         return Err(ApiError::option("options.mode", "the load has no component on this mode (ψᵀf0 = 0): nothing to plot"));
     }
@@ -577,7 +591,7 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
         let outputs = if o.outputs {
             let mut po = PointOutputs { p8: vec![], a2: vec![], b1: vec![], c: vec![] };
             for (_, q) in &pts {
-                let pk = output_peaks(&pr.sys, &psi, &fb, q.a);
+                let pk = output_peaks(&pr.sys, &psi, fb, q.a);
                 po.p8.push(pk[0]);
                 po.a2.push(pk[1]);
                 po.b1.push(pk[2]);
@@ -689,17 +703,14 @@ pub fn fold_loci(p: &Params, o: &FoldLociOptions) -> Result<FoldLociResult, ApiE
         return Err(ApiError::option("options.xi", "must list 1 to 50 values"));
     }
     let (s0, s1) = sigma_window(&o.sigma, o.n)?;
+    let data = ModeData::new(&pr, m, o.basis);
     let mut loci = Vec::new();
-    let mut omega = 0.0;
-    let mut gamma = 0.0;
     for (k, &xi) in o.xi.iter().enumerate() {
         let xi = finite_opt(&format!("options.xi[{k}]"), xi)?;
         if xi < 0.0 {
             return Err(ApiError::option(&format!("options.xi[{k}]"), format!("must be >= 0 (got {xi})")));
         }
-        let (md, _, _) = modulation(&pr, m, o.basis, xi, 1.0);
-        omega = md.omega;
-        gamma = md.gamma;
+        let md = data.modulation(xi, 1.0);
         let mut l = FoldLocus { xi, damping: md.damping, sigma: vec![], big_omega: vec![], a_low: vec![], a_high: vec![], cusp_sigma: md.gamma.signum() * 0.75f64.sqrt() * md.damping };
         for i in 0..o.n {
             let s = s0 + (s1 - s0) * i as f64 / (o.n - 1) as f64;
@@ -713,7 +724,7 @@ pub fn fold_loci(p: &Params, o: &FoldLociOptions) -> Result<FoldLociResult, ApiE
         }
         loci.push(l);
     }
-    Ok(FoldLociResult { mode: o.mode, omega, gamma, loci })
+    Ok(FoldLociResult { mode: o.mode, omega: data.omega, gamma: data.fb.gamma, loci })
 }
 
 use crate::integrator::sweep::{self, Direction, Progress, SweepOptions, SweepResult};
@@ -808,7 +819,6 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
             return Err(ApiError::option("options.earlyStop", format!("must be a number > 0 or null (got {e})")));
         }
     }
-    let lin = Linear::new(&pr.sys);
     let so = SweepOptions {
         omega: [w0, w1],
         n: o.n,
@@ -821,5 +831,5 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
         early_stop: o.early_stop,
         mode: m,
     };
-    sweep::time_sweep(&pr.sys, &lin, &pr.modal.shape(m), &so, progress).map_err(|e| ApiError { field: "timeSweep".into(), message: format!("timeSweep: {e}") })
+    sweep::time_sweep(&pr.sys, &pr.lin, &pr.modal.shape(m), &so, progress).map_err(|e| ApiError { field: "timeSweep".into(), message: format!("timeSweep: {e}") })
 }
