@@ -1,74 +1,248 @@
-// Modal table of the default case study. ES module, no framework, no CDN; the DOM is built
-// with textContent only (never innerHTML with data).
+// The calculator page: parameter editor, views, URL state. ES modules, no framework; the
+// asymptotic views call the wasm API on the main thread (a few ms each), the time integrator
+// runs in a module worker (sweep.js / sweep-worker.js).
+import { el, $, errorMessage, rafDebounce } from './util.js';
+import { ParamEditor } from './params.js';
+import { UrlState } from './url-state.js';
+import { Excitation } from './excitation.js';
+import { registry } from './plot.js';
+import { createModesView } from './modes.js';
+import { createNonlinearityView } from './nonlinearity.js';
+import { createPrimaryView } from './primary.js';
+import { createInternalView } from './internal.js';
+import { createSpeedMapView } from './speedmap.js';
 
-/** Paper Table 1, ω1..ω8 (nondimensional). */
-const TABLE1 = [0.376, 0.581, 0.734, 0.96, 1.02, 1.109, 1.163, 1.757];
+// Test and debugging hook (read-only use): timings of the recomputations, readiness.
+const rb = (window.__rb = { ready: false, recomputes: [], lastRecompute: null, errors: [] });
 
-const $ = (id) => document.getElementById(id);
-
-function cell(row, text, className) {
-  const td = document.createElement('td');
-  td.textContent = text;
-  if (className) td.className = className;
-  row.appendChild(td);
-  return td;
-}
-
-function showError(err) {
-  const box = $('error');
-  box.textContent = `Error: ${err && err.message ? err.message : String(err)}`;
-  box.hidden = false;
-  $('status').textContent = '';
-}
-
-function render(r) {
-  $('tc').textContent = `${r.tc.toPrecision(6)} s`;
-  $('length').textContent = `${r.lengthScale.toPrecision(6)} m`;
-  $('velocity').textContent = `${(r.lengthScale / r.tc).toPrecision(5)} m/s`;
-  $('ndof').textContent = String(r.dofs.length);
-
-  const body = $('modes').tBodies[0];
-  body.replaceChildren();
-  r.omega.forEach((w, s) => {
-    const row = document.createElement('tr');
-    cell(row, String(s + 1));
-    cell(row, w.toFixed(5), 'num');
-    cell(row, r.freqHz[s].toFixed(3), 'num');
-    cell(row, r.symmetry[s]);
-    const paper = TABLE1[s];
-    if (paper === undefined) {
-      cell(row, '—', 'num');
-      cell(row, '—', 'num');
-    } else {
-      const rel = (w - paper) / paper;
-      cell(row, paper.toString(), 'num');
-      cell(row, `${(100 * rel).toFixed(2)} %`, Math.abs(rel) <= 0.01 ? 'num ok' : 'num off');
-    }
-    body.appendChild(row);
-  });
-  $('results').hidden = false;
-}
+const PRESETS = [
+  ['', 'Case study (default)'],
+  ['view=modes', 'Fig. 2–3: modes and frequency ratios'],
+  ['view=nonlinearity', 'Fig. 4–5, Table 2: nonlinearity of modes 1–4'],
+  ['view=primary', 'Fig. 6: primary resonance of mode 1, λ = 8.27e−3, Ω = 0.3623'],
+  ['view=primary&pr.xis=1,0.5', 'Fig. 7: damping scale ξ = 1 and 0.5, fold loci'],
+  ['view=speedmap', 'Cable-speed map of the case study'],
+];
 
 async function main() {
   let lib;
   try {
     lib = await import('./pkg/roller_battery.js');
-    await lib.default(); // instantiate the wasm module (web target's default export)
+    await lib.default();
     lib.init();
   } catch (err) {
-    showError(new Error(`cannot load ./pkg/roller_battery.js (build it with scripts/serve.sh): ${err && err.message ? err.message : err}`));
+    fatal(`Cannot load the WebAssembly package ./pkg/roller_battery.js (build it with scripts/serve.sh): ${errorMessage(err)}`);
     return;
   }
-  try {
-    const params = lib.defaultParams();
-    const t0 = performance.now();
-    const r = lib.modal(params);
-    const ms = performance.now() - t0;
-    render(r);
-    $('status').textContent = `Default case study: ${r.omega.length} modes computed in ${ms.toFixed(1)} ms.`;
-  } catch (err) {
-    showError(err);
+  const defaults = lib.defaultParams();
+  const modal0 = lib.modal(defaults);
+  const url = new UrlState();
+  const form = $('params-form');
+
+  let pendingT0 = null;
+  const run = rafDebounce(() => recompute());
+  const schedule = () => {
+    if (pendingT0 === null) pendingT0 = performance.now();
+    run();
+  };
+
+  const editor = new ParamEditor(form, defaults, schedule);
+  for (const path of editor.fields.keys()) {
+    url.add(`p.${path}`, {
+      get: () => editor.text(path),
+      set: (t) => editor.setText(path, t),
+      def: () => editor.defaultText(path),
+      check: (t) => editor.checkText(path, t),
+    });
   }
+  const exc = new Excitation(form, url, defaults, modal0.tc, schedule);
+
+  let state = null; // last valid { params, modal, exc, version }
+  const ctx = {
+    lib,
+    url,
+    schedule,
+    defaults,
+    params: () => state && state.params,
+    state: () => state,
+    internalPresets: [],
+  };
+  const views = [createModesView, createNonlinearityView, createPrimaryView, createInternalView, createSpeedMapView].map((f) => f(ctx));
+  const tabs = $('tabs');
+  const panels = $('panels');
+  let active = views[0];
+  for (const v of views) {
+    const tab = el('button', { type: 'button', role: 'tab', id: `tab-${v.id}`, 'aria-controls': v.panel.id, 'aria-selected': 'false', text: v.title, tabindex: '-1' });
+    tab.addEventListener('click', () => show(v, true));
+    tab.addEventListener('keydown', (e) => {
+      const i = views.indexOf(v);
+      const j = e.key === 'ArrowRight' ? (i + 1) % views.length : e.key === 'ArrowLeft' ? (i + views.length - 1) % views.length : null;
+      if (j !== null) {
+        e.preventDefault();
+        show(views[j], true);
+        $(`tab-${views[j].id}`).focus();
+      }
+    });
+    v.tab = tab;
+    tabs.appendChild(tab);
+    v.panel.hidden = true;
+    panels.appendChild(v.panel);
+  }
+  url.add('view', {
+    get: () => active.id,
+    set: (id) => show(views.find((v) => v.id === id) ?? views[0], false),
+    def: () => views[0].id,
+    check: (id) => (views.some((v) => v.id === id) ? null : `must be one of ${views.map((v) => v.id).join(', ')}`),
+  });
+  let embedId = '';
+  url.add('embed', {
+    get: () => embedId,
+    set: (v) => (embedId = v),
+    def: () => '',
+    check: (v) => (v === '' || registry.has(v) ? null : 'is not a plot of this page'),
+    noReset: false,
+  });
+
+  function show(v, user) {
+    if (active && active !== v && active.stop) active.stop();
+    active = v;
+    for (const w of views) {
+      const on = w === v;
+      w.panel.hidden = !on;
+      w.tab.setAttribute('aria-selected', String(on));
+      w.tab.tabIndex = on ? 0 : -1;
+    }
+    if (user) {
+      writeUrl();
+      if (state && v.version !== state.version) schedule();
+      requestAnimationFrame(() => v.cards?.forEach((c) => c.resize()));
+    }
+  }
+
+  // presets: the paper's cases as URL fragments (internal-resonance ones come from the library)
+  const presetSel = $('preset');
+  const presetList = [...PRESETS, ...(ctx.internalPresets ?? [])];
+  for (const [frag, label] of presetList) presetSel.appendChild(el('option', { value: frag, text: label }));
+  presetSel.addEventListener('change', () => {
+    applyFragment(presetSel.value);
+    schedule();
+  });
+  $('reset').addEventListener('click', () => {
+    url.resetAll();
+    exc.fromOmega(false);
+    presetSel.value = '';
+    schedule();
+  });
+  $('copy-link').addEventListener('click', async () => {
+    writeUrl();
+    try {
+      await navigator.clipboard.writeText(location.href);
+      status('Link copied.');
+    } catch {
+      status('The link to this state is the address in the address bar.');
+    }
+  });
+
+  function applyFragment(frag) {
+    const problems = url.apply(frag);
+    exc.fromOmega(false);
+    const box = $('url-message');
+    box.textContent = problems.length ? `${problems.join('\n')}\n(The other values of the link were applied.)` : '';
+    box.hidden = problems.length === 0;
+    return problems;
+  }
+
+  let written = '';
+  function writeUrl() {
+    const frag = url.serialize();
+    if (frag !== written) {
+      written = frag;
+      history.replaceState(null, '', frag ? `#${frag}` : location.pathname + location.search);
+    }
+  }
+  window.addEventListener('hashchange', () => {
+    if (location.hash.replace(/^#/, '') === written) return;
+    applyFragment(location.hash);
+    schedule();
+  });
+
+  let version = 0;
+  async function recompute() {
+    const t0 = pendingT0 ?? performance.now();
+    pendingT0 = null;
+    editor.clearErrors();
+    const general = [];
+    const r = editor.read();
+    const e = exc.read();
+    let ok = !r.errors && !e.errors;
+    if (r.errors) for (const er of r.errors) editor.mark(er.path, er.index, er.message);
+    let next = null;
+    if (ok) {
+      try {
+        const modal = lib.modal(r.params);
+        exc.setTc(modal.tc);
+        const again = exc.read();
+        next = { params: r.params, modal, exc: again.exc, version: ++version };
+      } catch (err) {
+        ok = false;
+        const msg = errorMessage(err);
+        if (!editor.markMessage(msg)) general.push(msg);
+      }
+    }
+    let viewOk = true;
+    if (ok) {
+      const target = embedId ? views.find((v) => v.cards?.some((c) => c.id === embedId)) ?? active : active;
+      try {
+        await target.update(next);
+        target.version = next.version;
+        state = next;
+      } catch (err) {
+        viewOk = false;
+        const msg = errorMessage(err);
+        if (!exc.markOption(msg) && !editor.markMessage(msg)) general.push(msg);
+      }
+    }
+    const stale = !ok || !viewOk;
+    $('views').classList.toggle('stale', stale && !!state);
+    $('stale').hidden = !(stale && state);
+    const box = $('fatal');
+    box.textContent = general.join('\n');
+    box.hidden = general.length === 0;
+    writeUrl();
+    const ms = performance.now() - t0;
+    rb.lastRecompute = { view: active.id, ms, ok: !stale };
+    rb.recomputes.push(rb.lastRecompute);
+    if (rb.recomputes.length > 200) rb.recomputes.shift();
+    status(stale ? 'Invalid input: see the marked field.' : `${active.title}: updated in ${ms.toFixed(0)} ms.`);
+    rb.ready = true;
+  }
+
+  ctx.schedule = schedule;
+  ctx.writeUrl = writeUrl;
+  const problems = applyFragment(location.hash);
+  if (embedId) enterEmbed(embedId);
+  await recompute();
+  rb.urlProblems = problems;
+  window.addEventListener('resize', rafDebounce(() => active.cards?.forEach((c) => c.resize())));
 }
 
-main();
+function enterEmbed(id) {
+  const card = registry.get(id);
+  document.body.classList.add('embed');
+  card.card.classList.add('embedded');
+  document.body.appendChild(card.card);
+  for (const c of document.body.children) if (c !== card.card && c.tagName !== 'SCRIPT') c.hidden = true;
+}
+
+function status(text) {
+  $('status').textContent = text;
+}
+
+function fatal(text) {
+  const box = $('fatal');
+  box.textContent = text;
+  box.hidden = false;
+  status('');
+}
+
+main().catch((err) => fatal(`Unexpected error: ${errorMessage(err)}`));

@@ -1,0 +1,104 @@
+// Excitation: excited mode, load λ, damping scale ξ, and the frequency Ω, which can be given as
+// cable speed V_c [km/h] with interwire distance L_per [m]: Ω = 2π V_c t_c / L_per (paper §2:
+// Ω = 2π V_c/L_per in the units of §2.3). Ω is the stored value; V_c follows it.
+import { el, parseNumber, fmt } from './util.js';
+import { textField } from './controls.js';
+import { numberInput } from './url-state.js';
+
+/** Paper values (SPEC §4 / paper §3 and §5.1): not model outputs, they are the case's data. */
+export const PAPER = {
+  lambda: 8.27e-3, // λ of §5.1
+  omegaMultistable: 0.3623, // Ω of Fig. 6e–f
+  maxCableSpeedNd: 2.8e-2, // largest nondimensional cable speed (§3)
+  maxOmega: 7.5, // the Ω it corresponds to (§3)
+};
+
+export const kmhFromOmega = (omega, lper, tc) => ((omega * lper) / (2 * Math.PI * tc)) * 3.6;
+export const omegaFromKmh = (kmh, lper, tc) => (2 * Math.PI * (kmh / 3.6) * tc) / lper;
+
+export class Excitation {
+  constructor(form, url, defaults, tc0, onChange) {
+    this.tc = tc0;
+    this.onChange = onChange;
+    // L_per implied by the paper: Ω = 2π V/L_per with V = 2.8e−2 and Ω = 7.5 (nondimensional)
+    const lperDefault = ((2 * Math.PI * PAPER.maxCableSpeedNd) / PAPER.maxOmega) * defaults.beamLength;
+    this.defaults = { mode: '1', lambda: String(PAPER.lambda), xi: '1', omega: String(PAPER.omegaMultistable), lper: lperDefault.toPrecision(6) };
+    const fs = el('fieldset', { class: 'group', 'data-group': 'excitation' }, [el('legend', { text: 'Excitation' })]);
+    form.prepend(fs);
+    const edit = () => this.onChange();
+    this.mode = textField(fs, { id: 'x-mode', label: 'Excited mode m', unit: '–', value: this.defaults.mode, onInput: edit, size: 4 });
+    this.lambda = textField(fs, { id: 'x-lambda', label: 'λ: load per roller F/fc', unit: '–', value: this.defaults.lambda, onInput: edit });
+    this.xi = textField(fs, { id: 'x-xi', label: 'ξ: damping scale', unit: '–', value: this.defaults.xi, onInput: edit });
+    this.vc = textField(fs, { id: 'x-vc', label: 'Vc: cable speed', unit: 'km/h', onInput: () => this.fromSpeed() });
+    this.lper = textField(fs, { id: 'x-lper', label: 'Lper: interwire distance', unit: 'm', value: this.defaults.lper, onInput: () => this.fromOmega(true) });
+    this.omega = textField(fs, { id: 'x-omega', label: 'Ω = 2π Vc tc/Lper', unit: '–', value: this.defaults.omega, onInput: () => this.fromOmega(true) });
+    this.speedNote = el('p', { class: 'hint', 'aria-live': 'polite' });
+    fs.appendChild(this.speedNote);
+    const d = this.defaults;
+    url.add('x.mode', numberInput(this.mode.input, { def: d.mode, integer: true, min: 1 }));
+    url.add('x.lambda', numberInput(this.lambda.input, { def: d.lambda }));
+    url.add('x.xi', numberInput(this.xi.input, { def: d.xi }));
+    url.add('x.lper', numberInput(this.lper.input, { def: d.lper }));
+    const om = numberInput(this.omega.input, { def: d.omega });
+    url.add('x.omega', { ...om, set: (v) => { this.omega.input.value = v; this.fromOmega(false); } });
+    this.fromOmega(false);
+  }
+
+  /** Ω or L_per edited (or t_c changed): recompute V_c. */
+  fromOmega(notify) {
+    const w = parseNumber(this.omega.input.value);
+    const l = parseNumber(this.lper.input.value);
+    if (w !== null && l !== null && l > 0) {
+      this.vc.input.value = kmhFromOmega(w, l, this.tc).toPrecision(5);
+      this.speedNote.textContent = `Ω = ${fmt(w, 5)} ↔ Vc = ${this.vc.input.value} km/h = ${fmt((w * l) / (2 * Math.PI * this.tc), 4)} m/s (tc = ${fmt(this.tc * 1e3, 4)} ms)`;
+    }
+    if (notify) this.onChange();
+  }
+
+  /** V_c edited: recompute Ω. */
+  fromSpeed() {
+    const v = parseNumber(this.vc.input.value);
+    const l = parseNumber(this.lper.input.value);
+    if (v !== null && l !== null && l > 0) {
+      this.omega.input.value = omegaFromKmh(v, l, this.tc).toPrecision(6);
+      this.speedNote.textContent = `Vc = ${fmt(v, 5)} km/h ↔ Ω = ${this.omega.input.value}`;
+    }
+    this.onChange();
+  }
+
+  setTc(tc) {
+    if (tc !== this.tc) {
+      this.tc = tc;
+      this.fromOmega(false);
+    }
+  }
+
+  /** Parsed values, or { errors } with each marked at its field. */
+  read() {
+    const out = {};
+    let ok = true;
+    const num = (f, name, rule) => {
+      const v = parseNumber(f.input.value);
+      let m = v === null ? `${name}: "${f.input.value}" is not a number` : rule ? rule(v) : null;
+      f.setError(m);
+      if (m) ok = false;
+      return v;
+    };
+    out.mode = num(this.mode, 'x.mode', (v) => (Number.isInteger(v) && v >= 1 ? null : 'x.mode: must be a mode number ≥ 1'));
+    out.lambda = num(this.lambda, 'x.lambda');
+    out.xi = num(this.xi, 'x.xi');
+    out.lper = num(this.lper, 'x.lper', (v) => (v > 0 ? null : 'x.lper: must be > 0'));
+    out.omega = num(this.omega, 'x.omega', (v) => (v > 0 ? null : 'x.omega: must be > 0'));
+    this.vc.setError(null);
+    out.vc = ok ? kmhFromOmega(out.omega, out.lper, this.tc) : null;
+    return ok ? { exc: out } : { errors: true };
+  }
+
+  /** Show a library options error (options.lambda / options.xi / options.mode) at its field. */
+  markOption(message) {
+    const m = /^options\.(lambda|xi|mode)\b/.exec(message);
+    if (!m) return false;
+    ({ lambda: this.lambda, xi: this.xi, mode: this.mode })[m[1]].setError(message);
+    return true;
+  }
+}

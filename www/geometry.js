@@ -1,0 +1,180 @@
+// Drawing the battery (beam tip C, balancers B and A, rollers P, cable) for a DOF vector.
+//
+// The library returns positions only for the nonlinear shapes of backbone(); for the linear
+// modes the page evaluates the same exact kinematics (src/model/system.rs, `positions`) from
+// the parameters: r = v_C e2⁰ + Σ R(θ_k) d_k along the chain C → B → A → P, with
+// B_k − C = (∓dB, −hB), A_j − B = (∓dA, −hA), P_i − A = (∓dP, −hP) in the battery frame,
+// e2⁰ = (sin φR, cos φR) in that frame, v_C = Σ φ_b(1) q_b (clamped-free beam modes), and the
+// cable nodes of the mesh of src/model/mesh.rs (one element per span, the rest to the span
+// with the longest elements). DOFs: [θA1..θA4, θB1, θB2, θC, p2..p_ne, q1..q_Nb].
+// Everything here is in metres, battery frame, relative to C.
+
+/** Roots β_b of 1 + cos β cosh β = 0 (clamped-free), by Newton from (2b − 1)π/2. */
+function cantileverRoot(b) {
+  let x = ((2 * b - 1) * Math.PI) / 2 + (b === 1 ? 0.3 : 0);
+  for (let it = 0; it < 60; it++) {
+    // f = cos x + 1/cosh x (same roots, bounded)
+    const f = Math.cos(x) + 1 / Math.cosh(x);
+    const df = -Math.sin(x) - Math.tanh(x) / Math.cosh(x);
+    const dx = f / df;
+    x -= dx;
+    if (Math.abs(dx) < 1e-14) break;
+  }
+  return x;
+}
+
+/** Orthonormal clamped-free mode φ_b(ξ) (as src/model/beam.rs: cantilever_shape). */
+export function cantileverShape(beta, xi) {
+  const sigma = (Math.cosh(beta) + Math.cos(beta)) / (Math.sinh(beta) + Math.sin(beta));
+  const z = beta * xi;
+  const oneMinusSigma = (Math.sin(beta) - Math.cos(beta) - Math.exp(-beta)) / (Math.sinh(beta) + Math.sin(beta));
+  const hyper = 0.5 * Math.exp(-z) * (1 + sigma) + 0.5 * Math.exp(z) * oneMinusSigma;
+  return hyper - Math.cos(z) + sigma * Math.sin(z);
+}
+
+/** Geometry of a parameter set: chains, cable mesh, beam basis. */
+export function batteryGeometry(p) {
+  const sgn = (left) => (left ? -1 : 1);
+  const offB = (k) => [sgn(k === 0) * p.dB[k], -p.hB[k]];
+  const offA = (j) => [sgn(j % 2 === 0) * p.dA[j], -p.hA[j]];
+  const offP = (i) => [sgn(i % 2 === 0) * p.dP[i], -p.hP[i]];
+  const chains = [];
+  for (let i = 0; i < 8; i++) {
+    const j = i >> 1;
+    const k = j >> 1;
+    chains.push([[6, offB(k)], [4 + k, offA(j)], [j, offP(i)]]);
+  }
+  for (let j = 0; j < 4; j++) chains.push([[6, offB(j >> 1)], [4 + (j >> 1), offA(j)]]);
+  for (let k = 0; k < 2; k++) chains.push([[6, offB(k)]]);
+  chains.push([]); // C
+  const ref = chains.map((ch) => ch.reduce((r, [, d]) => [r[0] + d[0], r[1] + d[1]], [0, 0]));
+  // cable mesh
+  const xp = ref.slice(0, 8).map((r) => r[0]);
+  const len = [p.spanLeft, ...xp.slice(1).map((x, i) => x - xp[i]), p.spanRight];
+  const per = new Array(9).fill(1);
+  for (let e = 9; e < p.ne; e++) {
+    let best = 0;
+    for (let s = 1; s < 9; s++) if (len[s] / per[s] > (len[best] / per[best]) * (1 + 1e-12)) best = s;
+    per[best] += 1;
+  }
+  const nodeX = [xp[0] - p.spanLeft];
+  const contactNode = [];
+  let x = nodeX[0];
+  for (let s = 0; s < 9; s++) {
+    const h = len[s] / per[s];
+    for (let e = 0; e < per[s]; e++) {
+      x = e + 1 === per[s] ? (s < 8 ? xp[s] : xp[7] + p.spanRight) : x + h;
+      nodeX.push(x);
+    }
+    if (s < 8) contactNode.push(nodeX.length - 1);
+  }
+  const tip = [];
+  const betas = [];
+  for (let b = 1; b <= p.nb; b++) {
+    const beta = cantileverRoot(b);
+    betas.push(beta);
+    tip.push(cantileverShape(beta, 1));
+  }
+  const g = [Math.sin(p.phiR), Math.cos(p.phiR)];
+  const cableY = ref.slice(0, 8).reduce((s, r) => s + r[1], 0) / 8;
+  return { chains, ref, nodeX, contactNode, tip, betas, g, cableY, L: p.beamLength, ne: p.ne, nb: p.nb };
+}
+
+/**
+ * Positions for DOF vector x (nondimensional, as modal() shapes, scaled by `scale`).
+ * Returns { points: 15×[x, y] (P1..P8, A1..A4, B1, B2, C), cable: [[x, y]...], beam: [[x, y]...] }.
+ */
+export function configuration(geo, x, scale = 1) {
+  const L = geo.L;
+  const q0 = 7 + (geo.ne - 1);
+  let v = 0;
+  for (let b = 0; b < geo.nb; b++) v += geo.tip[b] * x[q0 + b] * scale;
+  v *= L; // metres
+  const points = geo.chains.map((ch) => {
+    let px = v * geo.g[0];
+    let py = v * geo.g[1];
+    for (const [k, d] of ch) {
+      const t = x[k] * scale;
+      const s = Math.sin(t);
+      const c = Math.cos(t);
+      px += c * d[0] - s * d[1];
+      py += s * d[0] + c * d[1];
+    }
+    return [px, py];
+  });
+  // cable: node k (0-based) has DOF p_{k+1} at index 7 + (k − 1); nodes 0 and ne are fixed
+  const cable = geo.nodeX.map((nx, k) => {
+    const w = k === 0 || k === geo.ne ? 0 : x[7 + k - 1] * scale * L;
+    return [nx, geo.cableY + w];
+  });
+  // beam: horizontal (global e1⁰ = (cos φR, −sin φR) in the battery frame) from the clamp to C
+  const e1g = [geo.g[1], -geo.g[0]];
+  const beam = [];
+  for (let i = 0; i <= 24; i++) {
+    const xi = i / 24;
+    let w = 0;
+    for (let b = 0; b < geo.nb; b++) w += cantileverShape(geo.betas[b], xi) * x[q0 + b] * scale;
+    w *= L;
+    const along = -(1 - xi) * L; // clamp at −L along e1⁰, tip at C
+    beam.push([along * e1g[0] + w * geo.g[0], along * e1g[1] + w * geo.g[1]]);
+  }
+  return { points, cable, beam };
+}
+
+/** Largest point displacement (m) of a configuration against the reference. */
+export function maxDisplacement(geo, conf) {
+  let m = 0;
+  conf.points.forEach((r, i) => (m = Math.max(m, Math.hypot(r[0] - geo.ref[i][0], r[1] - geo.ref[i][1]))));
+  conf.cable.forEach((r, k) => (m = Math.max(m, Math.abs(r[1] - geo.cableY))));
+  return m;
+}
+
+/** Battery span (m), for choosing a drawing amplification. */
+export function span(geo) {
+  const xs = geo.ref.map((r) => r[0]);
+  return Math.max(...xs) - Math.min(...xs);
+}
+
+/** Plotly traces of a configuration (points as from configuration(), or the library's). */
+export function batteryTraces(conf, { color = '#1f5fbf', dash = 'solid', name = 'shape', showlegend = true, legendgroup } = {}) {
+  const P = conf.points;
+  const seg = [];
+  const add = (a, b) => seg.push(P[a], P[b], [null, null]);
+  for (let j = 0; j < 4; j++) {
+    add(8 + j, 2 * j);
+    add(8 + j, 2 * j + 1);
+  }
+  for (let k = 0; k < 2; k++) {
+    add(12 + k, 8 + 2 * k);
+    add(12 + k, 9 + 2 * k);
+    add(14, 12 + k);
+  }
+  const lg = legendgroup ?? name;
+  const traces = [
+    { type: 'scatter', mode: 'lines', x: seg.map((r) => r[0]), y: seg.map((r) => r[1]), name, legendgroup: lg, showlegend, line: { color, width: 2.5, dash }, hoverinfo: 'skip' },
+    {
+      type: 'scatter', mode: 'markers', x: P.slice(0, 8).map((r) => r[0]), y: P.slice(0, 8).map((r) => r[1]), name: `${name}: rollers`,
+      legendgroup: lg, showlegend: false, marker: { color, size: 7, symbol: 'circle-open', line: { width: 2 } },
+      text: ['P1', 'P2', 'P3', 'P4', 'P5', 'P6', 'P7', 'P8'], hovertemplate: '%{text}<extra></extra>',
+    },
+    {
+      type: 'scatter', mode: 'markers', x: P.slice(8).map((r) => r[0]), y: P.slice(8).map((r) => r[1]), name: `${name}: hinges`,
+      legendgroup: lg, showlegend: false, marker: { color, size: 5, symbol: 'circle' },
+      text: ['A1', 'A2', 'A3', 'A4', 'B1', 'B2', 'C'], hovertemplate: '%{text}<extra></extra>',
+    },
+  ];
+  if (conf.cable) traces.push({ type: 'scatter', mode: 'lines', x: conf.cable.map((r) => r[0]), y: conf.cable.map((r) => r[1]), name: `${name}: cable`, legendgroup: lg, showlegend: false, line: { color: '#444', width: 1.5, dash }, hoverinfo: 'skip' });
+  if (conf.beam) traces.push({ type: 'scatter', mode: 'lines', x: conf.beam.map((r) => r[0]), y: conf.beam.map((r) => r[1]), name: `${name}: beam`, legendgroup: lg, showlegend: false, line: { color: '#8a6d3b', width: 4, dash }, hoverinfo: 'skip' });
+  return traces;
+}
+
+/** Amplified copy of library points: ref + k (pts − ref). */
+export function amplify(ref, pts, k) {
+  return pts.map((r, i) => [ref[i][0] + k * (r[0] - ref[i][0]), ref[i][1] + k * (r[1] - ref[i][1])]);
+}
+
+/** ref + k (conf − ref) for points, cable and beam of two configurations. */
+export function amplifyConf(ref, conf, k) {
+  const f = (a, b) => a.map((r, i) => [r[0] + k * (b[i][0] - r[0]), r[1] + k * (b[i][1] - r[1])]);
+  return { points: f(ref.points, conf.points), cable: f(ref.cable, conf.cable), beam: f(ref.beam, conf.beam) };
+}

@@ -1,0 +1,231 @@
+// 2:1 internal resonance view (paper §5.2, Figs. 8–12): force-response curves (log λ axis) and
+// frequency-response curves of a_m and a_n with stability (solid / dashed) and the labelled
+// special points, the ratio a_m/a_n (Fig. 9b) and the saturation values. Calls
+// internalResonance(params, options); the paper's cases come from internalResonancePresets().
+import { el, fmt, parseNumber } from './util.js';
+import { PlotCard, branchTraces, plain } from './plot.js';
+import { textField, selectField } from './controls.js';
+import { numberInput, selectInput } from './url-state.js';
+import { PAPER } from './excitation.js';
+
+const BLACK = '#111';
+const GREY = '#8c8c8c';
+
+export function createInternalView(ctx) {
+  const { lib } = ctx;
+  const available = typeof lib.internalResonance === 'function';
+  const presets = available && typeof lib.internalResonancePresets === 'function' ? lib.internalResonancePresets() : [];
+  const panel = el('section', { class: 'view', id: 'view-internal', role: 'tabpanel', 'aria-labelledby': 'tab-internal' });
+  const s = ctx.schedule;
+  const controls = el('div', { class: 'controls' });
+  const f = {
+    m: textField(controls, { id: 'ir-m', label: 'mode m', placeholder: 'default', size: 4, onInput: s }),
+    n: textField(controls, { id: 'ir-n', label: 'mode n ≈ 2m', placeholder: 'default', size: 4, onInput: s }),
+    sigma2: textField(controls, { id: 'ir-sigma2', label: 'σ2 = ω_n − 2ω_m', placeholder: "model's", size: 8, onInput: s }),
+    xi: textField(controls, { id: 'ir-xi', label: 'ξ', placeholder: 'default', size: 5, onInput: s }),
+    sigma1: textField(controls, { id: 'ir-sigma1', label: 'force response at σ1', placeholder: 'default', size: 7, onInput: s }),
+    lmin: textField(controls, { id: 'ir-lmin', label: 'λ min', placeholder: 'default', size: 7, onInput: s }),
+    lmax: textField(controls, { id: 'ir-lmax', label: 'λ max', placeholder: 'default', size: 7, onInput: s }),
+    lambda: textField(controls, { id: 'ir-lambda', label: 'frequency response at λ', placeholder: 'excitation λ', size: 8, onInput: s }),
+    smin: textField(controls, { id: 'ir-smin', label: 'σ1 min', placeholder: 'default', size: 7, onInput: s }),
+    smax: textField(controls, { id: 'ir-smax', label: 'σ1 max', placeholder: 'default', size: 7, onInput: s }),
+  };
+  const excited = selectField(controls, { id: 'ir-excited', label: 'excited mode', options: [['n', 'Ω ≈ ω_n (n excited)'], ['m', 'Ω ≈ ω_m (m excited)']], value: 'n', onChange: s });
+  const presetSel = selectField(controls, { id: 'ir-preset', label: 'paper case', options: [['', '—'], ...presets.map((p) => [p.id, p.title])], value: '' });
+  for (const [k, fld] of Object.entries(f)) ctx.url.add(`ir.${k}`, numberInput(fld.input, { def: '', allowEmpty: true, integer: k === 'm' || k === 'n' }));
+  ctx.url.add('ir.excited', selectInput(excited.select, 'n'));
+  ctx.url.add('ir.case', selectInput(presetSel.select, ''));
+  for (const p of presets) ctx.internalPresets.push([`view=internal&ir.case=${p.id}&${presetFragment(p.options)}`, `${p.title} (2:1)`]);
+  presetSel.select.addEventListener('change', () => {
+    const p = presets.find((q) => q.id === presetSel.select.value);
+    if (p) applyPreset(p.options);
+    s();
+  });
+
+  function presetFragment(o) {
+    const parts = [];
+    if (o.m !== undefined) parts.push(`ir.m=${o.m}`);
+    if (o.n !== undefined) parts.push(`ir.n=${o.n}`);
+    if (o.excited) parts.push(`ir.excited=${o.excited}`);
+    if (o.sigma2 !== undefined && o.sigma2 !== null) parts.push(`ir.sigma2=${o.sigma2}`);
+    if (o.xi !== undefined) parts.push(`ir.xi=${o.xi}`);
+    if (o.sigma1 !== undefined && o.sigma1 !== null) parts.push(`ir.sigma1=${o.sigma1}`);
+    if (o.lambdaRange) parts.push(`ir.lmin=${o.lambdaRange[0]}`, `ir.lmax=${o.lambdaRange[1]}`);
+    if (o.lambda !== undefined && o.lambda !== null) parts.push(`ir.lambda=${o.lambda}`);
+    if (o.sigma1Range) parts.push(`ir.smin=${o.sigma1Range[0]}`, `ir.smax=${o.sigma1Range[1]}`);
+    return parts.join('&');
+  }
+  function applyPreset(o) {
+    for (const fld of Object.values(f)) fld.input.value = '';
+    const set = (fld, v) => (fld.input.value = v === undefined || v === null ? '' : String(v));
+    set(f.m, o.m);
+    set(f.n, o.n);
+    excited.select.value = o.excited ?? 'n';
+    set(f.sigma2, o.sigma2);
+    set(f.xi, o.xi);
+    set(f.sigma1, o.sigma1);
+    set(f.lambda, o.lambda);
+    if (o.lambdaRange) {
+      set(f.lmin, o.lambdaRange[0]);
+      set(f.lmax, o.lambdaRange[1]);
+    }
+    if (o.sigma1Range) {
+      set(f.smin, o.sigma1Range[0]);
+      set(f.smax, o.sigma1Range[1]);
+    }
+  }
+
+  const msg = el('p', { class: 'unavailable', id: 'ir-unavailable', hidden: available, text: 'internalResonance is not available in this build of the wasm package: rebuild it (scripts/serve.sh) with a library version that has it.' });
+  const summary = el('p', { class: 'hint', id: 'ir-summary', 'aria-live': 'polite' });
+  const grid = el('div', { class: 'grid' });
+  panel.append(el('h2', { text: '2:1 internal resonance (paper §5.2)' }), msg, controls, summary, grid);
+  const force = new PlotCard(grid, { id: 'ir.force', title: 'Force response: a_m (black), a_n (grey) against λ (Figs. 8a, 9a, 10a, 11a, 12a)', height: 340 });
+  const freq = new PlotCard(grid, { id: 'ir.frequency', title: 'Frequency response: a_m (black), a_n (grey) against σ1 (Figs. 8b, 10b, 11b–c, 12b)', height: 340 });
+  const ratio = new PlotCard(grid, { id: 'ir.ratio', title: 'Ratio a_m / a_n against λ (Fig. 9b)', height: 300 });
+  if (!available) for (const c of [force, freq, ratio]) c.setNote('Not available in this build.');
+
+  function opt(fld, name, integer = false) {
+    const t = fld.input.value.trim();
+    if (t === '') {
+      fld.setError(null);
+      return undefined;
+    }
+    const v = parseNumber(t);
+    const m = v === null ? `${name}: "${t}" is not a number` : integer && !Number.isInteger(v) ? `${name}: must be an integer` : null;
+    fld.setError(m);
+    if (m) throw Object.assign(new Error(m), { local: true });
+    return v;
+  }
+
+  /** Library option errors name the option: show them at the matching field. */
+  function markOption(message, kind) {
+    const m = /^options\.([A-Za-z0-9]+)/.exec(message);
+    const map = { m: f.m, n: f.n, sigma2: f.sigma2, xi: f.xi, sigma1: f.sigma1, lambda: f.lambda, lambdaRange: f.lmin, sigma1Range: f.smin, maxSteps: kind === 'force' ? f.lmax : f.smax };
+    const fld = m && map[m[1]];
+    if (fld) fld.setError(message);
+    return !!fld;
+  }
+
+  function curveTraces(r, xKey) {
+    const tr = [];
+    const curves = [];
+    r.branches.forEach((b, i) => {
+      const x = xKey === 'param' ? b.param : b.bigOmega;
+      const kind = plain(b.kind);
+      tr.push(...branchTraces(x, b.am, b.stable, { name: `a_m, ${kind} #${b.index}`, color: BLACK, legendgroup: `am${i}`, showlegend: i === 0 }));
+      tr.push(...branchTraces(x, b.an, b.stable, { name: `a_n, ${kind} #${b.index}`, color: GREY, legendgroup: `an${i}`, showlegend: i === 0 }));
+      curves.push({ name: `branch ${b.index} (${b.kind})`, columns: { [r.parameter]: b.param, bigOmega: b.bigOmega, am: b.am, an: b.an, stable: b.stable } });
+    });
+    const sp = r.specialPoints ?? [];
+    if (sp.length) {
+      const label = (p) => plain(p.paperLabel ? `${p.label} (${p.paperLabel})` : p.label);
+      for (const [key, color] of [['am', BLACK], ['an', GREY]]) {
+        tr.push({
+          type: 'scatter', mode: 'markers+text', name: key === 'am' ? 'special points' : 'special points (a_n)', showlegend: key === 'am',
+          x: sp.map((p) => (xKey === 'param' ? p.param : p.bigOmega)), y: sp.map((p) => p[key]),
+          text: sp.map(label), textposition: 'top center', textfont: { size: 10, color: '#c0392b' },
+          marker: { symbol: sp.map((p) => (p.kind === 'LP' ? 'x' : p.kind === 'HB' ? 'star' : 'diamond')), size: 9, color: '#c0392b', line: { width: 1, color } },
+          hovertemplate: '%{text}: %{x:.5g}, %{y:.4g}<extra></extra>',
+        });
+      }
+      curves.push({ name: 'special points', columns: { kind: sp.map((p) => p.kind), label: sp.map((p) => p.label), paperLabel: sp.map((p) => p.paperLabel ?? ''), [r.parameter]: sp.map((p) => p.param), bigOmega: sp.map((p) => p.bigOmega), am: sp.map((p) => p.am), an: sp.map((p) => p.an) } });
+    }
+    return { tr, curves };
+  }
+
+  function update(state) {
+    if (!available) return;
+    const { params, exc } = state;
+    const base = {};
+    const put = (k, v) => v !== undefined && (base[k] = v);
+    put('m', opt(f.m, 'ir.m', true));
+    put('n', opt(f.n, 'ir.n', true));
+    put('sigma2', opt(f.sigma2, 'ir.sigma2'));
+    put('xi', opt(f.xi, 'ir.xi'));
+    base.excited = excited.select.value;
+    const sigma1 = opt(f.sigma1, 'ir.sigma1');
+    const lr = [opt(f.lmin, 'ir.lmin'), opt(f.lmax, 'ir.lmax')];
+    const lam = opt(f.lambda, 'ir.lambda') ?? exc.lambda;
+    const sr = [opt(f.smin, 'ir.smin'), opt(f.smax, 'ir.smax')];
+    const pair = (a, fa, fb, name) => {
+      if ((a[0] === undefined) !== (a[1] === undefined)) {
+        (a[0] === undefined ? fa : fb).setError(`${name}: give both ends or neither`);
+        throw new Error(`${name}: give both ends or neither`);
+      }
+      return a[0] === undefined ? undefined : a;
+    };
+    const fo = { ...base, sigma1: sigma1 ?? 0 };
+    if (sigma1 === undefined) delete fo.sigma1;
+    const lrange = pair(lr, f.lmin, f.lmax, 'ir.lambdaRange');
+    if (lrange) fo.lambdaRange = lrange;
+    const qo = { ...base, lambda: lam };
+    const srange = pair(sr, f.smin, f.smax, 'ir.sigma1Range');
+    if (srange) qo.sigma1Range = srange;
+    let rf;
+    let rq;
+    const notes = [];
+    try {
+      rf = lib.internalResonance(params, fo);
+    } catch (e) {
+      if (!markOption(e.message, 'force')) throw e;
+      notes.push(e.message);
+    }
+    try {
+      rq = lib.internalResonance(params, qo);
+    } catch (e) {
+      if (!markOption(e.message, 'frequency')) throw e;
+      notes.push(e.message);
+    }
+    const r0 = rf ?? rq;
+    if (r0) {
+      const c = r0.coefficients ?? {};
+      summary.textContent = `Modes ${r0.m} and ${r0.n}: ω_m = ${fmt(r0.omegaM, 5)}, ω_n = ${fmt(r0.omegaNModel, 5)}, σ2 used ${fmt(r0.sigma2, 4)} (model ${fmt(r0.sigma2Model, 4)}), ξ = ${fmt(r0.xi, 3)}, Λ_m = ${fmt(c.lambdaM, 4)}, Λ_n = ${fmt(c.lambdaN, 4)}, modal forces per λ ${fmt(r0.forcePerLambda?.[0], 4)}, ${fmt(r0.forcePerLambda?.[1], 4)}.` +
+        (rf && rf.saturation ? ` Saturation: λ* = ${fmt(rf.saturation.lambdaStar, 4)}, a_n* = ${fmt(rf.saturation.anSaturated, 4)}.` : '') +
+        (notes.length ? `\n${notes.join('\n')}` : '');
+    } else summary.textContent = notes.join('\n');
+    if (rf) {
+      const { tr, curves } = curveTraces(rf, 'param');
+      const shapes = [];
+      const ann = [];
+      if (rf.saturation) {
+        shapes.push({ type: 'line', xref: 'x', yref: 'paper', x0: rf.saturation.lambdaStar, x1: rf.saturation.lambdaStar, y0: 0, y1: 1, line: { color: '#2e8b57', dash: 'dot', width: 1 } });
+        ann.push({ x: Math.log10(rf.saturation.lambdaStar), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ*', showarrow: false, font: { color: '#2e8b57', size: 10 } });
+      }
+      force.setNote(`σ1 = ${fmt(rf.fixed, 4)}, excited: ${rf.excited}.`);
+      force.render(tr, { xaxis: { type: 'log', title: { text: 'λ' }, exponentformat: 'e' }, yaxis: { title: { text: 'modal amplitude' }, rangemode: 'tozero' }, shapes, annotations: ann, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
+        { parameters: params, options: fo, curves });
+      // Fig. 9b
+      const rt = [];
+      const rc = [];
+      rf.branches.forEach((b, i) => {
+        const x = [];
+        const y = [];
+        const st = [];
+        b.param.forEach((p, j) => {
+          const v = b.an[j] > 0 ? b.am[j] / b.an[j] : null;
+          if (v !== null && Number.isFinite(v) && v > 0) {
+            x.push(p);
+            y.push(v);
+            st.push(b.stable[j]);
+          }
+        });
+        if (x.length) rt.push(...branchTraces(x, y, st, { name: `a_m/a_n #${b.index}`, color: BLACK, legendgroup: `r${i}`, showlegend: i === 0 }));
+        rc.push({ name: `branch ${b.index}`, columns: { lambda: x, ratio: y, stable: st } });
+      });
+      ratio.setNote(rt.length ? '' : 'No branch with both a_m and a_n nonzero in this range.');
+      ratio.render(rt, {
+        xaxis: { type: 'log', title: { text: 'λ' }, exponentformat: 'e' }, yaxis: { type: 'log', title: { text: 'a_m / a_n' }, exponentformat: 'e' },
+        shapes: [{ type: 'line', xref: 'x', yref: 'paper', x0: PAPER.lambda, x1: PAPER.lambda, y0: 0, y1: 1, line: { color: '#555', dash: 'dash', width: 1 } }],
+        annotations: [{ x: Math.log10(PAPER.lambda), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ = 8.27e−3 (§5.1)', showarrow: false, font: { size: 10 } }],
+      }, { parameters: params, options: fo, curves: rc });
+    }
+    if (rq) {
+      const { tr, curves } = curveTraces(rq, 'param');
+      freq.setNote(`λ = ${fmt(rq.fixed, 4)}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1.`);
+      freq.render(tr, { xaxis: { title: { text: 'σ1 = Ω − ω_excited' } }, yaxis: { title: { text: 'modal amplitude' }, rangemode: 'tozero' }, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
+        { parameters: params, options: qo, curves });
+    }
+  }
+
+  return { id: 'internal', title: '2:1 internal resonance', panel, update, cards: [force, freq, ratio] };
+}

@@ -1,0 +1,211 @@
+// Plot cards: a Plotly figure (vendored from npm, see scripts/www-vendor.mjs) with a caption
+// and PNG / SVG / CSV / JSON export buttons. Every plot registers itself by id, so the embed
+// mode and the tests can find it.
+import Plotly from './vendor/plotly.mjs';
+import { el } from './util.js';
+import { download, toCSV, toJSON } from './export.js';
+
+export { Plotly };
+
+/** id → PlotCard, every plot of the page. */
+export const registry = new Map();
+
+const CONFIG = {
+  responsive: true,
+  displaylogo: false,
+  modeBarButtonsToRemove: ['select2d', 'lasso2d', 'toImage'],
+};
+
+/** Drawing statistics (read by the tests). */
+export const stats = { draws: 0, drawMs: 0, lastVisibleDrawn: null };
+/** Number of figures waiting to be drawn, and those of them on screen. */
+export const pendingCount = () => ({ all: queue.size, visible: [...queue].filter((c) => c.visible).length });
+
+const observer = new IntersectionObserver(
+  (entries) => {
+    for (const e of entries) {
+      const card = e.target.__plotCard;
+      if (!card) continue;
+      card.visible = e.isIntersecting;
+      if (card.visible && card.pending) enqueue(card);
+    }
+  },
+  { rootMargin: '100px' },
+);
+
+const queue = new Set();
+let queued = false;
+function enqueue(card) {
+  queue.add(card);
+  if (queued) return;
+  queued = true;
+  setTimeout(drain, 0);
+}
+/**
+ * Draw one card per task, cards on screen first, so that input and animation frames stay
+ * responsive while a view's figures are redrawn.
+ */
+function drain() {
+  let card = null;
+  for (const c of queue) {
+    if (c.visible) {
+      card = c;
+      break;
+    }
+  }
+  card = card ?? queue.values().next().value;
+  if (!card) {
+    queued = false;
+    return;
+  }
+  queue.delete(card);
+  if (card.pending) {
+    const since = card.pendingSince;
+    card.flush();
+    if (card.visible) stats.lastVisibleDrawn = { at: performance.now(), since };
+  }
+  setTimeout(drain, 0);
+}
+/** True when every card has been drawn. */
+export const settled = () => queue.size === 0;
+
+export const COLORS = ['#c0392b', '#1f5fbf', '#2e8b57', '#8e44ad', '#d68910', '#17a2b8', '#6d4c41', '#7f8c8d'];
+
+const BASE_LAYOUT = {
+  margin: { l: 64, r: 16, t: 36, b: 48 },
+  font: { family: 'system-ui, sans-serif', size: 12 },
+  legend: { orientation: 'h', y: -0.3, yanchor: 'top' },
+  paper_bgcolor: '#ffffff',
+  plot_bgcolor: '#ffffff',
+};
+
+export class PlotCard {
+  /** @param {HTMLElement} parent @param {{id: string, title: string, height?: number}} o */
+  constructor(parent, { id, title, height = 320, wide = false }) {
+    this.id = id;
+    this.title = title;
+    this.data = null;
+    this.plotDiv = el('div', { class: 'plot', role: 'img', 'aria-label': title, style: undefined });
+    this.plotDiv.style.height = `${height}px`;
+    this.note = el('p', { class: 'plot-note', hidden: true });
+    const btn = (label, fn, hint) => el('button', { type: 'button', class: 'small', text: label, title: hint, 'aria-label': `${hint}: ${title}`, onclick: fn });
+    this.tools = el('div', { class: 'plot-tools' }, [
+      btn('PNG', () => this.exportImage('png'), 'Download PNG'),
+      btn('SVG', () => this.exportImage('svg'), 'Download SVG'),
+      btn('CSV', () => this.exportData('csv'), 'Download CSV'),
+      btn('JSON', () => this.exportData('json'), 'Download JSON'),
+    ]);
+    this.card = el('figure', { class: wide ? 'plot-card wide' : 'plot-card', 'data-plot-id': id }, [
+      el('figcaption', { text: title }),
+      this.plotDiv,
+      this.note,
+      this.tools,
+    ]);
+    parent.appendChild(this.card);
+    registry.set(id, this);
+    this.visible = false;
+    this.pending = null;
+    this.card.__plotCard = this;
+    observer.observe(this.card);
+  }
+
+  /**
+   * Set the figure. `data` is what CSV/JSON export. A Plotly redraw costs tens of ms, so only
+   * cards on screen are drawn at once; the others are drawn from an idle queue (or as soon as
+   * they scroll into view).
+   */
+  render(traces, layout, data) {
+    this.data = data ? { id: this.id, title: this.title, ...data } : null;
+    this.pending = { traces, layout: { ...BASE_LAYOUT, ...layout } };
+    this.pendingSince = performance.now();
+    enqueue(this);
+    return Promise.resolve();
+  }
+
+  flush() {
+    if (!this.pending) return Promise.resolve();
+    const { traces, layout } = this.pending;
+    this.pending = null;
+    this.rendered = true;
+    const t0 = performance.now();
+    const p = Plotly.react(this.plotDiv, traces, layout, CONFIG);
+    stats.draws += 1;
+    stats.drawMs += performance.now() - t0;
+    return p;
+  }
+
+  setNote(text) {
+    this.note.textContent = text || '';
+    this.note.hidden = !text;
+  }
+
+  filename() {
+    return `roller-battery-${this.id.replace(/[^a-z0-9]+/gi, '-')}`;
+  }
+
+  async exportImage(format) {
+    await this.flush();
+    return Plotly.downloadImage(this.plotDiv, { format, filename: this.filename(), width: 900, height: 560 });
+  }
+
+  exportData(kind) {
+    if (!this.data) return;
+    if (kind === 'csv') download(`${this.filename()}.csv`, 'text/csv', toCSV(this.data));
+    else download(`${this.filename()}.json`, 'application/json', toJSON(this.data));
+  }
+
+  resize() {
+    if (this.rendered && this.plotDiv.offsetParent !== null) Plotly.Plots.resize(this.plotDiv);
+  }
+}
+
+/**
+ * Split a branch into runs of equal stability, for solid (stable) / dashed (unstable) lines.
+ * Consecutive runs share their boundary point so the curve stays connected.
+ */
+export function stabilityRuns(x, y, stable) {
+  const runs = [];
+  let start = 0;
+  for (let i = 1; i <= x.length; i++) {
+    if (i === x.length || stable[i] !== stable[start]) {
+      const end = Math.min(i + 1, x.length);
+      runs.push({ stable: !!stable[start], x: Array.from(x.slice(start, end)), y: Array.from(y.slice(start, end)) });
+      start = i;
+    }
+  }
+  return runs;
+}
+
+/** Traces of a branch with stability: solid stable, dashed unstable, one legend entry each. */
+export function branchTraces(x, y, stable, { name, color, legendgroup, showlegend = true, width = 2 }) {
+  let shownS = false;
+  let shownU = false;
+  return stabilityRuns(x, y, stable).map((r) => {
+    const first = r.stable ? !shownS : !shownU;
+    if (r.stable) shownS = true;
+    else shownU = true;
+    return {
+      type: 'scatter',
+      mode: 'lines',
+      x: r.x,
+      y: r.y,
+      name: `${name} (${r.stable ? 'stable' : 'unstable'})`,
+      legendgroup: legendgroup ?? name,
+      showlegend: showlegend && first,
+      line: { color, width, dash: r.stable ? 'solid' : 'dash' },
+      hovertemplate: `${name}<br>%{x:.5g}, %{y:.5g}<extra>${r.stable ? 'stable' : 'unstable'}</extra>`,
+    };
+  });
+}
+
+export function vline(x, label, color = '#555', dash = 'dot') {
+  return {
+    shape: { type: 'line', xref: 'x', yref: 'paper', x0: x, x1: x, y0: 0, y1: 1, line: { color, width: 1, dash } },
+    annotation: label ? { x, xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: label, showarrow: false, font: { size: 10, color } } : null,
+  };
+}
+
+/** Plotly renders a subset of HTML in names and annotations: escape any text that is not ours. */
+export function plain(s) {
+  return String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+}

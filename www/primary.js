@@ -1,0 +1,379 @@
+// Primary resonance view (paper §5.1): FRCs of the modal amplitude and of the e2 displacements
+// of P8, A2, B1, C (Fig. 6a–d) with stable branches solid, unstable dashed, folds marked and the
+// time-integration sweep overlaid as it arrives; the two configurations in the multistable
+// range (Fig. 6e–f); the unstable regions and the fold loci against ξ (Fig. 7).
+import { el, fmt, parseNumber, parseList } from './util.js';
+import { PlotCard, COLORS, branchTraces, vline } from './plot.js';
+import { textField, selectField } from './controls.js';
+import { numberInput, selectInput } from './url-state.js';
+import { batteryGeometry, configuration, maxDisplacement, amplifyConf, span } from './geometry.js';
+import { DrawingCard } from './drawing.js';
+import { SweepRunner } from './sweep.js';
+import { PAPER } from './excitation.js';
+
+const OUTPUTS = [['p8', 'P8', 'a'], ['a2', 'A2', 'b'], ['b1', 'B1', 'c'], ['c', 'C', 'd']];
+
+/** Where the branches cross Ω: [{ a, stable, branch, index }], by linear interpolation. */
+export function crossings(branches, omega) {
+  const out = [];
+  for (const b of branches) {
+    const W = b.bigOmega;
+    for (let i = 0; i + 1 < W.length; i++) {
+      const d0 = W[i] - omega;
+      const d1 = W[i + 1] - omega;
+      if (d0 === 0 || d0 * d1 < 0) {
+        const t = d0 === d1 ? 0 : d0 / (d0 - d1);
+        out.push({ a: b.a[i] + t * (b.a[i + 1] - b.a[i]), stable: b.stable[i] && b.stable[i + 1], branch: b.index, index: i });
+      }
+    }
+  }
+  return out.sort((x, y) => x.a - y.a);
+}
+
+export function createPrimaryView(ctx) {
+  const panel = el('section', { class: 'view', id: 'view-primary', role: 'tabpanel', 'aria-labelledby': 'tab-primary' });
+  const controls = el('div', { class: 'controls' });
+  const s = ctx.schedule;
+  const smin = textField(controls, { id: 'pr-smin', label: 'σ min', placeholder: 'library default', onInput: s });
+  const smax = textField(controls, { id: 'pr-smax', label: 'σ max', placeholder: 'library default', onInput: s });
+  const basis = selectField(controls, { id: 'pr-basis', label: 'Γ basis', options: [['full', 'full modal basis'], ['oneMode', 'one-mode projection']], value: 'full', onChange: s });
+  const xis = textField(controls, { id: 'pr-xis', label: 'Fig. 7a: ξ values', value: '1,0.5', size: 10, onInput: s });
+  const xisLoci = textField(controls, { id: 'pr-xisloci', label: 'Fig. 7b: ξ values', placeholder: 'library default', size: 16, onInput: s });
+  ctx.url.add('pr.smin', numberInput(smin.input, { def: '', allowEmpty: true }));
+  ctx.url.add('pr.smax', numberInput(smax.input, { def: '', allowEmpty: true }));
+  ctx.url.add('pr.basis', selectInput(basis.select, 'full'));
+  ctx.url.add('pr.xis', numberInput(xis.input, { def: '1,0.5', count: 'any', min: 0 }));
+  ctx.url.add('pr.xisloci', numberInput(xisLoci.input, { def: '', count: 'any', min: 0, allowEmpty: true }));
+  const summary = el('p', { class: 'hint', id: 'pr-summary', 'aria-live': 'polite' });
+
+  // time sweep panel
+  const sweepBox = el('div', { class: 'controls', id: 'sweep-controls', role: 'group', 'aria-label': 'Time-integration sweep' });
+  const sw = {
+    wmin: textField(sweepBox, { id: 'sw-wmin', label: 'Ω min', placeholder: 'FRC window' }),
+    wmax: textField(sweepBox, { id: 'sw-wmax', label: 'Ω max', placeholder: 'FRC window' }),
+    n: textField(sweepBox, { id: 'sw-n', label: 'frequencies', placeholder: 'library default', size: 7 }),
+    periods: textField(sweepBox, { id: 'sw-periods', label: 'periods each', value: '500', size: 7, hint: 'paper protocol: 500' }),
+    spp: textField(sweepBox, { id: 'sw-spp', label: 'steps/period', value: '40', size: 6, hint: 'paper protocol: T/40' }),
+    lambda: textField(sweepBox, { id: 'sw-lambda', label: 'λ', placeholder: 'excitation λ', size: 8 }),
+    early: textField(sweepBox, { id: 'sw-early', label: 'early stop tol.', placeholder: 'none (paper)', size: 8 }),
+  };
+  const dir = selectField(sweepBox, { id: 'sw-dir', label: 'direction', options: [['both', 'up then down'], ['up', 'up'], ['down', 'down']], value: 'both' });
+  const runBtn = el('button', { type: 'button', class: 'primary', id: 'sweep-run', text: 'Run sweep' });
+  const cancelBtn = el('button', { type: 'button', id: 'sweep-cancel', text: 'Cancel', disabled: true });
+  const clearBtn = el('button', { type: 'button', id: 'sweep-clear', text: 'Clear points' });
+  sweepBox.append(runBtn, cancelBtn, clearBtn);
+  for (const [k, f] of Object.entries(sw)) ctx.url.add(`sw.${k}`, numberInput(f.input, { def: f.input.value, allowEmpty: true, integer: ['n', 'periods', 'spp'].includes(k) }));
+  ctx.url.add('sw.dir', selectInput(dir.select, 'both'));
+  const progress = el('progress', { id: 'sweep-progress', max: '1', value: '0', 'aria-label': 'sweep progress' });
+  const sweepStatus = el('span', { class: 'sweep-status', id: 'sweep-status', role: 'status', text: 'No sweep run yet.' });
+
+  const g1 = el('div', { class: 'grid' });
+  const g2 = el('div', { class: 'grid' });
+  const g3 = el('div', { class: 'grid' });
+  panel.append(
+    el('h2', { text: 'Primary resonance Ω ≈ ω_m (paper §5.1)' }), controls, summary, g1,
+    el('h3', { text: 'Time integration of the exact equations (runs in a Web Worker)' }),
+    el('p', { class: 'hint', text: 'Sweep protocol of the paper: state carried to the next Ω, up then down. Points appear on the curves above as each frequency ends. See the README for the load range where the exact equations stay bounded.' }),
+    sweepBox, el('div', { class: 'controls' }, [progress, sweepStatus]),
+    el('h3', { text: 'Configurations at the excitation Ω (Fig. 6e–f)' }), g2,
+    el('h3', { text: 'Damping and unstable regions (Fig. 7)' }), g3,
+  );
+  const frc = new PlotCard(g1, { id: 'pr.frc', title: 'Modal amplitude a (FRC, eq. 33)', height: 330 });
+  const outputs = new PlotCard(g1, { id: 'pr.outputs', title: 'Peak e2 displacements of P8, A2, B1, C, nondimensional (Fig. 6a–d)', height: 440 });
+  const confLow = new DrawingCard(g2, { id: 'pr.confLow', title: 'Low-amplitude response (Fig. 6e)', height: 260 });
+  const confHigh = new DrawingCard(g2, { id: 'pr.confHigh', title: 'High-amplitude response (Fig. 6f)', height: 260 });
+  const fig7a = new PlotCard(g3, { id: 'pr.fig7a', title: 'FRCs and unstable regions for the ξ values (Fig. 7a)', height: 330 });
+  const fig7b = new PlotCard(g3, { id: 'pr.fig7b', title: 'Fold loci for the ξ values (Fig. 7b)', height: 330 });
+
+  let last = null; // { state, result, renders: Map(card → [traces, layout, data]) }
+  let sweep = { points: [], key: null };
+
+  function num(f, name, { allowEmpty = true, integer = false, positive = false } = {}) {
+    const t = f.input.value.trim();
+    if (t === '' && allowEmpty) {
+      f.setError(null);
+      return undefined;
+    }
+    const v = parseNumber(t);
+    let m = v === null ? `${name}: "${t}" is not a number` : integer && !Number.isInteger(v) ? `${name}: must be an integer` : positive && !(v > 0) ? `${name}: must be > 0` : null;
+    f.setError(m);
+    if (m) throw Object.assign(new Error(m), { local: true });
+    return v;
+  }
+
+  function frcTraces(r, key, xa, ya, showlegend) {
+    const tr = [];
+    const curves = [];
+    const ax = (t) => ({ ...t, xaxis: xa, yaxis: ya });
+    r.branches.forEach((b, i) => {
+      const y = key === 'a' ? b.a : b.outputs ? b.outputs[key] : null;
+      if (!y) return;
+      tr.push(...branchTraces(b.bigOmega, y, b.stable, { name: `branch ${b.index + 1}`, color: COLORS[i % 2 === 0 ? 0 : 1], showlegend }).map(ax));
+      curves.push({ name: `${key} branch ${b.index + 1}`, columns: { bigOmega: b.bigOmega, sigma: b.sigma, [key]: y, stable: b.stable } });
+    });
+    if (key === 'a') {
+      const bw = r.backboneSigma.map((x) => r.modulation.omega + x);
+      tr.push(ax({ type: 'scatter', mode: 'lines', name: 'backbone', x: bw, y: r.backboneA, line: { color: '#555', dash: 'dot', width: 1.5 } }));
+      curves.push({ name: 'backbone', columns: { bigOmega: bw, a: r.backboneA } });
+    }
+    const fx = [];
+    const fy = [];
+    for (const f of r.folds) {
+      const b = r.branches.find((q) => q.index === f.branch);
+      const y = key === 'a' ? f.a : b && b.outputs ? b.outputs[key][f.index] : null;
+      if (y === null || y === undefined) continue;
+      fx.push(f.bigOmega);
+      fy.push(y);
+    }
+    if (fx.length) {
+      tr.push(ax({ type: 'scatter', mode: 'markers+text', name: 'folds', showlegend, x: fx, y: fy, text: fx.map((_, i) => `F${i + 1}`), textposition: 'middle right', marker: { symbol: 'x', size: 10, color: '#000' }, hovertemplate: 'fold Ω=%{x:.5g}, %{y:.4g}<extra></extra>' }));
+      curves.push({ name: `${key} folds`, columns: { bigOmega: fx, [key]: fy } });
+    }
+    for (const [d, sym, color] of [['up', 'triangle-up', '#666'], ['down', 'triangle-down', '#111']]) {
+      const pts = sweep.points.filter((p) => p.direction === d);
+      if (!pts.length) continue;
+      const ys = pts.map((p) => (key === 'a' ? p.modalAmplitude : p[key]));
+      tr.push(ax({ type: 'scatter', mode: 'markers', name: `time integration, ${d}`, showlegend, x: pts.map((p) => p.bigOmega), y: ys, marker: { symbol: sym, size: 7, color, opacity: 0.8 }, hovertemplate: `sweep ${d}: Ω=%{x:.5g}, %{y:.4g}<extra></extra>` }));
+      curves.push({ name: `${key} time integration ${d}`, columns: { bigOmega: pts.map((p) => p.bigOmega), [key]: ys } });
+    }
+    return { tr, curves };
+  }
+
+  function drawFrcs() {
+    if (!last) return;
+    const { r, state, opts } = last;
+    const exc = state.exc;
+    const lines = (xref) => [
+      { type: 'line', xref, yref: 'paper', x0: exc.omega, x1: exc.omega, y0: 0, y1: 1, line: { color: '#2e8b57', width: 1, dash: 'dot' } },
+      { type: 'line', xref, yref: 'paper', x0: PAPER.omegaMultistable, x1: PAPER.omegaMultistable, y0: 0, y1: 1, line: { color: '#aaa', width: 1, dash: 'dashdot' } },
+    ];
+    const sweepNote = sweep.points.length && sweep.key !== last.key ? 'Sweep points were computed for other parameters.' : '';
+    const lineNote = `Green dotted: the excitation Ω = ${fmt(exc.omega, 5)}; grey dash-dot: the paper's Ω = 0.3623 (Fig. 6e–f).`;
+    const a = frcTraces(r, 'a', 'x', 'y', true);
+    frc.setNote([lineNote, sweepNote].filter(Boolean).join(' '));
+    frc.render(a.tr, {
+      xaxis: { title: { text: 'Ω' } }, yaxis: { title: { text: 'modal amplitude a' }, rangemode: 'tozero' },
+      shapes: lines('x'), margin: { l: 60, r: 10, t: 16, b: 44 },
+    }, { parameters: state.params, options: opts, curves: a.curves });
+    // Fig. 6a–d: one figure, four panels
+    const tr = [];
+    const curves = [];
+    const layout = { grid: { rows: 2, columns: 2, pattern: 'independent', xgap: 0.12, ygap: 0.22 }, margin: { l: 56, r: 10, t: 24, b: 44 }, annotations: [], shapes: [] };
+    OUTPUTS.forEach(([k, name, fig], i) => {
+      const sfx = i === 0 ? '' : String(i + 1);
+      const t = frcTraces(r, k, `x${sfx}`, `y${sfx}`, i === 0);
+      tr.push(...t.tr);
+      curves.push(...t.curves);
+      layout[`xaxis${sfx}`] = { title: { text: 'Ω', standoff: 2 } };
+      layout[`yaxis${sfx}`] = { title: { text: `|u·e2| ${name}`, standoff: 2 }, rangemode: 'tozero', exponentformat: 'e' };
+      layout.shapes.push(...lines(`x${sfx}`));
+      layout.annotations.push({ xref: `x${sfx} domain`, yref: `y${sfx} domain`, x: 0.98, y: 1.0, xanchor: 'right', yanchor: 'bottom', showarrow: false, text: `(${fig}) ${name}`, font: { size: 11 } });
+    });
+    outputs.setNote(sweepNote);
+    outputs.render(tr, layout, { parameters: state.params, options: opts, curves });
+  }
+
+  function update(state) {
+    const { lib } = ctx;
+    const { params, exc } = state;
+    const sig = [num(smin, 'pr.smin'), num(smax, 'pr.smax')];
+    const xiList = parseList(xis.input.value);
+    if (!xiList || xiList.some((x) => x < 0)) {
+      xis.setError('pr.xis: must list numbers ≥ 0 separated by commas');
+      throw Object.assign(new Error('pr.xis: must list numbers ≥ 0'), { local: true });
+    }
+    xis.setError(null);
+    let lociXi;
+    if (xisLoci.input.value.trim()) {
+      lociXi = parseList(xisLoci.input.value);
+      if (!lociXi) {
+        xisLoci.setError('pr.xisloci: must list numbers separated by commas');
+        throw new Error('pr.xisloci: must list numbers');
+      }
+    }
+    xisLoci.setError(null);
+    const opts = { mode: exc.mode, lambda: exc.lambda, xi: exc.xi, basis: basis.select.value };
+    if (sig[0] !== undefined || sig[1] !== undefined) {
+      if (sig[0] === undefined || sig[1] === undefined) {
+        const f = sig[0] === undefined ? smin : smax;
+        f.setError('give both σ min and σ max (or neither)');
+        throw new Error('pr.sigma: give both σ min and σ max (or neither)');
+      }
+      opts.sigma = sig;
+    }
+    let r;
+    try {
+      r = lib.primaryResonance(params, opts);
+    } catch (e) {
+      if (/^options\.sigma/.test(e.message)) smin.setError(e.message);
+      throw e;
+    }
+    const key = JSON.stringify([params, exc.mode, exc.lambda, exc.xi]);
+    last = { r, state, opts, key };
+    drawFrcs();
+    // summary + configurations at Ω
+    const md = r.modulation;
+    const cr = crossings(r.branches, exc.omega);
+    const stable = cr.filter((c) => c.stable);
+    const folds = r.folds.map((f) => f.bigOmega).sort((a, b) => a - b);
+    const band = folds.length >= 2 ? [folds[0], folds[folds.length - 1]] : null;
+    summary.textContent = `Mode ${exc.mode}: ω = ${fmt(md.omega, 5)}, Γ = ${fmt(md.gamma, 4)} (${md.gamma < 0 ? 'softening' : 'hardening'}), C_m = ${fmt(md.damping, 4)}, F = λ|ψᵀf0| = ${fmt(md.force, 4)}, peak a = F/(ωC) = ${fmt(r.aMax, 4)}. ` +
+      (band ? `Folds at Ω = ${folds.map((w) => fmt(w, 5)).join(', ')}: multistable for ${fmt(band[0], 5)} < Ω < ${fmt(band[1], 5)}. ` : 'No fold in the window: no multistability. ') +
+      `At Ω = ${fmt(exc.omega, 5)}: ${cr.length} solution(s), ${stable.length} stable.`;
+    drawConfigurations(state, r, stable, opts);
+    drawFig7(state, r, xiList, lociXi, opts);
+  }
+
+  function drawConfigurations(state, r, stable, opts) {
+    const { lib } = ctx;
+    const { params, exc, modal } = state;
+    const geo = batteryGeometry(params);
+    const ref = configuration(geo, new Float64Array(modal.dofs.length), 0);
+    const sols = stable.length >= 2 ? [stable[0], stable[stable.length - 1]] : stable.length === 1 ? [stable[0]] : [];
+    const shapes = sols.map((c) => {
+      const b = lib.backbone(params, { mode: exc.mode, basis: opts.basis, shapeSigma: r.modulation.gamma * c.a * c.a });
+      return { c, shape: b.shape, conf: b.shape ? configuration(geo, b.shape.x, 1) : null };
+    });
+    const dmax = Math.max(0, ...shapes.filter((x) => x.conf).map((x) => maxDisplacement(geo, x.conf)));
+    const k = dmax > 0 ? Math.max(1, (0.12 * span(geo)) / dmax) : 1;
+    const all = [ref, ...shapes.filter((x) => x.conf).map((x) => amplifyConf(ref, x.conf, k))];
+    const bounds = confLow.boundsOf(all.flatMap((c) => [...c.points, ...c.cable, ...c.beam]));
+    [confLow, confHigh].forEach((card, i) => {
+      const sh = stable.length >= 2 ? shapes[i] : i === 0 ? shapes[0] : null;
+      const layers = [{ ...ref, color: '#b0b7bf', dash: 'dot', label: 'reference' }];
+      const curves = [];
+      if (sh && sh.conf) {
+        layers.push({ ...amplifyConf(ref, sh.conf, k), color: i === 0 ? COLORS[1] : COLORS[0], label: `a = ${fmt(sh.c.a, 4)}` });
+        curves.push({ name: 'points P1..P8,A1..A4,B1,B2,C (m, not amplified)', columns: { e1_m: sh.shape.points.map((q) => q[0]), e2_m: sh.shape.points.map((q) => q[1]) } });
+        curves.push({ name: 'reference', columns: { e1_m: sh.shape.reference.map((q) => q[0]), e2_m: sh.shape.reference.map((q) => q[1]) } });
+        curves.push({ name: 'DOFs x', columns: { dof: modal.dofs, x: sh.shape.x } });
+      }
+      card.setNote(
+        stable.length >= 2
+          ? `Stable response at Ω = ${fmt(exc.omega, 5)} with a = ${fmt(sh.c.a, 4)} (x1 + x2 at the phase of largest displacement).`
+          : i === 0 && sh
+            ? `Ω = ${fmt(exc.omega, 5)} is not in the multistable range: one stable response, a = ${fmt(sh.c.a, 4)}.`
+            : `No ${i === 0 ? '' : 'second '}stable response at Ω = ${fmt(exc.omega, 5)}${i === 1 ? ': choose Ω between the folds (Excitation).' : '.'}`,
+      );
+      card.render(layers, { bounds, info: [`displacements ×${fmt(k, 3)}`], data: { parameters: params, options: { ...opts, omega: exc.omega, a: sh?.c.a ?? null, amplification: k }, curves } });
+    });
+  }
+
+  function drawFig7(state, r0, xiList, lociXi, opts) {
+    const { lib } = ctx;
+    const { params } = state;
+    const sigma = opts.sigma;
+    const loci = lib.foldLoci(params, { mode: opts.mode, xi: xiList, basis: opts.basis, ...(sigma ? { sigma } : {}) });
+    const tr = [];
+    const curves = [];
+    xiList.forEach((xi, i) => {
+      const color = ['#1f5fbf', '#222', '#c0392b', '#2e8b57', '#8e44ad'][i % 5];
+      const l = loci.loci[i];
+      if (l.bigOmega.length) {
+        tr.push({
+          type: 'scatter', mode: 'lines', fill: 'toself', name: `unstable region, ξ = ${fmt(xi, 3)}`,
+          x: [...l.bigOmega, ...[...l.bigOmega].reverse()], y: [...l.aLow, ...[...l.aHigh].reverse()],
+          line: { width: 0.5, color }, fillcolor: color === '#222' ? 'rgba(0,0,0,0.18)' : 'rgba(31,95,191,0.18)', opacity: 0.9, hoverinfo: 'skip',
+        });
+      }
+      const r = lib.primaryResonance(params, { ...opts, xi, outputs: false });
+      r.branches.forEach((b, j) => tr.push(...branchTraces(b.bigOmega, b.a, b.stable, { name: `FRC ξ = ${fmt(xi, 3)}`, color, legendgroup: `xi${i}`, showlegend: j === 0 })));
+      r.branches.forEach((b) => curves.push({ name: `FRC xi=${xi} branch ${b.index + 1}`, columns: { bigOmega: b.bigOmega, a: b.a, stable: b.stable } }));
+      curves.push({ name: `unstable region xi=${xi}`, columns: { bigOmega: l.bigOmega, aLow: l.aLow, aHigh: l.aHigh } });
+    });
+    const bw = r0.backboneSigma.map((x) => r0.modulation.omega + x);
+    tr.push({ type: 'scatter', mode: 'lines', name: 'backbone', x: bw, y: r0.backboneA, line: { color: '#555', dash: 'dot', width: 1.5 } });
+    fig7a.render(tr, { xaxis: { title: { text: 'Ω' } }, yaxis: { title: { text: 'modal amplitude a' }, rangemode: 'tozero' }, margin: { l: 60, r: 10, t: 20, b: 44 }, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
+      { parameters: params, options: { ...opts, xi: xiList }, curves });
+    // Fig. 7b
+    const lb = lib.foldLoci(params, { mode: opts.mode, basis: opts.basis, ...(lociXi ? { xi: lociXi } : {}), ...(sigma ? { sigma } : {}) });
+    const tb = [];
+    const cb = [];
+    lb.loci.forEach((l, i) => {
+      const color = COLORS[i % COLORS.length];
+      if (!l.bigOmega.length) return;
+      tb.push({ type: 'scatter', mode: 'lines', name: `ξ = ${fmt(l.xi, 3)}`, legendgroup: `l${i}`, x: Array.from(l.bigOmega), y: Array.from(l.aHigh), line: { color, width: 2 } });
+      tb.push({ type: 'scatter', mode: 'lines', name: `ξ = ${fmt(l.xi, 3)} (lower)`, legendgroup: `l${i}`, showlegend: false, x: Array.from(l.bigOmega), y: Array.from(l.aLow), line: { color, width: 2 } });
+      cb.push({ name: `fold locus xi=${l.xi}`, columns: { bigOmega: l.bigOmega, aLow: l.aLow, aHigh: l.aHigh } });
+    });
+    fig7b.setNote(`Cusps (σ_c = sign(Γ)(√3/2)C): ${lb.loci.map((l) => `ξ = ${fmt(l.xi, 2)}: Ω = ${fmt(lb.omega + l.cuspSigma, 5)}`).join(', ')}`);
+    fig7b.render(tb, { xaxis: { title: { text: 'Ω' } }, yaxis: { title: { text: 'fold amplitude a' }, rangemode: 'tozero' }, margin: { l: 60, r: 10, t: 20, b: 44 }, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
+      { parameters: params, options: { mode: opts.mode, basis: opts.basis, xi: lb.loci.map((l) => l.xi) }, curves: cb });
+  }
+
+  // ---- sweep
+  const runner = new SweepRunner((ev) => onSweep(ev));
+  let lastRedraw = 0;
+  function onSweep(ev) {
+    if (ev.type === 'start') {
+      progress.value = 0;
+      sweepStatus.textContent = 'Starting the worker…';
+      runBtn.disabled = true;
+      cancelBtn.disabled = false;
+    } else if (ev.type === 'progress') {
+      progress.value = ev.fraction;
+      const left = ev.left === null ? 'estimating…' : `about ${fmtTime(ev.left)} left`;
+      sweepStatus.textContent = `Ω = ${fmt(ev.progress.bigOmega, 5)} (${ev.progress.direction}), ${ev.progress.done}/${ev.progress.total} frequencies, ${fmtTime(ev.elapsed)} elapsed, ${left}`;
+      if (ev.point) {
+        sweep.points.push(ev.point);
+        drawFrcs();
+      }
+    } else if (ev.type === 'done') {
+      progress.value = 1;
+      sweepStatus.textContent = `Done: ${ev.result.up.length + ev.result.down.length} frequencies, ${ev.result.steps} steps in ${fmtTime(ev.elapsed)}.`;
+      runBtn.disabled = false;
+      cancelBtn.disabled = true;
+    } else if (ev.type === 'cancelled') {
+      sweepStatus.textContent = `Cancelled after ${ev.run.points.length} frequencies (stopped in ${ev.latency.toFixed(1)} ms).`;
+      runBtn.disabled = false;
+      cancelBtn.disabled = true;
+      window.__rb.lastCancel = { latency: ev.latency, at: performance.now() };
+    } else if (ev.type === 'error') {
+      sweepStatus.textContent = `Sweep stopped: ${ev.message}`;
+      runBtn.disabled = false;
+      cancelBtn.disabled = true;
+    }
+  }
+  const fmtTime = (ms) => (ms < 1000 ? `${ms.toFixed(0)} ms` : ms < 120000 ? `${(ms / 1000).toFixed(1)} s` : `${(ms / 60000).toFixed(1)} min`);
+
+  runBtn.addEventListener('click', () => {
+    const state = ctx.state();
+    if (!state || !last) return;
+    let options;
+    try {
+      const ws = last.r.branches.flatMap((b) => Array.from(b.bigOmega));
+      const w0 = num(sw.wmin, 'sw.wmin', { positive: true }) ?? Math.min(...ws);
+      const w1 = num(sw.wmax, 'sw.wmax', { positive: true }) ?? Math.max(...ws);
+      options = {
+        omega: [w0, w1],
+        direction: dir.select.value,
+        periods: num(sw.periods, 'sw.periods', { allowEmpty: false, integer: true, positive: true }),
+        stepsPerPeriod: num(sw.spp, 'sw.spp', { allowEmpty: false, integer: true, positive: true }),
+        lambda: num(sw.lambda, 'sw.lambda') ?? state.exc.lambda,
+        mode: state.exc.mode,
+      };
+      const n = num(sw.n, 'sw.n', { integer: true, positive: true });
+      if (n !== undefined) options.n = n;
+      const es = num(sw.early, 'sw.early', { positive: true });
+      if (es !== undefined) options.earlyStop = es;
+    } catch (e) {
+      sweepStatus.textContent = e.message;
+      return;
+    }
+    sweep = { points: [], key: last.key };
+    drawFrcs();
+    runner.start(state.params, options);
+    ctx.writeUrl?.();
+  });
+  cancelBtn.addEventListener('click', () => runner.cancel());
+  clearBtn.addEventListener('click', () => {
+    sweep = { points: [], key: null };
+    drawFrcs();
+  });
+
+  return {
+    id: 'primary', title: 'Primary resonance', panel, update,
+    cards: [frc, outputs, confLow, confHigh, fig7a, fig7b],
+    runner,
+  };
+}

@@ -1,0 +1,110 @@
+// Cable-speed map: which cable speeds V_c [km/h] put the excitation Ω = 2π V_c t_c / L_per
+// near each mode, near the 2:1 pairs, and inside the multistable band of the primary
+// resonance at the chosen λ and ξ, the operator's question.
+import { el, fmt, parseNumber } from './util.js';
+import { PlotCard, COLORS } from './plot.js';
+import { textField } from './controls.js';
+import { numberInput } from './url-state.js';
+import { kmhFromOmega, PAPER } from './excitation.js';
+
+const NMODES = 8;
+
+export function createSpeedMapView(ctx) {
+  const panel = el('section', { class: 'view', id: 'view-speedmap', role: 'tabpanel', 'aria-labelledby': 'tab-speedmap' });
+  const controls = el('div', { class: 'controls' });
+  const tol = textField(controls, { id: 'sm-tol', label: '“near”: |Ω/ω − 1| ≤', placeholder: 'library ratio tolerance', size: 8, onInput: ctx.schedule });
+  ctx.url.add('sm.tol', numberInput(tol.input, { def: '', allowEmpty: true, min: 0 }));
+  const summary = el('p', { class: 'hint', id: 'sm-summary' });
+  const table = el('table', { id: 'speed-table' });
+  const grid = el('div', { class: 'grid' });
+  panel.append(el('h2', { text: 'Cable-speed map' }),
+    el('p', { class: 'hint', text: 'Ω = 2π Vc tc / Lper (paper §2): with the interwire distance Lper of the Excitation group, each band below is the range of cable speeds that puts Ω within the tolerance of a natural frequency, of a 2:1 pair, or inside the multistable band (between the folds of the primary-resonance FRC at the chosen λ and ξ).' }),
+    controls, summary, grid, el('div', { class: 'table-wrap' }, [table]));
+  const card = new PlotCard(grid, { id: 'sm.map', title: 'Cable speeds that excite each mode, 2:1 pair and multistable band', height: 420, wide: true });
+
+  function update(state) {
+    const { lib } = ctx;
+    const { params, modal, exc } = state;
+    let t = modal.ratios.tolerance;
+    if (tol.input.value.trim() !== '') {
+      const v = parseNumber(tol.input.value);
+      if (v === null || !(v > 0 && v < 1)) {
+        tol.setError('sm.tol: must be a number in (0, 1)');
+        throw new Error('sm.tol: must be a number in (0, 1)');
+      }
+      t = v;
+    }
+    tol.setError(null);
+    const tc = modal.tc;
+    const kmh = (w) => kmhFromOmega(w, exc.lper, tc);
+    const rows = []; // { label, lo, hi, kind, detail }
+    const nm = Math.min(NMODES, modal.omega.length);
+    for (let s = 0; s < nm; s++) {
+      const w = modal.omega[s];
+      rows.push({ label: `mode ${s + 1}`, kind: 'mode', lo: kmh(w * (1 - t)), hi: kmh(w * (1 + t)), center: kmh(w), detail: `ω${s + 1} = ${fmt(w, 5)} (${fmt(modal.freqHz[s], 4)} Hz)` });
+    }
+    for (const p of modal.ratios.pairs.filter((q) => q.order === 2)) {
+      for (const [s, role] of [[p.m, 'Ω ≈ ω_m'], [p.n, 'Ω ≈ ω_n']]) {
+        const w = modal.omega[s - 1];
+        rows.push({ label: `2:1 (${p.m},${p.n}), ${role}`, kind: 'pair', lo: kmh(w * (1 - t)), hi: kmh(w * (1 + t)), center: kmh(w), detail: `ω${p.n}/ω${p.m} = ${fmt(p.ratio, 5)}, σ2 = ${fmt(p.detuning, 4)}; excites mode ${s}` });
+      }
+    }
+    const bands = [];
+    const single = [];
+    for (let s = 0; s < nm; s++) {
+      const w = modal.omega[s];
+      let r;
+      try {
+        r = lib.primaryResonance(params, { mode: s + 1, lambda: exc.lambda, xi: exc.xi, sigma: [-0.5 * w, 0.5 * w], outputs: false, n: 200 });
+      } catch (e) {
+        if (/^options\.mode/.test(e.message)) continue; // no load on this mode
+        throw e;
+      }
+      const folds = r.folds.map((f) => f.bigOmega).sort((a, b) => a - b);
+      if (folds.length >= 2) {
+        const lo = folds[0];
+        const hi = folds[folds.length - 1];
+        rows.push({ label: `multistable, mode ${s + 1}`, kind: 'multi', lo: kmh(lo), hi: kmh(hi), center: kmh(0.5 * (lo + hi)), detail: `folds at Ω = ${fmt(lo, 5)} and ${fmt(hi, 5)} (λ = ${fmt(exc.lambda, 3)}, ξ = ${fmt(exc.xi, 3)})` });
+        bands.push(s + 1);
+      } else if (folds.length === 1) {
+        single.push(`mode ${s + 1}: one fold at Ω = ${fmt(folds[0], 5)} (${fmt(kmh(folds[0]), 4)} km/h), the other outside ω/2 < Ω < 3ω/2`);
+      }
+    }
+    const color = { mode: COLORS[1], pair: COLORS[0], multi: '#d68910' };
+    const traces = ['mode', 'pair', 'multi'].map((k) => {
+      const rs = rows.filter((r) => r.kind === k);
+      return {
+        type: 'bar', orientation: 'h', name: { mode: 'near a mode', pair: 'near a 2:1 pair', multi: 'multistable band' }[k],
+        y: rs.map((r) => r.label), x: rs.map((r) => r.hi - r.lo), base: rs.map((r) => r.lo),
+        customdata: rs.map((r) => [r.lo, r.hi]), marker: { color: color[k] },
+        hovertemplate: '%{y}: %{customdata[0]:.3g}–%{customdata[1]:.3g} km/h<extra></extra>',
+      };
+    });
+    const vmax = kmhFromOmega(PAPER.maxOmega, exc.lper, tc);
+    const shapes = [
+      { type: 'line', xref: 'x', yref: 'paper', x0: exc.vc, x1: exc.vc, y0: 0, y1: 1, line: { color: '#2e8b57', width: 2 } },
+    ];
+    const ann = [{ x: exc.vc, xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: `Vc = ${fmt(exc.vc, 4)} km/h`, showarrow: false, font: { color: '#2e8b57', size: 11 } }];
+    const top = Math.max(...rows.map((r) => r.hi), exc.vc) * 1.05;
+    card.render(traces, {
+      barmode: 'overlay',
+      xaxis: { title: { text: 'cable speed Vc [km/h]' }, range: [0, top] },
+      yaxis: { autorange: 'reversed', automargin: true },
+      shapes,
+      annotations: ann,
+      margin: { l: 150, r: 16, t: 30, b: 48 },
+    }, {
+      parameters: params,
+      options: { lambda: exc.lambda, xi: exc.xi, lper: exc.lper, tolerance: t, tc },
+      curves: rows.map((r) => ({ name: r.label, columns: { vcLow_kmh: [r.lo], vcHigh_kmh: [r.hi], vcCenter_kmh: [r.center] } })),
+    });
+    summary.textContent = `Lper = ${fmt(exc.lper, 4)} m, tc = ${fmt(tc * 1e3, 4)} ms: 1 km/h ↔ ΔΩ = ${fmt(PAPER.maxOmega / vmax, 4)}. The paper's largest cable speed (nondimensional 2.8e−2, Ω = 7.5) is ${fmt(vmax, 4)} km/h here. Multistable bands found for mode(s): ${bands.length ? bands.join(', ') : 'none'} (primary resonance, Γ in the full basis, folds searched in ω/2 < Ω < 3ω/2).${single.length ? ` ${single.join('; ')}.` : ''}`;
+    table.replaceChildren(
+      el('caption', { text: 'Cable-speed ranges' }),
+      el('thead', {}, [el('tr', {}, ['what', 'Vc from [km/h]', 'to [km/h]', 'centre [km/h]', 'details'].map((x) => el('th', { scope: 'col', text: x })))]),
+      el('tbody', {}, rows.map((r) => el('tr', {}, [el('td', { text: r.label }), el('td', { class: 'num', text: fmt(r.lo, 4) }), el('td', { class: 'num', text: fmt(r.hi, 4) }), el('td', { class: 'num', text: fmt(r.center, 4) }), el('td', { text: r.detail })]))),
+    );
+  }
+
+  return { id: 'speedmap', title: 'Cable-speed map', panel, update, cards: [card] };
+}

@@ -1,0 +1,73 @@
+// Small DOM and number helpers. Text goes into the DOM through textContent only: nothing that
+// comes from the URL, an input or the library is ever parsed as HTML.
+
+/** Create an element: el('button', { class: 'x', type: 'button', text: 'Go' }, [children]). */
+export function el(tag, attrs = {}, children = []) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v === undefined || v === null || v === false) continue;
+    if (k === 'text') e.textContent = String(v);
+    else if (k === 'class') e.className = v;
+    else if (k.startsWith('on') && typeof v === 'function') e.addEventListener(k.slice(2), v);
+    else e.setAttribute(k, v === true ? '' : String(v));
+  }
+  for (const c of [].concat(children)) {
+    if (c === null || c === undefined || c === false) continue;
+    e.appendChild(typeof c === 'string' ? document.createTextNode(c) : c);
+  }
+  return e;
+}
+
+export const $ = (id) => document.getElementById(id);
+
+/** A strict decimal number: "12", "-1.5", ".5", "2e-3". No hex, no blanks, no "Infinity". */
+const NUMBER_RE = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
+export function parseNumber(s) {
+  const t = String(s).trim();
+  if (!NUMBER_RE.test(t)) return null;
+  const v = Number(t);
+  return Number.isFinite(v) ? v : null;
+}
+
+/** Comma-separated list of strict numbers, or null. */
+export function parseList(s) {
+  const parts = String(s).split(',');
+  const out = [];
+  for (const p of parts) {
+    const v = parseNumber(p);
+    if (v === null) return null;
+    out.push(v);
+  }
+  return out;
+}
+
+/** Shortest round-tripping text of a number (for inputs and the URL). */
+export function numText(v) {
+  return String(v);
+}
+
+/** Display format with `d` significant digits. */
+export function fmt(v, d = 4) {
+  if (v === null || v === undefined || Number.isNaN(v)) return '—';
+  if (v === 0) return '0';
+  const a = Math.abs(v);
+  if (a >= 1e-3 && a < 1e5) return Number(v.toPrecision(d)).toString();
+  return v.toExponential(d - 1);
+}
+
+export function errorMessage(e) {
+  return e && e.message ? e.message : String(e);
+}
+
+/** Debounce to the next animation frame (coalesces bursts of input events). */
+export function rafDebounce(fn) {
+  let pending = false;
+  return () => {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => {
+      pending = false;
+      fn();
+    });
+  };
+}
