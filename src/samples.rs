@@ -7,6 +7,9 @@
 //!   `ω_nl = ω + (9 c_k3 ω² − 10 c_k2²)/(24 ω³) a²` (Nayfeh & Mook 1979, eq. 4.2.28).
 //! - [`Chain2`]: a 2-DOF spring–mass chain with quadratic and cubic springs: closed-form linear
 //!   modes, and a genuinely multi-mode second-order solution for the full-basis Γ.
+//! - [`TwoToOneSample`]: a 2-DOF Lagrangian system with a 2:1 internal resonance and coupling
+//!   coefficients known by hand, integrated by RK4 to check the 2:1 modulation equations and
+//!   the saturation solution.
 
 use crate::operators::NonlinearOps;
 use nalgebra::{DMatrix, DVector};
@@ -246,5 +249,109 @@ impl NonlinearOps for OneDof {
     }
     fn d3(&self, u: &DVector<f64>, v: &DVector<f64>) -> DVector<f64> {
         DVector::from_element(1, self.cd3 * u[0] * v[0] * v[0])
+    }
+}
+
+/// 2-DOF Lagrangian system with a 2:1 internal resonance (Nayfeh & Mook 1979, §6.5 type), in
+/// modal coordinates (M = I, K = diag(ω1², ω2²)):
+/// `L = ½(1 + 2β q2) q̇1² + ½ q̇2² − ½ω1² q1² − ½ω2² q2² − c q1² q2`, with modal damping and a
+/// load `λ cos Ωt` on q2. Equations of motion (sign convention of eq. 7, `… + λ f0 cos Ωt = 0`):
+/// - `(1 + 2β q2) q̈1 + 2β q̇1 q̇2 + c1 q̇1 + ω1² q1 + 2c q1 q2 = 0`,
+/// - `q̈2 − β q̇1² + c2 q̇2 + ω2² q2 + c q1² + λ cos Ωt = 0`,
+///
+/// so `i2(u,w) = (2β u2 w1, 0)`, `d2(v,v) = (2β v1 v2, −β v1²)`, `g2(u,u) = (2c u1 u2, c u1²)`,
+/// no cubic terms. By hand: `Λ_m = 2c + 2βω1²`, `Λ_n = c + βω1²` (at ω2 = 2ω1).
+#[derive(Clone, Copy, Debug)]
+pub struct TwoToOneSample {
+    /// ω1.
+    pub w1: f64,
+    /// ω2 (≈ 2ω1).
+    pub w2: f64,
+    /// Kinetic coupling β.
+    pub beta: f64,
+    /// Potential coupling c.
+    pub c: f64,
+    /// Damping ratios of the two modes.
+    pub zeta: [f64; 2],
+}
+
+impl TwoToOneSample {
+    /// A sample with ω1 = 1, ω2 = 2 + σ2.
+    pub fn sample(sigma2: f64) -> Self {
+        TwoToOneSample { w1: 1.0, w2: 2.0 + sigma2, beta: 0.3, c: 0.5, zeta: [0.002, 0.002] }
+    }
+    /// Damping coefficients c1 = 2ζ1ω1, c2 = 2ζ2ω2.
+    pub fn damping(&self) -> [f64; 2] {
+        [2.0 * self.zeta[0] * self.w1, 2.0 * self.zeta[1] * self.w2]
+    }
+    /// Accelerations of the exact equations.
+    pub fn accel(&self, t: f64, q: &[f64; 2], v: &[f64; 2], lambda: f64, big_omega: f64) -> [f64; 2] {
+        let [c1, c2] = self.damping();
+        let a2 = self.beta * v[0] * v[0] - c2 * v[1] - self.w2 * self.w2 * q[1] - self.c * q[0] * q[0] - lambda * (big_omega * t).cos();
+        let a1 = -(2.0 * self.beta * v[0] * v[1] + c1 * v[0] + self.w1 * self.w1 * q[0] + 2.0 * self.c * q[0] * q[1]) / (1.0 + 2.0 * self.beta * q[1]);
+        [a1, a2]
+    }
+    /// RK4 integration from (q0, v0) over `periods` periods of Ω with `spp` steps per period;
+    /// returns the harmonic amplitudes |q1| at Ω/2 and |q2| at Ω over the last `last` periods.
+    pub fn forced_response(&self, lambda: f64, big_omega: f64, q0: [f64; 2], v0: [f64; 2], periods: usize, spp: usize, last: usize) -> (f64, f64) {
+        let h = 2.0 * std::f64::consts::PI / big_omega / spp as f64;
+        let (mut q, mut v, mut t) = (q0, v0, 0.0);
+        let (mut s1, mut c1s, mut s2, mut c2s, mut cnt) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        let f = |t: f64, q: &[f64; 2], v: &[f64; 2]| self.accel(t, q, v, lambda, big_omega);
+        for k in 0..periods * spp {
+            let add = |a: &[f64; 2], b: &[f64; 2], s: f64| [a[0] + s * b[0], a[1] + s * b[1]];
+            let k1q = v;
+            let k1v = f(t, &q, &v);
+            let k2q = add(&v, &k1v, 0.5 * h);
+            let k2v = f(t + 0.5 * h, &add(&q, &k1q, 0.5 * h), &k2q);
+            let k3q = add(&v, &k2v, 0.5 * h);
+            let k3v = f(t + 0.5 * h, &add(&q, &k2q, 0.5 * h), &k3q);
+            let k4q = add(&v, &k3v, h);
+            let k4v = f(t + h, &add(&q, &k3q, h), &k4q);
+            for i in 0..2 {
+                q[i] += h / 6.0 * (k1q[i] + 2.0 * k2q[i] + 2.0 * k3q[i] + k4q[i]);
+                v[i] += h / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]);
+            }
+            t += h;
+            // Last periods (an even number of Ω-periods covers whole periods of Ω/2).
+            if k >= (periods - last) * spp {
+                let (sh, ch) = (0.5 * big_omega * t).sin_cos();
+                let (sf, cf) = (big_omega * t).sin_cos();
+                s1 += q[0] * sh;
+                c1s += q[0] * ch;
+                s2 += q[1] * sf;
+                c2s += q[1] * cf;
+                cnt += 1.0;
+            }
+        }
+        (2.0 * (s1 * s1 + c1s * c1s).sqrt() / cnt, 2.0 * (s2 * s2 + c2s * c2s).sqrt() / cnt)
+    }
+    /// Mode shapes (identity: the coordinates are modal) and frequencies.
+    pub fn modes(&self) -> (Vec<f64>, DMatrix<f64>) {
+        (vec![self.w1, self.w2], DMatrix::identity(2, 2))
+    }
+}
+
+impl NonlinearOps for TwoToOneSample {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn g2(&self, u: &DVector<f64>) -> DVector<f64> {
+        DVector::from_vec(vec![2.0 * self.c * u[0] * u[1], self.c * u[0] * u[0]])
+    }
+    fn g3(&self, _u: &DVector<f64>) -> DVector<f64> {
+        DVector::zeros(2)
+    }
+    fn i2(&self, u: &DVector<f64>, w: &DVector<f64>) -> DVector<f64> {
+        DVector::from_vec(vec![2.0 * self.beta * u[1] * w[0], 0.0])
+    }
+    fn i3(&self, _u: &DVector<f64>, _w: &DVector<f64>) -> DVector<f64> {
+        DVector::zeros(2)
+    }
+    fn d2(&self, v: &DVector<f64>) -> DVector<f64> {
+        DVector::from_vec(vec![2.0 * self.beta * v[0] * v[1], -self.beta * v[0] * v[0]])
+    }
+    fn d3(&self, _u: &DVector<f64>, _v: &DVector<f64>) -> DVector<f64> {
+        DVector::zeros(2)
     }
 }

@@ -140,6 +140,57 @@ pub fn fold_loci(params: JsValue, options: JsValue) -> Result<JsValue, JsError> 
     to_js(&api::fold_loci(&p, &o).map_err(api_error)?)
 }
 
+/// `internalResonance(params, { m, n, excited, sigma2, xi, lambda | sigma1, lambdaRange,
+/// sigma1Range, maxSteps })`: 2:1 internal resonance (paper §5.2). Per branch, `param`,
+/// `bigOmega`, `am`, `an`, `ratio` (or null), `maxRealEigenvalue` are Float64Array, `state` a
+/// Float64Array of 4 values (p_m, q_m, p_n, q_n) per point, `stable` an Array of booleans.
+#[wasm_bindgen(js_name = internalResonance)]
+pub fn internal_resonance(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let o: api::InternalOptions = options_from(
+        options,
+        &["m", "n", "excited", "sigma2", "xi", "lambda", "sigma1", "lambdaRange", "sigma1Range", "maxSteps"],
+    )?;
+    let mut r = api::internal_resonance(&p, &o).map_err(api_error)?;
+    let branches = std::mem::take(&mut r.branches);
+    let out = to_js(&r)?;
+    let arr = Array::new();
+    for b in branches {
+        let mut b = b;
+        let (param, big_omega, am, an, ratio, mre, state) = (
+            std::mem::take(&mut b.param),
+            std::mem::take(&mut b.big_omega),
+            std::mem::take(&mut b.am),
+            std::mem::take(&mut b.an),
+            b.ratio.take(),
+            std::mem::take(&mut b.max_real_eigenvalue),
+            std::mem::take(&mut b.state),
+        );
+        let o = to_js(&b)?;
+        set(&o, "param", &Float64Array::from(&param[..]))?;
+        set(&o, "bigOmega", &Float64Array::from(&big_omega[..]))?;
+        set(&o, "am", &Float64Array::from(&am[..]))?;
+        set(&o, "an", &Float64Array::from(&an[..]))?;
+        match ratio {
+            Some(v) => set(&o, "ratio", &Float64Array::from(&v[..]))?,
+            None => set(&o, "ratio", &JsValue::NULL)?,
+        }
+        set(&o, "maxRealEigenvalue", &Float64Array::from(&mre[..]))?;
+        let flat: Vec<f64> = state.iter().flat_map(|s| s.iter().copied()).collect();
+        set(&o, "state", &Float64Array::from(&flat[..]))?;
+        arr.push(&o);
+    }
+    set(&out, "branches", &arr)?;
+    Ok(out)
+}
+
+/// `internalResonancePresets()`: the paper's cases (Figs. 8–12) as `{ id, title, options }`,
+/// the options ready for `internalResonance`.
+#[wasm_bindgen(js_name = internalResonancePresets)]
+pub fn internal_resonance_presets() -> Result<JsValue, JsError> {
+    to_js(&api::internal_resonance_presets())
+}
+
 /// `timeSweep(params, options, onProgress)`: frequency sweep by time integration of the exact
 /// equations (paper protocol: 500 periods, Δt = T/40, state carried over, up and down).
 /// `onProgress(progress)` (optional) is called after every frequency and every ~5000 steps

@@ -3,7 +3,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use roller_battery::model::Params;
-use roller_battery::wasm::{backbone, default_params, fold_loci, init, modal, nonlinearity, primary_resonance, time_sweep};
+use roller_battery::wasm::{backbone, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, modal, nonlinearity, primary_resonance, time_sweep};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
@@ -340,4 +340,77 @@ fn time_sweep_runs_reports_progress_and_cancels() {
     assert!(msg.contains("cancelled"), "{msg}");
     let msg = error_message(time_sweep(defaults(), obj(&[("periods", 0.into())]), JsValue::UNDEFINED));
     assert!(msg.starts_with("options.periods"), "{msg}");
+}
+
+fn f64s(v: &JsValue) -> Vec<f64> {
+    v.clone().dyn_into::<Float64Array>().expect("Float64Array").to_vec()
+}
+
+#[wasm_bindgen_test]
+fn internal_resonance_saturation_from_js() {
+    // Ω ≈ ω3 force response at σ1 = σ2 = 0 (Fig. 11a): the excited mode saturates.
+    let o = Object::new();
+    set(&o, "m", JsValue::from_f64(1.0));
+    set(&o, "n", JsValue::from_f64(3.0));
+    set(&o, "excited", JsValue::from_str("n"));
+    set(&o, "sigma2", JsValue::from_f64(0.0));
+    set(&o, "sigma1", JsValue::from_f64(0.0));
+    let range = Array::new();
+    range.push(&JsValue::from_f64(1e-4));
+    range.push(&JsValue::from_f64(1.0));
+    set(&o, "lambdaRange", range.into());
+    let r = internal_resonance(defaults(), o.into()).expect("internalResonance");
+    assert_eq!(get(&r, "parameter").as_string().unwrap(), "lambda");
+    let sat = get(&r, "saturation");
+    let lam_star = get(&sat, "lambdaStar").as_f64().unwrap();
+    let an_sat = get(&sat, "anSaturated").as_f64().unwrap();
+    assert!(lam_star > 1e-4 && lam_star < 1.0);
+    let branches = Array::from(&get(&r, "branches"));
+    let mut found = false;
+    for b in branches.iter() {
+        if get(&b, "kind").as_string().unwrap() != "twoMode" {
+            continue;
+        }
+        found = true;
+        let an = f64s(&get(&b, "an"));
+        let stable: Vec<bool> = Array::from(&get(&b, "stable")).iter().map(|x| x.as_bool().unwrap()).collect();
+        let mut n = 0;
+        for (i, a) in an.iter().enumerate() {
+            if stable[i] {
+                assert!((a - an_sat).abs() <= 1e-6 * an_sat, "a_n {a} vs {an_sat}");
+                n += 1;
+            }
+        }
+        assert!(n > 10);
+        let param = f64s(&get(&b, "param"));
+        assert!((param[0] - lam_star).abs() <= 1e-8 * lam_star);
+        assert_eq!(f64s(&get(&b, "state")).len(), 4 * an.len());
+    }
+    assert!(found);
+    let sp = Array::from(&get(&r, "specialPoints"));
+    let star = sp.iter().find(|s| get(s, "paperLabel").as_string().as_deref() == Some("λ*")).expect("λ* point");
+    assert!((get(&star, "param").as_f64().unwrap() - lam_star).abs() <= 1e-8 * lam_star);
+}
+
+#[wasm_bindgen_test]
+fn internal_resonance_presets_run_and_bad_options_name_the_field() {
+    let presets = Array::from(&internal_resonance_presets().expect("presets"));
+    assert!(presets.length() >= 10);
+    for pr in presets.iter() {
+        let r = internal_resonance(defaults(), get(&pr, "options")).expect("preset runs");
+        assert!(Array::from(&get(&r, "branches")).length() >= 1);
+    }
+    let o = Object::new();
+    set(&o, "lambda", JsValue::from_f64(0.1));
+    set(&o, "sigma1", JsValue::from_f64(0.0));
+    let msg = error_message(internal_resonance(defaults(), o.into()));
+    assert!(msg.starts_with("options.lambda"), "{msg}");
+    let o = Object::new();
+    set(&o, "lamda", JsValue::from_f64(0.1));
+    let msg = error_message(internal_resonance(defaults(), o.into()));
+    assert!(msg.starts_with("options.lamda: unknown option"), "{msg}");
+    let o = Object::new();
+    set(&o, "excited", JsValue::from_str("k"));
+    let msg = error_message(internal_resonance(defaults(), o.into()));
+    assert!(msg.starts_with("options.excited"), "{msg}");
 }

@@ -5,6 +5,7 @@ pub mod full_basis;
 pub mod check;
 pub mod one_mode;
 pub mod primary;
+pub mod two_to_one;
 
 pub use full_basis::{full_basis_gamma, FullBasisGamma};
 pub use one_mode::{gamma_eq27, one_mode_coefficients, GammaSplit, ModalCoefficients};
