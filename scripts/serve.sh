@@ -7,6 +7,11 @@ export PATH="${CARGO_HOME:-${HOME:-/root}/.cargo}/bin:$PATH"
 
 bash scripts/setup.sh
 bash scripts/wasm-build.sh --release --target web --out-dir www/pkg
+# The plotting library comes from the npm registry (package-lock.json) and is served from www/vendor/.
+if [ ! -f node_modules/plotly.js-dist-min/plotly.min.js ]; then
+  npm ci --no-audit --no-fund
+fi
+node scripts/www-vendor.mjs
 
 port="${PORT:-8080}"
 host="${HOST:-127.0.0.1}"

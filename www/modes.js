@@ -84,7 +84,7 @@ export function createModesView(ctx) {
       bounds,
       info: [`x = ${fmt(k, 3)} ψ`],
       data: {
-        parameters: ctx.params(),
+        parameters: last.params,
         options: { mode: s + 1, modalAmplitude: k, note: 'x = k ψ (mass-normalized ψ), k chosen so that the largest displacement is 12% of the battery span; positions in m, battery frame, relative to C' },
         curves: [
           { name: 'reference points P1..P8,A1..A4,B1,B2,C', columns: { e1_m: ref.points.map((r) => r[0]), e2_m: ref.points.map((r) => r[1]) } },
@@ -96,7 +96,7 @@ export function createModesView(ctx) {
     });
   }
 
-  function renderRatios(modal) {
+  function renderRatios(modal, params) {
     const r = modal.ratios;
     const colorFor = (m, n) => {
       const pr = r.pairs.find((p) => p.m === m && p.n === n);
@@ -124,7 +124,7 @@ export function createModesView(ctx) {
           ],
         },
         {
-          parameters: ctx.params(),
+          parameters: params,
           options: { tolerance: r.tolerance, pairs: r.pairs },
           curves: [{ name: `omega_s/omega_${m}`, columns: { mode: xs.map((_, i) => from + i + 1), ratio: ys, flagged: cs.map((c) => c !== '#9aa4af') } }],
         },
@@ -170,7 +170,7 @@ export function createModesView(ctx) {
     if (anim) { cancelAnimationFrame(anim.raf); anim = null; }
     for (let s = 0; s < NSHOW; s++) renderShape(s);
     if (animating !== null) toggleAnimation(animating);
-    renderRatios(modal);
+    renderRatios(modal, params);
   }
 
   return { id: 'modes', title: 'Modes', panel, update, stop: stopAnimation, cards: [...cards.map((c) => c.card), ratio1, ratio2] };

@@ -30,8 +30,8 @@ export class UrlState {
   apply(fragment) {
     const problems = [];
     const text = fragment.replace(/^#/, '');
-    if (!text) return problems;
-    const seen = new Set();
+    const seen = new Set(); // keys given (for duplicates)
+    const applied = new Set(); // keys with a valid value (the others go back to the default)
     const pending = [];
     for (const part of text.split('&')) {
       if (!part) continue;
@@ -66,10 +66,11 @@ export class UrlState {
         problems.push(`URL: ${key}="${v}": ${err}`);
         continue;
       }
+      applied.add(key);
       pending.push([c, value]);
     }
     // controls not in the URL go back to their defaults, so a link reproduces the page
-    for (const [k, c] of this.controls) if (!seen.has(k) && !c.noReset) c.set(c.def());
+    for (const [k, c] of this.controls) if (!applied.has(k)) c.set(c.def());
     for (const [c, v] of pending) c.set(v);
     return problems;
   }

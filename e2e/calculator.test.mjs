@@ -1,0 +1,455 @@
+// Browser end-to-end tests of the calculator page (www/): headless Debian Chromium driven by
+// playwright-core. Run by scripts/test-browser.sh, which serves www/ and sets BASE_URL.
+// Screenshots and exported files go to artifacts/, measured numbers to artifacts/metrics.json.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync, writeFileSync, readFileSync, statSync } from 'node:fs';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
+const ART = join(ROOT, 'artifacts');
+const SHOTS = join(ART, 'screenshots');
+const DOWNLOADS = join(ART, 'downloads');
+mkdirSync(SHOTS, { recursive: true });
+mkdirSync(DOWNLOADS, { recursive: true });
+const BASE = process.env.BASE_URL ?? 'http://127.0.0.1:8080/';
+const VIEWS = ['modes', 'nonlinearity', 'primary', 'internal', 'speedmap'];
+const metrics = {};
+
+let browser;
+before(async () => {
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run', '--disable-sync'],
+  });
+});
+after(async () => {
+  await browser?.close();
+  writeFileSync(join(ART, 'metrics.json'), JSON.stringify(metrics, null, 2));
+  console.log('metrics:', JSON.stringify(metrics, null, 2));
+});
+
+/** A fresh page on `hash`, collecting console errors, page errors and CSP violations. */
+async function open(hash = '', { viewport = { width: 1400, height: 1000 }, path = 'index.html' } = {}) {
+  const context = await browser.newContext({ viewport, acceptDownloads: true });
+  const page = await context.newPage();
+  const errors = [];
+  const dialogs = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  page.on('dialog', async (d) => {
+    dialogs.push(d.message());
+    await d.dismiss();
+  });
+  await page.addInitScript(() => {
+    document.addEventListener('securitypolicyviolation', (e) => console.error(`CSP violation: ${e.violatedDirective} ${e.blockedURI}`));
+  });
+  await page.goto(`${BASE}${path}${hash ? `#${hash}` : ''}`);
+  if (path === 'index.html') await ready(page);
+  return { page, context, errors, dialogs };
+}
+
+async function ready(page) {
+  await page.waitForFunction(() => window.__rb && window.__rb.ready, null, { timeout: 60000 });
+  await settled(page);
+}
+
+/** Wait until no recomputation is pending and every figure is drawn. */
+async function settled(page) {
+  await page.evaluate(async () => {
+    const { pendingCount } = await import('./plot.js');
+    const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+    await sleep(30);
+    for (let i = 0; i < 3000 && pendingCount().all > 0; i++) await sleep(10);
+  });
+}
+
+/** Edit an input as a user would and wait for the recomputation it triggers. */
+async function edit(page, selector, value) {
+  const n = await page.evaluate(() => window.__rb.recomputes.length);
+  await page.fill(selector, value);
+  await page.waitForFunction((k) => window.__rb.recomputes.length > k, n);
+  await settled(page);
+}
+
+const plotData = (page, id) => page.evaluate((id) => {
+  const d = document.querySelector(`[data-plot-id="${id}"] .plot`);
+  return d && d.data ? d.data.map((t) => ({ x: Array.from(t.x ?? []), y: Array.from(t.y ?? []) })) : null;
+}, id);
+
+test('the page loads every view with no console error; screenshots', async () => {
+  const { page, context, errors } = await open();
+  for (const v of VIEWS) {
+    await page.click(`#tab-${v}`);
+    await page.waitForFunction((v) => window.__rb.lastRecompute && window.__rb.lastRecompute.view === v, v);
+    await settled(page);
+    assert.equal(await page.getAttribute(`#tab-${v}`, 'aria-selected'), 'true');
+    assert.equal(await page.isVisible(`#view-${v}`), true);
+    await page.screenshot({ path: join(SHOTS, `${v}.png`), fullPage: true });
+  }
+  assert.equal(await page.isVisible('#fatal'), false, await page.textContent('#fatal'));
+  assert.deepEqual(errors, []);
+  // a few animation frames of a mode shape
+  await page.click('#tab-modes');
+  await page.click('[data-plot-id="modes.shape1"] button.animate');
+  await page.waitForTimeout(400);
+  const pts1 = await page.getAttribute('[data-plot-id="modes.shape1"] g:nth-of-type(2) polyline:nth-of-type(3)', 'points');
+  await page.waitForTimeout(300);
+  const pts2 = await page.getAttribute('[data-plot-id="modes.shape1"] g:nth-of-type(2) polyline:nth-of-type(3)', 'points');
+  assert.notEqual(pts1, pts2, 'the animation moves the shape');
+  await page.click('[data-plot-id="modes.shape1"] button.animate');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('tablet viewport: no horizontal overflow, every control labelled', async () => {
+  const { page, context, errors } = await open('', { viewport: { width: 820, height: 1180 } });
+  for (const v of ['modes', 'primary']) {
+    await page.click(`#tab-${v}`);
+    await settled(page);
+    await page.screenshot({ path: join(SHOTS, `tablet-${v}.png`), fullPage: true });
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    assert.ok(overflow <= 1, `horizontal overflow of ${overflow}px in ${v}`);
+  }
+  const unlabelled = await page.evaluate(() => [...document.querySelectorAll('input, select, button')]
+    .filter((e) => !(e.labels && e.labels.length) && !e.getAttribute('aria-label') && !(e.textContent || '').trim())
+    .map((e) => e.id || e.outerHTML.slice(0, 80)));
+  assert.deepEqual(unlabelled, []);
+  // keyboard: the tabs are buttons, reachable and operable with the keyboard
+  await page.focus('#tab-modes');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => document.activeElement && document.activeElement.id === 'tab-nonlinearity');
+  assert.equal(await page.getAttribute('#tab-nonlinearity', 'aria-selected'), 'true');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the table shows the omegas of modal()', async () => {
+  const { page, context, errors } = await open();
+  const r = await page.evaluate(async () => {
+    const lib = await import('./pkg/roller_battery.js');
+    const m = lib.modal(lib.defaultParams());
+    const shown = [...document.querySelectorAll('#modes-table tbody tr')].map((tr) => ({
+      omega: Number(tr.querySelector('td.omega').textContent),
+      hz: Number(tr.children[4].textContent),
+    }));
+    return { omega: m.omega.slice(0, shown.length), hz: m.freqHz.slice(0, shown.length), shown };
+  });
+  assert.equal(r.shown.length, 8);
+  r.shown.forEach((s, i) => {
+    assert.ok(Math.abs(s.omega - r.omega[i]) <= 5e-7, `ω${i + 1}: shown ${s.omega}, modal() ${r.omega[i]}`);
+    assert.ok(Math.abs(s.hz - r.hz[i]) <= 5e-4, `f${i + 1}: shown ${s.hz}, modal() ${r.hz[i]}`);
+  });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('editing a parameter updates the plots, within the time budget', async () => {
+  const { page, context, errors } = await open();
+  const ratios0 = await plotData(page, 'modes.ratios1');
+  const shape0 = await page.getAttribute('[data-plot-id="modes.shape1"] g:nth-of-type(2) polyline:nth-of-type(3)', 'points');
+  const w0 = await page.textContent('#modes-table tbody tr td.omega');
+  await edit(page, '#in-beamEi', '250000000');
+  const ratios1 = await plotData(page, 'modes.ratios1');
+  const shape1 = await page.getAttribute('[data-plot-id="modes.shape1"] g:nth-of-type(2) polyline:nth-of-type(3)', 'points');
+  assert.notEqual(await page.textContent('#modes-table tbody tr td.omega'), w0);
+  assert.notDeepEqual(ratios1, ratios0, 'the ratio bars follow the edit');
+  assert.notEqual(shape1, shape0, 'the mode shape follows the edit');
+
+  // recompute time from the input event: synchronous part (wasm + tables + drawings) and until
+  // every figure on screen is redrawn (Plotly, one figure per task)
+  const measure = async (view, selector, values) => {
+    await page.click(`#tab-${view}`);
+    await settled(page);
+    const out = [];
+    for (const v of values) {
+      out.push(await page.evaluate(async ({ selector, v }) => {
+        const { pendingCount } = await import('./plot.js');
+        const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+        const n = window.__rb.recomputes.length;
+        const input = document.querySelector(selector);
+        const t0 = performance.now();
+        input.value = v;
+        input.dispatchEvent(new Event('input', { bubbles: true }));
+        while (window.__rb.recomputes.length === n) await sleep(1);
+        const sync = performance.now() - t0;
+        while (pendingCount().visible > 0) await sleep(1);
+        const visible = performance.now() - t0;
+        while (pendingCount().all > 0) await sleep(1);
+        return { sync, visible, all: performance.now() - t0 };
+      }, { selector, v }));
+      await page.waitForTimeout(150);
+    }
+    const med = (k) => out.map((o) => o[k]).sort((a, b) => a - b)[Math.floor(out.length / 2)];
+    return { sync: +med('sync').toFixed(1), visible: +med('visible').toFixed(1), all: +med('all').toFixed(1), runs: out.length };
+  };
+  const vals = ['300000', '290108.4738321597', '295000', '285000', '290108.4738321597'];
+  metrics.recomputeMs = {};
+  for (const v of VIEWS) metrics.recomputeMs[v] = await measure(v, '#in-cableTension', vals);
+  console.log('recompute (median ms from the input event):', JSON.stringify(metrics.recomputeMs));
+  assert.ok(metrics.recomputeMs.modes.sync < 100, `default view recomputes in ${metrics.recomputeMs.modes.sync} ms`);
+
+  // the primary-resonance curves follow λ
+  await page.click('#tab-primary');
+  await settled(page);
+  const frc0 = await plotData(page, 'pr.frc');
+  await edit(page, '#x-lambda', '0.005');
+  const frc1 = await plotData(page, 'pr.frc');
+  assert.notDeepEqual(frc1, frc0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('an invalid value shows the library message at its field; results stay, marked stale', async () => {
+  const { page, context, errors } = await open();
+  const expected = await page.evaluate(async () => {
+    const lib = await import('./pkg/roller_battery.js');
+    const p = lib.defaultParams();
+    p.mP[3] = 0;
+    try {
+      lib.modal(p);
+      return null;
+    } catch (e) {
+      return e.message;
+    }
+  });
+  assert.match(expected, /^params\.mP\[3\]: /);
+  const w0 = await page.textContent('#modes-table tbody tr td.omega');
+  await edit(page, '#in-mP-3', '0');
+  assert.equal(await page.isVisible('#err-mP'), true);
+  assert.equal((await page.textContent('#err-mP')).trim(), expected);
+  assert.equal(await page.getAttribute('#in-mP-3', 'aria-invalid'), 'true');
+  assert.equal(await page.inputValue('#in-mP-3'), '0', 'what was typed is kept');
+  assert.equal(await page.isVisible('#stale'), true);
+  assert.equal(await page.textContent('#modes-table tbody tr td.omega'), w0, 'the last valid results stay');
+  await page.screenshot({ path: join(SHOTS, 'invalid-field.png') });
+  // a malformed number
+  await edit(page, '#in-beamLength', '2.8x');
+  assert.match(await page.textContent('#err-beamLength'), /not a number/);
+  assert.equal(await page.inputValue('#in-beamLength'), '2.8x');
+  // an option rule of the library, at the excitation field
+  await page.click('#tab-primary');
+  await edit(page, '#in-mP-3', '10.36200931929736');
+  await edit(page, '#in-beamLength', '2.8805070233156833');
+  assert.equal(await page.isVisible('#stale'), false);
+  await edit(page, '#x-lambda', '-1');
+  assert.match(await page.textContent('#x-lambda-err'), /^x\.lambda|^options\.lambda: must be > 0/);
+  assert.equal(await page.isVisible('#stale'), true);
+  await edit(page, '#x-lambda', '0.00827');
+  assert.equal(await page.isVisible('#stale'), false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the time sweep runs in the worker: progress, frame rate, cancel', async () => {
+  const { page, context, errors } = await open('view=primary&sw.n=4&sw.periods=30&sw.lambda=0.001&sw.dir=up');
+  // frame rate without a sweep, for reference
+  const fps = () => page.evaluate(() => new Promise((res) => {
+    let n = 0;
+    let t0 = null;
+    const f = (t) => {
+      if (t0 === null) t0 = t;
+      n += 1;
+      if (t - t0 < 1500) requestAnimationFrame(f);
+      else res((1000 * (n - 1)) / (t - t0));
+    };
+    requestAnimationFrame(f);
+  }));
+  const idle = await fps();
+  await page.click('#sweep-run');
+  await page.waitForFunction(() => /frequencies/.test(document.getElementById('sweep-status').textContent), null, { timeout: 60000 });
+  const during = await fps();
+  // an input edit stays quick while the worker runs
+  const t0 = Date.now();
+  await page.fill('#pr-xis', '1,0.6');
+  await page.waitForFunction(() => window.__rb.lastRecompute && window.__rb.lastRecompute.view === 'primary');
+  const editMs = Date.now() - t0;
+  await page.waitForFunction(() => /^Done/.test(document.getElementById('sweep-status').textContent), null, { timeout: 120000 });
+  const status = await page.textContent('#sweep-status');
+  assert.match(status, /^Done: 4 frequencies/);
+  assert.equal(await page.evaluate(() => document.getElementById('sweep-progress').value), 1);
+  // the sweep points are on the FRC plots
+  await settled(page);
+  const pts = await page.evaluate(() => document.querySelector('[data-plot-id="pr.frc"] .plot').data.filter((t) => /time integration/.test(t.name)).reduce((n, t) => n + t.x.length, 0));
+  assert.equal(pts, 4);
+  await page.screenshot({ path: join(SHOTS, 'primary-sweep.png'), fullPage: true });
+  metrics.frameRate = { idleFps: +idle.toFixed(1), duringSweepFps: +during.toFixed(1), editDuringSweepMs: editMs };
+  console.log('frame rate:', JSON.stringify(metrics.frameRate));
+  assert.ok(during >= 30, `main thread at ${during.toFixed(1)} fps during the sweep`);
+
+  // cancel a long sweep
+  await page.fill('#sw-n', '40');
+  await page.fill('#sw-periods', '500');
+  await page.click('#sweep-run');
+  await page.waitForFunction(() => /Ω = /.test(document.getElementById('sweep-status').textContent) || /worker/.test(document.getElementById('sweep-status').textContent));
+  await page.waitForTimeout(1500);
+  const cancel = await page.evaluate(async () => {
+    const t0 = performance.now();
+    document.getElementById('sweep-cancel').click();
+    while (!/^Cancelled/.test(document.getElementById('sweep-status').textContent)) await new Promise((r) => setTimeout(r, 1));
+    return performance.now() - t0;
+  });
+  const after1 = await page.textContent('#sweep-status');
+  await page.waitForTimeout(1500);
+  assert.equal(await page.textContent('#sweep-status'), after1, 'no progress after the cancel');
+  assert.equal(await page.isEnabled('#sweep-run'), true);
+  metrics.cancelLatencyMs = +cancel.toFixed(1);
+  console.log('cancel latency (ms):', metrics.cancelLatencyMs);
+  assert.ok(cancel < 1000);
+  // a new sweep after the cancel works (fresh worker)
+  await page.fill('#sw-n', '1');
+  await page.fill('#sw-periods', '5');
+  await page.click('#sweep-run');
+  await page.waitForFunction(() => /^Done: 1 frequencies/.test(document.getElementById('sweep-status').textContent), null, { timeout: 60000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the URL round-trips the state', async () => {
+  const { page, context, errors } = await open('view=primary');
+  await edit(page, '#in-cableTension', '300000');
+  await edit(page, '#in-damping-thetaA-2', '25');
+  await edit(page, '#x-lambda', '0.005');
+  await page.selectOption('#pr-basis', 'oneMode');
+  await settled(page);
+  await page.waitForTimeout(100);
+  const url = page.url();
+  assert.match(url, /#.*view=primary/);
+  assert.match(url, /p\.cableTension=300000/);
+  assert.match(url, /p\.damping\.thetaA=20,20,25,20/);
+  assert.match(url, /pr\.basis=oneMode/);
+  const summary = await page.textContent('#pr-summary');
+  const frc = await plotData(page, 'pr.frc');
+  const b = await open(url.slice(url.indexOf('#') + 1));
+  assert.equal(await b.page.getAttribute('#tab-primary', 'aria-selected'), 'true');
+  assert.equal(await b.page.inputValue('#in-cableTension'), '300000');
+  assert.equal(await b.page.inputValue('#in-damping-thetaA-2'), '25');
+  assert.equal(await b.page.inputValue('#x-lambda'), '0.005');
+  assert.equal(await b.page.inputValue('#pr-basis'), 'oneMode');
+  assert.equal(await b.page.textContent('#pr-summary'), summary);
+  assert.deepEqual(await plotData(b.page, 'pr.frc'), frc);
+  assert.equal(b.page.url(), url, 'the reopened page writes the same URL');
+  // strict parsing: unknown keys and malformed values give a message, the rest applies
+  const c = await open('view=modes&p.nope=1&p.cableTension=abc&p.mP=1,2&x.lambda=0.004');
+  const msg = await c.page.textContent('#url-message');
+  assert.match(msg, /unknown key "p\.nope"/);
+  assert.match(msg, /p\.cableTension="abc": "abc" is not a number/);
+  assert.match(msg, /p\.mP="1,2": must list 8 numbers/);
+  assert.equal(await c.page.inputValue('#x-lambda'), '0.004');
+  assert.deepEqual([...errors, ...b.errors, ...c.errors], []);
+  await Promise.all([context.close(), b.context.close(), c.context.close()]);
+});
+
+test('a script injected through the URL stays inert', async () => {
+  const payloads = [
+    ['view', '<img src=x onerror="window.__pwned=1">'],
+    ['p.cableTension', '<script>window.__pwned=2</script>'],
+    ['<svg onload="window.__pwned=3">', '1'],
+    ['x.lambda', '1e-3"><img src=x onerror=alert(4)>'],
+    ['embed', '<iframe src="javascript:alert(5)">'],
+    ['ir.case', '"><script>alert(6)</script>'],
+  ];
+  const hash = payloads.map(([k, v]) => `${encodeURIComponent(k)}=${encodeURIComponent(v)}`).join('&');
+  const { page, context, errors, dialogs } = await open(hash);
+  await page.waitForTimeout(500);
+  assert.equal(await page.evaluate(() => window.__pwned), undefined);
+  assert.deepEqual(dialogs, []);
+  const injected = await page.evaluate(() => ({
+    imgs: document.querySelectorAll('img').length,
+    scripts: [...document.querySelectorAll('script')].map((s) => s.getAttribute('src')),
+    iframes: document.querySelectorAll('iframe').length,
+    svgOnload: document.querySelectorAll('svg[onload]').length,
+  }));
+  assert.deepEqual(injected, { imgs: 0, scripts: ['main.js'], iframes: 0, svgOnload: 0 });
+  const msg = await page.textContent('#url-message');
+  assert.match(msg, /view="<img src=x onerror="window.__pwned=1">": must be one of/);
+  assert.match(msg, /unknown key "<svg onload="window.__pwned=3">"/);
+  // the page still works on the defaults
+  assert.equal(await page.getAttribute('#tab-modes', 'aria-selected'), 'true');
+  assert.equal(await page.isVisible('#fatal'), false);
+  await page.screenshot({ path: join(SHOTS, 'url-injection.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('exports produce PNG, SVG, CSV and JSON files', async () => {
+  const { page, context, errors } = await open();
+  const files = {};
+  const grab = async (id, kind) => {
+    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), page.click(`[data-plot-id="${id}"] .plot-tools button:text-is("${kind}")`)]);
+    const path = join(DOWNLOADS, dl.suggestedFilename());
+    await dl.saveAs(path);
+    files[`${id}.${kind}`] = { file: dl.suggestedFilename(), bytes: statSync(path).size };
+    return readFileSync(path);
+  };
+  for (const id of ['modes.ratios1', 'modes.shape1']) {
+    const png = await grab(id, 'PNG');
+    assert.deepEqual([...png.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47], `${id} PNG signature`);
+    assert.ok(png.length > 2000);
+    const svg = (await grab(id, 'SVG')).toString('utf8');
+    assert.match(svg, /<svg[\s\S]*<\/svg>\s*$/);
+    const csv = (await grab(id, 'CSV')).toString('utf8');
+    assert.match(csv, /^# roller-battery /);
+    assert.match(csv, /# parameters=\{"dB":/);
+    assert.ok(csv.trim().split('\n').length > 6);
+    const json = JSON.parse((await grab(id, 'JSON')).toString('utf8'));
+    assert.equal(json.id, id);
+    assert.ok(json.parameters.cableTension > 0);
+    assert.ok(json.curves.length >= 1);
+  }
+  await page.click('#tab-primary');
+  await settled(page);
+  const json = JSON.parse((await grab('pr.frc', 'JSON')).toString('utf8'));
+  assert.equal(json.options.lambda, 0.00827);
+  assert.ok(json.curves.some((c) => c.columns.stable));
+  const png = await grab('pr.outputs', 'PNG');
+  assert.deepEqual([...png.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]);
+  metrics.exports = files;
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('embedding: one live plot in another page', async () => {
+  const { page, context, errors } = await open('', { path: 'embed-example.html' });
+  const frame = page.frameLocator('#embed-frc');
+  await frame.locator('[data-plot-id="pr.frc"] .plot .main-svg').first().waitFor({ timeout: 60000 });
+  const f = page.frames().find((x) => /embed=pr\.frc/.test(x.url()));
+  await f.waitForFunction(() => window.__rb && window.__rb.ready);
+  const visible = await f.evaluate(() => [...document.querySelectorAll('.plot-card')].filter((c) => c.offsetParent !== null).map((c) => c.dataset.plotId));
+  assert.deepEqual(visible, ['pr.frc']);
+  assert.equal(await f.evaluate(() => document.querySelector('#x-lambda').value), '0.005');
+  await page.frameLocator('#embed-ratios').locator('[data-plot-id="modes.ratios1"] .plot .main-svg').first().waitFor({ timeout: 60000 });
+  await page.waitForTimeout(500);
+  await page.screenshot({ path: join(SHOTS, 'embed-example.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('2:1 internal resonance view', async () => {
+  const { page, context, errors } = await open('view=internal');
+  const has = await page.evaluate(async () => typeof (await import('./pkg/roller_battery.js')).internalResonance === 'function');
+  if (!has) {
+    assert.equal(await page.isVisible('#ir-unavailable'), true);
+  } else {
+    assert.equal(await page.isVisible('#ir-unavailable'), false);
+    const d = await plotData(page, 'ir.force');
+    assert.ok(d && d.some((t) => t.x.length > 1), 'force-response curves drawn');
+    const layout = await page.evaluate(() => document.querySelector('[data-plot-id="ir.force"] .plot').layout.xaxis.type);
+    assert.equal(layout, 'log');
+    // the paper presets
+    const presets = await page.evaluate(() => [...document.querySelectorAll('#ir-preset option')].map((o) => o.value).filter(Boolean));
+    assert.ok(presets.length >= 4);
+    for (const id of presets) {
+      await page.selectOption('#ir-preset', id);
+      await page.waitForFunction(() => window.__rb.lastRecompute.view === 'internal');
+      await settled(page);
+      await page.screenshot({ path: join(SHOTS, `internal-${id}.png`), fullPage: true });
+    }
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
