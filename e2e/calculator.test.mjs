@@ -160,8 +160,9 @@ test('editing a parameter updates the plots, within the time budget', async () =
   assert.notDeepEqual(ratios1, ratios0, 'the ratio bars follow the edit');
   assert.notEqual(shape1, shape0, 'the mode shape follows the edit');
 
-  // recompute time from the input event: synchronous part (wasm + tables + drawings) and until
-  // every figure on screen is redrawn (Plotly, one figure per task)
+  // recompute time from the input event: synchronous part (wasm + tables + drawings, measured
+  // by the page) and until every figure on screen, then every figure, is redrawn (Plotly, one
+  // figure per task)
   const measure = async (view, selector, values) => {
     await page.click(`#tab-${view}`);
     await settled(page);
@@ -176,7 +177,8 @@ test('editing a parameter updates the plots, within the time budget', async () =
         input.value = v;
         input.dispatchEvent(new Event('input', { bubbles: true }));
         while (window.__rb.recomputes.length === n) await sleep(1);
-        const sync = performance.now() - t0;
+        // the page's own measure: input event → wasm calls, tables and drawings done
+        const sync = window.__rb.lastRecompute.ms;
         while (pendingCount().visible > 0) await sleep(1);
         const visible = performance.now() - t0;
         while (pendingCount().all > 0) await sleep(1);

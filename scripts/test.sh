@@ -26,7 +26,7 @@ run native cargo test --release --no-fail-fast
 # examples use native-only dev-dependencies).
 run wasm-node wasm-pack test --node --release -- --test web
 # Browser tests (to be added): headless Chromium driven by playwright-core, e.g.
-# run browser bash scripts/test-browser.sh
+run browser bash scripts/test-browser.sh
 
 echo
 if [ "${#failed[@]}" -gt 0 ]; then

@@ -2,6 +2,7 @@
 // cable speed V_c [km/h] with interwire distance L_per [m]: Ω = 2π V_c t_c / L_per (paper §2:
 // Ω = 2π V_c/L_per in the units of §2.3). Ω is the stored value; V_c follows it.
 import { el, parseNumber, fmt } from './util.js';
+import { collapsible } from './params.js';
 import { textField } from './controls.js';
 import { numberInput } from './url-state.js';
 
@@ -24,7 +25,7 @@ export class Excitation {
     const lperDefault = ((2 * Math.PI * PAPER.maxCableSpeedNd) / PAPER.maxOmega) * defaults.beamLength;
     this.defaults = { mode: '1', lambda: String(PAPER.lambda), xi: '1', omega: String(PAPER.omegaMultistable), lper: lperDefault.toPrecision(6) };
     const fs = el('fieldset', { class: 'group', 'data-group': 'excitation' }, [el('legend', { text: 'Excitation' })]);
-    form.prepend(fs);
+    form.prepend(collapsible(fs, 'Excitation'));
     const edit = () => this.onChange();
     this.mode = textField(fs, { id: 'x-mode', label: 'Excited mode m', unit: '–', value: this.defaults.mode, onInput: edit, size: 4 });
     this.lambda = textField(fs, { id: 'x-lambda', label: 'λ: load per roller F/fc', unit: '–', value: this.defaults.lambda, onInput: edit });

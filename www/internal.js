@@ -31,10 +31,12 @@ export function createInternalView(ctx) {
     smax: textField(controls, { id: 'ir-smax', label: 'σ1 max', placeholder: 'default', size: 7, onInput: s }),
   };
   const excited = selectField(controls, { id: 'ir-excited', label: 'excited mode', options: [['n', 'Ω ≈ ω_n (n excited)'], ['m', 'Ω ≈ ω_m (m excited)']], value: 'n', onChange: s });
+  const yScale = selectField(controls, { id: 'ir-yscale', label: 'amplitude axis', options: [['linear', 'linear'], ['log', 'log']], value: 'linear', onChange: s });
   const presetSel = selectField(controls, { id: 'ir-preset', label: 'paper case', options: [['', '—'], ...presets.map((p) => [p.id, p.title])], value: '' });
   for (const [k, fld] of Object.entries(f)) ctx.url.add(`ir.${k}`, numberInput(fld.input, { def: '', allowEmpty: true, integer: k === 'm' || k === 'n' }));
   ctx.url.add('ir.excited', selectInput(excited.select, 'n'));
   ctx.url.add('ir.case', selectInput(presetSel.select, ''));
+  ctx.url.add('ir.yscale', selectInput(yScale.select, 'linear'));
   for (const p of presets) ctx.internalPresets.push([`view=internal&ir.case=${p.id}&${presetFragment(p.options)}`, `${p.title} (2:1)`]);
   presetSel.select.addEventListener('change', () => {
     const p = presets.find((q) => q.id === presetSel.select.value);
@@ -133,6 +135,8 @@ export function createInternalView(ctx) {
     return { tr, curves };
   }
 
+  const yAxis = () => (yScale.select.value === 'log' ? { type: 'log', title: { text: 'modal amplitude' }, exponentformat: 'e' } : { title: { text: 'modal amplitude' }, rangemode: 'tozero' });
+
   function update(state) {
     if (!available) return;
     const { params, exc } = state;
@@ -192,7 +196,7 @@ export function createInternalView(ctx) {
         ann.push({ x: Math.log10(rf.saturation.lambdaStar), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ*', showarrow: false, font: { color: '#2e8b57', size: 10 } });
       }
       force.setNote(`σ1 = ${fmt(rf.fixed, 4)}, excited: ${rf.excited}.`);
-      force.render(tr, { xaxis: { type: 'log', title: { text: 'λ' }, exponentformat: 'e' }, yaxis: { title: { text: 'modal amplitude' }, rangemode: 'tozero' }, shapes, annotations: ann, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
+      force.render(tr, { xaxis: { type: 'log', title: { text: 'λ' }, exponentformat: 'e' }, yaxis: yAxis(), shapes, annotations: ann, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
         { parameters: params, options: fo, curves });
       // Fig. 9b
       const rt = [];
@@ -222,7 +226,7 @@ export function createInternalView(ctx) {
     if (rq) {
       const { tr, curves } = curveTraces(rq, 'param');
       freq.setNote(`λ = ${fmt(rq.fixed, 4)}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1.`);
-      freq.render(tr, { xaxis: { title: { text: 'σ1 = Ω − ω_excited' } }, yaxis: { title: { text: 'modal amplitude' }, rangemode: 'tozero' }, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
+      freq.render(tr, { xaxis: { title: { text: 'σ1 = Ω − ω_excited' } }, yaxis: yAxis(), legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
         { parameters: params, options: qo, curves });
     }
   }

@@ -168,8 +168,10 @@ async function main() {
 
   let version = 0;
   async function recompute() {
-    const t0 = pendingT0 ?? performance.now();
+    const tStart = performance.now();
+    const t0 = pendingT0 ?? tStart;
     pendingT0 = null;
+    let tModal = tStart;
     editor.clearErrors();
     const general = [];
     const r = editor.read();
@@ -180,6 +182,7 @@ async function main() {
     if (ok) {
       try {
         const modal = lib.modal(r.params);
+        tModal = performance.now();
         exc.setTc(modal.tc);
         const again = exc.read();
         next = { params: r.params, modal, exc: again.exc, version: ++version };
@@ -210,7 +213,7 @@ async function main() {
     box.hidden = general.length === 0;
     writeUrl();
     const ms = performance.now() - t0;
-    rb.lastRecompute = { view: active.id, ms, ok: !stale };
+    rb.lastRecompute = { view: active.id, ms, ok: !stale, waitMs: tStart - t0, modalMs: tModal - tStart, viewMs: performance.now() - tModal };
     rb.recomputes.push(rb.lastRecompute);
     if (rb.recomputes.length > 200) rb.recomputes.shift();
     status(stale ? 'Invalid input: see the marked field.' : `${active.title}: updated in ${ms.toFixed(0)} ms.`);

@@ -65,6 +65,13 @@ function setPath(obj, path, value) {
   o[ks[ks.length - 1]] = value;
 }
 
+/** A fieldset inside <details open>, so groups can be folded on a small screen. */
+export function collapsible(fs, title) {
+  const legend = fs.querySelector('legend');
+  if (legend) legend.classList.add('visually-hidden');
+  return el('details', { open: true, class: 'group-box', 'data-group': fs.dataset.group }, [el('summary', { text: title }), fs]);
+}
+
 const safeId = (s) => s.replace(/[^A-Za-z0-9]/g, '-');
 
 /**
@@ -122,7 +129,7 @@ export class ParamEditor {
         integer: !!meta.integer,
       });
     }
-    for (const [, fs] of groupBoxes) if (fs.children.length > 1) form.appendChild(fs);
+    for (const [g, fs] of groupBoxes) if (fs.children.length > 1) form.appendChild(collapsible(fs, GROUPS.find((x) => x[0] === g)[1]));
   }
 
   /** Current text of a field, arrays as comma lists (for the URL). */
@@ -190,6 +197,8 @@ export class ParamEditor {
   mark(path, index, message) {
     const f = this.fields.get(path);
     if (!f) return false;
+    const box = f.row.closest('details');
+    if (box) box.open = true;
     f.row.classList.add('invalid');
     f.msg.textContent = f.msg.textContent ? `${f.msg.textContent}\n${message}` : message;
     f.msg.hidden = false;
