@@ -330,14 +330,15 @@ impl<'a> GenAlpha<'a> {
             if dmax <= self.opt.tol * amax || dmax <= self.opt.atol || (dmax > 0.5 * prev && dmax <= 1e3 * self.opt.atol) {
                 break Ok(());
             }
-            let growing = dmax > 0.5 * prev;
+            let rate = dmax / prev;
             prev = dmax;
             if it >= self.opt.max_iter {
                 break Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: dmax });
             }
-            // Rebuild the iteration matrix when the iteration stalls or grows, or every
-            // `refresh_after` iterations.
-            if growing || it % self.opt.refresh_after == 0 {
+            // Rebuild the iteration matrix when the iteration stalls or grows (rate > 0.5), or
+            // every `refresh_after` iterations while it converges slowly (rate > 0.1); a fast
+            // linear rate (small nonlinearity) keeps the matrix.
+            if rate > 0.5 || (it % self.opt.refresh_after == 0 && rate > 0.1) {
                 self.refresh(&xn, &vn, &acc1, t1);
                 prev = f64::INFINITY;
             }
