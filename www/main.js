@@ -128,7 +128,9 @@ async function main() {
     schedule();
   });
   $('reset').addEventListener('click', () => {
+    const keep = active;
     url.resetAll();
+    show(keep, false);
     exc.fromOmega(false);
     presetSel.value = '';
     schedule();

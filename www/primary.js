@@ -144,8 +144,8 @@ export function createPrimaryView(ctx) {
     const { r, state, opts } = last;
     const exc = state.exc;
     const lines = (xref) => [
-      { type: 'line', xref, yref: 'paper', x0: exc.omega, x1: exc.omega, y0: 0, y1: 1, line: { color: '#2e8b57', width: 1, dash: 'dot' } },
       { type: 'line', xref, yref: 'paper', x0: PAPER.omegaMultistable, x1: PAPER.omegaMultistable, y0: 0, y1: 1, line: { color: '#aaa', width: 1, dash: 'dashdot' } },
+      { type: 'line', xref, yref: 'paper', x0: exc.omega, x1: exc.omega, y0: 0, y1: 1, line: { color: '#2e8b57', width: 1.5, dash: 'dot' } },
     ];
     const sweepNote = sweep.points.length && sweep.key !== last.key ? 'Sweep points were computed for other parameters.' : '';
     const lineNote = `Green dotted: the excitation Ω = ${fmt(exc.omega, 5)}; grey dash-dot: the paper's Ω = 0.3623 (Fig. 6e–f).`;
