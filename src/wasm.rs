@@ -191,6 +191,28 @@ pub fn internal_resonance_presets() -> Result<JsValue, JsError> {
     to_js(&api::internal_resonance_presets())
 }
 
+/// `configuration(params, { x })`: positions of P1..P8, A1..A4, B1, B2, C and of the cable
+/// nodes (metres, battery frame, relative to C) for the generalized coordinates `x` (Array or
+/// Float64Array, DOF order of `modal().dofs`), through the exact kinematics; with the
+/// reference configuration, for drawing.
+#[wasm_bindgen]
+pub fn configuration(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let options = typed_to_array(options, "x")?;
+    let o: api::ConfigurationOptions = options_from(options, &["x"])?;
+    to_js(&api::configuration(&p, &o).map_err(api_error)?)
+}
+
+/// `primaryConfigurations(params, { mode, lambda, xi, bigOmega, samples, basis })`: every
+/// steady state of the primary resonance at Ω (three in the multistable range of Fig. 6e–f)
+/// with its stability and the battery's configuration at `samples` instants of one period.
+#[wasm_bindgen(js_name = primaryConfigurations)]
+pub fn primary_configurations(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let o: api::PrimaryConfigurationOptions = options_from(options, &["mode", "lambda", "xi", "bigOmega", "samples", "basis"])?;
+    to_js(&api::primary_configurations(&p, &o).map_err(api_error)?)
+}
+
 /// `timeSweep(params, options, onProgress)`: frequency sweep by time integration of the exact
 /// equations (paper protocol: 500 periods, Δt = T/40, state carried over, up and down).
 /// `onProgress(progress)` (optional) is called after every frequency and every ~5000 steps
@@ -230,6 +252,22 @@ pub fn time_sweep(params: JsValue, options: JsValue, on_progress: JsValue) -> Re
 
 // ---------------------------------------------------------------------------------------------
 // Conversion helpers (private; reuse them for every new binding).
+
+/// A copy of the options object with the typed array under `key` (if any) as a plain Array,
+/// so that serde reads it as a sequence.
+fn typed_to_array(options: JsValue, key: &str) -> Result<JsValue, JsError> {
+    if !is_plain_object(&options) {
+        return Ok(options);
+    }
+    let v = Reflect::get(&options, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
+    if let Some(t) = v.dyn_ref::<Float64Array>() {
+        let copy = Object::assign(&Object::new(), options.unchecked_ref::<Object>());
+        let arr: Array = t.to_vec().into_iter().map(JsValue::from_f64).collect();
+        set(&copy, key, &arr)?;
+        return Ok(copy.into());
+    }
+    Ok(options)
+}
 
 /// Rust → plain JS value (objects, arrays, numbers; no `Map`, no `BigInt`).
 fn to_js<T: Serialize + ?Sized>(v: &T) -> Result<JsValue, JsError> {

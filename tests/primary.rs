@@ -157,3 +157,55 @@ fn output_peaks_match_the_exact_positions_sampled_finely() {
         }
     }
 }
+
+#[test]
+fn steady_states_at_the_multistable_frequency_and_their_configurations() {
+    use roller_battery::api::{configuration, primary_configurations, ConfigurationOptions, PrimaryConfigurationOptions};
+    let p = Params::default();
+    let o = PrimaryConfigurationOptions { mode: 1, lambda: 8.27e-3, xi: 1.0, big_omega: 0.3623, samples: 24, basis: roller_battery::api::Basis::Full };
+    let r = primary_configurations(&p, &o).unwrap();
+    assert_eq!(r.states.len(), 3, "{:?}", r.states.iter().map(|s| s.a).collect::<Vec<_>>());
+    let stab: Vec<bool> = r.states.iter().map(|s| s.stable).collect();
+    assert_eq!(stab, vec![true, false, true]);
+    // The amplitudes are roots of eq. (33) and are the crossings of the sampled FRC at Ω.
+    let frc = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda: 8.27e-3, xi: 1.0, sigma: [-0.1, 0.05], n: 20000, basis: Basis::Full, outputs: false }).unwrap();
+    let md = frc.modulation;
+    let mut crossings = vec![];
+    for b in &frc.branches {
+        for i in 1..b.big_omega.len() {
+            let (x0, x1) = (b.big_omega[i - 1], b.big_omega[i]);
+            if (x0 - 0.3623) * (x1 - 0.3623) <= 0.0 {
+                let t = (0.3623 - x0) / (x1 - x0);
+                crossings.push(b.a[i - 1] + t * (b.a[i] - b.a[i - 1]));
+            }
+        }
+    }
+    crossings.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    assert_eq!(crossings.len(), 3);
+    for (s, c) in r.states.iter().zip(&crossings) {
+        assert!(md.g(s.a, r.sigma).abs() < 1e-10, "G = {}", md.g(s.a, r.sigma));
+        assert!((s.a - c).abs() < 1e-3 * c, "{} vs {c}", s.a);
+        assert_eq!(s.frames.len(), 24);
+        assert!(s.max_displacement > 0.0 && s.max_displacement.is_finite());
+    }
+    // Larger amplitude, larger motion.
+    assert!(r.states[2].max_displacement > r.states[0].max_displacement);
+    // configuration(): x = 0 is the reference; the supports stay; the same absolute rotation of
+    // all seven balancers turns every battery point rigidly about C.
+    let n = r.states[0].frames[0].points.len();
+    assert_eq!(n, 15);
+    let zero = configuration(&p, &ConfigurationOptions { x: vec![0.0; 30] }).unwrap();
+    assert_eq!(zero.displaced.points, zero.reference.points);
+    let mut x = vec![0.0; 30];
+    x[..7].iter_mut().for_each(|v| *v = 0.01);
+    let c = configuration(&p, &ConfigurationOptions { x }).unwrap();
+    for (q, r0) in c.displaced.points.iter().zip(&c.reference.points) {
+        let (cs, sn) = (0.01f64.cos(), 0.01f64.sin());
+        let rot = [cs * r0[0] - sn * r0[1], sn * r0[0] + cs * r0[1]];
+        assert!((q[0] - rot[0]).abs() < 1e-12 && (q[1] - rot[1]).abs() < 1e-12);
+    }
+    let cab = &c.displaced.cable;
+    assert_eq!(cab.first(), c.reference.cable.first());
+    assert_eq!(cab.last(), c.reference.cable.last());
+    assert_eq!(configuration(&p, &ConfigurationOptions { x: vec![0.0; 3] }).unwrap_err().field, "options.x");
+}

@@ -3,7 +3,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use roller_battery::model::Params;
-use roller_battery::wasm::{backbone, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, modal, nonlinearity, primary_resonance, time_sweep};
+use roller_battery::wasm::{backbone, configuration, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, modal, nonlinearity, primary_configurations, primary_resonance, time_sweep};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
@@ -413,4 +413,34 @@ fn internal_resonance_presets_run_and_bad_options_name_the_field() {
     set(&o, "excited", JsValue::from_str("k"));
     let msg = error_message(internal_resonance(defaults(), o.into()));
     assert!(msg.starts_with("options.excited"), "{msg}");
+}
+
+#[wasm_bindgen_test]
+fn configurations_from_js() {
+    // Fig. 6e-f: three steady states at Ω = 0.3623 (stable, unstable, stable), each with frames.
+    let o = Object::new();
+    set(&o, "bigOmega", JsValue::from_f64(0.3623));
+    set(&o, "samples", JsValue::from_f64(12.0));
+    let r = primary_configurations(defaults(), o.into()).expect("primaryConfigurations");
+    let states = Array::from(&get(&r, "states"));
+    let stable: Vec<bool> = states.iter().map(|s| get(&s, "stable").as_bool().unwrap()).collect();
+    assert_eq!(stable, vec![true, false, true]);
+    for s in states.iter() {
+        let frames = Array::from(&get(&s, "frames"));
+        assert_eq!(frames.length(), 12);
+        assert_eq!(Array::from(&get(&frames.get(0), "points")).length(), 15);
+    }
+    // configuration() takes a Float64Array and checks its length.
+    let m = modal(defaults()).expect("modal");
+    let shape = Array::from(&get(&m, "shapes")).get(0);
+    let o = Object::new();
+    set(&o, "x", shape);
+    let c = configuration(defaults(), o.into()).expect("configuration");
+    assert_eq!(Array::from(&get(&c, "names")).length(), 15);
+    let cable = Array::from(&get(&get(&c, "displaced"), "cable"));
+    assert_eq!(cable.length(), 21); // ne + 1 nodes
+    let o = Object::new();
+    set(&o, "x", Float64Array::from(&[0.0, 1.0][..]).into());
+    let msg = error_message(configuration(defaults(), o.into()));
+    assert!(msg.starts_with("options.x: must have one value per DOF"), "{msg}");
 }

@@ -834,5 +834,7 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
     sweep::time_sweep(&pr.sys, &pr.lin, &pr.modal.shape(m), &so, progress).map_err(|e| ApiError { field: "timeSweep".into(), message: format!("timeSweep: {e}") })
 }
 
+mod configuration;
+pub use configuration::{configuration, primary_configurations, Configuration, ConfigurationOptions, ConfigurationResult, PrimaryConfigurationOptions, PrimaryConfigurationResult, SteadyState};
 mod internal;
 pub use internal::{internal_resonance, internal_resonance_presets, ExcitedMode, InternalBranch, InternalOptions, InternalPreset, InternalResult, InternalSpecialPoint};

@@ -85,6 +85,47 @@ impl Modulation {
         self.gamma * a * a + if b == 0 { -s } else { s }
     }
 
+    /// Every amplitude a > 0 on the curve at detuning σ: the positive real roots u = a² of the
+    /// cubic form of eq. (33), `4ω²Γ² u³ − 8ω²Γσ u² + ω²(C² + 4σ²) u − F² = 0` (companion-matrix
+    /// eigenvalues, polished by Newton), ascending.
+    pub fn amplitudes_at(&self, sigma: f64) -> Vec<f64> {
+        let (w, c, f, g) = (self.omega, self.damping, self.force, self.gamma);
+        let (c3, c2, c1, c0) = (4.0 * w * w * g * g, -8.0 * w * w * g * sigma, w * w * (c * c + 4.0 * sigma * sigma), -f * f);
+        let poly = |u: f64| ((c3 * u + c2) * u + c1) * u + c0;
+        let dpoly = |u: f64| (3.0 * c3 * u + 2.0 * c2) * u + c1;
+        let mut roots: Vec<f64> = Vec::new();
+        if c3 == 0.0 {
+            if c1 > 0.0 {
+                roots.push(-c0 / c1);
+            }
+        } else {
+            let comp = nalgebra::Matrix3::new(-c2 / c3, -c1 / c3, -c0 / c3, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+            for z in comp.complex_eigenvalues().iter() {
+                if z.im.abs() <= 1e-7 * (1.0 + z.re.abs()) && z.re > 0.0 {
+                    let mut u = z.re;
+                    for _ in 0..20 {
+                        let d = dpoly(u);
+                        if d == 0.0 {
+                            break;
+                        }
+                        let du = poly(u) / d;
+                        u -= du;
+                        if du.abs() <= 1e-15 * u.abs() {
+                            break;
+                        }
+                    }
+                    if u > 0.0 && poly(u).abs() <= 1e-8 * (c0.abs() + c1.abs() * u) {
+                        roots.push(u);
+                    }
+                }
+            }
+        }
+        let mut a: Vec<f64> = roots.into_iter().map(f64::sqrt).collect();
+        a.sort_by(|x, y| x.partial_cmp(y).unwrap());
+        a.dedup_by(|x, y| (*x - *y).abs() <= 1e-9 * y.abs());
+        a
+    }
+
     /// Jacobian determinant of eq. (32) at (a, σ).
     pub fn det(&self, a: f64, sigma: f64) -> f64 {
         let g = self.gamma;

@@ -1,0 +1,223 @@
+//! `configuration(params, { x })` and `primaryConfigurations(params, { … })`: positions of the
+//! battery for drawing, through the exact kinematics of `src/model/system.rs` (so the page does
+//! not re-implement them), and the steady states of the primary resonance at one Ω over one
+//! period (Fig. 6e–f, from the asymptotic solution x1 + x2).
+
+use super::{check_mode, finite_opt, prepare, ApiError, Basis, ModeData, Prepared};
+use crate::model::{Params, POINT_NAMES};
+use serde::{Deserialize, Serialize};
+
+/// Positions of the battery for one state, in metres, battery frame, relative to C's reference.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Configuration {
+    /// P1..P8, A1..A4, B1, B2, C (names in [`ConfigurationResult::names`]).
+    pub points: Vec<[f64; 2]>,
+    /// Cable nodes from the left support to the right support (supports fixed).
+    pub cable: Vec<[f64; 2]>,
+}
+
+/// Result of [`configuration`].
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ConfigurationResult {
+    /// Point names.
+    pub names: Vec<&'static str>,
+    /// Reference configuration (x = 0).
+    pub reference: Configuration,
+    /// The configuration of `x`.
+    pub displaced: Configuration,
+    /// e2⁰ (global vertical) in the battery frame: the beam tip C moves along it.
+    pub vertical: [f64; 2],
+    /// Length scale L_hb [m] (x is nondimensional: lengths in L_hb, angles in rad).
+    pub length_scale: f64,
+}
+
+/// Options of [`configuration`].
+#[derive(Clone, Debug, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct ConfigurationOptions {
+    /// Generalized coordinates in the DOF order of `modal().dofs` (nondimensional).
+    pub x: Vec<f64>,
+}
+
+fn config_of(pr: &Prepared, x: &[f64]) -> Configuration {
+    let sys = &pr.sys;
+    let l = sys.scales.length;
+    let pos = sys.positions(x);
+    let refp = sys.reference_positions();
+    let points = pos.iter().map(|r| [r[0] * l, r[1] * l]).collect();
+    // Cable: straight along e1 through the contact points' reference heights (linear between
+    // them, constant beyond P1 and P8); node i (0 = left support) has DOF 7 + i − 1.
+    let xp: Vec<f64> = (0..8).map(|i| refp[i][0] * l).collect();
+    let yp: Vec<f64> = (0..8).map(|i| refp[i][1] * l).collect();
+    let yref = |xn: f64| -> f64 {
+        if xn <= xp[0] {
+            return yp[0];
+        }
+        for i in 0..7 {
+            if xn <= xp[i + 1] {
+                let t = (xn - xp[i]) / (xp[i + 1] - xp[i]);
+                return yp[i] + t * (yp[i + 1] - yp[i]);
+            }
+        }
+        yp[7]
+    };
+    let ne = sys.ne;
+    let cable = sys
+        .mesh
+        .node_x
+        .iter()
+        .enumerate()
+        .map(|(i, &xn)| {
+            let w = if i == 0 || i == ne { 0.0 } else { x[7 + i - 1] };
+            [xn, yref(xn) + w * l]
+        })
+        .collect();
+    Configuration { points, cable }
+}
+
+/// `configuration(params, { x })`.
+pub fn configuration(p: &Params, o: &ConfigurationOptions) -> Result<ConfigurationResult, ApiError> {
+    let pr = prepare(p)?;
+    let n = pr.sys.n;
+    if o.x.len() != n {
+        return Err(ApiError::option("options.x", format!("must have one value per DOF ({n}, see modal().dofs; got {})", o.x.len())));
+    }
+    for (i, v) in o.x.iter().enumerate() {
+        finite_opt(&format!("options.x[{i}]"), *v)?;
+    }
+    let zero = vec![0.0; n];
+    Ok(ConfigurationResult {
+        names: POINT_NAMES.to_vec(),
+        reference: config_of(&pr, &zero),
+        displaced: config_of(&pr, &o.x),
+        vertical: pr.sys.g,
+        length_scale: pr.sys.scales.length,
+    })
+}
+
+/// Options of [`primary_configurations`].
+#[derive(Clone, Debug, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct PrimaryConfigurationOptions {
+    /// 1-based mode (default 1).
+    #[serde(default = "one")]
+    pub mode: usize,
+    /// Load λ (default 8.27e−3).
+    #[serde(default = "lambda_default")]
+    pub lambda: f64,
+    /// Damping scale ξ (default 1).
+    #[serde(default = "one_f")]
+    pub xi: f64,
+    /// Forcing frequency Ω (default 0.3623, Fig. 6e–f).
+    #[serde(default = "omega_default")]
+    pub big_omega: f64,
+    /// Samples over one period, in [4, 720] (default 48).
+    #[serde(default = "samples_default")]
+    pub samples: usize,
+    /// Basis of Γ and of the second-order solution (default "full").
+    #[serde(default = "basis_default")]
+    pub basis: Basis,
+}
+
+fn one() -> usize {
+    1
+}
+fn one_f() -> f64 {
+    1.0
+}
+fn lambda_default() -> f64 {
+    8.27e-3
+}
+fn omega_default() -> f64 {
+    0.3623
+}
+fn samples_default() -> usize {
+    48
+}
+fn basis_default() -> Basis {
+    Basis::Full
+}
+
+/// One steady state at Ω.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SteadyState {
+    /// Modal amplitude a.
+    pub a: f64,
+    /// Phase γ of eq. (32) (response lags the load by −γ).
+    pub phase: f64,
+    /// Stability (Jacobian of eq. 32).
+    pub stable: bool,
+    /// Configurations at τ = 2πk/samples over one period, x(τ) = aψ cos τ + ½a² X21 cos 2τ + ¼a² X22.
+    pub frames: Vec<Configuration>,
+    /// Largest displacement of any point over the period [m].
+    pub max_displacement: f64,
+}
+
+/// Result of [`primary_configurations`].
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PrimaryConfigurationResult {
+    /// Mode.
+    pub mode: usize,
+    /// Ω and σ = Ω − ω.
+    pub big_omega: f64,
+    /// Detuning.
+    pub sigma: f64,
+    /// Point names.
+    pub names: Vec<&'static str>,
+    /// Reference configuration.
+    pub reference: Configuration,
+    /// Every steady state at Ω, ascending amplitude (three in the multistable range).
+    pub states: Vec<SteadyState>,
+}
+
+/// `primaryConfigurations(params, { mode, lambda, xi, bigOmega, samples, basis })`: every
+/// steady state of the primary resonance at Ω (roots of eq. 33) with its stability and the
+/// battery's configuration over one period from x1 + x2.
+pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Result<PrimaryConfigurationResult, ApiError> {
+    let pr = prepare(p)?;
+    let m = check_mode("options.mode", o.mode, pr.sys.n)?;
+    let lambda = finite_opt("options.lambda", o.lambda)?;
+    if !(lambda > 0.0) {
+        return Err(ApiError::option("options.lambda", format!("must be > 0 (got {lambda})")));
+    }
+    let xi = finite_opt("options.xi", o.xi)?;
+    if xi < 0.0 {
+        return Err(ApiError::option("options.xi", format!("must be >= 0 (got {xi})")));
+    }
+    let w = finite_opt("options.bigOmega", o.big_omega)?;
+    if !(w > 0.0) {
+        return Err(ApiError::option("options.bigOmega", format!("must be > 0 (got {w})")));
+    }
+    if !(4..=720).contains(&o.samples) {
+        return Err(ApiError::option("options.samples", format!("must lie in [4, 720] (got {})", o.samples)));
+    }
+    let data = ModeData::new(&pr, m, o.basis);
+    let md = data.modulation(xi, lambda);
+    if md.force == 0.0 {
+        return Err(ApiError::option("options.mode", "the load has no component on this mode (ψᵀf0 = 0)"));
+    }
+    let sigma = w - md.omega;
+    let psi = pr.modal.shape(m);
+    let n = pr.sys.n;
+    let reference = config_of(&pr, &vec![0.0; n]);
+    let mut states = Vec::new();
+    for a in md.amplitudes_at(sigma) {
+        let mut frames = Vec::with_capacity(o.samples);
+        let mut dmax: f64 = 0.0;
+        for k in 0..o.samples {
+            let tau = 2.0 * std::f64::consts::PI * k as f64 / o.samples as f64;
+            let x: Vec<f64> = (0..n).map(|i| a * psi[i] * tau.cos() + 0.5 * a * a * data.fb.x21[i] * (2.0 * tau).cos() + 0.25 * a * a * data.fb.x22[i]).collect();
+            let c = config_of(&pr, &x);
+            for (q, r) in c.points.iter().zip(&reference.points) {
+                dmax = dmax.max((q[0] - r[0]).hypot(q[1] - r[1]));
+            }
+            frames.push(c);
+        }
+        states.push(SteadyState { a, phase: md.phase(a, sigma), stable: md.det(a, sigma) > 0.0 && md.damping > 0.0, frames, max_displacement: dmax });
+    }
+    Ok(PrimaryConfigurationResult { mode: o.mode, big_omega: w, sigma, names: POINT_NAMES.to_vec(), reference, states })
+}
