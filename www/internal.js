@@ -114,8 +114,8 @@ export function createInternalView(ctx) {
     r.branches.forEach((b, i) => {
       const x = xKey === 'param' ? b.param : b.bigOmega;
       const kind = plain(b.kind);
-      tr.push(...branchTraces(x, b.am, b.stable, { name: `a_m, ${kind} #${b.index}`, color: BLACK, legendgroup: `am${i}`, showlegend: i === 0 }));
-      tr.push(...branchTraces(x, b.an, b.stable, { name: `a_n, ${kind} #${b.index}`, color: GREY, legendgroup: `an${i}`, showlegend: i === 0 }));
+      tr.push(...branchTraces(x, b.am, b.stable, { name: 'a_m', hover: `a_m, ${kind} branch ${b.index}`, color: BLACK, legendgroup: 'am', showlegend: i === 0 }));
+      tr.push(...branchTraces(x, b.an, b.stable, { name: 'a_n', hover: `a_n, ${kind} branch ${b.index}`, color: GREY, legendgroup: 'an', showlegend: i === 0 }));
       curves.push({ name: `branch ${b.index} (${b.kind})`, columns: { [r.parameter]: b.param, bigOmega: b.bigOmega, am: b.am, an: b.an, stable: b.stable } });
     });
     const sp = r.specialPoints ?? [];
@@ -213,7 +213,7 @@ export function createInternalView(ctx) {
             st.push(b.stable[j]);
           }
         });
-        if (x.length) rt.push(...branchTraces(x, y, st, { name: `a_m/a_n #${b.index}`, color: BLACK, legendgroup: `r${i}`, showlegend: i === 0 }));
+        if (x.length) rt.push(...branchTraces(x, y, st, { name: 'a_m/a_n', hover: `a_m/a_n, ${plain(b.kind)} branch ${b.index}`, color: BLACK, legendgroup: 'r', showlegend: rt.length === 0 }));
         rc.push({ name: `branch ${b.index}`, columns: { lambda: x, ratio: y, stable: st } });
       });
       ratio.setNote(rt.length ? '' : 'No branch with both a_m and a_n nonzero in this range.');

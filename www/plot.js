@@ -177,7 +177,7 @@ export function stabilityRuns(x, y, stable) {
 }
 
 /** Traces of a branch with stability: solid stable, dashed unstable, one legend entry each. */
-export function branchTraces(x, y, stable, { name, color, legendgroup, showlegend = true, width = 2 }) {
+export function branchTraces(x, y, stable, { name, color, legendgroup, showlegend = true, width = 2, hover }) {
   let shownS = false;
   let shownU = false;
   return stabilityRuns(x, y, stable).map((r) => {
@@ -193,7 +193,7 @@ export function branchTraces(x, y, stable, { name, color, legendgroup, showlegen
       legendgroup: legendgroup ?? name,
       showlegend: showlegend && first,
       line: { color, width, dash: r.stable ? 'solid' : 'dash' },
-      hovertemplate: `${name}<br>%{x:.5g}, %{y:.5g}<extra>${r.stable ? 'stable' : 'unstable'}</extra>`,
+      hovertemplate: `${hover ?? name}<br>%{x:.5g}, %{y:.5g}<extra>${r.stable ? 'stable' : 'unstable'}</extra>`,
     };
   });
 }

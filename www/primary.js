@@ -64,6 +64,8 @@ export function createPrimaryView(ctx) {
   sweepBox.append(runBtn, cancelBtn, clearBtn);
   for (const [k, f] of Object.entries(sw)) ctx.url.add(`sw.${k}`, numberInput(f.input, { def: f.input.value, allowEmpty: true, integer: ['n', 'periods', 'spp'].includes(k) }));
   ctx.url.add('sw.dir', selectInput(dir.select, 'both'));
+  for (const f of Object.values(sw)) f.input.addEventListener('input', () => ctx.writeUrl?.());
+  dir.select.addEventListener('change', () => ctx.writeUrl?.());
   const progress = el('progress', { id: 'sweep-progress', max: '1', value: '0', 'aria-label': 'sweep progress' });
   const sweepStatus = el('span', { class: 'sweep-status', id: 'sweep-status', role: 'status', text: 'No sweep run yet.' });
 
