@@ -131,6 +131,11 @@ fn iteration_matrix_is_the_exact_jacobian_of_the_step_residual() {
         }
     }
     let _ = r0;
+    // The structured tangent (jets for the angle columns only) equals the all-jets one.
+    let full = ig.tangent_full(&x1, &v1, &acc1, ig.t + 0.5);
+    let scale = full.amax();
+    let diff = (&s - &full).amax();
+    assert!(diff <= 1e-12 * scale, "structured vs full tangent: {diff:e} (scale {scale:e})");
     // (FD step 1e-4: round-off dominates below it; measured 1.9e-6 at 1e-4, 3.1e-5 at 1e-5)
     assert!(worst < 1e-5, "tangent vs finite differences: {worst:e}");
 }

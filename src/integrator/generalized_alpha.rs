@@ -116,6 +116,9 @@ pub struct GenAlpha<'a> {
     acc1: Vec<f64>,
     xn: Vec<f64>,
     vn: Vec<f64>,
+    /// Linear stiffness K and mass M (for the state-independent blocks of the tangent).
+    k_lin: DMatrix<f64>,
+    m_lin: DMatrix<f64>,
 }
 
 impl<'a> GenAlpha<'a> {
@@ -156,6 +159,8 @@ impl<'a> GenAlpha<'a> {
             acc1: vec![0.0; n],
             xn: vec![0.0; n],
             vn: vec![0.0; n],
+            k_lin: lin.k.clone(),
+            m_lin: lin.m.clone(),
         }
     }
 
@@ -180,8 +185,80 @@ impl<'a> GenAlpha<'a> {
 
     /// Iteration matrix at (x, ẋ, ẍ, t): the exact derivative of the step residual
     /// `r(x_{n+1}(ẍ), ẋ_{n+1}(ẍ), ẍ, t)` with respect to ẍ_{n+1}:
-    /// `M(x) + γ'(D + ∂V/∂ẋ) + β' ∂(I + V + G − λ cos Ωt B)/∂x` (jets, exact).
+    /// `M(x) + γ'(D + ∂V/∂ẋ) + β' ∂(I + V + G − λ cos Ωt B)/∂x`, exact, using the structure of
+    /// the model (`src/model/system.rs`): M(x), V(x, ẋ) and B(x) depend on the configuration
+    /// only through the seven balancer angles, V only on their rates, and G is the gradient of
+    /// the potential, whose Hessian is constant outside the angle rows and columns (the cable
+    /// and beam coordinates enter the contact gaps linearly). So only the seven angle columns
+    /// need jets; the other columns are the linear K there and, in the angle rows, the
+    /// transpose of the angle columns' G part; the cable columns of M(x) are the constant
+    /// consistent mass. Equal to [`Self::tangent_full`] (all columns by jets) to round-off (tested).
     pub fn tangent(&self, x: &[f64], v: &[f64], a: &[f64], t: f64) -> DMatrix<f64> {
+        use crate::scalar::Jet;
+        const NA: usize = 7; // θA1..θA4, θB1, θB2, θC
+        let n = self.sys.n;
+        let b0 = self.sys.beam_dof();
+        let f = self.lambda * (self.big_omega * t).cos();
+        // M(x): angle and beam columns from the exact inertia (f64), cable columns constant.
+        let mut s = self.m_lin.clone();
+        let mut e = vec![0.0; n];
+        let mut col = vec![0.0; n];
+        for j in (0..NA).chain(b0..n) {
+            e[j] = 1.0;
+            col.iter_mut().for_each(|c| *c = 0.0);
+            self.sys.add_inertia(x, &e, &mut col);
+            for i in 0..n {
+                s[(i, j)] = col[i];
+            }
+            e[j] = 0.0;
+        }
+        let mut xj: Vec<Jet> = x.iter().map(|&a| Jet::cst_f(a)).collect();
+        let mut vj: Vec<Jet> = v.iter().map(|&a| Jet::cst_f(a)).collect();
+        let aj: Vec<Jet> = a.iter().map(|&a| Jet::cst_f(a)).collect();
+        let mut g = vec![Jet::default(); n];
+        let mut out = vec![Jet::default(); n];
+        let mut outl = vec![Jet::default(); n];
+        // G part of the angle columns, kept for the symmetric angle rows of the other columns.
+        let mut g_ang_v: Vec<Vec<f64>> = Vec::with_capacity(NA);
+        for j in 0..NA {
+            xj[j].c[1] = 1.0;
+            g.iter_mut().for_each(|o| *o = Jet::default());
+            out.iter_mut().for_each(|o| *o = Jet::default());
+            self.sys.add_stiffness(&xj, &mut g);
+            self.sys.add_velocity(&xj, &vj, &mut out);
+            self.sys.add_inertia(&xj, &aj, &mut out);
+            if f != 0.0 {
+                outl.iter_mut().for_each(|o| *o = Jet::default());
+                self.sys.add_load(&xj, &mut outl);
+            }
+            let gcol: Vec<f64> = g.iter().map(|q| q.c[1]).collect();
+            for i in 0..n {
+                s[(i, j)] += self.bp * (gcol[i] + out[i].c[1] - f * outl[i].c[1]);
+            }
+            g_ang_v.push(gcol);
+            xj[j].c[1] = 0.0;
+            vj[j].c[1] = 1.0;
+            out.iter_mut().for_each(|o| *o = Jet::default());
+            self.sys.add_velocity(&xj, &vj, &mut out);
+            for i in 0..n {
+                s[(i, j)] += self.gp * out[i].c[1];
+            }
+            vj[j].c[1] = 0.0;
+        }
+        for j in NA..n {
+            for i in 0..n {
+                let kij = if i < NA { g_ang_v[i][j] } else { self.k_lin[(i, j)] };
+                s[(i, j)] += self.bp * kij;
+            }
+        }
+        for j in 0..n {
+            s[(j, j)] += self.gp * self.sys.damping[j];
+        }
+        s
+    }
+
+    /// The iteration matrix with every column by jets (reference for [`Self::tangent`]).
+    pub fn tangent_full(&self, x: &[f64], v: &[f64], a: &[f64], t: f64) -> DMatrix<f64> {
         use crate::scalar::Jet;
         let n = self.sys.n;
         let mut s = self.sys.mass_matrix(x);
