@@ -27,7 +27,7 @@ export class DrawingCard {
     this.title = title;
     this.height = height;
     this.data = null;
-    this.svg = svgEl('svg', { class: 'drawing', role: 'img', 'aria-label': title, preserveAspectRatio: 'xMidYMid meet' });
+    this.svg = svgEl('svg', { class: 'drawing', role: 'img', 'aria-label': title, preserveAspectRatio: 'xMidYMid meet', overflow: 'hidden' });
     this.svg.style.height = `${height}px`;
     this.svg.style.width = '100%';
     this.note = el('p', { class: 'plot-note', hidden: true });
@@ -63,7 +63,8 @@ export class DrawingCard {
    */
   render(layers, { info = [], data, bounds } = {}) {
     this.data = data ? { id: this.id, title: this.title, ...data } : null;
-    const all = layers.flatMap((l) => [...l.points, ...(l.cable ?? []), ...(l.beam ?? [])]);
+    // bounds: battery and cable (the beam runs out of the frame towards its clamp)
+    const all = layers.flatMap((l) => [...l.points, ...(l.cable ?? [])]);
     const b = bounds ?? this.boundsOf(all);
     this.bounds = b;
     const { x0, x1, y0, y1 } = b;

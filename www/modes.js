@@ -79,7 +79,7 @@ export function createModesView(ctx) {
     const card = cards[s].card;
     card.setTitle(`Mode ${s + 1}: ω = ${fmt(modal.omega[s], 5)}, ${fmt(modal.freqHz[s], 4)} Hz, ${modal.symmetry[s]}`);
     const k = last.amp[s];
-    const bounds = card.boundsOf([...ref.points, ...c.points, ...cm.points, ...c.cable, ...cm.cable, ...ref.beam]);
+    const bounds = card.boundsOf([...ref.points, ...c.points, ...cm.points, ...c.cable, ...cm.cable]);
     card.render([layer(ref, '#b0b7bf', 'dot', 'reference'), layer(c, COLORS[1], 'solid', 'mode shape')], {
       bounds,
       info: [`x = ${fmt(k, 3)} ψ`],

@@ -239,7 +239,7 @@ export function createPrimaryView(ctx) {
     const dmax = Math.max(0, ...shapes.filter((x) => x.conf).map((x) => maxDisplacement(geo, x.conf)));
     const k = dmax > 0 ? Math.max(1, (0.12 * span(geo)) / dmax) : 1;
     const all = [ref, ...shapes.filter((x) => x.conf).map((x) => amplifyConf(ref, x.conf, k))];
-    const bounds = confLow.boundsOf(all.flatMap((c) => [...c.points, ...c.cable, ...c.beam]));
+    const bounds = confLow.boundsOf(all.flatMap((c) => [...c.points, ...c.cable]));
     [confLow, confHigh].forEach((card, i) => {
       const sh = stable.length >= 2 ? shapes[i] : i === 0 ? shapes[0] : null;
       const layers = [{ ...ref, color: '#b0b7bf', dash: 'dot', label: 'reference' }];
