@@ -248,7 +248,7 @@ test('an invalid value shows the library message at its field; results stay, mar
 });
 
 test('the time sweep runs in the worker: progress, frame rate, cancel', async () => {
-  const { page, context, errors } = await open('view=primary&sw.n=4&sw.periods=30&sw.lambda=0.001&sw.dir=up');
+  const { page, context, errors } = await open('view=primary&sw.n=6&sw.periods=150&sw.lambda=0.001&sw.dir=up');
   // frame rate without a sweep, for reference
   const fps = () => page.evaluate(() => new Promise((res) => {
     let n = 0;
@@ -272,12 +272,12 @@ test('the time sweep runs in the worker: progress, frame rate, cancel', async ()
   const editMs = Date.now() - t0;
   await page.waitForFunction(() => /^Done/.test(document.getElementById('sweep-status').textContent), null, { timeout: 120000 });
   const status = await page.textContent('#sweep-status');
-  assert.match(status, /^Done: 4 frequencies/);
+  assert.match(status, /^Done: 6 frequencies/);
   assert.equal(await page.evaluate(() => document.getElementById('sweep-progress').value), 1);
   // the sweep points are on the FRC plots
   await settled(page);
   const pts = await page.evaluate(() => document.querySelector('[data-plot-id="pr.frc"] .plot').data.filter((t) => /time integration/.test(t.name)).reduce((n, t) => n + t.x.length, 0));
-  assert.equal(pts, 4);
+  assert.equal(pts, 6);
   await page.screenshot({ path: join(SHOTS, 'primary-sweep.png'), fullPage: true });
   metrics.frameRate = { idleFps: +idle.toFixed(1), duringSweepFps: +during.toFixed(1), editDuringSweepMs: editMs };
   console.log('frame rate:', JSON.stringify(metrics.frameRate));
