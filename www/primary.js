@@ -318,9 +318,10 @@ export function createPrimaryView(ctx) {
       sweepStatus.textContent = `Ω = ${fmt(ev.progress.bigOmega, 5)} (${ev.progress.direction}), ${ev.progress.done}/${ev.progress.total} frequencies, ${fmtTime(ev.elapsed)} elapsed, ${left}`;
       if (ev.point) {
         sweep.points.push(ev.point);
-        drawFrcs();
+        redrawSoon();
       }
     } else if (ev.type === 'done') {
+      redrawSoon(true);
       progress.value = 1;
       sweepStatus.textContent = `Done: ${ev.result.up.length + ev.result.down.length} frequencies, ${ev.result.steps} steps in ${fmtTime(ev.elapsed)}.`;
       runBtn.disabled = false;
@@ -335,6 +336,22 @@ export function createPrimaryView(ctx) {
       runBtn.disabled = false;
       cancelBtn.disabled = true;
     }
+  }
+  // New sweep points are drawn at most once a second (a redraw of the FRC figures costs the main
+  // thread tens of ms), and at once when the sweep ends.
+  let lastSweepDraw = 0;
+  let sweepTimer = null;
+  function redrawSoon(now = false) {
+    const wait = now ? 0 : Math.max(0, 1000 - (performance.now() - lastSweepDraw));
+    if (sweepTimer !== null) {
+      if (!now) return;
+      clearTimeout(sweepTimer);
+    }
+    sweepTimer = setTimeout(() => {
+      sweepTimer = null;
+      lastSweepDraw = performance.now();
+      drawFrcs();
+    }, wait);
   }
   const fmtTime = (ms) => (ms < 1000 ? `${ms.toFixed(0)} ms` : ms < 120000 ? `${(ms / 1000).toFixed(1)} s` : `${(ms / 60000).toFixed(1)} min`);
 
