@@ -413,9 +413,9 @@ impl<'a> GenAlpha<'a> {
                 break Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: dmax });
             }
             // Rebuild the iteration matrix when the iteration stalls or grows (rate > 0.5), or
-            // every `refresh_after` iterations while it converges slowly (rate > 0.1); a fast
+            // every `refresh_after` iterations while it converges slowly (rate > 0.25); a fast
             // linear rate (small nonlinearity) keeps the matrix.
-            if rate > 0.5 || (it % self.opt.refresh_after == 0 && rate > 0.1) {
+            if rate > 0.5 || (it % self.opt.refresh_after == 0 && rate > 0.25) {
                 self.refresh(&xn, &vn, &acc1, t1);
                 prev = f64::INFINITY;
             }
