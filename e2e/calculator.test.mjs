@@ -455,3 +455,33 @@ test('2:1 internal resonance view', async () => {
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('excitation: cable speed and interwire distance converted to Ω and back; presets', async () => {
+  const { page, context, errors } = await open();
+  const tc = await page.evaluate(async () => {
+    const lib = await import('./pkg/roller_battery.js');
+    return lib.modal(lib.defaultParams()).tc;
+  });
+  const lper = Number(await page.inputValue('#x-lper'));
+  await edit(page, '#x-vc', '3');
+  const omega = Number(await page.inputValue('#x-omega'));
+  const expected = (2 * Math.PI * (3 / 3.6) * tc) / lper;
+  assert.ok(Math.abs(omega - expected) <= 1e-5 * expected, `Ω = ${omega}, expected ${expected}`);
+  await edit(page, '#x-omega', '0.5');
+  const vc = Number(await page.inputValue('#x-vc'));
+  const vcExpected = ((0.5 * lper) / (2 * Math.PI * tc)) * 3.6;
+  assert.ok(Math.abs(vc - vcExpected) <= 1e-4 * vcExpected, `Vc = ${vc}, expected ${vcExpected}`);
+  assert.match(page.url(), /x\.omega=0\.5/);
+  // a paper preset sets the view and its options
+  await page.selectOption('#preset', 'view=primary&pr.xis=1,0.5');
+  await page.waitForFunction(() => window.__rb.lastRecompute.view === 'primary');
+  await settled(page);
+  assert.equal(await page.getAttribute('#tab-primary', 'aria-selected'), 'true');
+  assert.equal(await page.inputValue('#pr-xis'), '1,0.5');
+  assert.equal(await page.inputValue('#x-omega'), '0.3623', 'a preset starts from the case study');
+  await page.click('#reset');
+  await page.waitForTimeout(200);
+  assert.equal(await page.getAttribute('#tab-primary', 'aria-selected'), 'true', 'reset keeps the view');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

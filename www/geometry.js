@@ -135,44 +135,6 @@ export function span(geo) {
   return Math.max(...xs) - Math.min(...xs);
 }
 
-/** Plotly traces of a configuration (points as from configuration(), or the library's). */
-export function batteryTraces(conf, { color = '#1f5fbf', dash = 'solid', name = 'shape', showlegend = true, legendgroup } = {}) {
-  const P = conf.points;
-  const seg = [];
-  const add = (a, b) => seg.push(P[a], P[b], [null, null]);
-  for (let j = 0; j < 4; j++) {
-    add(8 + j, 2 * j);
-    add(8 + j, 2 * j + 1);
-  }
-  for (let k = 0; k < 2; k++) {
-    add(12 + k, 8 + 2 * k);
-    add(12 + k, 9 + 2 * k);
-    add(14, 12 + k);
-  }
-  const lg = legendgroup ?? name;
-  const traces = [
-    { type: 'scatter', mode: 'lines', x: seg.map((r) => r[0]), y: seg.map((r) => r[1]), name, legendgroup: lg, showlegend, line: { color, width: 2.5, dash }, hoverinfo: 'skip' },
-    {
-      type: 'scatter', mode: 'markers', x: P.slice(0, 8).map((r) => r[0]), y: P.slice(0, 8).map((r) => r[1]), name: `${name}: rollers`,
-      legendgroup: lg, showlegend: false, marker: { color, size: 7, symbol: 'circle-open', line: { width: 2 } },
-      text: ['P1', 'P2', 'P3', 'P4', 'P5', 'P6', 'P7', 'P8'], hovertemplate: '%{text}<extra></extra>',
-    },
-    {
-      type: 'scatter', mode: 'markers', x: P.slice(8).map((r) => r[0]), y: P.slice(8).map((r) => r[1]), name: `${name}: hinges`,
-      legendgroup: lg, showlegend: false, marker: { color, size: 5, symbol: 'circle' },
-      text: ['A1', 'A2', 'A3', 'A4', 'B1', 'B2', 'C'], hovertemplate: '%{text}<extra></extra>',
-    },
-  ];
-  if (conf.cable) traces.push({ type: 'scatter', mode: 'lines', x: conf.cable.map((r) => r[0]), y: conf.cable.map((r) => r[1]), name: `${name}: cable`, legendgroup: lg, showlegend: false, line: { color: '#444', width: 1.5, dash }, hoverinfo: 'skip' });
-  if (conf.beam) traces.push({ type: 'scatter', mode: 'lines', x: conf.beam.map((r) => r[0]), y: conf.beam.map((r) => r[1]), name: `${name}: beam`, legendgroup: lg, showlegend: false, line: { color: '#8a6d3b', width: 4, dash }, hoverinfo: 'skip' });
-  return traces;
-}
-
-/** Amplified copy of library points: ref + k (pts − ref). */
-export function amplify(ref, pts, k) {
-  return pts.map((r, i) => [ref[i][0] + k * (r[0] - ref[i][0]), ref[i][1] + k * (r[1] - ref[i][1])]);
-}
-
 /** ref + k (conf − ref) for points, cable and beam of two configurations. */
 export function amplifyConf(ref, conf, k) {
   const f = (a, b) => a.map((r, i) => [r[0] + k * (b[i][0] - r[0]), r[1] + k * (b[i][1] - r[1])]);

@@ -100,7 +100,6 @@ async function main() {
     set: (v) => (embedId = v),
     def: () => '',
     check: (v) => (v === '' || registry.has(v) ? null : 'is not a plot of this page'),
-    noReset: false,
   });
 
   function show(v, user) {

@@ -198,13 +198,6 @@ export function branchTraces(x, y, stable, { name, color, legendgroup, showlegen
   });
 }
 
-export function vline(x, label, color = '#555', dash = 'dot') {
-  return {
-    shape: { type: 'line', xref: 'x', yref: 'paper', x0: x, x1: x, y0: 0, y1: 1, line: { color, width: 1, dash } },
-    annotation: label ? { x, xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: label, showarrow: false, font: { size: 10, color } } : null,
-  };
-}
-
 /** Plotly renders a subset of HTML in names and annotations: escape any text that is not ours. */
 export function plain(s) {
   return String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');

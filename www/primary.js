@@ -3,7 +3,7 @@
 // time-integration sweep overlaid as it arrives; the two configurations in the multistable
 // range (Fig. 6e–f); the unstable regions and the fold loci against ξ (Fig. 7).
 import { el, fmt, parseNumber, parseList } from './util.js';
-import { PlotCard, COLORS, branchTraces, vline } from './plot.js';
+import { PlotCard, COLORS, branchTraces } from './plot.js';
 import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
 import { batteryGeometry, configuration, maxDisplacement, amplifyConf, span } from './geometry.js';
