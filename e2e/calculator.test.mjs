@@ -90,6 +90,11 @@ test('the page loads every view with no console error; screenshots', async () =>
     assert.equal(await page.getAttribute(`#tab-${v}`, 'aria-selected'), 'true');
     assert.equal(await page.isVisible(`#view-${v}`), true);
     await page.screenshot({ path: join(SHOTS, `${v}.png`), fullPage: true });
+    if (v === 'primary') {
+      // case study at the paper's Ω = 0.3623: two stable states (Fig. 6e–f)
+      assert.match(await page.textContent('[data-plot-id="pr.confLow"] .plot-note'), /^Stable response at Ω = 0\.3623/);
+      assert.match(await page.textContent('[data-plot-id="pr.confHigh"] .plot-note'), /^Stable response at Ω = 0\.3623/);
+    }
   }
   assert.equal(await page.isVisible('#fatal'), false, await page.textContent('#fatal'));
   assert.deepEqual(errors, []);
@@ -144,6 +149,25 @@ test('the table shows the omegas of modal()', async () => {
     assert.ok(Math.abs(s.omega - r.omega[i]) <= 5e-7, `ω${i + 1}: shown ${s.omega}, modal() ${r.omega[i]}`);
     assert.ok(Math.abs(s.hz - r.hz[i]) <= 5e-4, `f${i + 1}: shown ${s.hz}, modal() ${r.hz[i]}`);
   });
+  // the page's drawing kinematics (www/geometry.js) equal the library's configuration()
+  const dev = await page.evaluate(async () => {
+    const lib = await import('./pkg/roller_battery.js');
+    if (typeof lib.configuration !== 'function') return null;
+    const { batteryGeometry, configuration } = await import('./geometry.js');
+    const p = lib.defaultParams();
+    const m = lib.modal(p);
+    const geo = batteryGeometry(p);
+    let e = 0;
+    for (let s = 0; s < 8; s++) {
+      const x = Array.from(m.shapes[s]).map((v) => 0.05 * v);
+      const c = lib.configuration(p, { x });
+      const mine = configuration(geo, x, 1);
+      mine.points.forEach((q, i) => (e = Math.max(e, Math.hypot(q[0] - c.displaced.points[i][0], q[1] - c.displaced.points[i][1]))));
+      mine.cable.forEach((q, i) => (e = Math.max(e, Math.hypot(q[0] - c.displaced.cable[i][0], q[1] - c.displaced.cable[i][1]))));
+    }
+    return e;
+  });
+  if (dev !== null) assert.ok(dev < 1e-12, `drawing kinematics differ from configuration() by ${dev} m`);
   assert.deepEqual(errors, []);
   await context.close();
 });

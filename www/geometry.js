@@ -1,7 +1,8 @@
 // Drawing the battery (beam tip C, balancers B and A, rollers P, cable) for a DOF vector.
 //
-// The library returns positions only for the nonlinear shapes of backbone(); for the linear
-// modes the page evaluates the same exact kinematics (src/model/system.rs, `positions`) from
+// The library's configuration(params, { x }) gives the same points and cable nodes (the browser
+// tests check they agree to 1e-12 m), but it rebuilds the model per call (~3 ms); the page draws
+// eight mode shapes per edit and animates them, so it evaluates the same exact kinematics (src/model/system.rs, `positions`) from
 // the parameters: r = v_C e2⁰ + Σ R(θ_k) d_k along the chain C → B → A → P, with
 // B_k − C = (∓dB, −hB), A_j − B = (∓dA, −hA), P_i − A = (∓dP, −hP) in the battery frame,
 // e2⁰ = (sin φR, cos φR) in that frame, v_C = Σ φ_b(1) q_b (clamped-free beam modes), and the
@@ -76,8 +77,16 @@ export function batteryGeometry(p) {
     tip.push(cantileverShape(beta, 1));
   }
   const g = [Math.sin(p.phiR), Math.cos(p.phiR)];
-  const cableY = ref.slice(0, 8).reduce((s, r) => s + r[1], 0) / 8;
-  return { chains, ref, nodeX, contactNode, tip, betas, g, cableY, L: p.beamLength, ne: p.ne, nb: p.nb };
+  // cable reference line: through the contact points' reference heights (linear between them,
+  // constant beyond P1 and P8), as the library's configuration()
+  const yp = ref.slice(0, 8).map((r) => r[1]);
+  const cableRef = nodeX.map((xn) => {
+    if (xn <= xp[0]) return yp[0];
+    for (let i = 0; i < 7; i++) if (xn <= xp[i + 1]) return yp[i] + ((xn - xp[i]) / (xp[i + 1] - xp[i])) * (yp[i + 1] - yp[i]);
+    return yp[7];
+  });
+  const cableY = yp.reduce((s, y) => s + y, 0) / 8;
+  return { chains, ref, nodeX, cableRef, contactNode, tip, betas, g, cableY, L: p.beamLength, ne: p.ne, nb: p.nb };
 }
 
 /**
@@ -105,7 +114,7 @@ export function configuration(geo, x, scale = 1) {
   // cable: node k (0-based) has DOF p_{k+1} at index 7 + (k − 1); nodes 0 and ne are fixed
   const cable = geo.nodeX.map((nx, k) => {
     const w = k === 0 || k === geo.ne ? 0 : x[7 + k - 1] * scale * L;
-    return [nx, geo.cableY + w];
+    return [nx, geo.cableRef[k] + w];
   });
   // beam: horizontal (global e1⁰ = (cos φR, −sin φR) in the battery frame) from the clamp to C
   const e1g = [geo.g[1], -geo.g[0]];
@@ -125,7 +134,7 @@ export function configuration(geo, x, scale = 1) {
 export function maxDisplacement(geo, conf) {
   let m = 0;
   conf.points.forEach((r, i) => (m = Math.max(m, Math.hypot(r[0] - geo.ref[i][0], r[1] - geo.ref[i][1]))));
-  conf.cable.forEach((r, k) => (m = Math.max(m, Math.abs(r[1] - geo.cableY))));
+  conf.cable.forEach((r, k) => (m = Math.max(m, Math.abs(r[1] - geo.cableRef[k]))));
   return m;
 }
 

@@ -6,7 +6,7 @@ import { el, fmt, parseNumber, parseList } from './util.js';
 import { PlotCard, COLORS, branchTraces } from './plot.js';
 import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
-import { batteryGeometry, configuration, maxDisplacement, amplifyConf, span } from './geometry.js';
+import { batteryGeometry, configuration, maxDisplacement, span } from './geometry.js';
 import { DrawingCard } from './drawing.js';
 import { SweepRunner } from './sweep.js';
 import { PAPER } from './excitation.js';
@@ -84,6 +84,11 @@ export function createPrimaryView(ctx) {
   const outputs = new PlotCard(g1, { id: 'pr.outputs', title: 'Peak e2 displacements of P8, A2, B1, C, nondimensional (Fig. 6a–d)', height: 440 });
   const confLow = new DrawingCard(g2, { id: 'pr.confLow', title: 'Low-amplitude response (Fig. 6e)', height: 260 });
   const confHigh = new DrawingCard(g2, { id: 'pr.confHigh', title: 'High-amplitude response (Fig. 6f)', height: 260 });
+  for (const c of [confLow, confHigh]) {
+    c.animBtn = el('button', { type: 'button', class: 'small animate', 'aria-pressed': 'false', text: 'Animate', 'aria-label': `Animate over one period: ${c.title}` });
+    c.animBtn.addEventListener('click', () => toggleConfAnimation());
+    c.tools.prepend(c.animBtn);
+  }
   const fig7a = new PlotCard(g3, { id: 'pr.fig7a', title: 'FRCs and unstable regions for the ξ values (Fig. 7a)', height: 330 });
   const fig7b = new PlotCard(g3, { id: 'pr.fig7b', title: 'Fold loci for the ξ values (Fig. 7b)', height: 330 });
 
@@ -226,38 +231,104 @@ export function createPrimaryView(ctx) {
     drawFig7(state, r, xiList, lociXi, opts);
   }
 
+  // Fig. 6e–f: the library's steady states at Ω with their configurations over a period
+  // (primaryConfigurations); without it, x1 + x2 from backbone(shapeSigma = Γa²).
+  let confAnim = null;
+  const confState = { frames: [null, null], k: [0, 0], bounds: null };
   function drawConfigurations(state, r, stable, opts) {
     const { lib } = ctx;
     const { params, exc, modal } = state;
+    stopConfAnimation();
     const geo = batteryGeometry(params);
-    const ref = configuration(geo, new Float64Array(modal.dofs.length), 0);
-    const sols = stable.length >= 2 ? [stable[0], stable[stable.length - 1]] : stable.length === 1 ? [stable[0]] : [];
-    const shapes = sols.map((c) => {
-      const b = lib.backbone(params, { mode: exc.mode, basis: opts.basis, shapeSigma: r.modulation.gamma * c.a * c.a });
-      return { c, shape: b.shape, conf: b.shape ? configuration(geo, b.shape.x, 1) : null };
-    });
-    const dmax = Math.max(0, ...shapes.filter((x) => x.conf).map((x) => maxDisplacement(geo, x.conf)));
+    const ref0 = configuration(geo, new Float64Array(modal.dofs.length), 0);
+    let sols; // [{ a, stable, frames: [{points, cable}], kmax }]
+    let ref = { points: ref0.points, cable: ref0.cable };
+    let states = null;
+    if (typeof lib.primaryConfigurations === 'function') {
+      const pc = lib.primaryConfigurations(params, { mode: exc.mode, lambda: exc.lambda, xi: exc.xi, bigOmega: exc.omega, basis: opts.basis, samples: 36 });
+      ref = pc.reference;
+      states = pc.states;
+      const st = pc.states.filter((x) => x.stable);
+      const pick = st.length >= 2 ? [st[0], st[st.length - 1]] : st.slice(0, 1);
+      sols = pick.map((x) => {
+        let kmax = 0;
+        let dm = -1;
+        x.frames.forEach((f, k) => {
+          const d = Math.max(...f.points.map((q, j) => Math.hypot(q[0] - ref.points[j][0], q[1] - ref.points[j][1])));
+          if (d > dm) { dm = d; kmax = k; }
+        });
+        return { a: x.a, frames: x.frames, kmax, dmax: x.maxDisplacement };
+      });
+    } else {
+      const two = stable.length >= 2 ? [stable[0], stable[stable.length - 1]] : stable.slice(0, 1);
+      sols = two.map((c) => {
+        const b = lib.backbone(params, { mode: exc.mode, basis: opts.basis, shapeSigma: r.modulation.gamma * c.a * c.a });
+        const conf = b.shape ? configuration(geo, b.shape.x, 1) : null;
+        return conf ? { a: c.a, frames: [conf], kmax: 0, dmax: maxDisplacement(geo, conf) } : null;
+      }).filter(Boolean);
+    }
+    const dmax = Math.max(0, ...sols.map((x) => x.dmax));
     const k = dmax > 0 ? Math.max(1, (0.12 * span(geo)) / dmax) : 1;
-    const all = [ref, ...shapes.filter((x) => x.conf).map((x) => amplifyConf(ref, x.conf, k))];
-    const bounds = confLow.boundsOf(all.flatMap((c) => [...c.points, ...c.cable]));
+    const amp = (f) => ({
+      points: f.points.map((q, j) => [ref.points[j][0] + k * (q[0] - ref.points[j][0]), ref.points[j][1] + k * (q[1] - ref.points[j][1])]),
+      cable: f.cable.map((q, j) => [ref.cable[j][0] + k * (q[0] - ref.cable[j][0]), ref.cable[j][1] + k * (q[1] - ref.cable[j][1])]),
+    });
+    const allPts = [ref.points, ref.cable, ...sols.flatMap((x) => x.frames.flatMap((f) => { const g = amp(f); return [g.points, g.cable]; }))].flat();
+    const bounds = confLow.boundsOf(allPts);
+    confState.bounds = bounds;
+    const others = states ? states.filter((x) => !x.stable).map((x) => fmt(x.a, 4)) : [];
     [confLow, confHigh].forEach((card, i) => {
-      const sh = stable.length >= 2 ? shapes[i] : i === 0 ? shapes[0] : null;
+      const sh = i < sols.length ? sols[i] : null;
+      confState.frames[i] = sh ? sh.frames.map(amp) : null;
+      confState.k[i] = sh ? sh.kmax : 0;
       const layers = [{ ...ref, color: '#b0b7bf', dash: 'dot', label: 'reference' }];
       const curves = [];
-      if (sh && sh.conf) {
-        layers.push({ ...amplifyConf(ref, sh.conf, k), color: i === 0 ? COLORS[1] : COLORS[0], label: `a = ${fmt(sh.c.a, 4)}` });
-        curves.push({ name: 'points P1..P8,A1..A4,B1,B2,C (m, not amplified)', columns: { e1_m: sh.shape.points.map((q) => q[0]), e2_m: sh.shape.points.map((q) => q[1]) } });
-        curves.push({ name: 'reference', columns: { e1_m: sh.shape.reference.map((q) => q[0]), e2_m: sh.shape.reference.map((q) => q[1]) } });
-        curves.push({ name: 'DOFs x', columns: { dof: modal.dofs, x: sh.shape.x } });
+      if (sh) {
+        layers.push({ ...confState.frames[i][sh.kmax], color: i === 0 ? COLORS[1] : COLORS[0], label: `a = ${fmt(sh.a, 4)}` });
+        const f = sh.frames[sh.kmax];
+        curves.push({ name: 'points P1..P8,A1..A4,B1,B2,C at the largest displacement (m, not amplified)', columns: { e1_m: f.points.map((q) => q[0]), e2_m: f.points.map((q) => q[1]) } });
+        curves.push({ name: 'cable nodes (m)', columns: { e1_m: f.cable.map((q) => q[0]), e2_m: f.cable.map((q) => q[1]) } });
+        curves.push({ name: 'reference points (m)', columns: { e1_m: ref.points.map((q) => q[0]), e2_m: ref.points.map((q) => q[1]) } });
       }
+      card.animBtn.disabled = !(sh && sh.frames.length > 1);
       card.setNote(
-        stable.length >= 2
-          ? `Stable response at Ω = ${fmt(exc.omega, 5)} with a = ${fmt(sh.c.a, 4)} (x1 + x2 at the phase of largest displacement).`
+        sols.length >= 2
+          ? `Stable response at Ω = ${fmt(exc.omega, 5)}, a = ${fmt(sh.a, 4)}, drawn at its largest displacement (x1 + x2)${others.length && i === 1 ? `; unstable: a = ${others.join(', ')}` : ''}.`
           : i === 0 && sh
-            ? `Ω = ${fmt(exc.omega, 5)} is not in the multistable range: one stable response, a = ${fmt(sh.c.a, 4)}.`
+            ? `Ω = ${fmt(exc.omega, 5)} is not in the multistable range: one stable response, a = ${fmt(sh.a, 4)}.`
             : `No ${i === 0 ? '' : 'second '}stable response at Ω = ${fmt(exc.omega, 5)}${i === 1 ? ': choose Ω between the folds (Excitation).' : '.'}`,
       );
-      card.render(layers, { bounds, info: [`displacements ×${fmt(k, 3)}`], data: { parameters: params, options: { ...opts, omega: exc.omega, a: sh?.c.a ?? null, amplification: k }, curves } });
+      card.render(layers, { bounds, info: [`displacements ×${fmt(k, 3)}`], data: { parameters: params, options: { ...opts, bigOmega: exc.omega, a: sh?.a ?? null, amplification: k }, curves } });
+    });
+  }
+
+  function toggleConfAnimation() {
+    if (confAnim) return stopConfAnimation();
+    const period = 1500;
+    const t0 = performance.now();
+    const tick = (t) => {
+      if (!confAnim) return;
+      [confLow, confHigh].forEach((card, i) => {
+        const fr = confState.frames[i];
+        if (!fr || fr.length < 2) return;
+        const phase = ((((t - t0) / period) % 1) + 1) % 1;
+        const k = Math.floor(phase * fr.length) % fr.length;
+        card.move(1, fr[k]);
+      });
+      confAnim.raf = requestAnimationFrame(tick);
+    };
+    confAnim = { raf: requestAnimationFrame(tick) };
+    for (const c of [confLow, confHigh]) { c.animBtn.textContent = 'Stop'; c.animBtn.setAttribute('aria-pressed', 'true'); }
+  }
+  function stopConfAnimation() {
+    if (!confAnim) return;
+    cancelAnimationFrame(confAnim.raf);
+    confAnim = null;
+    [confLow, confHigh].forEach((c, i) => {
+      c.animBtn.textContent = 'Animate';
+      c.animBtn.setAttribute('aria-pressed', 'false');
+      const fr = confState.frames[i];
+      if (fr) c.move(1, fr[confState.k[i]]);
     });
   }
 
@@ -391,7 +462,7 @@ export function createPrimaryView(ctx) {
   });
 
   return {
-    id: 'primary', title: 'Primary resonance', panel, update,
+    id: 'primary', title: 'Primary resonance', panel, update, stop: stopConfAnimation,
     cards: [frc, outputs, confLow, confHigh, fig7a, fig7b],
     runner,
   };
