@@ -8,7 +8,7 @@ use roller_battery::integrator::generalized_alpha::{GenAlpha, GenAlphaOptions};
 use roller_battery::modal::modal_analysis;
 use roller_battery::model::{Linear, Params, System};
 use roller_battery::operators::Operators;
-use roller_battery::perturbation::two_to_one::{interaction_coefficients, Excited, PairData, TwoToOne};
+use roller_battery::perturbation::two_to_one::{Excited, PairData, TwoToOne};
 use std::time::Instant;
 
 fn main() {
@@ -30,19 +30,9 @@ fn main() {
     let modal = modal_analysis(&sys, &lin).unwrap();
     let ops = Operators::new(&sys);
     let (m, n) = (0, 2);
-    let coeffs = interaction_coefficients(&ops, &modal.omega, &modal.shapes, m, n);
-    let (pm, pn) = (modal.shape(m), modal.shape(n));
     let sigma2 = modal.omega[n] - 2.0 * modal.omega[m];
-    let pair = PairData {
-        omega_m: modal.omega[m],
-        omega_n: modal.omega[n],
-        sigma2,
-        coeffs,
-        damping_m: (pm.transpose() * &lin.c * &pm)[(0, 0)],
-        damping_n: (pn.transpose() * &lin.c * &pn)[(0, 0)],
-        force_m: pm.dot(&lin.f0),
-        force_n: pn.dot(&lin.f0),
-    };
+    let pair = PairData::new(&ops, &modal.omega, &modal.shapes, &lin.c, &lin.f0, m, n, sigma2);
+    let (pm, pn) = (modal.shape(m), modal.shape(n));
     let t0 = TwoToOne { pair, excited: Excited::N, lambda: 1.0, sigma1, xi: 1.0 };
     let lam_star = t0.saturation().unwrap().lambda_star;
     let lambda = k * lam_star;

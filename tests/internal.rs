@@ -113,19 +113,7 @@ fn model_pair(sigma2: f64) -> PairData {
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     let modal = modal_analysis(&sys, &lin).unwrap();
-    let ops = Operators::new(&sys);
-    let coeffs = interaction_coefficients(&ops, &modal.omega, &modal.shapes, 0, 2);
-    let (pm, pn) = (modal.shape(0), modal.shape(2));
-    PairData {
-        omega_m: modal.omega[0],
-        omega_n: 2.0 * modal.omega[0] + sigma2,
-        sigma2,
-        coeffs,
-        damping_m: (pm.transpose() * &lin.c * &pm)[(0, 0)],
-        damping_n: (pn.transpose() * &lin.c * &pn)[(0, 0)],
-        force_m: pm.dot(&lin.f0),
-        force_n: pn.dot(&lin.f0),
-    }
+    PairData::new(&Operators::new(&sys), &modal.omega, &modal.shapes, &lin.c, &lin.f0, 0, 2, sigma2)
 }
 
 #[test]

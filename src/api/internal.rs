@@ -4,7 +4,7 @@ use super::{check_mode, finite_opt, prepare, ApiError};
 use crate::continuation::internal::{curves, BranchKind, Curve, IrError};
 use crate::continuation::{SpecialKind, Stop};
 use crate::operators::Operators;
-use crate::perturbation::two_to_one::{interaction_coefficients, Excited, InteractionCoefficients, PairData, Parameter, Saturation};
+use crate::perturbation::two_to_one::{Excited, InteractionCoefficients, PairData, Parameter, Saturation};
 use serde::{Deserialize, Serialize};
 
 /// Which mode of the pair the load excites.
@@ -319,11 +319,8 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
         }
     };
     let ops = Operators::new(&pr.sys);
-    let coeffs = interaction_coefficients(&ops, &pr.modal.omega, &pr.modal.shapes, m, n);
-    let (psi_m, psi_n) = (pr.modal.shape(m), pr.modal.shape(n));
-    let cm = (psi_m.transpose() * &pr.lin.c * &psi_m)[(0, 0)];
-    let cn = (psi_n.transpose() * &pr.lin.c * &psi_n)[(0, 0)];
-    let pair = PairData { omega_m: wm, omega_n: 2.0 * wm + sigma2, sigma2, coeffs, damping_m: cm, damping_n: cn, force_m: psi_m.dot(&pr.lin.f0), force_n: psi_n.dot(&pr.lin.f0) };
+    let pair = PairData::new(&ops, &pr.modal.omega, &pr.modal.shapes, &pr.lin.c, &pr.lin.f0, m, n, sigma2);
+    let (coeffs, cm, cn) = (pair.coeffs, pair.damping_m, pair.damping_n);
     let excited = match o.excited {
         ExcitedMode::M => Excited::M,
         ExcitedMode::N => Excited::N,

@@ -125,6 +125,25 @@ pub struct PairData {
     pub force_n: f64,
 }
 
+impl PairData {
+    /// The pair (m, n) (0-based) of a system with mass-normalized modes `omega`, `shapes`,
+    /// damping matrix `c` and load vector `f0` (per unit λ): ω_n is taken as 2ω_m + σ2.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(ops: &dyn NonlinearOps, omega: &[f64], shapes: &DMatrix<f64>, c: &DMatrix<f64>, f0: &DVector<f64>, m: usize, n: usize, sigma2: f64) -> PairData {
+        let (pm, pn) = (shapes.column(m), shapes.column(n));
+        PairData {
+            omega_m: omega[m],
+            omega_n: 2.0 * omega[m] + sigma2,
+            sigma2,
+            coeffs: interaction_coefficients(ops, omega, shapes, m, n),
+            damping_m: (pm.transpose() * c * pm)[(0, 0)],
+            damping_n: (pn.transpose() * c * pn)[(0, 0)],
+            force_m: pm.dot(f0),
+            force_n: pn.dot(f0),
+        }
+    }
+}
+
 /// Which quantity a continuation varies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "camelCase")]
