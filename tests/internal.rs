@@ -307,3 +307,46 @@ fn excited_m_force_response_gives_the_ratio_of_fig_9b() {
     }
     let _ = DVector::<f64>::zeros(1);
 }
+
+#[test]
+fn default_options_find_the_saturation_branch_point() {
+    // Regression: with the model's own σ2 and λ up to 10 the branch point was dropped when the
+    // corrector failed next to it during the refinement.
+    let r = internal_resonance(&Params::default(), &InternalOptions::default()).unwrap();
+    let sat = r.saturation.clone().unwrap();
+    let bp: Vec<_> = r.special_points.iter().filter(|s| s.kind == SpecialKind::BP && s.branch == 0).collect();
+    assert_eq!(bp.len(), 1, "{:?}", r.special_points);
+    assert!(rel(bp[0].param, sat.lambda_star) < 1e-8, "λ* {} vs {}", bp[0].param, sat.lambda_star);
+    assert_eq!(r.branches.len(), 2);
+    for o in [
+        InternalOptions { lambda_range: [1e-4, 10.0], ..InternalOptions::default() },
+        InternalOptions { lambda_range: [1e-5, 100.0], ..InternalOptions::default() },
+        InternalOptions { lambda_range: [3e-4, 3.0], sigma2: Some(-0.018), ..InternalOptions::default() },
+    ] {
+        let r = internal_resonance(&Params::default(), &o).unwrap();
+        assert_eq!(r.branches.len(), 2, "{:?}", o.lambda_range);
+    }
+}
+
+#[test]
+fn the_threshold_is_found_over_a_grid_of_detunings() {
+    let p = Params::default();
+    let mut checked = 0;
+    for sigma2 in [None, Some(0.0), Some(-0.018), Some(0.01)] {
+        for sigma1 in [-0.02, 0.0, 0.01, 0.03] {
+            let o = InternalOptions { sigma2, sigma1: Some(sigma1), lambda_range: [1e-5, 10.0], ..InternalOptions::default() };
+            let r = internal_resonance(&p, &o).unwrap();
+            let sat = r.saturation.clone().unwrap();
+            let bp: Vec<_> = r.special_points.iter().filter(|s| s.kind == SpecialKind::BP && s.branch == 0).collect();
+            if sat.lambda_star > 1e-5 && sat.lambda_star < 10.0 {
+                assert_eq!(bp.len(), 1, "σ2 {sigma2:?} σ1 {sigma1}: {:?}", r.special_points);
+                assert!(rel(bp[0].param, sat.lambda_star) < 1e-8, "σ2 {sigma2:?} σ1 {sigma1}: λ* {} vs {}", bp[0].param, sat.lambda_star);
+                checked += 1;
+            }
+            for b in &r.branches {
+                assert!(b.max_residual <= 1e-10);
+            }
+        }
+    }
+    assert!(checked >= 12, "{checked}");
+}

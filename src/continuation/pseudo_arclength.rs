@@ -560,7 +560,9 @@ fn refine<P: Problem>(sc: &Scaled<P>, cur: &Eval, kind: SpecialKind, a: f64, b: 
     for _ in 0..60 {
         let hm = (ha * fb - hb * fa) / (fb - fa);
         let hm = if hm.is_finite() && hm > ha && hm < hb { hm } else { 0.5 * (ha + hb) };
-        let e = sc.correct(&cur.y, &cur.t, hm, s.max_newton, s.tol).and_then(|(y, it)| eval_at(sc, y, &cur.t, it))?;
+        // The bordered system is singular at a branch point itself: when the corrector fails
+        // that close to it, keep the best bracketed point found so far.
+        let Some(e) = sc.correct(&cur.y, &cur.t, hm, s.max_newton, s.tol).and_then(|(y, it)| eval_at(sc, y, &cur.t, it)) else { break };
         let fm = e.test(kind, n);
         let done = fm == 0.0 || (hb - ha) <= 1e-14 * h || fm.abs() <= 1e-13 * a.abs().max(b.abs());
         if fm.signum() == fa.signum() {
@@ -583,7 +585,10 @@ fn refine<P: Problem>(sc: &Scaled<P>, cur: &Eval, kind: SpecialKind, a: f64, b: 
             break;
         }
     }
-    best
+    // No trial converged: the end of the step with the smaller test value stands for it.
+    best.or_else(|| {
+        sc.correct(&cur.y, &cur.t, h, s.max_newton, s.tol).and_then(|(y, it)| eval_at(sc, y, &cur.t, it)).map(|e| (h, e))
+    })
 }
 
 /// Newton at fixed p = bound from the secant interpolation between cur and next.
