@@ -149,10 +149,9 @@ test('the table shows the omegas of modal()', async () => {
     assert.ok(Math.abs(s.omega - r.omega[i]) <= 5e-7, `ω${i + 1}: shown ${s.omega}, modal() ${r.omega[i]}`);
     assert.ok(Math.abs(s.hz - r.hz[i]) <= 5e-4, `f${i + 1}: shown ${s.hz}, modal() ${r.hz[i]}`);
   });
-  // the page's drawing kinematics (www/geometry.js) equal the library's configuration()
+  // the drawings come from the library's configuration(): the page's geometry module delegates
   const dev = await page.evaluate(async () => {
     const lib = await import('./pkg/roller_battery.js');
-    if (typeof lib.configuration !== 'function') return null;
     const { batteryGeometry, configuration } = await import('./geometry.js');
     const p = lib.defaultParams();
     const m = lib.modal(p);
@@ -161,13 +160,13 @@ test('the table shows the omegas of modal()', async () => {
     for (let s = 0; s < 8; s++) {
       const x = Array.from(m.shapes[s]).map((v) => 0.05 * v);
       const c = lib.configuration(p, { x });
-      const mine = configuration(geo, x, 1);
+      const mine = configuration(geo, m.shapes[s], 0.05);
       mine.points.forEach((q, i) => (e = Math.max(e, Math.hypot(q[0] - c.displaced.points[i][0], q[1] - c.displaced.points[i][1]))));
-      mine.cable.forEach((q, i) => (e = Math.max(e, Math.hypot(q[0] - c.displaced.cable[i][0], q[1] - c.displaced.cable[i][1]))));
+      mine.beam.forEach((q, i) => (e = Math.max(e, Math.hypot(q[0] - c.displaced.beam[i][0], q[1] - c.displaced.beam[i][1]))));
     }
     return e;
   });
-  if (dev !== null) assert.ok(dev < 1e-12, `drawing kinematics differ from configuration() by ${dev} m`);
+  assert.ok(dev < 1e-15, `drawing positions differ from configuration() by ${dev} m`);
   assert.deepEqual(errors, []);
   await context.close();
 });

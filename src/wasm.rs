@@ -191,15 +191,16 @@ pub fn internal_resonance_presets() -> Result<JsValue, JsError> {
     to_js(&api::internal_resonance_presets())
 }
 
-/// `configuration(params, { x })`: positions of P1..P8, A1..A4, B1, B2, C and of the cable
+/// `configuration(params, { x, xs })`: positions of P1..P8, A1..A4, B1, B2, C and of the cable
 /// nodes (metres, battery frame, relative to C) for the generalized coordinates `x` (Array or
-/// Float64Array, DOF order of `modal().dofs`), through the exact kinematics; with the
-/// reference configuration, for drawing.
+/// Float64Array, DOF order of `modal().dofs`) → `displaced`, and for each state of `xs` →
+/// `frames`, through the exact kinematics; with the reference configuration, for drawing.
 #[wasm_bindgen]
 pub fn configuration(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
     let p = params_from(params)?;
     let options = typed_to_array(options, "x")?;
-    let o: api::ConfigurationOptions = options_from(options, &["x"])?;
+    let options = typed_list_to_arrays(options, "xs")?;
+    let o: api::ConfigurationOptions = options_from(options, &["x", "xs"])?;
     to_js(&api::configuration(&p, &o).map_err(api_error)?)
 }
 
@@ -267,6 +268,28 @@ fn typed_to_array(options: JsValue, key: &str) -> Result<JsValue, JsError> {
         return Ok(copy.into());
     }
     Ok(options)
+}
+
+/// As [`typed_to_array`] for an Array of typed arrays under `key`.
+fn typed_list_to_arrays(options: JsValue, key: &str) -> Result<JsValue, JsError> {
+    if !is_plain_object(&options) {
+        return Ok(options);
+    }
+    let v = Reflect::get(&options, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
+    if !Array::is_array(&v) {
+        return Ok(options);
+    }
+    let list = Array::from(&v);
+    let out = Array::new();
+    for item in list.iter() {
+        match item.dyn_ref::<Float64Array>() {
+            Some(t) => out.push(&t.to_vec().into_iter().map(JsValue::from_f64).collect::<Array>()),
+            None => out.push(&item),
+        };
+    }
+    let copy = Object::assign(&Object::new(), options.unchecked_ref::<Object>());
+    set(&copy, key, &out)?;
+    Ok(copy.into())
 }
 
 /// Rust → plain JS value (objects, arrays, numbers; no `Map`, no `BigInt`).

@@ -194,18 +194,33 @@ fn steady_states_at_the_multistable_frequency_and_their_configurations() {
     // all seven balancers turns every battery point rigidly about C.
     let n = r.states[0].frames[0].points.len();
     assert_eq!(n, 15);
-    let zero = configuration(&p, &ConfigurationOptions { x: vec![0.0; 30] }).unwrap();
-    assert_eq!(zero.displaced.points, zero.reference.points);
+    let zero = configuration(&p, &ConfigurationOptions { x: Some(vec![0.0; 30]), xs: vec![] }).unwrap();
+    assert_eq!(zero.displaced.unwrap().points, zero.reference.points);
     let mut x = vec![0.0; 30];
     x[..7].iter_mut().for_each(|v| *v = 0.01);
-    let c = configuration(&p, &ConfigurationOptions { x }).unwrap();
-    for (q, r0) in c.displaced.points.iter().zip(&c.reference.points) {
+    let c = configuration(&p, &ConfigurationOptions { x: None, xs: vec![vec![0.0; 30], x] }).unwrap();
+    assert_eq!(c.frames.len(), 2);
+    assert_eq!(c.frames[0].points, c.reference.points);
+    for (q, r0) in c.frames[1].points.iter().zip(&c.reference.points) {
         let (cs, sn) = (0.01f64.cos(), 0.01f64.sin());
         let rot = [cs * r0[0] - sn * r0[1], sn * r0[0] + cs * r0[1]];
         assert!((q[0] - rot[0]).abs() < 1e-12 && (q[1] - rot[1]).abs() < 1e-12);
     }
-    let cab = &c.displaced.cable;
+    // The beam ends at C, also when the beam deflects, and is clamped at its other end.
+    let mut xb = vec![0.0; 30];
+    xb[26] = 0.01;
+    xb[27] = -0.004;
+    let cb = configuration(&p, &ConfigurationOptions { x: Some(xb), xs: vec![] }).unwrap().displaced.unwrap();
+    let (tip, c_pos) = (cb.beam.last().unwrap(), cb.points[14]);
+    assert!((tip[0] - c_pos[0]).abs() < 1e-12 && (tip[1] - c_pos[1]).abs() < 1e-12, "{tip:?} vs {c_pos:?}");
+    assert!(c_pos[0].hypot(c_pos[1]) > 1e-4);
+    let clamp = cb.beam[0];
+    let clamp_ref = zero.reference.beam[0];
+    assert!((clamp[0] - clamp_ref[0]).abs() < 1e-12 && (clamp[1] - clamp_ref[1]).abs() < 1e-12);
+    let cab = &c.frames[1].cable;
     assert_eq!(cab.first(), c.reference.cable.first());
     assert_eq!(cab.last(), c.reference.cable.last());
-    assert_eq!(configuration(&p, &ConfigurationOptions { x: vec![0.0; 3] }).unwrap_err().field, "options.x");
+    assert_eq!(configuration(&p, &ConfigurationOptions { x: Some(vec![0.0; 3]), xs: vec![] }).unwrap_err().field, "options.x");
+    assert_eq!(configuration(&p, &ConfigurationOptions { x: None, xs: vec![vec![0.0; 30], vec![0.0; 29]] }).unwrap_err().field, "options.xs[1]");
+    assert_eq!(configuration(&p, &ConfigurationOptions { x: None, xs: vec![] }).unwrap_err().field, "options.x");
 }

@@ -439,6 +439,14 @@ fn configurations_from_js() {
     assert_eq!(Array::from(&get(&c, "names")).length(), 15);
     let cable = Array::from(&get(&get(&c, "displaced"), "cable"));
     assert_eq!(cable.length(), 21); // ne + 1 nodes
+    // A batch of Float64Array states.
+    let xs = Array::new();
+    xs.push(&Array::from(&get(&m, "shapes")).get(0));
+    xs.push(&Array::from(&get(&m, "shapes")).get(1));
+    let o = Object::new();
+    set(&o, "xs", xs.into());
+    let c = configuration(defaults(), o.into()).expect("configuration xs");
+    assert_eq!(Array::from(&get(&c, "frames")).length(), 2);
     let o = Object::new();
     set(&o, "x", Float64Array::from(&[0.0, 1.0][..]).into());
     let msg = error_message(configuration(defaults(), o.into()));

@@ -11,6 +11,7 @@ import { createNonlinearityView } from './nonlinearity.js';
 import { createPrimaryView } from './primary.js';
 import { createInternalView } from './internal.js';
 import { createSpeedMapView } from './speedmap.js';
+import { setLibrary } from './geometry.js';
 
 // Test and debugging hook (read-only use): timings of the recomputations, readiness.
 const rb = (window.__rb = { ready: false, recomputes: [], lastRecompute: null, errors: [] });
@@ -30,6 +31,7 @@ async function main() {
     lib = await import('./pkg/roller_battery.js');
     await lib.default();
     lib.init();
+    setLibrary(lib);
   } catch (err) {
     fatal(`Cannot load the WebAssembly package ./pkg/roller_battery.js (build it with scripts/serve.sh): ${errorMessage(err)}`);
     return;

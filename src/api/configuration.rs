@@ -1,10 +1,11 @@
-//! `configuration(params, { x })` and `primaryConfigurations(params, { … })`: positions of the
+//! `configuration(params, { x, xs })` and `primaryConfigurations(params, { … })`: positions of the
 //! battery for drawing, through the exact kinematics of `src/model/system.rs` (so the page does
 //! not re-implement them), and the steady states of the primary resonance at one Ω over one
 //! period (Fig. 6e–f, from the asymptotic solution x1 + x2).
 
-use super::{check_mode, finite_opt, prepare, ApiError, Basis, ModeData, Prepared};
-use crate::model::{Params, POINT_NAMES};
+use super::{check_mode, finite_opt, prepare, ApiError, Basis, ModeData};
+use crate::model::beam::{cantilever_root, cantilever_shape};
+use crate::model::{Params, System, POINT_NAMES};
 use serde::{Deserialize, Serialize};
 
 /// Positions of the battery for one state, in metres, battery frame, relative to C's reference.
@@ -15,6 +16,9 @@ pub struct Configuration {
     pub points: Vec<[f64; 2]>,
     /// Cable nodes from the left support to the right support (supports fixed).
     pub cable: Vec<[f64; 2]>,
+    /// The hoisting beam, 25 points from the clamp (a beam length from C along the global
+    /// horizontal −e1⁰) to the tip C: deflection `L Σ φ_b(ξ) q_b` along e2⁰.
+    pub beam: Vec<[f64; 2]>,
 }
 
 /// Result of [`configuration`].
@@ -25,24 +29,29 @@ pub struct ConfigurationResult {
     pub names: Vec<&'static str>,
     /// Reference configuration (x = 0).
     pub reference: Configuration,
-    /// The configuration of `x`.
-    pub displaced: Configuration,
+    /// The configuration of `x` (absent when only `xs` is given).
+    pub displaced: Option<Configuration>,
+    /// The configurations of `xs`, in order.
+    pub frames: Vec<Configuration>,
     /// e2⁰ (global vertical) in the battery frame: the beam tip C moves along it.
     pub vertical: [f64; 2],
     /// Length scale L_hb [m] (x is nondimensional: lengths in L_hb, angles in rad).
     pub length_scale: f64,
 }
 
-/// Options of [`configuration`].
+/// Options of [`configuration`]: one state `x`, or many `xs` (one model set-up for all).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct ConfigurationOptions {
     /// Generalized coordinates in the DOF order of `modal().dofs` (nondimensional).
-    pub x: Vec<f64>,
+    #[serde(default)]
+    pub x: Option<Vec<f64>>,
+    /// Several states (e.g. the frames of an animation).
+    #[serde(default)]
+    pub xs: Vec<Vec<f64>>,
 }
 
-fn config_of(pr: &Prepared, x: &[f64]) -> Configuration {
-    let sys = &pr.sys;
+fn config_of(sys: &System, x: &[f64]) -> Configuration {
     let l = sys.scales.length;
     let pos = sys.positions(x);
     let refp = sys.reference_positions();
@@ -74,26 +83,51 @@ fn config_of(pr: &Prepared, x: &[f64]) -> Configuration {
             [xn, yref(xn) + w * l]
         })
         .collect();
-    Configuration { points, cable }
+    let b0 = sys.beam_dof();
+    let (g, e1g) = (sys.g, [sys.g[1], -sys.g[0]]);
+    let betas: Vec<f64> = (1..=sys.nb).map(cantilever_root).collect();
+    let beam = (0..=24)
+        .map(|i| {
+            let xi = i as f64 / 24.0;
+            let w: f64 = betas.iter().enumerate().map(|(b, &be)| cantilever_shape(be, xi) * x[b0 + b]).sum::<f64>() * l;
+            let along = -(1.0 - xi) * l;
+            [along * e1g[0] + w * g[0], along * e1g[1] + w * g[1]]
+        })
+        .collect();
+    Configuration { points, cable, beam }
 }
 
-/// `configuration(params, { x })`.
+fn check_state(field: &str, x: &[f64], n: usize) -> Result<(), ApiError> {
+    if x.len() != n {
+        return Err(ApiError::option(field, format!("must have one value per DOF ({n}, see modal().dofs; got {})", x.len())));
+    }
+    for (i, v) in x.iter().enumerate() {
+        finite_opt(&format!("{field}[{i}]"), *v)?;
+    }
+    Ok(())
+}
+
+/// `configuration(params, { x, xs })`: only the system is assembled (no modal analysis), so a
+/// call costs little more than the kinematics.
 pub fn configuration(p: &Params, o: &ConfigurationOptions) -> Result<ConfigurationResult, ApiError> {
-    let pr = prepare(p)?;
-    let n = pr.sys.n;
-    if o.x.len() != n {
-        return Err(ApiError::option("options.x", format!("must have one value per DOF ({n}, see modal().dofs; got {})", o.x.len())));
+    let sys = System::new(p)?;
+    let n = sys.n;
+    if o.x.is_none() && o.xs.is_empty() {
+        return Err(ApiError::option("options.x", "give x (one state) or xs (a list of states)"));
     }
-    for (i, v) in o.x.iter().enumerate() {
-        finite_opt(&format!("options.x[{i}]"), *v)?;
+    if let Some(x) = &o.x {
+        check_state("options.x", x, n)?;
     }
-    let zero = vec![0.0; n];
+    for (k, x) in o.xs.iter().enumerate() {
+        check_state(&format!("options.xs[{k}]"), x, n)?;
+    }
     Ok(ConfigurationResult {
         names: POINT_NAMES.to_vec(),
-        reference: config_of(&pr, &zero),
-        displaced: config_of(&pr, &o.x),
-        vertical: pr.sys.g,
-        length_scale: pr.sys.scales.length,
+        reference: config_of(&sys, &vec![0.0; n]),
+        displaced: o.x.as_ref().map(|x| config_of(&sys, x)),
+        frames: o.xs.iter().map(|x| config_of(&sys, x)).collect(),
+        vertical: sys.g,
+        length_scale: sys.scales.length,
     })
 }
 
@@ -203,7 +237,7 @@ pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Re
     let sigma = w - md.omega;
     let psi = pr.modal.shape(m);
     let n = pr.sys.n;
-    let reference = config_of(&pr, &vec![0.0; n]);
+    let reference = config_of(&pr.sys, &vec![0.0; n]);
     let mut states = Vec::new();
     for a in md.amplitudes_at(sigma) {
         let mut frames = Vec::with_capacity(o.samples);
@@ -211,7 +245,7 @@ pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Re
         for k in 0..o.samples {
             let tau = 2.0 * std::f64::consts::PI * k as f64 / o.samples as f64;
             let x: Vec<f64> = (0..n).map(|i| a * psi[i] * tau.cos() + 0.5 * a * a * data.fb.x21[i] * (2.0 * tau).cos() + 0.25 * a * a * data.fb.x22[i]).collect();
-            let c = config_of(&pr, &x);
+            let c = config_of(&pr.sys, &x);
             for (q, r) in c.points.iter().zip(&reference.points) {
                 dmax = dmax.max((q[0] - r[0]).hypot(q[1] - r[1]));
             }
