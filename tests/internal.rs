@@ -259,6 +259,7 @@ fn options_are_validated_with_the_field_named() {
         (InternalOptions { lambda_range: [0.0, 0.1], ..InternalOptions::default() }, "options.lambdaRange"),
         (InternalOptions { sigma2: Some(f64::NAN), ..InternalOptions::default() }, "options.sigma2"),
         (InternalOptions { xi: -1.0, ..InternalOptions::default() }, "options.xi"),
+        (InternalOptions { xi: 0.0, ..InternalOptions::default() }, "options.xi"),
         (InternalOptions { lambda: Some(0.1), sigma1: None, sigma1_range: [0.1, 0.1], ..InternalOptions::default() }, "options.sigma1Range"),
     ];
     for (o, field) in cases {

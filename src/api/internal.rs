@@ -35,7 +35,7 @@ pub struct InternalOptions {
     /// Internal detuning σ2 = ω_n − 2ω_m; default (absent or null) the model's own.
     #[serde(default)]
     pub sigma2: Option<f64>,
-    /// Damping scale ξ ≥ 0 (C → ξC, default 1).
+    /// Damping scale ξ in (0, 100] (C → ξC, default 1).
     #[serde(default = "xi_default")]
     pub xi: f64,
     /// Fixed load λ > 0: frequency-response curve in σ1.
@@ -245,10 +245,18 @@ fn ir_error(e: IrError, o: &InternalOptions) -> ApiError {
         ),
         IrError::Incomplete { branch, stop, steps, parameter } => {
             let what = if o.lambda.is_some() { format!("σ1 = {parameter:.6}") } else { format!("λ = {:.6e}", parameter.exp()) };
-            ApiError::option(
-                "options.maxSteps",
-                format!("branch {branch} stopped ({stop:?}) after {steps} steps at {what} before the end of the range; raise maxSteps (≤ 100000) or narrow the range"),
-            )
+            if stop == Stop::StepTooSmall {
+                let field = if o.lambda.is_some() { "options.sigma1Range" } else { "options.lambdaRange" };
+                ApiError::option(
+                    field,
+                    format!("branch {branch}: the corrector failed at every step size at {what} after {steps} steps (a singular point of the modulation equations); narrow the range or change the load"),
+                )
+            } else {
+                ApiError::option(
+                    "options.maxSteps",
+                    format!("branch {branch} stopped after {steps} steps at {what} before the end of the range; raise maxSteps (≤ 100000) or narrow the range"),
+                )
+            }
         }
     }
 }
@@ -280,8 +288,11 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
         None => sigma2_model,
     };
     let xi = finite_opt("options.xi", o.xi)?;
-    if xi < 0.0 || xi > 100.0 {
-        return Err(ApiError::option("options.xi", format!("must be in [0, 100] (got {xi})")));
+    if !(xi > 0.0 && xi <= 100.0) {
+        return Err(ApiError::option(
+            "options.xi",
+            format!("must be in (0, 100] (got {xi}): without damping the fixed points are centres and the response at exact resonance is unbounded"),
+        ));
     }
     if !(10..=100_000).contains(&o.max_steps) {
         return Err(ApiError::option("options.maxSteps", format!("must be in [10, 100000] (got {})", o.max_steps)));
