@@ -3,7 +3,7 @@
 //! not re-implement them), and the steady states of the primary resonance at one Ω over one
 //! period (Fig. 6e–f, from the asymptotic solution x1 + x2).
 
-use super::{check_mode, finite_opt, prepare, ApiError, Basis, ModeData};
+use super::{check_load, check_mode, default_basis, default_lambda, finite_opt, one, one_f, prepare, ApiError, Basis, ModeData};
 use crate::model::beam::{cantilever_root, cantilever_shape};
 use crate::model::{Params, System, POINT_NAMES};
 use serde::{Deserialize, Serialize};
@@ -139,7 +139,7 @@ pub struct PrimaryConfigurationOptions {
     #[serde(default = "one")]
     pub mode: usize,
     /// Load λ (default 8.27e−3).
-    #[serde(default = "lambda_default")]
+    #[serde(default = "default_lambda")]
     pub lambda: f64,
     /// Damping scale ξ (default 1).
     #[serde(default = "one_f")]
@@ -151,27 +151,15 @@ pub struct PrimaryConfigurationOptions {
     #[serde(default = "samples_default")]
     pub samples: usize,
     /// Basis of Γ and of the second-order solution (default "full").
-    #[serde(default = "basis_default")]
+    #[serde(default = "default_basis")]
     pub basis: Basis,
 }
 
-fn one() -> usize {
-    1
-}
-fn one_f() -> f64 {
-    1.0
-}
-fn lambda_default() -> f64 {
-    8.27e-3
-}
 fn omega_default() -> f64 {
     0.3623
 }
 fn samples_default() -> usize {
     48
-}
-fn basis_default() -> Basis {
-    Basis::Full
 }
 
 /// One steady state at Ω.
@@ -214,14 +202,7 @@ pub struct PrimaryConfigurationResult {
 pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Result<PrimaryConfigurationResult, ApiError> {
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
-    let lambda = finite_opt("options.lambda", o.lambda)?;
-    if !(lambda > 0.0) {
-        return Err(ApiError::option("options.lambda", format!("must be > 0 (got {lambda})")));
-    }
-    let xi = finite_opt("options.xi", o.xi)?;
-    if xi < 0.0 {
-        return Err(ApiError::option("options.xi", format!("must be >= 0 (got {xi})")));
-    }
+    let (lambda, xi) = check_load(o.lambda, o.xi)?;
     let w = finite_opt("options.bigOmega", o.big_omega)?;
     if !(w > 0.0) {
         return Err(ApiError::option("options.bigOmega", format!("must be > 0 (got {w})")));

@@ -1,6 +1,6 @@
 //! `internalResonance(params, options)` and `internalResonancePresets()` (SPEC §5, paper §5.2).
 
-use super::{check_mode, finite_opt, prepare, ApiError};
+use super::{check_mode, finite_opt, one, one_f, prepare, ApiError};
 use crate::continuation::internal::{curves, BranchKind, Curve, IrError};
 use crate::continuation::{SpecialKind, Stop};
 use crate::operators::Operators;
@@ -24,7 +24,7 @@ pub enum ExcitedMode {
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct InternalOptions {
     /// Lower mode m (1-based, default 1).
-    #[serde(default = "m_default")]
+    #[serde(default = "one")]
     pub m: usize,
     /// Upper mode n with ω_n ≈ 2ω_m (1-based, default 3).
     #[serde(default = "n_default")]
@@ -36,7 +36,7 @@ pub struct InternalOptions {
     #[serde(default)]
     pub sigma2: Option<f64>,
     /// Damping scale ξ in (0, 100] (C → ξC, default 1).
-    #[serde(default = "xi_default")]
+    #[serde(default = "one_f")]
     pub xi: f64,
     /// Fixed load λ > 0: frequency-response curve in σ1.
     #[serde(default)]
@@ -55,17 +55,11 @@ pub struct InternalOptions {
     pub max_steps: usize,
 }
 
-fn m_default() -> usize {
-    1
-}
 fn n_default() -> usize {
     3
 }
 fn excited_default() -> ExcitedMode {
     ExcitedMode::N
-}
-fn xi_default() -> f64 {
-    1.0
 }
 fn lambda_range_default() -> [f64; 2] {
     [1e-4, 10.0]

@@ -465,6 +465,19 @@ pub struct PrimaryResult {
     pub backbone_a: Vec<f64>,
 }
 
+/// `options.lambda` (finite, > 0) and `options.xi` (finite, ≥ 0) of the primary-resonance calls.
+fn check_load(lambda: f64, xi: f64) -> Result<(f64, f64), ApiError> {
+    let lambda = finite_opt("options.lambda", lambda)?;
+    if !(lambda > 0.0) {
+        return Err(ApiError::option("options.lambda", format!("must be > 0 (got {lambda})")));
+    }
+    let xi = finite_opt("options.xi", xi)?;
+    if xi < 0.0 {
+        return Err(ApiError::option("options.xi", format!("must be >= 0 (got {xi})")));
+    }
+    Ok((lambda, xi))
+}
+
 /// `options.sigma` = [min, max] (finite, max > min) and `options.n` in [8, 20000].
 fn sigma_window(sigma: &[f64; 2], n: usize) -> Result<(f64, f64), ApiError> {
     let (s0, s1) = (finite_opt("options.sigma[0]", sigma[0])?, finite_opt("options.sigma[1]", sigma[1])?);
@@ -558,14 +571,7 @@ fn output_peaks(sys: &System, psi: &nalgebra::DVector<f64>, fb: &crate::perturba
 pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult, ApiError> {
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
-    let lambda = finite_opt("options.lambda", o.lambda)?;
-    if !(lambda > 0.0) {
-        return Err(ApiError::option("options.lambda", format!("must be > 0 (got {lambda})")));
-    }
-    let xi = finite_opt("options.xi", o.xi)?;
-    if xi < 0.0 {
-        return Err(ApiError::option("options.xi", format!("must be >= 0 (got {xi})")));
-    }
+    let (lambda, xi) = check_load(o.lambda, o.xi)?;
     let (s0, s1) = sigma_window(&o.sigma, o.n)?;
     let data = ModeData::new(&pr, m, o.basis);
     let (md, fm, fb) = (data.modulation(xi, lambda), data.fm, &data.fb);
