@@ -121,6 +121,51 @@ pub struct GenAlpha<'a> {
     m_lin: DMatrix<f64>,
 }
 
+/// Columns of the configuration and rate derivatives of the exact equations by jets (one
+/// truncated Taylor evaluation per column): for DOF j, `∂G/∂x_j`, `∂(I + V − f B)/∂x_j` and
+/// `∂V/∂ẋ_j` at (x, ẋ, ẍ) with the load factor f = λ cos Ωt.
+struct JetColumns<'s> {
+    sys: &'s System,
+    xj: Vec<crate::scalar::Jet>,
+    vj: Vec<crate::scalar::Jet>,
+    aj: Vec<crate::scalar::Jet>,
+    f: f64,
+}
+
+impl<'s> JetColumns<'s> {
+    fn new(sys: &'s System, x: &[f64], v: &[f64], a: &[f64], f: f64) -> Self {
+        use crate::scalar::Jet;
+        let jets = |u: &[f64]| u.iter().map(|&c| Jet::cst_f(c)).collect();
+        JetColumns { sys, xj: jets(x), vj: jets(v), aj: jets(a), f }
+    }
+
+    fn column(&mut self, j: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        use crate::scalar::Jet;
+        let n = self.sys.n;
+        let d1 = |o: &[Jet]| o.iter().map(|q| q.c[1]).collect::<Vec<f64>>();
+        self.xj[j].c[1] = 1.0;
+        let mut g = vec![Jet::default(); n];
+        self.sys.add_stiffness(&self.xj, &mut g);
+        let mut rest = vec![Jet::default(); n];
+        self.sys.add_velocity(&self.xj, &self.vj, &mut rest);
+        self.sys.add_inertia(&self.xj, &self.aj, &mut rest);
+        let mut rest = d1(&rest);
+        if self.f != 0.0 {
+            let mut load = vec![Jet::default(); n];
+            self.sys.add_load(&self.xj, &mut load);
+            for (r, l) in rest.iter_mut().zip(&load) {
+                *r -= self.f * l.c[1];
+            }
+        }
+        self.xj[j].c[1] = 0.0;
+        self.vj[j].c[1] = 1.0;
+        let mut vel = vec![Jet::default(); n];
+        self.sys.add_velocity(&self.xj, &self.vj, &mut vel);
+        self.vj[j].c[1] = 0.0;
+        (d1(&g), rest, d1(&vel))
+    }
+}
+
 impl<'a> GenAlpha<'a> {
     /// New integrator at rest at t = 0 (natural initial conditions, paper §2.3); other initial
     /// states go through [`Self::set_state`].
@@ -194,7 +239,6 @@ impl<'a> GenAlpha<'a> {
     /// transpose of the angle columns' G part; the cable columns of M(x) are the constant
     /// consistent mass. Equal to [`Self::tangent_full`] (all columns by jets) to round-off (tested).
     pub fn tangent(&self, x: &[f64], v: &[f64], a: &[f64], t: f64) -> DMatrix<f64> {
-        use crate::scalar::Jet;
         const NA: usize = 7; // θA1..θA4, θB1, θB2, θC
         let n = self.sys.n;
         let b0 = self.sys.beam_dof();
@@ -212,38 +256,15 @@ impl<'a> GenAlpha<'a> {
             }
             e[j] = 0.0;
         }
-        let mut xj: Vec<Jet> = x.iter().map(|&a| Jet::cst_f(a)).collect();
-        let mut vj: Vec<Jet> = v.iter().map(|&a| Jet::cst_f(a)).collect();
-        let aj: Vec<Jet> = a.iter().map(|&a| Jet::cst_f(a)).collect();
-        let mut g = vec![Jet::default(); n];
-        let mut out = vec![Jet::default(); n];
-        let mut outl = vec![Jet::default(); n];
+        let mut cols = JetColumns::new(self.sys, x, v, a, f);
         // G part of the angle columns, kept for the symmetric angle rows of the other columns.
         let mut g_ang_v: Vec<Vec<f64>> = Vec::with_capacity(NA);
         for j in 0..NA {
-            xj[j].c[1] = 1.0;
-            g.iter_mut().for_each(|o| *o = Jet::default());
-            out.iter_mut().for_each(|o| *o = Jet::default());
-            self.sys.add_stiffness(&xj, &mut g);
-            self.sys.add_velocity(&xj, &vj, &mut out);
-            self.sys.add_inertia(&xj, &aj, &mut out);
-            if f != 0.0 {
-                outl.iter_mut().for_each(|o| *o = Jet::default());
-                self.sys.add_load(&xj, &mut outl);
-            }
-            let gcol: Vec<f64> = g.iter().map(|q| q.c[1]).collect();
+            let (gcol, rest, vel) = cols.column(j);
             for i in 0..n {
-                s[(i, j)] += self.bp * (gcol[i] + out[i].c[1] - f * outl[i].c[1]);
+                s[(i, j)] += self.bp * (gcol[i] + rest[i]) + self.gp * vel[i];
             }
             g_ang_v.push(gcol);
-            xj[j].c[1] = 0.0;
-            vj[j].c[1] = 1.0;
-            out.iter_mut().for_each(|o| *o = Jet::default());
-            self.sys.add_velocity(&xj, &vj, &mut out);
-            for i in 0..n {
-                s[(i, j)] += self.gp * out[i].c[1];
-            }
-            vj[j].c[1] = 0.0;
         }
         for j in NA..n {
             for i in 0..n {
@@ -259,37 +280,16 @@ impl<'a> GenAlpha<'a> {
 
     /// The iteration matrix with every column by jets (reference for [`Self::tangent`]).
     pub fn tangent_full(&self, x: &[f64], v: &[f64], a: &[f64], t: f64) -> DMatrix<f64> {
-        use crate::scalar::Jet;
         let n = self.sys.n;
         let mut s = self.sys.mass_matrix(x);
         let f = self.lambda * (self.big_omega * t).cos();
-        let mut xj: Vec<Jet> = x.iter().map(|&a| Jet::cst_f(a)).collect();
-        let mut vj: Vec<Jet> = v.iter().map(|&a| Jet::cst_f(a)).collect();
-        let aj: Vec<Jet> = a.iter().map(|&a| Jet::cst_f(a)).collect();
-        let mut out = vec![Jet::default(); n];
-        let mut outl = vec![Jet::default(); n];
+        let mut cols = JetColumns::new(self.sys, x, v, a, f);
         for j in 0..n {
-            xj[j].c[1] = 1.0;
-            out.iter_mut().for_each(|o| *o = Jet::default());
-            self.sys.add_stiffness(&xj, &mut out);
-            self.sys.add_velocity(&xj, &vj, &mut out);
-            self.sys.add_inertia(&xj, &aj, &mut out);
-            if f != 0.0 {
-                outl.iter_mut().for_each(|o| *o = Jet::default());
-                self.sys.add_load(&xj, &mut outl);
-            }
+            let (gcol, rest, vel) = cols.column(j);
             for i in 0..n {
-                s[(i, j)] += self.bp * (out[i].c[1] - f * outl[i].c[1]);
-            }
-            xj[j].c[1] = 0.0;
-            vj[j].c[1] = 1.0;
-            out.iter_mut().for_each(|o| *o = Jet::default());
-            self.sys.add_velocity(&xj, &vj, &mut out);
-            for i in 0..n {
-                s[(i, j)] += self.gp * out[i].c[1];
+                s[(i, j)] += self.bp * (gcol[i] + rest[i]) + self.gp * vel[i];
             }
             s[(j, j)] += self.gp * self.sys.damping[j];
-            vj[j].c[1] = 0.0;
         }
         s
     }
