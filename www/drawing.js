@@ -4,7 +4,7 @@
 // PlotCard: caption, note, PNG / SVG / CSV / JSON export, registered by id.
 import { el, fmt } from './util.js';
 import { registry } from './plot.js';
-import { download, toCSV, toJSON } from './export.js';
+import { download, exportTools, toCSV, toJSON } from './export.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 const svgEl = (tag, attrs = {}) => {
@@ -31,13 +31,7 @@ export class DrawingCard {
     this.svg.style.height = `${height}px`;
     this.svg.style.width = '100%';
     this.note = el('p', { class: 'plot-note', hidden: true });
-    const btn = (label, fn, hint) => el('button', { type: 'button', class: 'small', text: label, title: hint, 'aria-label': `${hint}: ${title}`, onclick: fn });
-    this.tools = el('div', { class: 'plot-tools' }, [
-      btn('PNG', () => this.exportImage('png'), 'Download PNG'),
-      btn('SVG', () => this.exportImage('svg'), 'Download SVG'),
-      btn('CSV', () => this.exportData('csv'), 'Download CSV'),
-      btn('JSON', () => this.exportData('json'), 'Download JSON'),
-    ]);
+    this.tools = exportTools(this, title);
     this.caption = el('figcaption', { text: title });
     this.card = el('figure', { class: 'plot-card drawing-card', 'data-plot-id': id }, [this.caption, this.svg, this.note, this.tools]);
     parent.appendChild(this.card);

@@ -1,6 +1,8 @@
 // Exports: PNG and SVG through the plotting library, CSV and JSON of the curves with the
 // parameters and options they were computed for. Files are built client-side (Blob URLs).
 
+import { el } from './util.js';
+
 export function download(filename, mime, text) {
   const blob = text instanceof Blob ? text : new Blob([text], { type: mime });
   const url = URL.createObjectURL(blob);
@@ -56,4 +58,18 @@ export function toJSON(data) {
     null,
     1,
   );
+}
+
+/**
+ * The PNG / SVG / CSV / JSON buttons of a figure card; `card` provides exportImage(format) and
+ * exportData(format) (Plotly figures and SVG battery drawings alike).
+ */
+export function exportTools(card, title) {
+  const btn = (label, fn, hint) => el('button', { type: 'button', class: 'small', text: label, title: hint, 'aria-label': `${hint}: ${title}`, onclick: fn });
+  return el('div', { class: 'plot-tools' }, [
+    btn('PNG', () => card.exportImage('png'), 'Download PNG'),
+    btn('SVG', () => card.exportImage('svg'), 'Download SVG'),
+    btn('CSV', () => card.exportData('csv'), 'Download CSV'),
+    btn('JSON', () => card.exportData('json'), 'Download JSON'),
+  ]);
 }

@@ -3,7 +3,7 @@
 // mode and the tests can find it.
 import Plotly from './vendor/plotly.mjs';
 import { el } from './util.js';
-import { download, toCSV, toJSON } from './export.js';
+import { download, exportTools, toCSV, toJSON } from './export.js';
 
 export { Plotly };
 
@@ -88,13 +88,7 @@ export class PlotCard {
     this.plotDiv = el('div', { class: 'plot', role: 'img', 'aria-label': title, style: undefined });
     this.plotDiv.style.height = `${height}px`;
     this.note = el('p', { class: 'plot-note', hidden: true });
-    const btn = (label, fn, hint) => el('button', { type: 'button', class: 'small', text: label, title: hint, 'aria-label': `${hint}: ${title}`, onclick: fn });
-    this.tools = el('div', { class: 'plot-tools' }, [
-      btn('PNG', () => this.exportImage('png'), 'Download PNG'),
-      btn('SVG', () => this.exportImage('svg'), 'Download SVG'),
-      btn('CSV', () => this.exportData('csv'), 'Download CSV'),
-      btn('JSON', () => this.exportData('json'), 'Download JSON'),
-    ]);
+    this.tools = exportTools(this, title);
     this.card = el('figure', { class: wide ? 'plot-card wide' : 'plot-card', 'data-plot-id': id }, [
       el('figcaption', { text: title }),
       this.plotDiv,
