@@ -1,5 +1,11 @@
 //! Paper-protocol frequency sweep of mode 1 (λ = 8.27e-3): up and down, against the closed-form
-//! FRC; prints timings (native). `cargo run --release --example sweep -- [n] [periods] [early]`
+//! FRC; prints timings (native).
+//! `cargo run --release --example sweep -- [n] [periods] [early] [lambda] [rho_inf]`
+//!
+//! For timing and regression comparisons on a fixed parameter set (the defaults may change):
+//! `SWEEP_PARAMS=file.json` reads the parameters from a JSON file (the `Params` serde form, as in
+//! JS), `SWEEP_SAVE_PARAMS=file.json` writes the parameters used, and `SWEEP_OUT=file.json`
+//! writes every sweep point (round-trip precision) for a comparison between code versions.
 use roller_battery::api::{primary_resonance, Basis, PrimaryOptions};
 use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
 use roller_battery::modal::modal_analysis;
@@ -12,7 +18,13 @@ fn main() {
     let periods: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(500);
     let early: Option<f64> = args.get(3).and_then(|s| s.parse().ok()).filter(|v: &f64| *v > 0.0);
     let lam: f64 = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(8.27e-3);
-    let p = Params::default();
+    let p: Params = match std::env::var("SWEEP_PARAMS") {
+        Ok(f) => serde_json::from_str(&std::fs::read_to_string(&f).expect("SWEEP_PARAMS: read")).expect("SWEEP_PARAMS: parse"),
+        Err(_) => Params::default(),
+    };
+    if let Ok(f) = std::env::var("SWEEP_SAVE_PARAMS") {
+        std::fs::write(&f, serde_json::to_string_pretty(&p).unwrap()).expect("SWEEP_SAVE_PARAMS: write");
+    }
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     let md = modal_analysis(&sys, &lin).unwrap();
@@ -22,6 +34,9 @@ fn main() {
     let secs = t0.elapsed().as_secs_f64();
     println!("sweep: {} + {} frequencies, {} periods each, {} steps, {:.2} Newton it/step, {} refreshes, {:.2} s, {:.0} steps/s",
         r.up.len(), r.down.len(), periods, r.steps, r.newton_iterations as f64 / r.steps as f64, r.refreshes, secs, r.steps as f64 / secs);
+    if let Ok(f) = std::env::var("SWEEP_OUT") {
+        std::fs::write(&f, serde_json::to_string(&r).unwrap()).expect("SWEEP_OUT: write");
+    }
     let frc = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda: lam, xi: 1.0, sigma: [-0.08, 0.03], n: 4000, basis: Basis::Full, outputs: false }).unwrap();
     // closed-form stable amplitudes at Ω
     let stable_at = |w: f64| -> Vec<f64> {
