@@ -15,16 +15,34 @@
 //! (no numerical dissipation).
 //!
 //! The unknown is ẍ_{n+1}; with `β' = h² β (1 − α_f)/(1 − α_m)` and
-//! `γ' = h γ (1 − α_f)/(1 − α_m)`, Newton's iteration matrix is `M + γ' C_t + β' K_t`. A
-//! modified Newton method uses the constant `S = M0 + γ' C + β' K0` of the linearized model
-//! (eq. 7), factorized once (LU): each iteration costs one residual and one back substitution,
-//! and converges linearly at a rate set by the size of the nonlinear terms. When a step needs
-//! more than `refresh_after` iterations, the iteration matrix is rebuilt at the current
-//! iterate from the exact tangents `M(x) + γ' (D + ∂V/∂ẋ) + β' ∂G/∂x` (jets, exact) and kept
-//! for the following steps (a standard "modified Newton with Jacobian refresh").
+//! `γ' = h γ (1 − α_f)/(1 − α_m)`, Newton's iteration matrix is the exact derivative of the step
+//! residual, `S = M(x) + γ' (D + ∂V/∂ẋ) + β' ∂(I + V + G − λ cos Ωt B)/∂x`.
+//!
+//! Solution of the step equations (Newton with structured iteration matrices):
+//! - predictor: ẍ_{n+1} from the quadratic extrapolation `3ẍ_n − 3ẍ_{n−1} + ẍ_{n−2}` of the
+//!   last three converged accelerations (same h), else (first steps, after a change of h, or
+//!   when the step fails from it) constant displacement `x_{n+1} = x_n`;
+//! - the iteration matrix is rebuilt exactly at the first [`GenAlpha::newton_tangents`]
+//!   iterates of every step (default 2: Newton for the first two iterations) and then kept
+//!   (modified Newton) until convergence; it is also rebuilt at the next iterate when the
+//!   iteration stalls or grows (rate > 0.5), or every `refresh_after` iterations while it
+//!   converges slowly (rate > 0.25);
+//! - convergence: `‖Δẍ‖∞ ≤ tol ‖ẍ‖∞` or `‖Δẍ‖∞ ≤ atol` (or stagnation at the round-off floor);
+//! - on failure the step is retried from constant displacement, then as two half steps.
+//!
+//! S is cheap because the equations are nonlinear only in the seven angles
+//! ([`crate::model::system::AngleTangent`]): `S = [[A, B̂ Pᵀ], [P Ĉ, D]]` with the block D of
+//! the cable and beam DOFs constant (factorized once per step size, D⁻¹ stored), and the angle
+//! rows and columns coupled to them only through the 8 contact nodes and the beam tip (the 9
+//! columns of P). Each rebuild is one pass of the residual kernel that also returns A, B̂, Ĉ,
+//! the 7×7 Schur complement `Σ = A − B̂ Z Ĉ` with the constant `Z = Pᵀ D⁻¹ P` (9×9) and its LU;
+//! each Newton correction `S δ = r` is
+//! `y = D⁻¹ r₂`, `δ₁ = Σ⁻¹ (r₁ − B̂ Pᵀ y)`, `δ₂ = y − (D⁻¹ P)(Ĉ δ₁)` (r₁, δ₁: angle rows).
+//! No allocation per step or iteration.
 
 use crate::model::{Linear, System};
-use nalgebra::{DMatrix, DVector, LU, Dyn};
+use crate::model::system::{AngleTangent, N_ANGLES as NA, N_INTERFACE as NI};
+use nalgebra::DMatrix;
 
 /// Options of the integrator.
 #[derive(Clone, Copy, Debug)]
@@ -82,11 +100,108 @@ pub struct StepStats {
     pub substeps: usize,
 }
 
+/// Constant part of the iteration matrix for one step size: the cable–beam block
+/// `D = (M0 + γ' C + β' K)[o, o]` (o: the DOFs after the angles) and the Schur data
+/// `D⁻¹`, `Y = D⁻¹ P` and `Z = Pᵀ D⁻¹ P` of [`AngleTangent`]'s interface columns P.
+struct LinearBlock {
+    /// D (for [`GenAlpha::tangent`]).
+    d: DMatrix<f64>,
+    /// D⁻¹, column-major (nd × nd).
+    dinv: Vec<f64>,
+    /// Y = D⁻¹ P, column-major (nd × 9).
+    y: Vec<f64>,
+    /// Z = Pᵀ D⁻¹ P.
+    z: [[f64; NI]; NI],
+}
+
+impl LinearBlock {
+    fn new(sys: &System, m: &DMatrix<f64>, k: &DMatrix<f64>, bp: f64, gp: f64) -> Self {
+        let n = sys.n;
+        let nd = n - NA;
+        let d = DMatrix::from_fn(nd, nd, |i, j| {
+            let (i, j) = (i + NA, j + NA);
+            m[(i, j)] + bp * k[(i, j)] + if i == j { gp * sys.damping[i] } else { 0.0 }
+        });
+        // D is symmetric positive definite (mass plus stiffness); a failure leaves NaN, which
+        // makes the first Newton correction fail (NewtonFailed) instead of panicking.
+        let inv = d.clone().cholesky().map(|c| c.inverse()).unwrap_or_else(|| DMatrix::from_element(nd, nd, f64::NAN));
+        let dinv = inv.as_slice().to_vec();
+        let bo = sys.beam_dof() - NA;
+        // P: e_c(i) (i < 8), φ(1) in the beam rows (i = 8)
+        let mut y = vec![0.0; nd * NI];
+        for j in 0..NI {
+            for r in 0..nd {
+                y[j * nd + r] = match sys.interface_dof(j) {
+                    Some(c) => inv[(r, c - NA)],
+                    None => (0..sys.nb).map(|b| sys.tip[b] * inv[(r, bo + b)]).sum(),
+                };
+            }
+        }
+        let mut z = [[0.0; NI]; NI];
+        for (i, zi) in z.iter_mut().enumerate() {
+            for (j, zij) in zi.iter_mut().enumerate() {
+                *zij = match sys.interface_dof(i) {
+                    Some(c) => y[j * nd + c - NA],
+                    None => (0..sys.nb).map(|b| sys.tip[b] * y[j * nd + bo + b]).sum(),
+                };
+            }
+        }
+        LinearBlock { d, dinv, y, z }
+    }
+}
+
+/// LU factorization with partial pivoting of the 7×7 Schur complement, in place (unit lower
+/// factor below the diagonal); `perm[i]` is the original row of row i. False if singular.
+fn lu_small(a: &mut [[f64; NA]; NA], perm: &mut [usize; NA]) -> bool {
+    *perm = core::array::from_fn(|i| i);
+    for k in 0..NA {
+        let mut piv = k;
+        let mut big = a[k][k].abs();
+        for (i, row) in a.iter().enumerate().skip(k + 1) {
+            if row[k].abs() > big {
+                big = row[k].abs();
+                piv = i;
+            }
+        }
+        if !(big > 0.0 && big.is_finite()) {
+            return false;
+        }
+        a.swap(k, piv);
+        perm.swap(k, piv);
+        let inv = 1.0 / a[k][k];
+        let rk = a[k];
+        for row in a.iter_mut().skip(k + 1) {
+            let l = row[k] * inv;
+            row[k] = l;
+            for j in k + 1..NA {
+                row[j] -= l * rk[j];
+            }
+        }
+    }
+    true
+}
+
+/// Solve with the factors of [`lu_small`]: `b ← Σ⁻¹ b`.
+fn lu_small_solve(a: &[[f64; NA]; NA], perm: &[usize; NA], b: &mut [f64; NA]) {
+    let mut y: [f64; NA] = core::array::from_fn(|i| b[perm[i]]);
+    for i in 1..NA {
+        for j in 0..i {
+            y[i] -= a[i][j] * y[j];
+        }
+    }
+    for i in (0..NA).rev() {
+        for j in i + 1..NA {
+            y[i] -= a[i][j] * y[j];
+        }
+        y[i] /= a[i][i];
+    }
+    *b = y;
+}
+
 /// Integrator state.
 pub struct GenAlpha<'a> {
     sys: &'a System,
     opt: GenAlphaOptions,
-    lu: LU<f64, Dyn, Dyn>,
     am: f64,
     af: f64,
     bp: f64,
@@ -109,16 +224,38 @@ pub struct GenAlpha<'a> {
     pub big_omega: f64,
     /// Divergence bound on ‖x‖∞ (nondimensional; angles in rad).
     pub bound: f64,
+    /// Number of leading Newton iterations of each step that rebuild the iteration matrix at
+    /// the current iterate (default 2; 0: modified Newton, the matrix carried over from step to
+    /// step and rebuilt only by the rate rule).
+    pub newton_tangents: usize,
+    /// Predict ẍ_{n+1} by quadratic extrapolation of the last accelerations (default true;
+    /// false: constant displacement).
+    pub extrapolate: bool,
     /// Counters.
     pub stats: StepStats,
+    /// Linear stiffness K and mass M (for the constant block D of the iteration matrix).
+    k_lin: DMatrix<f64>,
+    m_lin: DMatrix<f64>,
+    lin_block: LinearBlock,
+    /// Variable blocks of the current iteration matrix and the LU of its Schur complement Σ.
+    tan: AngleTangent,
+    sigma: [[f64; NA]; NA],
+    perm: [usize; NA],
+    /// Rebuild the iteration matrix at the next iterate.
+    stale: bool,
+    /// Last converged accelerations ẍ_n, ẍ_{n−1}, ẍ_{n−2} (valid: `nhist` of them).
+    hist: [Vec<f64>; 3],
+    nhist: usize,
+    // Workspaces (no allocation per step).
     res: Vec<f64>,
-    rhs: DVector<f64>,
+    delta: Vec<f64>,
     acc1: Vec<f64>,
     xn: Vec<f64>,
     vn: Vec<f64>,
-    /// Linear stiffness K and mass M (for the state-independent blocks of the tangent).
-    k_lin: DMatrix<f64>,
-    m_lin: DMatrix<f64>,
+    an: Vec<f64>,
+    xb: Vec<f64>,
+    vb: Vec<f64>,
+    ab: Vec<f64>,
 }
 
 /// Columns of the configuration and rate derivatives of the exact equations by jets (one
@@ -168,7 +305,8 @@ impl<'s> JetColumns<'s> {
 
 impl<'a> GenAlpha<'a> {
     /// New integrator at rest at t = 0 (natural initial conditions, paper §2.3); other initial
-    /// states go through [`Self::set_state`].
+    /// states go through [`Self::set_state`]. The initial iteration matrix is that of the
+    /// linearized model (eq. 7), `M0 + γ' C + β' K`.
     pub fn new(sys: &'a System, lin: &Linear, opt: GenAlphaOptions, lambda: f64, big_omega: f64) -> Self {
         let rho = opt.rho_inf.clamp(0.0, 1.0);
         let am = (2.0 * rho - 1.0) / (rho + 1.0);
@@ -178,12 +316,10 @@ impl<'a> GenAlpha<'a> {
         let h = opt.h;
         let bp = h * h * beta * (1.0 - af) / (1.0 - am);
         let gp = h * gamma * (1.0 - af) / (1.0 - am);
-        let s: DMatrix<f64> = &lin.m + &lin.c * gp + &lin.k * bp;
         let n = sys.n;
-        GenAlpha {
+        let mut ig = GenAlpha {
             sys,
             opt,
-            lu: s.lu(),
             am,
             af,
             bp,
@@ -198,15 +334,33 @@ impl<'a> GenAlpha<'a> {
             lambda,
             big_omega,
             bound: 10.0,
+            newton_tangents: 2,
+            extrapolate: true,
             stats: StepStats::default(),
+            lin_block: LinearBlock::new(sys, &lin.m, &lin.k, bp, gp),
+            k_lin: lin.k.clone(),
+            m_lin: lin.m.clone(),
+            tan: AngleTangent::default(),
+            sigma: [[0.0; NA]; NA],
+            perm: [0; NA],
+            stale: false,
+            hist: [vec![0.0; n], vec![0.0; n], vec![0.0; n]],
+            nhist: 0,
             res: vec![0.0; n],
-            rhs: DVector::zeros(n),
+            delta: vec![0.0; n],
             acc1: vec![0.0; n],
             xn: vec![0.0; n],
             vn: vec![0.0; n],
-            k_lin: lin.k.clone(),
-            m_lin: lin.m.clone(),
-        }
+            an: vec![0.0; n],
+            xb: vec![0.0; n],
+            vb: vec![0.0; n],
+            ab: vec![0.0; n],
+        };
+        // M0 + γ' C + β' K: the blocks at rest without load.
+        let zero = vec![0.0; n];
+        sys.residual_tangent_into(&zero, &zero, &zero, 0.0, bp, gp, &mut ig.res, &mut ig.tan);
+        ig.stale = !ig.factor();
+        ig
     }
 
     /// Set the state (x, ẋ) at time t with the consistent acceleration ẍ = −M(x)⁻¹ r(x, ẋ, 0, t)
@@ -219,61 +373,53 @@ impl<'a> GenAlpha<'a> {
         let zero = vec![0.0; n];
         let (xs, vs) = (self.x.clone(), self.v.clone());
         self.residual_at(&xs, &vs, &zero, t);
-        let r = DVector::from_column_slice(&self.res);
+        let r = nalgebra::DVector::from_column_slice(&self.res);
         let d = self.sys.mass_matrix(&xs).lu().solve(&r).ok_or(IntegrationError::NewtonFailed { t, iterations: 0, residual: f64::NAN })?;
         for i in 0..n {
             self.acc[i] = -d[i];
             self.aux[i] = -d[i];
         }
+        self.nhist = 0;
         Ok(())
     }
 
     /// Iteration matrix at (x, ẋ, ẍ, t): the exact derivative of the step residual
     /// `r(x_{n+1}(ẍ), ẋ_{n+1}(ẍ), ẍ, t)` with respect to ẍ_{n+1}:
     /// `M(x) + γ'(D + ∂V/∂ẋ) + β' ∂(I + V + G − λ cos Ωt B)/∂x`, exact, using the structure of
-    /// the model (`src/model/system.rs`): M(x), V(x, ẋ) and B(x) depend on the configuration
-    /// only through the seven balancer angles, V only on their rates, and G is the gradient of
-    /// the potential, whose Hessian is constant outside the angle rows and columns (the cable
-    /// and beam coordinates enter the contact gaps linearly). So only the seven angle columns
-    /// need jets; the other columns are the linear K there and, in the angle rows, the
-    /// transpose of the angle columns' G part; the cable columns of M(x) are the constant
-    /// consistent mass. Equal to [`Self::tangent_full`] (all columns by jets) to round-off (tested).
+    /// the model (`src/model/system.rs`, [`AngleTangent`]): M(x), V(x, ẋ) and B(x) depend on the
+    /// configuration only through the seven balancer angles, V only on their rates, and G is
+    /// the gradient of the potential, whose Hessian is constant outside the angle rows and
+    /// columns (the cable and beam coordinates enter the contact gaps linearly). So the
+    /// cable–beam block is the constant D of the linear model, and the angle rows and columns
+    /// (A, B̂, Ĉ: the blocks the integrator factorizes) come from the analytic derivatives of
+    /// the residual kernel. Assembled here as a dense matrix; equal to [`Self::tangent_full`]
+    /// (all columns by jets) to round-off (tested).
     pub fn tangent(&self, x: &[f64], v: &[f64], a: &[f64], t: f64) -> DMatrix<f64> {
-        const NA: usize = 7; // θA1..θA4, θB1, θB2, θC
         let n = self.sys.n;
-        let b0 = self.sys.beam_dof();
         let f = self.lambda * (self.big_omega * t).cos();
-        // M(x): angle and beam columns from the exact inertia (f64), cable columns constant.
-        let mut s = self.m_lin.clone();
-        let mut e = vec![0.0; n];
-        let mut col = vec![0.0; n];
-        for j in (0..NA).chain(b0..n) {
-            e[j] = 1.0;
-            col.iter_mut().for_each(|c| *c = 0.0);
-            self.sys.add_inertia(x, &e, &mut col);
-            for i in 0..n {
-                s[(i, j)] = col[i];
-            }
-            e[j] = 0.0;
-        }
-        let mut cols = JetColumns::new(self.sys, x, v, a, f);
-        // G part of the angle columns, kept for the symmetric angle rows of the other columns.
-        let mut g_ang_v: Vec<Vec<f64>> = Vec::with_capacity(NA);
-        for j in 0..NA {
-            let (gcol, rest, vel) = cols.column(j);
-            for i in 0..n {
-                s[(i, j)] += self.bp * (gcol[i] + rest[i]) + self.gp * vel[i];
-            }
-            g_ang_v.push(gcol);
-        }
-        for j in NA..n {
-            for i in 0..n {
-                let kij = if i < NA { g_ang_v[i][j] } else { self.k_lin[(i, j)] };
-                s[(i, j)] += self.bp * kij;
+        let mut tan = AngleTangent::default();
+        let mut res = vec![0.0; n];
+        self.sys.residual_tangent_into(x, v, a, f, self.bp, self.gp, &mut res, &mut tan);
+        let b0 = self.sys.beam_dof();
+        let mut s = DMatrix::zeros(n, n);
+        s.view_mut((NA, NA), (n - NA, n - NA)).copy_from(&self.lin_block.d);
+        for i in 0..NA {
+            for j in 0..NA {
+                s[(i, j)] = tan.a[i][j];
             }
         }
-        for j in 0..n {
-            s[(j, j)] += self.gp * self.sys.damping[j];
+        for k in 0..NI {
+            // interface column k of P: e_c(k) or φ(1) on the beam DOFs
+            let mut put = |idx: usize, w: f64| {
+                for i in 0..NA {
+                    s[(i, idx)] += w * tan.b[i][k];
+                    s[(idx, i)] += w * tan.c[k][i];
+                }
+            };
+            match self.sys.interface_dof(k) {
+                Some(c) => put(c, 1.0),
+                None => (0..self.sys.nb).for_each(|b| put(b0 + b, self.sys.tip[b])),
+            }
         }
         s
     }
@@ -312,19 +458,77 @@ impl<'a> GenAlpha<'a> {
         (self.res.clone(), x1, v1)
     }
 
-    fn refresh(&mut self, x: &[f64], v: &[f64], a: &[f64], t: f64) {
-        self.lu = self.tangent(x, v, a, t).lu();
-        self.stats.refreshes += 1;
-    }
-
     fn residual_at(&mut self, x: &[f64], v: &[f64], a: &[f64], t: f64) {
         let f = if self.lambda != 0.0 { self.lambda * (self.big_omega * t).cos() } else { 0.0 };
         self.sys.residual_into(x, v, a, f, &mut self.res);
     }
 
-    /// Advance one step of size h. If Newton fails, the step is retried as two half steps
-    /// (recursively, down to h/8) with iteration matrices rebuilt for the smaller step; the
-    /// error is returned only if that fails too.
+    /// Schur complement `Σ = A − B̂ (Z Ĉ)` of the current blocks and its LU; false if singular.
+    fn factor(&mut self) -> bool {
+        let t = &self.tan;
+        let z = &self.lin_block.z;
+        // W = Z Ĉ (9×7)
+        let mut w = [[0.0; NA]; NI];
+        for (wi, zi) in w.iter_mut().zip(z) {
+            for (zik, ck) in zi.iter().zip(&t.c) {
+                for j in 0..NA {
+                    wi[j] += zik * ck[j];
+                }
+            }
+        }
+        // Σ = A − B̂ W
+        self.sigma = t.a;
+        for (si, bi) in self.sigma.iter_mut().zip(&t.b) {
+            for (bik, wk) in bi.iter().zip(&w) {
+                for j in 0..NA {
+                    si[j] -= bik * wk[j];
+                }
+            }
+        }
+        lu_small(&mut self.sigma, &mut self.perm)
+    }
+
+    /// Newton correction `δ = S⁻¹ r` (r = `self.res`, δ → `self.delta`) by the Schur
+    /// complement: `y = D⁻¹ r₂`, `δ₁ = Σ⁻¹ (r₁ − B̂ Pᵀ y)`, `δ₂ = y − Y (Ĉ δ₁)`.
+    fn solve(&mut self) {
+        let n = self.sys.n;
+        let nd = n - NA;
+        let lb = &self.lin_block;
+        let (r1, r2) = self.res.split_at(NA);
+        let (d1, y) = self.delta.split_at_mut(NA);
+        // y = D⁻¹ r₂ (column sweeps: vectorizable axpys)
+        y.iter_mut().for_each(|v| *v = 0.0);
+        for (col, &rj) in lb.dinv.chunks_exact(nd).zip(r2) {
+            for (yi, ci) in y.iter_mut().zip(col) {
+                *yi += ci * rj;
+            }
+        }
+        // Pᵀ y: the contact-node entries and φ(1)ᵀ y on the beam
+        let bo = self.sys.beam_dof() - NA;
+        let mut py = [0.0; NI];
+        for (k, p) in py.iter_mut().enumerate() {
+            *p = match self.sys.interface_dof(k) {
+                Some(c) => y[c - NA],
+                None => (0..self.sys.nb).map(|b| self.sys.tip[b] * y[bo + b]).sum(),
+            };
+        }
+        // δ₁ = Σ⁻¹ (r₁ − B̂ Pᵀ y)
+        let mut u: [f64; NA] = core::array::from_fn(|i| r1[i] - (0..NI).map(|k| self.tan.b[i][k] * py[k]).sum::<f64>());
+        lu_small_solve(&self.sigma, &self.perm, &mut u);
+        d1.copy_from_slice(&u);
+        // δ₂ = y − Y (Ĉ δ₁)
+        for (k, col) in lb.y.chunks_exact(nd).enumerate() {
+            let ck: f64 = (0..NA).map(|j| self.tan.c[k][j] * u[j]).sum();
+            for (yi, ci) in y.iter_mut().zip(col) {
+                *yi -= ci * ck;
+            }
+        }
+    }
+
+    /// Advance one step of size h. If Newton fails from the extrapolated predictor, the step is
+    /// retried from constant displacement; if that fails too, as two half steps (recursively,
+    /// down to h/8); the error is returned only if that fails too. A failed attempt leaves the
+    /// state unchanged.
     pub fn step(&mut self) -> Result<(), IntegrationError> {
         self.step_depth(0)
     }
@@ -334,48 +538,66 @@ impl<'a> GenAlpha<'a> {
         let c = (1.0 - self.af) / (1.0 - self.am);
         self.bp = h * h * self.beta * c;
         self.gp = h * self.gamma * c;
-        let (x, v, a) = (self.x.clone(), self.v.clone(), self.acc.clone());
-        let t = self.t;
-        self.refresh(&x, &v, &a, t);
+        self.lin_block = LinearBlock::new(self.sys, &self.m_lin, &self.k_lin, self.bp, self.gp);
+        self.stale = true;
+        self.nhist = 0;
     }
 
     fn step_depth(&mut self, depth: usize) -> Result<(), IntegrationError> {
-        let saved = (self.t, self.x.clone(), self.v.clone(), self.acc.clone(), self.aux.clone());
-        match self.try_step() {
+        let extrapolated = self.extrapolate && self.nhist >= 3;
+        let mut r = self.try_step(extrapolated);
+        if r.is_err() && extrapolated {
+            r = self.try_step(false);
+        }
+        match r {
             Ok(()) => Ok(()),
             // Newton failure or a non-finite / runaway iterate: retry as two half steps.
             Err(_) if depth < 3 => {
                 let h = self.opt.h;
-                self.t = saved.0;
-                self.x = saved.1;
-                self.v = saved.2;
-                self.acc = saved.3;
-                self.aux = saved.4;
                 self.set_h(0.5 * h);
                 let r = self.step_depth(depth + 1).and_then(|_| self.step_depth(depth + 1));
                 self.stats.substeps += 2;
                 self.set_h(h);
                 // the macro step counts once
-                self.stats.steps -= 1;
+                if r.is_ok() {
+                    self.stats.steps -= 1;
+                }
                 r
             }
             Err(e) => Err(e),
         }
     }
 
-    fn try_step(&mut self) -> Result<(), IntegrationError> {
+    fn try_step(&mut self, extrapolated: bool) -> Result<(), IntegrationError> {
         let n = self.sys.n;
         let h = self.opt.h;
         let (am, af, beta, gamma) = (self.am, self.af, self.beta, self.gamma);
         let t1 = self.t + h;
-        // Predictor: constant displacement, x_{n+1} = x_n. (The constant-acceleration predictor
-        // throws stiff contact/cable modes far out, x1 ≈ x_n (1 − (ωh)²/2), into the nonlinear
-        // range where Newton with the linear iteration matrix diverges.)
+        let f = if self.lambda != 0.0 { self.lambda * (self.big_omega * t1).cos() } else { 0.0 };
+        // The step in the unknown ẍ_{n+1}: a_{n+1} = c ẍ_{n+1} + a_b,
+        // x_{n+1} = x_b + h² β a_{n+1}, ẋ_{n+1} = v_b + h γ a_{n+1} (scheme equations above).
         let c = (1.0 - af) / (1.0 - am);
-        let mut acc1 = std::mem::take(&mut self.acc1);
+        let (hb, hg) = (h * h * beta, h * gamma);
         for i in 0..n {
-            let a1 = -(h * self.v[i] + h * h * (0.5 - beta) * self.aux[i]) / (h * h * beta);
-            acc1[i] = (a1 - (af * self.acc[i] - am * self.aux[i]) / (1.0 - am)) / c;
+            self.ab[i] = (af * self.acc[i] - am * self.aux[i]) / (1.0 - am);
+            self.xb[i] = self.x[i] + h * self.v[i] + h * h * (0.5 - beta) * self.aux[i];
+            self.vb[i] = self.v[i] + h * (1.0 - gamma) * self.aux[i];
+        }
+        let mut acc1 = std::mem::take(&mut self.acc1);
+        if extrapolated {
+            // Quadratic extrapolation of the converged accelerations (error O(h³)).
+            let [h0, h1, h2] = &self.hist;
+            for i in 0..n {
+                acc1[i] = 3.0 * (h0[i] - h1[i]) + h2[i];
+            }
+        } else {
+            // Constant displacement, x_{n+1} = x_n. (The constant-acceleration predictor throws
+            // stiff contact/cable modes far out, x1 ≈ x_n (1 − (ωh)²/2), into the nonlinear
+            // range where Newton with the linear iteration matrix diverges.)
+            for i in 0..n {
+                let a1 = -(h * self.v[i] + h * h * (0.5 - beta) * self.aux[i]) / hb;
+                acc1[i] = (a1 - self.ab[i]) / c;
+            }
         }
         let mut it = 0;
         let mut prev = f64::INFINITY;
@@ -383,20 +605,28 @@ impl<'a> GenAlpha<'a> {
         let mut vn = std::mem::take(&mut self.vn);
         let result = loop {
             for i in 0..n {
-                let a1 = c * acc1[i] + (af * self.acc[i] - am * self.aux[i]) / (1.0 - am);
-                xn[i] = self.x[i] + h * self.v[i] + h * h * ((0.5 - beta) * self.aux[i] + beta * a1);
-                vn[i] = self.v[i] + h * ((1.0 - gamma) * self.aux[i] + gamma * a1);
+                let a1 = c * acc1[i] + self.ab[i];
+                xn[i] = self.xb[i] + hb * a1;
+                vn[i] = self.vb[i] + hg * a1;
             }
-            self.residual_at(&xn, &vn, &acc1, t1);
-            self.rhs.as_mut_slice().copy_from_slice(&self.res);
-            if !self.lu.solve_mut(&mut self.rhs) {
-                break Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: f64::NAN });
+            if it < self.newton_tangents || self.stale {
+                // residual and the exact iteration matrix at this iterate, one kernel pass
+                self.sys.residual_tangent_into(&xn, &vn, &acc1, f, self.bp, self.gp, &mut self.res, &mut self.tan);
+                self.stats.refreshes += 1;
+                prev = f64::INFINITY;
+                self.stale = !self.factor();
+                if self.stale {
+                    break Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: f64::NAN });
+                }
+            } else {
+                self.sys.residual_into(&xn, &vn, &acc1, f, &mut self.res);
             }
+            self.solve();
             let mut dmax: f64 = 0.0;
             let mut amax: f64 = 0.0;
             for i in 0..n {
-                acc1[i] -= self.rhs[i];
-                dmax = dmax.max(self.rhs[i].abs());
+                acc1[i] -= self.delta[i];
+                dmax = dmax.max(self.delta[i].abs());
                 amax = amax.max(acc1[i].abs());
             }
             it += 1;
@@ -412,37 +642,45 @@ impl<'a> GenAlpha<'a> {
             if it >= self.opt.max_iter {
                 break Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: dmax });
             }
-            // Rebuild the iteration matrix when the iteration stalls or grows (rate > 0.5), or
-            // every `refresh_after` iterations while it converges slowly (rate > 0.25); a fast
-            // linear rate (small nonlinearity) keeps the matrix.
+            // Rebuild the iteration matrix (at the next iterate) when the iteration stalls or
+            // grows (rate > 0.5), or every `refresh_after` iterations while it converges slowly
+            // (rate > 0.25); a fast linear rate (small nonlinearity) keeps the matrix.
             if rate > 0.5 || (it % self.opt.refresh_after == 0 && rate > 0.25) {
-                self.refresh(&xn, &vn, &acc1, t1);
-                prev = f64::INFINITY;
+                self.stale = true;
             }
         };
-        self.xn = xn;
-        self.vn = vn;
         if let Err(e) = result {
+            self.xn = xn;
+            self.vn = vn;
             self.acc1 = acc1;
             return Err(e);
         }
-        // Final update with the converged ẍ_{n+1}.
+        // Final update with the converged ẍ_{n+1}, committed only within the divergence bound.
         let mut xmax: f64 = 0.0;
         for i in 0..n {
-            let a1 = c * acc1[i] + (af * self.acc[i] - am * self.aux[i]) / (1.0 - am);
-            self.x[i] += h * self.v[i] + h * h * ((0.5 - beta) * self.aux[i] + beta * a1);
-            self.v[i] += h * ((1.0 - gamma) * self.aux[i] + gamma * a1);
-            self.aux[i] = a1;
-            xmax = xmax.max(self.x[i].abs());
+            let a1 = c * acc1[i] + self.ab[i];
+            xn[i] = self.xb[i] + hb * a1;
+            vn[i] = self.vb[i] + hg * a1;
+            self.an[i] = a1;
+            xmax = xmax.max(xn[i].abs());
         }
-        std::mem::swap(&mut self.acc, &mut acc1);
-        self.acc1 = acc1;
+        if !xmax.is_finite() || xmax > self.bound {
+            self.xn = xn;
+            self.vn = vn;
+            self.acc1 = acc1;
+            return Err(IntegrationError::Diverged { t: t1, norm: xmax });
+        }
+        self.xn = std::mem::replace(&mut self.x, xn);
+        self.vn = std::mem::replace(&mut self.v, vn);
+        std::mem::swap(&mut self.aux, &mut self.an);
+        self.acc1 = std::mem::replace(&mut self.acc, acc1);
+        // predictor history ẍ_n, ẍ_{n−1}, ẍ_{n−2}
+        self.hist.rotate_right(1);
+        self.hist[0].copy_from_slice(&self.acc);
+        self.nhist = (self.nhist + 1).min(3);
         self.t = t1;
         self.stats.steps += 1;
         self.stats.iterations += it;
-        if !xmax.is_finite() || xmax > self.bound {
-            return Err(IntegrationError::Diverged { t: t1, norm: xmax });
-        }
         Ok(())
     }
 }

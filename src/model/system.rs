@@ -63,6 +63,49 @@ pub struct Scales {
     pub force: f64,
 }
 
+/// Number of angle DOFs (θA1..θA4, θB1, θB2, θC), the first DOFs: M(x), V(x, ẋ) and B(x)
+/// depend on the configuration only through them and V only on their rates.
+pub const N_ANGLES: usize = 7;
+
+/// Number of interface coordinates of [`AngleTangent`]: the 8 contact nodes and the beam tip.
+pub const N_INTERFACE: usize = 9;
+
+/// The configuration-dependent blocks of the generalized-α iteration matrix
+/// `S = ∂r/∂ẍ + γ' ∂r/∂ẋ + β' ∂r/∂x` (exact residual r of [`System::residual_into`]).
+///
+/// With the angles first, `S = [[A, B], [C, D]]`: the block D of the other DOFs (cable, beam) is
+/// constant, `D = (M0 + γ' C + β' K)` restricted to them (consistent cable mass and tension,
+/// beam modal mass and stiffness, the tip mass and the contact springs, which are linear in the
+/// cable and beam coordinates). The angle rows depend on the other DOFs only through the 8
+/// contact nodes p_c(i) and the beam tip `v_C = φ(1)ᵀ q` (v and v̈), and the other rows depend
+/// on the angles only in the contact-node rows (−K_i Δ_i) and through the tip (the beam rows are
+/// `φ_b(1) Σ m ĝᵀ r̈ + …`). So `B = B̂ Pᵀ` and `C = P Ĉ` with the 9 interface columns
+/// `P = [e_c(1) … e_c(8), φ(1)]` (beam part of the last one): A (7×7), B̂ (7×9) and Ĉ (9×7)
+/// are all that changes with the state.
+#[derive(Clone, Debug, Default)]
+pub struct AngleTangent {
+    /// β' = h² β (1 − α_f)/(1 − α_m) (factor of ∂/∂x).
+    pub bp: f64,
+    /// γ' = h γ (1 − α_f)/(1 − α_m) (factor of ∂/∂ẋ).
+    pub gp: f64,
+    /// A[i][j] = S(angle i, angle j).
+    pub a: [[f64; N_ANGLES]; N_ANGLES],
+    /// B̂[i][j]: angle row i, interface column j (S(θ_i, p_c(j)) for j < 8; the tip column:
+    /// S(θ_i, q_b) = φ_b(1) B̂[i][8]).
+    pub b: [[f64; N_INTERFACE]; N_ANGLES],
+    /// Ĉ[i][j]: interface row i, angle column j (S(p_c(i), θ_j) for i < 8; the tip row:
+    /// S(q_b, θ_j) = φ_b(1) Ĉ[8][j]).
+    pub c: [[f64; N_ANGLES]; N_INTERFACE],
+}
+
+impl AngleTangent {
+    fn clear(&mut self) {
+        self.a = [[0.0; N_ANGLES]; N_ANGLES];
+        self.b = [[0.0; N_INTERFACE]; N_ANGLES];
+        self.c = [[0.0; N_ANGLES]; N_INTERFACE];
+    }
+}
+
 /// The assembled nondimensional system.
 #[derive(Clone, Debug)]
 pub struct System {
@@ -363,11 +406,12 @@ impl System {
     /// C) of P1..P8, A1..A4, B1, B2, C for the state `x`.
     pub fn positions(&self, x: &[f64]) -> [[f64; 2]; 15] {
         let v = self.tip_of(x);
+        let sc = Self::trig(x);
         let mut r = [[0.0; 2]; 15];
         for (pi, ch) in self.chains.iter().enumerate() {
             let mut p = [v * self.g[0], v * self.g[1]];
             for &(k, d) in &ch.links[..ch.len] {
-                let (s, c) = x[k].sin_cos();
+                let (s, c) = sc[k];
                 p[0] += c * d[0] - s * d[1];
                 p[1] += s * d[0] + c * d[1];
             }
@@ -451,6 +495,32 @@ impl System {
     /// no allocation; sin and cos of each angle evaluated once): the time integrator's kernel.
     /// Same equations as the generic `add_*` functions (checked against them in tests).
     pub fn residual_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: f64, out: &mut [f64]) {
+        self.residual_kernel(x, xd, xdd, f, out, None);
+    }
+
+    /// The residual of [`Self::residual_into`] and, in the same pass over the 15 points (one
+    /// sin/cos per angle, each point's offsets `R d` and Jacobian columns `R S d` computed
+    /// once), the variable blocks of the generalized-α iteration matrix
+    /// `S = ∂r/∂ẍ + γ' ∂r/∂ẋ + β' ∂r/∂x` at (x, ẋ, ẍ), where `x = x̂ + β' ẍ`, `ẋ = v̂ + γ' ẍ`
+    /// along a step (see [`AngleTangent`] for the block structure). Exact (no differencing).
+    pub fn residual_tangent_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: f64, bp: f64, gp: f64, out: &mut [f64], tan: &mut AngleTangent) {
+        tan.bp = bp;
+        tan.gp = gp;
+        self.residual_kernel(x, xd, xdd, f, out, Some(tan));
+    }
+
+    /// Index of the i-th interface coordinate of [`AngleTangent`] among the non-angle DOFs
+    /// (`None` for the tip coordinate, i = 8).
+    pub fn interface_dof(&self, i: usize) -> Option<usize> {
+        if i < 8 {
+            Some(self.contact_dof[i])
+        } else {
+            None
+        }
+    }
+
+    #[inline(always)]
+    fn residual_kernel(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: f64, out: &mut [f64], mut tan: Option<&mut AngleTangent>) {
         let n = self.n;
         let b0 = self.beam_dof();
         let mut sc = [(0.0f64, 1.0f64); 7];
@@ -465,16 +535,24 @@ impl System {
         for i in 0..n {
             out[i] = self.damping[i] * xd[i];
         }
+        if let Some(t) = tan.as_deref_mut() {
+            t.clear();
+            // γ' D on the angle diagonal (the other DOFs' damping is in the constant block)
+            for k in 0..N_ANGLES {
+                t.a[k][k] = t.gp * self.damping[k];
+            }
+        }
+        let g = self.g;
         let mut gsum = 0.0; // Σ over points of m ĝ·acc (+ contact terms), projected on the beam
         for (pi, (ch, &m)) in self.chains.iter().zip(&self.masses).enumerate() {
             let mut e = [[0.0f64; 2]; 3];
-            let mut rd2 = [0.0f64; 3];
-            let mut acc = [vdd * self.g[0], vdd * self.g[1]];
+            let mut rds = [[0.0f64; 2]; 3];
+            let mut acc = [vdd * g[0], vdd * g[1]];
             for (l, &(k, d)) in ch.links[..ch.len].iter().enumerate() {
                 let (s, c) = sc[k];
                 let rd = [c * d[0] - s * d[1], s * d[0] + c * d[1]];
                 e[l] = [-rd[1], rd[0]]; // R S d = S R d
-                rd2[l] = rd[1];
+                rds[l] = rd;
                 let w2 = xd[k] * xd[k];
                 acc[0] += e[l][0] * xdd[k] - w2 * rd[0];
                 acc[1] += e[l][1] * xdd[k] - w2 * rd[1];
@@ -483,20 +561,70 @@ impl System {
                 for l in 0..ch.len {
                     out[ch.links[l].0] += m * (e[l][0] * acc[0] + e[l][1] * acc[1]);
                 }
-                gsum += m * (acc[0] * self.g[0] + acc[1] * self.g[1]);
+                gsum += m * (acc[0] * g[0] + acc[1] * g[1]);
             }
-            if pi < 8 {
+            let contact = pi < 8;
+            let mut fk = 0.0;
+            if contact {
                 // contact spring i and load at P_i
-                let mut delta = v * self.g[1] - x[self.contact_dof[pi]];
+                let mut delta = v * g[1] - x[self.contact_dof[pi]];
                 for l in 0..3 {
-                    delta += rd2[l] - ch.links[l].1[1];
+                    delta += rds[l][1] - ch.links[l].1[1];
                 }
-                let fk = self.contact_k[pi] * delta - f;
+                fk = self.contact_k[pi] * delta - f;
                 for l in 0..3 {
                     out[ch.links[l].0] += fk * e[l][1];
                 }
                 out[self.contact_dof[pi]] -= self.contact_k[pi] * delta;
-                gsum += fk * self.g[1];
+                gsum += fk * g[1];
+            }
+            let Some(t) = tan.as_deref_mut() else { continue };
+            let (bp, gp) = (t.bp, t.gp);
+            let len = ch.len;
+            // gl = d acc / d θ̈_k along the step: ∂/∂θ̈ (e_l), γ' ∂/∂θ̇ (−2θ̇ R d) and
+            // β' ∂/∂θ (θ̈ R S d − θ̇² R d) = β' (−θ̈ R d − θ̇² R S d), since ∂(R d)/∂θ = R S d and
+            // ∂(R S d)/∂θ = −R d.
+            let mut gl = [[0.0f64; 2]; 3];
+            for l in 0..len {
+                let k = ch.links[l].0;
+                let (w, a) = (xd[k], xdd[k]);
+                let (rd, el) = (rds[l], e[l]);
+                gl[l] = [
+                    el[0] - gp * 2.0 * w * rd[0] - bp * (a * rd[0] + w * w * el[0]),
+                    el[1] - gp * 2.0 * w * rd[1] - bp * (a * rd[1] + w * w * el[1]),
+                ];
+            }
+            if m != 0.0 {
+                // rows m e_lᵀ acc: m e_lᵀ gl' + β' m (∂e_l/∂θ)ᵀ acc = … − β' m (R d_l)ᵀ acc;
+                // tip column m e_lᵀ ĝ (from v̈); tip row m ĝᵀ gl'.
+                for l in 0..len {
+                    let kl = ch.links[l].0;
+                    for l2 in 0..len {
+                        t.a[kl][ch.links[l2].0] += m * (e[l][0] * gl[l2][0] + e[l][1] * gl[l2][1]);
+                    }
+                    t.a[kl][kl] -= bp * m * (rds[l][0] * acc[0] + rds[l][1] * acc[1]);
+                    t.b[kl][8] += m * (e[l][0] * g[0] + e[l][1] * g[1]);
+                }
+                for l2 in 0..len {
+                    t.c[8][ch.links[l2].0] += m * (g[0] * gl[l2][0] + g[1] * gl[l2][1]);
+                }
+            }
+            if contact {
+                // Δ_i = v ĝ₂ − p_c + Σ (R d_l)₂ − d_l₂: ∂Δ/∂θ_l = (e_l)₂, ∂Δ/∂p_c = −1,
+                // ∂Δ/∂v = ĝ₂; rows f_k (e_l)₂ with ∂(e_l)₂/∂θ_l = −(R d_l)₂, row p_c −K Δ,
+                // tip row f_k ĝ₂ (all through x, factor β').
+                let kb = bp * self.contact_k[pi];
+                for l in 0..3 {
+                    let kl = ch.links[l].0;
+                    for l2 in 0..3 {
+                        t.a[kl][ch.links[l2].0] += kb * e[l][1] * e[l2][1];
+                    }
+                    t.a[kl][kl] -= bp * fk * rds[l][1];
+                    t.b[kl][pi] -= kb * e[l][1];
+                    t.b[kl][8] += kb * g[1] * e[l][1];
+                    t.c[pi][kl] -= kb * e[l][1];
+                    t.c[8][kl] += kb * g[1] * e[l][1];
+                }
             }
         }
         for &(a, b, le) in &self.cable_elements {
