@@ -112,6 +112,11 @@ struct LinearBlock {
     y: Vec<f64>,
     /// Z = Pᵀ D⁻¹ P.
     z: [[f64; NI]; NI],
+    /// 1/(φ(1)ᵀ φ(1)).
+    tip_inv: f64,
+    /// The interface columns have disjoint supports (distinct contact nodes, φ(1) ≠ 0), so that
+    /// ρ of `r₂ = P ρ` can be read off r₂ ([`GenAlpha::solve`]).
+    disjoint: bool,
 }
 
 impl LinearBlock {
@@ -146,7 +151,12 @@ impl LinearBlock {
                 };
             }
         }
-        LinearBlock { d, dinv, y, z }
+        let tip2: f64 = sys.tip.iter().map(|t| t * t).sum();
+        let mut nodes: Vec<usize> = (0..NI).filter_map(|i| sys.interface_dof(i)).collect();
+        nodes.sort_unstable();
+        nodes.dedup();
+        let disjoint = nodes.len() == NI - 1 && tip2 > 0.0;
+        LinearBlock { d, dinv, y, z, tip_inv: 1.0 / tip2, disjoint }
     }
 }
 
@@ -464,25 +474,40 @@ impl<'a> GenAlpha<'a> {
     }
 
     /// Schur complement `Σ = A − B̂ (Z Ĉ)` of the current blocks and its LU; false if singular.
+    /// The contact rows of Ĉ and columns of B̂ are sparse (contact i couples only the three
+    /// angles of its chain θC, θB, θA); the skipped terms are exact zeros.
     fn factor(&mut self) -> bool {
         let t = &self.tan;
         let z = &self.lin_block.z;
+        let tip = NI - 1;
         // W = Z Ĉ (9×7)
         let mut w = [[0.0; NA]; NI];
-        for (wi, zi) in w.iter_mut().zip(z) {
-            for (zik, ck) in zi.iter().zip(&t.c) {
-                for j in 0..NA {
-                    wi[j] += zik * ck[j];
+        for k in 0..tip {
+            for &(j, _) in &self.sys.chains[k].links {
+                let ckj = t.c[k][j];
+                for (wi, zi) in w.iter_mut().zip(z) {
+                    wi[j] += zi[k] * ckj;
                 }
+            }
+        }
+        for (wi, zi) in w.iter_mut().zip(z) {
+            for j in 0..NA {
+                wi[j] += zi[tip] * t.c[tip][j];
             }
         }
         // Σ = A − B̂ W
         self.sigma = t.a;
-        for (si, bi) in self.sigma.iter_mut().zip(&t.b) {
-            for (bik, wk) in bi.iter().zip(&w) {
+        for (k, wk) in w.iter().enumerate().take(tip) {
+            for &(i, _) in &self.sys.chains[k].links {
+                let bik = t.b[i][k];
                 for j in 0..NA {
-                    si[j] -= bik * wk[j];
+                    self.sigma[i][j] -= bik * wk[j];
                 }
+            }
+        }
+        for (si, bi) in self.sigma.iter_mut().zip(&t.b) {
+            for j in 0..NA {
+                si[j] -= bi[tip] * w[tip][j];
             }
         }
         lu_small(&mut self.sigma, &mut self.perm)
@@ -490,37 +515,71 @@ impl<'a> GenAlpha<'a> {
 
     /// Newton correction `δ = S⁻¹ r` (r = `self.res`, δ → `self.delta`) by the Schur
     /// complement: `y = D⁻¹ r₂`, `δ₁ = Σ⁻¹ (r₁ − B̂ Pᵀ y)`, `δ₂ = y − Y (Ĉ δ₁)`.
-    fn solve(&mut self) {
+    ///
+    /// With `interface`, r₂ is taken to be `P ρ` (ρ: the contact-node rows of r and the
+    /// least-squares tip factor of the beam rows), so that `y = Y ρ` and `Pᵀ y = Z ρ` (no D⁻¹
+    /// product). That holds after any Newton update of the step: the cable–beam rows of the
+    /// step residual are `D ẍ₂ + k + P g(ẍ₁)` (linear in ẍ₂ with the constant D; the angles
+    /// enter only through the 9 interface terms g), and the update solved `Ĉ δ₁ + D δ₂ = r₂`
+    /// with `C = P Ĉ`, so the new r₂ is `P (Ĉ δ₁ + g(ẍ₁ − δ₁) − g(ẍ₁))` exactly (the other rows
+    /// are round-off).
+    fn solve(&mut self, interface: bool) {
         let n = self.sys.n;
         let nd = n - NA;
         let lb = &self.lin_block;
         let (r1, r2) = self.res.split_at(NA);
         let (d1, y) = self.delta.split_at_mut(NA);
-        // y = D⁻¹ r₂ (column sweeps: vectorizable axpys)
-        y.iter_mut().for_each(|v| *v = 0.0);
-        for (col, &rj) in lb.dinv.chunks_exact(nd).zip(r2) {
-            for (yi, ci) in y.iter_mut().zip(col) {
-                *yi += ci * rj;
-            }
-        }
-        // Pᵀ y: the contact-node entries and φ(1)ᵀ y on the beam
         let bo = self.sys.beam_dof() - NA;
+        let tip = &self.sys.tip;
         let mut py = [0.0; NI];
-        for (k, p) in py.iter_mut().enumerate() {
-            *p = match self.sys.interface_dof(k) {
-                Some(c) => y[c - NA],
-                None => (0..self.sys.nb).map(|b| self.sys.tip[b] * y[bo + b]).sum(),
-            };
+        let mut rho = [0.0; NI];
+        if interface {
+            for (k, p) in rho.iter_mut().enumerate() {
+                *p = match self.sys.interface_dof(k) {
+                    Some(c) => r2[c - NA],
+                    None => (0..self.sys.nb).map(|b| tip[b] * r2[bo + b]).sum::<f64>() * lb.tip_inv,
+                };
+            }
+            // Pᵀ y = Z ρ
+            for (pk, zk) in py.iter_mut().zip(&lb.z) {
+                *pk = zk.iter().zip(&rho).map(|(a, b)| a * b).sum();
+            }
+        } else {
+            // y = D⁻¹ r₂ (column sweeps: vectorizable axpys)
+            y.iter_mut().for_each(|v| *v = 0.0);
+            for (col, &rj) in lb.dinv.chunks_exact(nd).zip(r2) {
+                for (yi, ci) in y.iter_mut().zip(col) {
+                    *yi += ci * rj;
+                }
+            }
+            // Pᵀ y: the contact-node entries and φ(1)ᵀ y on the beam
+            for (k, p) in py.iter_mut().enumerate() {
+                *p = match self.sys.interface_dof(k) {
+                    Some(c) => y[c - NA],
+                    None => (0..self.sys.nb).map(|b| tip[b] * y[bo + b]).sum(),
+                };
+            }
         }
         // δ₁ = Σ⁻¹ (r₁ − B̂ Pᵀ y)
         let mut u: [f64; NA] = core::array::from_fn(|i| r1[i] - (0..NI).map(|k| self.tan.b[i][k] * py[k]).sum::<f64>());
         lu_small_solve(&self.sigma, &self.perm, &mut u);
         d1.copy_from_slice(&u);
-        // δ₂ = y − Y (Ĉ δ₁)
-        for (k, col) in lb.y.chunks_exact(nd).enumerate() {
-            let ck: f64 = (0..NA).map(|j| self.tan.c[k][j] * u[j]).sum();
-            for (yi, ci) in y.iter_mut().zip(col) {
-                *yi -= ci * ck;
+        if interface {
+            // δ₂ = Y (ρ − Ĉ δ₁)
+            y.iter_mut().for_each(|v| *v = 0.0);
+            for (k, col) in lb.y.chunks_exact(nd).enumerate() {
+                let ck: f64 = rho[k] - (0..NA).map(|j| self.tan.c[k][j] * u[j]).sum::<f64>();
+                for (yi, ci) in y.iter_mut().zip(col) {
+                    *yi += ci * ck;
+                }
+            }
+        } else {
+            // δ₂ = y − Y (Ĉ δ₁)
+            for (k, col) in lb.y.chunks_exact(nd).enumerate() {
+                let ck: f64 = (0..NA).map(|j| self.tan.c[k][j] * u[j]).sum();
+                for (yi, ci) in y.iter_mut().zip(col) {
+                    *yi -= ci * ck;
+                }
             }
         }
     }
@@ -621,16 +680,21 @@ impl<'a> GenAlpha<'a> {
             } else {
                 self.sys.residual_into(&xn, &vn, &acc1, f, &mut self.res);
             }
-            self.solve();
+            // after the first update r₂ lies in the interface range (see `solve`)
+            self.solve(it > 0 && self.lin_block.disjoint);
             let mut dmax: f64 = 0.0;
             let mut amax: f64 = 0.0;
+            let mut dsum = 0.0; // NaN/∞ detector (the comparisons below skip NaN)
             for i in 0..n {
-                acc1[i] -= self.delta[i];
-                dmax = dmax.max(self.delta[i].abs());
-                amax = amax.max(acc1[i].abs());
+                let d = self.delta[i];
+                acc1[i] -= d;
+                dsum += d;
+                let (da, aa) = (d.abs(), acc1[i].abs());
+                dmax = if da > dmax { da } else { dmax };
+                amax = if aa > amax { aa } else { amax };
             }
             it += 1;
-            if !dmax.is_finite() {
+            if !dmax.is_finite() || !dsum.is_finite() {
                 break Err(IntegrationError::Diverged { t: t1, norm: f64::INFINITY });
             }
             // Converged, or stagnating at the round-off floor (no progress below 1e3·atol).
@@ -662,7 +726,8 @@ impl<'a> GenAlpha<'a> {
             xn[i] = self.xb[i] + hb * a1;
             vn[i] = self.vb[i] + hg * a1;
             self.an[i] = a1;
-            xmax = xmax.max(xn[i].abs());
+            let xa = xn[i].abs();
+            xmax = if xa > xmax || xa.is_nan() { xa } else { xmax };
         }
         if !xmax.is_finite() || xmax > self.bound {
             self.xn = xn;
