@@ -117,6 +117,8 @@ struct LinearBlock {
     /// The interface columns have disjoint supports (distinct contact nodes, φ(1) ≠ 0), so that
     /// ρ of `r₂ = P ρ` can be read off r₂ ([`GenAlpha::solve`]).
     disjoint: bool,
+    /// Contact-node DOFs among the cable–beam DOFs (index in r₂).
+    nodes: [usize; NI - 1],
 }
 
 impl LinearBlock {
@@ -156,7 +158,8 @@ impl LinearBlock {
         nodes.sort_unstable();
         nodes.dedup();
         let disjoint = nodes.len() == NI - 1 && tip2 > 0.0;
-        LinearBlock { d, dinv, y, z, tip_inv: 1.0 / tip2, disjoint }
+        let nodes = core::array::from_fn(|i| sys.interface_dof(i).map_or(0, |c| c - NA));
+        LinearBlock { d, dinv, y, z, tip_inv: 1.0 / tip2, disjoint, nodes }
     }
 }
 
@@ -534,12 +537,10 @@ impl<'a> GenAlpha<'a> {
         let mut py = [0.0; NI];
         let mut rho = [0.0; NI];
         if interface {
-            for (k, p) in rho.iter_mut().enumerate() {
-                *p = match self.sys.interface_dof(k) {
-                    Some(c) => r2[c - NA],
-                    None => (0..self.sys.nb).map(|b| tip[b] * r2[bo + b]).sum::<f64>() * lb.tip_inv,
-                };
+            for (p, &c) in rho.iter_mut().zip(&lb.nodes) {
+                *p = r2[c];
             }
+            rho[NI - 1] = (0..self.sys.nb).map(|b| tip[b] * r2[bo + b]).sum::<f64>() * lb.tip_inv;
             // Pᵀ y = Z ρ
             for (pk, zk) in py.iter_mut().zip(&lb.z) {
                 *pk = zk.iter().zip(&rho).map(|(a, b)| a * b).sum();
@@ -553,12 +554,10 @@ impl<'a> GenAlpha<'a> {
                 }
             }
             // Pᵀ y: the contact-node entries and φ(1)ᵀ y on the beam
-            for (k, p) in py.iter_mut().enumerate() {
-                *p = match self.sys.interface_dof(k) {
-                    Some(c) => y[c - NA],
-                    None => (0..self.sys.nb).map(|b| tip[b] * y[bo + b]).sum(),
-                };
+            for (p, &c) in py.iter_mut().zip(&lb.nodes) {
+                *p = y[c];
             }
+            py[NI - 1] = (0..self.sys.nb).map(|b| tip[b] * y[bo + b]).sum();
         }
         // δ₁ = Σ⁻¹ (r₁ − B̂ Pᵀ y)
         let mut u: [f64; NA] = core::array::from_fn(|i| r1[i] - (0..NI).map(|k| self.tan.b[i][k] * py[k]).sum::<f64>());
@@ -637,8 +636,9 @@ impl<'a> GenAlpha<'a> {
         // x_{n+1} = x_b + h² β a_{n+1}, ẋ_{n+1} = v_b + h γ a_{n+1} (scheme equations above).
         let c = (1.0 - af) / (1.0 - am);
         let (hb, hg) = (h * h * beta, h * gamma);
+        let inv_m = 1.0 / (1.0 - am);
         for i in 0..n {
-            self.ab[i] = (af * self.acc[i] - am * self.aux[i]) / (1.0 - am);
+            self.ab[i] = (af * self.acc[i] - am * self.aux[i]) * inv_m;
             self.xb[i] = self.x[i] + h * self.v[i] + h * h * (0.5 - beta) * self.aux[i];
             self.vb[i] = self.v[i] + h * (1.0 - gamma) * self.aux[i];
         }
@@ -662,12 +662,14 @@ impl<'a> GenAlpha<'a> {
         let mut prev = f64::INFINITY;
         let mut xn = std::mem::take(&mut self.xn);
         let mut vn = std::mem::take(&mut self.vn);
+        // The iterate's a_{n+1}, x_{n+1}, ẋ_{n+1} (kept current after every update below).
+        for i in 0..n {
+            let a1 = c * acc1[i] + self.ab[i];
+            self.an[i] = a1;
+            xn[i] = self.xb[i] + hb * a1;
+            vn[i] = self.vb[i] + hg * a1;
+        }
         let result = loop {
-            for i in 0..n {
-                let a1 = c * acc1[i] + self.ab[i];
-                xn[i] = self.xb[i] + hb * a1;
-                vn[i] = self.vb[i] + hg * a1;
-            }
             if it < self.newton_tangents || self.stale {
                 // residual and the exact iteration matrix at this iterate, one kernel pass
                 self.sys.residual_tangent_into(&xn, &vn, &acc1, f, self.bp, self.gp, &mut self.res, &mut self.tan);
@@ -685,13 +687,21 @@ impl<'a> GenAlpha<'a> {
             let mut dmax: f64 = 0.0;
             let mut amax: f64 = 0.0;
             let mut dsum = 0.0; // NaN/∞ detector (the comparisons below skip NaN)
-            for i in 0..n {
-                let d = self.delta[i];
-                acc1[i] -= d;
-                dsum += d;
-                let (da, aa) = (d.abs(), acc1[i].abs());
-                dmax = if da > dmax { da } else { dmax };
-                amax = if aa > amax { aa } else { amax };
+            {
+                let (ab, xb, vb, delta) = (&self.ab[..n], &self.xb[..n], &self.vb[..n], &self.delta[..n]);
+                let (an, acc1, xn, vn) = (&mut self.an[..n], &mut acc1[..n], &mut xn[..n], &mut vn[..n]);
+                for i in 0..n {
+                    let d = delta[i];
+                    acc1[i] -= d;
+                    dsum += d;
+                    let (da, aa) = (d.abs(), acc1[i].abs());
+                    dmax = if da > dmax { da } else { dmax };
+                    amax = if aa > amax { aa } else { amax };
+                    let a1 = c * acc1[i] + ab[i];
+                    an[i] = a1;
+                    xn[i] = xb[i] + hb * a1;
+                    vn[i] = vb[i] + hg * a1;
+                }
             }
             it += 1;
             if !dmax.is_finite() || !dsum.is_finite() {
@@ -719,14 +729,11 @@ impl<'a> GenAlpha<'a> {
             self.acc1 = acc1;
             return Err(e);
         }
-        // Final update with the converged ẍ_{n+1}, committed only within the divergence bound.
+        // The converged state (x_{n+1}, ẋ_{n+1}, a_{n+1} of the final ẍ_{n+1}), committed only
+        // within the divergence bound.
         let mut xmax: f64 = 0.0;
-        for i in 0..n {
-            let a1 = c * acc1[i] + self.ab[i];
-            xn[i] = self.xb[i] + hb * a1;
-            vn[i] = self.vb[i] + hg * a1;
-            self.an[i] = a1;
-            let xa = xn[i].abs();
+        for &xi in &xn {
+            let xa = xi.abs();
             xmax = if xa > xmax || xa.is_nan() { xa } else { xmax };
         }
         if !xmax.is_finite() || xmax > self.bound {
