@@ -1,31 +1,39 @@
 //! Identification of the default case study (SPEC §3): weighted least squares over plausible
 //! bounds, solved by Levenberg–Marquardt (crate `levenberg-marquardt`, Moré's MINPACK variant).
 //!
-//! Unknowns: the [`fit_variables`] of the symmetric family, mapped to an unbounded vector z by
-//! `v = lo + (hi − lo)(1 + tanh z)/2` (log-space for the stiffness, tension, EI and masses is
-//! implicit in the bounds' spread). Residual vector:
-//! - Table 1: `w1 (ω_s − ω_s^paper)/ω_s^paper`, s = 1..8 (weight w1 = 1, priority),
-//! - mode classes: `w (1 + ι_1)`, `w (1 − ι_2)` with ι the mirror index (mode 1 skew, mode 2
-//!   symmetric),
-//! - velocity scale L_hb/t_c outside [280, 320] m/s, penalized linearly,
-//! - a weak prior `w_p (z − z_start)` that keeps the under-determined problem well posed.
+//! Unknowns: the fit variables of a family (`--family=symmetric|grouped|joint`, see
+//! `roller_battery::calibration::fit_variables*`), mapped to an unbounded vector z by
+//! `v = lo + (hi − lo)(1 + tanh z)/2`. Residuals: `calibration::joint_residuals` (Table 1 with
+//! priority, σ2, the velocity band, the mode classes, and — with `--w2 > 0` — Table 2 as signed
+//! log distances with the split signs of Table 2 and c_k3 < 0 of Fig. 5 as hinges), plus a weak
+//! prior `w_p (z − z_start)` that keeps the under-determined problem well posed.
 //!
-//! More targets are added by pushing terms in `residuals()` (the nonlinearity issue adds
-//! Table 2). Run: `cargo run --release --example calibrate [-- --from-default]`; it prints the
-//! fitted values as a Rust `Params` literal for `src/model/case_study.rs` and the residuals.
+//! Modes:
+//! - default, Table 1 only: multi-start (`--starts=N`, the first from the committed defaults or
+//!   `--start=FILE`, the others pseudo-random, deterministic) and the best kept. `--starts=1`
+//!   from the defaults reproduces the committed set.
+//! - `--joint`: per start, a Table 1 stage, then the joint objective with the Table 2 weight
+//!   raised in three steps to `--w2`; every result printed with both residuals.
+//! - `--polish --start=FILE`: from a set, the joint objective with the Table 1 weight raised
+//!   3 → 300 (the Pareto front between the two tables, one point per weight).
+//! - `--hop --start=FILE`: basin hopping, LM on the joint objective from random perturbations
+//!   (`--amp`, in z) of a set.
+//! Options: `--w1` (Table 1 weight, default 10), `--band1` (free relative tolerance on each ω),
+//! `--w2`, `--band2` (free log tolerance on each Γ), `--hmax` (|h| bound of the grouped and joint
+//! families), `--kmin` (lower contact stiffness bound), `--phimin` (lower φ_R bound: φ_R is what
+//! excites mode 1, SPEC §3), `--relaxed` (bounds of a large battery), `--out=FILE` (JSON of the
+//! best set; `--out` with `--joint`/`--polish`/`--hop` writes every result as FILE_k.json),
+//! `--signs` (weight of the sign hinges relative to `--w2`), `--seed`, `--patience`.
+//! Run: `cargo run --release --example calibrate -- [options]`; it prints the fitted values, both
+//! residuals and a Rust `Params` literal for `src/model/case_study.rs`.
 
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
-use roller_battery::calibration::{fit_variables, fit_variables_grouped, table1_report, FitVariable, TABLE1, VELOCITY_SCALE_BAND};
-use roller_battery::modal::modal_analysis;
-use roller_battery::model::{Linear, Params, System};
-use roller_battery::operators::Operators;
-use roller_battery::perturbation::one_mode_coefficients;
-
-/// Table 2 of the paper, one-mode Γ1..Γ4 (all nonlinearity types).
-const TABLE2_ALL: [f64; 4] = [-8.58e-3, -6.19e-2, -1.08e-1, -8.46e-1];
-/// Number of residuals before the prior.
-const N_TARGET: usize = 11 + 4 + 12;
+use roller_battery::calibration::{
+    fit_variables, fit_variables_grouped, fit_variables_joint, joint_residuals, table1_report, table2_report, FitVariable, JointWeights,
+    JOINT_RESIDUALS, TABLE1, TABLE2_ALL,
+};
+use roller_battery::model::Params;
 
 struct Fit {
     vars: Vec<FitVariable>,
@@ -33,8 +41,7 @@ struct Fit {
     z: DVector<f64>,
     z0: DVector<f64>,
     prior: f64,
-    /// Weight of the Table 2 terms (0 = Table 1 only).
-    w2: f64,
+    w: JointWeights,
 }
 
 fn to_value(v: &FitVariable, z: f64) -> f64 {
@@ -48,7 +55,8 @@ fn to_z(v: &FitVariable, x: f64) -> f64 {
 impl Fit {
     fn params_of(&self, z: &DVector<f64>) -> Params {
         let mut p = self.base.clone();
-        // Apply in order: dP first (it rewrites dA and dB from the current excesses).
+        // Applied in order: each setter reads what the earlier ones wrote (e.g. dP rewrites dA
+        // and dB from the current excesses; group ratios come last).
         for (v, &zi) in self.vars.iter().zip(z.iter()) {
             (v.set)(&mut p, to_value(v, zi));
         }
@@ -56,49 +64,8 @@ impl Fit {
     }
 
     fn residuals_at(&self, z: &DVector<f64>) -> DVector<f64> {
-        let p = self.params_of(z);
-        let mut r = Vec::new();
-        match System::new(&p).and_then(|s| {
-            let lin = Linear::new(&s);
-            modal_analysis(&s, &lin).map(|m| (s, m))
-        }) {
-            Ok((sys, m)) => {
-                for s in 0..8 {
-                    r.push((m.omega[s] - TABLE1[s]) / TABLE1[s]);
-                }
-                r.push(0.1 * (1.0 + m.symmetry_index[0]));
-                r.push(0.1 * (1.0 - m.symmetry_index[1]));
-                let vs = sys.scales.length / sys.scales.tc;
-                let pen = if vs < VELOCITY_SCALE_BAND[0] {
-                    (VELOCITY_SCALE_BAND[0] - vs) / 300.0
-                } else if vs > VELOCITY_SCALE_BAND[1] {
-                    (vs - VELOCITY_SCALE_BAND[1]) / 300.0
-                } else {
-                    0.0
-                };
-                r.push(pen);
-                // Table 2 (one-mode Γ, all types) and the Fig. 5 signs as hinge penalties:
-                // c_i2 = 2 c_d2 < 0, c_k2 < 0, c_i3 = c_d3 > 0, c_k3 < 0 for modes 1..4.
-                let ops = Operators::new(&sys);
-                for k in 0..4 {
-                    let c = one_mode_coefficients(&ops, &m.shape(k));
-                    let g = c.gamma(m.omega[k]).all;
-                    // asinh compresses the far field (one-mode Γ can be 1e4 times too large for stiff
-                    // contacts) and is linear, (Γ − Γ_t)/|Γ_t|, near the target.
-                    r.push(self.w2 * ((g - TABLE2_ALL[k]) / TABLE2_ALL[k].abs()).asinh());
-                    let hinge = |v: f64, scale: f64| if v > 0.0 { (v / scale).asinh() } else { 0.0 };
-                    r.push(self.w2 * hinge(c.ci2, 1e-3));
-                    r.push(self.w2 * hinge(-c.ci3, 1e-3));
-                    r.push(self.w2 * (hinge(c.ck2, 1e-2) + hinge(c.ck3, 1e-2)));
-                }
-            }
-            Err(_) => {
-                r.extend(std::iter::repeat(10.0).take(N_TARGET));
-            }
-        }
-        for i in 0..z.len() {
-            r.push(self.prior * (z[i] - self.z0[i]));
-        }
+        let mut r = joint_residuals(&self.params_of(z), &self.w).unwrap_or_else(|_| vec![10.0; JOINT_RESIDUALS]);
+        r.extend((0..z.len()).map(|i| self.prior * (z[i] - self.z0[i])));
         DVector::from_vec(r)
     }
 }
@@ -125,8 +92,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Fit {
             let h = 1e-7 * (1.0 + self.z[k].abs());
             let mut zp = self.z.clone();
             zp[k] += h;
-            let d = (self.residuals_at(&zp) - &r0) / h;
-            j.set_column(k, &d);
+            j.set_column(k, &((self.residuals_at(&zp) - &r0) / h));
         }
         Some(j)
     }
@@ -137,147 +103,145 @@ fn arg<T: std::str::FromStr>(name: &str, default: T) -> T {
         .find_map(|a| a.strip_prefix(&format!("--{name}=")).and_then(|s| s.parse().ok()))
         .unwrap_or(default)
 }
+fn flag(name: &str) -> bool {
+    std::env::args().any(|a| a == format!("--{name}"))
+}
 
-/// Run LM from `z_start` on `vars`, return (cost without prior, z, report line).
-fn run(vars: Vec<FitVariable>, base: &Params, z_start: DVector<f64>, prior: f64, w2: f64) -> (f64, Params, String) {
-    let fit = Fit { vars, base: base.clone(), z: z_start.clone(), z0: z_start, prior, w2 };
-    let (fit, report) = LevenbergMarquardt::new().with_patience(300).minimize(fit);
-    let r = fit.residuals_at(&fit.z);
-    let cost = r.rows(0, N_TARGET).norm();
-    let worst = r.rows(0, 8).amax();
-    let g: Vec<String> = (0..4)
-        .map(|k| format!("{:+.2e}", TABLE2_ALL[k] + (r[11 + 4 * k] / w2.max(1e-300)).sinh() * TABLE2_ALL[k].abs()))
-        .collect();
-    let line = format!(
-        "{:?}, {} evals, Table1 max|rel| {:.2e}, cost {:.3e}, Gamma {}",
-        report.termination, report.number_of_evaluations, worst, cost, if w2 > 0.0 { g.join(" ") } else { "-".into() }
-    );
-    (cost, fit.params_of(&fit.z), line)
+/// The fit variables of the chosen family with the command-line bounds.
+fn vars() -> Vec<FitVariable> {
+    let family: String = arg("family", if flag("joint") || flag("polish") || flag("hop") { "joint" } else { "symmetric" }.to_string());
+    let hmax: f64 = arg("hmax", 0.15);
+    let mut v = match family.as_str() {
+        "grouped" => fit_variables_grouped(hmax),
+        "joint" => fit_variables_joint(hmax),
+        _ => fit_variables(),
+    };
+    for f in v.iter_mut() {
+        match f.name {
+            "contactStiffness" => f.lo = arg("kmin", if family == "symmetric" { 1e8 } else { 1e7 }),
+            "phiR" => f.lo = arg("phimin", f.lo),
+            _ => {}
+        }
+        // --relaxed: bounds of a large battery (heavier rollers and balancers, stronger cable,
+        // lighter beam section).
+        if flag("relaxed") {
+            match f.name {
+                "mP" => f.hi = 100.0,
+                "mA" => f.hi = 250.0,
+                "mB" => f.hi = 500.0,
+                "mTb" => f.hi = 2000.0,
+                "cableTension" => f.hi = 1e6,
+                "beamMass" => f.lo = 50.0,
+                _ => {}
+            }
+        }
+    }
+    v
 }
 
 fn z_of(vars: &[FitVariable], p: &Params) -> DVector<f64> {
     DVector::from_iterator(vars.len(), vars.iter().map(|v| to_z(v, (v.get)(p))))
 }
 
+/// LM from `z_start` with weights `w`; returns the fitted set.
+fn run(base: &Params, z_start: DVector<f64>, w: JointWeights) -> Params {
+    let fit = Fit { vars: vars(), base: base.clone(), z: z_start.clone(), z0: z_start, prior: arg("prior", 1e-3), w };
+    let (fit, _) = LevenbergMarquardt::new().with_patience(arg("patience", 300)).minimize(fit);
+    fit.params_of(&fit.z)
+}
+
+/// One line with both residuals: Table 1 max |rel|, σ2, worst Γ factor and Γ ratios.
+fn summary(p: &Params) -> (f64, f64, String) {
+    let (Ok(t1), Ok(t2)) = (table1_report(p), table2_report(p)) else { return (f64::INFINITY, f64::INFINITY, "invalid".into()) };
+    let ratios: Vec<String> = t2.ratio.iter().map(|r| format!("{r:+.2}")).collect();
+    let line = format!(
+        "Table 1 max|rel| {:.2e}, sigma2 {:+.4}, L/tc {:.0} m/s, pitch {:.2} m | Gamma/paper {} (worst x{:.2}), split signs {:?}, Fig. 5 signs {:?} | phiR {:.3}, K {:.2e}",
+        t1.max_rel_error, t1.sigma2, t1.velocity_scale, t1.min_roller_pitch, ratios.join(" "), t2.worst_factor, t2.split_signs_ok, t2.fig5_signs_ok, p.phi_r, p.contact_stiffness[0]
+    );
+    (t1.max_rel_error, t2.worst_factor, line)
+}
+
 fn main() {
-    let prior: f64 = arg("prior", 1e-3);
-    let w2: f64 = arg("w2", 0.005);
-    let family: String = arg("family", "symmetric".to_string());
-    let hmax: f64 = arg("hmax", 0.1);
-    // --kmin: lower bound of the contact stiffness [N/m] (default 1e8: contact modes ≥ ~30 ω1).
-    let kmin: f64 = arg("kmin", 1e8);
-    let relaxed = std::env::args().any(|a| a == "--relaxed");
-    let vars_of = move || {
-        let mut v = if family == "grouped" { fit_variables_grouped(hmax) } else { fit_variables() };
-        for f in v.iter_mut().filter(|f| f.name == "contactStiffness") {
-            f.lo = kmin;
-        }
-        // --relaxed: bounds of a large battery (heavier rollers and balancers, stronger cable,
-        // lighter beam section) — still plausible, see README.
-        if relaxed {
-            for f in v.iter_mut() {
-                match f.name {
-                    "mP" => f.hi = 100.0,
-                    "mA" => f.hi = 250.0,
-                    "mB" => f.hi = 500.0,
-                    "mTb" => f.hi = 2000.0,
-                    "cableTension" => f.hi = 1e6,
-                    "beamMass" => f.lo = 50.0,
-                    _ => {}
-                }
-            }
-        }
-        v
-    };
-    // --h0: stage 1 with every drop h = 0 (no quadratic e2 motion of the contacts, Q ≡ 0: the
-    // one-mode stiffness nonlinearity is then the softening of the lever arms, d sin θ).
-    let h0 = std::env::args().any(|a| a == "--h0");
-    let w2_stage1: f64 = arg("stage1-w2", 0.0);
-    let is_h = |v: &FitVariable| matches!(v.name, "hB" | "hA" | "hB+hA+hP");
-    let starts: usize = arg("starts", 12);
     let t0 = std::time::Instant::now();
-    // Deterministic pseudo-random starts (fixed LCG): every rerun gives the same answer.
-    let mut seed: u64 = 0x2021_9486;
+    let out: String = arg("out", String::new());
+    let save = |p: &Params, tag: &str| {
+        if !out.is_empty() {
+            let f = if tag.is_empty() { out.clone() } else { format!("{out}_{tag}.json") };
+            std::fs::write(&f, serde_json::to_string_pretty(p).unwrap()).expect("write --out");
+        }
+    };
+    let seed0: u64 = arg("seed", 0);
+    let mut seed: u64 = 0x2021_9486 ^ seed0.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    // Deterministic pseudo-random numbers in [−1, 1) (fixed LCG): reruns give the same answer.
     let mut rnd = move || {
         seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     };
-    // Stage 1 — Table 1 only (the linear fit is reachable essentially exactly, SPEC §3):
-    // multi-start from the committed defaults and pseudo-random points, keep the best few.
-    let mut base = Params::default();
-    if h0 {
-        base.h_b = [0.0; 2];
-        base.h_a = [0.0; 4];
-        base.h_p = [0.0; 8];
-    }
-    let mut stage1: Vec<(f64, Params)> = Vec::new();
-    // --stage1-cache=FILE: reuse (or write) the stage-1 optima as JSON.
-    let cache: String = arg("stage1-cache", String::new());
-    if !cache.is_empty() {
-        if let Ok(text) = std::fs::read_to_string(&cache) {
-            stage1 = serde_json::from_str(&text).expect("stage-1 cache is valid JSON");
-            println!("stage 1: {} optima read from {cache}", stage1.len());
-        }
-    }
-    // --start=FILE: a parameter set (JSON) to continue from; stage 1 is skipped.
     let start_file: String = arg("start", String::new());
-    if !start_file.is_empty() {
-        let text = std::fs::read_to_string(&start_file).expect("read --start");
-        stage1 = vec![(0.0, serde_json::from_str(&text).expect("--start is a Params JSON"))];
-    }
-    for s in 0..if stage1.is_empty() { starts } else { 0 } {
-        let v: Vec<FitVariable> = vars_of().into_iter().filter(|v| !(h0 && is_h(v))).collect();
-        let zs = if s == 0 { z_of(&v, &base) } else { DVector::from_iterator(v.len(), (0..v.len()).map(|_| 1.5 * rnd())) };
-        let (cost, p, line) = run(v, &base, zs, prior, w2_stage1);
-        println!("stage 1 start {s:2}: {line}");
-        stage1.push((cost, p));
-    }
-    stage1.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
-    if !cache.is_empty() {
-        std::fs::write(&cache, serde_json::to_string(&stage1).unwrap()).expect("write the stage-1 cache");
-    }
-    // Stage 2 — add Table 2 and the Fig. 5 signs by continuation in their weight, from each of
-    // the best stage-1 solutions, so that the path stays on (near) the Table 1 manifold while
-    // the one-mode Γ are pulled to the paper's values. Table 1 keeps priority (weight 1).
-    let keep: usize = arg("keep", 3);
-    let mut best2: Option<(f64, Params)> = None;
-    let hscale: f64 = arg("hscale", 1.0);
-    for (rank, (_, p1)) in stage1.iter().take(keep).enumerate() {
-        let mut p = p1.clone();
-        // Start with the drops shrunk (the one-mode Γ of stiff contacts needs small h).
-        for h in p.h_b.iter_mut().chain(p.h_a.iter_mut()).chain(p.h_p.iter_mut()) {
-            *h *= hscale;
+    let base: Params = if start_file.is_empty() {
+        Params::default()
+    } else {
+        serde_json::from_str(&std::fs::read_to_string(&start_file).expect("read --start")).expect("--start is a Params JSON")
+    };
+    let w1: f64 = arg("w1", 10.0);
+    let w2: f64 = arg("w2", if flag("joint") || flag("polish") || flag("hop") { 1.0 } else { 0.0 });
+    let joint = |table1: f64, table2: f64| JointWeights { table1, table1_band: arg("band1", 0.0), table2, table2_band: arg("band2", 0.0), signs: arg("signs", 0.3) };
+    let starts: usize = arg("starts", 12);
+    let n = vars().len();
+    let mut results: Vec<(f64, f64, Params)> = Vec::new();
+    if flag("polish") {
+        let mut p = base.clone();
+        for t in [3.0, 10.0, 30.0, 100.0, 300.0] {
+            p = run(&p, z_of(&vars(), &p), joint(t, w2));
+            let (a, b, line) = summary(&p);
+            println!("polish w1={t}: {line}");
+            save(&p, &format!("w1_{t}"));
+            results.push((a, b, p.clone()));
         }
-        let mut cost = f64::INFINITY;
-        let w2_from: f64 = arg("w2-from", 0.0);
-    let mut ladder: Vec<f64> = [0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5].into_iter().filter(|&w| w < w2 && w >= w2_from).collect();
-        ladder.push(w2);
-        for &w in &ladder {
-            let v = vars_of();
-            let zs = z_of(&v, &p);
-            let (c, q, line) = run(v, &p, zs, prior, w);
-            println!("stage 2 from #{rank} w2={w}: {line}");
-            p = q;
-            cost = c;
+    } else if flag("hop") {
+        let z0 = z_of(&vars(), &base);
+        let amp: f64 = arg("amp", 0.5);
+        for s in 0..starts {
+            let zs = if s == 0 { z0.clone() } else { DVector::from_iterator(n, (0..n).map(|i| z0[i] + amp * rnd())) };
+            let p = run(&base, zs, joint(w1, w2));
+            let (a, b, line) = summary(&p);
+            println!("hop {s:2}: {line}");
+            save(&p, &format!("hop{seed0}_{s}"));
+            results.push((a, b, p));
         }
-        // Table 1 has priority: a candidate within 0.5% on every ω beats any that is not;
-        // among those, the smallest total cost (Table 2 terms) wins.
-        let t1 = table1_report(&p).map(|r| r.max_rel_error).unwrap_or(f64::INFINITY);
-        let key = if t1 <= 5e-3 { cost } else { 1e6 + t1 };
-        println!("  candidate #{rank}: Table 1 max {:.2e}, cost {:.3e}", t1, cost);
-        if best2.as_ref().map_or(true, |b| key < b.0) {
-            best2 = Some((key, p));
+    } else {
+        for s in 0..starts {
+            let zs = if s == 0 { z_of(&vars(), &base) } else { DVector::from_iterator(n, (0..n).map(|_| 1.5 * rnd())) };
+            // Table 1 first (SPEC §3: reachable essentially exactly), ...
+            let mut p = run(&base, zs, joint(1.0, 0.0));
+            if w2 > 0.0 {
+                // ... then Table 2 by continuation in its weight, so that the path starts on
+                // (near) the Table 1 manifold.
+                for f in [0.1, 0.3, 1.0] {
+                    p = run(&p, z_of(&vars(), &p), joint(w1, f * w2));
+                }
+            }
+            let (a, b, line) = summary(&p);
+            println!("start {s:2}: {line}");
+            if flag("joint") {
+                save(&p, &format!("start{seed0}_{s}"));
+            }
+            results.push((a, b, p));
         }
     }
-    let p = best2.unwrap().1;
+    // Table 1 has priority: among the sets within 2 % on every ω (the issue's bar) the smallest
+    // worst Γ factor wins; without Table 2 in the fit, the smallest Table 1 residual.
+    results.sort_by(|x, y| {
+        let key = |r: &(f64, f64, Params)| if w2 > 0.0 && r.0 <= 0.02 { (0.0, r.1) } else { (1.0, r.0) };
+        key(x).partial_cmp(&key(y)).unwrap()
+    });
+    let p = results.first().expect("at least one start").2.clone();
     println!("calibration time {:.1} s", t0.elapsed().as_secs_f64());
-    let out: String = arg("out", String::new());
-    if !out.is_empty() {
-        std::fs::write(&out, serde_json::to_string_pretty(&p).unwrap()).expect("write --out");
+    if !(flag("joint") || flag("polish") || flag("hop")) {
+        save(&p, "");
     }
-    let vars = vars_of();
-    println!("\nfitted variables:");
-    for v in &vars {
+    println!("\nbest set, fitted variables:");
+    for v in &vars() {
         let x = (v.get)(&p);
         let at_bound = (x - v.lo).abs() < 1e-3 * (v.hi - v.lo) || (v.hi - x).abs() < 1e-3 * (v.hi - v.lo);
         println!("  {:18} = {:<14.8e} {:6} bounds [{:e}, {:e}]{}", v.name, x, v.unit, v.lo, v.hi, if at_bound { "  (at bound)" } else { "" });
@@ -287,19 +251,20 @@ fn main() {
     for s in 0..8 {
         println!("  omega{} = {:.6}  paper {:.3}  rel {:+.3e}", s + 1, r.omega[s], TABLE1[s], r.rel_error[s]);
     }
-    println!("  max |rel| = {:.3e}; sigma2 = {:.5}; mode1 skew {}; mode2 lowest symmetric {}; L/tc = {:.2} m/s",
-        r.max_rel_error, r.sigma2, r.mode1_skew, r.mode2_lowest_symmetric, r.velocity_scale);
-    let sys = System::new(&p).unwrap();
-    let lin = Linear::new(&sys);
-    let md = modal_analysis(&sys, &lin).unwrap();
-    let ops = Operators::new(&sys);
-    println!("\nTable 2 (one-mode Gamma, eq. 27) and Fig. 5 signs:");
+    println!(
+        "  max |rel| = {:.3e}; sigma2 = {:.5}; mode1 skew {}; mode2 lowest symmetric {}; L/tc = {:.2} m/s; roller pitch >= {:.3} m",
+        r.max_rel_error, r.sigma2, r.mode1_skew, r.mode2_lowest_symmetric, r.velocity_scale, r.min_roller_pitch
+    );
+    let t2 = table2_report(&p).unwrap();
+    println!("\nTable 2 (one-mode Gamma, eq. 27), Fig. 5 signs, full-basis Gamma:");
     for k in 0..4 {
-        let c = one_mode_coefficients(&ops, &md.shape(k));
-        let g = c.gamma(md.omega[k]);
-        println!("  Gamma{} all {:+.3e} (paper {:+.3e}, ratio {:.3}); inertia {:+.3e} velocity {:+.3e} stiffness {:+.3e}",
-            k + 1, g.all, TABLE2_ALL[k], g.all / TABLE2_ALL[k], g.inertia, g.velocity, g.stiffness);
+        let (g, c) = (&t2.gamma[k], &t2.coeffs[k]);
+        println!(
+            "  Gamma{} all {:+.3e} (paper {:+.3e}, ratio {:+.3}); inertia {:+.3e} velocity {:+.3e} stiffness {:+.3e}; full basis {:+.3e}",
+            k + 1, g.all, TABLE2_ALL[k], t2.ratio[k], g.inertia, g.velocity, g.stiffness, t2.gamma_full[k]
+        );
         println!("     ci2 {:+.3e} cd2 {:+.3e} ck2 {:+.3e} ci3 {:+.3e} cd3 {:+.3e} ck3 {:+.3e}", c.ci2, c.cd2, c.ck2, c.ci3, c.cd3, c.ck3);
     }
+    println!("  worst factor x{:.3}; split signs {:?}; Fig. 5 signs {:?}", t2.worst_factor, t2.split_signs_ok, t2.fig5_signs_ok);
     println!("\nRust literal:\n{:#?}", p);
 }

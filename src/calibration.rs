@@ -2,11 +2,50 @@
 //!
 //! The fit itself (weighted least squares over plausible bounds, Levenberg–Marquardt) is the
 //! rerunnable tool `examples/calibrate.rs`; this module holds what it fits against and what
-//! anyone can evaluate: the paper's Table 1 and the scale constraint L_hb/t_c ∈ [280, 320] m/s.
+//! anyone can evaluate: the paper's Table 1, Table 2 with the Fig. 5 signs, the scale
+//! constraint L_hb/t_c ∈ [280, 320] m/s, and the joint residual vector [`joint_residuals`].
+//!
+//! Joint residual (Table 1 and Table 2 together, SPEC §3), for weights `w1 > 0` (Table 1,
+//! priority), `w2 ≥ 0` (Table 2) and dead bands `b1`, `b2` (free tolerance):
+//! - Table 1, s = 1..8: `w1 · dz_{b1}((ω_s − ω_s^p)/ω_s^p)`, with `dz_b(e) = sign(e) max(|e| − b, 0)`,
+//! - σ2 = ω3 − 2ω1 against −0.018: `w1 (σ2 + 0.018)/ω1^p` (the 2:1 analysis depends on it),
+//! - L_hb/t_c outside [280, 320] m/s: `w1 · excess/300`,
+//! - mode classes: `0.1 (1 + ι1)`, `0.1 (1 − ι2)` (mirror index: mode 1 skew, mode 2 symmetric),
+//! - roller pitch: `w1 Σ_i max(0, g_min − g_i)/g_min` over the seven gaps g_i = x_{P_{i+1}} − x_{P_i},
+//!   g_min = [`MIN_ROLLER_PITCH`] (rollers of up to 0.3 m diameter must not overlap),
+//! - Table 2, m = 1..4: `w2 · dz_{b2}(ℓ(Γ_m, Γ_m^p))` with the signed log distance
+//!   `ℓ(Γ, Γ^p) = asinh(Γ/s) − asinh(Γ^p/s)`, `s = 0.05|Γ^p|` — equal to sign(Γ^p) ln(Γ/Γ^p)
+//!   when Γ has the sign of Γ^p and |Γ| ≫ s, linear through zero, so a wrong sign is a finite,
+//!   large residual (one-mode Γ of stiff contacts can be 1e5 times the paper's and hardening),
+//! - the Table 2 split signs (inertia < 0, velocity > 0, |stiffness| ≥ 10 |inertia|) and
+//!   c_k3 < 0 (Fig. 5) as hinge terms `w_s w2 asinh(violation/scale)` (scale 1e−3 |Γ^p|).
 
-use crate::modal::{modal_analysis, Symmetry};
+use crate::modal::{modal_analysis, Modal, Symmetry};
 use crate::model::{Linear, ParamError, Params, System};
+use crate::operators::Operators;
+use crate::perturbation::{full_basis_gamma, one_mode_coefficients, GammaSplit, ModalCoefficients};
 use serde::Serialize;
+
+/// Table 2 of the paper, one-mode Γ1..Γ4 with all nonlinearity types.
+pub const TABLE2_ALL: [f64; 4] = [-8.58e-3, -6.19e-2, -1.08e-1, -8.46e-1];
+/// Table 2, inertia-only column.
+pub const TABLE2_INERTIA: [f64; 4] = [-2.12e-4, -1.52e-3, -1.36e-3, -2.29e-2];
+/// Table 2, velocity-only column.
+pub const TABLE2_VELOCITY: [f64; 4] = [7.00e-5, 5.04e-4, 4.52e-4, 7.55e-3];
+/// Table 2, stiffness-only column.
+pub const TABLE2_STIFFNESS: [f64; 4] = [-8.44e-3, -6.09e-2, -1.07e-1, -8.31e-1];
+/// Smallest distance between neighbouring contact points the fit accepts [m] (roller
+/// diameter of the smaller compression rollers, 0.3 m).
+pub const MIN_ROLLER_PITCH: f64 = 0.3;
+
+/// Smallest distance between neighbouring contact points along e1 [m].
+pub fn min_roller_pitch(sys: &System) -> f64 {
+    let r = sys.reference_positions();
+    (0..7).map(|i| (r[i + 1][0] - r[i][0]) * sys.scales.length).fold(f64::INFINITY, f64::min)
+}
+
+/// σ2 = ω3 − 2ω1 of the paper (§5.2).
+pub const SIGMA2: f64 = -0.018;
 
 /// Table 1 of the paper: the lowest eight nondimensional circular frequencies.
 pub const TABLE1: [f64; 8] = [0.376, 0.581, 0.734, 0.96, 1.02, 1.109, 1.163, 1.757];
@@ -32,6 +71,8 @@ pub struct Table1Report {
     pub mode2_lowest_symmetric: bool,
     /// L_hb / t_c [m/s].
     pub velocity_scale: f64,
+    /// Smallest distance between neighbouring contact points [m].
+    pub min_roller_pitch: f64,
 }
 
 /// Evaluate a parameter set against Table 1.
@@ -52,6 +93,7 @@ pub fn table1_report(p: &Params) -> Result<Table1Report, ParamError> {
         mode1_skew,
         mode2_lowest_symmetric,
         velocity_scale: sys.scales.length / sys.scales.tc,
+        min_roller_pitch: min_roller_pitch(&sys),
     })
 }
 
@@ -154,4 +196,149 @@ pub fn fit_variables_grouped(hmax: f64) -> Vec<FitVariable> {
         p.m_p[7] = r * m;
     } });
     v
+}
+
+/// The family of the joint fit: [`fit_variables_grouped`] plus three group ratios that act on
+/// the nonlinearity more than on the frequencies: the stiffness of the inner contacts P3..P6
+/// relative to the outer ones, and the drops of the inner balancers' contact points (hP) and
+/// hinges (hA) relative to the outer ones. Still symmetric about the battery centre.
+pub fn fit_variables_joint(hmax: f64) -> Vec<FitVariable> {
+    let mut v = fit_variables_grouped(hmax);
+    v.push(FitVariable { name: "K(P3..P6)/K", unit: "-", lo: 0.2, hi: 5.0, get: |p| p.contact_stiffness[2] / p.contact_stiffness[0], set: |p, r| {
+        let k = p.contact_stiffness[0];
+        for c in &mut p.contact_stiffness[2..6] {
+            *c = r * k;
+        }
+    } });
+    v.push(FitVariable { name: "hP(A2,A3)-hP", unit: "m", lo: -0.15, hi: 0.15, get: |p| p.h_p[2] - p.h_p[0], set: |p, d| {
+        let h = p.h_p[0];
+        for c in &mut p.h_p[2..6] {
+            *c = h + d;
+        }
+    } });
+    v.push(FitVariable { name: "hA(A2,A3)-hA", unit: "m", lo: -0.15, hi: 0.15, get: |p| p.h_a[1] - p.h_a[0], set: |p, d| {
+        let h = p.h_a[0];
+        p.h_a[1] = h + d;
+        p.h_a[2] = h + d;
+    } });
+    v
+}
+
+/// How a parameter set compares with Table 2 (one-mode Γ of eq. 27, modes 1..4) and Fig. 5.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Table2Report {
+    /// The coefficients of eq. (24) per mode.
+    pub coeffs: Vec<ModalCoefficients>,
+    /// Γ and its split per mode.
+    pub gamma: Vec<GammaSplit>,
+    /// Full-basis Γ per mode (a prediction, not a target).
+    pub gamma_full: Vec<f64>,
+    /// Γ_m / Γ_m^paper (all types).
+    pub ratio: Vec<f64>,
+    /// Largest factor between Γ_m and the paper's, max(r, 1/r) over modes (∞ for a wrong sign).
+    pub worst_factor: f64,
+    /// Per mode: inertia Γ < 0, velocity Γ > 0, stiffness Γ < 0, |stiffness| ≥ 10 |inertia|.
+    pub split_signs_ok: Vec<bool>,
+    /// Per mode: the Fig. 5 signs c_i2, c_d2, c_k2 < 0 and c_i3, c_d3 > 0, c_k3 < 0.
+    pub fig5_signs_ok: Vec<bool>,
+}
+
+fn table2_of(sys: &System, modal: &Modal) -> Table2Report {
+    let ops = Operators::new(sys);
+    let all: Vec<usize> = (0..sys.n).collect();
+    let mut r = Table2Report { coeffs: vec![], gamma: vec![], gamma_full: vec![], ratio: vec![], worst_factor: 1.0, split_signs_ok: vec![], fig5_signs_ok: vec![] };
+    for k in 0..4 {
+        let c = one_mode_coefficients(&ops, &modal.shape(k));
+        let g = c.gamma(modal.omega[k]);
+        let ratio = g.all / TABLE2_ALL[k];
+        r.worst_factor = r.worst_factor.max(if ratio > 0.0 { ratio.max(1.0 / ratio) } else { f64::INFINITY });
+        r.split_signs_ok.push(g.inertia < 0.0 && g.velocity > 0.0 && g.stiffness < 0.0 && g.stiffness.abs() >= 10.0 * g.inertia.abs());
+        r.fig5_signs_ok.push(c.ci2 < 0.0 && c.cd2 < 0.0 && c.ck2 < 0.0 && c.ci3 > 0.0 && c.cd3 > 0.0 && c.ck3 < 0.0);
+        r.gamma_full.push(full_basis_gamma(&ops, &modal.omega, &modal.shapes, k, &all).gamma);
+        r.coeffs.push(c);
+        r.gamma.push(g);
+        r.ratio.push(ratio);
+    }
+    r
+}
+
+/// Evaluate a parameter set against Table 2 and the Fig. 5 signs.
+pub fn table2_report(p: &Params) -> Result<Table2Report, ParamError> {
+    let sys = System::new(p)?;
+    let lin = Linear::new(&sys);
+    let modal = modal_analysis(&sys, &lin)?;
+    Ok(table2_of(&sys, &modal))
+}
+
+/// Weights and dead bands of [`joint_residuals`] (see the module documentation).
+#[derive(Clone, Copy, Debug)]
+pub struct JointWeights {
+    /// Weight of Table 1, σ2 and the velocity band (> 0; priority).
+    pub table1: f64,
+    /// Free relative tolerance on each ω (dead band), ≥ 0.
+    pub table1_band: f64,
+    /// Weight of Table 2 and the sign hinges (0 = Table 1 only).
+    pub table2: f64,
+    /// Free tolerance on the log distance of each Γ (ln 2 = within a factor 2), ≥ 0.
+    pub table2_band: f64,
+    /// Weight of the sign hinges relative to `table2`.
+    pub signs: f64,
+}
+
+impl Default for JointWeights {
+    fn default() -> Self {
+        JointWeights { table1: 10.0, table1_band: 0.0, table2: 1.0, table2_band: 0.0, signs: 0.3 }
+    }
+}
+
+/// Number of entries of [`joint_residuals`].
+pub const JOINT_RESIDUALS: usize = 8 + 2 + 2 + 1 + 4 * 4;
+
+/// Signed log distance ℓ(Γ, Γ^p) of the module documentation.
+pub fn log_distance(g: f64, target: f64) -> f64 {
+    let s = 0.05 * target.abs();
+    (g / s).asinh() - (target / s).asinh()
+}
+
+fn dead_zone(e: f64, band: f64) -> f64 {
+    e.signum() * (e.abs() - band).max(0.0)
+}
+
+/// The joint residual vector of the module documentation ([`JOINT_RESIDUALS`] entries; Table 2
+/// entries are zero and not computed when `w.table2 == 0`).
+pub fn joint_residuals(p: &Params, w: &JointWeights) -> Result<Vec<f64>, ParamError> {
+    let sys = System::new(p)?;
+    let lin = Linear::new(&sys);
+    let m = modal_analysis(&sys, &lin)?;
+    let mut r = Vec::with_capacity(JOINT_RESIDUALS);
+    for s in 0..8 {
+        r.push(w.table1 * dead_zone((m.omega[s] - TABLE1[s]) / TABLE1[s], w.table1_band));
+    }
+    r.push(w.table1 * (m.omega[2] - 2.0 * m.omega[0] - SIGMA2) / TABLE1[0]);
+    let vs = sys.scales.length / sys.scales.tc;
+    let [lo, hi] = VELOCITY_SCALE_BAND;
+    r.push(w.table1 * if vs < lo { (lo - vs) / 300.0 } else if vs > hi { (vs - hi) / 300.0 } else { 0.0 });
+    r.push(0.1 * (1.0 + m.symmetry_index[0]));
+    r.push(0.1 * (1.0 - m.symmetry_index[1]));
+    let pos = sys.reference_positions();
+    r.push(w.table1 * (0..7).map(|i| (MIN_ROLLER_PITCH - (pos[i + 1][0] - pos[i][0]) * sys.scales.length).max(0.0) / MIN_ROLLER_PITCH).sum::<f64>());
+    if w.table2 == 0.0 {
+        r.resize(JOINT_RESIDUALS, 0.0);
+        return Ok(r);
+    }
+    let ops = Operators::new(&sys);
+    let hinge = |v: f64, scale: f64| if v > 0.0 { (v / scale).asinh() } else { 0.0 };
+    for k in 0..4 {
+        let c = one_mode_coefficients(&ops, &m.shape(k));
+        let g = c.gamma(m.omega[k]);
+        // the paper's inertia share is 2.5 % of Γ: hinges act from 0.1 % of it
+        let s = 1e-3 * TABLE2_ALL[k].abs();
+        let ws = w.signs * w.table2;
+        r.push(w.table2 * dead_zone(log_distance(g.all, TABLE2_ALL[k]), w.table2_band));
+        r.push(ws * (hinge(g.inertia, s) + hinge(-g.velocity, s)));
+        r.push(ws * hinge(10.0 * g.inertia.abs() - g.stiffness.abs(), s));
+        r.push(ws * hinge(c.ck3, TABLE2_ALL[k].abs()));
+    }
+    Ok(r)
 }
