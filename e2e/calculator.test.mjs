@@ -336,6 +336,7 @@ test('the time sweep runs in the worker: progress, frame rate, cancel', async ()
 
 test('the URL round-trips the state', async () => {
   const { page, context, errors } = await open('view=primary');
+  const d = await page.inputValue('#in-damping-thetaA-0'); // the default, kept in the list
   await edit(page, '#in-cableTension', '300000');
   await edit(page, '#in-damping-thetaA-2', '25');
   await edit(page, '#x-lambda', '0.005');
@@ -345,7 +346,7 @@ test('the URL round-trips the state', async () => {
   const url = page.url();
   assert.match(url, /#.*view=primary/);
   assert.match(url, /p\.cableTension=300000/);
-  assert.match(url, /p\.damping\.thetaA=20,20,25,20/);
+  assert.ok(url.includes(`p.damping.thetaA=${d},${d},25,${d}`), url);
   assert.match(url, /pr\.basis=oneMode/);
   const summary = await page.textContent('#pr-summary');
   const frc = await plotData(page, 'pr.frc');

@@ -23,6 +23,15 @@ fn main() {
             }
         };
         println!("   damping {:?} force/λ {:?} σ2 {} (model {:.5})", r.damping, r.force_per_lambda, r.sigma2, r.sigma2_model);
+        if pr.id == "fig9" {
+            let b = &r.branches[0];
+            if let Some(i) = b.param.iter().position(|&l| l >= 8.27e-3) {
+                println!("   at lambda {:.4e}: am {:.4e} an {:.4e} am/an {:.2}", b.param[i], b.am[i], b.an[i], b.am[i] / b.an[i]);
+            }
+        }
+        if pr.id == "fig8a" {
+            println!("   coefficients {:?}", r.coefficients);
+        }
         if let Some(s) = &r.saturation {
             println!("   saturation {:?}", s);
         }

@@ -176,10 +176,19 @@ fn continued_points_equal_the_vector_field_zeros_and_stability_agrees_with_integ
     assert!(checked[0] >= 5 && checked[1] >= 5, "checked stable/unstable: {checked:?}");
 }
 
+/// λ* of the case study at (σ2, σ1) (closed form; the loads of these tests are set relative to
+/// it, so that they test the structure of the curves, not the size of the model's coefficients).
+fn lambda_star(sigma2: f64, sigma1: f64) -> f64 {
+    let o = InternalOptions { excited: ExcitedMode::N, sigma2: Some(sigma2), sigma1: Some(sigma1), lambda: None, lambda_range: [1e-6, 1e-5], ..InternalOptions::default() };
+    internal_resonance(&Params::default(), &o).unwrap().saturation.unwrap().lambda_star
+}
+
 #[test]
 fn saturation_and_threshold_match_the_closed_form() {
     for (sigma2, sigma1) in [(0.0, 0.0), (-0.018, 0.0), (-0.018, 0.01)] {
-        let o = InternalOptions { excited: ExcitedMode::N, sigma2: Some(sigma2), sigma1: Some(sigma1), lambda: None, lambda_range: [1e-4, 1.0], ..InternalOptions::default() };
+        let ls = lambda_star(sigma2, sigma1);
+        let lmax = 400.0 * ls;
+        let o = InternalOptions { excited: ExcitedMode::N, sigma2: Some(sigma2), sigma1: Some(sigma1), lambda: None, lambda_range: [ls / 25.0, lmax], ..InternalOptions::default() };
         let r = internal_resonance(&Params::default(), &o).unwrap();
         let sat = r.saturation.clone().unwrap();
         // λ*: the branch point on the single-mode branch.
@@ -197,7 +206,7 @@ fn saturation_and_threshold_match_the_closed_form() {
         assert!(nstable > two.an.len() / 2);
         // a_m at λ_max equals the closed-form two-mode amplitude.
         let last = two.am.len() - 1;
-        assert!((two.param[last] - 1.0).abs() < 1e-12);
+        assert!(rel(two.param[last], lmax) < 1e-12);
         assert!(sat.am_two_mode.iter().any(|a| rel(two.am[last], *a) < 1e-8), "a_m {} vs {:?}", two.am[last], sat.am_two_mode);
         // The single-mode branch is stable below λ* and unstable above it.
         let single = &r.branches[0];
@@ -271,8 +280,12 @@ fn options_are_validated_with_the_field_named() {
 #[test]
 fn frequency_response_special_points_carry_the_paper_letters() {
     let p = Params::default();
-    for (id, prime) in [("fig11b", ""), ("fig11c", ""), ("fig12b", "′")] {
-        let o = internal_resonance_presets().into_iter().find(|q| q.id == id).unwrap().options;
+    // the paper's cases at the paper's load relative to its threshold (λ/λ* of the presets for
+    // the model of the previous release: 82, 3.2 and 11), on a σ1 range that holds the folds
+    for (id, prime, k, range) in [("fig11b", "", 82.0, 0.05), ("fig11c", "", 3.2, 0.05), ("fig12b", "′", 11.0, 0.15)] {
+        let mut o = internal_resonance_presets().into_iter().find(|q| q.id == id).unwrap().options;
+        o.lambda = Some(k * lambda_star(o.sigma2.unwrap(), 0.0));
+        o.sigma1_range = [-range, range];
         let r = internal_resonance(&p, &o).unwrap();
         for l in ["A", "B", "C", "D"] {
             let name = format!("{l}{prime}");
@@ -319,10 +332,11 @@ fn default_options_find_the_saturation_branch_point() {
     assert_eq!(bp.len(), 1, "{:?}", r.special_points);
     assert!(rel(bp[0].param, sat.lambda_star) < 1e-8, "λ* {} vs {}", bp[0].param, sat.lambda_star);
     assert_eq!(r.branches.len(), 2);
+    let ls = sat.lambda_star;
     for o in [
-        InternalOptions { lambda_range: [1e-4, 10.0], ..InternalOptions::default() },
-        InternalOptions { lambda_range: [1e-5, 100.0], ..InternalOptions::default() },
-        InternalOptions { lambda_range: [3e-4, 3.0], sigma2: Some(-0.018), ..InternalOptions::default() },
+        InternalOptions { lambda_range: [ls / 3.0, 3e4 * ls], ..InternalOptions::default() },
+        InternalOptions { lambda_range: [ls / 30.0, 3e5 * ls], ..InternalOptions::default() },
+        InternalOptions { lambda_range: [ls / 2.0, 2e3 * ls], sigma2: Some(-0.018), ..InternalOptions::default() },
     ] {
         let r = internal_resonance(&Params::default(), &o).unwrap();
         assert_eq!(r.branches.len(), 2, "{:?}", o.lambda_range);

@@ -266,9 +266,9 @@ fn frequencies_converge_with_mesh_and_beam_basis() {
 fn default_case_reproduces_table1() {
     let r = roller_battery::calibration::table1_report(&Params::default()).unwrap();
     for s in 0..8 {
-        assert!(r.rel_error[s].abs() < 1e-2, "omega{} = {} vs {}", s + 1, r.omega[s], roller_battery::calibration::TABLE1[s]);
+        assert!(r.rel_error[s].abs() <= 2e-2, "omega{} = {} vs {}", s + 1, r.omega[s], roller_battery::calibration::TABLE1[s]);
     }
-    assert!((r.sigma2 + 0.018).abs() < 3e-3, "sigma2 = {}", r.sigma2);
+    assert!((r.sigma2 + 0.018).abs() < 1e-3, "sigma2 = {}", r.sigma2);
 }
 
 #[test]

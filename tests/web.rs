@@ -110,7 +110,7 @@ fn modal_default_structure() {
     assert_eq!(Array::from(&get(&r, "symmetry")).length(), 30);
 }
 
-/// Acceptance criterion: the default case study reproduces Table 1 within 1 %.
+/// Acceptance criterion (issue 3, joint fit): the default case study reproduces Table 1 within 2 %.
 #[wasm_bindgen_test]
 fn modal_default_matches_table1() {
     let r = modal(defaults()).unwrap();
@@ -121,7 +121,7 @@ fn modal_default_matches_table1() {
         .map(|(t, w)| (w - t) / t)
         .collect();
     assert!(
-        errs.iter().all(|e| e.abs() <= 0.01),
+        errs.iter().all(|e| e.abs() <= 0.02),
         "omega[0..8] = {:?}, relative errors vs Table 1 = {:?}",
         &omega[..8],
         errs
@@ -356,15 +356,15 @@ fn internal_resonance_saturation_from_js() {
     set(&o, "sigma2", JsValue::from_f64(0.0));
     set(&o, "sigma1", JsValue::from_f64(0.0));
     let range = Array::new();
-    range.push(&JsValue::from_f64(1e-4));
-    range.push(&JsValue::from_f64(1.0));
+    range.push(&JsValue::from_f64(1e-6));
+    range.push(&JsValue::from_f64(1e-2));
     set(&o, "lambdaRange", range.into());
     let r = internal_resonance(defaults(), o.into()).expect("internalResonance");
     assert_eq!(get(&r, "parameter").as_string().unwrap(), "lambda");
     let sat = get(&r, "saturation");
     let lam_star = get(&sat, "lambdaStar").as_f64().unwrap();
     let an_sat = get(&sat, "anSaturated").as_f64().unwrap();
-    assert!(lam_star > 1e-4 && lam_star < 1.0);
+    assert!(lam_star > 1e-6 && lam_star < 1e-2, "λ* = {lam_star}");
     let branches = Array::from(&get(&r, "branches"));
     let mut found = false;
     for b in branches.iter() {

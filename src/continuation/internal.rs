@@ -163,11 +163,22 @@ pub fn curves(pair: &PairData, excited: Excited, xi: f64, curve: &Curve, max_ste
     };
     let probe = TwoToOne { pair: *pair, excited, lambda, sigma1, xi };
     let g = probe.linear_guess();
-    let mut su = g[0].hypot(g[1]).max(g[2].hypot(g[3]));
+    let linear = g[0].hypot(g[1]).max(g[2].hypot(g[3]));
+    let mut su = linear;
     if let Some(sat) = probe.saturation() {
         su = su.min(sat.an_saturated.max(sat.am_two_mode.last().copied().unwrap_or(0.0))).max(su.min(1e-3));
     }
-    let mut out = curves_scaled(pair, excited, xi, curve, max_steps, su)?;
+    let mut out = match curves_scaled(pair, excited, xi, curve, max_steps, su) {
+        Ok(o) => o,
+        // The saturated scale can be orders of magnitude below the single-mode response at the
+        // end of the range (λ ≫ λ*): steps bounded by it never get there. Retry at the
+        // linear scale before reporting the step cap.
+        Err(IrError::Incomplete { .. }) if su < linear => {
+            su = linear;
+            curves_scaled(pair, excited, xi, curve, max_steps, su)?
+        }
+        Err(e) => return Err(e),
+    };
     for _ in 0..2 {
         let m = max_amplitude(&out.branches);
         if m > 0.0 && (m / su > 3.0 || su / m > 3.0) {
