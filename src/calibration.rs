@@ -18,7 +18,8 @@
 //!   when Γ has the sign of Γ^p and |Γ| ≫ s, linear through zero, so a wrong sign is a finite,
 //!   large residual (one-mode Γ of stiff contacts can be 1e5 times the paper's and hardening),
 //! - the Table 2 split signs (inertia < 0, velocity > 0, |stiffness| ≥ 10 |inertia|) and
-//!   c_k3 < 0 (Fig. 5) as hinge terms `w_s w2 asinh(violation/scale)` (scale 1e−3 |Γ^p|).
+//!   c_k3 < 0 (Fig. 5) as hinge terms `w_s w2 asinh(violation/scale)` (scale 1e−3 |Γ^p|, the
+//!   split signs with a margin of 1e−4 |Γ^p|).
 
 use crate::modal::{modal_analysis, Modal, Symmetry};
 use crate::model::{Linear, ParamError, Params, System};
@@ -336,7 +337,10 @@ pub fn joint_residuals(p: &Params, w: &JointWeights) -> Result<Vec<f64>, ParamEr
         let s = 1e-3 * TABLE2_ALL[k].abs();
         let ws = w.signs * w.table2;
         r.push(w.table2 * dead_zone(log_distance(g.all, TABLE2_ALL[k]), w.table2_band));
-        r.push(ws * (hinge(g.inertia, s) + hinge(-g.velocity, s)));
+        // with a margin of 1e−4 |Γ^p|, so that the fit does not stop on the boundary (a part
+        // of −1e−10 is a sign by rounding only)
+        let margin = 0.1 * s;
+        r.push(ws * (hinge(g.inertia + margin, s) + hinge(margin - g.velocity, s)));
         r.push(ws * hinge(10.0 * g.inertia.abs() - g.stiffness.abs(), s));
         r.push(ws * hinge(c.ck3, TABLE2_ALL[k].abs()));
     }

@@ -74,6 +74,7 @@ fn table2_report_is_consistent() {
     // issue 3's bar for the committed joint fit: each one-mode Γ softening and within a factor
     // 2 of Table 2, the stiffness part dominant (≥ 10 × inertia); Table 1 within 2 %
     assert!(t2.worst_factor <= 2.0, "worst factor {}", t2.worst_factor);
+    assert!(t2.split_signs_ok.iter().all(|&ok| ok), "{:?}", t2.gamma);
     for k in 0..4 {
         let g = &t2.gamma[k];
         assert!(g.all < 0.0 && g.stiffness < 0.0 && g.stiffness.abs() >= 10.0 * g.inertia.abs(), "mode {}: {g:?}", k + 1);

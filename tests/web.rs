@@ -254,6 +254,12 @@ fn nonlinearity_of_the_case_study() {
         // exactly (one-mode T = ½ m(q) q̇²); an independent structural check of i2, d2, i3, d3.
         assert!((ci2 - 2.0 * cd2).abs() <= 1e-9 * ci2.abs().max(1e-12), "ci2 {ci2} vs 2 cd2 {}", 2.0 * cd2);
         assert!((ci3 - cd3).abs() <= 1e-9 * ci3.abs().max(1e-12), "ci3 {ci3} vs cd3 {cd3}");
+        // Issue 3 (joint fit): softening, the paper's split signs, stiffness ≥ 10 × inertia,
+        // and each one-mode Γ within a factor 2 of Table 2.
+        let mode = get(&m, "mode").as_f64().unwrap() as usize;
+        let paper = [-8.58e-3, -6.19e-2, -1.08e-1, -8.46e-1][mode - 1];
+        assert!(g < 0.0 && gi < 0.0 && gv > 0.0 && gs < 0.0 && gs.abs() >= 10.0 * gi.abs(), "mode {mode}: {g} {gi} {gv} {gs}");
+        assert!(g / paper <= 2.0 && paper / g <= 2.0, "mode {mode}: Γ {g} vs Table 2 {paper}");
     }
 }
 

@@ -33,7 +33,7 @@ export function createNonlinearityView(ctx) {
   const shapeGrid = el('div', { class: 'grid' });
   panel.append(el('h2', { text: 'Nonlinearity (paper §4)' }), controls,
     el('h3', { text: 'Γ per mode and the Table 2 split' }), el('div', { class: 'table-wrap' }, [table]),
-    el('p', { class: 'hint', text: 'Γ full: full modal basis (eqs. 9–22), the one the exact equations follow. Γ one-mode: eq. (27) and its split into inertia, velocity and stiffness terms (Table 2 “All”, …). Paper values are shown beside ours; the defaults are a joint fit of Table 1 and Table 2 (README: each Γ within a factor 2, Table 1 within 1.8 %).' }),
+    el('p', { class: 'hint', text: 'Γ full: full modal basis (eqs. 9–22), the one the exact equations follow. Γ one-mode: eq. (27) and its split into inertia, velocity and stiffness terms (Table 2 “All”, …). Paper values are shown beside ours; the defaults are a joint fit of Table 1 and Table 2 (README: each Γ within a factor 2, Table 1 within 1.82 %).' }),
     grid, el('h3', { text: 'Nonlinear mode shapes (Fig. 4b–c)' }), shapeGrid);
   const coeffCard = new PlotCard(grid, { id: 'nl.coeffs', title: 'Coefficients of eq. (24) per mode (Fig. 5)', height: 330 });
   const backCard = new PlotCard(grid, { id: 'nl.backbones', title: 'Backbones a(σ), full basis solid, one-mode dashed (Fig. 4a)', height: 330 });
