@@ -76,11 +76,16 @@ pub struct Table1Report {
     pub min_roller_pitch: f64,
 }
 
+/// The system and its modes, for the reports and residuals of this module.
+fn analyse(p: &Params) -> Result<(System, Modal), ParamError> {
+    let sys = System::new(p)?;
+    let modal = modal_analysis(&sys, &Linear::new(&sys))?;
+    Ok((sys, modal))
+}
+
 /// Evaluate a parameter set against Table 1.
 pub fn table1_report(p: &Params) -> Result<Table1Report, ParamError> {
-    let sys = System::new(p)?;
-    let lin = Linear::new(&sys);
-    let modal = modal_analysis(&sys, &lin)?;
+    let (sys, modal) = analyse(p)?;
     let omega: Vec<f64> = modal.omega[..8].to_vec();
     let rel_error: Vec<f64> = omega.iter().zip(TABLE1).map(|(w, t)| (w - t) / t).collect();
     let max_rel_error = rel_error.iter().fold(0.0f64, |a, e| a.max(e.abs()));
@@ -266,9 +271,7 @@ fn table2_of(sys: &System, modal: &Modal) -> Table2Report {
 
 /// Evaluate a parameter set against Table 2 and the Fig. 5 signs.
 pub fn table2_report(p: &Params) -> Result<Table2Report, ParamError> {
-    let sys = System::new(p)?;
-    let lin = Linear::new(&sys);
-    let modal = modal_analysis(&sys, &lin)?;
+    let (sys, modal) = analyse(p)?;
     Ok(table2_of(&sys, &modal))
 }
 
@@ -309,9 +312,7 @@ fn dead_zone(e: f64, band: f64) -> f64 {
 /// The joint residual vector of the module documentation ([`JOINT_RESIDUALS`] entries; Table 2
 /// entries are zero and not computed when `w.table2 == 0`).
 pub fn joint_residuals(p: &Params, w: &JointWeights) -> Result<Vec<f64>, ParamError> {
-    let sys = System::new(p)?;
-    let lin = Linear::new(&sys);
-    let m = modal_analysis(&sys, &lin)?;
+    let (sys, m) = analyse(p)?;
     let mut r = Vec::with_capacity(JOINT_RESIDUALS);
     for s in 0..8 {
         r.push(w.table1 * dead_zone((m.omega[s] - TABLE1[s]) / TABLE1[s], w.table1_band));
