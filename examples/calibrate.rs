@@ -1,7 +1,7 @@
 //! Identification of the default case study (SPEC §3): weighted least squares over plausible
 //! bounds, solved by Levenberg–Marquardt (crate `levenberg-marquardt`, Moré's MINPACK variant).
 //!
-//! Unknowns: the fit variables of a family (`--family=symmetric|grouped|joint`, see
+//! Unknowns: the fit variables of a family (`--family=symmetric|grouped|joint`, default joint, see
 //! `roller_battery::calibration::fit_variables*`), mapped to an unbounded vector z by
 //! `v = lo + (hi − lo)(1 + tanh z)/2`. Residuals: `calibration::joint_residuals` (Table 1 with
 //! priority, σ2, the velocity band, the mode classes, and — with `--w2 > 0` — Table 2 as signed
@@ -10,8 +10,7 @@
 //!
 //! Modes:
 //! - default, Table 1 only: multi-start (`--starts=N`, the first from the committed defaults or
-//!   `--start=FILE`, the others pseudo-random, deterministic) and the best kept. `--starts=1`
-//!   from the defaults reproduces the committed set.
+//!   `--start=FILE`, the others pseudo-random, deterministic) and the best kept.
 //! - `--joint`: per start, a Table 1 stage, then the joint objective with the Table 2 weight
 //!   raised in three steps to `--w2`; every result printed with both residuals.
 //! - `--polish --start=FILE`: from a set, the joint objective with the Table 1 weight raised
@@ -109,7 +108,9 @@ fn flag(name: &str) -> bool {
 
 /// The fit variables of the chosen family with the command-line bounds.
 fn vars() -> Vec<FitVariable> {
-    let family: String = arg("family", if flag("joint") || flag("polish") || flag("hop") { "joint" } else { "symmetric" }.to_string());
+    // The committed defaults live in the joint family (inner/outer groups): the smaller families
+    // would overwrite their group ratios.
+    let family: String = arg("family", "joint".to_string());
     let hmax: f64 = arg("hmax", 0.15);
     let mut v = match family.as_str() {
         "grouped" => fit_variables_grouped(hmax),
