@@ -6,6 +6,8 @@
 //! `SWEEP_PARAMS=file.json` reads the parameters from a JSON file (the `Params` serde form, as in
 //! JS), `SWEEP_SAVE_PARAMS=file.json` writes the parameters used, and `SWEEP_OUT=file.json`
 //! writes every sweep point (round-trip precision) for a comparison between code versions.
+//! `SWEEP_FRAMES_AT=0.3623` records the states over the last period at the grid Ω nearest to it
+//! in both sweeps (Fig. 6e–f from the time integration) and prints what they show.
 use roller_battery::api::{primary_resonance, Basis, PrimaryOptions};
 use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
 use roller_battery::modal::modal_analysis;
@@ -28,12 +30,29 @@ fn main() {
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     let md = modal_analysis(&sys, &lin).unwrap();
-    let o = SweepOptions { omega: [0.30, 0.40], n, direction: Direction::Both, periods, steps_per_period: 40, lambda: lam, rho_inf: args.get(5).and_then(|s| s.parse().ok()).unwrap_or(0.8), measure_periods: 10, early_stop: early, mode: 0 };
+    let o = SweepOptions { omega: [0.30, 0.40], n, direction: Direction::Both, periods, steps_per_period: 40, lambda: lam, rho_inf: args.get(5).and_then(|s| s.parse().ok()).unwrap_or(0.8), measure_periods: 10, early_stop: early, mode: 0,
+        frames_at: std::env::var("SWEEP_FRAMES_AT").ok().and_then(|s| s.parse().ok()), frame_samples: 24 };
     let t0 = Instant::now();
     let r = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap();
     let secs = t0.elapsed().as_secs_f64();
     println!("sweep: {} + {} frequencies, {} periods each, {} steps, {:.2} Newton it/step, {} refreshes, {:.2} s, {:.0} steps/s",
         r.up.len(), r.down.len(), periods, r.steps, r.newton_iterations as f64 / r.steps as f64, r.refreshes, secs, r.steps as f64 / secs);
+    let l = sys.scales.length;
+    let refp = sys.reference_positions();
+    for (dir, pts) in [("up", &r.up), ("down", &r.down)] {
+        for q in pts.iter().filter(|q| !q.frames.is_empty()) {
+            // e2 displacement range of P8 and the largest balancer rotation over the period
+            let (mut lo, mut hi, mut th) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+            for x in &q.frames {
+                let u = (sys.positions(x)[7][1] - refp[7][1]) * l;
+                lo = lo.min(u);
+                hi = hi.max(u);
+                th = x[..7].iter().fold(th, |a, t| a.max(t.abs()));
+            }
+            println!("frames ({dir}) at Omega = {:.5}: a = {:.5}, {} states over the last period, P8 e2 in [{:.4e}, {:.4e}] m, max |theta| = {:.4} rad",
+                q.big_omega, q.modal_amplitude, q.frames.len(), lo, hi, th);
+        }
+    }
     if let Ok(f) = std::env::var("SWEEP_OUT") {
         std::fs::write(&f, serde_json::to_string(&r).unwrap()).expect("SWEEP_OUT: write");
     }

@@ -139,3 +139,45 @@ fn iteration_matrix_is_the_exact_jacobian_of_the_step_residual() {
     // (FD step 1e-4: round-off dominates below it; measured 1.9e-6 at 1e-4, 3.1e-5 at 1e-5)
     assert!(worst < 1e-5, "tangent vs finite differences: {worst:e}");
 }
+
+/// The sweep returns the states over the last period at the grid frequency nearest to
+/// `frames_at`, in both directions, and only there; the last frame is the carried state.
+#[test]
+fn sweep_records_the_last_period_at_the_requested_frequency() {
+    use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
+    let sys = System::new(&Params::default()).unwrap();
+    let lin = Linear::new(&sys);
+    let md = modal_analysis(&sys, &lin).unwrap();
+    let o = SweepOptions {
+        omega: [0.34, 0.36],
+        n: 3,
+        direction: Direction::Both,
+        periods: 4,
+        steps_per_period: 40,
+        lambda: 8.27e-3,
+        rho_inf: 0.8,
+        measure_periods: 2,
+        early_stop: None,
+        mode: 0,
+        frames_at: Some(0.352),
+        frame_samples: 8,
+    };
+    let r = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap();
+    for pts in [&r.up, &r.down] {
+        let with: Vec<_> = pts.iter().filter(|q| !q.frames.is_empty()).collect();
+        assert_eq!(with.len(), 1);
+        assert!((with[0].big_omega - 0.35).abs() < 1e-12, "nearest grid Ω: {}", with[0].big_omega);
+        assert_eq!(with[0].frames.len(), 8);
+        assert!(with[0].frames.iter().all(|x| x.len() == sys.n && x.iter().all(|v| v.is_finite())));
+        // the frames move: a forced oscillation over one period
+        let spread = with[0].frames.iter().map(|x| (x[6] - with[0].frames[0][6]).abs()).fold(0.0, f64::max);
+        assert!(spread > 0.0);
+    }
+    let none = SweepOptions { frames_at: None, ..o.clone() };
+    let r0 = time_sweep(&sys, &lin, &md.shape(0), &none, &mut |_| true).unwrap();
+    assert!(r0.up.iter().chain(&r0.down).all(|q| q.frames.is_empty()));
+    // recording does not change the integration
+    for (a, b) in r.up.iter().zip(&r0.up) {
+        assert_eq!(a.modal_amplitude, b.modal_amplitude);
+    }
+}

@@ -346,6 +346,16 @@ fn time_sweep_runs_reports_progress_and_cancels() {
     assert!(msg.contains("cancelled"), "{msg}");
     let msg = error_message(time_sweep(defaults(), obj(&[("periods", 0.into())]), JsValue::UNDEFINED));
     assert!(msg.starts_with("options.periods"), "{msg}");
+    let msg = error_message(time_sweep(defaults(), obj(&[("framesAt", 0.5.into())]), JsValue::UNDEFINED));
+    assert!(msg.starts_with("options.framesAt") && msg.contains("sweep range"), "{msg}");
+    // frames from JS: the states over the last period at the grid Ω nearest to framesAt
+    let o = obj(&[("n", 2.into()), ("periods", 2.into()), ("omega", Array::of2(&0.35.into(), &0.36.into()).into()), ("framesAt", 0.351.into()), ("frameSamples", 6.into())]);
+    let r = time_sweep(defaults(), o.into(), JsValue::UNDEFINED).expect("timeSweep with frames");
+    let up = Array::from(&get(&r, "up"));
+    let frames = Array::from(&get(&up.get(0), "frames"));
+    assert_eq!(frames.length(), 6);
+    assert_eq!(Array::from(&frames.get(0)).length(), 30);
+    assert!(get(&up.get(1), "frames").is_undefined());
 }
 
 fn f64s(v: &JsValue) -> Vec<f64> {

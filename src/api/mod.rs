@@ -770,8 +770,19 @@ pub struct TimeSweepOptions {
     /// 1-based mode whose modal amplitude is reported (default 1).
     #[serde(default = "one")]
     pub mode: usize,
+    /// Ω inside `omega` at which (at the nearest grid frequency, in each direction) the states
+    /// over the last period are returned as `frames` (Fig. 6e–f from the sweeps; positions by
+    /// `configuration(params, { xs: frames })`); absent: none.
+    #[serde(default)]
+    pub frames_at: Option<f64>,
+    /// Number of frames over that period, in [1, 1000] (default 24).
+    #[serde(default = "default_frame_samples")]
+    pub frame_samples: usize,
 }
 
+fn default_frame_samples() -> usize {
+    24
+}
 fn default_sweep_omega() -> [f64; 2] {
     [0.30, 0.40]
 }
@@ -825,6 +836,15 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
             return Err(ApiError::option("options.earlyStop", format!("must be a number > 0 or null (got {e})")));
         }
     }
+    if let Some(wa) = o.frames_at {
+        let wa = finite_opt("options.framesAt", wa)?;
+        if !(w0..=w1).contains(&wa) {
+            return Err(ApiError::option("options.framesAt", format!("must lie in the sweep range [{w0}, {w1}] (got {wa})")));
+        }
+    }
+    if o.frame_samples < 1 || o.frame_samples > 1000 {
+        return Err(ApiError::option("options.frameSamples", format!("must lie in [1, 1000] (got {})", o.frame_samples)));
+    }
     let so = SweepOptions {
         omega: [w0, w1],
         n: o.n,
@@ -836,6 +856,8 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
         measure_periods: o.measure_periods,
         early_stop: o.early_stop,
         mode: m,
+        frames_at: o.frames_at,
+        frame_samples: o.frame_samples,
     };
     sweep::time_sweep(&pr.sys, &pr.lin, &pr.modal.shape(m), &so, progress).map_err(|e| ApiError { field: "timeSweep".into(), message: format!("timeSweep: {e}") })
 }

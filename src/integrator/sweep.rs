@@ -55,6 +55,11 @@ pub struct SweepOptions {
     pub early_stop: Option<f64>,
     /// Mode (0-based) whose modal amplitude is reported.
     pub mode: usize,
+    /// Record the states over the last period at the frequency of the grid nearest to this Ω
+    /// (in each direction), e.g. the multistable Ω of Fig. 6e–f; `None`: no frames.
+    pub frames_at: Option<f64>,
+    /// Number of states recorded over that period (evenly spaced, the last at the end).
+    pub frame_samples: usize,
 }
 
 /// Steady state at one frequency.
@@ -79,6 +84,11 @@ pub struct SweepPoint {
     pub steps: usize,
     /// Newton iterations at this Ω.
     pub newton_iterations: usize,
+    /// States x (nondimensional, DOF order) over the last period at the frequency nearest to
+    /// [`SweepOptions::frames_at`], evenly spaced in time; empty elsewhere. Positions for
+    /// drawing: `api::configuration` with `xs` = these states.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub frames: Vec<Vec<f64>>,
 }
 
 /// Progress report.
@@ -158,6 +168,8 @@ pub fn time_sweep(
     let mut res = SweepResult { up: vec![], down: vec![], steps: 0, newton_iterations: 0, refreshes: 0 };
     let total = plan.len();
     let refp = sys.reference_positions();
+    // The grid frequency nearest to frames_at (recorded once per direction).
+    let frames_w = o.frames_at.map(|wa| freqs.iter().copied().fold(f64::NAN, |b, w| if b.is_nan() || (w - wa).abs() < (b - wa).abs() { w } else { b }));
     for (k, &(w, up)) in plan.iter().enumerate() {
         let period = 2.0 * std::f64::consts::PI / w;
         let h = period / o.steps_per_period as f64;
@@ -170,6 +182,9 @@ pub fn time_sweep(
         let mut periods_done = 0;
         let mut last = (0.0, [0.0f64; 4]);
         let mut steps_here = 0usize;
+        // Ring of the states of the last period, at the recorded frequency only.
+        let record = frames_w == Some(w) && o.frame_samples > 0;
+        let mut ring: std::collections::VecDeque<Vec<f64>> = std::collections::VecDeque::with_capacity(if record { spp } else { 0 });
         while periods_done < o.periods {
             let block = mp.min(o.periods - periods_done);
             let measuring = o.early_stop.is_some() || periods_done + block >= o.periods;
@@ -178,6 +193,12 @@ pub fn time_sweep(
             for _ in 0..block * spp {
                 ig.step().map_err(|e| SweepError::Integration { big_omega: w, error: e })?;
                 steps_here += 1;
+                if record {
+                    if ring.len() == spp {
+                        ring.pop_front();
+                    }
+                    ring.push_back(ig.x.clone());
+                }
                 if steps_here % 5000 == 0 {
                     let pr = Progress { done: k, total, big_omega: w, direction: if up { "up" } else { "down" }.into(), point: None };
                     if !progress(&pr) {
@@ -217,6 +238,13 @@ pub fn time_sweep(
             periods: periods_done,
             steps: ig.stats.steps,
             newton_iterations: ig.stats.iterations,
+            // samples j = 1..=frame_samples at steps round(j·len/samples) of the last period
+            frames: if record {
+                let (len, m) = (ring.len(), o.frame_samples);
+                (1..=m).map(|j| ring[((j * len + m / 2) / m).clamp(1, len) - 1].clone()).collect()
+            } else {
+                vec![]
+            },
         };
         res.steps += ig.stats.steps;
         res.newton_iterations += ig.stats.iterations;
