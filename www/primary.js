@@ -75,7 +75,7 @@ export function createPrimaryView(ctx) {
   panel.append(
     el('h2', { text: 'Primary resonance Ω ≈ ω_m (paper §5.1)' }), controls, summary, g1,
     el('h3', { text: 'Time integration of the exact equations (runs in a Web Worker)' }),
-    el('p', { class: 'hint', text: 'Sweep protocol of the paper: state carried to the next Ω, up then down. Points appear on the curves above as each frequency ends. See the README for the load range where the exact equations stay bounded.' }),
+    el('p', { class: 'hint', text: 'Sweep protocol of the paper: state carried to the next Ω, up then down. Points appear on the curves above as each frequency ends. At the paper’s λ the sweeps show the jump and the hysteresis; the README reports how far they are from the single-mode FRC (the load also drives mode 3, ω3 ≈ 2ω1).' }),
     sweepBox, el('div', { class: 'controls' }, [progress, sweepStatus]),
     el('h3', { text: 'Configurations at the excitation Ω (Fig. 6e–f)' }), g2,
     el('h3', { text: 'Damping and unstable regions (Fig. 7)' }), g3,
