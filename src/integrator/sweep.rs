@@ -194,10 +194,10 @@ pub fn time_sweep(
                 ig.step().map_err(|e| SweepError::Integration { big_omega: w, error: e })?;
                 steps_here += 1;
                 if record {
-                    if ring.len() == spp {
-                        ring.pop_front();
-                    }
-                    ring.push_back(ig.x.clone());
+                    // reuse the oldest buffer once the ring is full: no allocation per step
+                    let mut b = if ring.len() == spp { ring.pop_front().unwrap() } else { vec![0.0; n] };
+                    b.copy_from_slice(&ig.x);
+                    ring.push_back(b);
                 }
                 if steps_here % 5000 == 0 {
                     let pr = Progress { done: k, total, big_omega: w, direction: if up { "up" } else { "down" }.into(), point: None };
