@@ -39,10 +39,15 @@ pub const TABLE2_STIFFNESS: [f64; 4] = [-8.44e-3, -6.09e-2, -1.07e-1, -8.31e-1];
 /// diameter of the smaller compression rollers, 0.3 m).
 pub const MIN_ROLLER_PITCH: f64 = 0.3;
 
+/// The seven distances between neighbouring contact points along e1 [m].
+pub fn roller_gaps(sys: &System) -> [f64; 7] {
+    let r = sys.reference_positions();
+    std::array::from_fn(|i| (r[i + 1][0] - r[i][0]) * sys.scales.length)
+}
+
 /// Smallest distance between neighbouring contact points along e1 [m].
 pub fn min_roller_pitch(sys: &System) -> f64 {
-    let r = sys.reference_positions();
-    (0..7).map(|i| (r[i + 1][0] - r[i][0]) * sys.scales.length).fold(f64::INFINITY, f64::min)
+    roller_gaps(sys).into_iter().fold(f64::INFINITY, f64::min)
 }
 
 /// σ2 = ω3 − 2ω1 of the paper (§5.2).
@@ -323,8 +328,7 @@ pub fn joint_residuals(p: &Params, w: &JointWeights) -> Result<Vec<f64>, ParamEr
     r.push(w.table1 * if vs < lo { (lo - vs) / 300.0 } else if vs > hi { (vs - hi) / 300.0 } else { 0.0 });
     r.push(0.1 * (1.0 + m.symmetry_index[0]));
     r.push(0.1 * (1.0 - m.symmetry_index[1]));
-    let pos = sys.reference_positions();
-    r.push(w.table1 * (0..7).map(|i| (MIN_ROLLER_PITCH - (pos[i + 1][0] - pos[i][0]) * sys.scales.length).max(0.0) / MIN_ROLLER_PITCH).sum::<f64>());
+    r.push(w.table1 * roller_gaps(&sys).iter().map(|g| (MIN_ROLLER_PITCH - g).max(0.0) / MIN_ROLLER_PITCH).sum::<f64>());
     if w.table2 == 0.0 {
         r.resize(JOINT_RESIDUALS, 0.0);
         return Ok(r);
