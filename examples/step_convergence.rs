@@ -1,6 +1,7 @@
 //! Step-size convergence of the time-integrated steady amplitude (issue: halving Δt changes it
 //! by less than 0.5 % at a resonant Ω). Mode 1, one frequency, from rest, paper protocol length.
 //! `cargo run --release --example step_convergence -- [Omega=0.37] [lambda=1e-3] [periods=500]`
+//! (`STEPCONV_SPP=40,80,160,320,640` sets the steps per period; default 40, 80, 160).
 use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
 use roller_battery::modal::modal_analysis;
 use roller_battery::model::{Linear, Params, System};
@@ -19,8 +20,11 @@ fn main() {
         trace(w, lambda, periods, spp.parse().unwrap());
         return;
     }
+    let spps: Vec<usize> = std::env::var("STEPCONV_SPP")
+        .map(|s| s.split(',').map(|v| v.trim().parse().expect("STEPCONV_SPP: integers")).collect())
+        .unwrap_or_else(|_| vec![40, 80, 160]);
     let mut prev: Option<f64> = None;
-    for spp in [40, 80, 160] {
+    for spp in spps {
         let o = SweepOptions { omega: [w, w], n: 1, direction: Direction::Up, periods, steps_per_period: spp, lambda, rho_inf: 0.8, measure_periods: 10, early_stop: None, mode: 0, frames_at: None, frame_samples: 0 };
         let t0 = Instant::now();
         let r = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap();

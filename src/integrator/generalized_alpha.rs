@@ -23,11 +23,16 @@
 //!   last three converged accelerations (same h), else (first steps, after a change of h, or
 //!   when the step fails from it) constant displacement `x_{n+1} = x_n`;
 //! - the iteration matrix is rebuilt exactly at the first [`GenAlpha::newton_tangents`]
-//!   iterates of every step (default 2: Newton for the first two iterations) and then kept
-//!   (modified Newton) until convergence; it is also rebuilt at the next iterate when the
+//!   iterates of every step (default 1: at the predictor) and then kept (modified Newton)
+//!   until convergence; it is also rebuilt at the next iterate when the
 //!   iteration stalls or grows (rate > 0.5), or every `refresh_after` iterations while it
 //!   converges slowly (rate > 0.25);
-//! - convergence: `‖Δẍ‖∞ ≤ tol ‖ẍ‖∞` or `‖Δẍ‖∞ ≤ atol` (or stagnation at the round-off floor);
+//! - convergence: the error left after update k, estimated from the contraction rate
+//!   `θ_k = ‖Δẍ_k‖∞ / ‖Δẍ_{k−1}‖∞` as `θ_k/(1 − θ_k) ‖Δẍ_k‖∞` (Hairer & Wanner, Solving ODEs
+//!   II, §IV.8, eq. 8.10; the update itself at k = 1), is `≤ tol ‖ẍ‖∞` or `≤ atol` (or the
+//!   iteration stagnates at the round-off floor). On this model the predictor is off by
+//!   1–10 % of ‖ẍ‖∞ (the stiff contact and cable accelerations), Newton's first update brings
+//!   it to ~1e−7 and θ₂ ~ 1e−6, so a step takes two updates and one matrix build;
 //! - on failure the step is retried from constant displacement, then as two half steps.
 //!
 //! S is cheap because the equations are nonlinear only in the seven angles
@@ -238,7 +243,7 @@ pub struct GenAlpha<'a> {
     /// Divergence bound on ‖x‖∞ (nondimensional; angles in rad).
     pub bound: f64,
     /// Number of leading Newton iterations of each step that rebuild the iteration matrix at
-    /// the current iterate (default 2; 0: modified Newton, the matrix carried over from step to
+    /// the current iterate (default 1; 0: modified Newton, the matrix carried over from step to
     /// step and rebuilt only by the rate rule).
     pub newton_tangents: usize,
     /// Predict ẍ_{n+1} by quadratic extrapolation of the last accelerations (default true;
@@ -347,7 +352,7 @@ impl<'a> GenAlpha<'a> {
             lambda,
             big_omega,
             bound: 10.0,
-            newton_tangents: 2,
+            newton_tangents: 1,
             extrapolate: true,
             stats: StepStats::default(),
             lin_block: LinearBlock::new(sys, &lin.m, &lin.k, bp, gp),
@@ -660,6 +665,8 @@ impl<'a> GenAlpha<'a> {
         }
         let mut it = 0;
         let mut prev = f64::INFINITY;
+        // ‖δ‖∞ of the previous update (not reset at a rebuild: the rate of the convergence test)
+        let mut last = f64::INFINITY;
         let mut xn = std::mem::take(&mut self.xn);
         let mut vn = std::mem::take(&mut self.vn);
         // The iterate's a_{n+1}, x_{n+1}, ẋ_{n+1} (kept current after every update below).
@@ -707,8 +714,14 @@ impl<'a> GenAlpha<'a> {
             if !dmax.is_finite() || !dsum.is_finite() {
                 break Err(IntegrationError::Diverged { t: t1, norm: f64::INFINITY });
             }
+            // Error left after this update, estimated from the contraction rate θ = ‖δ_k‖/‖δ_{k−1}‖
+            // (Hairer & Wanner, Solving ODEs II, §IV.8, eq. 8.10): ‖ẍ* − ẍ_k‖ ≤ θ/(1 − θ) ‖δ_k‖
+            // for a contraction; before a rate is known (first update), the update itself.
+            let theta = dmax / last;
+            let left = if last.is_finite() && theta < 1.0 { theta / (1.0 - theta) * dmax } else { dmax };
+            last = dmax;
             // Converged, or stagnating at the round-off floor (no progress below 1e3·atol).
-            if dmax <= self.opt.tol * amax || dmax <= self.opt.atol || (dmax > 0.5 * prev && dmax <= 1e3 * self.opt.atol) {
+            if left <= self.opt.tol * amax || left <= self.opt.atol || (dmax > 0.5 * prev && dmax <= 1e3 * self.opt.atol) {
                 break Ok(());
             }
             let rate = dmax / prev;
