@@ -8,8 +8,10 @@
 //! writes every sweep point (round-trip precision) for a comparison between code versions.
 //! `SWEEP_FRAMES_AT=0.3623` records the states over the last period at the grid Ω nearest to it
 //! in both sweeps (Fig. 6e–f from the time integration) and prints what they show.
+//! `SWEEP_PARALLEL=1` runs the up and the down sweep at the same time on two threads (the down
+//! sweep then starts from rest at Ω_max), as the page and `bench/sweep.mjs` do with two workers.
 use roller_battery::api::{primary_resonance, Basis, PrimaryOptions};
-use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
+use roller_battery::integrator::sweep::{time_sweep, time_sweep_parallel, Direction, SweepOptions};
 use roller_battery::modal::modal_analysis;
 use roller_battery::model::{Linear, Params, System};
 use std::time::Instant;
@@ -33,10 +35,12 @@ fn main() {
     let o = SweepOptions { omega: [0.30, 0.40], n, direction: Direction::Both, periods, steps_per_period: 40, lambda: lam, rho_inf: args.get(5).and_then(|s| s.parse().ok()).unwrap_or(0.8), measure_periods: 10, early_stop: early, mode: 0,
         frames_at: std::env::var("SWEEP_FRAMES_AT").ok().and_then(|s| s.parse().ok()), frame_samples: 24 };
     let t0 = Instant::now();
-    let r = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap();
+    let parallel = std::env::var("SWEEP_PARALLEL").is_ok_and(|s| s == "1");
+    let r = if parallel { time_sweep_parallel(&sys, &lin, &md.shape(0), &o) } else { time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true) }.unwrap();
     let secs = t0.elapsed().as_secs_f64();
-    println!("sweep: {} + {} frequencies, {} periods each, {} steps, {:.2} Newton it/step, {} refreshes, {:.2} s, {:.0} steps/s",
-        r.up.len(), r.down.len(), periods, r.steps, r.newton_iterations as f64 / r.steps as f64, r.refreshes, secs, r.steps as f64 / secs);
+    println!("sweep{}: {} + {} frequencies, {} periods each, {} steps, {:.2} Newton it/step, {} refreshes, {} half steps, {:.2} s, {:.0} steps/s",
+        if parallel { " (up and down on two threads)" } else { "" },
+        r.up.len(), r.down.len(), periods, r.steps, r.newton_iterations as f64 / r.steps as f64, r.refreshes, r.substeps, secs, r.steps as f64 / secs);
     let l = sys.scales.length;
     let refp = sys.reference_positions();
     for (dir, pts) in [("up", &r.up), ("down", &r.down)] {

@@ -181,3 +181,70 @@ fn sweep_records_the_last_period_at_the_requested_frequency() {
         assert_eq!(a.modal_amplitude, b.modal_amplitude);
     }
 }
+
+/// Each converged step solves the step equations: the step residual at the accepted ẍ_{n+1}
+/// (recomputed from the saved state at t_n), relative to the inertia forces M ẍ, is at the
+/// level of the Newton tolerance 1e−9 with the contraction-rate stopping test (two updates, one
+/// matrix build per step). Measured 1.5e−9 (6.8e−12 at tol 1e−11, 9.2e−13 at 1e−13); a test
+/// that stopped after the first update would leave ~1e−7.
+#[test]
+fn accepted_steps_solve_the_step_equations() {
+    let sys = System::new(&Params::default()).unwrap();
+    let lin = Linear::new(&sys);
+    let w = 0.36;
+    let h = 2.0 * std::f64::consts::PI / w / 40.0;
+    let opt = GenAlphaOptions { rho_inf: 0.8, h, tol: 1e-9, atol: 1e-13, max_iter: 30, refresh_after: 5 };
+    let mut ig = GenAlpha::new(&sys, &lin, opt, 8.27e-3, w);
+    let mut saved = GenAlpha::new(&sys, &lin, opt, 8.27e-3, w);
+    let mut worst: f64 = 0.0;
+    for k in 0..400 {
+        (saved.t, saved.x, saved.v, saved.acc, saved.aux) = (ig.t, ig.x.clone(), ig.v.clone(), ig.acc.clone(), ig.aux.clone());
+        ig.step().unwrap();
+        if k % 20 == 19 {
+            let (r, x1, _) = saved.step_residual(&ig.acc);
+            assert!(x1.iter().zip(&ig.x).all(|(a, b)| (a - b).abs() <= 1e-14 * (1.0 + b.abs())));
+            let scale = sys.mass_matrix(&ig.x) * nalgebra::DVector::from_column_slice(&ig.acc);
+            let rel = r.iter().fold(0.0f64, |m, v| m.max(v.abs())) / scale.amax();
+            worst = worst.max(rel);
+        }
+    }
+    assert_eq!(ig.stats.substeps, 0);
+    assert!(ig.stats.refreshes == ig.stats.steps, "one matrix build per step: {:?}", ig.stats);
+    assert!(worst < 1e-8, "relative step residual {worst:e}");
+}
+
+/// Up and down at once on two threads give the one-direction sweeps exactly.
+#[test]
+fn parallel_sweep_equals_the_one_direction_sweeps() {
+    use roller_battery::integrator::sweep::{time_sweep, time_sweep_parallel, Direction, SweepOptions};
+    let sys = System::new(&Params::default()).unwrap();
+    let lin = Linear::new(&sys);
+    let md = modal_analysis(&sys, &lin).unwrap();
+    let o = SweepOptions {
+        omega: [0.35, 0.37],
+        n: 3,
+        direction: Direction::Both,
+        periods: 6,
+        steps_per_period: 40,
+        lambda: 8.27e-3,
+        rho_inf: 0.8,
+        measure_periods: 3,
+        early_stop: None,
+        mode: 0,
+        frames_at: Some(0.36),
+        frame_samples: 6,
+    };
+    let psi = md.shape(0);
+    let par = time_sweep_parallel(&sys, &lin, &psi, &o).unwrap();
+    let up = time_sweep(&sys, &lin, &psi, &SweepOptions { direction: Direction::Up, ..o.clone() }, &mut |_| true).unwrap();
+    let down = time_sweep(&sys, &lin, &psi, &SweepOptions { direction: Direction::Down, ..o.clone() }, &mut |_| true).unwrap();
+    assert_eq!((par.up.len(), par.down.len()), (3, 3));
+    for (a, b) in par.up.iter().zip(&up.up).chain(par.down.iter().zip(&down.down)) {
+        assert_eq!((a.big_omega, a.modal_amplitude, a.p8, a.steps, a.substeps), (b.big_omega, b.modal_amplitude, b.p8, b.steps, b.substeps));
+        assert_eq!(a.frames, b.frames);
+    }
+    assert_eq!(par.steps, up.steps + down.steps);
+    assert_eq!(par.newton_iterations, up.newton_iterations + down.newton_iterations);
+    // the down sweep goes from Ω_max to Ω_min
+    assert!(par.down[0].big_omega > par.down[2].big_omega);
+}

@@ -84,6 +84,9 @@ pub struct SweepPoint {
     pub steps: usize,
     /// Newton iterations at this Ω.
     pub newton_iterations: usize,
+    /// Half steps taken at this Ω where a full step's Newton iteration failed (0 when every
+    /// step converged at Δt).
+    pub substeps: usize,
     /// States x (nondimensional, DOF order) over the last period at the frequency nearest to
     /// [`SweepOptions::frames_at`], evenly spaced in time; empty elsewhere. Positions for
     /// drawing: `api::configuration` with `xs` = these states.
@@ -139,6 +142,8 @@ pub struct SweepResult {
     pub newton_iterations: usize,
     /// Iteration-matrix rebuilds.
     pub refreshes: usize,
+    /// Half steps after Newton failures, in total.
+    pub substeps: usize,
 }
 
 /// Run a sweep. `progress` is called after every frequency (and every ~5000 steps with
@@ -165,7 +170,7 @@ pub fn time_sweep(
     let mpsi = &lin.m * psi;
     let mut x = vec![0.0; n];
     let mut v = vec![0.0; n];
-    let mut res = SweepResult { up: vec![], down: vec![], steps: 0, newton_iterations: 0, refreshes: 0 };
+    let mut res = SweepResult { up: vec![], down: vec![], steps: 0, newton_iterations: 0, refreshes: 0, substeps: 0 };
     let total = plan.len();
     let refp = sys.reference_positions();
     // The grid frequency nearest to frames_at (recorded once per direction).
@@ -238,6 +243,7 @@ pub fn time_sweep(
             periods: periods_done,
             steps: ig.stats.steps,
             newton_iterations: ig.stats.iterations,
+            substeps: ig.stats.substeps,
             // samples j = 1..=frame_samples at steps round(j·len/samples) of the last period
             frames: if record {
                 let (len, m) = (ring.len(), o.frame_samples);
@@ -249,6 +255,7 @@ pub fn time_sweep(
         res.steps += ig.stats.steps;
         res.newton_iterations += ig.stats.iterations;
         res.refreshes += ig.stats.refreshes;
+        res.substeps += ig.stats.substeps;
         x.copy_from_slice(&ig.x);
         v.copy_from_slice(&ig.v);
         let pr = Progress { done: k + 1, total, big_omega: w, direction: if up { "up" } else { "down" }.into(), point: Some(point.clone()) };
@@ -262,4 +269,35 @@ pub fn time_sweep(
         }
     }
     Ok(res)
+}
+
+impl SweepResult {
+    /// The result of two one-direction sweeps run separately (e.g. concurrently): the up points
+    /// of `up`, the down points of `down`, counters summed.
+    pub fn join(up: SweepResult, down: SweepResult) -> SweepResult {
+        SweepResult {
+            steps: up.steps + down.steps,
+            newton_iterations: up.newton_iterations + down.newton_iterations,
+            refreshes: up.refreshes + down.refreshes,
+            substeps: up.substeps + down.substeps,
+            up: up.up,
+            down: down.down,
+        }
+    }
+}
+
+/// Up and down sweeps at the same time on two threads (native builds; in the browser or Node
+/// the same is done with two workers, each calling `timeSweep` with one direction). Each sweep
+/// starts from rest, so the down sweep's first frequency begins from rest at Ω_max instead of
+/// the up sweep's final state as with [`Direction::Both`]; every other point is computed exactly
+/// as in the serial sweep. `o.direction` is ignored; no progress is reported.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn time_sweep_parallel(sys: &System, lin: &Linear, psi: &DVector<f64>, o: &SweepOptions) -> Result<SweepResult, SweepError> {
+    let run = |direction| time_sweep(sys, lin, psi, &SweepOptions { direction, ..o.clone() }, &mut |_| true);
+    let (up, down) = std::thread::scope(|s| {
+        let d = s.spawn(|| run(Direction::Down));
+        let u = run(Direction::Up);
+        (u, d.join().expect("the down-sweep thread panicked"))
+    });
+    Ok(SweepResult::join(up?, down?))
 }
