@@ -334,6 +334,41 @@ test('the time sweep runs in the worker: progress, frame rate, cancel', async ()
   await context.close();
 });
 
+test('a parallel sweep (two workers) draws its states at the excitation Ω on Fig. 6e–f', async () => {
+  // three frequencies around the excitation Ω = 0.3623 (default), a few periods each
+  const { page, context, errors } = await open('view=primary&sw.n=3&sw.periods=20&sw.wmin=0.36&sw.wmax=0.365&sw.dir=parallel');
+  assert.equal(await page.inputValue('#sw-dir'), 'parallel');
+  const labels = (id) => page.evaluate((id) => [...document.querySelectorAll(`[data-plot-id="${id}"] svg g[data-label]`)].map((g) => g.dataset.label), id);
+  assert.ok(!(await labels('pr.confLow')).some((l) => /time integration/.test(l)), 'no sweep state before the sweep');
+  await page.click('#sweep-run');
+  await page.waitForFunction(() => /^Done/.test(document.getElementById('sweep-status').textContent), null, { timeout: 120000 });
+  // one 'both'-like result: 3 up + 3 down frequencies from the two workers
+  assert.match(await page.textContent('#sweep-status'), /^Done: 6 frequencies/);
+  await settled(page);
+  const pts = await page.evaluate(() => document.querySelector('[data-plot-id="pr.frc"] .plot').data.filter((t) => /time integration/.test(t.name)).map((t) => [t.name, t.x.length]));
+  assert.deepEqual(pts.sort(), [['time integration, down', 3], ['time integration, up', 3]]);
+  // the states of the last period at the grid Ω nearest to 0.3623 (0.3625), one per direction
+  const all = [...(await labels('pr.confLow')), ...(await labels('pr.confHigh'))].filter((l) => /time integration/.test(l));
+  assert.equal(all.length, 2, JSON.stringify(all));
+  assert.ok(all.some((l) => /up sweep/.test(l)) && all.some((l) => /down sweep/.test(l)));
+  for (const l of all) {
+    const a = Number(/a = ([-+0-9.e]+)/.exec(l)[1]);
+    assert.ok(Number.isFinite(a) && a > 0, l);
+  }
+  await page.locator('[data-plot-id="pr.confLow"]').screenshot({ path: join(SHOTS, 'primary-sweep-frames-low.png') });
+  await page.locator('[data-plot-id="pr.confHigh"]').screenshot({ path: join(SHOTS, 'primary-sweep-frames-high.png') });
+  // animation moves the dashed layer too, and stops cleanly
+  await page.click('[data-plot-id="pr.confLow"] button.animate');
+  await page.waitForTimeout(300);
+  await page.click('[data-plot-id="pr.confLow"] button.animate');
+  // clearing the points removes the sweep states
+  await page.click('#sweep-clear');
+  await settled(page);
+  assert.ok(![...(await labels('pr.confLow')), ...(await labels('pr.confHigh'))].some((l) => /time integration/.test(l)));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the URL round-trips the state', async () => {
   const { page, context, errors } = await open('view=primary');
   const d = await page.inputValue('#in-damping-thetaA-0'); // the default, kept in the list

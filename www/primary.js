@@ -57,7 +57,7 @@ export function createPrimaryView(ctx) {
     lambda: textField(sweepBox, { id: 'sw-lambda', label: 'λ', placeholder: 'excitation λ', size: 8 }),
     early: textField(sweepBox, { id: 'sw-early', label: 'early stop tol.', placeholder: 'none (paper)', size: 8 }),
   };
-  const dir = selectField(sweepBox, { id: 'sw-dir', label: 'direction', options: [['both', 'up then down'], ['up', 'up'], ['down', 'down']], value: 'both' });
+  const dir = selectField(sweepBox, { id: 'sw-dir', label: 'direction', options: [['both', 'up then down'], ['parallel', 'up ∥ down (2 workers, down from rest)'], ['up', 'up'], ['down', 'down']], value: 'both' });
   const runBtn = el('button', { type: 'button', class: 'primary', id: 'sweep-run', text: 'Run sweep' });
   const cancelBtn = el('button', { type: 'button', id: 'sweep-cancel', text: 'Cancel', disabled: true });
   const clearBtn = el('button', { type: 'button', id: 'sweep-clear', text: 'Clear points' });
@@ -75,7 +75,7 @@ export function createPrimaryView(ctx) {
   panel.append(
     el('h2', { text: 'Primary resonance Ω ≈ ω_m (paper §5.1)' }), controls, summary, g1,
     el('h3', { text: 'Time integration of the exact equations (runs in a Web Worker)' }),
-    el('p', { class: 'hint', text: 'Sweep protocol of the paper: state carried to the next Ω, up then down. Points appear on the curves above as each frequency ends. At the paper’s λ the sweeps show the jump and the hysteresis; the README reports how far they are from the single-mode FRC (the load also drives mode 3, ω3 ≈ 2ω1).' }),
+    el('p', { class: 'hint', text: 'Sweep protocol of the paper: state carried to the next Ω, up then down (or both at once in two workers; the down sweep then starts from rest). Points appear on the curves above as each frequency ends; the states of the last period at the grid Ω nearest to the excitation Ω are drawn, dashed, on the configurations below. At the paper’s λ the sweeps show the jump and the hysteresis; the README reports how far they are from the single-mode FRC (the load also drives mode 3, ω3 ≈ 2ω1).' }),
     sweepBox, el('div', { class: 'controls' }, [progress, sweepStatus]),
     el('h3', { text: 'Configurations at the excitation Ω (Fig. 6e–f)' }), g2,
     el('h3', { text: 'Damping and unstable regions (Fig. 7)' }), g3,
@@ -232,33 +232,46 @@ export function createPrimaryView(ctx) {
   }
 
   // Fig. 6e–f: the library's steady states at Ω with their configurations over a period
-  // (primaryConfigurations); without it, x1 + x2 from backbone(shapeSigma = Γa²).
+  // (primaryConfigurations); without it, x1 + x2 from backbone(shapeSigma = Γa²). After a time
+  // sweep run with framesAt = the excitation Ω, the states of its last period there (one per
+  // direction) are drawn on the card of the asymptotic state nearest in amplitude, dashed.
   let confAnim = null;
-  const confState = { frames: [null, null], k: [0, 0], bounds: null };
+  // per card: the animated layers [{ layer: index in the card, frames, k: frame at rest }]
+  const confState = { anim: [[], []], bounds: null };
+  let lastConf = null;
+  function sweepStates(lib, params) {
+    if (!sweep.frames || sweep.key !== last?.key) return [];
+    return sweep.frames.map((s) => {
+      const c = lib.configuration(params, { xs: s.xs });
+      return { ...s, confs: c.frames.map((f) => ({ points: f.points, cable: f.cable })) };
+    });
+  }
   function drawConfigurations(state, r, stable, opts) {
     const { lib } = ctx;
     const { params, exc, modal } = state;
+    lastConf = { state, r, stable, opts };
     stopConfAnimation();
     const geo = batteryGeometry(params);
     const ref0 = configuration(geo, new Float64Array(modal.dofs.length), 0);
     let sols; // [{ a, stable, frames: [{points, cable}], kmax }]
     let ref = { points: ref0.points, cable: ref0.cable };
     let states = null;
+    const largest = (frames) => {
+      let kmax = 0;
+      let dm = -1;
+      frames.forEach((f, k) => {
+        const d = Math.max(...f.points.map((q, j) => Math.hypot(q[0] - ref.points[j][0], q[1] - ref.points[j][1])));
+        if (d > dm) { dm = d; kmax = k; }
+      });
+      return { kmax, dmax: dm };
+    };
     if (typeof lib.primaryConfigurations === 'function') {
       const pc = lib.primaryConfigurations(params, { mode: exc.mode, lambda: exc.lambda, xi: exc.xi, bigOmega: exc.omega, basis: opts.basis, samples: 36 });
       ref = pc.reference;
       states = pc.states;
       const st = pc.states.filter((x) => x.stable);
       const pick = st.length >= 2 ? [st[0], st[st.length - 1]] : st.slice(0, 1);
-      sols = pick.map((x) => {
-        let kmax = 0;
-        let dm = -1;
-        x.frames.forEach((f, k) => {
-          const d = Math.max(...f.points.map((q, j) => Math.hypot(q[0] - ref.points[j][0], q[1] - ref.points[j][1])));
-          if (d > dm) { dm = d; kmax = k; }
-        });
-        return { a: x.a, frames: x.frames, kmax, dmax: x.maxDisplacement };
-      });
+      sols = pick.map((x) => ({ a: x.a, frames: x.frames, kmax: largest(x.frames).kmax, dmax: x.maxDisplacement }));
     } else {
       const two = stable.length >= 2 ? [stable[0], stable[stable.length - 1]] : stable.slice(0, 1);
       sols = two.map((c) => {
@@ -267,38 +280,49 @@ export function createPrimaryView(ctx) {
         return conf ? { a: c.a, frames: [conf], kmax: 0, dmax: maxDisplacement(geo, conf) } : null;
       }).filter(Boolean);
     }
-    const dmax = Math.max(0, ...sols.map((x) => x.dmax));
+    // time-sweep states, each on the card whose asymptotic a is nearest (log scale)
+    const sw = sweepStates(lib, params).map((s) => {
+      const card = sols.length ? sols.reduce((best, x, i) => (Math.abs(Math.log(s.a / x.a)) < Math.abs(Math.log(s.a / sols[best].a)) ? i : best), 0) : s.direction === 'up' ? 0 : 1;
+      return { ...s, card, ...largest(s.confs) };
+    });
+    const dmax = Math.max(0, ...sols.map((x) => x.dmax), ...sw.map((s) => s.dmax));
     const k = dmax > 0 ? Math.max(1, (0.12 * span(geo)) / dmax) : 1;
     const amp = (f) => ({
       points: f.points.map((q, j) => [ref.points[j][0] + k * (q[0] - ref.points[j][0]), ref.points[j][1] + k * (q[1] - ref.points[j][1])]),
       cable: f.cable.map((q, j) => [ref.cable[j][0] + k * (q[0] - ref.cable[j][0]), ref.cable[j][1] + k * (q[1] - ref.cable[j][1])]),
     });
-    const allPts = [ref.points, ref.cable, ...sols.flatMap((x) => x.frames.flatMap((f) => { const g = amp(f); return [g.points, g.cable]; }))].flat();
+    const allPts = [ref.points, ref.cable, ...[...sols.map((x) => x.frames), ...sw.map((s) => s.confs)].flatMap((fs) => fs.flatMap((f) => { const g = amp(f); return [g.points, g.cable]; }))].flat();
     const bounds = confLow.boundsOf(allPts);
     confState.bounds = bounds;
     const others = states ? states.filter((x) => !x.stable).map((x) => fmt(x.a, 4)) : [];
     [confLow, confHigh].forEach((card, i) => {
       const sh = i < sols.length ? sols[i] : null;
-      confState.frames[i] = sh ? sh.frames.map(amp) : null;
-      confState.k[i] = sh ? sh.kmax : 0;
+      const mine = sw.filter((s) => s.card === i);
+      const anim = [];
       const layers = [{ ...ref, color: '#b0b7bf', dash: 'dot', label: 'reference' }];
       const curves = [];
-      if (sh) {
-        layers.push({ ...confState.frames[i][sh.kmax], color: i === 0 ? COLORS[1] : COLORS[0], label: `a = ${fmt(sh.a, 4)}` });
-        const f = sh.frames[sh.kmax];
-        curves.push({ name: 'points P1..P8,A1..A4,B1,B2,C at the largest displacement (m, not amplified)', columns: { e1_m: f.points.map((q) => q[0]), e2_m: f.points.map((q) => q[1]) } });
-        curves.push({ name: 'cable nodes (m)', columns: { e1_m: f.cable.map((q) => q[0]), e2_m: f.cable.map((q) => q[1]) } });
-        curves.push({ name: 'reference points (m)', columns: { e1_m: ref.points.map((q) => q[0]), e2_m: ref.points.map((q) => q[1]) } });
-      }
-      card.animBtn.disabled = !(sh && sh.frames.length > 1);
+      const put = (frames, kmax, style, name) => {
+        const fr = frames.map(amp);
+        anim.push({ layer: layers.length, frames: fr, k: kmax, offset: style.dash === 'dash' ? 1 : 0 });
+        layers.push({ ...fr[kmax], ...style });
+        const f = frames[kmax];
+        curves.push({ name: `${name}: points P1..P8,A1..A4,B1,B2,C at the largest displacement (m, not amplified)`, columns: { e1_m: f.points.map((q) => q[0]), e2_m: f.points.map((q) => q[1]) } });
+        curves.push({ name: `${name}: cable nodes (m)`, columns: { e1_m: f.cable.map((q) => q[0]), e2_m: f.cable.map((q) => q[1]) } });
+      };
+      if (sh) put(sh.frames, sh.kmax, { color: i === 0 ? COLORS[1] : COLORS[0], label: `a = ${fmt(sh.a, 4)} (x1 + x2)` }, 'asymptotic');
+      for (const s of mine) put(s.confs, s.kmax, { color: '#2e8b57', dash: 'dash', label: `time integration, ${s.direction} sweep: a = ${fmt(s.a, 4)}` }, `time integration ${s.direction} sweep at Omega=${s.bigOmega}`);
+      if (curves.length) curves.push({ name: 'reference points (m)', columns: { e1_m: ref.points.map((q) => q[0]), e2_m: ref.points.map((q) => q[1]) } });
+      confState.anim[i] = anim;
+      card.animBtn.disabled = !anim.some((x) => x.frames.length > 1);
+      const swNote = mine.length ? ` Dashed: the ${mine.map((s) => `${s.direction} sweep's state at Ω = ${fmt(s.bigOmega, 5)} (λ = ${fmt(s.lambda, 4)}), last period`).join('; ')}.` : '';
       card.setNote(
-        sols.length >= 2
+        (sols.length >= 2
           ? `Stable response at Ω = ${fmt(exc.omega, 5)}, a = ${fmt(sh.a, 4)}, drawn at its largest displacement (x1 + x2)${others.length && i === 1 ? `; unstable: a = ${others.join(', ')}` : ''}.`
           : i === 0 && sh
             ? `Ω = ${fmt(exc.omega, 5)} is not in the multistable range: one stable response, a = ${fmt(sh.a, 4)}.`
-            : `No ${i === 0 ? '' : 'second '}stable response at Ω = ${fmt(exc.omega, 5)}${i === 1 ? ': choose Ω between the folds (Excitation).' : '.'}`,
+            : `No ${i === 0 ? '' : 'second '}stable response at Ω = ${fmt(exc.omega, 5)}${i === 1 ? ': choose Ω between the folds (Excitation).' : '.'}`) + swNote,
       );
-      card.render(layers, { bounds, info: [`displacements ×${fmt(k, 3)}`], data: { parameters: params, options: { ...opts, bigOmega: exc.omega, a: sh?.a ?? null, amplification: k }, curves } });
+      card.render(layers, { bounds, info: [`displacements ×${fmt(k, 3)}`], data: { parameters: params, options: { ...opts, bigOmega: exc.omega, a: sh?.a ?? null, amplification: k, sweep: mine.map((s) => ({ direction: s.direction, bigOmega: s.bigOmega, a: s.a, lambda: s.lambda })) }, curves } });
     });
   }
 
@@ -308,12 +332,14 @@ export function createPrimaryView(ctx) {
     const t0 = performance.now();
     const tick = (t) => {
       if (!confAnim) return;
+      const phase = ((((t - t0) / period) % 1) + 1) % 1;
       [confLow, confHigh].forEach((card, i) => {
-        const fr = confState.frames[i];
-        if (!fr || fr.length < 2) return;
-        const phase = ((((t - t0) / period) % 1) + 1) % 1;
-        const k = Math.floor(phase * fr.length) % fr.length;
-        card.move(1, fr[k]);
+        for (const x of confState.anim[i]) {
+          if (x.frames.length < 2) continue;
+          // frame k is at phase (k + offset)/count of the period (the sweep's last sample ends it)
+          const m = x.frames.length;
+          card.move(x.layer, x.frames[(Math.round(phase * m) - x.offset + m) % m]);
+        }
       });
       confAnim.raf = requestAnimationFrame(tick);
     };
@@ -327,8 +353,7 @@ export function createPrimaryView(ctx) {
     [confLow, confHigh].forEach((c, i) => {
       c.animBtn.textContent = 'Animate';
       c.animBtn.setAttribute('aria-pressed', 'false');
-      const fr = confState.frames[i];
-      if (fr) c.move(1, fr[confState.k[i]]);
+      for (const x of confState.anim[i]) c.move(x.layer, x.frames[x.k]);
     });
   }
 
@@ -392,6 +417,12 @@ export function createPrimaryView(ctx) {
         redrawSoon();
       }
     } else if (ev.type === 'done') {
+      // the states of the last period at the excitation Ω, one per direction (Fig. 6e–f)
+      const fr = [...ev.result.up.map((p) => ['up', p]), ...ev.result.down.map((p) => ['down', p])].filter(([, p]) => p.frames && p.frames.length);
+      if (fr.length && sweep.key === last?.key) {
+        sweep.frames = fr.map(([direction, p]) => ({ direction, bigOmega: p.bigOmega, a: p.modalAmplitude, lambda: ev.run.options.lambda, xs: p.frames }));
+        if (lastConf) drawConfigurations(lastConf.state, lastConf.r, lastConf.stable, lastConf.opts);
+      }
       redrawSoon(true);
       progress.value = 1;
       sweepStatus.textContent = `Done: ${ev.result.up.length + ev.result.down.length} frequencies, ${ev.result.steps} steps in ${fmtTime(ev.elapsed)}.`;
@@ -446,12 +477,15 @@ export function createPrimaryView(ctx) {
       if (n !== undefined) options.n = n;
       const es = num(sw.early, 'sw.early', { positive: true });
       if (es !== undefined) options.earlyStop = es;
+      // record the last period at the grid Ω nearest to the excitation Ω (Fig. 6e–f cards)
+      if (state.exc.omega >= Math.min(w0, w1) && state.exc.omega <= Math.max(w0, w1)) options.framesAt = state.exc.omega;
     } catch (e) {
       sweepStatus.textContent = e.message;
       return;
     }
     sweep = { points: [], key: last.key };
     drawFrcs();
+    if (lastConf) drawConfigurations(lastConf.state, lastConf.r, lastConf.stable, lastConf.opts);
     runner.start(state.params, options);
     ctx.writeUrl?.();
   });
@@ -459,6 +493,7 @@ export function createPrimaryView(ctx) {
   clearBtn.addEventListener('click', () => {
     sweep = { points: [], key: null };
     drawFrcs();
+    if (lastConf) drawConfigurations(lastConf.state, lastConf.r, lastConf.stable, lastConf.opts);
   });
 
   return {

@@ -1,42 +1,49 @@
-// Main-thread side of the time-sweep worker: start, progress with an estimate of time left,
-// cancel (terminates the worker: immediate, a fresh worker is started for the next run).
+// Main-thread side of the time-sweep workers: start, progress with an estimate of time left,
+// cancel (terminates the workers: immediate, fresh workers are started for the next run).
+// Direction 'parallel' runs the up and the down sweep at the same time in two workers (each
+// its own wasm instance; the down sweep starts from rest at Ω_max instead of the up sweep's
+// final state); the events and the final result look like one 'both' sweep.
 export class SweepRunner {
   constructor(onEvent) {
     this.onEvent = onEvent;
-    this.worker = null;
+    this.workers = [];
     this.id = 0;
     this.running = null;
   }
 
-  spawn() {
-    const w = new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module', name: 'time-sweep' });
-    w.onmessage = (e) => this.handle(e.data);
+  spawn(slot) {
+    const w = new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module', name: `time-sweep-${slot}` });
+    w.onmessage = (e) => this.handle(slot, e.data);
     w.onerror = (e) => {
       e.preventDefault();
-      const run = this.running;
-      this.running = null;
-      this.onEvent({ type: 'error', message: `worker failed: ${e.message || 'cannot start the module worker'}`, run });
+      this.fail(`worker failed: ${e.message || 'cannot start the module worker'}`);
     };
-    this.worker = w;
+    this.workers[slot] = w;
+    return w;
   }
 
   start(params, options) {
     if (this.running) this.cancel();
-    if (!this.worker) this.spawn();
     const id = ++this.id;
     const spp = options.stepsPerPeriod;
     const periods = options.periods;
-    this.running = { id, params, options, t0: performance.now(), done: 0, total: null, chunks: 0, stepsPerFreq: periods * spp, points: [] };
-    this.worker.postMessage({ type: 'run', id, params, options });
+    const parts = options.direction === 'parallel' ? ['up', 'down'] : [options.direction];
+    this.running = {
+      id, params, options, t0: performance.now(), total: null, stepsPerFreq: periods * spp, points: [],
+      parts: parts.map((direction) => ({ direction, done: 0, total: null, chunks: 0, result: null })),
+    };
+    parts.forEach((direction, slot) => {
+      const w = this.workers[slot] ?? this.spawn(slot);
+      w.postMessage({ type: 'run', id, params, options: parts.length > 1 ? { ...options, direction } : options });
+    });
     this.onEvent({ type: 'start', run: this.running });
   }
 
-  /** Stop now: the worker is terminated; returns the time it took (ms). */
+  /** Stop now: the workers are terminated; returns the time it took (ms). */
   cancel() {
     if (!this.running) return 0;
     const t0 = performance.now();
-    this.worker.terminate();
-    this.worker = null;
+    this.stopWorkers();
     const run = this.running;
     this.running = null;
     const latency = performance.now() - t0;
@@ -44,30 +51,58 @@ export class SweepRunner {
     return latency;
   }
 
-  handle(m) {
+  stopWorkers() {
+    for (const w of this.workers) w?.terminate();
+    this.workers = [];
+  }
+
+  fail(message, elapsed) {
+    const run = this.running;
+    if (!run) return;
+    // the other part (if any) is stopped: its result alone would be half a sweep
+    if (run.parts.length > 1) this.stopWorkers();
+    this.running = null;
+    this.onEvent({ type: 'error', run, message, elapsed: elapsed ?? performance.now() - run.t0 });
+  }
+
+  handle(slot, m) {
     if (m.type === 'ready') return;
     const run = this.running;
     if (!run || m.id !== run.id) return;
+    const part = run.parts[slot];
     if (m.type === 'progress') {
       const p = m.progress;
-      run.total = p.total;
+      part.total = p.total;
       if (p.point) {
-        run.done = p.done;
-        run.chunks = 0;
+        part.done = p.done;
+        part.chunks = 0;
         run.points.push({ ...p.point, direction: p.direction });
-      } else run.chunks += 1;
+      } else part.chunks += 1;
       // partial frequency: progress comes about every 5000 steps
-      const partial = run.stepsPerFreq > 0 ? Math.min(0.95, (run.chunks * 5000) / run.stepsPerFreq) : 0;
-      const frac = (run.done + (p.point ? 0 : partial)) / p.total;
+      const partial = (q) => (run.stepsPerFreq > 0 && q.total !== null && q.done < q.total ? Math.min(0.95, (q.chunks * 5000) / run.stepsPerFreq) : 0);
+      const known = run.parts.every((q) => q.total !== null);
+      const total = run.parts.reduce((s, q) => s + (q.total ?? p.total), 0);
+      const done = run.parts.reduce((s, q) => s + q.done, 0);
+      const frac = (done + run.parts.reduce((s, q) => s + partial(q), 0)) / total;
       const elapsed = performance.now() - run.t0;
-      const left = frac > 0 ? (elapsed * (1 - frac)) / frac : null;
-      this.onEvent({ type: 'progress', run, progress: p, fraction: frac, elapsed, left, point: p.point ? { ...p.point, direction: p.direction } : null });
+      const left = frac > 0 && known ? (elapsed * (1 - frac)) / frac : null;
+      run.total = total;
+      this.onEvent({
+        type: 'progress', run, progress: { ...p, done, total }, fraction: frac, elapsed, left,
+        point: p.point ? { ...p.point, direction: p.direction } : null,
+      });
     } else if (m.type === 'done') {
+      part.result = m.result;
+      if (run.parts.some((q) => !q.result)) return;
       this.running = null;
-      this.onEvent({ type: 'done', run, result: m.result, elapsed: m.elapsed });
+      const rs = run.parts.map((q) => q.result);
+      const result = rs.length === 1 ? rs[0] : {
+        up: rs[0].up, down: rs[1].down,
+        ...Object.fromEntries(['steps', 'newtonIterations', 'refreshes', 'substeps'].map((k) => [k, rs[0][k] + rs[1][k]])),
+      };
+      this.onEvent({ type: 'done', run, result, elapsed: performance.now() - run.t0 });
     } else if (m.type === 'error') {
-      this.running = null;
-      this.onEvent({ type: 'error', run, message: m.message, elapsed: m.elapsed });
+      this.fail(m.message, m.elapsed);
     }
   }
 }
