@@ -1,6 +1,6 @@
 //! Paper-protocol frequency sweep of mode 1 (λ = 8.27e-3): up and down, against the closed-form
 //! FRC; prints timings (native).
-//! `cargo run --release --example sweep -- [n] [periods] [early] [lambda] [rho_inf]`
+//! `cargo run --release --example sweep -- [n] [periods] [early] [lambda] [rho_inf] [steps_per_period]`
 //!
 //! For timing and regression comparisons on a fixed parameter set (the defaults may change):
 //! `SWEEP_PARAMS=file.json` reads the parameters from a JSON file (the `Params` serde form, as in
@@ -32,7 +32,7 @@ fn main() {
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     let md = modal_analysis(&sys, &lin).unwrap();
-    let o = SweepOptions { omega: [0.30, 0.40], n, direction: Direction::Both, periods, steps_per_period: 40, lambda: lam, rho_inf: args.get(5).and_then(|s| s.parse().ok()).unwrap_or(0.8), measure_periods: 10, early_stop: early, mode: 0,
+    let o = SweepOptions { omega: [0.30, 0.40], n, direction: Direction::Both, periods, steps_per_period: args.get(6).and_then(|s| s.parse().ok()).unwrap_or(40), lambda: lam, rho_inf: args.get(5).and_then(|s| s.parse().ok()).unwrap_or(0.8), measure_periods: 10, early_stop: early, mode: 0,
         frames_at: std::env::var("SWEEP_FRAMES_AT").ok().and_then(|s| s.parse().ok()), frame_samples: 24 };
     let t0 = Instant::now();
     let parallel = std::env::var("SWEEP_PARALLEL").is_ok_and(|s| s == "1");
@@ -74,10 +74,42 @@ fn main() {
         }
         v
     };
-    println!("   Omega     a_up      a_down    asymptotic stable a");
-    for i in 0..r.up.len() {
-        let u = &r.up[i];
-        let d = &r.down[r.down.len() - 1 - i];
-        println!("{:8.5} {:9.5} {:9.5}  {:?}", u.big_omega, u.modal_amplitude, d.modal_amplitude, stable_at(u.big_omega).iter().map(|a| format!("{a:.5}")).collect::<Vec<_>>());
+    // the linear single-mode oscillator q̈ + C q̇ + ω² q = F cos Ωt exactly (no detuning
+    // approximation): what the sweep should give at small amplitude, off resonance
+    let md1 = &frc.modulation;
+    let linear = |w: f64| md1.force / ((md1.omega * md1.omega - w * w).powi(2) + (md1.damping * w).powi(2)).sqrt();
+    println!("   Omega      a_up     a_down    linear a  asymptotic stable a");
+    let mut rows = vec![];
+    for i in 0..r.up.len().max(r.down.len()) {
+        let u = r.up.get(i);
+        let d = r.down.len().checked_sub(1 + i).and_then(|j| r.down.get(j));
+        let w = u.or(d).unwrap().big_omega;
+        let f = |q: Option<&roller_battery::integrator::sweep::SweepPoint>| q.map_or("         -".into(), |q| format!("{:10.4e}", q.modal_amplitude));
+        println!("{w:8.5} {} {} {:10.4e}  {:?}", f(u), f(d), linear(w), stable_at(w).iter().map(|a| format!("{a:.4e}")).collect::<Vec<_>>());
+        rows.push((w, u.map(|q| q.modal_amplitude), d.map(|q| q.modal_amplitude), stable_at(w)));
+    }
+    // Agreement with the stable asymptotic branch nearest (in ln a) to each numerical amplitude,
+    // largest relative difference over the points at least `m` from every fold, and over those
+    // also within |σ| ≤ 0.02 of ω (near resonance, where first-order multiple scales applies).
+    let folds: Vec<f64> = frc.folds.iter().map(|f| f.big_omega).collect();
+    println!("folds at Omega = {folds:?}; omega_m = {:.5}", md1.omega);
+    for m in [0.0, 0.002, 0.005] {
+        for band in [f64::INFINITY, 0.02] {
+            let mut worst = (0.0f64, 0.0, "");
+            for (w, au, ad, st) in &rows {
+                if folds.iter().any(|f| (w - f).abs() < m) || (w - md1.omega).abs() > band || st.is_empty() {
+                    continue;
+                }
+                for (a, dir) in [(au, "up"), (ad, "down")] {
+                    let Some(a) = *a else { continue };
+                    let near = st.iter().copied().fold(f64::NAN, |b, x| if b.is_nan() || (a / x).ln().abs() < (a / b).ln().abs() { x } else { b });
+                    let rel = (a - near) / near;
+                    if rel.abs() > worst.0.abs() {
+                        worst = (rel, *w, dir);
+                    }
+                }
+            }
+            println!("largest difference to the stable asymptotic branch, |Omega - fold| >= {m}, |Omega - omega_m| <= {band}: {:+.1} % (Omega = {:.5}, {})", 100.0 * worst.0, worst.1, worst.2);
+        }
     }
 }

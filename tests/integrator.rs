@@ -248,3 +248,79 @@ fn parallel_sweep_equals_the_one_direction_sweeps() {
     // the down sweep goes from Ω_max to Ω_min
     assert!(par.down[0].big_omega > par.down[2].big_omega);
 }
+
+/// Step-size convergence at a resonant Ω (issue: halving Δt changes the steady amplitude by
+/// less than 0.5 %): mode 1 at Ω = 0.375 (lower branch next to the peak), λ = 8.27e−3, from rest,
+/// 1500 periods (the free response has decayed by e^−7 with ζ1 = 0.076 %). Measured (3000
+/// periods, `cargo run --release --example step_convergence -- 0.375 8.27e-3 3000` with
+/// `STEPCONV_SPP=40,80,160,320,640`): 1.963e−2, 2.157e−2, 2.211e−2, 2.225e−2, 2.229e−2, i.e.
+/// +9.9, +2.5, +0.63, +0.16 % per halving: the protocol's T/40 is 12 % low at this lightly
+/// damped resonance, T/320 → T/640 is within the bar, and the changes fall by ~4 per halving
+/// (second order).
+#[test]
+fn halving_the_step_at_a_resonant_frequency_converges_at_second_order() {
+    use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
+    let sys = System::new(&Params::default()).unwrap();
+    let lin = Linear::new(&sys);
+    let md = modal_analysis(&sys, &lin).unwrap();
+    let amp = |spp: usize| {
+        let o = SweepOptions {
+            omega: [0.375, 0.375],
+            n: 1,
+            direction: Direction::Up,
+            periods: 1500,
+            steps_per_period: spp,
+            lambda: 8.27e-3,
+            rho_inf: 0.8,
+            measure_periods: 10,
+            early_stop: None,
+            mode: 0,
+            frames_at: None,
+            frame_samples: 0,
+        };
+        time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap().up[0].modal_amplitude
+    };
+    let (a160, a320, a640) = (amp(160), amp(320), amp(640));
+    let (c1, c2) = ((a320 - a160) / a160, (a640 - a320) / a320);
+    assert!(c2.abs() < 5e-3, "T/320 → T/640 changes a by {:+.3} %", 100.0 * c2);
+    let order = (c1 / c2).log2();
+    assert!((1.7..2.3).contains(&order), "observed order {order:.2} ({:+.3} %, {:+.3} %)", 100.0 * c1, 100.0 * c2);
+}
+
+/// Time integration of the exact model against a closed form: at a small load (λ = 1e−4) the
+/// sweep's steady modal amplitude equals the exact response of the linear modal oscillator
+/// `q̈ + C q̇ + ω² q = F cos Ωt`, `a = F/√((ω² − Ω²)² + (CΩ)²)`, with ω, C = ψᵀCψ and
+/// F = λ|ψᵀf0| from the linear model (not the first-order multiple-scales FRC (33), which is
+/// 10 % off at Ω = 0.30 by its detuning 2ω(ω − Ω) ≈ ω² − Ω²). Measured with
+/// `cargo run --release --example sweep -- 21 2000 0 1e-4 0.8 320`: 0.02–0.3 % on Ω ∈ [0.30, 0.40]
+/// away from the peak.
+#[test]
+fn small_load_sweep_equals_the_linear_modal_response() {
+    use roller_battery::api::{primary_resonance, Basis, PrimaryOptions};
+    use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
+    let p = Params::default();
+    let sys = System::new(&p).unwrap();
+    let lin = Linear::new(&sys);
+    let md = modal_analysis(&sys, &lin).unwrap();
+    let lambda = 1e-4;
+    let m = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda, xi: 1.0, sigma: [-0.01, 0.01], n: 50, basis: Basis::Full, outputs: false }).unwrap().modulation;
+    for w in [0.30, 0.34, 0.39] {
+        let o = SweepOptions {
+            omega: [w, w],
+            n: 1,
+            direction: Direction::Up,
+            periods: 1200,
+            steps_per_period: 160,
+            lambda,
+            rho_inf: 0.8,
+            measure_periods: 10,
+            early_stop: None,
+            mode: 0,
+            frames_at: None,
+            frame_samples: 0,
+        };
+        let a = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap().up[0].modal_amplitude;
+        let exact = m.force / ((m.omega * m.omega - w * w).powi(2) + (m.damping * w).powi(2)).sqrt();
+        assert!(((a - exact) / exact).abs() < 5e-3, "Ω = {w}: sweep {a:e}, linear {exact:e}");
+    }
+}
