@@ -339,7 +339,12 @@ fn time_sweep_runs_reports_progress_and_cancels() {
     for p in Array::from(&get(&r, "up")).iter() {
         let a = get(&p, "modalAmplitude").as_f64().unwrap();
         assert!(a.is_finite() && a > 0.0);
+        // diagnostics per point: steps, Newton iterations, half steps after Newton failures
+        assert_eq!(get(&p, "steps").as_f64(), Some(4.0 * 40.0));
+        assert!(get(&p, "newtonIterations").as_f64().unwrap() >= 4.0 * 40.0);
+        assert_eq!(get(&p, "substeps").as_f64(), Some(0.0));
     }
+    assert_eq!(get(&r, "substeps").as_f64(), Some(0.0));
     // returning false cancels with an Error
     let stop = Closure::<dyn FnMut(JsValue) -> JsValue>::new(|_p: JsValue| JsValue::FALSE);
     let msg = error_message(time_sweep(defaults(), opts(), stop.as_ref().clone()));

@@ -53,7 +53,7 @@ export function createPrimaryView(ctx) {
     wmax: textField(sweepBox, { id: 'sw-wmax', label: 'Ω max', placeholder: 'FRC window' }),
     n: textField(sweepBox, { id: 'sw-n', label: 'frequencies', placeholder: 'library default', size: 7 }),
     periods: textField(sweepBox, { id: 'sw-periods', label: 'periods each', value: '500', size: 7, hint: 'paper protocol: 500' }),
-    spp: textField(sweepBox, { id: 'sw-spp', label: 'steps/period', value: '40', size: 6, hint: 'paper protocol: T/40' }),
+    spp: textField(sweepBox, { id: 'sw-spp', label: 'steps/period', value: '40', size: 6, hint: 'paper protocol: T/40 (12 % low next to the peak; 320 converges to 0.2 %)' }),
     lambda: textField(sweepBox, { id: 'sw-lambda', label: 'λ', placeholder: 'excitation λ', size: 8 }),
     early: textField(sweepBox, { id: 'sw-early', label: 'early stop tol.', placeholder: 'none (paper)', size: 8 }),
   };
