@@ -336,8 +336,10 @@ test('the time sweep runs in the worker: progress, frame rate, cancel', async ()
 
 test('a parallel sweep (two workers) draws its states at the excitation Ω on Fig. 6e–f', async () => {
   // three frequencies around the excitation Ω = 0.3623 (default), a few periods each
-  const { page, context, errors } = await open('view=primary&sw.n=3&sw.periods=20&sw.wmin=0.36&sw.wmax=0.365&sw.dir=parallel');
+  // (with the load on mode 1 only, the forcing of the single-mode theory)
+  const { page, context, errors } = await open('view=primary&sw.n=3&sw.periods=20&sw.wmin=0.36&sw.wmax=0.365&sw.dir=parallel&sw.load=mode');
   assert.equal(await page.inputValue('#sw-dir'), 'parallel');
+  assert.equal(await page.inputValue('#sw-load'), 'mode');
   const labels = (id) => page.evaluate((id) => [...document.querySelectorAll(`[data-plot-id="${id}"] svg g[data-label]`)].map((g) => g.dataset.label), id);
   assert.ok(!(await labels('pr.confLow')).some((l) => /time integration/.test(l)), 'no sweep state before the sweep');
   await page.click('#sweep-run');
@@ -346,11 +348,11 @@ test('a parallel sweep (two workers) draws its states at the excitation Ω on Fi
   assert.match(await page.textContent('#sweep-status'), /^Done: 6 frequencies/);
   await settled(page);
   const pts = await page.evaluate(() => document.querySelector('[data-plot-id="pr.frc"] .plot').data.filter((t) => /time integration/.test(t.name)).map((t) => [t.name, t.x.length]));
-  assert.deepEqual(pts.sort(), [['time integration, down', 3], ['time integration, up', 3]]);
+  assert.deepEqual(pts.sort(), [['time integration, down (load on mode m only)', 3], ['time integration, up (load on mode m only)', 3]]);
   // the states of the last period at the grid Ω nearest to 0.3623 (0.3625), one per direction
   const all = [...(await labels('pr.confLow')), ...(await labels('pr.confHigh'))].filter((l) => /time integration/.test(l));
   assert.equal(all.length, 2, JSON.stringify(all));
-  assert.ok(all.some((l) => /up sweep/.test(l)) && all.some((l) => /down sweep/.test(l)));
+  assert.ok(all.some((l) => /up sweep \(load on mode m\)/.test(l)) && all.some((l) => /down sweep \(load on mode m\)/.test(l)), JSON.stringify(all));
   for (const l of all) {
     const a = Number(/a = ([-+0-9.e]+)/.exec(l)[1]);
     assert.ok(Number.isFinite(a) && a > 0, l);

@@ -25,7 +25,7 @@ fn main() {
         .unwrap_or_else(|_| vec![40, 80, 160]);
     let mut prev: Option<f64> = None;
     for spp in spps {
-        let o = SweepOptions { omega: [w, w], n: 1, direction: Direction::Up, periods, steps_per_period: spp, lambda, rho_inf: 0.8, measure_periods: 10, early_stop: None, mode: 0, frames_at: None, frame_samples: 0 };
+        let o = SweepOptions { omega: [w, w], n: 1, direction: Direction::Up, periods, steps_per_period: spp, lambda, rho_inf: 0.8, measure_periods: 10, early_stop: None, mode: 0, frames_at: None, frame_samples: 0, modal_load: false };
         let t0 = Instant::now();
         let r = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap();
         let amp = r.up[0].modal_amplitude;

@@ -8,6 +8,10 @@
 //! writes every sweep point (round-trip precision) for a comparison between code versions.
 //! `SWEEP_FRAMES_AT=0.3623` records the states over the last period at the grid Ω nearest to it
 //! in both sweeps (Fig. 6e–f from the time integration) and prints what they show.
+//! `SWEEP_RANGE=0.354,0.372` sets the Ω range (default 0.30,0.40) and `SWEEP_DIRECTION=up|down`
+//! one direction (default both).
+//! `SWEEP_MODAL_LOAD=1` applies the load to mode 1 only (`λ cos Ωt M0 ψ1 ψ1ᵀ f0`), the forcing
+//! of the single-mode theory, instead of at the rollers.
 //! `SWEEP_PARALLEL=1` runs the up and the down sweep at the same time on two threads (the down
 //! sweep then starts from rest at Ω_max), as the page and `bench/sweep.mjs` do with two workers.
 use roller_battery::api::{primary_resonance, Basis, PrimaryOptions};
@@ -32,8 +36,18 @@ fn main() {
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     let md = modal_analysis(&sys, &lin).unwrap();
-    let o = SweepOptions { omega: [0.30, 0.40], n, direction: Direction::Both, periods, steps_per_period: args.get(6).and_then(|s| s.parse().ok()).unwrap_or(40), lambda: lam, rho_inf: args.get(5).and_then(|s| s.parse().ok()).unwrap_or(0.8), measure_periods: 10, early_stop: early, mode: 0,
-        frames_at: std::env::var("SWEEP_FRAMES_AT").ok().and_then(|s| s.parse().ok()), frame_samples: 24 };
+    let range: [f64; 2] = std::env::var("SWEEP_RANGE").ok().map_or([0.30, 0.40], |s| {
+        let v: Vec<f64> = s.split(',').map(|t| t.trim().parse().expect("SWEEP_RANGE: two numbers, e.g. 0.354,0.372")).collect();
+        [v[0], v[1]]
+    });
+    let direction = match std::env::var("SWEEP_DIRECTION").as_deref() {
+        Ok("up") => Direction::Up,
+        Ok("down") => Direction::Down,
+        _ => Direction::Both,
+    };
+    let o = SweepOptions { omega: range, n, direction, periods, steps_per_period: args.get(6).and_then(|s| s.parse().ok()).unwrap_or(40), lambda: lam, rho_inf: args.get(5).and_then(|s| s.parse().ok()).unwrap_or(0.8), measure_periods: 10, early_stop: early, mode: 0,
+        frames_at: std::env::var("SWEEP_FRAMES_AT").ok().and_then(|s| s.parse().ok()), frame_samples: 24,
+        modal_load: std::env::var("SWEEP_MODAL_LOAD").is_ok_and(|s| s == "1") };
     let t0 = Instant::now();
     let parallel = std::env::var("SWEEP_PARALLEL").is_ok_and(|s| s == "1");
     let r = if parallel { time_sweep_parallel(&sys, &lin, &md.shape(0), &o) } else { time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true) }.unwrap();

@@ -221,12 +221,14 @@ pub fn primary_configurations(params: JsValue, options: JsValue) -> Result<JsVal
 /// throws "timeSweep: time sweep cancelled after k frequencies"). Divergence throws an Error
 /// naming Ω and t. With `framesAt: Ω`, the points nearest to Ω carry `frames`: the states over
 /// their last period (`frameSamples`, default 24), for `configuration(params, { xs: frames })`.
+/// `load: "mode"` replaces the roller loads by the generalized force that drives the reported
+/// mode only (the single-mode theory's forcing); default `"rollers"`.
 #[wasm_bindgen(js_name = timeSweep)]
 pub fn time_sweep(params: JsValue, options: JsValue, on_progress: JsValue) -> Result<JsValue, JsError> {
     let p = params_from(params)?;
     let o: api::TimeSweepOptions = options_from(
         options,
-        &["omega", "n", "direction", "periods", "stepsPerPeriod", "lambda", "rhoInf", "measurePeriods", "earlyStop", "mode", "framesAt", "frameSamples"],
+        &["omega", "n", "direction", "periods", "stepsPerPeriod", "lambda", "rhoInf", "measurePeriods", "earlyStop", "mode", "framesAt", "frameSamples", "load"],
     )?;
     let cb = if on_progress.is_undefined() || on_progress.is_null() {
         None

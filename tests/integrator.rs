@@ -161,6 +161,7 @@ fn sweep_records_the_last_period_at_the_requested_frequency() {
         mode: 0,
         frames_at: Some(0.352),
         frame_samples: 8,
+        modal_load: false,
     };
     let r = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap();
     for pts in [&r.up, &r.down] {
@@ -233,6 +234,7 @@ fn parallel_sweep_equals_the_one_direction_sweeps() {
         mode: 0,
         frames_at: Some(0.36),
         frame_samples: 6,
+        modal_load: false,
     };
     let psi = md.shape(0);
     let par = time_sweep_parallel(&sys, &lin, &psi, &o).unwrap();
@@ -277,6 +279,7 @@ fn halving_the_step_at_a_resonant_frequency_converges_at_second_order() {
             mode: 0,
             frames_at: None,
             frame_samples: 0,
+            modal_load: false,
         };
         time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap().up[0].modal_amplitude
     };
@@ -318,9 +321,48 @@ fn small_load_sweep_equals_the_linear_modal_response() {
             mode: 0,
             frames_at: None,
             frame_samples: 0,
+            modal_load: false,
         };
         let a = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap().up[0].modal_amplitude;
         let exact = m.force / ((m.omega * m.omega - w * w).powi(2) + (m.damping * w).powi(2)).sqrt();
         assert!(((a - exact) / exact).abs() < 5e-3, "Ω = {w}: sweep {a:e}, linear {exact:e}");
     }
+}
+
+/// `modal_load` forces the reported mode only: in the linear regime (λ = 1e−4) mode 1 responds
+/// as under the roller loads (same modal force ψ1ᵀf0 λ, same transient), while mode 3, whose
+/// modal force from the roller loads is 112 times mode 1's, stays at rest up to the nonlinear
+/// coupling.
+#[test]
+fn modal_load_drives_the_reported_mode_only() {
+    use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
+    let sys = System::new(&Params::default()).unwrap();
+    let lin = Linear::new(&sys);
+    let md = modal_analysis(&sys, &lin).unwrap();
+    let base = SweepOptions {
+        omega: [0.33, 0.33],
+        n: 1,
+        direction: Direction::Up,
+        periods: 100,
+        steps_per_period: 80,
+        lambda: 1e-4,
+        rho_inf: 0.8,
+        measure_periods: 10,
+        early_stop: None,
+        mode: 0,
+        frames_at: Some(0.33),
+        frame_samples: 16,
+        modal_load: false,
+    };
+    let run = |modal_load: bool| time_sweep(&sys, &lin, &md.shape(0), &SweepOptions { modal_load, ..base.clone() }, &mut |_| true).unwrap().up.remove(0);
+    let (rollers, modal) = (run(false), run(true));
+    let rel = (modal.modal_amplitude - rollers.modal_amplitude).abs() / rollers.modal_amplitude;
+    assert!(rel < 1e-3, "mode 1: rollers {:e}, modal {:e}", rollers.modal_amplitude, modal.modal_amplitude);
+    // mode-3 coordinate ψ3ᵀ M0 x over the last period
+    let m3 = &lin.m * md.shape(2);
+    let q3 = |p: &roller_battery::integrator::sweep::SweepPoint| p.frames.iter().map(|x| m3.iter().zip(x).map(|(a, b)| a * b).sum::<f64>().abs()).fold(0.0, f64::max);
+    let (r3, m3max) = (q3(&rollers), q3(&modal));
+    // quasi-static q3 = λψ3ᵀf0/(ω3² − Ω²) against a1 = λ|ψ1ᵀf0|/(ω1² − Ω²): 7.5 a1 at Ω = 0.33
+    assert!(r3 > 5.0 * rollers.modal_amplitude, "mode 3 under the roller loads: {r3:e}");
+    assert!(m3max < 1e-3 * r3, "mode 3 under the modal load: {m3max:e} (rollers {r3:e})");
 }

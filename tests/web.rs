@@ -361,6 +361,17 @@ fn time_sweep_runs_reports_progress_and_cancels() {
     assert_eq!(frames.length(), 6);
     assert_eq!(Array::from(&frames.get(0)).length(), 30);
     assert!(get(&up.get(1), "frames").is_undefined());
+    // load on mode 1 only: the same linear modal force, a different response (the other modes
+    // are not driven); a wrong value names the option
+    let sweep_at = |load: &str| {
+        let o = obj(&[("n", 1.into()), ("periods", 30.into()), ("omega", Array::of2(&0.33.into(), &0.33.into()).into()), ("direction", "up".into()), ("load", load.into())]);
+        let r = time_sweep(defaults(), o.into(), JsValue::UNDEFINED).expect("timeSweep load");
+        get(&Array::from(&get(&r, "up")).get(0), "p8").as_f64().unwrap()
+    };
+    let (rollers, mode) = (sweep_at("rollers"), sweep_at("mode"));
+    assert!(rollers.is_finite() && mode.is_finite() && mode > 0.0 && (rollers - mode).abs() > 1e-3 * rollers, "P8: rollers {rollers}, mode {mode}");
+    let msg = error_message(time_sweep(defaults(), obj(&[("load", "beam".into())]), JsValue::UNDEFINED));
+    assert!(msg.starts_with("options.load"), "{msg}");
 }
 
 fn f64s(v: &JsValue) -> Vec<f64> {

@@ -58,12 +58,15 @@ export function createPrimaryView(ctx) {
     early: textField(sweepBox, { id: 'sw-early', label: 'early stop tol.', placeholder: 'none (paper)', size: 8 }),
   };
   const dir = selectField(sweepBox, { id: 'sw-dir', label: 'direction', options: [['both', 'up then down'], ['parallel', 'up ∥ down (2 workers, down from rest)'], ['up', 'up'], ['down', 'down']], value: 'both' });
+  const load = selectField(sweepBox, { id: 'sw-load', label: 'load', options: [['rollers', 'at the rollers (model)'], ['mode', 'on mode m only (single-mode theory)']], value: 'rollers' });
   const runBtn = el('button', { type: 'button', class: 'primary', id: 'sweep-run', text: 'Run sweep' });
   const cancelBtn = el('button', { type: 'button', id: 'sweep-cancel', text: 'Cancel', disabled: true });
   const clearBtn = el('button', { type: 'button', id: 'sweep-clear', text: 'Clear points' });
   sweepBox.append(runBtn, cancelBtn, clearBtn);
   for (const [k, f] of Object.entries(sw)) ctx.url.add(`sw.${k}`, numberInput(f.input, { def: f.input.value, allowEmpty: true, integer: ['n', 'periods', 'spp'].includes(k) }));
   ctx.url.add('sw.dir', selectInput(dir.select, 'both'));
+  ctx.url.add('sw.load', selectInput(load.select, 'rollers'));
+  load.select.addEventListener('change', () => ctx.writeUrl?.());
   for (const f of Object.values(sw)) f.input.addEventListener('input', () => ctx.writeUrl?.());
   dir.select.addEventListener('change', () => ctx.writeUrl?.());
   const progress = el('progress', { id: 'sweep-progress', max: '1', value: '0', 'aria-label': 'sweep progress' });
@@ -140,8 +143,8 @@ export function createPrimaryView(ctx) {
       const pts = sweep.points.filter((p) => p.direction === d);
       if (!pts.length) continue;
       const ys = pts.map((p) => (key === 'a' ? p.modalAmplitude : p[key]));
-      tr.push(ax({ type: 'scatter', mode: 'markers', name: `time integration, ${d}`, showlegend, x: pts.map((p) => p.bigOmega), y: ys, marker: { symbol: sym, size: 7, color, opacity: 0.8 }, hovertemplate: `sweep ${d}: Ω=%{x:.5g}, %{y:.4g}<extra></extra>` }));
-      curves.push({ name: `${key} time integration ${d}`, columns: { bigOmega: pts.map((p) => p.bigOmega), [key]: ys } });
+      tr.push(ax({ type: 'scatter', mode: 'markers', name: `time integration, ${d}${sweep.load === 'mode' ? ' (load on mode m only)' : ''}`, showlegend, x: pts.map((p) => p.bigOmega), y: ys, marker: { symbol: sym, size: 7, color, opacity: 0.8 }, hovertemplate: `sweep ${d}: Ω=%{x:.5g}, %{y:.4g}<extra></extra>` }));
+      curves.push({ name: `${key} time integration ${d}${sweep.load === 'mode' ? ' load on mode m only' : ''}`, columns: { bigOmega: pts.map((p) => p.bigOmega), [key]: ys } });
     }
     return { tr, curves };
   }
@@ -310,7 +313,7 @@ export function createPrimaryView(ctx) {
         curves.push({ name: `${name}: cable nodes (m)`, columns: { e1_m: f.cable.map((q) => q[0]), e2_m: f.cable.map((q) => q[1]) } });
       };
       if (sh) put(sh.frames, sh.kmax, { color: i === 0 ? COLORS[1] : COLORS[0], label: `a = ${fmt(sh.a, 4)} (x1 + x2)` }, 'asymptotic');
-      for (const s of mine) put(s.confs, s.kmax, { color: '#2e8b57', dash: 'dash', label: `time integration, ${s.direction} sweep: a = ${fmt(s.a, 4)}` }, `time integration ${s.direction} sweep at Omega=${s.bigOmega}`);
+      for (const s of mine) put(s.confs, s.kmax, { color: '#2e8b57', dash: 'dash', label: `time integration, ${s.direction} sweep${s.load === 'mode' ? ' (load on mode m)' : ''}: a = ${fmt(s.a, 4)}` }, `time integration ${s.direction} sweep at Omega=${s.bigOmega}${s.load === 'mode' ? ' load on mode m only' : ''}`);
       if (curves.length) curves.push({ name: 'reference points (m)', columns: { e1_m: ref.points.map((q) => q[0]), e2_m: ref.points.map((q) => q[1]) } });
       confState.anim[i] = anim;
       card.animBtn.disabled = !anim.some((x) => x.frames.length > 1);
@@ -420,7 +423,7 @@ export function createPrimaryView(ctx) {
       // the states of the last period at the excitation Ω, one per direction (Fig. 6e–f)
       const fr = [...ev.result.up.map((p) => ['up', p]), ...ev.result.down.map((p) => ['down', p])].filter(([, p]) => p.frames && p.frames.length);
       if (fr.length && sweep.key === last?.key) {
-        sweep.frames = fr.map(([direction, p]) => ({ direction, bigOmega: p.bigOmega, a: p.modalAmplitude, lambda: ev.run.options.lambda, xs: p.frames }));
+        sweep.frames = fr.map(([direction, p]) => ({ direction, bigOmega: p.bigOmega, a: p.modalAmplitude, lambda: ev.run.options.lambda, load: ev.run.options.load, xs: p.frames }));
         if (lastConf) drawConfigurations(lastConf.state, lastConf.r, lastConf.stable, lastConf.opts);
       }
       redrawSoon(true);
@@ -472,6 +475,7 @@ export function createPrimaryView(ctx) {
         stepsPerPeriod: num(sw.spp, 'sw.spp', { allowEmpty: false, integer: true, positive: true }),
         lambda: num(sw.lambda, 'sw.lambda') ?? state.exc.lambda,
         mode: state.exc.mode,
+        load: load.select.value,
       };
       const n = num(sw.n, 'sw.n', { integer: true, positive: true });
       if (n !== undefined) options.n = n;
@@ -483,7 +487,7 @@ export function createPrimaryView(ctx) {
       sweepStatus.textContent = e.message;
       return;
     }
-    sweep = { points: [], key: last.key };
+    sweep = { points: [], key: last.key, load: options.load };
     drawFrcs();
     if (lastConf) drawConfigurations(lastConf.state, lastConf.r, lastConf.stable, lastConf.opts);
     runner.start(state.params, options);

@@ -778,6 +778,22 @@ pub struct TimeSweepOptions {
     /// Number of frames over that period, in [1, 1000] (default 24).
     #[serde(default = "default_frame_samples")]
     pub frame_samples: usize,
+    /// Where the load acts: "rollers" (default) or "mode" (see [`SweepLoad`]).
+    #[serde(default)]
+    pub load: SweepLoad,
+}
+
+/// Where the load of a time sweep acts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum SweepLoad {
+    /// λ cos Ωt at each roller, along e2 (the model's load B(x), paper eq. 6).
+    #[default]
+    Rollers,
+    /// The generalized force λ cos Ωt M0 ψ_m ψ_mᵀ f0, which forces the reported mode m only:
+    /// the loading of the single-mode modulation equations (31)–(32), to separate their
+    /// approximation from the response of the other modes to the roller loads.
+    Mode,
 }
 
 fn default_frame_samples() -> usize {
@@ -858,6 +874,7 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
         mode: m,
         frames_at: o.frames_at,
         frame_samples: o.frame_samples,
+        modal_load: o.load == SweepLoad::Mode,
     };
     sweep::time_sweep(&pr.sys, &pr.lin, &pr.modal.shape(m), &so, progress).map_err(|e| ApiError { field: "timeSweep".into(), message: format!("timeSweep: {e}") })
 }

@@ -249,6 +249,10 @@ pub struct GenAlpha<'a> {
     /// Predict ẍ_{n+1} by quadratic extrapolation of the last accelerations (default true;
     /// false: constant displacement).
     pub extrapolate: bool,
+    /// Additional generalized force `cos(Ωt) g` (nondimensional, DOF order; empty: none), e.g.
+    /// a load that forces one mode only (`g = λ M0 ψ ψᵀ f0` with `lambda = 0`). Constant, so
+    /// it leaves the iteration matrix unchanged.
+    pub extra_load: Vec<f64>,
     /// Counters.
     pub stats: StepStats,
     /// Linear stiffness K and mass M (for the constant block D of the iteration matrix).
@@ -354,6 +358,7 @@ impl<'a> GenAlpha<'a> {
             bound: 10.0,
             newton_tangents: 1,
             extrapolate: true,
+            extra_load: Vec::new(),
             stats: StepStats::default(),
             lin_block: LinearBlock::new(sys, &lin.m, &lin.k, bp, gp),
             k_lin: lin.k.clone(),
@@ -479,6 +484,17 @@ impl<'a> GenAlpha<'a> {
     fn residual_at(&mut self, x: &[f64], v: &[f64], a: &[f64], t: f64) {
         let f = if self.lambda != 0.0 { self.lambda * (self.big_omega * t).cos() } else { 0.0 };
         self.sys.residual_into(x, v, a, f, &mut self.res);
+        self.subtract_extra_load(t);
+    }
+
+    /// `r ← r − cos(Ωt) g` for [`Self::extra_load`] g.
+    fn subtract_extra_load(&mut self, t: f64) {
+        if !self.extra_load.is_empty() {
+            let c = (self.big_omega * t).cos();
+            for (r, g) in self.res.iter_mut().zip(&self.extra_load) {
+                *r -= c * g;
+            }
+        }
     }
 
     /// Schur complement `Σ = A − B̂ (Z Ĉ)` of the current blocks and its LU; false if singular.
@@ -689,6 +705,7 @@ impl<'a> GenAlpha<'a> {
             } else {
                 self.sys.residual_into(&xn, &vn, &acc1, f, &mut self.res);
             }
+            self.subtract_extra_load(t1);
             // after the first update r₂ lies in the interface range (see `solve`)
             self.solve(it > 0 && self.lin_block.disjoint);
             let mut dmax: f64 = 0.0;

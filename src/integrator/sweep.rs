@@ -60,6 +60,11 @@ pub struct SweepOptions {
     pub frames_at: Option<f64>,
     /// Number of states recorded over that period (evenly spaced, the last at the end).
     pub frame_samples: usize,
+    /// Force the reported mode only: the load is the generalized force
+    /// `λ cos Ωt M0 ψ (ψᵀ f0)` (f0 = B(0)), whose modal components vanish for every other mode
+    /// (ΨᵀM0Ψ = I) and equal ψᵀf0 λ cos Ωt for this one, instead of the roller loads
+    /// `λ cos Ωt B(x)`: the forcing the single-mode modulation equations (31)–(32) assume.
+    pub modal_load: bool,
 }
 
 /// Steady state at one frequency.
@@ -168,6 +173,8 @@ pub fn time_sweep(
         }
     }
     let mpsi = &lin.m * psi;
+    // λ M0 ψ (ψᵀ f0) for `modal_load`
+    let modal_force: Vec<f64> = if o.modal_load { (&mpsi * (o.lambda * psi.dot(&lin.f0))).iter().copied().collect() } else { vec![] };
     let mut x = vec![0.0; n];
     let mut v = vec![0.0; n];
     let mut res = SweepResult { up: vec![], down: vec![], steps: 0, newton_iterations: 0, refreshes: 0, substeps: 0 };
@@ -179,7 +186,10 @@ pub fn time_sweep(
         let period = 2.0 * std::f64::consts::PI / w;
         let h = period / o.steps_per_period as f64;
         let opt = GenAlphaOptions { rho_inf: o.rho_inf, h, tol: 1e-9, atol: 1e-13, max_iter: 30, refresh_after: 5 };
-        let mut ig = GenAlpha::new(sys, lin, opt, o.lambda, w);
+        let mut ig = GenAlpha::new(sys, lin, opt, if o.modal_load { 0.0 } else { o.lambda }, w);
+        if o.modal_load {
+            ig.extra_load = modal_force.clone();
+        }
         ig.set_state(0.0, &x, &v).map_err(|e| SweepError::Integration { big_omega: w, error: e })?;
         let spp = o.steps_per_period;
         let mp = o.measure_periods.max(1).min(o.periods);
