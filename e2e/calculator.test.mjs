@@ -301,6 +301,9 @@ test('the time sweep runs in the worker: progress, frame rate, cancel', async ()
   await settled(page);
   const pts = await page.evaluate(() => document.querySelector('[data-plot-id="pr.frc"] .plot').data.filter((t) => /time integration/.test(t.name)).reduce((n, t) => n + t.x.length, 0));
   assert.equal(pts, 6);
+  // this sweep ran at λ = 0.001, not the excitation's 0.00827: its states are not drawn on Fig. 6e–f
+  assert.match(await page.textContent('[data-plot-id="pr.confLow"] .plot-note'), /not the excitation's: its states are not drawn/);
+  assert.equal(await page.evaluate(() => document.querySelectorAll('[data-plot-id="pr.confLow"] svg g[data-label*="time integration"]').length), 0);
   await page.screenshot({ path: join(SHOTS, 'primary-sweep.png'), fullPage: true });
   metrics.frameRate = { idleFps: +idle.toFixed(1), duringSweepFps: +during.toFixed(1), editDuringSweepMs: editMs };
   console.log('frame rate:', JSON.stringify(metrics.frameRate));

@@ -78,7 +78,7 @@ export function createPrimaryView(ctx) {
   panel.append(
     el('h2', { text: 'Primary resonance Ω ≈ ω_m (paper §5.1)' }), controls, summary, g1,
     el('h3', { text: 'Time integration of the exact equations (runs in a Web Worker)' }),
-    el('p', { class: 'hint', text: 'Sweep protocol of the paper: state carried to the next Ω, up then down (or both at once in two workers; the down sweep then starts from rest). Points appear on the curves above as each frequency ends; the states of the last period at the grid Ω nearest to the excitation Ω are drawn, dashed, on the configurations below. At the paper’s λ the sweeps show the jump and the hysteresis; the README reports how far they are from the single-mode FRC (the load also drives mode 3, ω3 ≈ 2ω1).' }),
+    el('p', { class: 'hint', text: 'Sweep protocol of the paper: state carried to the next Ω, up then down (or both at once in two workers; the down sweep then starts from rest). Points appear on the curves above as each frequency ends; the states of the last period at the grid Ω nearest to the excitation Ω are drawn, dashed, on the configurations below. At the paper’s λ the sweeps show the jump and the hysteresis; the README reports how far they are from the single-mode FRC: the roller loads also drive modes 2 and 3, and the load “on mode m only” applies the single-mode theory’s forcing instead.' }),
     sweepBox, el('div', { class: 'controls' }, [progress, sweepStatus]),
     el('h3', { text: 'Configurations at the excitation Ω (Fig. 6e–f)' }), g2,
     el('h3', { text: 'Damping and unstable regions (Fig. 7)' }), g3,
@@ -242,9 +242,10 @@ export function createPrimaryView(ctx) {
   // per card: the animated layers [{ layer: index in the card, frames, k: frame at rest }]
   const confState = { anim: [[], []], bounds: null };
   let lastConf = null;
-  function sweepStates(lib, params) {
+  // (only a sweep at the excitation's λ: the cards compare states under the same load)
+  function sweepStates(lib, params, lambda) {
     if (!sweep.frames || sweep.key !== last?.key) return [];
-    return sweep.frames.map((s) => {
+    return sweep.frames.filter((s) => s.lambda === lambda).map((s) => {
       const c = lib.configuration(params, { xs: s.xs });
       return { ...s, confs: c.frames.map((f) => ({ points: f.points, cable: f.cable })) };
     });
@@ -284,7 +285,7 @@ export function createPrimaryView(ctx) {
       }).filter(Boolean);
     }
     // time-sweep states, each on the card whose asymptotic a is nearest (log scale)
-    const sw = sweepStates(lib, params).map((s) => {
+    const sw = sweepStates(lib, params, exc.lambda).map((s) => {
       const card = sols.length ? sols.reduce((best, x, i) => (Math.abs(Math.log(s.a / x.a)) < Math.abs(Math.log(s.a / sols[best].a)) ? i : best), 0) : s.direction === 'up' ? 0 : 1;
       return { ...s, card, ...largest(s.confs) };
     });
@@ -317,7 +318,10 @@ export function createPrimaryView(ctx) {
       if (curves.length) curves.push({ name: 'reference points (m)', columns: { e1_m: ref.points.map((q) => q[0]), e2_m: ref.points.map((q) => q[1]) } });
       confState.anim[i] = anim;
       card.animBtn.disabled = !anim.some((x) => x.frames.length > 1);
-      const swNote = mine.length ? ` Dashed: the ${mine.map((s) => `${s.direction} sweep's state at Ω = ${fmt(s.bigOmega, 5)} (λ = ${fmt(s.lambda, 4)}), last period`).join('; ')}.` : '';
+      const otherLambda = i === 0 && sweep.frames && sweep.key === last?.key && sweep.frames.some((s) => s.lambda !== exc.lambda);
+      const swNote = mine.length
+        ? ` Dashed: the ${mine.map((s) => `${s.direction} sweep's state at Ω = ${fmt(s.bigOmega, 5)}, last period`).join('; ')}.`
+        : otherLambda ? ` The last sweep ran at λ = ${fmt(sweep.frames[0].lambda, 4)}, not the excitation's: its states are not drawn.` : '';
       card.setNote(
         (sols.length >= 2
           ? `Stable response at Ω = ${fmt(exc.omega, 5)}, a = ${fmt(sh.a, 4)}, drawn at its largest displacement (x1 + x2)${others.length && i === 1 ? `; unstable: a = ${others.join(', ')}` : ''}.`
