@@ -305,16 +305,30 @@ export function createPrimaryView(ctx) {
       const anim = [];
       const layers = [{ ...ref, color: '#b0b7bf', dash: 'dot', label: 'reference' }];
       const curves = [];
-      const put = (frames, kmax, style, name) => {
+      // shift: animation index = round(phase · count) + shift (mod count)
+      const put = (frames, kmax, style, name, shift = 0) => {
         const fr = frames.map(amp);
-        anim.push({ layer: layers.length, frames: fr, k: kmax, offset: style.dash === 'dash' ? 1 : 0 });
+        anim.push({ layer: layers.length, frames: fr, k: kmax, shift });
         layers.push({ ...fr[kmax], ...style });
         const f = frames[kmax];
         curves.push({ name: `${name}: points P1..P8,A1..A4,B1,B2,C at the largest displacement (m, not amplified)`, columns: { e1_m: f.points.map((q) => q[0]), e2_m: f.points.map((q) => q[1]) } });
         curves.push({ name: `${name}: cable nodes (m)`, columns: { e1_m: f.cable.map((q) => q[0]), e2_m: f.cable.map((q) => q[1]) } });
       };
       if (sh) put(sh.frames, sh.kmax, { color: i === 0 ? COLORS[1] : COLORS[0], label: `a = ${fmt(sh.a, 4)} (x1 + x2)` }, 'asymptotic');
-      for (const s of mine) put(s.confs, s.kmax, { color: '#2e8b57', dash: 'dash', label: `time integration, ${s.direction} sweep${s.load === 'mode' ? ' (load on mode m)' : ''}: a = ${fmt(s.a, 4)}` }, `time integration ${s.direction} sweep at Omega=${s.bigOmega}${s.load === 'mode' ? ' load on mode m only' : ''}`);
+      for (const s of mine) {
+        // drawn at the frame nearest to the asymptotic state's drawn frame (same phase of the
+        // cycle), and animated in step with it; alone, at its largest displacement
+        const m = s.confs.length;
+        let k = s.kmax;
+        let shift = -1; // frame j is at phase (j + 1)/m of the sweep's last period
+        if (sh) {
+          const target = sh.frames[sh.kmax].points;
+          const dist = (f) => f.points.reduce((d, q, j) => d + (q[0] - target[j][0]) ** 2 + (q[1] - target[j][1]) ** 2, 0);
+          k = s.confs.reduce((b, f, j) => (dist(f) < dist(s.confs[b]) ? j : b), 0);
+          shift = k - Math.round((sh.kmax / sh.frames.length) * m);
+        }
+        put(s.confs, k, { color: '#2e8b57', dash: 'dash', label: `time integration, ${s.direction} sweep${s.load === 'mode' ? ' (load on mode m)' : ''}: a = ${fmt(s.a, 4)}` }, `time integration ${s.direction} sweep at Omega=${s.bigOmega}${s.load === 'mode' ? ' load on mode m only' : ''}`, shift);
+      }
       if (curves.length) curves.push({ name: 'reference points (m)', columns: { e1_m: ref.points.map((q) => q[0]), e2_m: ref.points.map((q) => q[1]) } });
       confState.anim[i] = anim;
       card.animBtn.disabled = !anim.some((x) => x.frames.length > 1);
@@ -343,9 +357,8 @@ export function createPrimaryView(ctx) {
       [confLow, confHigh].forEach((card, i) => {
         for (const x of confState.anim[i]) {
           if (x.frames.length < 2) continue;
-          // frame k is at phase (k + offset)/count of the period (the sweep's last sample ends it)
           const m = x.frames.length;
-          card.move(x.layer, x.frames[(Math.round(phase * m) - x.offset + m) % m]);
+          card.move(x.layer, x.frames[(((Math.round(phase * m) + x.shift) % m) + m) % m]);
         }
       });
       confAnim.raf = requestAnimationFrame(tick);
