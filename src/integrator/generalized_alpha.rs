@@ -1,5 +1,7 @@
 //! Generalized-α time integration of the exact nonlinear equations of motion
-//! `r(x, ẋ, ẍ, t) = I(x, ẍ) + V(x, ẋ) + D ẋ + G(x) − λ cos(Ωt) B(x) = 0` (paper eq. 6).
+//! `r(x, ẋ, ẍ, t) = I(x, ẍ) + V(x, ẋ) + D ẋ + G(x) − λ cos(Ωt) B(x) = 0` (paper eq. 6), with
+//! optionally a constant-shape generalized force `cos(Ωt) g` added to the load
+//! ([`GenAlpha::extra_load`]).
 //!
 //! Scheme of Chung & Hulbert (J. Appl. Mech. 60, 1993) in the form of Arnold & Brüls
 //! (Multibody Syst. Dyn. 18, 2007, eqs. 11–13), which enforces the equations of motion exactly
@@ -28,8 +30,9 @@
 //!   iteration stalls or grows (rate > 0.5), or every `refresh_after` iterations while it
 //!   converges slowly (rate > 0.25);
 //! - convergence: the error left after update k, estimated from the contraction rate
-//!   `θ_k = ‖Δẍ_k‖∞ / ‖Δẍ_{k−1}‖∞` as `θ_k/(1 − θ_k) ‖Δẍ_k‖∞` (Hairer & Wanner, Solving ODEs
-//!   II, §IV.8, eq. 8.10; the update itself at k = 1), is `≤ tol ‖ẍ‖∞` or `≤ atol` (or the
+//!   `θ_k = ‖Δẍ_k‖∞ / ‖Δẍ_{k−1}‖∞` as `θ_k/(1 − θ_k) ‖Δẍ_k‖∞` (the stopping test
+//!   `η_k ‖ΔZ_k‖ ≤ κ Tol`, `η_k = θ_k/(1 − θ_k)`, of Hairer & Wanner, Solving ODEs II, §IV.8;
+//!   the update itself at k = 1), is `≤ tol ‖ẍ‖∞` or `≤ atol` (or the
 //!   iteration stagnates at the round-off floor). On this model the predictor is off by
 //!   1–10 % of ‖ẍ‖∞ (the stiff contact and cable accelerations), Newton's first update brings
 //!   it to ~1e−7 and θ₂ ~ 1e−6, so a step takes two updates and one matrix build;
@@ -732,7 +735,7 @@ impl<'a> GenAlpha<'a> {
                 break Err(IntegrationError::Diverged { t: t1, norm: f64::INFINITY });
             }
             // Error left after this update, estimated from the contraction rate θ = ‖δ_k‖/‖δ_{k−1}‖
-            // (Hairer & Wanner, Solving ODEs II, §IV.8, eq. 8.10): ‖ẍ* − ẍ_k‖ ≤ θ/(1 − θ) ‖δ_k‖
+            // (Hairer & Wanner, Solving ODEs II, §IV.8): ‖ẍ* − ẍ_k‖ ≤ θ/(1 − θ) ‖δ_k‖
             // for a contraction; before a rate is known (first update), the update itself.
             let theta = dmax / last;
             let left = if last.is_finite() && theta < 1.0 { theta / (1.0 - theta) * dmax } else { dmax };

@@ -298,9 +298,11 @@ impl SweepResult {
 
 /// Up and down sweeps at the same time on two threads (native builds; in the browser or Node
 /// the same is done with two workers, each calling `timeSweep` with one direction). Each sweep
-/// starts from rest, so the down sweep's first frequency begins from rest at Ω_max instead of
-/// the up sweep's final state as with [`Direction::Both`]; every other point is computed exactly
-/// as in the serial sweep. `o.direction` is ignored; no progress is reported.
+/// starts from rest, so the down sweep begins from rest at Ω_max instead of the up sweep's final
+/// state as with [`Direction::Both`]: the up points are those of the serial sweep, the down
+/// points those of a [`Direction::Down`] sweep (tested), which differ from the serial sweep's by
+/// the decaying transient of that first state. `o.direction` is ignored; no progress is
+/// reported.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn time_sweep_parallel(sys: &System, lin: &Linear, psi: &DVector<f64>, o: &SweepOptions) -> Result<SweepResult, SweepError> {
     let run = |direction| time_sweep(sys, lin, psi, &SweepOptions { direction, ..o.clone() }, &mut |_| true);
