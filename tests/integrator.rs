@@ -2,8 +2,15 @@
 //! Generalized-α integrator of the exact equations: energy, numerical dissipation, divergence.
 
 use roller_battery::integrator::{GenAlpha, GenAlphaOptions, IntegrationError};
+use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
 use roller_battery::modal::modal_analysis;
 use roller_battery::model::{Linear, Params, System};
+
+/// A sweep reporting mode 1 on `omega` (`n` frequencies, `periods` periods of `spp` steps, load
+/// λ at the rollers; ρ∞ = 0.8, 10 measured periods, no early stop, no frames).
+fn sweep_options(omega: [f64; 2], n: usize, direction: Direction, periods: usize, spp: usize, lambda: f64) -> SweepOptions {
+    SweepOptions { omega, n, direction, periods, steps_per_period: spp, lambda, rho_inf: 0.8, measure_periods: 10, early_stop: None, mode: 0, frames_at: None, frame_samples: 0, modal_load: false }
+}
 
 fn undamped() -> (System, Linear) {
     let mut p = Params::default();
@@ -144,25 +151,10 @@ fn iteration_matrix_is_the_exact_jacobian_of_the_step_residual() {
 /// `frames_at`, in both directions, and only there; the last frame is the carried state.
 #[test]
 fn sweep_records_the_last_period_at_the_requested_frequency() {
-    use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
     let sys = System::new(&Params::default()).unwrap();
     let lin = Linear::new(&sys);
     let md = modal_analysis(&sys, &lin).unwrap();
-    let o = SweepOptions {
-        omega: [0.34, 0.36],
-        n: 3,
-        direction: Direction::Both,
-        periods: 4,
-        steps_per_period: 40,
-        lambda: 8.27e-3,
-        rho_inf: 0.8,
-        measure_periods: 2,
-        early_stop: None,
-        mode: 0,
-        frames_at: Some(0.352),
-        frame_samples: 8,
-        modal_load: false,
-    };
+    let o = SweepOptions { measure_periods: 2, frames_at: Some(0.352), frame_samples: 8, ..sweep_options([0.34, 0.36], 3, Direction::Both, 4, 40, 8.27e-3) };
     let r = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap();
     for pts in [&r.up, &r.down] {
         let with: Vec<_> = pts.iter().filter(|q| !q.frames.is_empty()).collect();
@@ -217,25 +209,11 @@ fn accepted_steps_solve_the_step_equations() {
 /// Up and down at once on two threads give the one-direction sweeps exactly.
 #[test]
 fn parallel_sweep_equals_the_one_direction_sweeps() {
-    use roller_battery::integrator::sweep::{time_sweep, time_sweep_parallel, Direction, SweepOptions};
+    use roller_battery::integrator::sweep::time_sweep_parallel;
     let sys = System::new(&Params::default()).unwrap();
     let lin = Linear::new(&sys);
     let md = modal_analysis(&sys, &lin).unwrap();
-    let o = SweepOptions {
-        omega: [0.35, 0.37],
-        n: 3,
-        direction: Direction::Both,
-        periods: 6,
-        steps_per_period: 40,
-        lambda: 8.27e-3,
-        rho_inf: 0.8,
-        measure_periods: 3,
-        early_stop: None,
-        mode: 0,
-        frames_at: Some(0.36),
-        frame_samples: 6,
-        modal_load: false,
-    };
+    let o = SweepOptions { measure_periods: 3, frames_at: Some(0.36), frame_samples: 6, ..sweep_options([0.35, 0.37], 3, Direction::Both, 6, 40, 8.27e-3) };
     let psi = md.shape(0);
     let par = time_sweep_parallel(&sys, &lin, &psi, &o).unwrap();
     let up = time_sweep(&sys, &lin, &psi, &SweepOptions { direction: Direction::Up, ..o.clone() }, &mut |_| true).unwrap();
@@ -261,26 +239,11 @@ fn parallel_sweep_equals_the_one_direction_sweeps() {
 /// (second order).
 #[test]
 fn halving_the_step_at_a_resonant_frequency_converges_at_second_order() {
-    use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
     let sys = System::new(&Params::default()).unwrap();
     let lin = Linear::new(&sys);
     let md = modal_analysis(&sys, &lin).unwrap();
     let amp = |spp: usize| {
-        let o = SweepOptions {
-            omega: [0.375, 0.375],
-            n: 1,
-            direction: Direction::Up,
-            periods: 1500,
-            steps_per_period: spp,
-            lambda: 8.27e-3,
-            rho_inf: 0.8,
-            measure_periods: 10,
-            early_stop: None,
-            mode: 0,
-            frames_at: None,
-            frame_samples: 0,
-            modal_load: false,
-        };
+        let o = sweep_options([0.375, 0.375], 1, Direction::Up, 1500, spp, 8.27e-3);
         time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap().up[0].modal_amplitude
     };
     let (a160, a320, a640) = (amp(160), amp(320), amp(640));
@@ -300,7 +263,6 @@ fn halving_the_step_at_a_resonant_frequency_converges_at_second_order() {
 #[test]
 fn small_load_sweep_equals_the_linear_modal_response() {
     use roller_battery::api::{primary_resonance, Basis, PrimaryOptions};
-    use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
     let p = Params::default();
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
@@ -308,21 +270,7 @@ fn small_load_sweep_equals_the_linear_modal_response() {
     let lambda = 1e-4;
     let m = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda, xi: 1.0, sigma: [-0.01, 0.01], n: 50, basis: Basis::Full, outputs: false }).unwrap().modulation;
     for w in [0.30, 0.34, 0.39] {
-        let o = SweepOptions {
-            omega: [w, w],
-            n: 1,
-            direction: Direction::Up,
-            periods: 1200,
-            steps_per_period: 160,
-            lambda,
-            rho_inf: 0.8,
-            measure_periods: 10,
-            early_stop: None,
-            mode: 0,
-            frames_at: None,
-            frame_samples: 0,
-            modal_load: false,
-        };
+        let o = sweep_options([w, w], 1, Direction::Up, 1200, 160, lambda);
         let a = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap().up[0].modal_amplitude;
         let exact = m.force / ((m.omega * m.omega - w * w).powi(2) + (m.damping * w).powi(2)).sqrt();
         assert!(((a - exact) / exact).abs() < 5e-3, "Ω = {w}: sweep {a:e}, linear {exact:e}");
@@ -335,25 +283,10 @@ fn small_load_sweep_equals_the_linear_modal_response() {
 /// coupling.
 #[test]
 fn modal_load_drives_the_reported_mode_only() {
-    use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
     let sys = System::new(&Params::default()).unwrap();
     let lin = Linear::new(&sys);
     let md = modal_analysis(&sys, &lin).unwrap();
-    let base = SweepOptions {
-        omega: [0.33, 0.33],
-        n: 1,
-        direction: Direction::Up,
-        periods: 100,
-        steps_per_period: 80,
-        lambda: 1e-4,
-        rho_inf: 0.8,
-        measure_periods: 10,
-        early_stop: None,
-        mode: 0,
-        frames_at: Some(0.33),
-        frame_samples: 16,
-        modal_load: false,
-    };
+    let base = SweepOptions { frames_at: Some(0.33), frame_samples: 16, ..sweep_options([0.33, 0.33], 1, Direction::Up, 100, 80, 1e-4) };
     let run = |modal_load: bool| time_sweep(&sys, &lin, &md.shape(0), &SweepOptions { modal_load, ..base.clone() }, &mut |_| true).unwrap().up.remove(0);
     let (rollers, modal) = (run(false), run(true));
     let rel = (modal.modal_amplitude - rollers.modal_amplitude).abs() / rollers.modal_amplitude;
