@@ -1,5 +1,6 @@
 #![cfg(not(target_arch = "wasm32"))]
-//! Generalized-α integrator of the exact equations: energy, numerical dissipation, divergence.
+//! Generalized-α integrator of the exact equations and the sweeps: energy, numerical dissipation,
+//! divergence, the step equations, step-size convergence, the linear closed form, the loads.
 
 use roller_battery::integrator::{GenAlpha, GenAlphaOptions, IntegrationError};
 use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
