@@ -111,6 +111,9 @@ export function createPrimaryView(ctx) {
     return v;
   }
 
+  // names of sweep results under the load on mode m only
+  const modeLoadTag = (load, paren = true) => (load === 'mode' ? (paren ? ' (load on mode m only)' : ' load on mode m only') : '');
+
   function frcTraces(r, key, xa, ya, showlegend) {
     const tr = [];
     const curves = [];
@@ -143,8 +146,8 @@ export function createPrimaryView(ctx) {
       const pts = sweep.points.filter((p) => p.direction === d);
       if (!pts.length) continue;
       const ys = pts.map((p) => (key === 'a' ? p.modalAmplitude : p[key]));
-      tr.push(ax({ type: 'scatter', mode: 'markers', name: `time integration, ${d}${sweep.load === 'mode' ? ' (load on mode m only)' : ''}`, showlegend, x: pts.map((p) => p.bigOmega), y: ys, marker: { symbol: sym, size: 7, color, opacity: 0.8 }, hovertemplate: `sweep ${d}: Ω=%{x:.5g}, %{y:.4g}<extra></extra>` }));
-      curves.push({ name: `${key} time integration ${d}${sweep.load === 'mode' ? ' load on mode m only' : ''}`, columns: { bigOmega: pts.map((p) => p.bigOmega), [key]: ys } });
+      tr.push(ax({ type: 'scatter', mode: 'markers', name: `time integration, ${d}${modeLoadTag(sweep.load)}`, showlegend, x: pts.map((p) => p.bigOmega), y: ys, marker: { symbol: sym, size: 7, color, opacity: 0.8 }, hovertemplate: `sweep ${d}: Ω=%{x:.5g}, %{y:.4g}<extra></extra>` }));
+      curves.push({ name: `${key} time integration ${d}${modeLoadTag(sweep.load, false)}`, columns: { bigOmega: pts.map((p) => p.bigOmega), [key]: ys } });
     }
     return { tr, curves };
   }
@@ -250,6 +253,10 @@ export function createPrimaryView(ctx) {
       return { ...s, confs: c.frames.map((f) => ({ points: f.points, cable: f.cable })) };
     });
   }
+  // again with the last asymptotic result (after a sweep's states arrive or are cleared)
+  function redrawConfigurations() {
+    if (lastConf) drawConfigurations(lastConf.state, lastConf.r, lastConf.stable, lastConf.opts);
+  }
   function drawConfigurations(state, r, stable, opts) {
     const { lib } = ctx;
     const { params, exc, modal } = state;
@@ -327,7 +334,7 @@ export function createPrimaryView(ctx) {
           k = s.confs.reduce((b, f, j) => (dist(f) < dist(s.confs[b]) ? j : b), 0);
           shift = k - Math.round((sh.kmax / sh.frames.length) * m);
         }
-        put(s.confs, k, { color: '#2e8b57', dash: 'dash', label: `time integration, ${s.direction} sweep${s.load === 'mode' ? ' (load on mode m)' : ''}: a = ${fmt(s.a, 4)}` }, `time integration ${s.direction} sweep at Omega=${s.bigOmega}${s.load === 'mode' ? ' load on mode m only' : ''}`, shift);
+        put(s.confs, k, { color: '#2e8b57', dash: 'dash', label: `time integration, ${s.direction} sweep${s.load === 'mode' ? ' (load on mode m)' : ''}: a = ${fmt(s.a, 4)}` }, `time integration ${s.direction} sweep at Omega=${s.bigOmega}${modeLoadTag(s.load, false)}`, shift);
       }
       if (curves.length) curves.push({ name: 'reference points (m)', columns: { e1_m: ref.points.map((q) => q[0]), e2_m: ref.points.map((q) => q[1]) } });
       confState.anim[i] = anim;
@@ -441,7 +448,7 @@ export function createPrimaryView(ctx) {
       const fr = [...ev.result.up.map((p) => ['up', p]), ...ev.result.down.map((p) => ['down', p])].filter(([, p]) => p.frames && p.frames.length);
       if (fr.length && sweep.key === last?.key) {
         sweep.frames = fr.map(([direction, p]) => ({ direction, bigOmega: p.bigOmega, a: p.modalAmplitude, lambda: ev.run.options.lambda, load: ev.run.options.load, xs: p.frames }));
-        if (lastConf) drawConfigurations(lastConf.state, lastConf.r, lastConf.stable, lastConf.opts);
+        redrawConfigurations();
       }
       redrawSoon(true);
       progress.value = 1;
@@ -506,7 +513,7 @@ export function createPrimaryView(ctx) {
     }
     sweep = { points: [], key: last.key, load: options.load };
     drawFrcs();
-    if (lastConf) drawConfigurations(lastConf.state, lastConf.r, lastConf.stable, lastConf.opts);
+    redrawConfigurations();
     runner.start(state.params, options);
     ctx.writeUrl?.();
   });
@@ -514,7 +521,7 @@ export function createPrimaryView(ctx) {
   clearBtn.addEventListener('click', () => {
     sweep = { points: [], key: null };
     drawFrcs();
-    if (lastConf) drawConfigurations(lastConf.state, lastConf.r, lastConf.stable, lastConf.opts);
+    redrawConfigurations();
   });
 
   return {
