@@ -13,6 +13,7 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { performance } from 'node:perf_hooks';
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
+import { joinSweeps } from '../www/sweep.js';
 const require = createRequire(import.meta.url);
 const pkg = process.env.SWEEP_PKG ? resolve(process.env.SWEEP_PKG) : resolve(new URL('.', import.meta.url).pathname, '../pkg-node');
 const lib = require(`${pkg}/roller_battery.js`);
@@ -43,7 +44,7 @@ if (!isMainThread) {
         w.once('error', rej);
       });
       const [up, down] = await Promise.all([run('up'), run('down')]);
-      r = { up: up.up, down: down.down, steps: up.steps + down.steps, newtonIterations: up.newtonIterations + down.newtonIterations, refreshes: up.refreshes + down.refreshes, substeps: up.substeps + down.substeps };
+      r = joinSweeps(up, down);
     } else {
       r = lib.timeSweep(p, sweepOptions(n, periods, lambda, 'both'));
     }

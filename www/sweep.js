@@ -3,6 +3,15 @@
 // Direction 'parallel' runs the up and the down sweep at the same time in two workers (each
 // its own wasm instance; the down sweep starts from rest at Ω_max instead of the up sweep's
 // final state); the events and the final result look like one 'both' sweep.
+/** One 'both'-like result from an up and a down timeSweep result: their points, counters summed
+ * (as SweepResult::join in src/integrator/sweep.rs). Also used by bench/sweep.mjs. */
+export function joinSweeps(up, down) {
+  return {
+    up: up.up, down: down.down,
+    ...Object.fromEntries(['steps', 'newtonIterations', 'refreshes', 'substeps'].map((k) => [k, up[k] + down[k]])),
+  };
+}
+
 export class SweepRunner {
   constructor(onEvent) {
     this.onEvent = onEvent;
@@ -96,10 +105,7 @@ export class SweepRunner {
       if (run.parts.some((q) => !q.result)) return;
       this.running = null;
       const rs = run.parts.map((q) => q.result);
-      const result = rs.length === 1 ? rs[0] : {
-        up: rs[0].up, down: rs[1].down,
-        ...Object.fromEntries(['steps', 'newtonIterations', 'refreshes', 'substeps'].map((k) => [k, rs[0][k] + rs[1][k]])),
-      };
+      const result = rs.length === 1 ? rs[0] : joinSweeps(rs[0], rs[1]);
       this.onEvent({ type: 'done', run, result, elapsed: performance.now() - run.t0 });
     } else if (m.type === 'error') {
       this.fail(m.message, m.elapsed);
