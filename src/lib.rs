@@ -8,6 +8,7 @@
 
 pub mod api;
 pub mod calibration;
+pub mod harmonic;
 pub mod continuation;
 pub mod integrator;
 pub mod modal;

@@ -495,6 +495,13 @@ impl System {
     /// no allocation; sin and cos of each angle evaluated once): the time integrator's kernel.
     /// Same equations as the generic `add_*` functions (checked against them in tests).
     pub fn residual_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: f64, out: &mut [f64]) {
+        self.residual_kernel(x, xd, xdd, &[f; 8], out, None);
+    }
+
+    /// [`Self::residual_into`] with a load of its own at every roller: `f[i]` e2 at P_{i+1}
+    /// (the exact generalized force `Σ_i f_i J_Piᵀ e2`), e.g. the phased roller loads of a
+    /// travelling wave or the harmonic balance's samples.
+    pub fn residual_loads_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: &[f64; 8], out: &mut [f64]) {
         self.residual_kernel(x, xd, xdd, f, out, None);
     }
 
@@ -504,9 +511,29 @@ impl System {
     /// `S = ∂r/∂ẍ + γ' ∂r/∂ẋ + β' ∂r/∂x` at (x, ẋ, ẍ), where `x = x̂ + β' ẍ`, `ẋ = v̂ + γ' ẍ`
     /// along a step (see [`AngleTangent`] for the block structure). Exact (no differencing).
     pub fn residual_tangent_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: f64, bp: f64, gp: f64, out: &mut [f64], tan: &mut AngleTangent) {
+        self.residual_tangent_loads_into(x, xd, xdd, &[f; 8], bp, gp, out, tan);
+    }
+
+    /// [`Self::residual_tangent_into`] with per-roller loads (as [`Self::residual_loads_into`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn residual_tangent_loads_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: &[f64; 8], bp: f64, gp: f64, out: &mut [f64], tan: &mut AngleTangent) {
         tan.bp = bp;
         tan.gp = gp;
         self.residual_kernel(x, xd, xdd, f, out, Some(tan));
+    }
+
+    /// The angle components of `J_Piᵀ e2` for each roller i (column i): the generalized force
+    /// on θA, θB, θC of a unit load e2 at P_{i+1} in the configuration `x`; its beam
+    /// components are the constant `ĝ₂ φ(1)` and it has none on the cable.
+    pub fn roller_load_columns(&self, x: &[f64]) -> [[f64; 8]; N_ANGLES] {
+        let mut out = [[0.0; 8]; N_ANGLES];
+        for (i, ch) in self.chains[..8].iter().enumerate() {
+            for &(k, d) in &ch.links[..3] {
+                let (s, c) = x[k].sin_cos();
+                out[k][i] += c * d[0] - s * d[1];
+            }
+        }
+        out
     }
 
     /// Index of the i-th interface coordinate of [`AngleTangent`] among the non-angle DOFs
@@ -520,7 +547,7 @@ impl System {
     }
 
     #[inline(always)]
-    fn residual_kernel(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: f64, out: &mut [f64], mut tan: Option<&mut AngleTangent>) {
+    fn residual_kernel(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: &[f64; 8], out: &mut [f64], mut tan: Option<&mut AngleTangent>) {
         let n = self.n;
         let b0 = self.beam_dof();
         let mut sc = [(0.0f64, 1.0f64); 7];
@@ -571,7 +598,7 @@ impl System {
                 for l in 0..3 {
                     delta += rds[l][1] - ch.links[l].1[1];
                 }
-                fk = self.contact_k[pi] * delta - f;
+                fk = self.contact_k[pi] * delta - f[pi];
                 for l in 0..3 {
                     out[ch.links[l].0] += fk * e[l][1];
                 }

@@ -1,0 +1,446 @@
+//! Floquet stability of a periodic orbit: the monodromy matrix by the generalized-α
+//! discretization of the variational equations, and Hill's method with the selection of the
+//! physically meaningful exponents.
+//!
+//! **Variational equations.** About the orbit x*(t) of period T_b, a perturbation obeys
+//! `M(t) δẍ + C(t) δẋ + K(t) δx = 0` with `M = ∂r/∂ẍ`, `C = ∂r/∂ẋ`, `K = ∂r/∂x` of the exact
+//! equations, here `x = (q, y)`:
+//! `M = [[A_a, B_a Pᵀ], [P C_a, M_y]]`, `C = [[A_v, B_v Pᵀ], [P C_v, C_y]]`,
+//! `K = [[A_x, B_x Pᵀ], [P C_x, K_y]]` (the blocks of [`super::model::LocalOut`] at the orbit).
+//! Floquet: the monodromy matrix Φ maps (δx, δẋ)(0) to (δx, δẋ)(T_b); the orbit is
+//! asymptotically stable if every multiplier (eigenvalue of Φ) has |ρ| < 1 (Nayfeh &
+//! Balachandran, *Applied Nonlinear Dynamics*, 1995, §3.3; Seydel 2010, §7.1).
+//!
+//! **Monodromy** ([`monodromy`]): the 2N columns of Φ are integrated over one period with the
+//! generalized-α scheme of [`crate::integrator::generalized_alpha`] (Chung & Hulbert 1993, in
+//! the Arnold–Brüls form), linear here: per step
+//! `(M + γ'C + β'K)(t_{n+1}) δẍ_{n+1} = −(C δv̂ + K δx̂)(t_{n+1})` with the predictors
+//! `δx̂ = x_n + h v_n + h²(½−β) a_n + h²β â`, `δv̂ = v_n + h(1−γ) a_n + hγ â`,
+//! `â = (α_f δẍ_n − α_m a_n)/(1 − α_m)`. No eigenvalue selection is needed; the
+//! discretization's period error is O((ωh)²) (8.5e−4 at 64 steps per period of a mode, its
+//! amplitude error 6e−7 for ρ∞ = 0.8) and the high contact and cable modes are damped to
+//! multipliers ≈ 0: check by step halving (tested).
+//!
+//! **Hill's method** ([`hill_exponents`]): with `δx = e^{μt} Σ_{k=−H..H} p_k e^{ikω_b t}` and the
+//! complex Fourier coefficients M̂_m, Ĉ_m, K̂_m of the matrices, the harmonic rows give the
+//! quadratic eigenproblem `Σ_k [(μ + ikω)² M̂_{j−k} + (μ + ikω) Ĉ_{j−k} + K̂_{j−k}] p_k = 0`
+//! (Lazarus & Thomas, C. R. Mécanique 338 (2010) 510; Krack & Gross 2019, §5.2), linearized to
+//! size 2N(2H+1). Each exponent appears with its copies μ + imω_b (same multiplier
+//! `e^{μT}`); of the 2N(2H+1) eigenvalues the 2N physical ones are taken as those whose
+//! eigenvector is most centred on harmonic 0: weighted mean harmonic `k̄ = Σ k |p_k|²/Σ |p_k|²`
+//! smallest in |k̄| (the symmetry criterion of Lazarus & Thomas; the truncation's spurious
+//! eigenvalues sit at the edges k = ±H, and |Im μ| alone misassigns near the strip's edges,
+//! BifurcationKit.jl issues 176, 343). Dense and O((N(2H+1))³): for tests and small systems.
+
+use super::model::{HbModel, LocalIn, LocalOut};
+use nalgebra::{Complex, DMatrix};
+
+/// Linearized matrices of the full system at one instant of the orbit.
+pub struct Linearized {
+    /// M, C, K (N × N, N = n_q + n_y).
+    pub m: DMatrix<f64>,
+    /// C.
+    pub c: DMatrix<f64>,
+    /// K.
+    pub k: DMatrix<f64>,
+}
+
+/// A periodic orbit in the form the stability methods need: the coefficients of q and u, the
+/// harmonic basis they refer to, Ω, λ and ν.
+pub struct OrbitView<'a> {
+    /// Harmonics of ω_b: coefficient slots [c0, a1, b1, …].
+    pub h: usize,
+    /// Coefficients of q (slots × n_q).
+    pub q: &'a [f64],
+    /// Coefficients of u (slots × n_u).
+    pub u: &'a [f64],
+    /// Ω.
+    pub big_omega: f64,
+    /// λ.
+    pub lambda: f64,
+    /// ν (ω_b = Ω/ν).
+    pub nu: usize,
+}
+
+fn eval_coef(h: usize, coef: &[f64], m: usize, tau: f64, d: usize, out: &mut [f64]) {
+    out[..m].iter_mut().for_each(|v| *v = 0.0);
+    if d == 0 {
+        out[..m].copy_from_slice(&coef[..m]);
+    }
+    for k in 1..=h {
+        let (sn, c) = (k as f64 * tau).sin_cos();
+        let kf = k as f64;
+        for i in 0..m {
+            let (a, b) = (coef[(2 * k - 1) * m + i], coef[2 * k * m + i]);
+            out[i] += match d {
+                0 => a * c + b * sn,
+                1 => kf * (b * c - a * sn),
+                _ => -kf * kf * (a * c + b * sn),
+            };
+        }
+    }
+}
+
+/// The model's local blocks (into `out`) at time t on the orbit.
+pub fn local_at<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, t: f64, out: &mut LocalOut) {
+    let (nq, ni) = (model.nq(), model.nu());
+    let w = orb.big_omega / orb.nu as f64;
+    let tau = w * t;
+    let mut q = [vec![0.0; nq], vec![0.0; nq], vec![0.0; nq]];
+    let mut u = [vec![0.0; ni], vec![0.0; ni], vec![0.0; ni]];
+    for d in 0..3 {
+        eval_coef(orb.h, orb.q, nq, tau, d, &mut q[d]);
+        eval_coef(orb.h, orb.u, ni, tau, d, &mut u[d]);
+        let f = w.powi(d as i32);
+        q[d].iter_mut().for_each(|v| *v *= f);
+        u[d].iter_mut().for_each(|v| *v *= f);
+    }
+    let ph = orb.big_omega * t;
+    let inp = LocalIn { q: &q[0], qd: &q[1], qdd: &q[2], u: &u[0], ud: &u[1], udd: &u[2], cos: ph.cos(), sin: ph.sin(), lambda: orb.lambda };
+    model.local(&inp, out, true);
+}
+
+/// The full linearized M, C, K at time t on the orbit.
+pub fn linearized<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, t: f64, out: &mut LocalOut) -> Linearized {
+    let (nq, ni) = (model.nq(), model.nu());
+    let lin = model.linear();
+    let ny = lin.ny();
+    let nf = nq + ny;
+    local_at(model, orb, t, out);
+    let mut mats = [DMatrix::zeros(nf, nf), DMatrix::zeros(nf, nf), DMatrix::zeros(nf, nf)];
+    // derivative order d: 0 → K, 1 → C, 2 → M
+    for d in 0..3 {
+        let mt = &mut mats[d];
+        for i in 0..nq {
+            for j in 0..nq {
+                mt[(i, j)] = out.dr_dq[d][i * nq + j];
+            }
+        }
+        if ny > 0 {
+            // B Pᵀ (n_q × n_y) and P C (n_y × n_q)
+            let b = DMatrix::from_row_slice(nq, ni, &out.dr_du[d]);
+            let c = DMatrix::from_row_slice(ni, nq, &out.dn_dq[d]);
+            let bp = &b * lin.p.transpose();
+            let pc = &lin.p * &c;
+            mt.view_mut((0, nq), (nq, ny)).copy_from(&bp);
+            mt.view_mut((nq, 0), (ny, nq)).copy_from(&pc);
+            let yy = match d {
+                0 => &lin.k,
+                1 => &lin.c,
+                _ => &lin.m,
+            };
+            mt.view_mut((nq, nq), (ny, ny)).copy_from(yy);
+        }
+    }
+    let [k, c, m] = mats;
+    Linearized { m, c, k }
+}
+
+/// Settings of the monodromy integration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MonodromyOptions {
+    /// Steps per base period.
+    pub steps: usize,
+    /// ρ∞ of generalized-α.
+    pub rho_inf: f64,
+}
+
+impl Default for MonodromyOptions {
+    fn default() -> Self {
+        MonodromyOptions { steps: 64, rho_inf: 0.8 }
+    }
+}
+
+/// The monodromy matrix Φ (2N × 2N, state (δx, δẋ)) of the orbit over its base period, by the
+/// linear generalized-α scheme (module doc). None if an iteration matrix is singular.
+///
+/// Each step solves `S δẍ = r` for the 2N columns at once through the structure of S: its
+/// subsystem block `D = M_y + γ'C_y + β'K_y` is constant (D⁻¹, `D⁻¹P` and `Z = PᵀD⁻¹P` are
+/// formed once), so with the time-varying blocks `A_S`, `B_S`, `C_S` of the nonlinear rows and
+/// interface, `Σ = A_S − B_S Z C_S` (n_q × n_q) and
+/// `Y = D⁻¹ r₂`, `δ₁ = Σ⁻¹ (r₁ − B_S Pᵀ Y)`, `δ₂ = Y − D⁻¹P (C_S δ₁)` (matrix products).
+pub fn monodromy<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions) -> Option<DMatrix<f64>> {
+    let lin = model.linear();
+    let (nq, ny, ni) = (model.nq(), lin.ny(), model.nu());
+    let nf = nq + ny;
+    let nc = 2 * nf;
+    let w = orb.big_omega / orb.nu as f64;
+    let period = 2.0 * std::f64::consts::PI / w;
+    let steps = o.steps.max(4);
+    let h = period / steps as f64;
+    let rho = o.rho_inf.clamp(0.0, 1.0);
+    let am = (2.0 * rho - 1.0) / (rho + 1.0);
+    let af = rho / (rho + 1.0);
+    let gamma = 0.5 + af - am;
+    let beta = 0.25 * (gamma + 0.5) * (gamma + 0.5);
+    let cf = (1.0 - af) / (1.0 - am);
+    let (bp, gp) = (h * h * beta * cf, h * gamma * cf);
+    // constant subsystem block D and the products the steps need (module doc):
+    // G = D⁻¹[K_y, C_y], D⁻¹P, PᵀG, Z = PᵀD⁻¹P
+    let (g, dinv_p, ptg, zs) = if ny > 0 {
+        let d = &lin.m + &lin.c * gp + &lin.k * bp;
+        let dinv = d.lu().try_inverse()?;
+        let mut kc = DMatrix::zeros(ny, 2 * ny);
+        kc.columns_mut(0, ny).copy_from(&lin.k);
+        kc.columns_mut(ny, ny).copy_from(&lin.c);
+        let g = &dinv * kc;
+        let dinv_p = &dinv * &lin.p;
+        let ptg = lin.p.transpose() * &g;
+        let zs = lin.p.transpose() * &dinv_p;
+        (g, dinv_p, ptg, zs)
+    } else {
+        (DMatrix::zeros(0, 0), DMatrix::zeros(0, ni), DMatrix::zeros(ni, 0), DMatrix::zeros(ni, ni))
+    };
+    let mut out = LocalOut::new(nq, ni);
+    let mut x = DMatrix::zeros(nf, nc);
+    let mut v = DMatrix::zeros(nf, nc);
+    for i in 0..nf {
+        x[(i, i)] = 1.0;
+        v[(i, nf + i)] = 1.0;
+    }
+    // consistent initial accelerations: M δẍ = −(C δẋ + K δx)
+    let l0 = linearized(model, orb, 0.0, &mut out);
+    let rhs0 = -(&l0.c * &v + &l0.k * &x);
+    let mut acc = l0.m.lu().solve(&rhs0)?;
+    let mut aux = acc.clone();
+    let (c_aux_x, c_acc_x) = (h * h * (0.5 - beta) - h * h * beta * am / (1.0 - am), h * h * beta * af / (1.0 - am));
+    let (c_aux_v, c_acc_v) = (h * (1.0 - gamma) - h * gamma * am / (1.0 - am), h * gamma * af / (1.0 - am));
+    let (c_aux_a, c_acc_a) = (-am / (1.0 - am), af / (1.0 - am));
+    let mut ab = DMatrix::zeros(nf, nc);
+    let mut xh = DMatrix::zeros(nf, nc);
+    let mut vh = DMatrix::zeros(nf, nc);
+    // predicted state reordered as [x_q; v_q; x_y; v_y]
+    let mut wst = DMatrix::zeros(2 * nf, nc);
+    let mut acc1 = DMatrix::zeros(nf, nc);
+    let mut yv = DMatrix::zeros(ny, nc);
+    let mut pty = DMatrix::zeros(ni, nc);
+    let mut r1 = DMatrix::zeros(nq, nc);
+    let mut cd = DMatrix::zeros(ni, nc);
+    let mut cq = DMatrix::zeros(ni, nc);
+    let mut abig = DMatrix::zeros(nq, 2 * nq);
+    let mut bbig = DMatrix::zeros(nq, 2 * ni);
+    let mut cbig = DMatrix::zeros(ni, 2 * nq);
+    let mut pw = DMatrix::zeros(2 * ni, nc);
+    for n in 0..steps {
+        let t1 = (n + 1) as f64 * h;
+        local_at(model, orb, t1, &mut out);
+        // predictors at δẍ_{n+1} = 0 (one fused pass):
+        // â = (α_f δẍ − α_m a)/(1 − α_m), x̂ = x + h v + h²(½ − β) a + h²β â, v̂ = v + h(1 − γ) a + hγ â
+        for (((((abv, xv), vv), xs), vs), (ac, au)) in ab
+            .as_mut_slice()
+            .iter_mut()
+            .zip(xh.as_mut_slice().iter_mut())
+            .zip(vh.as_mut_slice().iter_mut())
+            .zip(x.as_slice())
+            .zip(v.as_slice())
+            .zip(acc.as_slice().iter().zip(aux.as_slice()))
+        {
+            *abv = c_acc_a * ac + c_aux_a * au;
+            *xv = xs + h * vs + c_aux_x * au + c_acc_x * ac;
+            *vv = vs + c_aux_v * au + c_acc_v * ac;
+        }
+        wst.rows_mut(0, nq).copy_from(&xh.rows(0, nq));
+        wst.rows_mut(nq, nq).copy_from(&vh.rows(0, nq));
+        if ny > 0 {
+            wst.rows_mut(2 * nq, ny).copy_from(&xh.rows(nq, ny));
+            wst.rows_mut(2 * nq + ny, ny).copy_from(&vh.rows(nq, ny));
+        }
+        // time-varying blocks: [A_x, A_v], [B_x, B_v], [C_x, C_v] and those of S = M + γ'C + β'K
+        for i in 0..nq {
+            for j in 0..nq {
+                abig[(i, j)] = out.dr_dq[0][i * nq + j];
+                abig[(i, nq + j)] = out.dr_dq[1][i * nq + j];
+            }
+            for j in 0..ni {
+                bbig[(i, j)] = out.dr_du[0][i * ni + j];
+                bbig[(i, ni + j)] = out.dr_du[1][i * ni + j];
+            }
+        }
+        for i in 0..ni {
+            for j in 0..nq {
+                cbig[(i, j)] = out.dn_dq[0][i * nq + j];
+                cbig[(i, nq + j)] = out.dn_dq[1][i * nq + j];
+            }
+        }
+        let comb = |a: &[Vec<f64>; 3], e: usize| bp * a[0][e] + gp * a[1][e] + a[2][e];
+        let a_s = DMatrix::from_fn(nq, nq, |i, j| comb(&out.dr_dq, i * nq + j));
+        let b_s = DMatrix::from_fn(nq, ni, |i, j| comb(&out.dr_du, i * ni + j));
+        let c_s = DMatrix::from_fn(ni, nq, |i, j| comb(&out.dn_dq, i * nq + j));
+        // r_q = −(A_x x̂_q + A_v v̂_q + B_x Pᵀx̂_y + B_v Pᵀv̂_y)
+        r1.gemm(-1.0, &abig, &wst.rows(0, 2 * nq), 0.0);
+        if ny == 0 {
+            acc1.copy_from(&a_s.lu().solve(&r1)?);
+        } else {
+            let wy = wst.rows(2 * nq, 2 * ny);
+            pw.rows_mut(0, ni).gemm(1.0, &lin.p.transpose(), &wy.rows(0, ny), 0.0);
+            pw.rows_mut(ni, ni).gemm(1.0, &lin.p.transpose(), &wy.rows(ny, ny), 0.0);
+            r1.gemm(-1.0, &bbig, &pw, 1.0);
+            // r_y = −([K_y, C_y] ŵ_y + P c_q), c_q = C_x x̂_q + C_v v̂_q; Y = D⁻¹ r_y = −G ŵ_y − D⁻¹P c_q
+            cq.gemm(1.0, &cbig, &wst.rows(0, 2 * nq), 0.0);
+            yv.gemm(-1.0, &g, &wy, 0.0);
+            yv.gemm(-1.0, &dinv_p, &cq, 1.0);
+            // PᵀY = −PᵀG ŵ_y − Z c_q
+            pty.gemm(-1.0, &ptg, &wy, 0.0);
+            pty.gemm(-1.0, &zs, &cq, 1.0);
+            // δ₁ = Σ⁻¹ (r_q − B_S PᵀY), Σ = A_S − B_S Z C_S; δ₂ = Y − D⁻¹P (C_S δ₁)
+            let sigma = &a_s - &b_s * (&zs * &c_s);
+            r1.gemm(-1.0, &b_s, &pty, 1.0);
+            let d1 = sigma.lu().solve(&r1)?;
+            cd.gemm(1.0, &c_s, &d1, 0.0);
+            acc1.rows_mut(0, nq).copy_from(&d1);
+            let mut d2 = acc1.rows_mut(nq, ny);
+            d2.copy_from(&yv);
+            d2.gemm(-1.0, &dinv_p, &cd, 1.0);
+        }
+        // a_{n+1} = c δẍ_{n+1} + â, x = x̂ + β' δẍ, v = v̂ + γ' δẍ
+        for ((((au, abv), xv), vv), (xs, (vs, a1))) in aux
+            .as_mut_slice()
+            .iter_mut()
+            .zip(ab.as_slice())
+            .zip(x.as_mut_slice().iter_mut())
+            .zip(v.as_mut_slice().iter_mut())
+            .zip(xh.as_slice().iter().zip(vh.as_slice().iter().zip(acc1.as_slice())))
+        {
+            *au = abv + cf * a1;
+            *xv = xs + bp * a1;
+            *vv = vs + gp * a1;
+        }
+        std::mem::swap(&mut acc, &mut acc1);
+    }
+    let mut phi = DMatrix::zeros(nc, nc);
+    phi.view_mut((0, 0), (nf, nc)).copy_from(&x);
+    phi.view_mut((nf, 0), (nf, nc)).copy_from(&v);
+    if phi.iter().all(|v| v.is_finite()) {
+        Some(phi)
+    } else {
+        None
+    }
+}
+
+/// Eigenvalues of a real matrix (real Schur form, capped iterations); None if the QR iteration
+/// does not converge.
+pub fn eigenvalues(a: &DMatrix<f64>) -> Option<Vec<Complex<f64>>> {
+    let s = nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 200 * a.nrows().max(1))?;
+    Some(s.complex_eigenvalues().iter().cloned().collect())
+}
+
+/// Floquet exponents by Hill's method with `hh` harmonics (module doc), from `samples` time
+/// samples of the linearized matrices over the base period; the 2N selected exponents (real
+/// part = growth rate, imaginary part in (−ω_b/2, ω_b/2]). None if the complex eigenproblem
+/// does not converge.
+pub fn hill_exponents<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, hh: usize, samples: usize) -> Option<Vec<Complex<f64>>> {
+    type C = Complex<f64>;
+    let nf = model.nq() + model.linear().ny();
+    let w = orb.big_omega / orb.nu as f64;
+    let period = 2.0 * std::f64::consts::PI / w;
+    let ns = samples.max(4 * hh + 2);
+    let mut out = LocalOut::new(model.nq(), model.nu());
+    let lins: Vec<Linearized> = (0..ns).map(|s| linearized(model, orb, period * s as f64 / ns as f64, &mut out)).collect();
+    // complex Fourier coefficients X̂_m = (1/N) Σ X(t_s) e^{−imωt_s}, m = −2H..2H
+    let coef = |sel: &dyn Fn(&Linearized) -> &DMatrix<f64>, m: i64| -> DMatrix<C> {
+        let mut acc = DMatrix::<C>::zeros(nf, nf);
+        for (s, l) in lins.iter().enumerate() {
+            let ph = -2.0 * std::f64::consts::PI * (m as f64) * (s as f64) / ns as f64;
+            let e = C::new(ph.cos(), ph.sin()) / ns as f64;
+            let x = sel(l);
+            for j in 0..nf {
+                for i in 0..nf {
+                    acc[(i, j)] += e * x[(i, j)];
+                }
+            }
+        }
+        acc
+    };
+    let hi = hh as i64;
+    let nm = (4 * hh + 1) as usize;
+    let mh: Vec<DMatrix<C>> = (-2 * hi..=2 * hi).map(|m| coef(&|l| &l.m, m)).collect();
+    let ch: Vec<DMatrix<C>> = (-2 * hi..=2 * hi).map(|m| coef(&|l| &l.c, m)).collect();
+    let kh: Vec<DMatrix<C>> = (-2 * hi..=2 * hi).map(|m| coef(&|l| &l.k, m)).collect();
+    let _ = nm;
+    let nb = 2 * hh + 1;
+    let dim = nf * nb;
+    // μ² 𝕄 + μ 𝔾 + 𝕂 with 𝕄_jk = M̂_{j−k}, 𝔾_jk = Ĉ_{j−k} + 2ikω M̂_{j−k},
+    // 𝕂_jk = K̂_{j−k} + ikω Ĉ_{j−k} − k²ω² M̂_{j−k}
+    let mut mm = DMatrix::<C>::zeros(dim, dim);
+    let mut gg = DMatrix::<C>::zeros(dim, dim);
+    let mut kk = DMatrix::<C>::zeros(dim, dim);
+    for jb in 0..nb {
+        for kb in 0..nb {
+            let (j, k) = (jb as i64 - hi, kb as i64 - hi);
+            let idx = (j - k + 2 * hi) as usize;
+            let ikw = C::new(0.0, k as f64 * w);
+            for r in 0..nf {
+                for c in 0..nf {
+                    let (m_, c_, k_) = (mh[idx][(r, c)], ch[idx][(r, c)], kh[idx][(r, c)]);
+                    mm[(jb * nf + r, kb * nf + c)] = m_;
+                    gg[(jb * nf + r, kb * nf + c)] = c_ + ikw * m_ * 2.0;
+                    kk[(jb * nf + r, kb * nf + c)] = k_ + ikw * c_ + ikw * ikw * m_;
+                }
+            }
+        }
+    }
+    let lu = mm.lu();
+    let mk = lu.solve(&kk)?;
+    let mg = lu.solve(&gg)?;
+    let mut a = DMatrix::<C>::zeros(2 * dim, 2 * dim);
+    for i in 0..dim {
+        a[(i, dim + i)] = C::new(1.0, 0.0);
+    }
+    a.view_mut((dim, 0), (dim, dim)).copy_from(&(-mk));
+    a.view_mut((dim, dim), (dim, dim)).copy_from(&(-mg));
+    let schur = nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 200 * 2 * dim)?;
+    let (qm, tm) = schur.unpack();
+    // eigenvectors of the triangular factor by back substitution, then v = Q y
+    let n2 = 2 * dim;
+    let mut scored: Vec<(f64, C)> = Vec::with_capacity(n2);
+    for e in 0..n2 {
+        let lam = tm[(e, e)];
+        let mut y = vec![C::new(0.0, 0.0); n2];
+        y[e] = C::new(1.0, 0.0);
+        for i in (0..e).rev() {
+            let mut s = C::new(0.0, 0.0);
+            for j in i + 1..=e {
+                s += tm[(i, j)] * y[j];
+            }
+            let mut d = tm[(i, i)] - lam;
+            if d.norm() < 1e-14 * (1.0 + lam.norm()) {
+                d = C::new(1e-14 * (1.0 + lam.norm()), 0.0);
+            }
+            y[i] = -s / d;
+        }
+        // displacement part of v = Q y, weighted mean harmonic
+        let (mut num, mut den) = (0.0, 0.0);
+        for jb in 0..nb {
+            let mut en = 0.0;
+            for r in 0..nf {
+                let row = jb * nf + r;
+                let mut v = C::new(0.0, 0.0);
+                for j in 0..=e {
+                    v += qm[(row, j)] * y[j];
+                }
+                en += v.norm_sqr();
+            }
+            num += (jb as f64 - hi as f64) * en;
+            den += en;
+        }
+        let kbar = if den > 0.0 { num / den } else { f64::INFINITY };
+        scored.push((kbar.abs(), lam));
+    }
+    scored.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Some(
+        scored
+            .into_iter()
+            .take(2 * nf)
+            .map(|(_, mu)| {
+                // representative in the fundamental strip
+                let shift = (mu.im / w).round();
+                C::new(mu.re, mu.im - shift * w)
+            })
+            .collect(),
+    )
+}
+
+/// Multipliers `e^{μ T_b}` of Floquet exponents.
+pub fn multipliers_of(exponents: &[Complex<f64>], period: f64) -> Vec<Complex<f64>> {
+    exponents.iter().map(|mu| (mu * period).exp()).collect()
+}
