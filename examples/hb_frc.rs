@@ -1,5 +1,5 @@
 //! Exact FRC of mode 1 by harmonic balance (development probe).
-use roller_battery::harmonic::branch::{continue_branch, BranchOptions, StabilityMethod};
+use roller_battery::harmonic::branch::{continue_branch, BranchOptions, StabilityMethod, Start};
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel};
 use roller_battery::harmonic::problem::Free;
 use roller_battery::harmonic::residual::{Hb, Want};
@@ -25,7 +25,7 @@ fn main() {
     let stab = if steps == 0 { StabilityMethod::Off } else { StabilityMethod::Monodromy(MonodromyOptions { steps, rho_inf: 0.8 }) };
     let o = BranchOptions { free: Free::Omega { lambda }, range: [0.30, 0.40], from_max: false, h_max: hmax, max_steps: 2000, stability: stab, detect_pd: true, max_amplitude: 1.5, tol: 1e-6 };
     let t0 = std::time::Instant::now();
-    let br = continue_branch(&hb, &o, None, &mut |_, _, _| true).unwrap();
+    let br = continue_branch(&hb, &o, Start::Rest, &mut |_, _, _| true).unwrap();
     let el = t0.elapsed().as_secs_f64();
     let nq = 7;
     for (i, pt) in br.points.iter().enumerate() {

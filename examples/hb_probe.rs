@@ -1,5 +1,5 @@
 //! Probe: monodromy convergence and direct integration next to an HB point (development).
-use roller_battery::harmonic::branch::{continue_branch, orbit_multipliers, BranchOptions, StabilityMethod};
+use roller_battery::harmonic::branch::{continue_branch, orbit_multipliers, BranchOptions, StabilityMethod, Start};
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel, HbModel};
 use roller_battery::harmonic::problem::Free;
 use roller_battery::harmonic::residual::{Hb, Want};
@@ -18,7 +18,7 @@ fn main() {
     let lambda = 8.27e-3;
     let o = BranchOptions { free: Free::Omega { lambda }, range: [0.30, 0.40], from_max: false, h_max: 0.1, max_steps: 2000, stability: StabilityMethod::Off, detect_pd: false, max_amplitude: 1.5, tol: 1e-6 };
     let _ = 0;
-    let br = continue_branch(&hb, &o, None, &mut |_, _, _| true).unwrap();
+    let br = continue_branch(&hb, &o, Start::Rest, &mut |_, _, _| true).unwrap();
     let pt = &br.points[idx];
     let w = pt.big_omega;
     println!("point {idx}: Omega {w:.6}");

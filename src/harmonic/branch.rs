@@ -18,7 +18,7 @@
 //!     `Π_{complex pairs, Im ρ > 0} (1 − |ρ|)` from the monodromy multipliers (unchanged when
 //!     a stable pair becomes real).
 
-use super::continuation::{trace, ArcCurve, ArcSettings, ArcStop, Observation, TEST_BP};
+use super::continuation::{trace, trace_from, ArcCurve, ArcSettings, ArcStop, Observation, TEST_BP};
 use super::model::HbModel;
 use super::problem::{solve_fixed, Free, HbArc};
 use super::residual::{Hb, HbEval};
@@ -210,7 +210,11 @@ fn verdicts(curve: &ArcCurve<Payload>, with_stability: bool, with_pd: bool) -> V
     if !with_stability {
         return vec![None; curve.points.len()];
     }
-    let first = &curve.points[0].obs.payload;
+    // reference: the first point whose real multipliers are all 0.01 away from ±1 (a branch
+    // born at a bifurcation starts with one at ±1)
+    let clear = |m: &[Complex<f64>]| !m.is_empty() && m.iter().all(|r| genuinely_complex(r) || ((r.re - 1.0).abs() > 0.01 && (r.re + 1.0).abs() > 0.01));
+    let r0 = curve.points.iter().position(|p| clear(&p.obs.payload.mult)).unwrap_or(0);
+    let first = &curve.points[r0].obs.payload;
     let count = |m: &[Complex<f64>], plus: bool| m.iter().filter(|r| !genuinely_complex(r) && if plus { r.re > 1.0 } else { r.re < -1.0 }).count();
     let (n_plus0, n_minus0) = (count(&first.mult, true), count(&first.mult, false));
     let (s_q0, s_pd0) = (first.detq.signum(), first.pd.signum());
@@ -261,17 +265,40 @@ pub fn start_point<M: HbModel + ?Sized>(hb: &Hb<M>, big_omega: f64, lambda: f64,
     None
 }
 
+/// How a branch starts.
+#[derive(Clone, Debug)]
+pub enum Start {
+    /// From rest at the first parameter value ([`start_point`]).
+    Rest,
+    /// From coefficients solving R = 0 (refined by Newton) at the first parameter value.
+    At(Vec<f64>),
+    /// From a point (coefficients, parameter value) in a direction (coefficients' part; the
+    /// parameter's component zero): a branch switch at a pitchfork, whose first point solves
+    /// R = 0 at a step h0 along the direction.
+    Switch { z: Vec<f64>, p: f64, dir: Vec<f64> },
+}
+
 /// Continue a branch (module doc). `progress(points, Ω, λ)` returning false cancels.
-pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, z0: Option<&[f64]>, progress: &mut dyn FnMut(usize, f64, f64) -> bool) -> Result<HbBranch, BranchError> {
+pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start: Start, progress: &mut dyn FnMut(usize, f64, f64) -> bool) -> Result<HbBranch, BranchError> {
     let m = hb.dim();
-    let p0 = if o.from_max { o.range[1] } else { o.range[0] };
+    let p0 = match &start {
+        Start::Switch { p, .. } => *p,
+        _ => {
+            if o.from_max {
+                o.range[1]
+            } else {
+                o.range[0]
+            }
+        }
+    };
     let (w0, l0) = match o.free {
         Free::Omega { lambda } => (p0, lambda),
         Free::Lambda { big_omega } => (big_omega, p0),
     };
-    let z0 = match z0 {
-        Some(z) => z.to_vec(),
-        None => start_point(hb, w0, l0, o.tol).ok_or(BranchError::NoStart { big_omega: w0, lambda: l0 })?,
+    let (z0, switch_dir) = match &start {
+        Start::At(z) => (z.clone(), None),
+        Start::Rest => (start_point(hb, w0, l0, o.tol).ok_or(BranchError::NoStart { big_omega: w0, lambda: l0 })?, None),
+        Start::Switch { z, dir, .. } => (z.clone(), Some(dir.clone())),
     };
     let prob = HbArc::new(hb, o.free);
     let mut y0 = DVector::zeros(m + 1);
@@ -281,7 +308,16 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, z0: O
     let mut scale = DVector::from_element(m + 1, zs);
     scale[m] = (o.range[1] - o.range[0]).abs().max(1e-12);
     let mut dir = DVector::zeros(m + 1);
-    dir[m] = if o.from_max { -1.0 } else { 1.0 };
+    match &switch_dir {
+        Some(d) => {
+            // the direction's size in the coefficients' scale
+            let nd = d.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-300);
+            for i in 0..m {
+                dir[i] = d[i] / nd * zs;
+            }
+        }
+        None => dir[m] = if o.from_max { -1.0 } else { 1.0 },
+    }
     let st = ArcSettings {
         scale,
         h0: 0.2 * o.h_max,
@@ -293,9 +329,20 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, z0: O
         max_turn: 1.0,
         param: m,
         range: o.range,
-        refine_iterations: 30,
+        refine_iterations: 16,
+        // LP and PD refined (exact harmonic-balance tests); NS reported at the point after
+        // the crossing (each trial would cost a monodromy)
+        refine: vec![true, true, false],
         adapt: (0..m).collect(),
     };
+    // subharmonic branches (ν = 2) end when they return to the Ω-periodic one: the odd
+    // harmonics of Ω/2 vanish again
+    let odd_norm = |y: &DVector<f64>| -> f64 {
+        let nq = hb.model.nq();
+        (0..=hb.basis.h).filter(|k| k % 2 == 1).map(|k| (0..nq).map(|i| y[(2 * k - 1) * nq + i].powi(2) + y[2 * k * nq + i].powi(2)).sum::<f64>()).sum::<f64>().sqrt()
+    };
+    let max_odd = std::cell::Cell::new(0.0f64);
+    let points_seen = std::cell::Cell::new(0usize);
     let scale_ref = st.scale.clone();
     let mut observe = |y: &DVector<f64>, t: &DVector<f64>, which: Option<usize>| -> Observation<Payload> {
         let z = &y.as_slice()[..m];
@@ -327,13 +374,24 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, z0: O
             let qs = hb.q_samples(z, w / hb.nu as f64);
             qs[0].iter().fold(0.0f64, |a, v| a.max(v.abs())) > o.max_amplitude
         };
-        Observation { tests: vec![lp, pd, ns], payload: Payload { mult, detq, pd }, runaway, stop: false }
+        let mut stop = false;
+        if hb.nu == 2 && which.is_none() {
+            let on = odd_norm(y);
+            points_seen.set(points_seen.get() + 1);
+            max_odd.set(max_odd.get().max(on));
+            stop = points_seen.get() > 3 && on < 1e-3 * max_odd.get();
+        }
+        Observation { tests: vec![lp, pd, ns], payload: Payload { mult, detq, pd }, runaway, stop }
     };
     let mut prog = |steps: usize, y: &DVector<f64>| {
         let (w, l) = prob.params(y);
         progress(steps, w, l)
     };
-    let curve: ArcCurve<Payload> = trace(&prob, &y0, &dir, &st, &mut observe, &mut prog).map_err(|_| BranchError::Singular)?;
+    let curve: ArcCurve<Payload> = match switch_dir {
+        None => trace(&prob, &y0, &dir, &st, &mut observe, &mut prog),
+        Some(_) => trace_from(&prob, &y0, &dir, &st, &mut observe, &mut prog),
+    }
+    .map_err(|_| BranchError::Singular)?;
     let verdicts = verdicts(&curve, o.stability != StabilityMethod::Off, o.detect_pd && hb.nu == 1);
     let points: Vec<HbPoint> = curve
         .points

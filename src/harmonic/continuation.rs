@@ -58,6 +58,10 @@ pub struct ArcSettings {
     pub range: [f64; 2],
     /// Illinois trials per special point.
     pub refine_iterations: usize,
+    /// Per observer test: refine its sign changes (true) or report them at the second point of
+    /// the step (false, e.g. tests that cost a stability computation per trial); missing
+    /// entries refine.
+    pub refine: Vec<bool>,
     /// Unknowns sharing one scale that grows with them: after each point their scale becomes
     /// `max(scale, ‖y_group‖₂)` (e.g. the harmonic coefficients, whose size changes by orders
     /// of magnitude through a resonance: a traverse of the amplitude range then costs a scaled
@@ -213,7 +217,6 @@ impl<P: ArcProblem> Scaled<'_, P> {
             rhs[m] = h - tk.dot(&dyh);
             let d = a.lu().solve(&rhs)?;
             let dn = d.amax();
-            if std::env::var("ARCDBG").is_ok() { eprintln!("  corr it {it} h {h:.3e} dn {dn:.3e} |f| {:.3e}", f.amax()); }
             if !dn.is_finite() || (it > 2 && dn > 0.5 * prev) {
                 return None;
             }
@@ -353,10 +356,7 @@ fn run<P: ArcProblem, O: Clone>(
         });
         let (y, t, det_sign, it, res) = match next {
             Some(v) if v.1.dot(&cur.t).clamp(-1.0, 1.0).acos() <= st.max_turn || h <= 2.0 * st.h_min => v,
-            other => {
-                if std::env::var("ARCDBG2").is_ok() {
-                    match &other { Some(v) => eprintln!("reject turn {:.3} h {h:.2e} at p {:.5}", v.1.dot(&cur.t).clamp(-1.0, 1.0).acos(), cur.y[p]), None => eprintln!("reject newton h {h:.2e} at p {:.5}", cur.y[p]) }
-                }
+            _ => {
                 curve.rejected += 1;
                 h *= 0.5;
                 continue;
@@ -381,7 +381,6 @@ fn run<P: ArcProblem, O: Clone>(
             break;
         }
         curve.steps += 1;
-        if std::env::var("ARCDBG3").is_ok() { eprintln!("step h {h:.3e} p {:.5} tp {:.3e} it {it}", y[p], t[p]); }
         let obs = observe(&y, &t, None);
         let pt = ArcPoint { y, t, det_sign, iterations: it, residual: res, obs };
         detect(sc, &mut curve, &cur, &pt, st, observe);
@@ -431,6 +430,11 @@ fn detect<P: ArcProblem, O: Clone>(
     for k in 0..nt {
         let (fa, fb) = (a.obs.tests[k], b.obs.tests[k]);
         if !(fa.is_finite() && fb.is_finite()) || fa == 0.0 || fa.signum() == fb.signum() {
+            continue;
+        }
+        if !st.refine.get(k).copied().unwrap_or(true) {
+            // reported at b itself (inserted as a copy of b just before it)
+            found.push((h, k, b.clone()));
             continue;
         }
         let pt = refine(sc, a, h, fa, fb, st, &mut |y, t| observe(y, t, Some(k)).tests.get(k).copied().unwrap_or(f64::NAN)).map(|(hm, y, t, ds, it, res)| {

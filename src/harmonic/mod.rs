@@ -13,6 +13,8 @@ pub mod branch;
 pub mod condensation;
 pub mod continuation;
 pub mod model;
+pub mod outputs;
 pub mod problem;
 pub mod residual;
 pub mod stability;
+pub mod switching;

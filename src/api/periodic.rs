@@ -1,0 +1,731 @@
+//! `periodicResponse(params, options, onProgress)`: the exact model's periodic responses by
+//! harmonic balance ([`crate::harmonic`]) — branches in Ω or λ with Floquet stability and
+//! bifurcations, the Ω/2 subharmonic branches born at period doublings, the physical outputs,
+//! the truncation's convergence, and the asymptotic primary-resonance curve (eq. 33) against
+//! the exact stable branches.
+
+use super::{check_mode, finite_opt, one, one_f, prepare, ApiError, SweepLoad};
+use crate::harmonic::branch::{continue_branch, BranchError, BranchOptions, HbBranch, SpecialKind, StabilityMethod, Start};
+use crate::harmonic::model::{BatteryLoad, BatteryModel};
+use crate::harmonic::outputs::{frames, full_coefficients, solution_outputs};
+use crate::harmonic::problem::{solve_fixed, Free};
+use crate::harmonic::residual::Hb;
+use crate::harmonic::stability::MonodromyOptions;
+use crate::harmonic::switching::{follow_subharmonic, SwitchError};
+use crate::model::Params;
+use nalgebra::DVector;
+use serde::{Deserialize, Serialize};
+
+/// Which parameter a branch follows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Continuation {
+    /// Ω over `omega` at fixed λ (frequency response).
+    #[default]
+    Omega,
+    /// λ over `lambdaRange` at fixed Ω = `bigOmega` (force response).
+    Lambda,
+}
+
+/// Options of [`periodic_response`] (nondimensional Ω and λ).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct PeriodicOptions {
+    /// 1-based mode whose modal amplitude is the main output (and the mode forced by
+    /// `load: "mode"`); default 1.
+    #[serde(default = "one")]
+    pub mode: usize,
+    /// 1-based modes whose modal amplitudes are reported (default: `[mode]`), at most 30.
+    #[serde(default)]
+    pub modes: Option<Vec<usize>>,
+    /// Load amplitude λ per roller for `continuation: "omega"` (default 8.27e−3), > 0.
+    #[serde(default = "default_lambda")]
+    pub lambda: f64,
+    /// Damping scale ξ ≥ 0 (every Rayleigh coefficient d_l → ξ d_l; C_m → ξ C_m as in Fig. 7);
+    /// default 1, at most 100.
+    #[serde(default = "one_f")]
+    pub xi: f64,
+    /// Ω window [min, max] for `continuation: "omega"` (default [0.30, 0.40]).
+    #[serde(default = "default_omega")]
+    pub omega: [f64; 2],
+    /// Highest harmonic H of Ω, in [1, 25] (default 7: converged to 0.1 % in amplitude on the
+    /// default case, README); the Ω/2 branches use 2H harmonics of Ω/2 (the same resolution).
+    #[serde(default = "default_h")]
+    pub harmonics: usize,
+    /// AFT time samples per period of Ω, in [2H + 2, 512] (default 4H + 4).
+    #[serde(default)]
+    pub samples: Option<usize>,
+    /// 1: Ω-periodic responses only; 2 (default): also the Ω/2 subharmonic branches that
+    /// bifurcate at period doublings (base frequency Ω/2).
+    #[serde(default = "two")]
+    pub subharmonic: usize,
+    /// "rollers" (default): λ cos Ωt e2 at each roller through the exact kinematics; "mode":
+    /// the generalized force λ cos Ωt M0 ψ_m ψ_mᵀ B(0), which forces mode m only.
+    #[serde(default)]
+    pub load: SweepLoad,
+    /// "omega" (default) or "lambda".
+    #[serde(default)]
+    pub continuation: Continuation,
+    /// Ω of a λ continuation (default ω of `mode`).
+    #[serde(default)]
+    pub big_omega: Option<f64>,
+    /// λ range of a λ continuation (default [1e−4, 1e−1]), 0 < min < max.
+    #[serde(default = "default_lambda_range")]
+    pub lambda_range: [f64; 2],
+    /// Step cap per branch, in [2, 5000] (default 400).
+    #[serde(default = "default_max_steps")]
+    pub max_steps: usize,
+    /// Largest step (scaled arclength: amplitudes by their largest value so far, the parameter
+    /// by its range), in (0, 1] (default 0.1).
+    #[serde(default = "default_max_step")]
+    pub max_step: f64,
+    /// Compute Floquet stability (default true).
+    #[serde(default = "yes")]
+    pub stability: bool,
+    /// Time steps per period of Ω of the monodromy matrix, in [16, 4096] (default 64).
+    #[serde(default = "default_stab_steps")]
+    pub stability_steps: usize,
+    /// Peak e2 displacements of P8, A2, B1, C per point (default true).
+    #[serde(default = "yes")]
+    pub outputs: bool,
+    /// Return every point's Floquet multipliers (default true).
+    #[serde(default = "yes")]
+    pub multipliers: bool,
+    /// Ω at which every solution on every branch is returned with its states over one period
+    /// (`frames`, for `configuration()`); absent: none. Only with `continuation: "omega"`.
+    #[serde(default)]
+    pub frames_at: Option<f64>,
+    /// States per period in `frames`, in [1, 1000] (default 24).
+    #[serde(default = "default_frame_samples")]
+    pub frame_samples: usize,
+    /// Compare the asymptotic FRC (eq. 33, full basis) with the exact stable branch (default
+    /// true; Ω continuation only).
+    #[serde(default = "yes")]
+    pub compare: bool,
+    /// Relative difference above which the asymptotic curve is marked (default 0.05), in (0, 1).
+    #[serde(default = "default_tolerance")]
+    pub tolerance: f64,
+    /// Runaway bound on the balancer angles over the period, rad, in (0, 3.14] (default 1.5).
+    #[serde(default = "default_max_angle")]
+    pub max_angle: f64,
+    /// Re-solve the largest-amplitude point with H + 2 harmonics and report the change
+    /// (default true).
+    #[serde(default = "yes")]
+    pub convergence: bool,
+}
+
+fn two() -> usize {
+    2
+}
+fn yes() -> bool {
+    true
+}
+fn default_lambda() -> f64 {
+    8.27e-3
+}
+fn default_omega() -> [f64; 2] {
+    [0.30, 0.40]
+}
+fn default_h() -> usize {
+    7
+}
+fn default_lambda_range() -> [f64; 2] {
+    [1e-4, 1e-1]
+}
+fn default_max_steps() -> usize {
+    400
+}
+fn default_max_step() -> f64 {
+    0.1
+}
+fn default_stab_steps() -> usize {
+    64
+}
+fn default_frame_samples() -> usize {
+    24
+}
+fn default_tolerance() -> f64 {
+    0.05
+}
+fn default_max_angle() -> f64 {
+    1.5
+}
+
+impl Default for PeriodicOptions {
+    fn default() -> Self {
+        serde_json_free_default()
+    }
+}
+
+/// The defaults of every field (as serde fills them).
+fn serde_json_free_default() -> PeriodicOptions {
+    PeriodicOptions {
+        mode: 1,
+        modes: None,
+        lambda: default_lambda(),
+        xi: 1.0,
+        omega: default_omega(),
+        harmonics: default_h(),
+        samples: None,
+        subharmonic: 2,
+        load: SweepLoad::Rollers,
+        continuation: Continuation::Omega,
+        big_omega: None,
+        lambda_range: default_lambda_range(),
+        max_steps: default_max_steps(),
+        max_step: default_max_step(),
+        stability: true,
+        stability_steps: default_stab_steps(),
+        outputs: true,
+        multipliers: true,
+        frames_at: None,
+        frame_samples: default_frame_samples(),
+        compare: true,
+        tolerance: default_tolerance(),
+        max_angle: default_max_angle(),
+        convergence: true,
+    }
+}
+
+/// A parent reference: the special point a branch bifurcated from.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PeriodicParent {
+    /// Branch index.
+    pub branch: usize,
+    /// Point index on it.
+    pub index: usize,
+}
+
+/// One branch of periodic solutions.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PeriodicBranch {
+    /// "periodic" (period of Ω) or "subharmonic" (period of Ω/2).
+    pub kind: String,
+    /// ν: base frequency Ω/ν of its harmonics.
+    pub nu: usize,
+    /// The period doubling it starts from (subharmonic branches).
+    pub parent: Option<PeriodicParent>,
+    /// Ω per point.
+    pub big_omega: Vec<f64>,
+    /// λ per point.
+    pub lambda: Vec<f64>,
+    /// Amplitude at Ω of the modal coordinate of `mode` (ψᵀM0x; the sweep's a_m).
+    pub amplitude: Vec<f64>,
+    /// Per reported mode (order of `modes`): its amplitude at Ω.
+    pub amplitudes: Vec<Vec<f64>>,
+    /// Per reported mode: its amplitude at Ω/2 (zero on Ω-periodic branches).
+    pub sub_amplitudes: Vec<Vec<f64>>,
+    /// Harmonic content of `mode` per point: amplitude at each harmonic k = 0..=H_b of Ω/ν.
+    pub harmonic_content: Vec<Vec<f64>>,
+    /// Peak |u·e2| over the period (nondimensional) of P8, A2, B1, C (with `outputs`).
+    pub outputs: Option<super::PointOutputs>,
+    /// Largest |balancer angle| over the period (rad).
+    pub max_angle: Vec<f64>,
+    /// Top-harmonic share of the angles (truncation indicator, module doc of
+    /// `harmonic::outputs`).
+    pub top_share: Vec<f64>,
+    /// Stable per point (null without stability).
+    pub stable: Vec<Option<bool>>,
+    /// Largest |ρ| of the monodromy multipliers per point (null without stability).
+    pub max_multiplier: Vec<Option<f64>>,
+    /// Multipliers per point as [re, im] pairs (with `multipliers`).
+    pub multipliers: Option<Vec<Vec<[f64; 2]>>>,
+    /// Newton iterations of each point's corrector.
+    pub iterations: Vec<usize>,
+    /// ‖R‖∞ per point.
+    pub residual: Vec<f64>,
+    /// Why the branch ended: rangeEnd, maxSteps, stepTooSmall, runaway, loop, observer
+    /// (returned to the Ω-periodic branch), cancelled.
+    pub stop: crate::harmonic::continuation::ArcStop,
+    /// Accepted steps.
+    pub steps: usize,
+    /// Rejected steps.
+    pub rejected: usize,
+    /// Jacobian evaluations.
+    pub jacobians: usize,
+}
+
+/// A special point.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PeriodicSpecialPoint {
+    /// "LP" (fold), "BP" (branch point), "PD" (period doubling), "NS" (Neimark–Sacker).
+    pub kind: SpecialKind,
+    /// Branch index.
+    pub branch: usize,
+    /// Point index on the branch (the special point is a point of the branch).
+    pub index: usize,
+    /// Ω.
+    pub big_omega: f64,
+    /// λ.
+    pub lambda: f64,
+    /// Amplitude at Ω of `mode`.
+    pub amplitude: f64,
+    /// Amplitude at Ω/2 of `mode`.
+    pub sub_amplitude: f64,
+}
+
+/// The truncation check.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Convergence {
+    /// H used.
+    pub harmonics: usize,
+    /// H + 2 of the check.
+    pub check_harmonics: usize,
+    /// Branch and point checked (the largest amplitude of branch 0).
+    pub branch: usize,
+    /// Point index.
+    pub index: usize,
+    /// Amplitude with H.
+    pub amplitude: f64,
+    /// Amplitude with H + 2 (null if Newton did not converge).
+    pub amplitude_check: Option<f64>,
+    /// Relative change.
+    pub relative_change: Option<f64>,
+    /// Largest top-harmonic share over all points.
+    pub top_share_max: f64,
+}
+
+/// The asymptotic FRC against the exact stable branch.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Comparison {
+    /// Tolerance.
+    pub tolerance: f64,
+    /// Exact stable points compared: Ω.
+    pub big_omega: Vec<f64>,
+    /// Exact amplitude.
+    pub exact: Vec<f64>,
+    /// Nearest stable asymptotic amplitude at that Ω (null: none, eq. 33 has no stable solution
+    /// there).
+    pub asymptotic: Vec<Option<f64>>,
+    /// (asymptotic − exact)/exact (null where no counterpart).
+    pub relative_difference: Vec<Option<f64>>,
+    /// Ω intervals where |difference| > tolerance or no stable asymptotic counterpart exists.
+    pub exceeds: Vec<[f64; 2]>,
+    /// Largest |relative difference|.
+    pub max_abs_difference: f64,
+}
+
+/// The solutions at `framesAt`.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PeriodicState {
+    /// Branch it lies on.
+    pub branch: usize,
+    /// Ω (= framesAt).
+    pub big_omega: f64,
+    /// λ.
+    pub lambda: f64,
+    /// Amplitude at Ω of `mode`.
+    pub amplitude: f64,
+    /// Stability of the nearest branch point.
+    pub stable: Option<bool>,
+    /// States x (DOF order) over one period of the branch's base frequency.
+    pub frames: Vec<Vec<f64>>,
+}
+
+/// Result of [`periodic_response`].
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PeriodicResult {
+    /// H.
+    pub harmonics: usize,
+    /// AFT samples per period of Ω.
+    pub samples: usize,
+    /// Mode of `amplitude`.
+    pub mode: usize,
+    /// Reported modes.
+    pub modes: Vec<usize>,
+    /// Linear ω of `mode`.
+    pub omega_mode: f64,
+    /// The branches: 0 the Ω-periodic one, then the subharmonic ones.
+    pub branches: Vec<PeriodicBranch>,
+    /// Special points of every branch.
+    pub special_points: Vec<PeriodicSpecialPoint>,
+    /// Truncation check.
+    pub convergence: Option<Convergence>,
+    /// Asymptotic vs exact.
+    pub comparison: Option<Comparison>,
+    /// Solutions at `framesAt`.
+    pub states: Vec<PeriodicState>,
+    /// Subharmonic branches that could not be started (PD index and reason).
+    pub notes: Vec<String>,
+}
+
+/// Progress report.
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PeriodicProgress {
+    /// Branch being continued.
+    pub branch: usize,
+    /// Points on it so far.
+    pub points: usize,
+    /// Current Ω.
+    pub big_omega: f64,
+    /// Current λ.
+    pub lambda: f64,
+}
+
+struct Checked {
+    modes: Vec<usize>,
+    h: usize,
+    n: usize,
+}
+
+fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
+    check_mode("options.mode", o.mode, nmodes)?;
+    let modes = o.modes.clone().unwrap_or_else(|| vec![o.mode]);
+    if modes.is_empty() || modes.len() > nmodes {
+        return Err(ApiError::option("options.modes", format!("must list 1 to {nmodes} mode numbers")));
+    }
+    for (i, &m) in modes.iter().enumerate() {
+        check_mode(&format!("options.modes[{i}]"), m, nmodes)?;
+    }
+    if o.harmonics < 1 || o.harmonics > 25 {
+        return Err(ApiError::option("options.harmonics", format!("must be an integer in [1, 25] (got {})", o.harmonics)));
+    }
+    let h = o.harmonics;
+    let n = o.samples.unwrap_or(4 * h + 4);
+    if n < 2 * h + 2 || n > 512 {
+        return Err(ApiError::option("options.samples", format!("must lie in [2H + 2, 512] = [{}, 512] (got {n})", 2 * h + 2)));
+    }
+    if o.subharmonic != 1 && o.subharmonic != 2 {
+        return Err(ApiError::option("options.subharmonic", format!("must be 1 or 2 (got {})", o.subharmonic)));
+    }
+    let l = finite_opt("options.lambda", o.lambda)?;
+    if !(l > 0.0) {
+        return Err(ApiError::option("options.lambda", format!("must be > 0 (got {l:.4})")));
+    }
+    let xi = finite_opt("options.xi", o.xi)?;
+    if !(0.0..=100.0).contains(&xi) {
+        return Err(ApiError::option("options.xi", format!("must lie in [0, 100] (got {xi:.4})")));
+    }
+    let (w0, w1) = (finite_opt("options.omega[0]", o.omega[0])?, finite_opt("options.omega[1]", o.omega[1])?);
+    if !(w0 > 0.0 && w1 > w0) {
+        return Err(ApiError::option("options.omega", format!("must be [min, max] with 0 < min < max (got [{w0:.4}, {w1:.4}])")));
+    }
+    let (l0, l1) = (finite_opt("options.lambdaRange[0]", o.lambda_range[0])?, finite_opt("options.lambdaRange[1]", o.lambda_range[1])?);
+    if !(l0 > 0.0 && l1 > l0) {
+        return Err(ApiError::option("options.lambdaRange", format!("must be [min, max] with 0 < min < max (got [{l0:.3e}, {l1:.3e}])")));
+    }
+    if let Some(w) = o.big_omega {
+        let w = finite_opt("options.bigOmega", w)?;
+        if !(w > 0.0) {
+            return Err(ApiError::option("options.bigOmega", format!("must be > 0 (got {w:.4})")));
+        }
+    }
+    if o.max_steps < 2 || o.max_steps > 5000 {
+        return Err(ApiError::option("options.maxSteps", format!("must be an integer in [2, 5000] (got {})", o.max_steps)));
+    }
+    let ms = finite_opt("options.maxStep", o.max_step)?;
+    if !(ms > 0.0 && ms <= 1.0) {
+        return Err(ApiError::option("options.maxStep", format!("must lie in (0, 1] (got {ms:.4})")));
+    }
+    if o.stability_steps < 16 || o.stability_steps > 4096 {
+        return Err(ApiError::option("options.stabilitySteps", format!("must be an integer in [16, 4096] (got {})", o.stability_steps)));
+    }
+    if let Some(wa) = o.frames_at {
+        let wa = finite_opt("options.framesAt", wa)?;
+        if o.continuation != Continuation::Omega {
+            return Err(ApiError::option("options.framesAt", "is only available with continuation \"omega\""));
+        }
+        if !(w0..=w1).contains(&wa) {
+            return Err(ApiError::option("options.framesAt", format!("must lie in the window [{w0:.4}, {w1:.4}] (got {wa:.4})")));
+        }
+    }
+    if o.frame_samples < 1 || o.frame_samples > 1000 {
+        return Err(ApiError::option("options.frameSamples", format!("must be an integer in [1, 1000] (got {})", o.frame_samples)));
+    }
+    let t = finite_opt("options.tolerance", o.tolerance)?;
+    if !(t > 0.0 && t < 1.0) {
+        return Err(ApiError::option("options.tolerance", format!("must lie in (0, 1) (got {t:.4})")));
+    }
+    let ma = finite_opt("options.maxAngle", o.max_angle)?;
+    if !(ma > 0.0 && ma <= 3.14) {
+        return Err(ApiError::option("options.maxAngle", format!("must lie in (0, 3.14] rad (got {ma:.4})")));
+    }
+    Ok(Checked { modes: modes.iter().map(|m| m - 1).collect(), h, n })
+}
+
+fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
+    let field = match o.continuation {
+        Continuation::Omega => "options.omega",
+        Continuation::Lambda => "options.lambdaRange",
+    };
+    ApiError::option(field, format!("{e} (try a smaller load, a narrower window or more harmonics)"))
+}
+
+/// `periodicResponse(params, options, onProgress)` (module doc). `progress` is called after
+/// every point; returning false stops the branch being continued (stop "cancelled") and skips
+/// the rest.
+pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnMut(&PeriodicProgress) -> bool) -> Result<PeriodicResult, ApiError> {
+    // ξ scales every damping coefficient
+    let c0 = prepare(p)?;
+    let nmodes = c0.sys.n;
+    let ck = check(o, nmodes)?;
+    let mut ps = p.clone();
+    ps.damping.theta_a.iter_mut().for_each(|d| *d *= o.xi);
+    ps.damping.theta_b.iter_mut().for_each(|d| *d *= o.xi);
+    ps.damping.theta_c *= o.xi;
+    ps.damping.cable *= o.xi;
+    ps.damping.beam *= o.xi;
+    let pr = if o.xi == 1.0 { c0 } else { prepare(&ps)? };
+    let (sys, lin, modal) = (&pr.sys, &pr.lin, &pr.modal);
+    let m = o.mode - 1;
+    let psi = modal.shape(m);
+    let load = match o.load {
+        SweepLoad::Rollers => BatteryLoad::rollers_in_phase(),
+        SweepLoad::Mode => BatteryLoad::single_mode(lin, &psi),
+    };
+    let model = BatteryModel::new(sys, lin, load);
+    let hb = Hb::new(&model, ck.h, ck.n, 1);
+    let (free, range) = match o.continuation {
+        Continuation::Omega => (Free::Omega { lambda: o.lambda }, o.omega),
+        Continuation::Lambda => (Free::Lambda { big_omega: o.big_omega.unwrap_or(modal.omega[m]) }, o.lambda_range),
+    };
+    let bo = BranchOptions {
+        free,
+        range,
+        from_max: false,
+        h_max: o.max_step,
+        max_steps: o.max_steps,
+        stability: if o.stability { StabilityMethod::Monodromy(MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8 }) } else { StabilityMethod::Off },
+        detect_pd: true,
+        max_amplitude: o.max_angle,
+        tol: 1e-6,
+    };
+    let mut cancelled = false;
+    let b0 = {
+        let mut prog = |pts: usize, w: f64, l: f64| {
+            let go = progress(&PeriodicProgress { branch: 0, points: pts, big_omega: w, lambda: l });
+            if !go {
+                cancelled = true;
+            }
+            go
+        };
+        continue_branch(&hb, &bo, Start::Rest, &mut prog).map_err(|e| branch_error(e, o))?
+    };
+    let mpsi: Vec<DVector<f64>> = ck.modes.iter().chain(std::iter::once(&m)).map(|&k| &lin.m * modal.shape(k)).collect();
+    let mut raw: Vec<(HbBranch, Option<PeriodicParent>)> = vec![(b0, None)];
+    let mut notes = Vec::new();
+    // Ω/2 branches from the period doublings of branch 0
+    let hb2 = Hb::new(&model, 2 * ck.h, 2 * ck.n, 2);
+    if o.subharmonic == 2 && !cancelled {
+        let pds: Vec<usize> = raw[0].0.special.iter().filter(|s| s.kind == SpecialKind::PD).map(|s| s.index).collect();
+        for (bi, &idx) in pds.iter().enumerate().take(4) {
+            let bo2 = BranchOptions { stability: match bo.stability { StabilityMethod::Monodromy(mo) => StabilityMethod::Monodromy(MonodromyOptions { steps: 2 * mo.steps, ..mo }), s => s }, detect_pd: false, ..bo.clone() };
+            let mut prog = |pts: usize, w: f64, l: f64| {
+                let go = progress(&PeriodicProgress { branch: bi + 1, points: pts, big_omega: w, lambda: l });
+                if !go {
+                    cancelled = true;
+                }
+                go
+            };
+            match follow_subharmonic(&hb, &hb2, &raw[0].0.points[idx], &bo2, &mut prog) {
+                Ok(b) => raw.push((b, Some(PeriodicParent { branch: 0, index: idx }))),
+                Err(SwitchError(msg)) => notes.push(format!("period doubling at point {idx}: {msg}")),
+            }
+            if cancelled {
+                break;
+            }
+        }
+    }
+    // outputs of every point
+    let mut branches = Vec::new();
+    let mut special_points = Vec::new();
+    let nm = ck.modes.len();
+    for (bi, (br, parent)) in raw.iter().enumerate() {
+        let h_b = if br.nu == 1 { &hb } else { &hb2 };
+        let hh = h_b.basis.h;
+        let nu = br.nu;
+        let mut out = PeriodicBranch {
+            kind: if nu == 1 { "periodic".into() } else { "subharmonic".into() },
+            nu,
+            parent: parent.clone(),
+            big_omega: vec![],
+            lambda: vec![],
+            amplitude: vec![],
+            amplitudes: vec![vec![]; nm],
+            sub_amplitudes: vec![vec![]; nm],
+            harmonic_content: vec![],
+            outputs: if o.outputs { Some(super::PointOutputs { p8: vec![], a2: vec![], b1: vec![], c: vec![] }) } else { None },
+            max_angle: vec![],
+            top_share: vec![],
+            stable: vec![],
+            max_multiplier: vec![],
+            multipliers: if o.multipliers { Some(vec![]) } else { None },
+            iterations: vec![],
+            residual: vec![],
+            stop: br.stop,
+            steps: br.steps,
+            rejected: br.rejected,
+            jacobians: br.jacobians,
+        };
+        for pt in &br.points {
+            let x = full_coefficients(h_b, &pt.z, pt.big_omega, pt.lambda).map_err(|e| ApiError::option("options.omega", format!("the cable–beam subsystem is singular at harmonic {} (frequency {:.4})", e.k, e.frequency)))?;
+            let so = solution_outputs(sys, hh, &x, &mpsi, 64 * nu);
+            out.big_omega.push(pt.big_omega);
+            out.lambda.push(pt.lambda);
+            let at = |v: &Vec<f64>, k: usize| v.get(k).copied().unwrap_or(0.0);
+            for j in 0..nm {
+                out.amplitudes[j].push(at(&so.modal_harmonics[j], nu));
+                out.sub_amplitudes[j].push(if nu == 2 { at(&so.modal_harmonics[j], 1) } else { 0.0 });
+            }
+            let main = &so.modal_harmonics[nm];
+            out.amplitude.push(at(main, nu));
+            out.harmonic_content.push(main.clone());
+            if let Some(po) = out.outputs.as_mut() {
+                po.p8.push(so.peaks[0]);
+                po.a2.push(so.peaks[1]);
+                po.b1.push(so.peaks[2]);
+                po.c.push(so.peaks[3]);
+            }
+            out.max_angle.push(so.max_angle);
+            out.top_share.push(so.top_share);
+            out.stable.push(pt.stable);
+            out.max_multiplier.push(if pt.multipliers.is_empty() { None } else { Some(pt.multipliers.iter().map(|r| r.norm()).fold(0.0, f64::max)) });
+            if let Some(ml) = out.multipliers.as_mut() {
+                ml.push(pt.multipliers.iter().map(|r| [r.re, r.im]).collect());
+            }
+            out.iterations.push(pt.iterations);
+            out.residual.push(pt.residual);
+        }
+        for s in &br.special {
+            special_points.push(PeriodicSpecialPoint {
+                kind: s.kind,
+                branch: bi,
+                index: s.index,
+                big_omega: out.big_omega[s.index],
+                lambda: out.lambda[s.index],
+                amplitude: out.amplitude[s.index],
+                sub_amplitude: if nu == 2 { out.harmonic_content[s.index].get(1).copied().unwrap_or(0.0) } else { 0.0 },
+            });
+        }
+        branches.push(out);
+    }
+    // truncation check at the largest amplitude of branch 0
+    let convergence = if o.convergence && !branches[0].amplitude.is_empty() {
+        let b = &branches[0];
+        let (idx, &amp) = b.amplitude.iter().enumerate().fold((0, &0.0), |acc, (i, a)| if a > acc.1 { (i, a) } else { acc });
+        let pt = &raw[0].0.points[idx];
+        let h2 = ck.h + 2;
+        let hbc = Hb::new(&model, h2, ck.n + 8, 1);
+        let nq = 7;
+        let mut z2 = vec![0.0; hbc.dim()];
+        z2[..pt.z.len()].copy_from_slice(&pt.z);
+        let _ = nq;
+        let check = solve_fixed(&hbc, &z2, pt.big_omega, pt.lambda, 1e-10, 1e-12, 30).and_then(|s| {
+            let x = full_coefficients(&hbc, &s.z, pt.big_omega, pt.lambda).ok()?;
+            let so = solution_outputs(sys, h2, &x, &mpsi[nm..], 64);
+            Some(so.modal_harmonics[0][1])
+        });
+        Some(Convergence {
+            harmonics: ck.h,
+            check_harmonics: h2,
+            branch: 0,
+            index: idx,
+            amplitude: amp,
+            amplitude_check: check,
+            relative_change: check.map(|c| (c - amp) / amp),
+            top_share_max: branches.iter().flat_map(|b| b.top_share.iter().copied()).fold(0.0, f64::max),
+        })
+    } else {
+        None
+    };
+    let comparison = if o.compare && o.continuation == Continuation::Omega {
+        Some(compare(p, o, &branches[0])?)
+    } else {
+        None
+    };
+    let states = match o.frames_at {
+        Some(wa) => states_at(&hb, &hb2, &raw, wa, o.frame_samples, sys.n, &mpsi[nm]),
+        None => vec![],
+    };
+    Ok(PeriodicResult {
+        harmonics: ck.h,
+        samples: ck.n,
+        mode: o.mode,
+        modes: ck.modes.iter().map(|m| m + 1).collect(),
+        omega_mode: modal.omega[m],
+        branches,
+        special_points,
+        convergence,
+        comparison,
+        states,
+        notes,
+    })
+}
+
+/// The asymptotic FRC (eq. 33, full basis, same λ and ξ) against the exact stable points of
+/// `b`: at each exact stable point, the stable root of eq. (33) at σ = Ω − ω nearest to it.
+fn compare(p: &Params, o: &PeriodicOptions, b: &PeriodicBranch) -> Result<Comparison, ApiError> {
+    let po = super::PrimaryOptions { mode: o.mode, lambda: o.lambda, xi: o.xi, sigma: [-0.06, 0.06], n: 8, basis: super::Basis::Full, outputs: false };
+    let pr = super::primary_resonance(p, &po)?;
+    let md = pr.modulation;
+    let mut c = Comparison { tolerance: o.tolerance, big_omega: vec![], exact: vec![], asymptotic: vec![], relative_difference: vec![], exceeds: vec![], max_abs_difference: 0.0 };
+    let mut open: Option<f64> = None;
+    let mut last_w = f64::NAN;
+    let mut order: Vec<usize> = (0..b.big_omega.len()).filter(|&i| b.stable[i] == Some(true)).collect();
+    order.sort_by(|&i, &j| b.big_omega[i].total_cmp(&b.big_omega[j]));
+    for &i in &order {
+        let (w, a) = (b.big_omega[i], b.amplitude[i]);
+        let sigma = w - md.omega;
+        let best = md.amplitudes_at(sigma).into_iter().filter(|&r| md.det(r, sigma) > 0.0).min_by(|x, y| (x - a).abs().total_cmp(&(y - a).abs()));
+        let rel = best.map(|r| (r - a) / a);
+        c.big_omega.push(w);
+        c.exact.push(a);
+        c.asymptotic.push(best);
+        c.relative_difference.push(rel);
+        if let Some(r) = rel {
+            c.max_abs_difference = c.max_abs_difference.max(r.abs());
+        }
+        let bad = rel.map_or(true, |r| r.abs() > o.tolerance);
+        match (bad, open) {
+            (true, None) => open = Some(w),
+            (false, Some(s)) => {
+                c.exceeds.push([s, last_w]);
+                open = None;
+            }
+            _ => {}
+        }
+        last_w = w;
+    }
+    if let Some(s) = open {
+        c.exceeds.push([s, last_w]);
+    }
+    Ok(c)
+}
+
+/// Every solution at Ω = wa: on each branch, each crossing of wa between consecutive points
+/// is solved by Newton at fixed Ω from the interpolated coefficients.
+fn states_at(hb: &Hb<BatteryModel>, hb2: &Hb<BatteryModel>, raw: &[(HbBranch, Option<PeriodicParent>)], wa: f64, count: usize, n: usize, mpsi: &DVector<f64>) -> Vec<PeriodicState> {
+    let mut out = Vec::new();
+    for (bi, (br, _)) in raw.iter().enumerate() {
+        let h_b = if br.nu == 1 { hb } else { hb2 };
+        for k in 0..br.points.len().saturating_sub(1) {
+            let (a, b) = (&br.points[k], &br.points[k + 1]);
+            if (a.big_omega - wa) * (b.big_omega - wa) > 0.0 || a.big_omega == b.big_omega {
+                continue;
+            }
+            if b.big_omega == wa && k + 2 < br.points.len() {
+                continue; // counted at the next interval
+            }
+            let th = (wa - a.big_omega) / (b.big_omega - a.big_omega);
+            let z0: Vec<f64> = a.z.iter().zip(&b.z).map(|(p, q)| p + th * (q - p)).collect();
+            let Some(s) = solve_fixed(h_b, &z0, wa, a.lambda, 1e-10, 1e-12, 20) else { continue };
+            let Ok(x) = full_coefficients(h_b, &s.z, wa, a.lambda) else { continue };
+            let hh = h_b.basis.h;
+            let amp = {
+                let proj = |sl: usize| (0..n).map(|i| mpsi[i] * x[sl * n + i]).sum::<f64>();
+                proj(2 * br.nu - 1).hypot(proj(2 * br.nu))
+            };
+            let stable = if th < 0.5 { a.stable } else { b.stable };
+            out.push(PeriodicState { branch: bi, big_omega: wa, lambda: a.lambda, amplitude: amp, stable, frames: frames(hh, &x, n, count) });
+        }
+    }
+    out
+}
