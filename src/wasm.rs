@@ -254,6 +254,97 @@ pub fn time_sweep(params: JsValue, options: JsValue, on_progress: JsValue) -> Re
     to_js(&r.map_err(api_error)?)
 }
 
+/// `periodicResponse(params, options, onProgress)`: the exact model's periodic responses by
+/// harmonic balance (continuation in Ω or λ, Floquet stability, LP/BP/PD/NS, the Ω/2 branches
+/// from period doublings, outputs, the truncation check and the asymptotic comparison).
+/// Per branch, `bigOmega`, `lambda`, `amplitude`, `maxAngle`, `topShare`, `residual` and the
+/// `outputs` are Float64Array, `amplitudes`, `subAmplitudes`, `harmonicContent` Arrays of
+/// Float64Array, `multipliers` an Array (per point) of Float64Array [re0, im0, re1, im1, …],
+/// `stable` and `maxMultiplier` Arrays (null without stability). `onProgress(progress)`
+/// (optional) is called after every point with `{ branch, points, bigOmega, lambda }`;
+/// returning `false` stops the continuation (the branch ends with stop "cancelled").
+#[wasm_bindgen(js_name = periodicResponse)]
+pub fn periodic_response(params: JsValue, options: JsValue, on_progress: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let o: api::PeriodicOptions = options_from(
+        options,
+        &[
+            "mode", "modes", "lambda", "xi", "omega", "harmonics", "samples", "subharmonic", "load", "continuation", "bigOmega", "lambdaRange", "maxSteps", "maxStep", "stability",
+            "stabilitySteps", "outputs", "multipliers", "framesAt", "frameSamples", "compare", "tolerance", "maxAngle", "convergence",
+        ],
+    )?;
+    let cb = if on_progress.is_undefined() || on_progress.is_null() {
+        None
+    } else {
+        Some(on_progress.dyn_into::<js_sys::Function>().map_err(|_| JsError::new("onProgress: must be a function"))?)
+    };
+    let mut callback_error: Option<String> = None;
+    let mut progress = |pr: &api::PeriodicProgress| -> bool {
+        let Some(f) = &cb else { return true };
+        let Ok(arg) = to_js(pr) else { return true };
+        match f.call1(&JsValue::NULL, &arg) {
+            Ok(v) => v.as_bool() != Some(false),
+            Err(e) => {
+                callback_error = Some(js_message(e));
+                false
+            }
+        }
+    };
+    let r = api::periodic_response(&p, &o, &mut progress);
+    if let Some(m) = callback_error {
+        return Err(JsError::new(&format!("onProgress: threw {m}")));
+    }
+    let mut r = r.map_err(api_error)?;
+    let branches = std::mem::take(&mut r.branches);
+    let out = to_js(&r)?;
+    let arr = Array::new();
+    for b in branches {
+        let mut b = b;
+        let (w, l, a, ma, ts, res) = (
+            std::mem::take(&mut b.big_omega),
+            std::mem::take(&mut b.lambda),
+            std::mem::take(&mut b.amplitude),
+            std::mem::take(&mut b.max_angle),
+            std::mem::take(&mut b.top_share),
+            std::mem::take(&mut b.residual),
+        );
+        let (amps, subs, hc) = (std::mem::take(&mut b.amplitudes), std::mem::take(&mut b.sub_amplitudes), std::mem::take(&mut b.harmonic_content));
+        let outs = b.outputs.take();
+        let mults = b.multipliers.take();
+        let o = to_js(&b)?;
+        set(&o, "bigOmega", &Float64Array::from(&w[..]))?;
+        set(&o, "lambda", &Float64Array::from(&l[..]))?;
+        set(&o, "amplitude", &Float64Array::from(&a[..]))?;
+        set(&o, "maxAngle", &Float64Array::from(&ma[..]))?;
+        set(&o, "topShare", &Float64Array::from(&ts[..]))?;
+        set(&o, "residual", &Float64Array::from(&res[..]))?;
+        set(&o, "amplitudes", &float64_arrays(&amps))?;
+        set(&o, "subAmplitudes", &float64_arrays(&subs))?;
+        set(&o, "harmonicContent", &float64_arrays(&hc))?;
+        match outs {
+            Some(po) => {
+                let q = Object::new();
+                set(&q, "p8", &Float64Array::from(&po.p8[..]))?;
+                set(&q, "a2", &Float64Array::from(&po.a2[..]))?;
+                set(&q, "b1", &Float64Array::from(&po.b1[..]))?;
+                set(&q, "c", &Float64Array::from(&po.c[..]))?;
+                set(&o, "outputs", &q)?;
+            }
+            None => set(&o, "outputs", &JsValue::NULL)?,
+        }
+        match mults {
+            Some(ml) => {
+                let flat: Vec<Vec<f64>> = ml.iter().map(|pt| pt.iter().flat_map(|c| [c[0], c[1]]).collect()).collect();
+                set(&o, "multipliers", &float64_arrays(&flat))?;
+            }
+            None => set(&o, "multipliers", &JsValue::NULL)?,
+        }
+        arr.push(&o);
+    }
+    set(&out, "branches", &arr)?;
+    Ok(out)
+}
+
 // ---------------------------------------------------------------------------------------------
 // Conversion helpers (private; reuse them for every new binding).
 

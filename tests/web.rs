@@ -3,7 +3,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use roller_battery::model::Params;
-use roller_battery::wasm::{backbone, configuration, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, modal, nonlinearity, primary_configurations, primary_resonance, time_sweep};
+use roller_battery::wasm::{backbone, configuration, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, modal, nonlinearity, periodic_response, primary_configurations, primary_resonance, time_sweep};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
@@ -483,4 +483,65 @@ fn configurations_from_js() {
     set(&o, "x", Float64Array::from(&[0.0, 1.0][..]).into());
     let msg = error_message(configuration(defaults(), o.into()));
     assert!(msg.starts_with("options.x: must have one value per DOF"), "{msg}");
+}
+
+/// `periodicResponse` from JS: the small-load response is the linear modal response, the
+/// paper's load gives the two folds with an unstable stretch between them, the arrays are
+/// typed, the comparison and the truncation check are there, bad options name the field, and
+/// a progress callback returning false stops the continuation.
+#[wasm_bindgen_test]
+fn periodic_response_from_js() {
+    let m = modal(defaults()).expect("modal");
+    let w1 = numbers(&get(&m, "omega"))[0];
+    // ψ1ᵀf0 and the modal damping from the library's own modal data
+    let f1 = numbers(&get(&m, "modalForce"))[0];
+    let zeta1 = numbers(&get(&m, "dampingRatio"))[0];
+    // small load: |a| = |F| / |ω² − Ω² + 2iζωΩ| at a few Ω (H = 3, no stability)
+    let o = obj(&[("lambda", 1e-6.into()), ("harmonics", 3.into()), ("stability", false.into()), ("omega", Array::of2(&0.33.into(), &0.34.into()).into()), ("compare", false.into())]);
+    let r = periodic_response(defaults(), o, JsValue::UNDEFINED).expect("periodicResponse small load");
+    let b0 = Array::from(&get(&r, "branches")).get(0);
+    let (w, a) = (f64s(&get(&b0, "bigOmega")), f64s(&get(&b0, "amplitude")));
+    assert!(w.len() >= 3);
+    for (wi, ai) in w.iter().zip(&a) {
+        let lin = 1e-6 * f1.abs() / ((w1 * w1 - wi * wi).powi(2) + (2.0 * zeta1 * w1 * wi).powi(2)).sqrt();
+        assert!((ai - lin).abs() < 0.02 * lin, "Omega {wi}: HB {ai} vs linear modal {lin}");
+    }
+    // the paper's load near the resonance: two folds, stable → unstable → stable
+    let o = obj(&[("harmonics", 5.into()), ("omega", Array::of2(&0.345.into(), &0.375.into()).into()), ("stabilitySteps", 48.into())]);
+    let r = periodic_response(defaults(), o, JsValue::UNDEFINED).expect("periodicResponse");
+    let sp = Array::from(&get(&r, "specialPoints"));
+    let folds: Vec<f64> = sp.iter().filter(|s| get(s, "kind").as_string().as_deref() == Some("LP")).map(|s| get(&s, "bigOmega").as_f64().unwrap()).collect();
+    assert_eq!(folds.len(), 2, "folds {folds:?}");
+    assert!(folds.iter().any(|&f| (0.365..0.37).contains(&f)) && folds.iter().any(|&f| (0.345..0.352).contains(&f)), "{folds:?}");
+    let b0 = Array::from(&get(&r, "branches")).get(0);
+    let stable: Vec<bool> = Array::from(&get(&b0, "stable")).iter().map(|v| v.as_bool().expect("stability")).collect();
+    assert!(stable[0] && *stable.last().unwrap() && stable.iter().any(|s| !s));
+    assert_eq!(Array::from(&get(&b0, "amplitudes")).length(), 1);
+    let p8 = f64s(&get(&get(&b0, "outputs"), "p8"));
+    assert_eq!(p8.len(), stable.len());
+    let mults = Array::from(&get(&b0, "multipliers"));
+    assert_eq!(f64s(&mults.get(0)).len(), 2 * 2 * 30);
+    let cmp = get(&r, "comparison");
+    assert!(get(&cmp, "maxAbsDifference").as_f64().unwrap() > 0.0);
+    let conv = get(&r, "convergence");
+    assert!(get(&conv, "relativeChange").as_f64().unwrap().abs() < 1e-2);
+    // bad options name the field
+    for (k, v, field) in [("harmonics", JsValue::from(0), "options.harmonics"), ("subharmonic", 3.into(), "options.subharmonic"), ("omega", Array::of2(&0.4.into(), &0.3.into()).into(), "options.omega"), ("stabilitySteps", 4.into(), "options.stabilitySteps")] {
+        let msg = error_message(periodic_response(defaults(), obj(&[(k, v)]), JsValue::UNDEFINED));
+        assert!(msg.starts_with(field), "{msg}");
+    }
+    let msg = error_message(periodic_response(defaults(), obj(&[("bogus", 1.into())]), JsValue::UNDEFINED));
+    assert!(msg.starts_with("options.bogus"), "{msg}");
+    // cancel from the progress callback after 3 points
+    let calls = std::rc::Rc::new(std::cell::Cell::new(0u32));
+    let c2 = calls.clone();
+    let cb = Closure::<dyn FnMut(JsValue) -> JsValue>::new(move |_p: JsValue| {
+        c2.set(c2.get() + 1);
+        JsValue::from_bool(c2.get() < 3)
+    });
+    let o = obj(&[("harmonics", 3.into()), ("stability", false.into())]);
+    let r = periodic_response(defaults(), o, cb.as_ref().clone()).expect("cancelled run returns");
+    let b0 = Array::from(&get(&r, "branches")).get(0);
+    assert_eq!(get(&b0, "stop").as_string().as_deref(), Some("cancelled"));
+    assert_eq!(calls.get(), 3);
 }

@@ -275,7 +275,8 @@ pub struct Convergence {
     pub harmonics: usize,
     /// H + 2 of the check.
     pub check_harmonics: usize,
-    /// Branch and point checked (the largest amplitude of branch 0).
+    /// Branch and point checked (the largest amplitude of branch 0 at least three points from
+    /// its special points).
     pub branch: usize,
     /// Point index.
     pub index: usize,
@@ -607,10 +608,12 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
         }
         branches.push(out);
     }
-    // truncation check at the largest amplitude of branch 0
+    // truncation check at the largest amplitude of branch 0 away from its special points
+    // (Newton at fixed parameters is singular at a fold)
     let convergence = if o.convergence && !branches[0].amplitude.is_empty() {
         let b = &branches[0];
-        let (idx, &amp) = b.amplitude.iter().enumerate().fold((0, &0.0), |acc, (i, a)| if a > acc.1 { (i, a) } else { acc });
+        let near_special = |i: usize| raw[0].0.special.iter().any(|s| (s.index as i64 - i as i64).abs() <= 2);
+        let (idx, &amp) = b.amplitude.iter().enumerate().filter(|(i, _)| !near_special(*i)).fold((0, &0.0), |acc, (i, a)| if a > acc.1 { (i, a) } else { acc });
         let pt = &raw[0].0.points[idx];
         let h2 = ck.h + 2;
         let hbc = Hb::new(&model, h2, ck.n + 8, 1);
