@@ -10,9 +10,24 @@
 //! - [`TwoToOneSample`]: a 2-DOF Lagrangian system with a 2:1 internal resonance and coupling
 //!   coefficients known by hand, integrated by RK4 to check the 2:1 modulation equations and
 //!   the saturation solution.
+//! - [`ForcedDuffing`]: the forced, damped Duffing oscillator, whose single-harmonic balance
+//!   has a closed form (amplitudes and folds, [`ForcedDuffing::single_harmonic_amplitudes`],
+//!   [`ForcedDuffing::single_harmonic_folds`]).
+//!
+//! [`ForcedDuffing`], [`OneDof`] and [`TwoToOneSample`] are also [`HbModel`]s (nonlinear
+//! coordinates only, no linear subsystem: n_u = n_y = 0), with exact derivatives, for the
+//! harmonic-balance tests (`tests/harmonic_samples.rs`).
 
+use crate::harmonic::model::{HbModel, LinearSub, LocalIn, LocalOut};
 use crate::operators::NonlinearOps;
 use nalgebra::{DMatrix, DVector};
+use std::sync::OnceLock;
+
+/// The empty linear subsystem of the samples' [`HbModel`]s (shared, built once).
+fn no_subsystem() -> &'static LinearSub {
+    static EMPTY: OnceLock<LinearSub> = OnceLock::new();
+    EMPTY.get_or_init(LinearSub::empty)
+}
 
 /// Single-DOF equation (23):
 /// `q̈ + c q̇ + ω² q + c_i2 q q̈ + c_d2 q̇² + c_k2 q² + c_i3 q² q̈ + c_d3 q q̇² + c_k3 q³ + f cos Ωt = 0`.
@@ -330,6 +345,25 @@ impl TwoToOneSample {
     pub fn modes(&self) -> (Vec<f64>, DMatrix<f64>) {
         (vec![self.w1, self.w2], DMatrix::identity(2, 2))
     }
+    /// The data of the pair (1, 2) for the 2:1 modulation equations
+    /// ([`crate::perturbation::two_to_one`]): the hand-derived coefficients (through the
+    /// operators), modal damping c1, c2, the load vector f0 = (0, 1) of `… + λ f0 cos Ωt = 0`,
+    /// σ2 = ω2 − 2ω1.
+    pub fn pair(&self) -> crate::perturbation::two_to_one::PairData {
+        let (w, shapes) = self.modes();
+        let coeffs = crate::perturbation::two_to_one::interaction_coefficients(self, &w, &shapes, 0, 1);
+        let [c1, c2] = self.damping();
+        crate::perturbation::two_to_one::PairData {
+            omega_m: self.w1,
+            omega_n: self.w2,
+            sigma2: self.w2 - 2.0 * self.w1,
+            coeffs,
+            damping_m: c1,
+            damping_n: c2,
+            force_m: 0.0,
+            force_n: 1.0,
+        }
+    }
 }
 
 impl NonlinearOps for TwoToOneSample {
@@ -353,5 +387,369 @@ impl NonlinearOps for TwoToOneSample {
     }
     fn d3(&self, _u: &DVector<f64>, _v: &DVector<f64>) -> DVector<f64> {
         DVector::zeros(2)
+    }
+}
+
+/// One-DOF equation (23) as an [`HbModel`]: the residual is the left-hand side of eq. (23) with
+/// the load `λ f cos Ωt` (f per unit λ; Ω and λ come from the harmonic balance, the field
+/// `big_omega` is not used), `r = (1 + c_i2 q + c_i3 q²) q̈ + c q̇ + ω² q + c_d2 q̇² + c_k2 q² +
+/// c_d3 q q̇² + c_k3 q³ + λ f cos Ωt`. Its backbone at small amplitude is eq. (27),
+/// `ω_nl = ω + Γ a²` ([`crate::perturbation::one_mode::gamma_eq27`]).
+impl HbModel for OneDof {
+    fn nq(&self) -> usize {
+        1
+    }
+
+    fn linear(&self) -> &LinearSub {
+        no_subsystem()
+    }
+
+    fn interface_forces(&self, _s: &LocalIn, _n: &mut [f64], _dn_dl: &mut [f64]) {}
+
+    fn local(&self, s: &LocalIn, out: &mut LocalOut, jac: bool) {
+        let (q, v, a) = (s.q[0], s.qd[0], s.qdd[0]);
+        let mass = 1.0 + self.ci2 * q + self.ci3 * q * q;
+        out.r[0] = mass * a + self.c * v + self.omega * self.omega * q + self.cd2 * v * v + self.ck2 * q * q + self.cd3 * q * v * v + self.ck3 * q * q * q
+            + s.lambda * self.f * s.cos;
+        if jac {
+            out.dr_dq[0][0] = (self.ci2 + 2.0 * self.ci3 * q) * a + self.omega * self.omega + 2.0 * self.ck2 * q + self.cd3 * v * v + 3.0 * self.ck3 * q * q;
+            out.dr_dq[1][0] = self.c + 2.0 * self.cd2 * v + 2.0 * self.cd3 * q * v;
+            out.dr_dq[2][0] = mass;
+            out.dr_dl[0] = self.f * s.cos;
+        }
+    }
+}
+
+/// Forced, damped Duffing oscillator `q̈ + c q̇ + ω² q + k3 q³ = λ cos Ωt` (as an [`HbModel`]:
+/// `r = q̈ + c q̇ + ω² q + k3 q³ − λ cos Ωt`, `∂r/∂λ = −cos Ωt`).
+///
+/// Closed form of the single-harmonic balance `q = a₁ cos Ωt + b₁ sin Ωt` (the first harmonic
+/// of `q³` is `¾ a² q` with `a² = a₁² + b₁²`; Nayfeh & Mook 1979, §4.1.1, whose multiple-scales
+/// frequency-response equation for the primary resonance is its expansion to first order in
+/// Ω − ω): `[(ω² − Ω²) a + ¾ k3 a³]² + (c Ω a)² = λ²`, a cubic in a²
+/// ([`Self::single_harmonic_amplitudes`]), with `a₁ = λκ/(κ² + c²Ω²)`, `b₁ = λcΩ/(κ² + c²Ω²)`,
+/// `κ = ω² − Ω² + ¾ k3 a²` ([`Self::single_harmonic_coefficients`]). Where it has three roots
+/// (k3 > 0: to the right of the backbone `Ω² = ω² + ¾ k3 a²`) the middle one is unstable; the
+/// folds `dΩ/da = 0` bound that range ([`Self::single_harmonic_folds`]; N&M §4.1.1, the jump
+/// phenomenon).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForcedDuffing {
+    /// ω.
+    pub omega: f64,
+    /// Damping coefficient c.
+    pub c: f64,
+    /// Cubic stiffness k3.
+    pub k3: f64,
+}
+
+/// Real roots in (0, ∞) of `p(x) = c₀ + c₁ x + c₂ x² + c₃ x³` (ascending): bisection to round-off
+/// on the intervals between the critical points of p (close roots are separated), up to the
+/// Cauchy bound of the roots.
+fn positive_cubic_roots(c: [f64; 4]) -> Vec<f64> {
+    let Some(deg) = (1..4).rev().find(|&i| c[i] != 0.0) else {
+        return Vec::new();
+    };
+    let p = |x: f64| ((c[3] * x + c[2]) * x + c[1]) * x + c[0];
+    let bound = 1.0 + (0..deg).map(|i| (c[i] / c[deg]).abs()).fold(0.0, f64::max);
+    // p′ = 3c₃ x² + 2c₂ x + c₁
+    let (qa, qb, qc) = (3.0 * c[3], 2.0 * c[2], c[1]);
+    let mut knots = vec![0.0, bound];
+    if qa != 0.0 {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc > 0.0 {
+            knots.push((-qb + disc.sqrt()) / (2.0 * qa));
+            knots.push((-qb - disc.sqrt()) / (2.0 * qa));
+        }
+    } else if qb != 0.0 {
+        knots.push(-qc / qb);
+    }
+    knots.retain(|x| (0.0..=bound).contains(x));
+    knots.sort_by(f64::total_cmp);
+    let mut roots: Vec<f64> = Vec::new();
+    for w in knots.windows(2) {
+        let (mut lo, mut hi) = (w[0], w[1]);
+        let (plo, phi) = (p(lo), p(hi));
+        if plo == 0.0 {
+            if lo > 0.0 {
+                roots.push(lo);
+            }
+            continue;
+        }
+        if plo.signum() == phi.signum() {
+            continue;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if p(mid).signum() == plo.signum() {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        roots.push(0.5 * (lo + hi));
+    }
+    roots.dedup();
+    roots
+}
+
+impl ForcedDuffing {
+    /// Acceleration of the equation at (t, q, q̇).
+    pub fn accel(&self, t: f64, q: f64, v: f64, lambda: f64, big_omega: f64) -> f64 {
+        lambda * (big_omega * t).cos() - self.c * v - self.omega * self.omega * q - self.k3 * q * q * q
+    }
+
+    /// `steps` classical RK4 steps of size h from the state x = (q, q̇) at time t0.
+    pub fn rk4(&self, lambda: f64, big_omega: f64, x: [f64; 2], t0: f64, h: f64, steps: usize) -> [f64; 2] {
+        let f = |t: f64, q: f64, v: f64| (v, self.accel(t, q, v, lambda, big_omega));
+        let [mut q, mut v] = x;
+        for n in 0..steps {
+            let t = t0 + n as f64 * h;
+            let (k1q, k1v) = f(t, q, v);
+            let (k2q, k2v) = f(t + 0.5 * h, q + 0.5 * h * k1q, v + 0.5 * h * k1v);
+            let (k3q, k3v) = f(t + 0.5 * h, q + 0.5 * h * k2q, v + 0.5 * h * k2v);
+            let (k4q, k4v) = f(t + h, q + h * k3q, v + h * k3v);
+            q += h / 6.0 * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
+            v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        }
+        [q, v]
+    }
+
+    /// The closed form (struct doc) as a cubic in A = a²:
+    /// `(9/16) k3² A³ + (3/2) k3 d A² + (d² + c²Ω²) A − λ² = 0`, d = ω² − Ω² (coefficients
+    /// ascending).
+    fn single_harmonic_cubic(&self, lambda: f64, big_omega: f64) -> [f64; 4] {
+        let d = self.omega * self.omega - big_omega * big_omega;
+        let k = self.k3;
+        [-lambda * lambda, d * d + (self.c * big_omega).powi(2), 1.5 * k * d, 9.0 / 16.0 * k * k]
+    }
+
+    /// The amplitudes a > 0 of the single-harmonic balance at (λ, Ω) (struct doc), ascending:
+    /// one or three.
+    pub fn single_harmonic_amplitudes(&self, lambda: f64, big_omega: f64) -> Vec<f64> {
+        positive_cubic_roots(self.single_harmonic_cubic(lambda, big_omega)).into_iter().map(f64::sqrt).collect()
+    }
+
+    /// The coefficients (a₁, b₁) of the single-harmonic solution of amplitude a (struct doc).
+    pub fn single_harmonic_coefficients(&self, lambda: f64, big_omega: f64, a: f64) -> (f64, f64) {
+        let kappa = self.omega * self.omega - big_omega * big_omega + 0.75 * self.k3 * a * a;
+        let cw = self.c * big_omega;
+        let den = kappa * kappa + cw * cw;
+        (lambda * kappa / den, lambda * cw / den)
+    }
+
+    /// The folds (Ω, a) of the single-harmonic frequency response at λ in the Ω range: where
+    /// the number of amplitudes changes between the `grid` + 1 equally spaced Ω (a fold pair
+    /// closer than the spacing is missed), bisected to round-off; a is the double root there.
+    pub fn single_harmonic_folds(&self, lambda: f64, range: [f64; 2], grid: usize) -> Vec<(f64, f64)> {
+        let count = |w: f64| self.single_harmonic_amplitudes(lambda, w).len();
+        let at = |i: usize| range[0] + (range[1] - range[0]) * i as f64 / grid as f64;
+        let mut folds = Vec::new();
+        for i in 0..grid {
+            let (mut lo, mut hi) = (at(i), at(i + 1));
+            let (nlo, nhi) = (count(lo), count(hi));
+            if nlo == nhi {
+                continue;
+            }
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                if count(mid) == nlo {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            // on the three-root side the two closest roots are the merging pair: their mean
+            // is the double root to O(δΩ)
+            let w3 = if nlo > nhi { lo } else { hi };
+            let r = positive_cubic_roots(self.single_harmonic_cubic(lambda, w3));
+            let pair = (0..r.len() - 1).min_by(|&i, &j| (r[i + 1] - r[i]).total_cmp(&(r[j + 1] - r[j]))).unwrap_or(0);
+            let a2 = if r.len() >= 2 { 0.5 * (r[pair] + r[pair + 1]) } else { r[0] };
+            folds.push((0.5 * (lo + hi), a2.sqrt()));
+        }
+        folds
+    }
+}
+
+impl HbModel for ForcedDuffing {
+    fn nq(&self) -> usize {
+        1
+    }
+
+    fn linear(&self) -> &LinearSub {
+        no_subsystem()
+    }
+
+    fn interface_forces(&self, _s: &LocalIn, _n: &mut [f64], _dn_dl: &mut [f64]) {}
+
+    fn local(&self, s: &LocalIn, out: &mut LocalOut, jac: bool) {
+        let (q, v, a) = (s.q[0], s.qd[0], s.qdd[0]);
+        out.r[0] = a + self.c * v + self.omega * self.omega * q + self.k3 * q * q * q - s.lambda * s.cos;
+        if jac {
+            out.dr_dq[0][0] = self.omega * self.omega + 3.0 * self.k3 * q * q;
+            out.dr_dq[1][0] = self.c;
+            out.dr_dq[2][0] = 1.0;
+            out.dr_dl[0] = -s.cos;
+        }
+    }
+}
+
+/// The exact equations of [`TwoToOneSample`] (its doc) as an [`HbModel`], q = (q1, q2):
+/// `r1 = (1 + 2β q2) q̈1 + 2β q̇1 q̇2 + c1 q̇1 + ω1² q1 + 2c q1 q2`,
+/// `r2 = q̈2 − β q̇1² + c2 q̇2 + ω2² q2 + c q1² + λ cos Ωt`, with every derivative exact.
+/// With ν = 2 (base Ω/2, load at harmonic 2) it holds the two-mode (subharmonic) responses;
+/// its single-mode response q1 = 0 is the linear response of q2. The 2:1 modulation
+/// equations of this sample are [`TwoToOneSample::pair`].
+impl HbModel for TwoToOneSample {
+    fn nq(&self) -> usize {
+        2
+    }
+
+    fn linear(&self) -> &LinearSub {
+        no_subsystem()
+    }
+
+    fn interface_forces(&self, _s: &LocalIn, _n: &mut [f64], _dn_dl: &mut [f64]) {}
+
+    fn local(&self, s: &LocalIn, out: &mut LocalOut, jac: bool) {
+        let [c1, c2] = self.damping();
+        let (b, c) = (self.beta, self.c);
+        let (q, v, a) = (s.q, s.qd, s.qdd);
+        let (w1s, w2s) = (self.w1 * self.w1, self.w2 * self.w2);
+        out.r[0] = (1.0 + 2.0 * b * q[1]) * a[0] + 2.0 * b * v[0] * v[1] + c1 * v[0] + w1s * q[0] + 2.0 * c * q[0] * q[1];
+        out.r[1] = a[1] - b * v[0] * v[0] + c2 * v[1] + w2s * q[1] + c * q[0] * q[0] + s.lambda * s.cos;
+        if jac {
+            // row-major 2 × 2: [∂r1/∂x1, ∂r1/∂x2, ∂r2/∂x1, ∂r2/∂x2]
+            out.dr_dq[0].copy_from_slice(&[w1s + 2.0 * c * q[1], 2.0 * b * a[0] + 2.0 * c * q[0], 2.0 * c * q[0], w2s]);
+            out.dr_dq[1].copy_from_slice(&[2.0 * b * v[1] + c1, 2.0 * b * v[0], -2.0 * b * v[0], c2]);
+            out.dr_dq[2].copy_from_slice(&[1.0 + 2.0 * b * q[1], 0.0, 0.0, 1.0]);
+            out.dr_dl[0] = 0.0;
+            out.dr_dl[1] = s.cos;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Central differences of `local` in every input against its exact derivatives.
+    fn check_local_derivatives<M: HbModel>(m: &M, q: &[f64], qd: &[f64], qdd: &[f64], phase: f64, lambda: f64) {
+        let nq = m.nq();
+        let (cos, sin) = (phase.cos(), phase.sin());
+        let eval = |x: [&[f64]; 3], l: f64| {
+            let mut out = LocalOut::new(nq, 0);
+            m.local(&LocalIn { q: x[0], qd: x[1], qdd: x[2], u: &[], ud: &[], udd: &[], cos, sin, lambda: l }, &mut out, false);
+            out.r
+        };
+        let mut out = LocalOut::new(nq, 0);
+        m.local(&LocalIn { q, qd, qdd, u: &[], ud: &[], udd: &[], cos, sin, lambda }, &mut out, true);
+        assert_eq!(out.r, eval([q, qd, qdd], lambda), "r with and without the Jacobian");
+        let e = 1e-6;
+        // |r| ~ 1 at these states: the central difference is good to ~1e−9
+        for d in 0..3 {
+            for j in 0..nq {
+                let mut xp = [q.to_vec(), qd.to_vec(), qdd.to_vec()];
+                let mut xm = xp.clone();
+                xp[d][j] += e;
+                xm[d][j] -= e;
+                let rp = eval([&xp[0], &xp[1], &xp[2]], lambda);
+                let rm = eval([&xm[0], &xm[1], &xm[2]], lambda);
+                for i in 0..nq {
+                    let fd = (rp[i] - rm[i]) / (2.0 * e);
+                    assert!((fd - out.dr_dq[d][i * nq + j]).abs() < 1e-8, "d{d} r{i}/x{j}: {} vs {fd}", out.dr_dq[d][i * nq + j]);
+                }
+            }
+        }
+        let (rp, rm) = (eval([q, qd, qdd], lambda + e), eval([q, qd, qdd], lambda - e));
+        for i in 0..nq {
+            assert!(((rp[i] - rm[i]) / (2.0 * e) - out.dr_dl[i]).abs() < 1e-8, "dr{i}/dλ");
+        }
+    }
+
+    #[test]
+    fn samples_local_derivatives_equal_central_differences() {
+        let one = OneDof { omega: 0.6, c: 0.03, ci2: -0.2, cd2: -0.1, ck2: 0.25, ci3: 0.15, cd3: 0.3, ck3: -0.5, f: 0.7, big_omega: 0.0 };
+        check_local_derivatives(&one, &[0.4], &[-0.3], &[0.8], 0.9, 0.2);
+        let duf = ForcedDuffing { omega: 1.0, c: 0.05, k3: 0.8 };
+        check_local_derivatives(&duf, &[0.7], &[-0.4], &[0.5], 2.1, 0.3);
+        let two = TwoToOneSample::sample(0.01);
+        check_local_derivatives(&two, &[0.3, -0.2], &[0.5, 0.4], &[-0.6, 0.7], -0.4, 0.1);
+    }
+
+    #[test]
+    fn samples_local_residuals_are_the_equations_of_the_integrators() {
+        // r(q, q̇, q̈(q, q̇)) = 0 with the accelerations the RK4 integrators use
+        let duf = ForcedDuffing { omega: 1.1, c: 0.05, k3: 0.8 };
+        let (t, w, l) = (0.7, 1.3, 0.2);
+        let a = duf.accel(t, 0.4, -0.2, l, w);
+        let mut out = LocalOut::new(1, 0);
+        duf.local(&LocalIn { q: &[0.4], qd: &[-0.2], qdd: &[a], u: &[], ud: &[], udd: &[], cos: (w * t).cos(), sin: (w * t).sin(), lambda: l }, &mut out, false);
+        assert!(out.r[0].abs() < 1e-15);
+        let one = OneDof { omega: 0.6, c: 0.03, ci2: -0.2, cd2: -0.1, ck2: 0.25, ci3: 0.15, cd3: 0.3, ck3: -0.5, f: 0.7, big_omega: w };
+        let a = one.accel(t, 0.4, -0.2);
+        one.local(&LocalIn { q: &[0.4], qd: &[-0.2], qdd: &[a], u: &[], ud: &[], udd: &[], cos: (w * t).cos(), sin: (w * t).sin(), lambda: 1.0 }, &mut out, false);
+        assert!(out.r[0].abs() < 1e-15);
+        let two = TwoToOneSample::sample(0.01);
+        let (q, v) = ([0.3, -0.2], [0.5, 0.4]);
+        let a = two.accel(t, &q, &v, l, w);
+        let mut out = LocalOut::new(2, 0);
+        two.local(&LocalIn { q: &q, qd: &v, qdd: &a, u: &[], ud: &[], udd: &[], cos: (w * t).cos(), sin: (w * t).sin(), lambda: l }, &mut out, false);
+        assert!(out.r[0].abs() < 1e-15 && out.r[1].abs() < 1e-15, "{:?}", out.r);
+    }
+
+    #[test]
+    fn samples_cubic_roots_and_the_duffing_closed_form() {
+        // (x − 1)(x − 2)(x − 3), a double root (x − 1)²(x − 4), and one positive root
+        let r = positive_cubic_roots([-6.0, 11.0, -6.0, 1.0]);
+        assert_eq!(r.len(), 3);
+        for (x, y) in r.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((x - y).abs() < 1e-14);
+        }
+        let r = positive_cubic_roots([-4.0, 9.0, -6.0, 1.0]);
+        assert!((r.last().unwrap() - 4.0).abs() < 1e-14 && (r[0] - 1.0).abs() < 1e-7, "{r:?}");
+        assert_eq!(positive_cubic_roots([-1.0, 0.0, 0.0, 1.0]).len(), 1);
+        let d = ForcedDuffing { omega: 1.0, c: 0.05, k3: 1.0 };
+        let l = 0.1;
+        let residual = |w: f64, a: f64| ((d.omega * d.omega - w * w) * a + 0.75 * d.k3 * a.powi(3)).powi(2) + (d.c * w * a).powi(2) - l * l;
+        let mut three = 0;
+        for i in 0..=60 {
+            let w = 0.5 + 1.5 * i as f64 / 60.0;
+            let am = d.single_harmonic_amplitudes(l, w);
+            assert!(am.len() == 1 || am.len() == 3, "Ω {w}: {am:?}");
+            three += usize::from(am.len() == 3);
+            for &a in &am {
+                // relative to the size of the terms, λ²
+                assert!(residual(w, a).abs() < 1e-12 * l * l, "Ω {w} a {a}: {}", residual(w, a));
+                let (a1, b1) = d.single_harmonic_coefficients(l, w, a);
+                assert!(((a1 * a1 + b1 * b1).sqrt() - a).abs() < 1e-12 * a);
+            }
+        }
+        assert!(three > 3, "{three} frequencies with three amplitudes");
+        let folds = d.single_harmonic_folds(l, [0.5, 2.0], 300);
+        assert_eq!(folds.len(), 2, "{folds:?}");
+        for &(w, a) in &folds {
+            // a double root: ∂G/∂A = 0 there (G the cubic in A = a², scale λ²/A)
+            let c = d.single_harmonic_cubic(l, w);
+            let aa = a * a;
+            let dg = 3.0 * c[3] * aa * aa + 2.0 * c[2] * aa + c[1];
+            assert!(dg.abs() < 1e-6 * l * l / aa, "Ω {w}: G′ {dg}");
+            assert!(residual(w, a).abs() < 1e-10 * l * l);
+        }
+    }
+
+    #[test]
+    fn samples_two_to_one_pair_data() {
+        let s = TwoToOneSample::sample(0.004);
+        let p = s.pair();
+        assert!((p.coeffs.lambda_m - (2.0 * s.c + 2.0 * s.beta * s.w1 * s.w1)).abs() < 1e-14);
+        assert!((p.coeffs.lambda_n - (s.c + s.beta * s.w1 * s.w1)).abs() < 1e-14);
+        assert!((p.sigma2 - 0.004).abs() < 1e-15 && p.force_n == 1.0 && p.force_m == 0.0);
+        assert_eq!([p.damping_m, p.damping_n], s.damping());
     }
 }
