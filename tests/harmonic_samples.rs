@@ -38,21 +38,22 @@ fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
 
-/// Coefficients of a Duffing orbit with first harmonic (a1, b1), in a basis of `h` harmonics.
-fn duffing_guess(h: usize, a1: f64, b1: f64) -> Vec<f64> {
-    let mut z = vec![0.0; 2 * h + 1];
-    z[1] = a1;
-    z[2] = b1;
-    z
-}
-
-/// The HB solution of the Duffing oscillator at Ω from the single-harmonic solution of
-/// amplitude a (Newton, tolerance 1e−12).
+/// The HB solution of the Duffing oscillator at Ω on the basis of `hb` from the single-harmonic
+/// solution of amplitude a, raising H by 2 at a time (each solution, padded with zeros, is the
+/// next one's first guess; Newton, tolerance 1e−12).
 fn duffing_hb(hb: &Hb<ForcedDuffing>, w: f64, a: f64) -> Vec<f64> {
     let (a1, b1) = DUF.single_harmonic_coefficients(DUF_LAMBDA, w, a);
-    let s = solve_fixed(hb, &duffing_guess(hb.basis.h, a1, b1), w, DUF_LAMBDA, 1e-12, 1e-12, 30).unwrap_or_else(|| panic!("Newton at Ω {w}, a {a}"));
-    assert!(s.residual < 1e-12, "residual {}", s.residual);
-    s.z
+    let mut z = vec![0.0, a1, b1];
+    let mut hs: Vec<usize> = (1..hb.basis.h).step_by(2).collect();
+    hs.push(hb.basis.h);
+    for h in hs {
+        z.resize(2 * h + 1, 0.0);
+        let step = Hb::new(hb.model, h, hb.basis.n, 1);
+        let s = solve_fixed(&step, &z, w, DUF_LAMBDA, 1e-12, 1e-12, 30).unwrap_or_else(|| panic!("Newton at Ω {w}, a {a}, H {h}"));
+        assert!(s.residual < 1e-12, "residual {}", s.residual);
+        z = s.z;
+    }
+    z
 }
 
 /// The largest distance between two sets of multipliers, minimized over their pairings.
@@ -322,4 +323,151 @@ fn duffing_h7_equals_rk4_steady_state_and_converges_in_h() {
         println!("    third harmonic: HB {:.3e}, H9 − Richardson {d3:.1e}", amp(&zs[2], 1, 3, 0));
         assert!(d3 < 0.3 * rk_err + 1e-13, "third harmonic: {d3:e}");
     }
+}
+
+/// RK4 shooting for the exact periodic orbit of the Duffing oscillator at Ω from x0 (Newton on
+/// `φ_T(x0) − x0`, the monodromy by central differences of φ_T in each initial condition):
+/// the fixed point and the finite-difference monodromy matrix there (row-major 2 × 2).
+fn duffing_shooting(w: f64, mut x0: [f64; 2], spp: usize) -> ([f64; 2], [[f64; 2]; 2]) {
+    let h = 2.0 * PI / w / spp as f64;
+    let flow = |x: [f64; 2]| DUF.rk4(DUF_LAMBDA, w, x, 0.0, h, spp);
+    for _ in 0..20 {
+        let fx = flow(x0);
+        let mut phi = [[0.0; 2]; 2];
+        let eps = 1e-5;
+        for j in 0..2 {
+            let (mut xp, mut xm) = (x0, x0);
+            xp[j] += eps;
+            xm[j] -= eps;
+            let (fp, fm) = (flow(xp), flow(xm));
+            for i in 0..2 {
+                phi[i][j] = (fp[i] - fm[i]) / (2.0 * eps);
+            }
+        }
+        let r = [fx[0] - x0[0], fx[1] - x0[1]];
+        if r[0].hypot(r[1]) < 1e-13 {
+            return (x0, phi);
+        }
+        // (Φ − I) δ = −r
+        let (a, b, c, d) = (phi[0][0] - 1.0, phi[0][1], phi[1][0], phi[1][1] - 1.0);
+        let det = a * d - b * c;
+        x0[0] -= (d * r[0] - b * r[1]) / det;
+        x0[1] -= (-c * r[0] + a * r[1]) / det;
+    }
+    panic!("shooting did not converge at Ω {w}");
+}
+
+/// Eigenvalues of a real 2 × 2 matrix.
+fn eig2(m: [[f64; 2]; 2]) -> Vec<C> {
+    let (tr, det) = (m[0][0] + m[1][1], m[0][0] * m[1][1] - m[0][1] * m[1][0]);
+    let disc = C::new(0.25 * tr * tr - det, 0.0).sqrt();
+    vec![C::new(0.5 * tr, 0.0) + disc, C::new(0.5 * tr, 0.0) - disc]
+}
+
+#[test]
+fn duffing_monodromy_hill_and_rk4_shooting_agree_on_all_three_branches() {
+    // Ω = 1.3, λ = 0.1: three orbits (H = 9, the exact orbit to ~1e−10). Reference: RK4
+    // shooting at T/2048 (fourth order: ~1e−12) with the finite-difference monodromy
+    // (central, δ = 1e−5: truncation ~δ²·φ‴ and round-off ~1e−16/δ meet near 1e−10; δ = 1e−6
+    // and 1e−4 are 10× worse).
+    // (At Ω = 1.4 the middle orbit is within 6 % of the upper one and plain Newton from its
+    // single-harmonic guess leaves for the lower branch once the third harmonic is added.)
+    let w = 1.3;
+    let period = 2.0 * PI / w;
+    let hb = Hb::new(&DUF, 9, 64, 1);
+    let roots = DUF.single_harmonic_amplitudes(DUF_LAMBDA, w);
+    assert_eq!(roots.len(), 3);
+    let liouville = (-DUF.c * period).exp();
+    for (k, &a) in roots.iter().enumerate() {
+        let z = duffing_hb(&hb, w, a);
+        let orb = OrbitView { h: hb.basis.h, q: &z, u: &[], big_omega: w, lambda: DUF_LAMBDA, nu: 1 };
+        let mut x = [0.0; 2];
+        hb.basis.eval_at(&z, 1, 0.0, 0, &mut x[..1]);
+        hb.basis.eval_at(&z, 1, 0.0, 1, &mut x[1..]);
+        let x_hb = [x[0], w * x[1]];
+        let (x_sh, phi_fd) = duffing_shooting(w, x_hb, 2048);
+        let ref_mult = eig2(phi_fd);
+        let dx = (x_sh[0] - x_hb[0]).hypot(x_sh[1] - x_hb[1]);
+        // Hill's method (complex quadratic eigenproblem of size 2(2hh + 1))
+        let hill: Vec<Vec<C>> = [4, 8, 16].iter().map(|&hh| multipliers_of(&hill_exponents(&DUF, &orb, hh, 128).unwrap(), period)).collect();
+        let e_hill: Vec<f64> = hill.iter().map(|m| multiplier_distance(m, &ref_mult)).collect();
+        // monodromy by generalized-α, 64 … 1024 steps
+        let steps = [64, 128, 256, 512, 1024];
+        let mono: Vec<(Vec<C>, f64)> = steps
+            .iter()
+            .map(|&n| {
+                let phi = monodromy(&DUF, &orb, &MonodromyOptions { steps: n, rho_inf: 0.8 }).unwrap();
+                let err = (0..2).flat_map(|i| (0..2).map(move |j| (i, j))).map(|(i, j)| (phi[(i, j)] - phi_fd[i][j]).abs()).fold(0.0, f64::max);
+                (eigenvalues(&phi).unwrap(), err)
+            })
+            .collect();
+        let e_mono: Vec<f64> = mono.iter().map(|(m, _)| multiplier_distance(m, &ref_mult)).collect();
+        let orders: Vec<f64> = mono.windows(2).map(|p| (p[0].1 / p[1].1).log2()).collect();
+        println!("branch {k}: a {a:.6}, shooting vs HB x0 {dx:.1e}; RK4-FD multipliers {ref_mult:?} (product {:.3e}, e^(-cT) {liouville:.3e})", (ref_mult[0] * ref_mult[1]).re);
+        println!("  Hill hh 4/8/16 vs RK4: {:.1e} {:.1e} {:.1e}; Hill 16 vs monodromy 1024 {:.1e}", e_hill[0], e_hill[1], e_hill[2], multiplier_distance(&hill[2], &mono[4].0));
+        println!("  monodromy 64…1024 multipliers vs RK4: {:?}; |Φ − Φ_FD| {:?}; orders {:?}", e_mono.iter().map(|e| format!("{e:.1e}")).collect::<Vec<_>>(), mono.iter().map(|m| format!("{:.1e}", m.1)).collect::<Vec<_>>(), orders.iter().map(|o| format!("{o:.2}")).collect::<Vec<_>>());
+        let prod = |m: &[C]| (m[0] * m[1]).re;
+        println!("  product of the multipliers − e^(−cT): RK4-FD {:.1e}, Hill {:.1e}, monodromy 1024 {:.1e}", prod(&ref_mult) - liouville, prod(&hill[2]) - liouville, prod(&mono[4].0) - liouville);
+        // the HB orbit is the exact one (H = 9: the 11th harmonic, ~5e−9 on the upper branch,
+        // times 11Ω in the velocity)
+        assert!(dx < 1e-7, "branch {k}: shooting vs HB {dx:e}");
+        // Liouville: ρ1ρ2 = exp(−∫c dt) = e^{−cT} (FD: measured ≤ 3e−10; Hill: ≤ 3e−14, the
+        // trace of its linearization holds −c exactly; generalized-α: O(h²), 2.5e−6)
+        assert!((prod(&ref_mult) - liouville).abs() < 2e-9 && (prod(&hill[2]) - liouville).abs() < 1e-10);
+        assert!((prod(&mono[4].0) - liouville).abs() < 1e-5);
+        // Hill's method: converged at hh = 8 to the reference's accuracy (measured ≤ 9e−10:
+        // the FD's ~1e−10 and the H = 9 orbit's); hh = 4 is truncated on the large orbits
+        // (2–5e−4)
+        assert!(e_hill[1] < 1e-8 && e_hill[2] < 1e-8, "branch {k}: Hill {e_hill:?}");
+        // the monodromy: second order in the step (generalized-α), 6e−5 at 1024 steps
+        for o in &orders {
+            assert!((o - 2.0).abs() < 0.1, "branch {k}: orders {orders:?}");
+        }
+        assert!(e_mono[4] < 1e-4, "branch {k}: {e_mono:?}");
+        assert!(multiplier_distance(&hill[2], &mono[4].0) < 1e-4);
+        // stability: the middle orbit has a real multiplier beyond +1, the outer ones none
+        for m in [&ref_mult, &hill[2], &mono[4].0] {
+            let beyond: Vec<_> = m.iter().filter(|r| r.norm() > 1.0).collect();
+            if k == 1 {
+                assert!(beyond.len() == 1 && beyond[0].re > 1.2 && beyond[0].im.abs() < 1e-9, "{m:?}");
+            } else {
+                assert!(beyond.is_empty() && m.iter().all(|r| r.norm() < 0.95), "{m:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn one_dof_hb_backbone_is_eq27_at_small_amplitude() {
+    // Eq. (23) with all six coefficients, undamped, at a vanishing load (λ = 1e−13, which
+    // only fixes the phase; it moves the orbit off the backbone by δΩ ≈ λ/(2ωa), 2e−7 of
+    // Γa² at a = 0.01, while λ = 1e−10 spoils the order at a = 0.01): at Ω = ω + Γ a₀²
+    // (eq. 27) the HB orbit's first harmonic a gives Γ_HB = (Ω − ω)/a², equal to Γ up to the
+    // next order of the backbone, O(a²) relatively. (Newton's tolerance 1e−8: the phase
+    // direction's pivot is ~λ/a, so the sine coefficients carry round-off ~1e−8·a, which
+    // changes a only at second order.)
+    use roller_battery::perturbation::one_mode::gamma_eq27;
+    let sys = OneDof { omega: 0.6, c: 0.0, ci2: -0.2, cd2: -0.1, ck2: 0.25, ci3: 0.15, cd3: 0.3, ck3: -0.5, f: 1.0, big_omega: 0.0 };
+    let gamma = gamma_eq27(&sys.coefficients(), sys.omega);
+    let hb = Hb::new(&sys, 5, 32, 1);
+    let mut errs = Vec::new();
+    for a0 in [0.01, 0.02, 0.04] {
+        let w = sys.omega + gamma * a0 * a0;
+        let mut z0 = vec![0.0; hb.dim()];
+        z0[1] = a0;
+        let s = solve_fixed(&hb, &z0, w, 1e-13, 1e-8, 1e-12, 30).expect("Newton");
+        let a = amp(&s.z, 1, 1, 0);
+        let g = (w - sys.omega) / (a * a);
+        errs.push(rel(g, gamma));
+        assert!(s.residual < 1e-15, "residual {}", s.residual);
+        println!("a0 {a0}: a {a:.6e}, Γ_HB {g:.8} vs eq. 27 {gamma:.8} (rel {:.2e}), |q2|/a {:.2e}", rel(g, gamma), amp(&s.z, 1, 2, 0) / a);
+    }
+    // second order in a: the error falls 4× per halving (measured: 1.07e−4, 4.29e−4, 1.72e−3,
+    // orders 2.00, 2.00)
+    for p in errs.windows(2) {
+        let order = (p[1] / p[0]).log2();
+        println!("order {order:.3}");
+        assert!((order - 2.0).abs() < 0.2, "order {order} ({errs:?})");
+    }
+    assert!(errs[0] < 2e-4, "{errs:?}");
 }
