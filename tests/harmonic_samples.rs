@@ -12,12 +12,13 @@
 //!   period-doubling test at the ν = 2 threshold.
 #![cfg(not(target_arch = "wasm32"))]
 
-use nalgebra::{Complex, DVector};
+use nalgebra::{Complex, DVector, Vector4};
 use roller_battery::harmonic::branch::{continue_branch, orbit_multipliers, pd_test, BranchOptions, HbBranch, SpecialKind, StabilityMethod};
 use roller_battery::harmonic::model::HbModel;
 use roller_battery::harmonic::problem::{solve_fixed, Free};
 use roller_battery::harmonic::residual::{Hb, Want};
 use roller_battery::harmonic::stability::{eigenvalues, hill_exponents, monodromy, multipliers_of, MonodromyOptions, OrbitView};
+use roller_battery::perturbation::two_to_one::{Excited, TwoToOne};
 use roller_battery::samples::{ForcedDuffing, OneDof, TwoToOneSample};
 use std::f64::consts::PI;
 
@@ -470,4 +471,231 @@ fn one_dof_hb_backbone_is_eq27_at_small_amplitude() {
         assert!((order - 2.0).abs() < 0.2, "order {order} ({errs:?})");
     }
     assert!(errs[0] < 2e-4, "{errs:?}");
+}
+
+/// The 2:1 sample of these tests at scale s: ζ = 0.002 s, σ2 = ω2 − 2ω1 = 0.004 s, forced at
+/// Ω = ω2 − 0.002 s (amplitudes ∝ s).
+fn two_to_one(s: f64) -> (TwoToOneSample, f64) {
+    let mut t = TwoToOneSample::sample(0.004 * s);
+    t.zeta = [0.002 * s, 0.002 * s];
+    (t, t.w2 - 0.002 * s)
+}
+
+/// The modulation equations of the sample at (λ, Ω) (Ω ≈ ω2).
+fn modulation(t: &TwoToOneSample, lambda: f64, w: f64) -> TwoToOne {
+    TwoToOne { pair: t.pair(), excited: Excited::N, lambda, sigma1: w - t.w2, xi: 1.0 }
+}
+
+/// The closed-form two-mode solution (p_m, q_m, p_n, q_n) of the modulation equations at
+/// (λ, Ω), the larger a_m (two_to_one.rs: z_n = w z_m/z̄_m, e^{2iθ}(c + i k_n a_m²) = −i f_n).
+fn two_mode_state(t: &TwoToOneSample, lambda: f64, w: f64) -> Vector4<f64> {
+    let m = modulation(t, lambda, w);
+    let sat = m.saturation().unwrap();
+    let am = *sat.am_two_mode.last().expect("above the threshold");
+    let p = t.pair();
+    let (nu_m, nu_n) = (0.5 * (m.sigma1 + p.sigma2), m.sigma1);
+    let [c1, c2] = t.damping();
+    let (hm, hn) = (0.5 * c1, 0.5 * c2);
+    let (km, kn) = (p.coeffs.lambda_m / (4.0 * p.omega_m), p.coeffs.lambda_n / (4.0 * p.omega_n));
+    let f_n = lambda * p.force_n / (2.0 * p.omega_n);
+    let i = C::new(0.0, 1.0);
+    let wv = (i * nu_m + hm) / (i * km);
+    let c = -(i * nu_n + hn) * wv;
+    let e2 = -i * f_n / (c + i * kn * am * am);
+    let zm = am * e2.sqrt();
+    let zn = wv * e2;
+    Vector4::new(zm.re, zm.im, zn.re, zn.im)
+}
+
+/// HB coefficients (ν = 2, harmonics of Ω/2, slots × 2) of a modulation state: q1 at Ω/2,
+/// q2 at Ω, `q_k = Re(z_k e^{i k Ω t/2})`.
+fn two_mode_guess(h: usize, u: &Vector4<f64>) -> Vec<f64> {
+    let mut z = vec![0.0; 2 * (2 * h + 1)];
+    z[2] = u[0]; // a1 of q1
+    z[2 * 2] = -u[1]; // b1 of q1
+    z[3 * 2 + 1] = u[2]; // a2 of q2
+    z[4 * 2 + 1] = -u[3]; // b2 of q2
+    z
+}
+
+
+/// HB at (λ, Ω) from a first guess; panics if Newton fails.
+fn solve<M: HbModel>(hb: &Hb<M>, z0: &[f64], w: f64, lambda: f64) -> Vec<f64> {
+    let s = solve_fixed(hb, z0, w, lambda, 1e-12, 1e-12, 30).unwrap_or_else(|| panic!("Newton at Ω {w}, λ {lambda:e}"));
+    assert!(s.residual < 1e-14, "residual {}", s.residual);
+    s.z
+}
+
+/// Monodromy multipliers of an orbit (n_u = 0) with `steps` per base period.
+fn multipliers<M: HbModel>(hb: &Hb<M>, z: &[f64], w: f64, lambda: f64, steps: usize) -> Vec<C> {
+    orbit_multipliers(hb, z, &[], w, lambda, &MonodromyOptions { steps, rho_inf: 0.8 }).unwrap()
+}
+
+/// Multipliers by Hill's method with `hh` harmonics.
+fn hill<M: HbModel>(hb: &Hb<M>, z: &[f64], w: f64, lambda: f64, hh: usize) -> Vec<C> {
+    let orb = OrbitView { h: hb.basis.h, q: z, u: &[], big_omega: w, lambda, nu: hb.nu };
+    multipliers_of(&hill_exponents(hb.model, &orb, hh, 8 * hh + 8).unwrap(), 2.0 * PI * hb.nu as f64 / w)
+}
+
+/// The real multipliers (|Im| below 1e−9 of the modulus) of a set.
+fn real_ones(m: &[C]) -> Vec<f64> {
+    m.iter().filter(|r| r.im.abs() <= 1e-9 * r.norm()).map(|r| r.re).collect()
+}
+
+#[test]
+fn two_to_one_single_mode_below_the_threshold_is_the_linear_response_and_stable() {
+    let (t, w) = two_to_one(1.0);
+    let ls = modulation(&t, 1.0, w).saturation().unwrap().lambda_star;
+    let lambda = 0.5 * ls;
+    let hb = Hb::new(&t, 5, 32, 2);
+    let z = solve(&hb, &vec![0.0; hb.dim()], w, lambda);
+    // q1 = 0 identically; q2 = Re(X e^{iΩt}), X = −λ/(ω2² − Ω² + i c2 Ω), nothing else
+    let c2 = t.damping()[1];
+    let x = -lambda / C::new(t.w2 * t.w2 - w * w, c2 * w);
+    let xmax = x.norm();
+    for (slot, v) in z.iter().enumerate() {
+        let expect = match slot {
+            7 => x.re,  // a2 of q2
+            9 => -x.im, // b2 of q2
+            _ => 0.0,
+        };
+        assert!((v - expect).abs() < 1e-12 * xmax, "slot {slot}: {v:e} vs {expect:e}");
+    }
+    // stable: every multiplier inside the unit circle, over 2T (ν = 2) and T (ν = 1)
+    let m2 = multipliers(&hb, &z, w, lambda, 512);
+    let hb1 = Hb::new(&t, 2, 16, 1);
+    let z1 = solve(&hb1, &vec![0.0; hb1.dim()], w, lambda);
+    let m1 = multipliers(&hb1, &z1, w, lambda, 256);
+    println!("λ = λ*/2: |q2| {xmax:.5e}; multipliers over 2T {m2:?}; over T {m1:?}");
+    assert!(m2.iter().chain(&m1).all(|r| r.norm() < 0.999), "{m2:?} {m1:?}");
+}
+
+#[test]
+fn two_to_one_two_mode_response_saturates_at_the_closed_form() {
+    // ν = 2 (base Ω/2, the load at harmonic 2), above the threshold λ*: the two-mode response
+    // from the closed-form modulation solution (Newton), at two scales s of damping and
+    // detunings (amplitudes ∝ s).
+    let mut errs = Vec::new();
+    for s in [1.0, 2.0] {
+        let (t, w) = two_to_one(s);
+        let ls = modulation(&t, 1.0, w).saturation().unwrap().lambda_star;
+        let hb = Hb::new(&t, 5, 32, 2);
+        let hb1 = Hb::new(&t, 2, 16, 1);
+        let mut q2s = Vec::new();
+        for k in [1.5, 3.0, 6.0] {
+            let lambda = k * ls;
+            let m = modulation(&t, lambda, w);
+            let sat = m.saturation().unwrap();
+            let u = two_mode_state(&t, lambda, w);
+            // the state is an equilibrium of the modulation equations (round-off of its terms)
+            assert!(m.rhs(&u).amax() < 1e-14 * m.term_scale(&u));
+            let am = *sat.am_two_mode.last().unwrap();
+            let z = solve(&hb, &two_mode_guess(5, &u), w, lambda);
+            let (a1, a2) = (amp(&z, 2, 1, 0), amp(&z, 2, 2, 1));
+            // the single-mode response at this λ, for comparison: q2 grows with λ there
+            let single = solve(&hb, &vec![0.0; hb.dim()], w, lambda);
+            let a2_single = amp(&single, 2, 2, 1);
+            let (e1, e2) = (rel(a1, am), rel(a2, sat.an_saturated));
+            println!("s {s} λ/λ* {k}: |q1| {a1:.6e} vs a_m {am:.6e} ({e1:.2e}); |q2| {a2:.6e} vs a_n* {:.6e} ({e2:.2e}); single-mode |q2| {a2_single:.4e}; |q1(3Ω/2)|/|q1| {:.1e}", sat.an_saturated, amp(&z, 2, 3, 0) / a1);
+            // the multiple-scales solution is the leading order: its relative error is O(ε),
+            // ε ~ the largest amplitude a_m (measured: ≤ 0.04 a_m at both scales, and linear
+            // in s: below)
+            assert!(e1 < 0.1 * am && e2 < 0.1 * am, "s {s} λ/λ* {k}: {e1:e} {e2:e} (a_m {am:e})");
+            errs.push((e1, e2));
+            q2s.push((a2, a2_single));
+            // q1 ≠ 0: the subharmonic at Ω/2
+            assert!(a1 > 1.5 * a2);
+            // the two-mode response is stable (multipliers over 2T inside the unit circle)
+            let m2 = multipliers(&hb, &z, w, lambda, 512);
+            assert!(m2.iter().all(|r| r.norm() < 1.0), "two-mode {m2:?}");
+            // the single-mode response there is unstable: over T (ν = 1) a real multiplier
+            // beyond −1 (period doubling: the subharmonic grows), over 2T (ν = 2) its square,
+            // real beyond +1; the other multipliers inside the unit circle
+            let z1 = solve(&hb1, &vec![0.0; hb1.dim()], w, lambda);
+            let m1 = multipliers(&hb1, &z1, w, lambda, 256);
+            let ms = multipliers(&hb, &single, w, lambda, 512);
+            let (r1, rs) = (real_ones(&m1), real_ones(&ms));
+            let out1: Vec<f64> = r1.iter().copied().filter(|r| *r < -1.0).collect();
+            let out2: Vec<f64> = rs.iter().copied().filter(|r| *r > 1.0).collect();
+            println!("    single mode: over T {m1:?}, over 2T {ms:?}");
+            assert!(out1.len() == 1 && m1.iter().filter(|r| r.norm() >= 1.0).count() == 1, "over T: {m1:?}");
+            assert!(out2.len() == 1 && ms.iter().filter(|r| r.norm() >= 1.0).count() == 1, "over 2T: {ms:?}");
+            // Φ(2T) = Φ(T)²: the multipliers over 2T are the squares (to the monodromy's O(h²))
+            let sq: Vec<C> = m1.iter().map(|r| r * r).collect();
+            assert!(multiplier_distance(&sq, &ms) < 1e-4, "{sq:?} vs {ms:?}");
+        }
+        // saturation: λ ×4 moves |q2| by the O(ε) correction only (measured 1.1e−3 at s = 1,
+        // 2.2e−3 at s = 2, i.e. 0.2 a_n*), where the single-mode response grows ×4
+        let (first, last) = (q2s[0], q2s[2]);
+        let an_sat = modulation(&t, ls, w).saturation().unwrap().an_saturated;
+        println!("s {s}: |q2| from 1.5λ* to 6λ*: ×{:.5} (single mode ×{:.4})", last.0 / first.0, last.1 / first.1);
+        assert!(rel(last.0, first.0) < 0.5 * an_sat && (last.1 / first.1 - 4.0).abs() < 1e-9);
+    }
+    // first order in ε: doubling the amplitudes doubles the relative errors (measured 1.98–2.00)
+    for i in 0..3 {
+        let (r1, r2) = (errs[3 + i].0 / errs[i].0, errs[3 + i].1 / errs[i].1);
+        println!("error ratio s = 2 / s = 1 at λ/λ* {}: q1 {r1:.3}, q2 {r2:.3}", [1.5, 3.0, 6.0][i]);
+        assert!((r1 - 2.0).abs() < 0.15 && (r2 - 2.0).abs() < 0.15, "{r1} {r2}");
+    }
+}
+
+#[test]
+fn two_to_one_hill_equals_the_monodromy() {
+    // At 3λ*, ν = 2 (base period 2T): the single-mode orbit (unstable: a real multiplier
+    // beyond +1) and the two-mode orbit (stable). Hill (hh = 12, converged: hh = 8 agrees to
+    // ~1e−14) against the monodromy at 128 … 1024 steps per 2T, which converges to it at second
+    // order. (With ν = 1 see `hill_nu1_selects_each_negative_real_multiplier_once`.)
+    let (t, w) = two_to_one(1.0);
+    let ls = modulation(&t, 1.0, w).saturation().unwrap().lambda_star;
+    let lambda = 3.0 * ls;
+    let hb = Hb::new(&t, 5, 32, 2);
+    let single = solve(&hb, &vec![0.0; hb.dim()], w, lambda);
+    let two = solve(&hb, &two_mode_guess(5, &two_mode_state(&t, lambda, w)), w, lambda);
+    for (name, z) in [("single-mode", &single), ("two-mode", &two)] {
+        let steps = [128, 256, 512, 1024];
+        let mono: Vec<Vec<C>> = steps.iter().map(|&n| multipliers(&hb, z, w, lambda, n)).collect();
+        let hl: Vec<Vec<C>> = [4, 8, 12].iter().map(|&hh| hill(&hb, z, w, lambda, hh)).collect();
+        let d: Vec<f64> = mono.iter().map(|m| multiplier_distance(m, &hl[2])).collect();
+        println!("{name}: Hill 4/8 vs 12: {:.1e} {:.1e}; monodromy 128…1024 vs Hill 12: {:?}", multiplier_distance(&hl[0], &hl[2]), multiplier_distance(&hl[1], &hl[2]), d.iter().map(|e| format!("{e:.1e}")).collect::<Vec<_>>());
+        println!("    Hill {:?}", hl[2]);
+        assert!(multiplier_distance(&hl[1], &hl[2]) < 1e-10);
+        // second order (measured 1.0e−2 → 1.6e−4 single-mode, ratios 3.9–4.0; two-mode
+        // 1.9e−3 → 6.8e−5, ratios 2.1, 3.5, 3.8: approaching 4)
+        let last = d[2] / d[3];
+        assert!((3.0..5.0).contains(&last) && d[3] < 3e-4, "{d:?}");
+        let beyond: Vec<&C> = hl[2].iter().filter(|r| r.norm() > 1.0).collect();
+        if name == "single-mode" {
+            assert!(beyond.len() == 1 && beyond[0].re > 1.0 && beyond[0].im.abs() < 1e-12, "{:?}", hl[2]);
+        } else {
+            assert!(beyond.is_empty(), "{:?}", hl[2]);
+        }
+    }
+}
+
+#[test]
+#[ignore = "src/harmonic bug: hill_exponents' selection takes one exponent twice at the strip edge (Im μ = ±ω_b/2, real negative multipliers)"]
+fn hill_nu1_selects_each_negative_real_multiplier_once() {
+    // The single-mode orbit with ν = 1 (period T) has two real negative multipliers (the q1
+    // sector: −0.992, −0.995 at λ*/2; −0.973, −1.015 at 3λ*). Their Floquet exponents lie on
+    // the edge of the strip, Im μ = ±Ω/2, where the two copies μ and μ − iΩ of each one are
+    // equally centred (|k̄| = ½); `hill_exponents` then takes, for some hh, both copies of one
+    // exponent and drops the other: at 3λ*, hh = 2 gives {−0.973, −0.973} (the unstable
+    // −1.015 is missed), hh = 6, 7, 8 give {−1.015, −1.015}; at λ*/2, hh = 2, 10, 11, 12.
+    let (t, w) = two_to_one(1.0);
+    let ls = modulation(&t, 1.0, w).saturation().unwrap().lambda_star;
+    let hb1 = Hb::new(&t, 2, 16, 1);
+    let mut bad = Vec::new();
+    for k in [0.5, 3.0] {
+        let lambda = k * ls;
+        let z = solve(&hb1, &vec![0.0; hb1.dim()], w, lambda);
+        let mono = multipliers(&hb1, &z, w, lambda, 1024);
+        for hh in 2..=12 {
+            let h = hill(&hb1, &z, w, lambda, hh);
+            // the monodromy at 1024 steps is within 2.1e−5 of the correct set
+            if multiplier_distance(&h, &mono) > 1e-4 {
+                bad.push((k, hh, real_ones(&h)));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "(λ/λ*, hh, real multipliers) with a wrong set: {bad:?}");
 }
