@@ -12,7 +12,7 @@
 //!   period-doubling test at the ν = 2 threshold.
 #![cfg(not(target_arch = "wasm32"))]
 
-use nalgebra::{Complex, DVector, Vector4};
+use nalgebra::{Complex, Vector4};
 use roller_battery::harmonic::branch::{continue_branch, orbit_multipliers, pd_test, BranchOptions, HbBranch, SpecialKind, StabilityMethod};
 use roller_battery::harmonic::model::HbModel;
 use roller_battery::harmonic::problem::{solve_fixed, Free};
@@ -698,4 +698,126 @@ fn hill_nu1_selects_each_negative_real_multiplier_once() {
         }
     }
     assert!(bad.is_empty(), "(λ/λ*, hh, real multipliers) with a wrong set: {bad:?}");
+}
+
+fn lambda_options(big_omega: f64, range: [f64; 2], detect_pd: bool) -> BranchOptions {
+    BranchOptions {
+        free: Free::Lambda { big_omega },
+        range,
+        from_max: false,
+        h_max: 0.05,
+        max_steps: 500,
+        stability: StabilityMethod::Monodromy(MonodromyOptions { steps: 256, rho_inf: 0.8 }),
+        detect_pd,
+        max_amplitude: 1.0,
+        tol: 1e-10,
+    }
+}
+
+#[test]
+fn two_to_one_pd_test_of_the_nu1_branch_is_the_nu2_threshold() {
+    let (t, w) = two_to_one(1.0);
+    let ls = modulation(&t, 1.0, w).saturation().unwrap().lambda_star;
+    let range = [0.25 * ls, 4.0 * ls];
+    // ν = 1, H = 3 (harmonics of Ω): the odd-harmonic block has the harmonics 1, 3, 5, 7 of
+    // Ω/2, as the ν = 2, H = 7 basis (on twice the samples) has
+    let hb1 = Hb::new(&t, 3, 16, 1);
+    let b1 = continue_branch(&hb1, &lambda_options(w, range, true), None, &mut |_, _, _| true).expect("ν = 1 branch");
+    let pd = specials(&b1, SpecialKind::PD);
+    assert_eq!(pd.len(), 1, "{:?}", b1.special);
+    let lambda_pd = b1.points[pd[0]].lambda;
+    // the PD test along the branch: one sign change, at the PD point
+    let tests: Vec<(f64, f64)> = b1
+        .points
+        .iter()
+        .map(|p| {
+            let e = hb1.eval(&p.z, w, p.lambda, Want { jac: true, ..Default::default() }).unwrap();
+            (p.lambda, pd_test(&hb1, &e, w))
+        })
+        .collect();
+    let changes: Vec<usize> = (1..tests.len()).filter(|&i| tests[i].1.signum() != tests[i - 1].1.signum() && tests[i].1 != 0.0).collect();
+    println!("ν = 1: {} points, PD at λ {lambda_pd:.10e} (λ* closed form {ls:.10e}, rel {:.2e}); test sign changes at {:?}", b1.points.len(), rel(lambda_pd, ls), changes.iter().map(|&i| (tests[i - 1].0, tests[i].0)).collect::<Vec<_>>());
+    assert!(changes.len() == 1 || (changes.len() == 2 && tests[changes[0]].1.abs() < 1e-6), "{tests:?}");
+    assert!(tests[changes[0] - 1].0 <= lambda_pd && lambda_pd <= tests[*changes.last().unwrap()].0);
+    // …where the monodromy has a real multiplier through −1: inside the unit circle below,
+    // a real one beyond −1 above, and −1 at the PD point (to the 1024-step monodromy's
+    // accuracy, ~2e−5)
+    for p in &b1.points {
+        if p.multipliers.is_empty() || (p.lambda - lambda_pd).abs() < 0.02 * ls {
+            continue;
+        }
+        let beyond: Vec<&C> = p.multipliers.iter().filter(|r| r.norm() > 1.0).collect();
+        if p.lambda < lambda_pd {
+            assert!(beyond.is_empty() && p.stable == Some(true), "λ {}: {:?}", p.lambda, p.multipliers);
+        } else {
+            assert!(beyond.len() == 1 && beyond[0].re < -1.0 && beyond[0].im.abs() < 1e-12 && p.stable == Some(false), "λ {}: {:?}", p.lambda, p.multipliers);
+        }
+    }
+    let at = multipliers(&hb1, &b1.points[pd[0]].z, w, lambda_pd, 1024);
+    let nearest = at.iter().map(|r| (r + 1.0).norm()).fold(f64::INFINITY, f64::min);
+    println!("    multipliers at the PD point {at:?}: |ρ + 1| {nearest:.1e}");
+    assert!(nearest < 1e-4, "{at:?}");
+    // ν = 2, H = 7: the single-mode branch in λ has its branch point (the two-mode branch)
+    // at the same λ: the q1 block of its Jacobian at odd harmonics of Ω/2 is the ν = 1 odd
+    // block, so the two differ by the refinements only
+    let hb2 = Hb::new(&t, 7, 32, 2);
+    let b2 = continue_branch(&hb2, &lambda_options(w, range, false), None, &mut |_, _, _| true).expect("ν = 2 branch");
+    let bp = specials(&b2, SpecialKind::BP);
+    assert_eq!(bp.len(), 1, "{:?}", b2.special);
+    let lambda_bp = b2.points[bp[0]].lambda;
+    println!("ν = 2: BP at λ {lambda_bp:.10e}: rel to PD {:.1e}", rel(lambda_bp, lambda_pd));
+    assert!(rel(lambda_bp, lambda_pd) < 1e-8);
+    // the closed form's λ* is the leading order (relative O(ε), like the amplitudes:
+    // measured 8.1e−4 = 0.15 a_n*)
+    assert!(rel(lambda_pd, ls) < 0.5 * modulation(&t, ls, w).saturation().unwrap().an_saturated);
+    // the two-mode branch starts there: |q1|² grows linearly from λ_BP (supercritical)
+    let a1sq: Vec<(f64, f64)> = [1.05, 1.1, 1.2]
+        .iter()
+        .map(|&k| {
+            let lambda = k * lambda_bp;
+            let z = solve(&hb2, &two_mode_guess(7, &two_mode_state(&t, lambda, w)), w, lambda);
+            (lambda, amp(&z, 2, 1, 0).powi(2))
+        })
+        .collect();
+    // the line through the first two points meets |q1|² = 0 at λ0
+    let slope = (a1sq[1].1 - a1sq[0].1) / (a1sq[1].0 - a1sq[0].0);
+    let lambda0 = a1sq[0].0 - a1sq[0].1 / slope;
+    let curv = (a1sq[2].1 - a1sq[0].1) / (a1sq[2].0 - a1sq[0].0) / slope - 1.0;
+    println!("    |q1|² at 1.05, 1.1, 1.2 λ_BP: {:?}; zero of the line at λ {lambda0:.8e} (rel to BP {:.1e}), slope change {curv:.1e}", a1sq.iter().map(|p| p.1).collect::<Vec<_>>(), rel(lambda0, lambda_bp));
+    // measured: 7.5e−10 and −1.6e−8 (|q1|² is linear in λ over 20 % above the threshold)
+    assert!(rel(lambda0, lambda_bp) < 1e-6 && curv.abs() < 1e-3);
+}
+
+#[test]
+fn two_to_one_two_mode_point_equals_rk4() {
+    // Exact equations by RK4 (TwoToOneSample::forced_response) at 3λ* from a tiny seed of
+    // mode 1 over 8000 periods of Ω (the modulation transients decay as e^{−ζω t}, e^{−50}
+    // here): the amplitudes over the last 400 periods against the HB (ν = 2, H = 5).
+    let (t, w) = two_to_one(1.0);
+    let ls = modulation(&t, 1.0, w).saturation().unwrap().lambda_star;
+    let lambda = 3.0 * ls;
+    let hb = Hb::new(&t, 5, 32, 2);
+    let z = solve(&hb, &two_mode_guess(5, &two_mode_state(&t, lambda, w)), w, lambda);
+    let (h1, h2) = (amp(&z, 2, 1, 0), amp(&z, 2, 2, 1));
+    let t0 = std::time::Instant::now();
+    let runs: Vec<(f64, f64)> = [64, 128].iter().map(|&spp| t.forced_response(lambda, w, [1e-4, 0.0], [0.0, 0.0], 8000, spp, 400)).collect();
+    let (a1, a2) = runs[1];
+    // RK4 error at T/128: 1/15 of the T/64 − T/128 difference
+    let (e1, e2) = ((runs[0].0 - a1).abs() / 15.0, (runs[0].1 - a2).abs() / 15.0);
+    // with the h⁴ term extrapolated away
+    let (r1, r2) = (a1 + (a1 - runs[0].0) / 15.0, a2 + (a2 - runs[0].1) / 15.0);
+    println!(
+        "RK4 ({:.0} ms): |q1| {a1:.8e} (HB {h1:.8e}, rel {:.1e}; RK4 error ≈ {:.1e}; Richardson rel {:.1e}), |q2| {a2:.8e} (HB {h2:.8e}, rel {:.1e}; RK4 error ≈ {:.1e}; Richardson rel {:.1e})",
+        t0.elapsed().as_secs_f64() * 1e3,
+        rel(h1, a1),
+        e1 / a1,
+        rel(h1, r1),
+        rel(h2, a2),
+        e2 / a2,
+        rel(h2, r2)
+    );
+    // HB and RK4 agree to RK4's error (measured 2.1e−6 and 6.8e−7 at T/128), and better
+    // once its h⁴ term is extrapolated away
+    assert!(rel(h1, a1) < 2.0 * e1 / a1 && rel(h2, a2) < 2.0 * e2 / a2);
+    assert!(rel(h1, r1) < 0.3 * e1 / a1 && rel(h2, r2) < 0.3 * e2 / a2);
 }
