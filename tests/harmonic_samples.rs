@@ -122,9 +122,10 @@ fn duffing_h1_amplitudes_equal_the_single_harmonic_closed_form() {
         for &a in &roots {
             let z = duffing_hb(&hb, w, a);
             let (a1, b1) = DUF.single_harmonic_coefficients(DUF_LAMBDA, w, a);
-            println!("Ω {w}: a {a:.12} HB {:.12} (c0 {:.1e})", amp(&z, 1, 1, 0), z[0]);
+            println!("Ω {w}: a {a:.12} HB {:.12} (rel {:.1e}, c0 {:.1e})", amp(&z, 1, 1, 0), rel(amp(&z, 1, 1, 0), a), z[0]);
             // H = 1 with N = 16 samples is the single-harmonic balance exactly (q³ has
-            // harmonics ≤ 3 < N − 1): equal to Newton's tolerance
+            // harmonics ≤ 3, aliased onto harmonic 1 only for N ≤ 4): equal to Newton's
+            // tolerance
             assert!(rel(amp(&z, 1, 1, 0), a) < 1e-10, "Ω {w}: HB {} vs {a}", amp(&z, 1, 1, 0));
             assert!((z[1] - a1).abs() < 1e-10 * a && (z[2] - b1).abs() < 1e-10 * a);
             assert!(z[0].abs() < 1e-12);
@@ -188,14 +189,14 @@ fn duffing_h1_continuation_finds_the_closed_form_folds_and_the_middle_branch_is_
         assert_eq!(p.stable, Some(expect_stable), "Ω {} a {a}: {:?}", p.big_omega, p.multipliers);
         counted[if middle { 1 } else if roots.len() == 3 && k == 2 { 2 } else { 0 }] += 1;
     }
-    println!("points on lower/middle/upper: {counted:?}");
+    println!("points on the single or lower / middle / upper branch: {counted:?}");
     assert!(counted.iter().all(|&n| n >= 5), "{counted:?}");
     // H = 7: the exact orbit to ~1e−9; its folds move (the third harmonic is ~2 % at the
     // peak), and the monodromy multipliers of its points agree with the verdicts: a real one
     // beyond +1 on the middle branch, all inside the unit circle elsewhere. (On the H = 1
     // orbits they do not near the upper fold: along the middle branch down to Ω ≈ 1.41 the
     // exact variational equations about the H = 1 orbit give a stable pair, the orbit being
-    // 2 % off a solution where the multiplier is within 2 % of +1.)
+    // ~2 % off the exact one where the real multiplier is within a few % of +1.)
     let hb7 = Hb::new(&DUF, 7, 64, 1);
     // 512 steps: the default 64 are too coarse here (the stiffness ω² + 3k3q² reaches 6ω²; at
     // Ω = 1.5209 on the upper branch 64 steps give a real pair 1.022, 0.796, 1024 steps
@@ -212,7 +213,7 @@ fn duffing_h1_continuation_finds_the_closed_form_folds_and_the_middle_branch_is_
     for p in &b7.points {
         let near_one = p.multipliers.iter().map(|r| (r - 1.0).norm()).fold(f64::INFINITY, f64::min);
         if near_one < 0.02 {
-            continue; // at a fold the 64-step monodromy's multiplier is within its O(h²) error of +1
+            continue; // at a fold: within the 512-step monodromy's O(h²) error of +1
         }
         let beyond: Vec<_> = p.multipliers.iter().filter(|r| r.norm() > 1.0).collect();
         if p.stable == Some(false) {
@@ -265,7 +266,8 @@ fn duffing_steady_state(w: f64, x0: [f64; 2], periods: usize, spp: usize) -> (Ve
 #[test]
 fn duffing_h7_equals_rk4_steady_state_and_converges_in_h() {
     // Ω = 0.8 (one solution, from rest) and Ω = 1.4 (three: the upper and lower branches, from
-    // their HB orbit with the first harmonic perturbed by 5 %; the middle one is unstable).
+    // their HB state at t = 0 scaled by 1.05; the middle one is unstable), 300 periods (the
+    // transient decays as e^{−ct/2}, e^{−100} at Ω = 0.8), the first harmonic over the last.
     let hbs: Vec<Hb<ForcedDuffing>> = [5, 7, 9].iter().map(|&h| Hb::new(&DUF, h, 64, 1)).collect();
     for (w, which) in [(0.8, 0usize), (1.4, 0), (1.4, 2)] {
         let a = DUF.single_harmonic_amplitudes(DUF_LAMBDA, w)[which];
@@ -767,6 +769,18 @@ fn two_to_one_pd_test_of_the_nu1_branch_is_the_nu2_threshold() {
     let lambda_bp = b2.points[bp[0]].lambda;
     println!("ν = 2: BP at λ {lambda_bp:.10e}: rel to PD {:.1e}", rel(lambda_bp, lambda_pd));
     assert!(rel(lambda_bp, lambda_pd) < 1e-8);
+    // its verdicts: stable below, unstable above, with a real multiplier beyond +1 over 2T
+    for p in &b2.points {
+        if (p.lambda - lambda_bp).abs() < 0.02 * ls {
+            continue;
+        }
+        let beyond: Vec<&C> = p.multipliers.iter().filter(|r| r.norm() > 1.0).collect();
+        if p.lambda < lambda_bp {
+            assert!(beyond.is_empty() && p.stable == Some(true), "ν = 2, λ {}: {:?}", p.lambda, p.multipliers);
+        } else {
+            assert!(beyond.len() == 1 && beyond[0].re > 1.0 && beyond[0].im.abs() < 1e-12 && p.stable == Some(false), "ν = 2, λ {}: {:?}", p.lambda, p.multipliers);
+        }
+    }
     // the closed form's λ* is the leading order (relative O(ε), like the amplitudes:
     // measured 8.1e−4 = 0.15 a_n*)
     assert!(rel(lambda_pd, ls) < 0.5 * modulation(&t, ls, w).saturation().unwrap().an_saturated);
