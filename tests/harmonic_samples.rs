@@ -13,7 +13,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use nalgebra::{Complex, Vector4};
-use roller_battery::harmonic::branch::{continue_branch, orbit_multipliers, pd_test, BranchOptions, HbBranch, SpecialKind, StabilityMethod};
+use roller_battery::harmonic::branch::{continue_branch, orbit_multipliers, pd_test, BranchOptions, HbBranch, SpecialKind, StabilityMethod, Start};
 use roller_battery::harmonic::model::HbModel;
 use roller_battery::harmonic::problem::{solve_fixed, Free};
 use roller_battery::harmonic::residual::{Hb, Want};
@@ -157,7 +157,7 @@ fn duffing_h1_continuation_finds_the_closed_form_folds_and_the_middle_branch_is_
     let hb = Hb::new(&DUF, 1, 16, 1);
     let range = [0.5, 2.0];
     let t0 = std::time::Instant::now();
-    let b = continue_branch(&hb, &omega_options(DUF_LAMBDA, range), None, &mut |_, _, _| true).expect("branch");
+    let b = continue_branch(&hb, &omega_options(DUF_LAMBDA, range), Start::Rest, &mut |_, _, _| true).expect("branch");
     println!("{} points, {} steps ({} rejected), stop {:?}, {:.1} ms", b.points.len(), b.steps, b.rejected, b.stop, t0.elapsed().as_secs_f64() * 1e3);
     let folds = DUF.single_harmonic_folds(DUF_LAMBDA, range, 400);
     assert_eq!(folds.len(), 2, "{folds:?}");
@@ -202,7 +202,7 @@ fn duffing_h1_continuation_finds_the_closed_form_folds_and_the_middle_branch_is_
     // Ω = 1.5209 on the upper branch 64 steps give a real pair 1.022, 0.796, 1024 steps
     // 0.899 ± 0.068i)
     let o7 = BranchOptions { stability: StabilityMethod::Monodromy(MonodromyOptions { steps: 512, rho_inf: 0.8 }), ..omega_options(DUF_LAMBDA, range) };
-    let b7 = continue_branch(&hb7, &o7, None, &mut |_, _, _| true).expect("branch");
+    let b7 = continue_branch(&hb7, &o7, Start::Rest, &mut |_, _, _| true).expect("branch");
     let lp7 = specials(&b7, SpecialKind::LP);
     assert_eq!(lp7.len(), 2, "{:?}", b7.special);
     for (&i, f) in lp7.iter().zip(folds.iter().rev()) {
@@ -675,7 +675,6 @@ fn two_to_one_hill_equals_the_monodromy() {
 }
 
 #[test]
-#[ignore = "src/harmonic bug: hill_exponents' selection takes one exponent twice at the strip edge (Im μ = ±ω_b/2, real negative multipliers)"]
 fn hill_nu1_selects_each_negative_real_multiplier_once() {
     // The single-mode orbit with ν = 1 (period T) has two real negative multipliers (the q1
     // sector: −0.992, −0.995 at λ*/2; −0.973, −1.015 at 3λ*). Their Floquet exponents lie on
@@ -724,7 +723,7 @@ fn two_to_one_pd_test_of_the_nu1_branch_is_the_nu2_threshold() {
     // ν = 1, H = 3 (harmonics of Ω): the odd-harmonic block has the harmonics 1, 3, 5, 7 of
     // Ω/2, as the ν = 2, H = 7 basis (on twice the samples) has
     let hb1 = Hb::new(&t, 3, 16, 1);
-    let b1 = continue_branch(&hb1, &lambda_options(w, range, true), None, &mut |_, _, _| true).expect("ν = 1 branch");
+    let b1 = continue_branch(&hb1, &lambda_options(w, range, true), Start::Rest, &mut |_, _, _| true).expect("ν = 1 branch");
     let pd = specials(&b1, SpecialKind::PD);
     assert_eq!(pd.len(), 1, "{:?}", b1.special);
     let lambda_pd = b1.points[pd[0]].lambda;
@@ -763,7 +762,7 @@ fn two_to_one_pd_test_of_the_nu1_branch_is_the_nu2_threshold() {
     // at the same λ: the q1 block of its Jacobian at odd harmonics of Ω/2 is the ν = 1 odd
     // block, so the two differ by the refinements only
     let hb2 = Hb::new(&t, 7, 32, 2);
-    let b2 = continue_branch(&hb2, &lambda_options(w, range, false), None, &mut |_, _, _| true).expect("ν = 2 branch");
+    let b2 = continue_branch(&hb2, &lambda_options(w, range, false), Start::Rest, &mut |_, _, _| true).expect("ν = 2 branch");
     let bp = specials(&b2, SpecialKind::BP);
     assert_eq!(bp.len(), 1, "{:?}", b2.special);
     let lambda_bp = b2.points[bp[0]].lambda;

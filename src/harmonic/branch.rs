@@ -329,7 +329,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         max_turn: 1.0,
         param: m,
         range: o.range,
-        refine_iterations: 16,
+        refine_iterations: 30,
         // LP and PD refined (exact harmonic-balance tests); NS reported at the point after
         // the crossing (each trial would cost a monodromy)
         refine: vec![true, true, false],

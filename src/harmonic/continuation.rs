@@ -109,7 +109,7 @@ pub struct ArcPoint<O> {
     pub y: DVector<f64>,
     /// Unit tangent in scaled variables.
     pub t: DVector<f64>,
-    /// Sign of `det [F_y S; tᵀ]` (branch-point test).
+    /// Normalized `det [F_y S; tᵀ]` (branch-point test; its sign is what matters).
     pub det_sign: f64,
     /// Newton iterations of its corrector.
     pub iterations: usize,
@@ -176,7 +176,9 @@ impl<P: ArcProblem> Scaled<'_, P> {
             None
         }
     }
-    /// Tangent from the scaled Jacobian, oriented by `t_prev`; (t, sign det).
+    /// Tangent from the scaled Jacobian, oriented by `t_prev`; (t, the normalized
+    /// `sign(det) |det|^{1/(m+1)}` of `[F_y S; tᵀ]`, continuous along the curve and changing sign
+    /// at a simple branch point).
     fn tangent(&self, js: &DMatrix<f64>, t_prev: &DVector<f64>) -> Option<(DVector<f64>, f64)> {
         let m = self.m();
         let mut a = DMatrix::zeros(m + 1, m + 1);
@@ -194,12 +196,15 @@ impl<P: ArcProblem> Scaled<'_, P> {
         let lu = a.lu();
         let u = lu.u();
         let mut sign = if lu.p().determinant::<f64>() < 0.0 { -1.0 } else { 1.0 };
+        let mut logs = 0.0;
         for i in 0..=m {
-            if u[(i, i)] < 0.0 {
+            let d = u[(i, i)];
+            if d < 0.0 {
                 sign = -sign;
             }
+            logs += d.abs().max(1e-300).ln();
         }
-        Some((t, sign))
+        Some((t, sign * (logs / (m + 1) as f64).exp()))
     }
     /// Newton corrector from y_k + h t_k (scaled) with the arclength constraint.
     fn correct(&self, yk: &DVector<f64>, tk: &DVector<f64>, h: f64, st: &ArcSettings) -> Option<(DVector<f64>, DMatrix<f64>, usize, f64)> {
@@ -445,7 +450,7 @@ fn detect<P: ArcProblem, O: Clone>(
             found.push((hm, k, pt));
         }
     }
-    if a.det_sign != b.det_sign {
+    if a.det_sign.signum() != b.det_sign.signum() {
         let pt = refine(sc, a, h, a.det_sign, b.det_sign, st, &mut |_, _| f64::NAN).map(|(hm, y, t, ds, it, res)| {
             let obs = observe(&y, &t, None);
             (hm, ArcPoint { y, t, det_sign: ds, iterations: it, residual: res, obs })
@@ -462,7 +467,7 @@ fn detect<P: ArcProblem, O: Clone>(
 }
 
 /// Illinois refinement of a sign change on the step length from `a`; `test(y, t)` gives the
-/// test value at a trial point (NaN: use the branch-point determinant's sign).
+/// test value at a trial point (NaN: use the normalized branch-point determinant).
 #[allow(clippy::type_complexity)]
 fn refine<P: ArcProblem, O>(
     sc: &Scaled<P>,
@@ -478,7 +483,7 @@ fn refine<P: ArcProblem, O>(
     let mut best = None;
     let mut side = 0i32;
     for _ in 0..st.refine_iterations {
-        let hm = if det_mode { 0.5 * (ha + hb) } else { (ha * fb - hb * fa) / (fb - fa) };
+        let hm = (ha * fb - hb * fa) / (fb - fa);
         let hm = if hm.is_finite() && hm > ha && hm < hb { hm } else { 0.5 * (ha + hb) };
         let Some((y, js, it, res)) = sc.correct(&a.y, &a.t, hm, st) else { break };
         let Some((t, ds)) = sc.tangent(&js, &a.t) else { break };
@@ -486,18 +491,18 @@ fn refine<P: ArcProblem, O>(
         if !fm.is_finite() {
             break;
         }
-        let done = fm == 0.0 || (hb - ha) <= 1e-10 * h.abs().max(1e-300) || (!det_mode && fm.abs() <= 1e-12 * fa0.abs().max(fb0.abs()));
+        let done = fm == 0.0 || (hb - ha) <= 1e-10 * h.abs().max(1e-300) || fm.abs() <= 1e-12 * fa0.abs().max(fb0.abs());
         if fm.signum() == fa.signum() {
             ha = hm;
             fa = fm;
-            if side == -1 && !det_mode {
+            if side == -1 {
                 fb *= 0.5;
             }
             side = -1;
         } else {
             hb = hm;
             fb = fm;
-            if side == 1 && !det_mode {
+            if side == 1 {
                 fa *= 0.5;
             }
             side = 1;

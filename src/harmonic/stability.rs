@@ -427,11 +427,28 @@ pub fn hill_exponents<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, hh: usize
         scored.push((kbar.abs(), lam));
     }
     scored.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // one exponent per class μ mod iω_b: an exponent on the strip's edge (Im μ = ±ω_b/2, a real
+    // negative multiplier) has two equally centred copies μ and μ − iω_b (|k̄| = ½ for both),
+    // so the centred ones are taken in order, skipping copies of those already taken
+    let tol = 1e-6 * w;
+    let mut chosen: Vec<C> = Vec::with_capacity(2 * nf);
+    for (_, mu) in scored {
+        if chosen.len() == 2 * nf {
+            break;
+        }
+        let copy = chosen.iter().any(|c| {
+            let d = mu - c;
+            let m = (d.im / w).round();
+            m != 0.0 && d.re.abs() <= tol * (1.0 + mu.re.abs() / w) && (d.im - m * w).abs() <= tol
+        });
+        if !copy {
+            chosen.push(mu);
+        }
+    }
     Some(
-        scored
+        chosen
             .into_iter()
-            .take(2 * nf)
-            .map(|(_, mu)| {
+            .map(|mu| {
                 // representative in the fundamental strip
                 let shift = (mu.im / w).round();
                 C::new(mu.re, mu.im - shift * w)
