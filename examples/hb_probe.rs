@@ -16,7 +16,7 @@ fn main() {
     let h = 7;
     let hb = Hb::new(&model, h, 4 * h + 4, 1);
     let lambda = 8.27e-3;
-    let o = BranchOptions { free: Free::Omega { lambda }, range: [0.30, 0.40], from_max: false, h_max: 0.1, max_steps: 2000, stability: StabilityMethod::Off, detect_pd: false, max_amplitude: 1.5, tol: 1e-6 };
+    let o = BranchOptions { free: Free::Omega { lambda }, range: [0.30, 0.40], from_max: false, h_max: 0.1, max_steps: 2000, stability: StabilityMethod::Off, detect_pd: false, max_amplitude: 1.5, tol: 1e-6, stop_at_pd: false, parent_stable_side: None };
     let _ = 0;
     let br = continue_branch(&hb, &o, Start::Rest, &mut |_, _, _| true).unwrap();
     let pt = &br.points[idx];

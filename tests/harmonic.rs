@@ -108,6 +108,8 @@ fn frc(model: &BatteryModel, hb: &Hb<BatteryModel>) -> HbBranch {
         detect_pd: true,
         max_amplitude: 1.5,
         tol: 1e-6,
+        stop_at_pd: false,
+        parent_stable_side: None,
     };
     continue_branch(hb, &o, Start::Rest, &mut |_, _, _| true).expect("branch")
 }

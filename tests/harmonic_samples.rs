@@ -145,6 +145,8 @@ fn omega_options(lambda: f64, range: [f64; 2]) -> BranchOptions {
         detect_pd: false,
         max_amplitude: 100.0,
         tol: 1e-10,
+        stop_at_pd: false,
+        parent_stable_side: None,
     }
 }
 
@@ -712,6 +714,8 @@ fn lambda_options(big_omega: f64, range: [f64; 2], detect_pd: bool) -> BranchOpt
         detect_pd,
         max_amplitude: 1.0,
         tol: 1e-10,
+        stop_at_pd: false,
+        parent_stable_side: None,
     }
 }
 

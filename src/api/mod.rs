@@ -883,5 +883,5 @@ mod configuration;
 pub use configuration::{configuration, primary_configurations, Configuration, ConfigurationOptions, ConfigurationResult, PrimaryConfigurationOptions, PrimaryConfigurationResult, SteadyState};
 mod internal;
 mod periodic;
-pub use periodic::{periodic_response, Comparison, Continuation, Convergence, PeriodicBranch, PeriodicOptions, PeriodicParent, PeriodicProgress, PeriodicResult, PeriodicSpecialPoint, PeriodicState};
+pub use periodic::{instability_tongue, periodic_response, TongueOptions, TongueResult, TongueTip, Comparison, Continuation, Convergence, PeriodicBranch, PeriodicOptions, PeriodicParent, PeriodicProgress, PeriodicResult, PeriodicSpecialPoint, PeriodicState};
 pub use internal::{internal_resonance, internal_resonance_presets, ExcitedMode, InternalBranch, InternalOptions, InternalPreset, InternalResult, InternalSpecialPoint};

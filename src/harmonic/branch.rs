@@ -55,6 +55,16 @@ pub struct BranchOptions {
     pub max_amplitude: f64,
     /// Newton tolerance (scaled correction).
     pub tol: f64,
+    /// End the branch at its first period doubling (a threshold search).
+    pub stop_at_pd: bool,
+    /// For a branch born at a pitchfork of its parent (a period doubling, seen in the Ω/2
+    /// basis): the side of the bifurcation value, +1 (parameter above it) or −1, on which the
+    /// parent is stable. By exchange of stability (Seydel 2010, §2.6; Kuznetsov 2004, §4.4) the
+    /// new branch then starts with one real multiplier beyond +1 if it heads to that side
+    /// (subcritical) and none if it heads to the other (supercritical); this is its reference
+    /// count for the verdicts instead of its first monodromy (whose multiplier at +1 the time
+    /// discretization may put on either side). None: the first point's monodromy.
+    pub parent_stable_side: Option<f64>,
 }
 
 /// Kind of special point.
@@ -206,17 +216,27 @@ pub fn genuinely_complex(r: &Complex<f64>) -> bool {
 /// Stability verdicts along a curve (module doc): the parity of the real multipliers beyond
 /// +1 (and −1) from the signs of the exact harmonic-balance determinants, counted from the
 /// first point's monodromy; complex pairs from the monodromy.
-fn verdicts(curve: &ArcCurve<Payload>, with_stability: bool, with_pd: bool) -> Vec<Option<bool>> {
+fn verdicts(curve: &ArcCurve<Payload>, with_stability: bool, with_pd: bool, parent_side: Option<f64>, param: usize) -> Vec<Option<bool>> {
     if !with_stability {
         return vec![None; curve.points.len()];
     }
     // reference: the first point whose real multipliers are all 0.01 away from ±1 (a branch
     // born at a bifurcation starts with one at ±1)
     let clear = |m: &[Complex<f64>]| !m.is_empty() && m.iter().all(|r| genuinely_complex(r) || ((r.re - 1.0).abs() > 0.01 && (r.re + 1.0).abs() > 0.01));
-    let r0 = curve.points.iter().position(|p| clear(&p.obs.payload.mult)).unwrap_or(0);
-    let first = &curve.points[r0].obs.payload;
     let count = |m: &[Complex<f64>], plus: bool| m.iter().filter(|r| !genuinely_complex(r) && if plus { r.re > 1.0 } else { r.re < -1.0 }).count();
-    let (n_plus0, n_minus0) = (count(&first.mult, true), count(&first.mult, false));
+    let (r0, n_plus0, n_minus0) = match (parent_side, curve.points.len() >= 2) {
+        (Some(side), true) => {
+            // exchange of stability at the pitchfork the branch starts from
+            let dir = (curve.points[1].y[param] - curve.points[0].y[param]).signum();
+            (0, usize::from(dir == side), count(&curve.points[0].obs.payload.mult, false))
+        }
+        _ => {
+            let r0 = curve.points.iter().position(|p| clear(&p.obs.payload.mult)).unwrap_or(0);
+            let first = &curve.points[r0].obs.payload;
+            (r0, count(&first.mult, true), count(&first.mult, false))
+        }
+    };
+    let first = &curve.points[r0].obs.payload;
     let (s_q0, s_pd0) = (first.detq.signum(), first.pd.signum());
     curve
         .points
@@ -333,6 +353,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         // LP and PD refined (exact harmonic-balance tests); NS reported at the point after
         // the crossing (each trial would cost a monodromy)
         refine: vec![true, true, false],
+        stop_on_test: if o.stop_at_pd { Some(1) } else { None },
         adapt: (0..m).collect(),
     };
     // subharmonic branches (ν = 2) end when they return to the Ω-periodic one: the odd
@@ -392,7 +413,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         Some(_) => trace_from(&prob, &y0, &dir, &st, &mut observe, &mut prog),
     }
     .map_err(|_| BranchError::Singular)?;
-    let verdicts = verdicts(&curve, o.stability != StabilityMethod::Off, o.detect_pd && hb.nu == 1);
+    let verdicts = verdicts(&curve, o.stability != StabilityMethod::Off, o.detect_pd && hb.nu == 1, o.parent_stable_side, m);
     let points: Vec<HbPoint> = curve
         .points
         .iter()

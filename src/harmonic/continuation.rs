@@ -62,6 +62,9 @@ pub struct ArcSettings {
     /// the step (false, e.g. tests that cost a stability computation per trial); missing
     /// entries refine.
     pub refine: Vec<bool>,
+    /// End the curve at the first special point of this observer test (e.g. the first period
+    /// doubling of a force response: its threshold); None: never.
+    pub stop_on_test: Option<usize>,
     /// Unknowns sharing one scale that grows with them: after each point their scale becomes
     /// `max(scale, ‖y_group‖₂)` (e.g. the harmonic coefficients, whose size changes by orders
     /// of magnitude through a resonance: a traverse of the amplitude range then costs a scaled
@@ -388,7 +391,12 @@ fn run<P: ArcProblem, O: Clone>(
         curve.steps += 1;
         let obs = observe(&y, &t, None);
         let pt = ArcPoint { y, t, det_sign, iterations: it, residual: res, obs };
+        let before = curve.special.len();
         detect(sc, &mut curve, &cur, &pt, st, observe);
+        if st.stop_on_test.is_some() && curve.special[before..].iter().any(|s| Some(s.test) == st.stop_on_test) {
+            curve.stop = ArcStop::Observer;
+            break;
+        }
         let (runaway, stop) = (pt.obs.runaway, pt.obs.stop);
         let closed = curve.steps > 3 && (&pt.y - &y_first).component_div(&sc.s).norm() < 0.5 * h && pt.t.dot(&t_first) > 0.0;
         let mut pt = pt;

@@ -18,3 +18,4 @@ pub mod problem;
 pub mod residual;
 pub mod stability;
 pub mod switching;
+pub mod tongue;
