@@ -122,10 +122,22 @@ export class PlotCard {
     this.pending = null;
     this.rendered = true;
     const t0 = performance.now();
-    const p = Plotly.react(this.plotDiv, traces, layout, CONFIG);
+    let p = Plotly.react(this.plotDiv, traces, layout, CONFIG);
     stats.draws += 1;
     stats.drawMs += performance.now() - t0;
+    if (this.resizeOnFlush) {
+      this.resizeOnFlush = false;
+      p = Promise.resolve(p).then(() => this.resize());
+    }
     return p;
+  }
+
+  /** Set the figure's height (px); applied at its next draw (the embed mode's CSS overrides it). */
+  setHeight(px) {
+    const h = `${px}px`;
+    if (this.plotDiv.style.height === h) return;
+    this.plotDiv.style.height = h;
+    this.resizeOnFlush = true;
   }
 
   setNote(text) {

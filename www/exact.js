@@ -1,0 +1,349 @@
+// The "exact (harmonic balance)" overlay of the primary-resonance and 2:1 views: a control
+// group (toggle, H, the view's own fields, Recompute, Cancel, progress), the runs in the
+// harmonic-balance worker (periodic.js), the last complete result kept on screen while a new
+// one runs, and the Plotly traces of a result: stable solid, unstable dashed (stability not
+// computed: dotted), special points (LP, BP, PD, NS) as labelled markers, the Ω ranges where
+// the asymptotic curve is off the exact one by more than the tolerance.
+import { el, fmt, parseNumber } from './util.js';
+import { textField, checkbox } from './controls.js';
+import { numberInput, checkboxInput } from './url-state.js';
+import { PeriodicRunner } from './periodic.js';
+
+export const EXACT_COLOR = '#8e44ad';
+export const EXACT_COLOR_2 = '#d68910';
+const BAND = 'rgba(214, 137, 16, 0.11)';
+const MARK = 'rgba(214, 137, 16, 0.45)';
+const SYMBOL = { LP: 'diamond', BP: 'circle-open', PD: 'square', NS: 'star' };
+
+const fmtTime = (ms) => (ms < 1000 ? `${ms.toFixed(0)} ms` : `${(ms / 1000).toFixed(1)} s`);
+
+/** Integer field value in [lo, hi], or throws a local error shown at the field. */
+export function intField(f, name, lo, hi, fallback) {
+  const t = f.input.value.trim();
+  const v = t === '' ? fallback : parseNumber(t);
+  const m = v === null || v === undefined ? `${name}: "${t}" is not a number` : !Number.isInteger(v) || v < lo || v > hi ? `${name}: must be an integer in [${lo}, ${hi}]` : null;
+  f.setError(m);
+  if (m) throw Object.assign(new Error(m), { local: true });
+  return v;
+}
+
+/** Number field value (undefined when empty and allowed), or throws a local error. */
+export function numField(f, name, { positive = false } = {}) {
+  const t = f.input.value.trim();
+  if (t === '') {
+    f.setError(null);
+    return undefined;
+  }
+  const v = parseNumber(t);
+  const m = v === null ? `${name}: "${t}" is not a number` : positive && !(v > 0) ? `${name}: must be > 0` : null;
+  f.setError(m);
+  if (m) throw Object.assign(new Error(m), { local: true });
+  return v;
+}
+
+/**
+ * The overlay's controls and runs. `build(state, extra)` maps the view's state to
+ * { options, key, meta } (throws { local: true } errors shown at a field); `onChange()` redraws
+ * the view's figures; `fields(box)` adds the view's own inputs (returns { name: field }) and
+ * `markError(message)` shows a library message at one of them (returns true if it did).
+ */
+export class ExactOverlay {
+  constructor(ctx, { prefix, title, defaultH = 7, fields, build, onChange, markError, describe }) {
+    this.ctx = ctx;
+    this.prefix = prefix;
+    this.build = build;
+    this.onChange = onChange;
+    this.describe = describe ?? (() => '');
+    this.markErrorAt = markError ?? (() => false);
+    this.shown = null; // { result, options, meta, key, elapsed, points }
+    this.want = null; // { options, key, meta } of the current inputs
+    this.stoppedKey = null; // inputs of a cancelled or failed run: not restarted until they change
+    this.timer = null;
+    const stats = (window.__rb.exact ??= {});
+    this.stats = stats[prefix] = { runs: [], cancels: [], errors: [], progress: 0 };
+    const s = () => ctx.schedule();
+    const box = el('div', { class: 'controls exact-controls', id: `${prefix}-exact-controls`, role: 'group', 'aria-label': title });
+    this.toggle = checkbox(box, { id: `${prefix}-exact`, label: 'exact (harmonic balance)', onChange: s });
+    this.h = textField(box, { id: `${prefix}-exact-h`, label: 'harmonics H', value: String(defaultH), size: 4, onInput: s, hint: 'highest harmonic of Ω, 1 to 25 (7: converged to 0.1 % on the case study)' });
+    this.fields = fields ? fields(box, s) : {};
+    this.runBtn = el('button', { type: 'button', id: `${prefix}-exact-run`, text: 'Recompute', title: 'Run the harmonic balance again for the current inputs' });
+    this.cancelBtn = el('button', { type: 'button', id: `${prefix}-exact-cancel`, text: 'Cancel', disabled: true });
+    this.progress = el('progress', { id: `${prefix}-exact-progress`, max: '1', value: '0', 'aria-label': `${title}: progress` });
+    this.status = el('span', { class: 'sweep-status', id: `${prefix}-exact-status`, role: 'status', text: 'Exact overlay off.' });
+    box.append(this.runBtn, this.cancelBtn, this.progress, this.status);
+    this.summary = el('p', { class: 'hint exact-summary', id: `${prefix}-exact-summary`, 'aria-live': 'polite', hidden: true });
+    this.element = el('div', { class: 'exact-overlay' }, [box, this.summary]);
+    ctx.url.add(`${prefix}.exact`, checkboxInput(this.toggle.box, false));
+    ctx.url.add(`${prefix}.exactH`, numberInput(this.h.input, { def: String(defaultH), integer: true, min: 1 }));
+    this.runner = new PeriodicRunner((ev) => this.onEvent(ev), { name: `harmonic-balance-${prefix}` });
+    this.runBtn.addEventListener('click', () => {
+      this.stoppedKey = null;
+      this.forced = true;
+      s();
+    });
+    this.cancelBtn.addEventListener('click', () => this.runner.cancel());
+  }
+
+  get enabled() {
+    return this.toggle.box.checked;
+  }
+
+  /** The result to draw (null when off or none yet) and whether it is for the current inputs. */
+  visible() {
+    if (!this.enabled || !this.shown) return null;
+    return { ...this.shown, fresh: !!this.want && this.want.key === this.shown.key };
+  }
+
+  setStatus(text, error = false) {
+    this.status.textContent = text;
+    this.status.classList.toggle('field-error', error);
+  }
+
+  /** Called by the view's update: start a run when the inputs changed (debounced). */
+  sync(state, extra) {
+    clearTimeout(this.timer);
+    if (!this.enabled) {
+      if (this.runner.busy) this.runner.cancel();
+      this.want = null;
+      this.summary.hidden = true;
+      this.setStatus('Exact overlay off.');
+      return;
+    }
+    this.runner.warm();
+    let b;
+    try {
+      b = this.build(state, extra);
+    } catch (e) {
+      if (!e.local) throw e;
+      this.want = null;
+      this.setStatus(e.message, true);
+      return;
+    }
+    this.want = b;
+    this.renderSummary();
+    const forced = this.forced;
+    this.forced = false;
+    if (!forced) {
+      if (this.shown && b.key === this.shown.key) {
+        // back to the inputs on screen: a run for other inputs is not needed any more
+        if (this.runner.busy) this.runner.cancel({ restart: true }), this.endRun(1);
+        return this.idleStatus();
+      }
+      if (this.runner.running?.tag?.key === b.key) return;
+      if (b.key === this.stoppedKey) return;
+    }
+    if (this.runner.busy) this.setStatus('Inputs changed: restarting…');
+    this.timer = setTimeout(() => this.runner.start(state.params, b.options, b), forced ? 0 : 200);
+  }
+
+  idleStatus() {
+    if (!this.runner.busy && this.shown) this.setStatus(this.doneText(this.shown));
+  }
+
+  doneText(sh) {
+    return `Done: ${sh.points} points on ${sh.result.branches.length} branch${sh.result.branches.length === 1 ? '' : 'es'}, ${sh.result.specialPoints.length} special points, in ${fmtTime(sh.elapsed)} (worker).`;
+  }
+
+  onEvent(ev) {
+    const run = ev.run;
+    if (ev.type === 'start') {
+      this.cancelBtn.disabled = false;
+      this.runBtn.disabled = true;
+      this.progress.value = 0;
+      this.frac = 0;
+      this.setStatus('Starting the harmonic-balance worker…');
+      for (const f of [this.h, ...Object.values(this.fields)]) f.setError?.(null);
+    } else if (ev.type === 'progress') {
+      const p = ev.progress;
+      const o = run.options;
+      const byLambda = o.continuation === 'lambda';
+      if (p.branch === 0) {
+        const r = byLambda ? (o.lambdaRange ?? [1e-4, 1e-1]) : (o.omega ?? [0.3, 0.4]);
+        const f = byLambda ? Math.log(p.lambda / r[0]) / Math.log(r[1] / r[0]) : (p.bigOmega - r[0]) / (r[1] - r[0]);
+        this.frac = Math.max(this.frac, Math.min(0.95, Math.max(0, f)));
+        this.progress.value = this.frac;
+      } else this.progress.removeAttribute('value'); // Ω/2 branches: length unknown
+      const where = byLambda ? `λ = ${fmt(p.lambda, 4)}` : `Ω = ${fmt(p.bigOmega, 5)}`;
+      this.setStatus(`${p.branch === 0 ? 'Ω-periodic branch' : `Ω/2 branch ${p.branch}`}: ${run.points} points, ${where}, ${fmtTime(ev.elapsed)}…`);
+      this.stats.progress += 1;
+      this.stats.lastProgress = { ...p, points: run.points, elapsed: ev.elapsed };
+    } else if (ev.type === 'done') {
+      this.shown = { result: ev.result, options: run.options, meta: run.tag.meta, key: run.tag.key, elapsed: ev.elapsed, points: run.points };
+      this.stoppedKey = null;
+      this.endRun(1);
+      this.setStatus(this.doneText(this.shown) + (ev.result.notes.length ? ` Notes: ${ev.result.notes.join('; ')}` : ''));
+      this.stats.runs.push({ ms: ev.elapsed, points: run.points, branches: ev.result.branches.length, options: run.options });
+      this.renderSummary();
+      this.onChange();
+    } else if (ev.type === 'cancelled') {
+      if (ev.restart) return; // a run for newer inputs follows at once
+      this.stoppedKey = run.tag.key;
+      this.endRun(0);
+      this.setStatus(`Cancelled after ${run.points} points (stopped in ${ev.latency.toFixed(1)} ms).${this.shown ? ' The overlay shows the last complete result.' : ''} Recompute runs it again.`);
+      this.stats.cancels.push({ latency: ev.latency, points: run.points, at: performance.now() });
+    } else if (ev.type === 'error') {
+      this.stoppedKey = run.tag.key;
+      this.endRun(0);
+      const marked = /^options\.harmonics/.test(ev.message) ? (this.h.setError(ev.message), true) : this.markErrorAt(ev.message);
+      this.setStatus(`Harmonic balance stopped: ${ev.message}${this.shown ? ' (the overlay shows the last complete result)' : ''}`, true);
+      this.stats.errors.push({ message: ev.message, marked });
+      this.renderSummary();
+      this.onChange();
+    }
+  }
+
+  endRun(value) {
+    this.cancelBtn.disabled = true;
+    this.runBtn.disabled = false;
+    this.progress.value = value;
+  }
+
+  renderSummary() {
+    const v = this.visible();
+    const text = v ? this.describe(v) : '';
+    this.summary.textContent = text;
+    this.summary.hidden = !text;
+  }
+
+  /** For the figures' CSV/JSON exports: the options and the result's scalar parts. */
+  exportInfo() {
+    const v = this.visible();
+    if (!v) return null;
+    const r = v.result;
+    return {
+      method: 'periodicResponse (harmonic balance of the exact equations)',
+      forCurrentInputs: v.fresh,
+      options: v.options,
+      elapsedMs: Math.round(v.elapsed),
+      harmonics: r.harmonics, samples: r.samples, mode: r.mode, modes: r.modes, omegaMode: r.omegaMode,
+      convergence: r.convergence ?? null,
+      comparison: r.comparison ? { tolerance: r.comparison.tolerance, maxAbsDifference: r.comparison.maxAbsDifference, exceeds: r.comparison.exceeds } : null,
+      branches: r.branches.map((b) => ({ kind: b.kind, nu: b.nu, parent: b.parent ?? null, points: b.bigOmega.length, stop: b.stop, steps: b.steps, rejected: b.rejected })),
+      specialPoints: r.specialPoints,
+      notes: r.notes,
+    };
+  }
+}
+
+/**
+ * Runs of equal stability (true / false / null) of one branch, skipping points whose y is not
+ * a finite number; consecutive runs share their boundary point.
+ */
+export function stabilityRuns3(x, y, stable) {
+  const runs = [];
+  let cur = null;
+  for (let i = 0; i < x.length; i++) {
+    const ok = Number.isFinite(x[i]) && Number.isFinite(y[i]);
+    if (!ok) {
+      cur = null;
+      continue;
+    }
+    const s = stable[i] ?? null;
+    if (!cur || cur.stable !== s) {
+      const prev = cur;
+      cur = { stable: s, x: [], y: [] };
+      if (prev) cur.x.push(prev.x[prev.x.length - 1]), cur.y.push(prev.y[prev.y.length - 1]);
+      runs.push(cur);
+    }
+    cur.x.push(x[i]);
+    cur.y.push(y[i]);
+  }
+  return runs;
+}
+
+const STATE = (s) => (s === true ? 'stable' : s === false ? 'unstable' : 'stability not computed');
+
+/**
+ * Traces of every branch of a result: `x(b)`, `y(b)` give the arrays (y null: branch skipped).
+ * One legend entry per stability state.
+ */
+export function exactTraces(result, { x, y, name, color = EXACT_COLOR, width = 1.8, legendgroup = 'exact', showlegend = true, hover, xa, ya }) {
+  const shown = new Set();
+  const out = [];
+  result.branches.forEach((b, bi) => {
+    const ys = y(b);
+    if (!ys) return;
+    for (const r of stabilityRuns3(x(b), ys, b.stable)) {
+      const st = STATE(r.stable);
+      const t = {
+        type: 'scatter', mode: 'lines', x: r.x, y: r.y,
+        name: `${name} (${st})`, legendgroup, showlegend: showlegend && !shown.has(st),
+        line: { color, width, dash: r.stable === true ? 'solid' : r.stable === false ? 'dash' : 'dot' },
+        hovertemplate: `${hover ?? name}, ${b.kind === 'subharmonic' ? `Ω/2 branch ${bi}` : 'Ω-periodic branch'}<br>%{x:.5g}, %{y:.5g}<extra>${st}</extra>`,
+      };
+      if (xa) t.xaxis = xa;
+      if (ya) t.yaxis = ya;
+      shown.add(st);
+      out.push(t);
+    }
+  });
+  return out;
+}
+
+/** Labelled markers of the special points: `x(b, i)`, `y(b, i)` of point i of branch b. NS
+ * points (often many along a quasi-periodic stretch) are labelled only when there are few. */
+export function exactSpecialTraces(result, { x, y, name = 'exact: special points', color = EXACT_COLOR, showlegend = true, legendgroup = 'exact-sp', xa, ya, textposition = 'top left' }) {
+  const pts = result.specialPoints.map((s) => {
+    const b = result.branches[s.branch];
+    return { s, x: x(b, s.index), y: y(b, s.index) };
+  }).filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
+  if (!pts.length) return [];
+  const manyNs = pts.filter((p) => p.s.kind === 'NS').length > 4;
+  const t = {
+    type: 'scatter', mode: 'markers+text', name, legendgroup, showlegend,
+    x: pts.map((p) => p.x), y: pts.map((p) => p.y), text: pts.map((p) => (manyNs && p.s.kind === 'NS' ? '' : p.s.kind)), customdata: pts.map((p) => p.s.kind),
+    textposition, textfont: { size: 10, color }, cliponaxis: false,
+    marker: { symbol: pts.map((p) => SYMBOL[p.s.kind] ?? 'circle'), size: pts.map((p) => (p.s.kind === 'NS' ? 7 : 9)), color, line: { width: 1, color: '#fff' } },
+    hovertemplate: `exact %{customdata}: %{x:.5g}, %{y:.4g}<extra></extra>`,
+  };
+  if (xa) t.xaxis = xa;
+  if (ya) t.yaxis = ya;
+  return [t];
+}
+
+/** CSV/JSON curves of a result: per branch the `columns(b)` and the special points. */
+export function exactCurves(result, prefix, columns, special) {
+  const curves = result.branches.map((b, i) => ({ name: `${prefix} exact branch ${i} (${b.kind})`, columns: { ...columns(b), stable: b.stable, maxMultiplier: b.maxMultiplier } }));
+  if (result.specialPoints.length) {
+    const sp = result.specialPoints;
+    curves.push({ name: `${prefix} exact special points`, columns: { kind: sp.map((s) => s.kind), branch: sp.map((s) => s.branch), index: sp.map((s) => s.index), bigOmega: sp.map((s) => s.bigOmega), lambda: sp.map((s) => s.lambda), ...(special ? special(sp) : {}) } });
+  }
+  return curves;
+}
+
+/**
+ * The comparison's Ω ranges as shaded bands (Plotly shapes) on the x axis `xref` of a subplot
+ * whose y domain is `yref` ('paper' for a single plot); a range of zero width (one point) is
+ * drawn `minWidth` wide.
+ */
+export function comparisonBands(comparison, { xref = 'x', yref = 'paper', minWidth = 6e-4, legend = false } = {}) {
+  if (!comparison) return [];
+  return comparison.exceeds.map(([a, b], i) => {
+    const w = Math.max(0, minWidth - (b - a)) / 2;
+    const sh = { type: 'rect', xref, yref, x0: a - w, x1: b + w, y0: 0, y1: 1, fillcolor: BAND, line: { width: 0 }, layer: 'below' };
+    if (legend && i === 0) Object.assign(sh, { showlegend: true, name: `asymptotic off by > ${fmt(100 * comparison.tolerance, 3)} % (Ω ranges)`, legendgroup: 'exact-cmp' });
+    return sh;
+  });
+}
+
+/**
+ * A thick translucent line over the asymptotic curve at the exact stable points where it is
+ * off by more than the tolerance (gaps elsewhere).
+ */
+export function comparisonMarks(comparison, { showlegend = true } = {}) {
+  if (!comparison || !comparison.bigOmega.length) return [];
+  const tol = comparison.tolerance;
+  const bad = comparison.relativeDifference.map((r) => r !== null && Math.abs(r) > tol);
+  const y = comparison.asymptotic.map((a, i) => (bad[i] && a !== null ? a : null));
+  if (!y.some((v) => v !== null)) return [];
+  return [{
+    type: 'scatter', mode: 'lines', name: `asymptotic off the exact stable branch by > ${fmt(100 * tol, 3)} % (shaded: Ω ranges)`, legendgroup: 'exact-cmp', showlegend,
+    x: Array.from(comparison.bigOmega), y, connectgaps: false,
+    line: { color: MARK, width: 9 }, hoverinfo: 'skip',
+  }];
+}
+
+/** "0.3000–0.3361, 0.3491" for the summary line. */
+export function rangesText(exceeds, d = 4) {
+  return exceeds.map(([a, b]) => (a === b ? fmt(a, d) : `${fmt(a, d)}–${fmt(b, d)}`)).join(', ');
+}
