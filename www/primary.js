@@ -10,6 +10,8 @@ import { batteryGeometry, configuration, maxDisplacement, span } from './geometr
 import { DrawingCard } from './drawing.js';
 import { SweepRunner } from './sweep.js';
 import { PAPER } from './excitation.js';
+import { createPrimaryExact } from './primary-exact.js';
+import { EXACT_COLOR } from './exact.js';
 
 const OUTPUTS = [['p8', 'P8', 'a'], ['a2', 'A2', 'b'], ['b1', 'B1', 'c'], ['c', 'C', 'd']];
 
@@ -71,12 +73,14 @@ export function createPrimaryView(ctx) {
   dir.select.addEventListener('change', () => ctx.writeUrl?.());
   const progress = el('progress', { id: 'sweep-progress', max: '1', value: '0', 'aria-label': 'sweep progress' });
   const sweepStatus = el('span', { class: 'sweep-status', id: 'sweep-status', role: 'status', text: 'No sweep run yet.' });
+  // exact periodic responses (harmonic balance) in a worker, drawn over the FRCs
+  const exact = createPrimaryExact(ctx, { last: () => last, load: load.select, redraw: () => { drawFrcs(); redrawConfigurations(); } });
 
   const g1 = el('div', { class: 'grid' });
   const g2 = el('div', { class: 'grid' });
   const g3 = el('div', { class: 'grid' });
   panel.append(
-    el('h2', { text: 'Primary resonance Ω ≈ ω_m (paper §5.1)' }), controls, summary, g1,
+    el('h2', { text: 'Primary resonance Ω ≈ ω_m (paper §5.1)' }), controls, summary, exact.element, g1,
     el('h3', { text: 'Time integration of the exact equations (runs in a Web Worker)' }),
     el('p', { class: 'hint', text: 'Sweep protocol of the paper: state carried to the next Ω, up then down (or both at once in two workers; the down sweep then starts from rest). Points appear on the curves above as each frequency ends; the states of the last period at the grid Ω nearest to the excitation Ω are drawn, dashed, on the configurations below. At the paper’s λ the sweeps show the jump and the hysteresis; the README reports how far they are from the single-mode FRC: the roller loads also drive modes 2 and 3, and the load “on mode m only” applies the single-mode theory’s forcing instead.' }),
     sweepBox, el('div', { class: 'controls' }, [progress, sweepStatus]),
@@ -142,6 +146,10 @@ export function createPrimaryView(ctx) {
       tr.push(ax({ type: 'scatter', mode: 'markers+text', name: 'folds', showlegend, x: fx, y: fy, text: fx.map((_, i) => `F${i + 1}`), textposition: 'middle right', marker: { symbol: 'x', size: 10, color: '#000' }, hovertemplate: 'fold Ω=%{x:.5g}, %{y:.4g}<extra></extra>' }));
       curves.push({ name: `${key} folds`, columns: { bigOmega: fx, [key]: fy } });
     }
+    const ex = exact.traces(key, xa, ya, showlegend);
+    tr.unshift(...ex.under);
+    tr.push(...ex.tr);
+    curves.push(...ex.curves);
     for (const [d, sym, color] of [['up', 'triangle-up', '#666'], ['down', 'triangle-down', '#111']]) {
       const pts = sweep.points.filter((p) => p.direction === d);
       if (!pts.length) continue;
@@ -163,11 +171,14 @@ export function createPrimaryView(ctx) {
     const sweepNote = sweep.points.length && sweep.key !== last.key ? 'Sweep points were computed for other parameters.' : '';
     const lineNote = `Green dotted: the excitation Ω = ${fmt(exc.omega, 5)}; grey dash-dot: the paper's Ω = 0.3623 (Fig. 6e–f).`;
     const a = frcTraces(r, 'a', 'x', 'y', true);
-    frc.setNote([lineNote, sweepNote].filter(Boolean).join(' '));
+    frc.setNote([lineNote, sweepNote, exact.note()].filter(Boolean).join(' '));
+    // taller with the exact overlay: its legend entries would squeeze the plot
+    frc.setHeight(exact.overlay.visible() ? 450 : 330);
     frc.render(a.tr, {
+      ...(exact.overlay.visible() ? { legend: { orientation: 'h', y: -0.2, yanchor: 'top', font: { size: 10 } } } : {}),
       xaxis: { title: { text: 'Ω' } }, yaxis: { title: { text: 'modal amplitude a' }, rangemode: 'tozero' },
-      shapes: lines('x'), margin: { l: 60, r: 10, t: 16, b: 44 },
-    }, { parameters: state.params, options: opts, curves: a.curves });
+      shapes: [...exact.shapes('x', 'paper'), ...lines('x')], margin: { l: 60, r: 10, t: 16, b: 44 },
+    }, { parameters: state.params, options: { ...opts, exact: exact.exportInfo() }, curves: a.curves });
     // Fig. 6a–d: one figure, four panels
     const tr = [];
     const curves = [];
@@ -179,11 +190,11 @@ export function createPrimaryView(ctx) {
       curves.push(...t.curves);
       layout[`xaxis${sfx}`] = { title: { text: 'Ω', standoff: 2 } };
       layout[`yaxis${sfx}`] = { title: { text: `|u·e2| ${name}`, standoff: 2 }, rangemode: 'tozero', exponentformat: 'e' };
-      layout.shapes.push(...lines(`x${sfx}`));
+      layout.shapes.push(...exact.shapes(`x${sfx}`, `y${sfx} domain`), ...lines(`x${sfx}`));
       layout.annotations.push({ xref: `x${sfx} domain`, yref: `y${sfx} domain`, x: 0.98, y: 1.0, xanchor: 'right', yanchor: 'bottom', showarrow: false, text: `(${fig}) ${name}`, font: { size: 11 } });
     });
-    outputs.setNote(sweepNote);
-    outputs.render(tr, layout, { parameters: state.params, options: opts, curves });
+    outputs.setNote([sweepNote, exact.note(true)].filter(Boolean).join(' '));
+    outputs.render(tr, layout, { parameters: state.params, options: { ...opts, exact: exact.exportInfo() }, curves });
   }
 
   function update(state) {
@@ -223,6 +234,7 @@ export function createPrimaryView(ctx) {
     }
     const key = JSON.stringify([params, exc.mode, exc.lambda, exc.xi]);
     last = { r, state, opts, key };
+    exact.overlay.sync(state);
     drawFrcs();
     // summary + configurations at Ω
     const md = r.modulation;
@@ -291,8 +303,10 @@ export function createPrimaryView(ctx) {
         return conf ? { a: c.a, frames: [conf], kmax: 0, dmax: maxDisplacement(geo, conf) } : null;
       }).filter(Boolean);
     }
-    // time-sweep states, each on the card whose asymptotic a is nearest (log scale)
-    const sw = sweepStates(lib, params, exc.lambda).map((s) => {
+    // time-sweep states and the exact (harmonic balance) stable states, each on the card whose
+    // asymptotic a is nearest (log scale)
+    const exactStates = exact.states(exc.omega).map((s) => ({ ...s, exact: true, a: s.amplitude, confs: lib.configuration(params, { xs: s.frames }).frames.map((f) => ({ points: f.points, cable: f.cable })) }));
+    const sw = [...sweepStates(lib, params, exc.lambda), ...exactStates].map((s) => {
       const card = sols.length ? sols.reduce((best, x, i) => (Math.abs(Math.log(s.a / x.a)) < Math.abs(Math.log(s.a / sols[best].a)) ? i : best), 0) : s.direction === 'up' ? 0 : 1;
       return { ...s, card, ...largest(s.confs) };
     });
@@ -327,21 +341,22 @@ export function createPrimaryView(ctx) {
         // cycle), and animated in step with it; alone, at its largest displacement
         const m = s.confs.length;
         let k = s.kmax;
-        let shift = -1; // frame j is at phase (j + 1)/m of the sweep's last period
+        let shift = s.exact ? 0 : -1; // frame j is at phase (j + 1)/m of the sweep's last period (j/m exact)
         if (sh) {
           const target = sh.frames[sh.kmax].points;
           const dist = (f) => f.points.reduce((d, q, j) => d + (q[0] - target[j][0]) ** 2 + (q[1] - target[j][1]) ** 2, 0);
           k = s.confs.reduce((b, f, j) => (dist(f) < dist(s.confs[b]) ? j : b), 0);
           shift = k - Math.round((sh.kmax / sh.frames.length) * m);
         }
-        put(s.confs, k, { color: '#2e8b57', dash: 'dash', label: `time integration, ${s.direction} sweep${s.load === 'mode' ? ' (load on mode m)' : ''}: a = ${fmt(s.a, 4)}` }, `time integration ${s.direction} sweep at Omega=${s.bigOmega}${modeLoadTag(s.load, false)}`, shift);
+        if (s.exact) put(s.confs, k, { color: EXACT_COLOR, dash: 'dash', label: `exact (harmonic balance, H = ${s.harmonics}${s.load === 'mode' ? ', load on mode m' : ''}): a = ${fmt(s.a, 4)}` }, `exact harmonic balance state at Omega=${s.bigOmega}${modeLoadTag(s.load, false)}`, shift);
+        else put(s.confs, k, { color: '#2e8b57', dash: 'dash', label: `time integration, ${s.direction} sweep${s.load === 'mode' ? ' (load on mode m)' : ''}: a = ${fmt(s.a, 4)}` }, `time integration ${s.direction} sweep at Omega=${s.bigOmega}${modeLoadTag(s.load, false)}`, shift);
       }
       if (curves.length) curves.push({ name: 'reference points (m)', columns: { e1_m: ref.points.map((q) => q[0]), e2_m: ref.points.map((q) => q[1]) } });
       confState.anim[i] = anim;
       card.animBtn.disabled = !anim.some((x) => x.frames.length > 1);
       const otherLambda = i === 0 && sweep.frames && sweep.key === last?.key && sweep.frames.some((s) => s.lambda !== exc.lambda);
       const swNote = mine.length
-        ? ` Dashed: the ${mine.map((s) => `${s.direction} sweep's state at Ω = ${fmt(s.bigOmega, 5)}, last period`).join('; ')}.`
+        ? ` Dashed: the ${mine.map((s) => (s.exact ? `exact periodic state (harmonic balance, H = ${s.harmonics})` : `${s.direction} sweep's state at Ω = ${fmt(s.bigOmega, 5)}, last period`)).join('; ')}.`
         : otherLambda ? ` The last sweep ran at λ = ${fmt(sweep.frames[0].lambda, 4)}, not the excitation's: its states are not drawn.` : '';
       card.setNote(
         (sols.length >= 2
@@ -350,7 +365,7 @@ export function createPrimaryView(ctx) {
             ? `Ω = ${fmt(exc.omega, 5)} is not in the multistable range: one stable response, a = ${fmt(sh.a, 4)}.`
             : `No ${i === 0 ? '' : 'second '}stable response at Ω = ${fmt(exc.omega, 5)}${i === 1 ? ': choose Ω between the folds (Excitation).' : '.'}`) + swNote,
       );
-      card.render(layers, { bounds, info: [`displacements ×${fmt(k, 3)}`], data: { parameters: params, options: { ...opts, bigOmega: exc.omega, a: sh?.a ?? null, amplification: k, sweep: mine.map((s) => ({ direction: s.direction, bigOmega: s.bigOmega, a: s.a, lambda: s.lambda })) }, curves } });
+      card.render(layers, { bounds, info: [`displacements ×${fmt(k, 3)}`], data: { parameters: params, options: { ...opts, bigOmega: exc.omega, a: sh?.a ?? null, amplification: k, sweep: mine.filter((s) => !s.exact).map((s) => ({ direction: s.direction, bigOmega: s.bigOmega, a: s.a, lambda: s.lambda })), exact: mine.filter((s) => s.exact).map((s) => ({ bigOmega: s.bigOmega, a: s.a, lambda: s.lambda, harmonics: s.harmonics, load: s.load })) }, curves } });
     });
   }
 
