@@ -7,6 +7,7 @@ import { PlotCard, branchTraces, plain } from './plot.js';
 import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
 import { PAPER } from './excitation.js';
+import { createInternalExact } from './internal-exact.js';
 
 const BLACK = '#111';
 const GREY = '#8c8c8c';
@@ -80,7 +81,9 @@ export function createInternalView(ctx) {
   const msg = el('p', { class: 'unavailable', id: 'ir-unavailable', hidden: available, text: 'internalResonance is not available in this build of the wasm package: rebuild it (scripts/serve.sh) with a library version that has it.' });
   const summary = el('p', { class: 'hint', id: 'ir-summary', 'aria-live': 'polite' });
   const grid = el('div', { class: 'grid' });
-  panel.append(el('h2', { text: '2:1 internal resonance (paper §5.2)' }), msg, controls, summary, grid);
+  // exact periodic responses (harmonic balance) in a worker; a result recomputes the view
+  const exact = createInternalExact(ctx, { redraw: () => ctx.schedule() });
+  panel.append(el('h2', { text: '2:1 internal resonance (paper §5.2)' }), msg, controls, summary, exact.element, grid);
   const force = new PlotCard(grid, { id: 'ir.force', title: 'Force response: a_m (black), a_n (grey) against λ (Figs. 8a, 9a, 10a, 11a, 12a)', height: 340 });
   const freq = new PlotCard(grid, { id: 'ir.frequency', title: 'Frequency response: a_m (black), a_n (grey) against σ1 (Figs. 8b, 10b, 11b–c, 12b)', height: 340 });
   const ratio = new PlotCard(grid, { id: 'ir.ratio', title: 'Ratio a_m / a_n against λ (Fig. 9b)', height: 300 });
@@ -187,17 +190,22 @@ export function createInternalView(ctx) {
         (rf && rf.saturation ? ` Saturation: λ* = ${fmt(rf.saturation.lambdaStar, 4)}, a_n* = ${fmt(rf.saturation.anSaturated, 4)}.` : '') +
         (notes.length ? `\n${notes.join('\n')}` : '');
     } else summary.textContent = notes.join('\n');
+    exact.overlay.sync(state, { fo, rf, qo, rq });
     if (rf) {
       const { tr, curves } = curveTraces(rf, 'param');
+      const ex = exact.traces('force');
+      tr.push(...ex.tr);
+      curves.push(...ex.curves);
       const shapes = [];
       const ann = [];
       if (rf.saturation) {
         shapes.push({ type: 'line', xref: 'x', yref: 'paper', x0: rf.saturation.lambdaStar, x1: rf.saturation.lambdaStar, y0: 0, y1: 1, line: { color: '#2e8b57', dash: 'dot', width: 1 } });
         ann.push({ x: Math.log10(rf.saturation.lambdaStar), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ*', showarrow: false, font: { color: '#2e8b57', size: 10 } });
       }
-      force.setNote(`σ1 = ${fmt(rf.fixed, 4)}, excited: ${rf.excited}.`);
+      force.setNote(`σ1 = ${fmt(rf.fixed, 4)}, excited: ${rf.excited}. ${exact.note('force')}`.trim());
+      force.setHeight(ex.tr.length ? 440 : 340); // room for the exact legend
       force.render(tr, { xaxis: { type: 'log', title: { text: 'λ' }, exponentformat: 'e' }, yaxis: yAxis(), shapes, annotations: ann, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
-        { parameters: params, options: fo, curves });
+        { parameters: params, options: { ...fo, exact: exact.exportInfo() }, curves });
       // Fig. 9b
       const rt = [];
       const rc = [];
@@ -225,9 +233,13 @@ export function createInternalView(ctx) {
     }
     if (rq) {
       const { tr, curves } = curveTraces(rq, 'param');
-      freq.setNote(`λ = ${fmt(rq.fixed, 4)}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1.`);
+      const ex = exact.traces('frequency');
+      tr.push(...ex.tr);
+      curves.push(...ex.curves);
+      freq.setNote(`λ = ${fmt(rq.fixed, 4)}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1. ${exact.note('frequency')}`.trim());
+      freq.setHeight(ex.tr.length ? 440 : 340); // room for the exact legend
       freq.render(tr, { xaxis: { title: { text: 'σ1 = Ω − ω_excited' } }, yaxis: yAxis(), legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
-        { parameters: params, options: qo, curves });
+        { parameters: params, options: { ...qo, exact: exact.exportInfo() }, curves });
     }
   }
 
