@@ -17,11 +17,12 @@ const SYMBOL = { LP: 'diamond', BP: 'circle-open', PD: 'square', NS: 'star' };
 
 const fmtTime = (ms) => (ms < 1000 ? `${ms.toFixed(0)} ms` : `${(ms / 1000).toFixed(1)} s`);
 
-/** Integer field value in [lo, hi], or throws a local error shown at the field. */
-export function intField(f, name, lo, hi, fallback) {
+/** Integer field value (the library checks its range), or throws a local error shown at the
+ * field. */
+export function intField(f, name, fallback) {
   const t = f.input.value.trim();
   const v = t === '' ? fallback : parseNumber(t);
-  const m = v === null || v === undefined ? `${name}: "${t}" is not a number` : !Number.isInteger(v) || v < lo || v > hi ? `${name}: must be an integer in [${lo}, ${hi}]` : null;
+  const m = v === null || v === undefined ? `${name}: "${t}" is not a number` : !Number.isInteger(v) ? `${name}: must be an integer` : null;
   f.setError(m);
   if (m) throw Object.assign(new Error(m), { local: true });
   return v;
@@ -130,7 +131,11 @@ export class ExactOverlay {
         return this.idleStatus();
       }
       if (this.runner.running?.tag?.key === b.key) return;
-      if (b.key === this.stoppedKey) return;
+      if (b.key === this.stoppedKey) {
+        // the build cleared the fields' marks: a failed run's message goes back to its field
+        if (this.stoppedError) this.markLibraryError(this.stoppedError);
+        return;
+      }
     }
     if (this.runner.busy) this.setStatus('Inputs changed: restarting…');
     this.timer = setTimeout(() => this.runner.start(state.params, b.options, b), forced ? 0 : 200);
@@ -178,18 +183,29 @@ export class ExactOverlay {
     } else if (ev.type === 'cancelled') {
       if (ev.restart) return; // a run for newer inputs follows at once
       this.stoppedKey = run.tag.key;
+      this.stoppedError = null;
       this.endRun(0);
       this.setStatus(`Cancelled after ${run.points} points (stopped in ${ev.latency.toFixed(1)} ms).${this.shown ? ' The overlay shows the last complete result.' : ''} Recompute runs it again.`);
       this.stats.cancels.push({ latency: ev.latency, points: run.points, at: performance.now() });
     } else if (ev.type === 'error') {
       this.stoppedKey = run.tag.key;
+      this.stoppedError = ev.message;
       this.endRun(0);
-      const marked = /^options\.harmonics/.test(ev.message) ? (this.h.setError(ev.message), true) : this.markErrorAt(ev.message);
+      const marked = this.markLibraryError(ev.message);
       this.setStatus(`Harmonic balance stopped: ${ev.message}${this.shown ? ' (the overlay shows the last complete result)' : ''}`, true);
       this.stats.errors.push({ message: ev.message, marked });
       this.renderSummary();
       this.onChange();
     }
+  }
+
+  /** Show a library message at the field it names (H, or one of the view's); true if shown. */
+  markLibraryError(message) {
+    if (/^options\.harmonics/.test(message)) {
+      this.h.setError(message);
+      return true;
+    }
+    return this.markErrorAt(message);
   }
 
   endRun(value) {

@@ -29,7 +29,7 @@ export function createInternalExact(ctx, { redraw }) {
       lmax: textField(box, { id: 'ir-exact-lmax', label: 'λ max', placeholder: `≤ ${EXACT_LAMBDA_CAP}`, size: 7, onInput: s, hint: `empty: the curve's λ max, at most ${EXACT_LAMBDA_CAP}` }),
     }),
     build(state, { fo, rf, qo, rq } = {}) {
-      const H = intField(overlay.h, 'ir.exactH', 1, 25, 7);
+      const H = intField(overlay.h, 'ir.exactH', 7);
       const curve = fields.curve.select.value;
       const r = curve === 'force' ? rf : rq;
       if (!r) throw Object.assign(new Error(`The asymptotic ${curve} response has no result (see its message): no exact overlay.`), { local: true });
@@ -55,8 +55,9 @@ export function createInternalExact(ctx, { redraw }) {
       return { options, key: JSON.stringify([state.params, options]), meta };
     },
     markError(m) {
-      if (!/^options\.(lambdaRange|omega)/.test(m)) return false;
-      (fields.curve.select.value === 'force' ? fields.lmin : fields.lmax).setError(m);
+      // the frequency response's window is the curve's σ1 range (no field of the overlay)
+      if (!/^options\.lambdaRange/.test(m)) return false;
+      fields.lmin.setError(m);
       return true;
     },
     onChange: () => redraw(),

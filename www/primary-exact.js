@@ -27,7 +27,7 @@ export function createPrimaryExact(ctx, { last, load, redraw }) {
       const { exc, params } = state;
       const r = last()?.r;
       const ws = r ? r.branches.flatMap((b) => Array.from(b.bigOmega)) : [0.3, 0.4];
-      const H = intField(overlay.h, 'pr.exactH', 1, 25, 7);
+      const H = intField(overlay.h, 'pr.exactH', 7);
       const w0 = numField(fields.wmin, 'pr.exactWmin', { positive: true }) ?? Math.min(...ws);
       const w1 = numField(fields.wmax, 'pr.exactWmax', { positive: true }) ?? Math.max(...ws);
       if (!(w1 > w0)) {
@@ -53,7 +53,7 @@ export function createPrimaryExact(ctx, { last, load, redraw }) {
       const c = r.comparison;
       const cv = r.convergence;
       const parts = [
-        `Exact (harmonic balance, H = ${r.harmonics}, ${LOAD_TEXT[o.load] ?? o.load}, Ω ∈ [${fmt(o.omega[0], 4)}, ${fmt(o.omega[1], 4)}]${v.fresh ? '' : ', for the previous inputs'}): ` +
+        `Exact (harmonic balance, H = ${r.harmonics}, ${LOAD_TEXT[o.load] ?? o.load} (the sweep's load selector), Ω ∈ [${fmt(o.omega[0], 4)}, ${fmt(o.omega[1], 4)}]${v.fresh ? '' : ', for the previous inputs'}): ` +
           `${r.branches.map((b) => `${b.kind === 'periodic' ? 'Ω-periodic' : 'Ω/2'} branch ${b.bigOmega.length} points`).join(', ')}` +
           (kinds.length ? `; ${kinds.map(([k, l]) => `${k} at Ω = ${l.map((s) => fmt(s.bigOmega, 4)).join(', ')}`).join('; ')}.` : '; no special point.'),
       ];
