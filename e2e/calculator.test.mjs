@@ -549,3 +549,199 @@ test('excitation: cable speed and interwire distance converted to Ω and back; p
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/** A figure's traces with their names, line dash, text and axes (for the exact overlay). */
+const traces = (page, id) => page.evaluate((id) => {
+  const d = document.querySelector(`[data-plot-id="${id}"] .plot`);
+  return d && d.data ? d.data.map((t) => ({ name: t.name, x: Array.from(t.x ?? []), y: Array.from(t.y ?? []), dash: t.line?.dash ?? null, text: t.text ? Array.from(t.text) : null, xaxis: t.xaxis ?? 'x' })) : null;
+}, id);
+
+/** Download one export of figure `id` into artifacts/downloads; returns its bytes. */
+async function grabExport(page, id, kind) {
+  const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), page.click(`[data-plot-id="${id}"] .plot-tools button:text-is("${kind}")`)]);
+  const path = join(DOWNLOADS, `exact-${dl.suggestedFilename()}`);
+  await dl.saveAs(path);
+  return readFileSync(path);
+}
+
+const exactRuns = (page, prefix) => page.evaluate((p) => window.__rb.exact?.[p]?.runs.length ?? 0, prefix);
+
+test('exact (harmonic balance) overlay on the primary resonance: worker, progress, folds, comparison, states, URL, exports', async () => {
+  // H = 5 on a window around the folds keeps the run short (the default is H = 7 on the FRC window)
+  const { page, context, errors } = await open('view=primary&pr.exactH=5&pr.exactWmin=0.34&pr.exactWmax=0.38');
+  assert.equal(await page.isChecked('#pr-exact'), false);
+  assert.equal(await page.textContent('#pr-exact-status'), 'Exact overlay off.');
+  // the main thread's longest frame gap while the worker computes
+  await page.evaluate(() => {
+    window.__gaps = { max: 0, last: performance.now(), on: true };
+    const f = (t) => {
+      window.__gaps.max = Math.max(window.__gaps.max, t - window.__gaps.last);
+      window.__gaps.last = t;
+      if (window.__gaps.on) requestAnimationFrame(f);
+    };
+    requestAnimationFrame(f);
+  });
+  const t0 = Date.now();
+  await page.check('#pr-exact');
+  await page.waitForFunction(() => /points, Ω = /.test(document.getElementById('pr-exact-status').textContent) || (window.__rb.exact?.pr?.runs.length ?? 0) > 0, null, { timeout: 60000 });
+  assert.ok(page.workers().some((w) => /periodic-worker\.js$/.test(w.url())), 'runs in the module worker');
+  await page.waitForFunction(() => window.__rb.exact.pr.runs.length > 0, null, { timeout: 120000 });
+  const wall = Date.now() - t0;
+  await settled(page);
+  const gap = await page.evaluate(() => { window.__gaps.on = false; return window.__gaps.max; });
+  const st = await page.evaluate(() => ({ ...window.__rb.exact.pr, runs: window.__rb.exact.pr.runs.map((r) => ({ ms: r.ms, points: r.points })) }));
+  assert.ok(st.progress > 0, 'progress reported');
+  assert.equal(st.errors.length, 0, JSON.stringify(st.errors));
+  assert.match(await page.textContent('#pr-exact-status'), /^Done: \d+ points on \d+ branch/);
+  assert.equal(await page.evaluate(() => document.getElementById('pr-exact-progress').value), 1);
+  metrics.exactPrimary = { workerMs: +st.runs[0].ms.toFixed(0), points: st.runs[0].points, wallMs: wall, progressReports: st.progress, longestFrameGapMs: +gap.toFixed(1), options: 'H = 5, Ω ∈ [0.34, 0.38]' };
+  console.log('exact overlay (primary):', JSON.stringify(metrics.exactPrimary));
+  assert.ok(gap < 1000, `main thread blocked for ${gap} ms`);
+
+  // FRC: stable solid, unstable dashed, LP markers at the exact folds (≈ 0.3495 and 0.367)
+  const frc = await traces(page, 'pr.frc');
+  const ex = frc.filter((t) => /^exact, H = 5/.test(t.name));
+  assert.ok(ex.some((t) => /\(stable\)$/.test(t.name) && t.dash === 'solid' && t.x.length > 5), JSON.stringify(ex.map((t) => t.name)));
+  assert.ok(ex.some((t) => /\(unstable\)$/.test(t.name) && t.dash === 'dash' && t.x.length > 3));
+  const sp = frc.find((t) => t.name === 'exact: special points');
+  assert.ok(sp, 'special points drawn');
+  const lp = sp.x.filter((_, i) => sp.text[i] === 'LP');
+  assert.equal(lp.length, 2, JSON.stringify(sp));
+  assert.ok(lp.some((w) => Math.abs(w - 0.349) < 0.003) && lp.some((w) => Math.abs(w - 0.367) < 0.002), `LP at ${lp}`);
+  // the asymptotic curve marked where it is off the exact stable branch by more than 5 %
+  assert.ok(frc.some((t) => /^asymptotic off the exact stable branch by > 5 %/.test(t.name)));
+  const bands = await page.evaluate(() => document.querySelector('[data-plot-id="pr.frc"] .plot').layout.shapes.filter((s) => s.type === 'rect').length);
+  assert.ok(bands >= 1);
+  const summary = await page.textContent('#pr-exact-summary');
+  assert.match(summary, /^Exact \(harmonic balance, H = 5, load at the rollers \(the sweep.s load selector\), Ω ∈ \[0\.34, 0\.38\]\)/);
+  assert.match(summary, /LP at Ω = 0\.36\d+, 0\.349\d*/);
+  assert.match(summary, /largest difference [\d.]+ %; off by more than 5 % .* on Ω ∈ 0\.3/);
+  assert.match(summary, /Truncation check H = 5 → 7 at a = [\d.]+: relative change /);
+  // P8, A2, B1, C: the exact outputs on the four panels
+  const outs = await traces(page, 'pr.outputs');
+  assert.deepEqual([...new Set(outs.filter((t) => /^exact, H = 5 \(stable\)/.test(t.name)).map((t) => t.xaxis))].sort(), ['x', 'x2', 'x3', 'x4']);
+  // Fig. 6e–f: the exact stable states at Ω = 0.3623, one on each card
+  const labels = (id) => page.evaluate((id) => [...document.querySelectorAll(`[data-plot-id="${id}"] svg g[data-label]`)].map((g) => g.dataset.label), id);
+  const low = (await labels('pr.confLow')).filter((l) => /^exact/.test(l));
+  const high = (await labels('pr.confHigh')).filter((l) => /^exact/.test(l));
+  assert.equal(low.length, 1, JSON.stringify(low));
+  assert.equal(high.length, 1, JSON.stringify(high));
+  const aOf = (l) => Number(/a = ([-+0-9.e]+)/.exec(l)[1]);
+  assert.ok(aOf(low[0]) < 0.05 && aOf(high[0]) > 0.2, `${low} / ${high}`);
+  await page.locator('#pr-exact-controls').scrollIntoViewIfNeeded();
+  await page.screenshot({ path: join(SHOTS, 'primary-exact.png'), fullPage: true });
+  await page.locator('[data-plot-id="pr.frc"]').screenshot({ path: join(SHOTS, 'primary-exact-frc.png') });
+  await page.locator('[data-plot-id="pr.outputs"]').screenshot({ path: join(SHOTS, 'primary-exact-outputs.png') });
+  await page.locator('[data-plot-id="pr.confHigh"]').screenshot({ path: join(SHOTS, 'primary-exact-state-high.png') });
+
+  // exports: the figure files show the exact traces, CSV / JSON carry the branch data and options
+  const json = JSON.parse((await grabExport(page, 'pr.frc', 'JSON')).toString('utf8'));
+  assert.equal(json.options.exact.options.harmonics, 5);
+  assert.deepEqual(json.options.exact.options.omega, [0.34, 0.38]);
+  assert.equal(json.options.exact.forCurrentInputs, true);
+  assert.ok(json.options.exact.specialPoints.filter((s) => s.kind === 'LP').length === 2);
+  assert.ok(json.options.exact.comparison.exceeds.length >= 1);
+  const b0 = json.curves.find((c) => c.name === 'a exact branch 0 (periodic)');
+  assert.ok(b0 && b0.columns.a.length > 10 && b0.columns.stable.length === b0.columns.a.length, 'exact branch in the JSON');
+  assert.ok(json.curves.some((c) => c.name === 'a exact special points' && c.columns.kind.includes('LP')));
+  assert.ok(json.curves.some((c) => /^exact comparison/.test(c.name) && c.columns.relativeDifference.length > 0));
+  const csv = (await grabExport(page, 'pr.outputs', 'CSV')).toString('utf8');
+  assert.match(csv, /^p8 exact branch 0 \(periodic\),/m);
+  assert.match(csv, /# options=.*"exact":\{"method":"periodicResponse/);
+  const svg = (await grabExport(page, 'pr.frc', 'SVG')).toString('utf8');
+  assert.match(svg, /exact, H = 5 \(stable\)/);
+  const png = await grabExport(page, 'pr.frc', 'PNG');
+  assert.deepEqual([...png.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]);
+
+  // the URL holds the overlay and its options; a reopened link computes the same curves
+  await page.waitForTimeout(100);
+  const url = page.url();
+  assert.match(url, /pr\.exact=1/);
+  assert.match(url, /pr\.exactH=5/);
+  assert.match(url, /pr\.exactWmin=0\.34&pr\.exactWmax=0\.38/);
+  const b = await open(url.slice(url.indexOf('#') + 1));
+  assert.equal(await b.page.isChecked('#pr-exact'), true);
+  assert.equal(await b.page.inputValue('#pr-exact-h'), '5');
+  await b.page.waitForFunction(() => (window.__rb.exact?.pr?.runs.length ?? 0) > 0, null, { timeout: 120000 });
+  await settled(b.page);
+  const sp2 = (await traces(b.page, 'pr.frc')).find((t) => t.name === 'exact: special points');
+  assert.deepEqual(sp2.x, sp.x);
+  assert.equal(b.page.url(), url);
+  // strict parsing of the overlay's keys
+  const c = await open('view=primary&pr.exact=2&pr.exactH=5.5&pr.exactWmin=x');
+  const msg = await c.page.textContent('#url-message');
+  assert.match(msg, /pr\.exact="2": must be 1 or 0/);
+  assert.match(msg, /pr\.exactH="5\.5": "5\.5" is not an integer/);
+  assert.match(msg, /pr\.exactWmin="x": "x" is not a number/);
+  assert.equal(await c.page.isChecked('#pr-exact'), false);
+  // toggled off: the overlay leaves the figures
+  await page.uncheck('#pr-exact');
+  await page.waitForFunction(() => window.__rb.lastRecompute.view === 'primary' && !document.querySelector('[data-plot-id="pr.frc"] .plot').data.some((t) => /^exact/.test(t.name)), null, { timeout: 30000 });
+  assert.deepEqual([...errors, ...b.errors, ...c.errors], []);
+  await Promise.all([context.close(), b.context.close(), c.context.close()]);
+});
+
+test('exact overlay on the 2:1 force response: a long run is cancelled, a short one draws a_m and a_n, library errors name the field', async () => {
+  // λ up to 0.1 at H = 7: the exact branch folds many times before it runs away (tens of seconds)
+  const { page, context, errors } = await open('view=internal&ir.exact=1&ir.exactLmax=0.1');
+  await page.waitForFunction(() => /points, λ = /.test(document.getElementById('ir-exact-status').textContent), null, { timeout: 60000 });
+  // an edit that leaves the exact inputs alone is redrawn at once while the worker computes
+  const n = await page.evaluate(() => window.__rb.recomputes.length);
+  const te = Date.now();
+  await page.selectOption('#ir-yscale', 'log');
+  await page.waitForFunction((k) => window.__rb.recomputes.length > k, n);
+  const editMs = Date.now() - te;
+  assert.equal(await page.isEnabled('#ir-exact-cancel'), true);
+  await page.waitForTimeout(500);
+  const latency = await page.evaluate(async () => {
+    const t0 = performance.now();
+    document.getElementById('ir-exact-cancel').click();
+    while (!/^Cancelled/.test(document.getElementById('ir-exact-status').textContent)) await new Promise((r) => setTimeout(r, 1));
+    return performance.now() - t0;
+  });
+  const after1 = await page.textContent('#ir-exact-status');
+  assert.match(after1, /^Cancelled after \d+ points \(stopped in [\d.]+ ms\)/);
+  await page.waitForTimeout(1500);
+  assert.equal(await page.textContent('#ir-exact-status'), after1, 'no progress after the cancel');
+  assert.equal(await page.isEnabled('#ir-exact-run'), true);
+  assert.equal(await page.isEnabled('#ir-exact-cancel'), false);
+  metrics.exactCancel = { latencyMs: +latency.toFixed(1), editDuringRunMs: editMs };
+  console.log('exact overlay cancel:', JSON.stringify(metrics.exactCancel));
+  assert.ok(latency < 1000);
+  // a short run in a fresh worker: up to the first period doubling and past it (H = 3)
+  await page.fill('#ir-exact-h', '3');
+  await page.fill('#ir-exact-lmax', '0.01');
+  await page.waitForFunction(() => (window.__rb.exact?.ir?.runs.length ?? 0) > 0, null, { timeout: 120000 });
+  await settled(page);
+  const tr = await traces(page, 'ir.force');
+  assert.ok(tr.some((t) => /^a_n exact, H = 3 \(stable\)/.test(t.name) && t.dash === 'solid' && t.x.length > 3));
+  assert.ok(tr.some((t) => /^a_m exact, H = 3 \(unstable\)/.test(t.name) && t.dash === 'dash' && t.y.some((v) => v > 0)), 'a_m on the Ω/2 branch');
+  const sp = tr.find((t) => t.name === 'exact: special points (a_m)');
+  assert.ok(sp && sp.text.includes('PD'), JSON.stringify(sp?.text));
+  assert.match(await page.textContent('#ir-exact-summary'), /First period doubling of the Ω-periodic branch at λ = 0\.009\d*/);
+  await page.locator('#ir-exact-controls').scrollIntoViewIfNeeded();
+  await page.screenshot({ path: join(SHOTS, 'internal-exact.png'), fullPage: true });
+  await page.locator('[data-plot-id="ir.force"]').screenshot({ path: join(SHOTS, 'internal-exact-force.png') });
+  const json = JSON.parse((await grabExport(page, 'ir.force', 'JSON')).toString('utf8'));
+  assert.equal(json.options.exact.options.continuation, 'lambda');
+  assert.deepEqual(json.options.exact.options.modes, [1, 3]);
+  assert.ok(json.curves.some((c) => c.name === 'force exact branch 1 (subharmonic)' && c.columns.am.length > 3));
+  assert.match(page.url(), /ir\.exact=1.*ir\.exactH=3.*ir\.exactLmax=0\.01/);
+  // the exact frequency response at the curve's λ = 8.27e−3 does not start: the library's
+  // message names the option; the last complete result stays, marked
+  await page.selectOption('#ir-exact-curve', 'frequency');
+  await page.waitForFunction(() => (window.__rb.exact?.ir?.errors.length ?? 0) > 0, null, { timeout: 60000 });
+  assert.match(await page.textContent('#ir-exact-status'), /^Harmonic balance stopped: options\.omega: no periodic solution converged at Omega = /);
+  await settled(page);
+  assert.ok((await traces(page, 'ir.force')).some((t) => /previous inputs/.test(t.name)));
+  // a bad H: the library's rule at the field
+  await page.fill('#ir-exact-h', '30');
+  await page.waitForFunction(() => (window.__rb.exact?.ir?.errors.length ?? 0) > 1, null, { timeout: 60000 });
+  assert.match(await page.textContent('#ir-exact-h-err'), /^options\.harmonics: must be an integer in \[1, 25\] \(got 30\)/);
+  // the page stays usable
+  await page.click('#tab-primary');
+  await page.waitForFunction(() => window.__rb.lastRecompute.view === 'primary');
+  assert.equal(await page.isVisible('#fatal'), false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
