@@ -345,6 +345,40 @@ pub fn periodic_response(params: JsValue, options: JsValue, on_progress: JsValue
     Ok(out)
 }
 
+/// `instabilityTongue(params, options, onProgress)`: the exact period-doubling threshold of the
+/// Ω-periodic response near Ω ≈ 2ω_m ≈ ω_n (first PD of the force response at each Ω of a
+/// grid, the tip refined in Ω) against the asymptotic λ*(Ω). `onProgress({ done, total })`
+/// returning `false` stops the scan (the result holds what was done).
+#[wasm_bindgen(js_name = instabilityTongue)]
+pub fn instability_tongue(params: JsValue, options: JsValue, on_progress: JsValue) -> Result<JsValue, JsError> {
+    let p = params_from(params)?;
+    let o: api::TongueOptions = options_from(options, &["m", "n", "omega", "points", "refine", "lambdaRange", "harmonics", "xi", "load", "maxSteps"])?;
+    let cb = if on_progress.is_undefined() || on_progress.is_null() {
+        None
+    } else {
+        Some(on_progress.dyn_into::<js_sys::Function>().map_err(|_| JsError::new("onProgress: must be a function"))?)
+    };
+    let mut callback_error: Option<String> = None;
+    let mut progress = |done: usize, total: usize| -> bool {
+        let Some(f) = &cb else { return true };
+        let arg = Object::new();
+        let _ = Reflect::set(&arg, &"done".into(), &JsValue::from_f64(done as f64));
+        let _ = Reflect::set(&arg, &"total".into(), &JsValue::from_f64(total as f64));
+        match f.call1(&JsValue::NULL, &arg) {
+            Ok(v) => v.as_bool() != Some(false),
+            Err(e) => {
+                callback_error = Some(js_message(e));
+                false
+            }
+        }
+    };
+    let r = api::instability_tongue(&p, &o, &mut progress);
+    if let Some(m) = callback_error {
+        return Err(JsError::new(&format!("onProgress: threw {m}")));
+    }
+    to_js(&r.map_err(api_error)?)
+}
+
 // ---------------------------------------------------------------------------------------------
 // Conversion helpers (private; reuse them for every new binding).
 

@@ -3,7 +3,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use roller_battery::model::Params;
-use roller_battery::wasm::{backbone, configuration, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, modal, nonlinearity, periodic_response, primary_configurations, primary_resonance, time_sweep};
+use roller_battery::wasm::{backbone, configuration, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, instability_tongue, modal, nonlinearity, periodic_response, primary_configurations, primary_resonance, time_sweep};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
@@ -544,4 +544,22 @@ fn periodic_response_from_js() {
     let b0 = Array::from(&get(&r, "branches")).get(0);
     assert_eq!(get(&b0, "stop").as_string().as_deref(), Some("cancelled"));
     assert_eq!(calls.get(), 3);
+}
+
+/// `instabilityTongue` from JS: a short scan around 2ω1 (H = 5) finds period doublings with a
+/// tip, the asymptotic λ* per Ω is positive, and bad options name the field.
+#[wasm_bindgen_test]
+fn instability_tongue_from_js() {
+    let o = obj(&[("harmonics", 5.into()), ("points", 3.into()), ("refine", 0.into()), ("omega", Array::of2(&0.73.into(), &0.74.into()).into()), ("maxSteps", 80.into())]);
+    let r = instability_tongue(defaults(), o, JsValue::UNDEFINED).expect("instabilityTongue");
+    let w = numbers(&get(&r, "bigOmega"));
+    assert_eq!(w.len(), 3);
+    let star = Array::from(&get(&r, "lambdaStar"));
+    assert!(star.iter().all(|v| v.as_f64().is_some_and(|l| l > 0.0)));
+    let tip = get(&r, "tip");
+    assert!(get(&tip, "lambda").as_f64().is_some_and(|l| l > 0.0 && l < 0.05), "{tip:?}");
+    for (k, v, field) in [("n", JsValue::from(1), "options.n"), ("points", 1.into(), "options.points"), ("m", 0.into(), "options.m")] {
+        let msg = error_message(instability_tongue(defaults(), obj(&[(k, v)]), JsValue::UNDEFINED));
+        assert!(msg.starts_with(field), "{msg}");
+    }
 }

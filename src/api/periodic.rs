@@ -300,14 +300,15 @@ pub struct Comparison {
     pub big_omega: Vec<f64>,
     /// Exact amplitude.
     pub exact: Vec<f64>,
-    /// Nearest stable asymptotic amplitude at that Ω (null: none, eq. 33 has no stable solution
-    /// there).
+    /// Nearest stable asymptotic amplitude at that Ω within a factor 2 (null: none — eq. 33
+    /// has no stable state of that kind there).
     pub asymptotic: Vec<Option<f64>>,
     /// (asymptotic − exact)/exact (null where no counterpart).
     pub relative_difference: Vec<Option<f64>>,
-    /// Ω intervals where |difference| > tolerance or no stable asymptotic counterpart exists.
+    /// Ω intervals (per stable stretch of the exact branch) where |difference| > tolerance or
+    /// no stable asymptotic counterpart exists.
     pub exceeds: Vec<[f64; 2]>,
-    /// Largest |relative difference|.
+    /// Largest |relative difference| where a counterpart exists.
     pub max_abs_difference: f64,
 }
 
@@ -690,41 +691,61 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
 }
 
 /// The asymptotic FRC (eq. 33, full basis, same λ and ξ) against the exact stable points of
-/// `b`: at each exact stable point, the stable root of eq. (33) at σ = Ω − ω nearest to it.
+/// `b`: at each exact stable point, the stable root of eq. (33) at σ = Ω − ω nearest to it, if
+/// one lies within a factor 2 (else none: eq. 33 has no stable state of that kind there, e.g.
+/// on the exact upper branch beyond the asymptotic fold). The Ω ranges are formed per stable
+/// stretch of the branch (in continuation order), so the lower and upper branches' ranges stay
+/// apart; a missing counterpart counts as exceeding.
 fn compare(p: &Params, o: &PeriodicOptions, b: &PeriodicBranch) -> Result<Comparison, ApiError> {
     let po = super::PrimaryOptions { mode: o.mode, lambda: o.lambda, xi: o.xi, sigma: [-0.06, 0.06], n: 8, basis: super::Basis::Full, outputs: false };
     let pr = super::primary_resonance(p, &po)?;
     let md = pr.modulation;
     let mut c = Comparison { tolerance: o.tolerance, big_omega: vec![], exact: vec![], asymptotic: vec![], relative_difference: vec![], exceeds: vec![], max_abs_difference: 0.0 };
-    let mut open: Option<f64> = None;
-    let mut last_w = f64::NAN;
-    let mut order: Vec<usize> = (0..b.big_omega.len()).filter(|&i| b.stable[i] == Some(true)).collect();
-    order.sort_by(|&i, &j| b.big_omega[i].total_cmp(&b.big_omega[j]));
-    for &i in &order {
-        let (w, a) = (b.big_omega[i], b.amplitude[i]);
-        let sigma = w - md.omega;
-        let best = md.amplitudes_at(sigma).into_iter().filter(|&r| md.det(r, sigma) > 0.0).min_by(|x, y| (x - a).abs().total_cmp(&(y - a).abs()));
-        let rel = best.map(|r| (r - a) / a);
-        c.big_omega.push(w);
-        c.exact.push(a);
-        c.asymptotic.push(best);
-        c.relative_difference.push(rel);
-        if let Some(r) = rel {
-            c.max_abs_difference = c.max_abs_difference.max(r.abs());
+    let n = b.big_omega.len();
+    let mut i = 0;
+    while i < n {
+        if b.stable[i] != Some(true) {
+            i += 1;
+            continue;
         }
-        let bad = rel.map_or(true, |r| r.abs() > o.tolerance);
-        match (bad, open) {
-            (true, None) => open = Some(w),
-            (false, Some(s)) => {
-                c.exceeds.push([s, last_w]);
-                open = None;
+        // one stable stretch [i, j)
+        let mut j = i;
+        while j < n && b.stable[j] == Some(true) {
+            j += 1;
+        }
+        let mut open: Option<f64> = None;
+        let mut last_w = b.big_omega[i];
+        for k in i..j {
+            let (w, a) = (b.big_omega[k], b.amplitude[k]);
+            let sigma = w - md.omega;
+            let best = md
+                .amplitudes_at(sigma)
+                .into_iter()
+                .filter(|&r| md.det(r, sigma) > 0.0 && r <= 2.0 * a && r >= 0.5 * a)
+                .min_by(|x, y| (x - a).abs().total_cmp(&(y - a).abs()));
+            let rel = best.map(|r| (r - a) / a);
+            c.big_omega.push(w);
+            c.exact.push(a);
+            c.asymptotic.push(best);
+            c.relative_difference.push(rel);
+            if let Some(r) = rel {
+                c.max_abs_difference = c.max_abs_difference.max(r.abs());
             }
-            _ => {}
+            let bad = rel.map_or(true, |r| r.abs() > o.tolerance);
+            match (bad, open) {
+                (true, None) => open = Some(w),
+                (false, Some(s0)) => {
+                    c.exceeds.push([s0.min(last_w), s0.max(last_w)]);
+                    open = None;
+                }
+                _ => {}
+            }
+            last_w = w;
         }
-        last_w = w;
-    }
-    if let Some(s) = open {
-        c.exceeds.push([s, last_w]);
+        if let Some(s0) = open {
+            c.exceeds.push([s0.min(last_w), s0.max(last_w)]);
+        }
+        i = j;
     }
     Ok(c)
 }

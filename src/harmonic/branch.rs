@@ -3,7 +3,9 @@
 //! of Applied Bifurcation Theory*, 3rd ed., 2004, §4–5 for maps).
 //!
 //! - **Start**: Newton at the first parameter value from rest (one step gives the linear
-//!   response); if that fails, the load is raised from 1e−3 λ in ≤ 40 geometric stages.
+//!   response); if that fails, the load is raised from 1e−3 λ in ≤ 40 geometric stages, and
+//!   if that fails too (a frequency response), the force response at the first Ω is continued
+//!   from 1e−3 λ to λ through its folds.
 //! - **Continuation**: [`super::continuation::trace`] on `R(Q; p) = 0`, the harmonic
 //!   coefficients sharing one adaptive scale, the parameter scaled by its range.
 //! - **Stability** of each point: the multipliers ρ of the monodromy matrix
@@ -298,6 +300,19 @@ pub enum Start {
     Switch { z: Vec<f64>, p: f64, dir: Vec<f64> },
 }
 
+/// A start at (Ω, λ) reached along the force response at fixed Ω from 1e−3 λ (pseudo-arclength
+/// through its folds): for windows whose first Ω has a strongly nonlinear response, where
+/// Newton and the load ramp of [`start_point`] fail. Frequency responses only.
+fn load_path_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f64, lambda: f64) -> Option<Vec<f64>> {
+    if !matches!(o.free, Free::Omega { .. }) {
+        return None;
+    }
+    let lo = BranchOptions { free: Free::Lambda { big_omega }, range: [1e-3 * lambda, lambda], from_max: false, stability: StabilityMethod::Off, detect_pd: false, stop_at_pd: false, parent_stable_side: None, ..o.clone() };
+    let br = continue_branch(hb, &lo, Start::Rest, &mut |_, _, _| true).ok()?;
+    let last = br.points.last()?;
+    (br.stop == ArcStop::RangeEnd && (last.lambda - lambda).abs() <= 1e-9 * lambda).then(|| last.z.clone())
+}
+
 /// Continue a branch (module doc). `progress(points, Ω, λ)` returning false cancels.
 pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start: Start, progress: &mut dyn FnMut(usize, f64, f64) -> bool) -> Result<HbBranch, BranchError> {
     let m = hb.dim();
@@ -317,7 +332,13 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
     };
     let (z0, switch_dir) = match &start {
         Start::At(z) => (z.clone(), None),
-        Start::Rest => (start_point(hb, w0, l0, o.tol).ok_or(BranchError::NoStart { big_omega: w0, lambda: l0 })?, None),
+        Start::Rest => (
+            match start_point(hb, w0, l0, o.tol) {
+                Some(z) => z,
+                None => load_path_start(hb, o, w0, l0).ok_or(BranchError::NoStart { big_omega: w0, lambda: l0 })?,
+            },
+            None,
+        ),
         Start::Switch { z, dir, .. } => (z.clone(), Some(dir.clone())),
     };
     let prob = HbArc::new(hb, o.free);
