@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Benchmark of the exact periodic responses (issue 16): the exact FRC of mode 1 with stability
+# (periodicResponse defaults) and the converged time sweep of equal accuracy, natively
+# (examples/bench_periodic.rs: the sweep on as many frequencies as the FRC has points) and in
+# wasm under Node (bench/periodic.mjs: the sweep on SWEEP_POINTS frequencies, scaled); prints the
+# times, the speed-ups and the wasm/native ratio of the exact FRC.
+# Usage: bash scripts/bench-periodic.sh [repeats=3]
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+export PATH="${CARGO_HOME:-${HOME:-/root}/.cargo}/bin:$PATH"
+reps="${1:-3}"
+bash scripts/setup.sh
+cargo build --release --example bench_periodic
+bash scripts/wasm-build.sh --release --target nodejs --out-dir pkg-node
+native=$(./target/release/examples/bench_periodic "$reps" | tee /dev/stderr | awk 'NR==1' | sed -E 's/.*min ([0-9.]+) s.*/\1/')
+wasm=$(node bench/periodic.mjs "$reps" | tee /dev/stderr | awk 'NR==1' | sed -E 's/.*min ([0-9.]+) s.*/\1/')
+python3 -c "print(f'exact FRC: native {$native} s, wasm {$wasm} s, wasm/native {$wasm / $native:.2f} (targets: wasm <= 1 s, ratio <= 1.6)')"
