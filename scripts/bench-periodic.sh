@@ -12,6 +12,10 @@ reps="${1:-3}"
 bash scripts/setup.sh
 cargo build --release --example bench_periodic
 bash scripts/wasm-build.sh --release --target nodejs --out-dir pkg-node
-native=$(./target/release/examples/bench_periodic "$reps" | tee /dev/stderr | awk 'NR==1' | sed -E 's/.*min ([0-9.]+) s.*/\1/')
-wasm=$(node bench/periodic.mjs "$reps" | tee /dev/stderr | awk 'NR==1' | sed -E 's/.*min ([0-9.]+) s.*/\1/')
+out="$(mktemp)"
+./target/release/examples/bench_periodic "$reps" | tee "$out"
+native=$(awk 'NR==1' "$out" | sed -E 's/.*min ([0-9.]+) s.*/\1/')
+node bench/periodic.mjs "$reps" | tee "$out"
+wasm=$(awk 'NR==1' "$out" | sed -E 's/.*min ([0-9.]+) s.*/\1/')
+rm -f "$out"
 python3 -c "print(f'exact FRC: native {$native} s, wasm {$wasm} s, wasm/native {$wasm / $native:.2f} (targets: wasm <= 1 s, ratio <= 1.6)')"

@@ -69,7 +69,8 @@ pub struct PeriodicOptions {
     /// Ω of a λ continuation (default ω of `mode`).
     #[serde(default)]
     pub big_omega: Option<f64>,
-    /// λ range of a λ continuation (default [1e−4, 1e−1]), 0 < min < max.
+    /// λ range of a λ continuation (default [1e−4, 3e−2]: beyond, the Ω ≈ ω3 response reaches
+    /// balancer rotations of 0.5 rad and its branch folds many times), 0 < min < max.
     #[serde(default = "default_lambda_range")]
     pub lambda_range: [f64; 2],
     /// Step cap per branch, in [2, 5000] (default 400).
@@ -130,7 +131,7 @@ fn default_h() -> usize {
     7
 }
 fn default_lambda_range() -> [f64; 2] {
-    [1e-4, 1e-1]
+    [1e-4, 3e-2]
 }
 fn default_max_steps() -> usize {
     400

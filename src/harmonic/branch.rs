@@ -199,9 +199,6 @@ pub fn pd_test<M: HbModel + ?Sized>(hb: &Hb<M>, e: &HbEval, big_omega: f64) -> f
 struct Payload {
     /// Monodromy multipliers.
     mult: Vec<Complex<f64>>,
-    /// Normalized det of the harmonic-balance Jacobian (sign: parity of the real multipliers
-    /// beyond +1).
-    detq: f64,
     /// Period-doubling test (sign: parity of the real multipliers beyond −1).
     pd: f64,
 }
@@ -239,7 +236,11 @@ fn verdicts(curve: &ArcCurve<Payload>, with_stability: bool, with_pd: bool, pare
         }
     };
     let first = &curve.points[r0].obs.payload;
-    let (s_q0, s_pd0) = (first.detq.signum(), first.pd.signum());
+    // sign of det R_Q: for the unit tangent t of [R_Q R_p], det R_Q = t_p det [R_Q R_p; tᵀ]
+    // (Schur complement: t_p − t_Qᵀ R_Q⁻¹ R_p = t_p + |t_Q|²/t_p = 1/t_p), the continuation's
+    // tangent component and bordered determinant (scaling the columns keeps the signs)
+    let detq = |p: &crate::harmonic::continuation::ArcPoint<Payload>| (p.t[param] * p.det_sign).signum();
+    let (s_q0, s_pd0) = (detq(&curve.points[r0]), first.pd.signum());
     curve
         .points
         .iter()
@@ -249,7 +250,7 @@ fn verdicts(curve: &ArcCurve<Payload>, with_stability: bool, with_pd: bool, pare
                 return None;
             }
             let parity = |s: f64, s0: f64, n0: usize| (n0 + usize::from(s.is_finite() && s0.is_finite() && s != s0)) % 2;
-            let plus_odd = parity(pl.detq.signum(), s_q0, n_plus0) == 1;
+            let plus_odd = parity(detq(p), s_q0, n_plus0) == 1;
             let minus_odd = with_pd && parity(pl.pd.signum(), s_pd0, n_minus0) == 1;
             // an even count can still be two or more: take the monodromy's count then
             let plus_many = count(&pl.mult, true) >= 2;
@@ -384,6 +385,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         (0..=hb.basis.h).filter(|k| k % 2 == 1).map(|k| (0..nq).map(|i| y[(2 * k - 1) * nq + i].powi(2) + y[2 * k * nq + i].powi(2)).sum::<f64>()).sum::<f64>().sqrt()
     };
     let max_odd = std::cell::Cell::new(0.0f64);
+    let last_pd = std::cell::Cell::new(f64::NAN);
     let points_seen = std::cell::Cell::new(0usize);
     let scale_ref = st.scale.clone();
     let mut observe = |y: &DVector<f64>, t: &DVector<f64>, which: Option<usize>| -> Observation<Payload> {
@@ -391,27 +393,37 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         let (w, l) = prob.params(y);
         let lp = t[m];
         // the corrector's last evaluation (within 1e3 tol of y in the starting scale)
-        let e = prob.eval_at(y, &scale_ref, 1e3 * o.tol);
-        let want_pd = o.detect_pd && hb.nu == 1 && (which.is_none() || which == Some(1));
-        let pd = match (&e, want_pd) {
-            (Some(e), true) => pd_test(hb, e, w),
-            (None, true) => f64::NAN,
-            _ => 1.0,
-        };
-        let detq = match (&e, which) {
-            (Some(e), None) => e.jac.clone().map_or(f64::NAN, normalized_det),
-            _ => f64::NAN,
-        };
-        let mut mult = Vec::new();
-        let mut ns = 1.0;
-        if let (StabilityMethod::Monodromy(mo), Some(e)) = (o.stability, &e) {
-            if which.is_none() || which == Some(2) {
-                if let Some(mu) = orbit_multipliers(hb, z, &e.u, w, l, &mo) {
-                    ns = ns_test(&mu);
-                    mult = mu;
+        let (mult, ns, pd) = prob.with_eval_at(y, &scale_ref, 1e3 * o.tol, |e| {
+            let mut mult = Vec::new();
+            let mut ns = 1.0;
+            if let (StabilityMethod::Monodromy(mo), Some(e)) = (o.stability, e) {
+                if which.is_none() || which == Some(2) {
+                    if let Some(mu) = orbit_multipliers(hb, z, &e.u, w, l, &mo) {
+                        ns = ns_test(&mu);
+                        mult = mu;
+                    }
                 }
             }
-        }
+            // The PD test at accepted points only where a multiplier lies near −1
+            // (|ρ + 1| < 0.3): det J_odd changes sign only when a real multiplier passes −1, and
+            // multipliers move continuously, so elsewhere its last value is carried (always
+            // computed at refinement trials, at the first point and without stability).
+            let want_pd = o.detect_pd && hb.nu == 1 && (which.is_none() || which == Some(1));
+            let near_minus_one = mult.is_empty() || mult.iter().any(|r| (r + 1.0).norm() < 0.3);
+            let pd = match (e, want_pd) {
+                (Some(e), true) if which.is_some() || near_minus_one || last_pd.get().is_nan() => {
+                    let v = pd_test(hb, e, w);
+                    if which.is_none() {
+                        last_pd.set(v);
+                    }
+                    v
+                }
+                (Some(_), true) => last_pd.get(),
+                (None, true) => f64::NAN,
+                _ => 1.0,
+            };
+            (mult, ns, pd)
+        });
         let runaway = {
             let qs = hb.q_samples(z, w / hb.nu as f64);
             qs[0].iter().fold(0.0f64, |a, v| a.max(v.abs())) > o.max_amplitude
@@ -423,7 +435,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             max_odd.set(max_odd.get().max(on));
             stop = points_seen.get() > 3 && on < 1e-3 * max_odd.get();
         }
-        Observation { tests: vec![lp, pd, ns], payload: Payload { mult, detq, pd }, runaway, stop }
+        Observation { tests: vec![lp, pd, ns], payload: Payload { mult, pd }, runaway, stop }
     };
     let mut prog = |steps: usize, y: &DVector<f64>| {
         let (w, l) = prob.params(y);

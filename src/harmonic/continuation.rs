@@ -189,25 +189,18 @@ impl<P: ArcProblem> Scaled<'_, P> {
         a.row_mut(m).copy_from(&t_prev.transpose());
         let mut e = DVector::zeros(m + 1);
         e[m] = 1.0;
-        let t = a.clone().lu().solve(&e)?;
+        let lu = a.lu();
+        let t = lu.solve(&e)?;
         let nt = t.norm();
         if !(nt.is_finite() && nt > 0.0) {
             return None;
         }
+        // det [J; tᵀ] from the factorization of A = [J; t_prevᵀ] (no second one): the last rows
+        // differ by (t − t_prev)ᵀ and A t̃ = e_{m+1}, so det [J; tᵀ] = det A (1 + (t − t_prev)ᵀ t̃)
+        // = det A · tᵀt̃ = det A · |t̃| (t = t̃/|t̃|, t_prevᵀ t̃ = 1)
         let t = t / nt;
-        a.row_mut(m).copy_from(&t.transpose());
-        let lu = a.lu();
-        let u = lu.u();
-        let mut sign = if lu.p().determinant::<f64>() < 0.0 { -1.0 } else { 1.0 };
-        let mut logs = 0.0;
-        for i in 0..=m {
-            let d = u[(i, i)];
-            if d < 0.0 {
-                sign = -sign;
-            }
-            logs += d.abs().max(1e-300).ln();
-        }
-        Some((t, sign * (logs / (m + 1) as f64).exp()))
+        let (sign, logs) = lu_sign_log(&lu);
+        Some((t, sign * ((logs + nt.ln()) / (m + 1) as f64).exp()))
     }
     /// Newton corrector from y_k + h t_k (scaled) with the arclength constraint.
     fn correct(&self, yk: &DVector<f64>, tk: &DVector<f64>, h: f64, st: &ArcSettings) -> Option<(DVector<f64>, DMatrix<f64>, usize, f64)> {
@@ -279,6 +272,21 @@ impl<P: ArcProblem> Scaled<'_, P> {
         }
         None
     }
+}
+
+/// Sign and log |det| of an LU factorization.
+fn lu_sign_log(lu: &nalgebra::linalg::LU<f64, nalgebra::Dyn, nalgebra::Dyn>) -> (f64, f64) {
+    let u = lu.u();
+    let mut sign = if lu.p().determinant::<f64>() < 0.0 { -1.0 } else { 1.0 };
+    let mut logs = 0.0;
+    for i in 0..u.nrows() {
+        let d = u[(i, i)];
+        if d < 0.0 {
+            sign = -sign;
+        }
+        logs += d.abs().max(1e-300).ln();
+    }
+    (sign, logs)
 }
 
 /// Continue the curve through `y0` (a solution, refined by Newton at fixed `y0[param]`) in the

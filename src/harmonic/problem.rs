@@ -39,21 +39,6 @@ impl<'a, 'm, M: HbModel + ?Sized> HbArc<'a, 'm, M> {
         HbArc { hb, free, last: std::cell::RefCell::new(None) }
     }
 
-    /// The evaluation with the Jacobian at y: the cached one if its y is within `rel` (scaled
-    /// by `scale`) of y, else a new one.
-    pub fn eval_at(&self, y: &DVector<f64>, scale: &DVector<f64>, rel: f64) -> Option<HbEval> {
-        if let Some((yc, e)) = self.last.borrow().as_ref() {
-            if (y - yc).component_div(scale).amax() <= rel {
-                return Some(e.clone());
-            }
-        }
-        let (w, l) = self.params(y);
-        let m = self.hb.dim();
-        self.hb.eval(&y.as_slice()[..m], w, l, Want { jac: true, ..Default::default() }).ok()
-    }
-}
-
-impl<M: HbModel + ?Sized> HbArc<'_, '_, M> {
     /// (Ω, λ) of y.
     pub fn params(&self, y: &DVector<f64>) -> (f64, f64) {
         let p = y[y.len() - 1];
@@ -61,6 +46,20 @@ impl<M: HbModel + ?Sized> HbArc<'_, '_, M> {
             Free::Omega { lambda } => (p, lambda),
             Free::Lambda { big_omega } => (big_omega, p),
         }
+    }
+
+    /// `f` of the evaluation with the Jacobian at y: the cached one if its y is within `rel`
+    /// (scaled by `scale`) of y, else a new one (None if it fails).
+    pub fn with_eval_at<R>(&self, y: &DVector<f64>, scale: &DVector<f64>, rel: f64, f: impl FnOnce(Option<&HbEval>) -> R) -> R {
+        if let Some((yc, e)) = self.last.borrow().as_ref() {
+            if (y - yc).component_div(scale).amax() <= rel {
+                return f(Some(e));
+            }
+        }
+        let (w, l) = self.params(y);
+        let m = self.hb.dim();
+        let e = self.hb.eval(&y.as_slice()[..m], w, l, Want { jac: true, ..Default::default() }).ok();
+        f(e.as_ref())
     }
 }
 
