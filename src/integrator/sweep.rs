@@ -61,8 +61,9 @@ pub struct SweepOptions {
     /// Number of states recorded over that period (evenly spaced, the last at the end).
     pub frame_samples: usize,
     /// Force the reported mode only: the load is the generalized force
-    /// `λ cos Ωt M0 ψ (ψᵀ f0)` (f0 = B(0)), whose modal components vanish for every other mode
-    /// (ΨᵀM0Ψ = I) and equal ψᵀf0 λ cos Ωt for this one, instead of the roller loads
+    /// `λ cos Ωt M0 ψ (ψᵀ B(0))` (B(0) = −f0, the roller loads at rest), whose modal components
+    /// vanish for every other mode (ΨᵀM0Ψ = I) and equal the roller loads' for this one, instead
+    /// of the roller loads
     /// `λ cos Ωt B(x)`: the forcing the single-mode modulation equations (31)–(32) assume.
     pub modal_load: bool,
 }
@@ -173,8 +174,9 @@ pub fn time_sweep(
         }
     }
     let mpsi = &lin.m * psi;
-    // λ M0 ψ (ψᵀ f0) for `modal_load`
-    let modal_force: Vec<f64> = if o.modal_load { (&mpsi * (o.lambda * psi.dot(&lin.f0))).iter().copied().collect() } else { vec![] };
+    // λ M0 ψ (ψᵀ B(0)) = −λ M0 ψ (ψᵀ f0) for `modal_load`: in the residual `r − cos Ωt g` it has
+    // the roller loads' component on ψ at rest, with their sign (−λ cos Ωt ψᵀB(0))
+    let modal_force: Vec<f64> = if o.modal_load { (&mpsi * (-o.lambda * psi.dot(&lin.f0))).iter().copied().collect() } else { vec![] };
     let mut x = vec![0.0; n];
     let mut v = vec![0.0; n];
     let mut res = SweepResult { up: vec![], down: vec![], steps: 0, newton_iterations: 0, refreshes: 0, substeps: 0 };
