@@ -16,6 +16,7 @@ pub mod operators;
 pub mod perturbation;
 pub mod samples;
 pub mod scalar;
+pub mod text;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
