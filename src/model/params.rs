@@ -5,23 +5,54 @@
 //! `B_k − C = (∓dB[k], −hB[k])`, `A_j − B = (∓dA[j], −hA[j])`, `P_i − A = (∓dP[i], −hP[i])`,
 //! with the minus sign for the left element of each pair (B1, A1, A3, P1, P3, P5, P7).
 //! Every field is validated by [`Params::validate`], which names the offending field.
+//!
+//! # Allowed ranges
+//!
+//! Every magnitude has a documented range (constants in [`ranges`]), not only a sign: a value
+//! far below a physical battery's (a roller of 1e−300 kg, a beam of 5e−324 m) makes the
+//! nondimensional matrices singular in floating point, and a failed factorization would then
+//! be reported under another field's name. Within the ranges, what is left is a combination of
+//! fields whose stiffness-to-mass ratios differ by too many orders of magnitude; that is checked
+//! on the assembled matrices (`crate::modal::eigen::check_conditioning`) and reported with the
+//! fields of the two extreme DOFs.
+//!
+//! | field | unit | range | why |
+//! | --- | --- | --- | --- |
+//! | `dB`, `dA`, `dP` (half distances) | m | [0.001, 20] | 1 mm to a 40 m battery; contact points at least 1 mm apart ([`MIN_GAP`]), in order P1 < … < P8 |
+//! | `hB`, `hA`, `hP` (drops) | m | [−5, 5] | 0 allowed (hinge and contact at the same height) |
+//! | `phiR` | rad | [−π/3, π/3] | inclination of a ropeway battery |
+//! | `mP` | kg | [0.1, 1e5] | a roller (150 mm rollers weigh several kg); every balancer needs a moving mass |
+//! | `mA`, `mB` | kg | 0 or [0.001, 1e5] | 0: a massless hinge |
+//! | `mTb` | kg | 0 or [0.001, 1e6] | battery mass acting at C |
+//! | `cableTension` | N | [10, 1e8] | a rope under tension |
+//! | `cableMass` | kg/m | [0.001, 1000] | a rope |
+//! | `spanLeft`, `spanRight` | m | [0.01, 1e4] | free cable beyond P1, P8 |
+//! | `beamEi` | N m² | [100, 1e14] | a hoisting beam (the case study: 6.5e7) |
+//! | `beamMass` | kg/m | [0.01, 1e6] | |
+//! | `beamLength` | m | [0.1, 1000] | the length scale of the model |
+//! | `contactStiffness` | N/m | [1, 1e15] | rubber-lined (1e6) to quasi-rigid (1e10) contacts |
+//! | `damping.thetaA`, `thetaB`, `thetaC` | N m s/rad | 0 or [1e−9, 1e9] | 0: undamped |
+//! | `damping.cable`, `damping.beam` | N s/m | 0 or [1e−9, 1e9] | 0: undamped |
+//! | `ne` | – | [9, 400] | one element per side span and per gap at least |
+//! | `nb` | – | [1, 10] | cantilever modes |
 
 use serde::{Deserialize, Serialize};
+use crate::text::num;
 use std::fmt;
 
 /// Viscous damping coefficients `d_l` of paper eq. (6), per DOF group, SI units.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct Damping {
-    /// Rotational damping of the balancers A1..A4 [N·m·s/rad], each ≥ 0.
+    /// Rotational damping of the balancers A1..A4 [N·m·s/rad], each 0 or in [1e−9, 1e9].
     pub theta_a: [f64; 4],
-    /// Rotational damping of the balancers B1, B2 [N·m·s/rad], each ≥ 0.
+    /// Rotational damping of the balancers B1, B2 [N·m·s/rad], each 0 or in [1e−9, 1e9].
     pub theta_b: [f64; 2],
-    /// Rotational damping of the main balancer about C [N·m·s/rad], ≥ 0.
+    /// Rotational damping of the main balancer about C [N·m·s/rad], 0 or in [1e−9, 1e9].
     pub theta_c: f64,
-    /// Damping of every free cable node p2..p_ne [N·s/m], ≥ 0.
+    /// Damping of every free cable node p2..p_ne [N·s/m], 0 or in [1e−9, 1e9].
     pub cable: f64,
-    /// Damping of every beam Galerkin coordinate q_b [N·s/m], ≥ 0.
+    /// Damping of every beam Galerkin coordinate q_b [N·s/m], 0 or in [1e−9, 1e9].
     pub beam: f64,
 }
 
@@ -37,44 +68,44 @@ impl Damping {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct Params {
-    /// Half distance B1–B2 along e1, per B hinge [m], in (0, 20].
+    /// Half distance B1–B2 along e1, per B hinge [m], in [0.001, 20].
     pub d_b: [f64; 2],
     /// Drop of B1, B2 below C along −e2 [m], in [−5, 5].
     pub h_b: [f64; 2],
-    /// Half distance between the A hinges of one B balancer, per A hinge [m], in (0, 20].
+    /// Half distance between the A hinges of one B balancer, per A hinge [m], in [0.001, 20].
     pub d_a: [f64; 4],
     /// Drop of A1..A4 below their B hinge [m], in [−5, 5].
     pub h_a: [f64; 4],
     /// Half distance between the two contact points of one A balancer, per contact point [m],
-    /// in (0, 20].
+    /// in [0.001, 20].
     pub d_p: [f64; 8],
     /// Drop of the contact points P1..P8 below their A hinge [m], in [−5, 5].
     pub h_p: [f64; 8],
     /// Inclination φ_R of the battery frame with respect to the horizontal [rad], in [−π/3, π/3].
     pub phi_r: f64,
-    /// Equivalent roller masses lumped at P1..P8 [kg], each > 0 (≤ 1e5).
+    /// Equivalent roller masses lumped at P1..P8 [kg], each in [0.1, 1e5].
     pub m_p: [f64; 8],
-    /// Masses lumped at the hinges A1..A4 [kg], each ≥ 0 (≤ 1e5).
+    /// Masses lumped at the hinges A1..A4 [kg], each 0 or in [0.001, 1e5].
     pub m_a: [f64; 4],
-    /// Masses lumped at the hinges B1, B2 [kg], each ≥ 0 (≤ 1e5).
+    /// Masses lumped at the hinges B1, B2 [kg], each 0 or in [0.001, 1e5].
     pub m_b: [f64; 2],
-    /// Part of the battery mass acting at C (vertical motion of the beam tip) [kg], ≥ 0.
+    /// Part of the battery mass acting at C (vertical motion of the beam tip) [kg], 0 or in [0.001, 1e6].
     pub m_tb: f64,
-    /// Cable pretension N0 [N], > 0 (≤ 1e8).
+    /// Cable pretension N0 [N], in [10, 1e8].
     pub cable_tension: f64,
-    /// Cable mass per unit length ρA_c [kg/m], > 0 (≤ 1e3).
+    /// Cable mass per unit length ρA_c [kg/m], in [0.001, 1000].
     pub cable_mass: f64,
-    /// Free cable length L1 from the left support to P1 [m], > 0 (≤ 1e4).
+    /// Free cable length L1 from the left support to P1 [m], in [0.01, 1e4].
     pub span_left: f64,
-    /// Free cable length L2 from P8 to the right support [m], > 0 (≤ 1e4).
+    /// Free cable length L2 from P8 to the right support [m], in [0.01, 1e4].
     pub span_right: f64,
-    /// Flexural stiffness EI_hb of the hoisting beam [N·m²], > 0 (≤ 1e14).
+    /// Flexural stiffness EI_hb of the hoisting beam [N·m²], in [100, 1e14].
     pub beam_ei: f64,
-    /// Mass per unit length ρA_hb of the hoisting beam [kg/m], > 0 (≤ 1e6).
+    /// Mass per unit length ρA_hb of the hoisting beam [kg/m], in [0.01, 1e6].
     pub beam_mass: f64,
-    /// Length L_hb of the cantilever hoisting beam [m], > 0 (≤ 1e3).
+    /// Length L_hb of the cantilever hoisting beam [m], in [0.1, 1000].
     pub beam_length: f64,
-    /// Stiffness K_i of the quasi-rigid contact springs at P1..P8 [N/m], each > 0 (≤ 1e15).
+    /// Stiffness K_i of the quasi-rigid contact springs at P1..P8 [N/m], each in [1, 1e15].
     pub contact_stiffness: [f64; 8],
     /// Per-DOF viscous damping d_l (paper eq. 6).
     pub damping: Damping,
@@ -94,8 +125,9 @@ pub enum ParamError {
     NotPositive { field: String, value: f64 },
     /// The value must be ≥ 0.
     Negative { field: String, value: f64 },
-    /// The value lies outside its allowed range.
-    OutOfRange { field: String, value: f64, min: f64, max: f64 },
+    /// The value lies outside its allowed range `[min, max]` (in `unit`; with `zero`, 0 is
+    /// allowed too: "0 or in [min, max]").
+    OutOfRange { field: String, value: f64, min: f64, max: f64, unit: &'static str, zero: bool },
     /// The contact points are not ordered P1 < P2 < … < P8 along e1.
     RollerOrder { field: String, detail: String },
     /// The mesh cannot put every contact point on a cable node.
@@ -126,10 +158,12 @@ impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ParamError::NotFinite { field } => write!(f, "{field}: must be a finite number"),
-            ParamError::NotPositive { field, value } => write!(f, "{field}: must be > 0 (got {value})"),
-            ParamError::Negative { field, value } => write!(f, "{field}: must be >= 0 (got {value})"),
-            ParamError::OutOfRange { field, value, min, max } => {
-                write!(f, "{field}: must lie in [{min}, {max}] (got {value})")
+            ParamError::NotPositive { field, value } => write!(f, "{field}: must be > 0 (got {})", num(*value)),
+            ParamError::Negative { field, value } => write!(f, "{field}: must be >= 0 (got {})", num(*value)),
+            ParamError::OutOfRange { field, value, min, max, unit, zero } => {
+                let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+                let zero = if *zero { "0 or " } else { "" };
+                write!(f, "{field}: must be {zero}in [{}, {}]{unit} (got {})", num(*min), num(*max), num(*value))
             }
             ParamError::RollerOrder { field, detail }
             | ParamError::Mesh { field, detail }
@@ -149,34 +183,78 @@ fn finite(field: &str, v: f64) -> Result<(), ParamError> {
     }
 }
 
-fn positive(field: &str, v: f64, max: f64) -> Result<(), ParamError> {
+/// A strictly positive magnitude in `[min, max]` (`min > 0`): "must be > 0" for v ≤ 0.
+fn positive(field: &str, v: f64, (min, max, unit): Range) -> Result<(), ParamError> {
     finite(field, v)?;
     if v <= 0.0 {
         return Err(ParamError::NotPositive { field: field.to_string(), value: v });
     }
-    if v > max {
-        return Err(ParamError::OutOfRange { field: field.to_string(), value: v, min: 0.0, max });
+    if v < min || v > max {
+        return Err(ParamError::OutOfRange { field: field.to_string(), value: v, min, max, unit, zero: false });
     }
     Ok(())
 }
 
-fn nonneg(field: &str, v: f64, max: f64) -> Result<(), ParamError> {
+/// 0 (absent: a massless hinge, no damping) or a magnitude in `[min, max]`.
+fn zero_or(field: &str, v: f64, (min, max, unit): Range) -> Result<(), ParamError> {
     finite(field, v)?;
     if v < 0.0 {
         return Err(ParamError::Negative { field: field.to_string(), value: v });
     }
-    if v > max {
-        return Err(ParamError::OutOfRange { field: field.to_string(), value: v, min: 0.0, max });
+    if v != 0.0 && (v < min || v > max) {
+        return Err(ParamError::OutOfRange { field: field.to_string(), value: v, min, max, unit, zero: true });
     }
     Ok(())
 }
 
-fn range(field: &str, v: f64, min: f64, max: f64) -> Result<(), ParamError> {
+fn range(field: &str, v: f64, (min, max, unit): Range) -> Result<(), ParamError> {
     finite(field, v)?;
     if v < min || v > max {
-        return Err(ParamError::OutOfRange { field: field.to_string(), value: v, min, max });
+        return Err(ParamError::OutOfRange { field: field.to_string(), value: v, min, max, unit, zero: false });
     }
     Ok(())
+}
+
+/// Smallest distance between neighbouring contact points along e1 [m] (1 mm): below, the
+/// cable element between them is stiffer than the model's scales allow.
+pub const MIN_GAP: f64 = 1e-3;
+
+/// `(min, max, unit)` of a field.
+pub type Range = (f64, f64, &'static str);
+
+/// The allowed ranges of [`Params`] (see the module documentation for why).
+pub mod ranges {
+    use super::Range;
+    /// dB, dA, dP: half distances [m].
+    pub const HALF_DISTANCE: Range = (1e-3, 20.0, "m");
+    /// hB, hA, hP: drops [m].
+    pub const DROP: Range = (-5.0, 5.0, "m");
+    /// phiR [rad].
+    pub const PHI_R: Range = (-std::f64::consts::FRAC_PI_3, std::f64::consts::FRAC_PI_3, "rad");
+    /// mP [kg].
+    pub const ROLLER_MASS: Range = (0.1, 1e5, "kg");
+    /// mA, mB (or 0) [kg].
+    pub const HINGE_MASS: Range = (1e-3, 1e5, "kg");
+    /// mTb (or 0) [kg].
+    pub const TIP_MASS: Range = (1e-3, 1e6, "kg");
+    /// cableTension [N].
+    pub const TENSION: Range = (10.0, 1e8, "N");
+    /// cableMass [kg/m].
+    pub const CABLE_MASS: Range = (1e-3, 1e3, "kg/m");
+    /// spanLeft, spanRight [m].
+    pub const SPAN: Range = (1e-2, 1e4, "m");
+    /// beamEi [N m²].
+    pub const BEAM_EI: Range = (1e2, 1e14, "N m²");
+    /// beamMass [kg/m].
+    pub const BEAM_MASS: Range = (1e-2, 1e6, "kg/m");
+    /// beamLength [m].
+    pub const BEAM_LENGTH: Range = (0.1, 1e3, "m");
+    /// contactStiffness [N/m].
+    pub const CONTACT_STIFFNESS: Range = (1.0, 1e15, "N/m");
+    /// damping.thetaA, thetaB, thetaC (or 0) [N m s/rad].
+    pub const ROTATIONAL_DAMPING: Range = (1e-9, 1e9, "N m s/rad");
+    /// damping.cable, damping.beam (or 0) [N s/m].
+    pub const DAMPING: Range = (1e-9, 1e9, "N s/m");
 }
 
 impl Params {
@@ -194,8 +272,10 @@ impl Params {
         x
     }
 
-    /// Check every field; the first broken rule is returned with the field's JSON name.
+    /// Check every field against its range (module documentation); the first broken rule is
+    /// returned with the field's JSON name.
     pub fn validate(&self) -> Result<(), ParamError> {
+        use ranges::*;
         for (name, arr, pos) in [
             ("dB", &self.d_b[..], true),
             ("hB", &self.h_b[..], false),
@@ -207,49 +287,44 @@ impl Params {
             for (i, &v) in arr.iter().enumerate() {
                 let f = format!("{name}[{i}]");
                 if pos {
-                    positive(&f, v, 20.0)?;
+                    positive(&f, v, HALF_DISTANCE)?;
                 } else {
-                    range(&f, v, -5.0, 5.0)?;
+                    range(&f, v, DROP)?;
                 }
             }
         }
-        range("phiR", self.phi_r, -std::f64::consts::FRAC_PI_3, std::f64::consts::FRAC_PI_3)?;
+        range("phiR", self.phi_r, PHI_R)?;
         for (i, &v) in self.m_p.iter().enumerate() {
-            positive(&format!("mP[{i}]"), v, 1e5)?;
+            positive(&format!("mP[{i}]"), v, ROLLER_MASS)?;
         }
         for (i, &v) in self.m_a.iter().enumerate() {
-            nonneg(&format!("mA[{i}]"), v, 1e5)?;
+            zero_or(&format!("mA[{i}]"), v, HINGE_MASS)?;
         }
         for (i, &v) in self.m_b.iter().enumerate() {
-            nonneg(&format!("mB[{i}]"), v, 1e5)?;
+            zero_or(&format!("mB[{i}]"), v, HINGE_MASS)?;
         }
-        nonneg("mTb", self.m_tb, 1e6)?;
-        positive("cableTension", self.cable_tension, 1e8)?;
-        positive("cableMass", self.cable_mass, 1e3)?;
-        positive("spanLeft", self.span_left, 1e4)?;
-        positive("spanRight", self.span_right, 1e4)?;
-        positive("beamEi", self.beam_ei, 1e14)?;
-        positive("beamMass", self.beam_mass, 1e6)?;
-        positive("beamLength", self.beam_length, 1e3)?;
+        zero_or("mTb", self.m_tb, TIP_MASS)?;
+        positive("cableTension", self.cable_tension, TENSION)?;
+        positive("cableMass", self.cable_mass, CABLE_MASS)?;
+        positive("spanLeft", self.span_left, SPAN)?;
+        positive("spanRight", self.span_right, SPAN)?;
+        positive("beamEi", self.beam_ei, BEAM_EI)?;
+        positive("beamMass", self.beam_mass, BEAM_MASS)?;
+        positive("beamLength", self.beam_length, BEAM_LENGTH)?;
         for (i, &v) in self.contact_stiffness.iter().enumerate() {
-            positive(&format!("contactStiffness[{i}]"), v, 1e15)?;
+            positive(&format!("contactStiffness[{i}]"), v, CONTACT_STIFFNESS)?;
         }
         for (i, &v) in self.damping.theta_a.iter().enumerate() {
-            nonneg(&format!("damping.thetaA[{i}]"), v, 1e9)?;
+            zero_or(&format!("damping.thetaA[{i}]"), v, ROTATIONAL_DAMPING)?;
         }
         for (i, &v) in self.damping.theta_b.iter().enumerate() {
-            nonneg(&format!("damping.thetaB[{i}]"), v, 1e9)?;
+            zero_or(&format!("damping.thetaB[{i}]"), v, ROTATIONAL_DAMPING)?;
         }
-        nonneg("damping.thetaC", self.damping.theta_c, 1e9)?;
-        nonneg("damping.cable", self.damping.cable, 1e9)?;
-        nonneg("damping.beam", self.damping.beam, 1e9)?;
+        zero_or("damping.thetaC", self.damping.theta_c, ROTATIONAL_DAMPING)?;
+        zero_or("damping.cable", self.damping.cable, DAMPING)?;
+        zero_or("damping.beam", self.damping.beam, DAMPING)?;
         if self.nb < 1 || self.nb > 10 {
-            return Err(ParamError::OutOfRange {
-                field: "nb".into(),
-                value: self.nb as f64,
-                min: 1.0,
-                max: 10.0,
-            });
+            return Err(ParamError::OutOfRange { field: "nb".into(), value: self.nb as f64, min: 1.0, max: 10.0, unit: "", zero: false });
         }
         if self.ne < 9 || self.ne > 400 {
             return Err(ParamError::Mesh {
@@ -265,7 +340,7 @@ impl Params {
         let x = self.contact_abscissae();
         for i in 0..7 {
             let gap = x[i + 1] - x[i];
-            if !(gap > 1e-6 * self.beam_length) {
+            if !(gap >= MIN_GAP) {
                 let field = if i == 3 {
                     "dB"
                 } else if i % 2 == 1 {
@@ -276,13 +351,13 @@ impl Params {
                 return Err(ParamError::RollerOrder {
                     field: field.into(),
                     detail: format!(
-                        "contact points must be ordered P1 < … < P8 along e1 with distinct \
-                         positions, but P{} is at {:.4} m and P{} at {:.4} m (the symmetric \
+                        "contact points must be ordered P1 < … < P8 along e1 at least 1 mm \
+                         apart, but P{} is at {} m and P{} at {} m (the symmetric \
                          layout needs dB >= dA + dP and dA >= dP)",
                         i + 1,
-                        x[i],
+                        num(x[i]),
                         i + 2,
-                        x[i + 1]
+                        num(x[i + 1])
                     ),
                 });
             }
