@@ -426,7 +426,9 @@ fn run<P: Problem>(sc: &Scaled<P>, start: Eval, s: &Settings) -> Branch {
     let mut br = Branch { points: vec![mk_point(sc, &cur)], special: Vec::new(), stop: Stop::MaxSteps, steps: 0, rejected: 0, max_residual: 0.0 };
     let mut h = s.h0.min(s.h_max);
     loop {
-        if br.steps >= s.max_steps {
+        // accepted steps are capped by max_steps; accepted and rejected ones together by
+        // 8 × max_steps (each rejection halves h, so a run of them ends at h_min anyway)
+        if br.steps >= s.max_steps || br.steps + br.rejected >= s.max_steps.saturating_mul(8).max(64) {
             br.stop = Stop::MaxSteps;
             break;
         }

@@ -63,13 +63,16 @@ pub struct Fold {
 }
 
 impl Modulation {
-    /// G(a, σ) of eq. (33).
+    /// G(a, σ) of eq. (33), written with the ratio ωa/F (no square of F or a alone, which
+    /// underflow below 1e−154).
     pub fn g(&self, a: f64, sigma: f64) -> f64 {
         let (w, c, f, gm) = (self.omega, self.damping, self.force, self.gamma);
-        w * w * a * a / (f * f) * (c * c + 4.0 * (gm * a * a - sigma).powi(2)) - 1.0
+        let r = w * a / f;
+        r * r * (c * c + 4.0 * (gm * a * a - sigma).powi(2)) - 1.0
     }
 
-    /// Largest amplitude of the curve, a_max = F/(ωC) (infinite without damping).
+    /// Largest amplitude of the curve, a_max = F/(ωC) (infinite without damping, or when the
+    /// damping is so small that the quotient overflows).
     pub fn a_max(&self) -> f64 {
         if self.damping > 0.0 {
             self.force / (self.omega * self.damping)
@@ -80,50 +83,99 @@ impl Modulation {
 
     /// σ on branch `b` (0: minus, 1: plus) at amplitude a ≤ a_max.
     pub fn sigma_of(&self, b: usize, a: f64) -> f64 {
-        let r = (self.force * self.force / (self.omega * self.omega * a * a) - self.damping * self.damping).max(0.0);
+        let q = self.force / (self.omega * a);
+        let r = (q * q - self.damping * self.damping).max(0.0);
         let s = 0.5 * r.sqrt();
         self.gamma * a * a + if b == 0 { -s } else { s }
     }
 
-    /// Every amplitude a > 0 on the curve at detuning σ: the positive real roots u = a² of the
-    /// cubic form of eq. (33), `4ω²Γ² u³ − 8ω²Γσ u² + ω²(C² + 4σ²) u − F² = 0` (companion-matrix
-    /// eigenvalues, polished by Newton), ascending.
+    /// `h(a) = a·sqrt(C² + 4(Γa² − σ)²) − F/ω`: eq. (33) as a difference of amplitudes, with the
+    /// sign of G(a, σ) and no square of F, so that it stays exact down to the smallest loads.
+    fn h(&self, a: f64, sigma: f64) -> f64 {
+        a * self.damping.hypot(2.0 * (self.gamma * a * a - sigma)) - self.force / self.omega
+    }
+
+    /// Every amplitude a > 0 on the curve at detuning σ, ascending: the positive roots of eq. (33)
+    /// (a cubic in u = a², at most three), each bracketed and bisected (at most 700 halvings
+    /// per bracket, no eigenvalue iteration). The brackets are 0 < a_lo ≤ … ≤ a_hi, split at the
+    /// cubic's turning points, which are the fold amplitudes of eq. (34),
+    /// `u = (4σ ± sqrt(4σ² − 3C²))/(6Γ)`; between two of them the cubic is monotone, so each
+    /// bracket holds at most one root. Degenerate inputs (no load, no damping, Γ = 0, σ = 0,
+    /// denormal magnitudes) need no special case beyond an empty answer for F = 0.
     pub fn amplitudes_at(&self, sigma: f64) -> Vec<f64> {
         let (w, c, f, g) = (self.omega, self.damping, self.force, self.gamma);
-        let (c3, c2, c1, c0) = (4.0 * w * w * g * g, -8.0 * w * w * g * sigma, w * w * (c * c + 4.0 * sigma * sigma), -f * f);
-        let poly = |u: f64| ((c3 * u + c2) * u + c1) * u + c0;
-        let dpoly = |u: f64| (3.0 * c3 * u + 2.0 * c2) * u + c1;
-        let mut roots: Vec<f64> = Vec::new();
-        if c3 == 0.0 {
-            if c1 > 0.0 {
-                roots.push(-c0 / c1);
-            }
-        } else {
-            let comp = nalgebra::Matrix3::new(-c2 / c3, -c1 / c3, -c0 / c3, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-            for z in comp.complex_eigenvalues().iter() {
-                if z.im.abs() <= 1e-7 * (1.0 + z.re.abs()) && z.re > 0.0 {
-                    let mut u = z.re;
-                    for _ in 0..20 {
-                        let d = dpoly(u);
-                        if d == 0.0 {
-                            break;
-                        }
-                        let du = poly(u) / d;
-                        u -= du;
-                        if du.abs() <= 1e-15 * u.abs() {
-                            break;
-                        }
-                    }
-                    if u > 0.0 && poly(u).abs() <= 1e-8 * (c0.abs() + c1.abs() * u) {
-                        roots.push(u);
+        if !(f > 0.0 && f.is_finite() && w > 0.0 && w.is_finite() && c >= 0.0 && c.is_finite() && g.is_finite() && sigma.is_finite()) {
+            return vec![];
+        }
+        let q = f / w;
+        // Upper bracket: h(a) ≥ aC − q, and for a ≥ max(sqrt(2|σ|/|Γ|), (q/|Γ|)^⅓) also
+        // h(a) ≥ |Γ|a³ − q.
+        let mut hi = f64::INFINITY;
+        if c > 0.0 {
+            hi = q / c;
+        }
+        if g != 0.0 {
+            hi = hi.min((2.0 * sigma.abs() / g.abs()).sqrt().max((q / g.abs()).cbrt()));
+        }
+        if hi.is_infinite() {
+            // C = 0 and Γ = 0: h(a) = 2|σ|a − q
+            return if sigma != 0.0 { vec![q / (2.0 * sigma.abs())] } else { vec![] };
+        }
+        // Lower bracket: h(a) ≤ a (C + 2|σ| + 2|Γ| hi²) − q < 0 below q / (…).
+        let lo = q / (c + 2.0 * sigma.abs() + 2.0 * g.abs() * hi * hi) * (1.0 - 1e-12);
+        if !(lo > 0.0 && lo.is_finite() && hi.is_finite() && hi >= lo) {
+            return vec![];
+        }
+        let mut cuts = vec![lo];
+        if g != 0.0 {
+            // turning points of the cubic in u (fold amplitudes), scaled against underflow
+            let s = sigma.abs().max(c);
+            let (sr, cr) = (sigma / s, c / s);
+            let disc = 4.0 * sr * sr - 3.0 * cr * cr;
+            if disc >= 0.0 {
+                let mut us: Vec<f64> = [-1.0, 1.0].iter().map(|k| s * (4.0 * sr + k * disc.sqrt()) / (6.0 * g)).filter(|u| *u > 0.0).collect();
+                us.sort_by(f64::total_cmp);
+                for u in us {
+                    let a = u.sqrt();
+                    if a > lo && a < hi {
+                        cuts.push(a);
                     }
                 }
             }
         }
-        let mut a: Vec<f64> = roots.into_iter().map(f64::sqrt).collect();
-        a.sort_by(|x, y| x.partial_cmp(y).unwrap());
-        a.dedup_by(|x, y| (*x - *y).abs() <= 1e-9 * y.abs());
-        a
+        cuts.push(hi);
+        let mut roots: Vec<f64> = Vec::new();
+        for k in 0..cuts.len() - 1 {
+            let (mut a0, mut a1) = (cuts[k], cuts[k + 1]);
+            let (h0, h1) = (self.h(a0, sigma), self.h(a1, sigma));
+            if h1 == 0.0 {
+                roots.push(a1);
+                continue;
+            }
+            if h0 == 0.0 {
+                roots.push(a0);
+                continue;
+            }
+            if (h0 < 0.0) == (h1 < 0.0) {
+                continue;
+            }
+            for _ in 0..700 {
+                // geometric midpoint while the bracket spans orders of magnitude
+                let mid = if a1 > 4.0 * a0 { (a0 * a1).sqrt() } else { 0.5 * (a0 + a1) };
+                if !(mid > a0 && mid < a1) {
+                    break;
+                }
+                if (self.h(mid, sigma) < 0.0) == (h0 < 0.0) {
+                    a0 = mid;
+                } else {
+                    a1 = mid;
+                }
+            }
+            roots.push(if self.h(a0, sigma).abs() <= self.h(a1, sigma).abs() { a0 } else { a1 });
+        }
+        roots.sort_by(f64::total_cmp);
+        roots.dedup_by(|x, y| (*x - *y).abs() <= 1e-12 * y.abs());
+        roots
     }
 
     /// Jacobian determinant of eq. (32) at (a, σ).
@@ -134,8 +186,9 @@ impl Modulation {
 
     /// Phase γ at a fixed point.
     pub fn phase(&self, a: f64, sigma: f64) -> f64 {
-        let s = -self.damping * self.omega * a / self.force;
-        let c = 2.0 * self.omega * a * (sigma - self.gamma * a * a) / self.force;
+        let r = self.omega * a / self.force;
+        let s = -self.damping * r;
+        let c = 2.0 * r * (sigma - self.gamma * a * a);
         s.atan2(c)
     }
 
