@@ -9,7 +9,7 @@ fn main() {
     for basis in [Basis::Full, Basis::OneMode] {
         let o = PrimaryOptions { mode: 1, lambda: 8.27e-3, xi: 1.0, sigma: [-0.1, 0.05], n: 2000, basis, outputs: false };
         let r = primary_resonance(&p, &o).unwrap();
-        println!("{:?}: {:?}, aMax {:.4e}", basis, r.modulation, r.a_max);
+        println!("{:?}: {:?}, aMax {:?}", basis, r.modulation, r.a_max);
         for f in &r.folds {
             println!("  fold on branch {} at Omega {:.5} a {:.5e} (|G| {:.1e})", f.branch, f.big_omega, f.a, f.residual);
         }

@@ -3,7 +3,8 @@
 //! not re-implement them), and the steady states of the primary resonance at one Ω over one
 //! period (Fig. 6e–f, from the asymptotic solution x1 + x2).
 
-use super::{check_load, check_mode, default_basis, default_lambda, finite_opt, one, one_f, prepare, ApiError, Basis, ModeData};
+use super::{check_force, check_load, check_mode, default_basis, default_lambda, finite_opt, one, one_f, prepare, ApiError, Basis, ModeData};
+use crate::text::num;
 use crate::model::beam::{cantilever_root, cantilever_shape};
 use crate::model::{Params, System, POINT_NAMES};
 use serde::{Deserialize, Serialize};
@@ -97,12 +98,22 @@ fn config_of(sys: &System, x: &[f64]) -> Configuration {
     Configuration { points, cable, beam }
 }
 
+/// Largest |x_i| of a state (nondimensional: angles in rad, displacements in beam lengths).
+pub const MAX_COORDINATE: f64 = 1e6;
+
+/// Most states in `xs`.
+pub const MAX_STATES: usize = 1000;
+
 fn check_state(field: &str, x: &[f64], n: usize) -> Result<(), ApiError> {
     if x.len() != n {
         return Err(ApiError::option(field, format!("must have one value per DOF ({n}, see modal().dofs; got {})", x.len())));
     }
     for (i, v) in x.iter().enumerate() {
-        finite_opt(&format!("{field}[{i}]"), *v)?;
+        let f = format!("{field}[{i}]");
+        finite_opt(&f, *v)?;
+        if v.abs() > MAX_COORDINATE {
+            return Err(ApiError::option(&f, format!("must lie in [−1e6, 1e6] (angles in rad, displacements in beam lengths) (got {})", num(*v))));
+        }
     }
     Ok(())
 }
@@ -117,6 +128,9 @@ pub fn configuration(p: &Params, o: &ConfigurationOptions) -> Result<Configurati
     }
     if let Some(x) = &o.x {
         check_state("options.x", x, n)?;
+    }
+    if o.xs.len() > MAX_STATES {
+        return Err(ApiError::option("options.xs", format!("must hold at most {MAX_STATES} states (got {})", o.xs.len())));
     }
     for (k, x) in o.xs.iter().enumerate() {
         check_state(&format!("options.xs[{k}]"), x, n)?;
@@ -204,17 +218,15 @@ pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Re
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     let (lambda, xi) = check_load(o.lambda, o.xi)?;
     let w = finite_opt("options.bigOmega", o.big_omega)?;
-    if !(w > 0.0) {
-        return Err(ApiError::option("options.bigOmega", format!("must be > 0 (got {w})")));
+    if !(w > 0.0 && w <= super::SWEEP_OMEGA_RANGE.1) {
+        return Err(ApiError::option("options.bigOmega", format!("must lie in (0, 1000] (got {})", num(w))));
     }
     if !(4..=720).contains(&o.samples) {
         return Err(ApiError::option("options.samples", format!("must lie in [4, 720] (got {})", o.samples)));
     }
     let data = ModeData::new(&pr, m, o.basis);
     let md = data.modulation(xi, lambda);
-    if md.force == 0.0 {
-        return Err(ApiError::option("options.mode", "the load has no component on this mode (ψᵀf0 = 0)"));
-    }
+    check_force(&md, data.fm, lambda)?;
     let sigma = w - md.omega;
     let psi = pr.modal.shape(m);
     let n = pr.sys.n;

@@ -1,6 +1,8 @@
 //! `internalResonance(params, options)` and `internalResonancePresets()` (SPEC §5, paper §5.2).
 
 use super::{check_mode, finite_opt, one, one_f, prepare, ApiError};
+use crate::continuation::ContinuationError;
+use crate::text::{num, pair};
 use crate::continuation::internal::{curves, BranchKind, Curve, IrError};
 use crate::continuation::{SpecialKind, Stop};
 use crate::operators::Operators;
@@ -235,10 +237,17 @@ fn ir_error(e: IrError, o: &InternalOptions) -> ApiError {
     match e {
         IrError::Start(c) => ApiError::option(
             if o.lambda.is_some() { "options.sigma1Range" } else { "options.lambdaRange" },
-            format!("no converged fixed point of the modulation equations at the start of the range ({c:?}); start the range farther from resonance"),
+            format!(
+                "no converged fixed point of the modulation equations at the start of the range ({}); start the range farther from resonance",
+                match c {
+                    ContinuationError::Start { residual } if residual.is_finite() => format!("Newton stopped at a relative residual of {}", num(residual)),
+                    ContinuationError::Start { .. } => "Newton did not converge".to_string(),
+                    ContinuationError::SingularStart => "the Jacobian is singular there".to_string(),
+                }
+            ),
         ),
         IrError::Incomplete { branch, stop, steps, parameter } => {
-            let what = if o.lambda.is_some() { format!("σ1 = {parameter:.6}") } else { format!("λ = {:.6e}", parameter.exp()) };
+            let what = if o.lambda.is_some() { format!("σ1 = {}", num(parameter)) } else { format!("λ = {}", num(parameter.exp())) };
             if stop == Stop::StepTooSmall {
                 let field = if o.lambda.is_some() { "options.sigma1Range" } else { "options.lambdaRange" };
                 ApiError::option(
@@ -268,14 +277,14 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
     let (wm, wn) = (pr.modal.omega[m], pr.modal.omega[n]);
     let ratio = wn / wm;
     if (ratio - 2.0).abs() > 0.25 {
-        return Err(ApiError::option("options.n", format!("ω_n/ω_m must be near 2 for a 2:1 internal resonance (got ω{}/ω{} = {ratio:.4}, allowed [1.75, 2.25])", o.n, o.m)));
+        return Err(ApiError::option("options.n", format!("ω_n/ω_m must be near 2 for a 2:1 internal resonance (got ω{}/ω{} = {}, allowed [1.75, 2.25])", o.n, o.m, num(ratio))));
     }
     let sigma2_model = wn - 2.0 * wm;
     let sigma2 = match o.sigma2 {
         Some(v) => {
             finite_opt("options.sigma2", v)?;
             if v.abs() > 0.5 * wm {
-                return Err(ApiError::option("options.sigma2", format!("|σ2| must be at most ω_m/2 = {:.4} (got {v})", 0.5 * wm)));
+                return Err(ApiError::option("options.sigma2", format!("|σ2| must be at most ω_m/2 = {} (got {})", num(0.5 * wm), num(v))));
             }
             v
         }
@@ -285,7 +294,7 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
     if !(xi > 0.0 && xi <= 100.0) {
         return Err(ApiError::option(
             "options.xi",
-            format!("must be in (0, 100] (got {xi}): without damping the fixed points are centres and the response at exact resonance is unbounded"),
+            format!("must be in (0, 100] (got {}): without damping the fixed points are centres and the response at exact resonance is unbounded", num(xi)),
         ));
     }
     if !(10..=100_000).contains(&o.max_steps) {
@@ -298,13 +307,13 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
         (Some(l), None) => {
             finite_opt("options.lambda", l)?;
             if !(l > 0.0 && l <= 1e3) {
-                return Err(ApiError::option("options.lambda", format!("must be in (0, 1000] (got {l})")));
+                return Err(ApiError::option("options.lambda", format!("must be in (0, 1000] (got {})", num(l))));
             }
             let [a, b] = o.sigma1_range;
             finite_opt("options.sigma1Range[0]", a)?;
             finite_opt("options.sigma1Range[1]", b)?;
             if !(a < b) || a.abs() > 1.0 || b.abs() > 1.0 {
-                return Err(ApiError::option("options.sigma1Range", format!("must be [min, max] with min < max and |σ1| ≤ 1 (got [{a}, {b}])")));
+                return Err(ApiError::option("options.sigma1Range", format!("must be [min, max] with min < max and |σ1| ≤ 1 (got {})", pair(a, b))));
             }
             Curve::FrequencyResponse { lambda: l, sigma1_min: a, sigma1_max: b }
         }
@@ -312,13 +321,13 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
             let s1 = s1.unwrap_or(0.0);
             finite_opt("options.sigma1", s1)?;
             if s1.abs() > 1.0 {
-                return Err(ApiError::option("options.sigma1", format!("|σ1| must be at most 1 (got {s1})")));
+                return Err(ApiError::option("options.sigma1", format!("|σ1| must be at most 1 (got {})", num(s1))));
             }
             let [a, b] = o.lambda_range;
             finite_opt("options.lambdaRange[0]", a)?;
             finite_opt("options.lambdaRange[1]", b)?;
             if !(a > 0.0 && a < b && b <= 1e3) {
-                return Err(ApiError::option("options.lambdaRange", format!("must be [min, max] with 0 < min < max ≤ 1000 (got [{a}, {b}])")));
+                return Err(ApiError::option("options.lambdaRange", format!("must be [min, max] with 0 < min < max ≤ 1000 (got {})", pair(a, b))));
             }
             Curve::ForceResponse { sigma1: s1, lambda_min: a, lambda_max: b }
         }
@@ -338,7 +347,7 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
         return Err(ApiError::option("options.excited", format!("the load has no component on mode {name} (ψᵀf0 = 0)")));
     }
     if coeffs.lambda_m == 0.0 || coeffs.lambda_n == 0.0 {
-        return Err(ApiError::option("options.n", format!("modes {} and {} have no quadratic interaction (Λ_m = {:.3e}, Λ_n = {:.3e}): no 2:1 internal resonance", o.m, o.n, coeffs.lambda_m, coeffs.lambda_n)));
+        return Err(ApiError::option("options.n", format!("modes {} and {} have no quadratic interaction (Λ_m = {}, Λ_n = {}): no 2:1 internal resonance", o.m, o.n, num(coeffs.lambda_m), num(coeffs.lambda_n))));
     }
     let res = curves(&pair, excited, xi, &curve, o.max_steps).map_err(|e| ir_error(e, o))?;
     let w_exc = match excited {

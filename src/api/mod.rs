@@ -1,8 +1,12 @@
 //! The JS API contract (SPEC §5) as plain Rust: serde structs in camelCase and functions that
 //! return `Result<_, ApiError>`. The wasm binding module only converts and forwards.
 
+pub mod finite;
+pub mod input;
+
 use crate::modal::{frequency_ratios, modal_analysis, RatioReport};
 use crate::model::{dof_names, Linear, ParamError, Params, System};
+use crate::text::{num, pair};
 use serde::Serialize;
 
 /// Error of an API call: the message names the field and the rule.
@@ -294,8 +298,10 @@ pub fn backbone(p: &Params, o: &BackboneOptions) -> Result<BackboneResult, ApiEr
     if o.n < 2 || o.n > 10_000 {
         return Err(ApiError::option("options.n", format!("must lie in [2, 10000] (got {})", o.n)));
     }
-    if !o.shape_sigma.is_finite() {
-        return Err(ApiError::option("options.shapeSigma", "must be a finite number"));
+    let w = pr.modal.omega[m];
+    let ss = finite_opt("options.shapeSigma", o.shape_sigma)?;
+    if ss.abs() > w {
+        return Err(ApiError::option("options.shapeSigma", format!("must lie in [−ω, ω] = {} for mode {} (a detuning beyond ω is not near this mode) (got {})", pair(-w, w), o.mode, num(ss))));
     }
     let ops = Operators::new(&pr.sys);
     let basis: Vec<usize> = match o.basis {
@@ -303,14 +309,20 @@ pub fn backbone(p: &Params, o: &BackboneOptions) -> Result<BackboneResult, ApiEr
         Basis::OneMode => vec![m],
     };
     let fb = full_basis_gamma(&ops, &pr.modal.omega, &pr.modal.shapes, m, &basis);
-    let w = pr.modal.omega[m];
     let gamma = fb.gamma;
+    // the backbone is drawn up to |Γ| a² = 10 ω at most (beyond, ω_nl would be 11 ω or negative)
+    let a_top = if gamma != 0.0 { (10.0 * w / gamma.abs()).sqrt().min(1e6) } else { 1e6 };
     let a_max = match o.a_max {
-        Some(v) if v.is_finite() && v > 0.0 => v,
-        Some(v) => return Err(ApiError::option("options.aMax", format!("must be a finite number > 0 (got {v})"))),
+        Some(v) if v.is_finite() && v > 0.0 && v <= a_top => v,
+        Some(v) => {
+            return Err(ApiError::option(
+                "options.aMax",
+                format!("must be a number in (0, {}] for mode {} (the backbone up to |Γ| aMax² = 10 ω) (got {})", num(a_top), o.mode, num(v)),
+            ))
+        }
         None => {
             if gamma != 0.0 {
-                (0.1 * w / gamma.abs()).sqrt()
+                (0.1 * w / gamma.abs()).sqrt().min(a_top)
             } else {
                 1.0
             }
@@ -319,15 +331,15 @@ pub fn backbone(p: &Params, o: &BackboneOptions) -> Result<BackboneResult, ApiEr
     let a: Vec<f64> = (0..o.n).map(|i| a_max * i as f64 / (o.n - 1) as f64).collect();
     let sigma: Vec<f64> = a.iter().map(|a| gamma * a * a).collect();
     let omega_nl = sigma.iter().map(|s| w + s).collect();
-    let shape = if gamma != 0.0 && o.shape_sigma / gamma > 0.0 {
-        let amp = (o.shape_sigma / gamma).sqrt();
+    let shape = if gamma != 0.0 && ss / gamma > 0.0 && (ss / gamma).sqrt() <= a_top {
+        let amp = (ss / gamma).sqrt();
         let psi = pr.modal.shape(m);
         let lin = &psi * amp;
         let x = &lin + &fb.x21 * (amp * amp / 2.0) + &fb.x22 * (amp * amp / 4.0);
         let l = pr.sys.scales.length;
         let to_m = |r: [[f64; 2]; 15]| r.iter().map(|q| [q[0] * l, q[1] * l]).collect::<Vec<_>>();
         Some(NonlinearShape {
-            sigma: o.shape_sigma,
+            sigma: ss,
             a: amp,
             points: to_m(pr.sys.positions(x.as_slice())),
             reference: to_m(pr.sys.reference_positions()),
@@ -453,8 +465,9 @@ pub struct PrimaryResult {
     pub modulation: Modulation,
     /// Modal force per unit λ, ψᵀ f0.
     pub modal_force_per_lambda: f64,
-    /// Peak amplitude F/(ωC).
-    pub a_max: f64,
+    /// Peak amplitude F/(ωC); `null` without damping (ξ = 0 or no damping in the parameters),
+    /// where the curve has no peak.
+    pub a_max: Option<f64>,
     /// The branches.
     pub branches: Vec<FrcBranch>,
     /// Fold points.
@@ -465,24 +478,51 @@ pub struct PrimaryResult {
     pub backbone_a: Vec<f64>,
 }
 
-/// `options.lambda` (finite, > 0) and `options.xi` (finite, ≥ 0) of the primary-resonance calls.
+/// Range of the load λ of the asymptotic calls (primaryResonance, primaryConfigurations):
+/// below 1e−300 the modal force underflows, above 1000 the load is 1000 times the beam's force
+/// scale, far beyond the asymptotics.
+pub const LAMBDA_RANGE: (f64, f64) = (1e-300, 1e3);
+
+/// Range of a damping scale ξ ≠ 0 (0 is allowed: undamped).
+pub const XI_RANGE: (f64, f64) = (1e-6, 100.0);
+
+/// `options.lambda` in [`LAMBDA_RANGE`] and `options.xi`: 0 or in [`XI_RANGE`].
 fn check_load(lambda: f64, xi: f64) -> Result<(f64, f64), ApiError> {
     let lambda = finite_opt("options.lambda", lambda)?;
     if !(lambda > 0.0) {
-        return Err(ApiError::option("options.lambda", format!("must be > 0 (got {lambda})")));
+        return Err(ApiError::option("options.lambda", format!("must be > 0 (got {})", num(lambda))));
     }
-    let xi = finite_opt("options.xi", xi)?;
-    if xi < 0.0 {
-        return Err(ApiError::option("options.xi", format!("must be >= 0 (got {xi})")));
+    if lambda < LAMBDA_RANGE.0 || lambda > LAMBDA_RANGE.1 {
+        return Err(ApiError::option("options.lambda", format!("must lie in {} (got {})", pair(LAMBDA_RANGE.0, LAMBDA_RANGE.1), num(lambda))));
     }
+    let xi = check_xi("options.xi", xi)?;
     Ok((lambda, xi))
 }
 
-/// `options.sigma` = [min, max] (finite, max > min) and `options.n` in [8, 20000].
-fn sigma_window(sigma: &[f64; 2], n: usize) -> Result<(f64, f64), ApiError> {
+/// A damping scale ξ: 0 or in [`XI_RANGE`].
+fn check_xi(field: &str, xi: f64) -> Result<f64, ApiError> {
+    let xi = finite_opt(field, xi)?;
+    if xi < 0.0 {
+        return Err(ApiError::option(field, format!("must be >= 0 (got {})", num(xi))));
+    }
+    if xi != 0.0 && (xi < XI_RANGE.0 || xi > XI_RANGE.1) {
+        return Err(ApiError::option(field, format!("must be 0 (undamped) or in {} (got {})", pair(XI_RANGE.0, XI_RANGE.1), num(xi))));
+    }
+    Ok(xi)
+}
+
+/// `options.sigma` = [min, max] (finite, max > min, within [−ω, ω]) and `options.n` in
+/// [8, 20000].
+fn sigma_window(sigma: &[f64; 2], n: usize, omega: f64) -> Result<(f64, f64), ApiError> {
     let (s0, s1) = (finite_opt("options.sigma[0]", sigma[0])?, finite_opt("options.sigma[1]", sigma[1])?);
     if !(s1 > s0) {
-        return Err(ApiError::option("options.sigma", format!("must be [min, max] with max > min (got [{s0}, {s1}])")));
+        return Err(ApiError::option("options.sigma", format!("must be [min, max] with max > min (got {})", pair(s0, s1))));
+    }
+    if s0 < -omega || s1 > omega {
+        return Err(ApiError::option(
+            "options.sigma",
+            format!("must lie within [−ω, ω] = {} (Ω = ω + σ between 0 and 2ω, a primary resonance) (got {})", pair(-omega, omega), pair(s0, s1)),
+        ));
     }
     if !(8..=20_000).contains(&n) {
         return Err(ApiError::option("options.n", format!("must lie in [8, 20000] (got {n})")));
@@ -494,8 +534,22 @@ fn finite_opt(field: &str, v: f64) -> Result<f64, ApiError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(ApiError::option(field, "must be a finite number"))
+        Err(ApiError::option(field, format!("must be a finite number (got {})", num(v))))
     }
+}
+
+/// The modal force F = λ|ψᵀf0| must be a normal number (not 0, not below 2.2e−308).
+fn check_force(md: &Modulation, fm: f64, lambda: f64) -> Result<(), ApiError> {
+    if md.force == 0.0 || fm == 0.0 {
+        return Err(ApiError::option("options.mode", "the load has no component on this mode (ψᵀf0 = 0): nothing to plot"));
+    }
+    if !(md.force >= f64::MIN_POSITIVE) {
+        return Err(ApiError::option(
+            "options.lambda",
+            format!("is too small for this mode: the modal force λ|ψᵀf0| = {} · {} underflows (raise lambda)", num(lambda), num(fm.abs())),
+        ));
+    }
+    Ok(())
 }
 
 /// What the modulation equations of mode m (0-based) need, independent of ξ and λ: Γ with
@@ -572,12 +626,10 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     let (lambda, xi) = check_load(o.lambda, o.xi)?;
-    let (s0, s1) = sigma_window(&o.sigma, o.n)?;
+    let (s0, s1) = sigma_window(&o.sigma, o.n, pr.modal.omega[m])?;
     let data = ModeData::new(&pr, m, o.basis);
     let (md, fm, fb) = (data.modulation(xi, lambda), data.fm, &data.fb);
-    if md.force == 0.0 {
-        return Err(ApiError::option("options.mode", "the load has no component on this mode (ψᵀf0 = 0): nothing to plot"));
-    }
+    check_force(&md, fm, lambda)?;
     // Amplitudes: from where the branches leave the σ window (a ≈ F/(2ω|σ|)) up to the peak
     // (or, without damping, up to the backbone's reach of the window).
     let smax = s0.abs().max(s1.abs());
@@ -633,7 +685,7 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
         mode: o.mode,
         modulation: md,
         modal_force_per_lambda: fm,
-        a_max: md.a_max(),
+        a_max: Some(md.a_max()).filter(|a| a.is_finite()),
         branches,
         folds,
         backbone_sigma: backbone_a.iter().map(|a| md.gamma * a * a).collect(),
@@ -708,14 +760,11 @@ pub fn fold_loci(p: &Params, o: &FoldLociOptions) -> Result<FoldLociResult, ApiE
     if o.xi.is_empty() || o.xi.len() > 50 {
         return Err(ApiError::option("options.xi", "must list 1 to 50 values"));
     }
-    let (s0, s1) = sigma_window(&o.sigma, o.n)?;
+    let (s0, s1) = sigma_window(&o.sigma, o.n, pr.modal.omega[m])?;
     let data = ModeData::new(&pr, m, o.basis);
     let mut loci = Vec::new();
     for (k, &xi) in o.xi.iter().enumerate() {
-        let xi = finite_opt(&format!("options.xi[{k}]"), xi)?;
-        if xi < 0.0 {
-            return Err(ApiError::option(&format!("options.xi[{k}]"), format!("must be >= 0 (got {xi})")));
-        }
+        let xi = check_xi(&format!("options.xi[{k}]"), xi)?;
         let md = data.modulation(xi, 1.0);
         let mut l = FoldLocus { xi, damping: md.damping, sigma: vec![], big_omega: vec![], a_low: vec![], a_high: vec![], cusp_sigma: md.gamma.signum() * 0.75f64.sqrt() * md.damping };
         for i in 0..o.n {
@@ -733,7 +782,7 @@ pub fn fold_loci(p: &Params, o: &FoldLociOptions) -> Result<FoldLociResult, ApiE
     Ok(FoldLociResult { mode: o.mode, omega: data.omega, gamma: data.fb.gamma, loci })
 }
 
-use crate::integrator::sweep::{self, Direction, Progress, SweepOptions, SweepResult};
+use crate::integrator::sweep::{self, Direction, Progress, SweepError, SweepOptions, SweepResult};
 
 /// Options of [`time_sweep`] (nondimensional Ω).
 #[derive(Clone, Debug, Deserialize)]
@@ -821,14 +870,25 @@ fn default_measure() -> usize {
     10
 }
 
+/// Range of the sweep frequencies Ω (nondimensional): from 1e−4 (periods of 6e4 time units)
+/// to 1000 (above every mode of the model's meshes by far).
+pub const SWEEP_OMEGA_RANGE: (f64, f64) = (1e-4, 1e3);
+
 /// `timeSweep(params, options, onProgress)`: the paper's sweep protocol on the exact equations.
-/// `progress` is called after every frequency and every ~5000 steps; returning false cancels.
+/// `progress` is called after every frequency and at least every few thousand steps' worth of
+/// work in between (see [`crate::integrator::sweep`]); returning false cancels, also on the
+/// last call. An integration failure names `options.stepsPerPeriod`; a cancel names
+/// `onProgress`.
 pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Progress) -> bool) -> Result<SweepResult, ApiError> {
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     let (w0, w1) = (finite_opt("options.omega[0]", o.omega[0])?, finite_opt("options.omega[1]", o.omega[1])?);
+    let (wlo, whi) = SWEEP_OMEGA_RANGE;
     if !(w0 > 0.0 && w1 >= w0) {
-        return Err(ApiError::option("options.omega", format!("must be [min, max] with 0 < min <= max (got [{w0}, {w1}])")));
+        return Err(ApiError::option("options.omega", format!("must be [min, max] with 0 < min <= max (got {})", pair(w0, w1))));
+    }
+    if w0 < wlo || w1 > whi {
+        return Err(ApiError::option("options.omega", format!("must lie within {} (got {})", pair(wlo, whi), pair(w0, w1))));
     }
     if o.n < 1 || o.n > 2000 {
         return Err(ApiError::option("options.n", format!("must lie in [1, 2000] (got {})", o.n)));
@@ -840,22 +900,25 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
         return Err(ApiError::option("options.stepsPerPeriod", format!("must lie in [8, 10000] (got {})", o.steps_per_period)));
     }
     let lambda = finite_opt("options.lambda", o.lambda)?;
+    if lambda.abs() > 1e3 {
+        return Err(ApiError::option("options.lambda", format!("must lie in [−1000, 1000] (got {})", num(lambda))));
+    }
     let rho = finite_opt("options.rhoInf", o.rho_inf)?;
     if !(0.0..=1.0).contains(&rho) {
-        return Err(ApiError::option("options.rhoInf", format!("must lie in [0, 1] (got {rho})")));
+        return Err(ApiError::option("options.rhoInf", format!("must lie in [0, 1] (got {})", num(rho))));
     }
-    if o.measure_periods < 1 {
-        return Err(ApiError::option("options.measurePeriods", "must be >= 1"));
+    if o.measure_periods < 1 || o.measure_periods > 100_000 {
+        return Err(ApiError::option("options.measurePeriods", format!("must lie in [1, 100000] (got {})", o.measure_periods)));
     }
     if let Some(e) = o.early_stop {
-        if !(e.is_finite() && e > 0.0) {
-            return Err(ApiError::option("options.earlyStop", format!("must be a number > 0 or null (got {e})")));
+        if !(e.is_finite() && e > 0.0 && e <= 1.0) {
+            return Err(ApiError::option("options.earlyStop", format!("must be a number in (0, 1] or null (got {})", num(e))));
         }
     }
     if let Some(wa) = o.frames_at {
         let wa = finite_opt("options.framesAt", wa)?;
         if !(w0..=w1).contains(&wa) {
-            return Err(ApiError::option("options.framesAt", format!("must lie in the sweep range [{w0}, {w1}] (got {wa})")));
+            return Err(ApiError::option("options.framesAt", format!("must lie in the sweep range {} (got {})", pair(w0, w1), num(wa))));
         }
     }
     if o.frame_samples < 1 || o.frame_samples > 1000 {
@@ -876,7 +939,17 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
         frame_samples: o.frame_samples,
         modal_load: o.load == SweepLoad::Mode,
     };
-    sweep::time_sweep(&pr.sys, &pr.lin, &pr.modal.shape(m), &so, progress).map_err(|e| ApiError { field: "timeSweep".into(), message: format!("timeSweep: {e}") })
+    let total = match o.direction {
+        Direction::Both => 2 * o.n,
+        _ => o.n,
+    };
+    sweep::time_sweep(&pr.sys, &pr.lin, &pr.modal.shape(m), &so, progress).map_err(|e| match e {
+        SweepError::Cancelled { done } => ApiError::option("onProgress", format!("returned false: the time sweep was cancelled after {done} of {total} frequencies")),
+        SweepError::Integration { big_omega, error } => ApiError::option(
+            "options.stepsPerPeriod",
+            format!("the time integration failed at Ω = {}: {error}; raise stepsPerPeriod, lower lambda or change omega", num(big_omega)),
+        ),
+    })
 }
 
 mod configuration;

@@ -84,13 +84,23 @@ pub enum IntegrationError {
     Diverged { t: f64, norm: f64 },
 }
 
+impl IntegrationError {
+    /// A Newton failure because the iteration matrix could not be factored (no residual).
+    fn singular(&self) -> bool {
+        matches!(self, IntegrationError::NewtonFailed { residual, .. } if residual.is_nan())
+    }
+}
+
 impl std::fmt::Display for IntegrationError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            IntegrationError::NewtonFailed { t, iterations, residual } => {
-                write!(f, "Newton iteration failed at t = {t:.6} after {iterations} iterations (residual {residual:.3e})")
+            IntegrationError::NewtonFailed { t, .. } if self.singular() => {
+                write!(f, "the iteration matrix became singular at t = {}", crate::text::num(*t))
             }
-            IntegrationError::Diverged { t, norm } => write!(f, "the response diverged at t = {t:.6} (|x| = {norm:.3e})"),
+            IntegrationError::NewtonFailed { t, iterations, residual } => {
+                write!(f, "Newton iteration failed at t = {} after {iterations} iterations (residual {})", crate::text::num(*t), crate::text::num(*residual))
+            }
+            IntegrationError::Diverged { t, norm } => write!(f, "the response diverged at t = {} (|x| = {})", crate::text::num(*t), crate::text::num(*norm)),
         }
     }
 }

@@ -111,8 +111,20 @@ pub struct Progress {
     pub big_omega: f64,
     /// "up" or "down".
     pub direction: String,
+    /// Steps taken at this Ω so far (all of them when `point` is set).
+    pub steps_done: usize,
+    /// Steps of the full protocol at this Ω (periods × stepsPerPeriod; an early stop ends sooner).
+    pub steps_planned: usize,
     /// The point just finished, if any.
     pub point: Option<SweepPoint>,
+}
+
+/// Steps between two partial progress reports for a system of `n` DOFs: about 1 ms of work
+/// natively (a step costs about 2 µs + n²/2000 µs on the reference machine: 2.2 µs at n = 30,
+/// 87 µs at n = 416), 2–3 ms in wasm, so that a cancel is seen within a few ms at any size.
+pub fn report_every(n: usize) -> usize {
+    let cost = 1.0 + (n * n) as f64 / 4000.0; // in units of ~2 µs
+    ((500.0 / cost) as usize).max(1)
 }
 
 /// Failure of a sweep.
@@ -127,7 +139,7 @@ pub enum SweepError {
 impl std::fmt::Display for SweepError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SweepError::Integration { big_omega, error } => write!(f, "time sweep stopped at Omega = {big_omega:.6}: {error}"),
+            SweepError::Integration { big_omega, error } => write!(f, "time sweep stopped at Ω = {}: {error}", crate::text::num(*big_omega)),
             SweepError::Cancelled { done } => write!(f, "time sweep cancelled after {done} frequencies"),
         }
     }
@@ -151,8 +163,9 @@ pub struct SweepResult {
     pub substeps: usize,
 }
 
-/// Run a sweep. `progress` is called after every frequency (and every ~5000 steps with
-/// `point: None`); returning `false` cancels.
+/// Run a sweep. `progress` is called after every frequency (with `point`) and every
+/// [`report_every`] steps in between (`point: None`, about 1 ms of work); returning `false`
+/// cancels, on any call including the last one.
 pub fn time_sweep(
     sys: &System,
     lin: &Linear,
@@ -181,6 +194,7 @@ pub fn time_sweep(
     let total = plan.len();
     let refp = sys.reference_positions();
     // The grid frequency nearest to frames_at (recorded once per direction).
+    let every = report_every(n);
     let frames_w = o.frames_at.map(|wa| freqs.iter().copied().fold(f64::NAN, |b, w| if b.is_nan() || (w - wa).abs() < (b - wa).abs() { w } else { b }));
     for (k, &(w, up)) in plan.iter().enumerate() {
         let period = 2.0 * std::f64::consts::PI / w;
@@ -214,8 +228,8 @@ pub fn time_sweep(
                     b.copy_from_slice(&ig.x);
                     ring.push_back(b);
                 }
-                if steps_here % 5000 == 0 {
-                    let pr = Progress { done: k, total, big_omega: w, direction: if up { "up" } else { "down" }.into(), point: None };
+                if steps_here % every == 0 {
+                    let pr = Progress { done: k, total, big_omega: w, direction: if up { "up" } else { "down" }.into(), steps_done: steps_here, steps_planned: o.periods * spp, point: None };
                     if !progress(&pr) {
                         return Err(SweepError::Cancelled { done: k });
                     }
@@ -268,13 +282,22 @@ pub fn time_sweep(
         res.substeps += ig.stats.substeps;
         x.copy_from_slice(&ig.x);
         v.copy_from_slice(&ig.v);
-        let pr = Progress { done: k + 1, total, big_omega: w, direction: if up { "up" } else { "down" }.into(), point: Some(point.clone()) };
+        let pr = Progress {
+            done: k + 1,
+            total,
+            big_omega: w,
+            direction: if up { "up" } else { "down" }.into(),
+            steps_done: steps_here,
+            steps_planned: o.periods * o.steps_per_period,
+            point: Some(point.clone()),
+        };
         if up {
             res.up.push(point);
         } else {
             res.down.push(point);
         }
-        if !progress(&pr) && k + 1 < total {
+        // a cancel on the last call counts too: the rule is the same on every call
+        if !progress(&pr) {
             return Err(SweepError::Cancelled { done: k + 1 });
         }
     }
