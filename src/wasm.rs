@@ -1,28 +1,79 @@
 //! WebAssembly bindings (wasm32 only): the JS API of SPEC §5.
 //!
 //! This module only converts and forwards: JS values in → [`crate::api`] → JS values out.
-//! Inputs are read with `serde_wasm_bindgen`, outputs are plain JS objects (not `Map`s) built
-//! with [`serde_wasm_bindgen::Serializer::json_compatible`]. Every failure is a thrown `Error`
+//! Outputs are plain JS objects (not `Map`s) built with
+//! [`serde_wasm_bindgen::Serializer::json_compatible`]. Every failure is a thrown `Error`
 //! whose message starts with the offending field (`params.cableTension: must be > 0 ...`).
 //!
-//! Pattern for a new function (e.g. `nonlinearity(params, options)`):
+//! # How a binding reads its inputs (every new binding must do the same)
+//!
+//! A caller's value may have getters, be a `Proxy`, or be a class instance; a JS exception
+//! raised while wasm code reads it (through serde-wasm-bindgen or a js-sys import declared
+//! without `catch`, e.g. `Object::keys`, `Reflect::get`, `instanceof`) unwinds through the wasm
+//! frames without restoring wasm-bindgen's shadow stack pointer, and after a few hundred such
+//! calls the instance is corrupted for good (`RuntimeError: memory access out of bounds` from
+//! every export). Therefore:
+//!
+//! 1. **Never touch a caller's value from Rust** (no `Reflect::get`, `Object::keys`,
+//!    `dyn_into`/`instanceof`, `serde_wasm_bindgen::from_value` on it). Read it once with
+//!    [`params_in`] / [`options_in`] (or [`plain_in`] for another shape). They call
+//!    `rb_snapshot` (`src/snapshot.js`), one JS function that copies the value into plain data
+//!    (finite numbers, strings, booleans, null, arrays and typed arrays, plain objects; anything
+//!    else becomes a described marker) inside try/catch, with a depth, size and string-length
+//!    cap, and returns it as text. A getter, `Proxy` trap or anything else that throws becomes
+//!    `params.mTb: could not be read (threw Error: boom)`. Only inert data reaches Rust.
+//! 2. The text is read into the API struct by [`crate::api::input::read`], which names every
+//!    field in plain words (`options.mode: must be a whole number >= 0 (got 1.5)`) and rejects
+//!    every unknown key, whatever its name. Value ranges are checked by `crate::api`.
+//! 3. A callback (`onProgress`) goes through [`ProgressCallback`]: checked with `is_function()`
+//!    (typeof, never `instanceof`), called only through `Function::call1` (which catches), its
+//!    result read only with `as_bool` (only a literal `false` cancels), what it threw described
+//!    by `rb_describe_thrown` (which catches too).
+//! 4. Results go out through [`out`] (or [`check_finite`] before moving arrays out), which
+//!    turns a NaN or ±Infinity anywhere in a result into an error instead of returning it.
+//!
+//! Pattern for a new function (e.g. `periodicResponse(params, options, onProgress)`):
 //! ```ignore
-//! #[wasm_bindgen]
-//! pub fn nonlinearity(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
-//!     let p = params_from(params)?;
-//!     let o: NonlinearityOptions = from_js(options, "options", &NonlinearityOptions::default())?;
-//!     to_js(&api::nonlinearity(&p, &o).map_err(api_error)?)
+//! #[wasm_bindgen(js_name = periodicResponse)]
+//! pub fn periodic_response(params: JsValue, options: JsValue, on_progress: JsValue) -> Result<JsValue, JsError> {
+//!     let p = params_in(&params)?;
+//!     let o: api::PeriodicOptions = options_in(&options)?;
+//!     let mut cb = ProgressCallback::new(&on_progress)?; // throttled; only `false` cancels
+//!     let r = api::periodic_response(&p, &o, &mut |pr| cb.call(pr));
+//!     cb.finish()?; // "onProgress: threw …" if the callback threw
+//!     out(&r.map_err(api_error)?, "options")
 //! }
 //! ```
+//! (its progress type implements [`HasPoint`]; the fuzz suite, `tests/fuzz/exports.mjs`,
+//! needs one entry for it.)
 
+use crate::api::input::{self, Plain, Segment};
 use crate::api::{self, ApiError};
 use crate::model::Params;
+use crate::text::{truncate, MAX_MESSAGE_CHARS};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use std::sync::Once;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
+
+/// Deepest nesting a snapshot copies (params.damping.thetaA[i] is 3 deep).
+const MAX_DEPTH: u32 = 12;
+/// Most values (array elements and object keys, all levels) in one snapshot.
+const MAX_VALUES: u32 = 500_000;
+/// Longest string or key in a snapshot.
+const MAX_STRING: u32 = 1000;
+/// Shortest time between two partial progress calls of a long computation [ms].
+const PROGRESS_INTERVAL_MS: f64 = 15.0;
+
+#[wasm_bindgen(module = "/src/snapshot.js")]
+extern "C" {
+    #[wasm_bindgen(catch)]
+    fn rb_snapshot(value: &JsValue, max_depth: u32, max_values: u32, max_string: u32) -> Result<String, JsValue>;
+    #[wasm_bindgen(catch)]
+    fn rb_describe_thrown(e: &JsValue) -> Result<String, JsValue>;
+}
 
 #[wasm_bindgen]
 extern "C" {
@@ -58,12 +109,20 @@ pub fn default_params() -> Result<JsValue, JsError> {
     to_js(&Params::default())
 }
 
+/// `memoryBytes()`: the size of this instance's wasm linear memory in bytes (a diagnostic:
+/// the fuzz suite checks that it stays bounded; wasm memory never shrinks).
+#[wasm_bindgen(js_name = memoryBytes)]
+pub fn memory_bytes() -> f64 {
+    wasm_bindgen::memory().unchecked_into::<js_sys::WebAssembly::Memory>().buffer().unchecked_into::<js_sys::ArrayBuffer>().byte_length() as f64
+}
+
 /// `modal(params)`: linear modes `{ omega, freqHz, tc, shapes, dofs, ratios, ... }`;
 /// `shapes` is an Array of Float64Array (one per mode, over the DOFs of `dofs`).
 #[wasm_bindgen]
 pub fn modal(params: JsValue) -> Result<JsValue, JsError> {
-    let p = params_from(params)?;
+    let p = params_in(&params)?;
     let mut r = api::modal(&p).map_err(api_error)?;
+    check_finite(&r, "params")?;
     let shapes = std::mem::take(&mut r.shapes);
     let out = to_js(&r)?;
     set(&out, "shapes", &float64_arrays(&shapes))?;
@@ -74,9 +133,9 @@ pub fn modal(params: JsValue) -> Result<JsValue, JsError> {
 /// Table 2 split and the coefficients of eq. (24) per mode.
 #[wasm_bindgen]
 pub fn nonlinearity(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
-    let p = params_from(params)?;
-    let o: api::NonlinearityOptions = options_from(options, &["modes"])?;
-    to_js(&api::nonlinearity(&p, &o).map_err(api_error)?)
+    let p = params_in(&params)?;
+    let o: api::NonlinearityOptions = options_in(&options)?;
+    out(&api::nonlinearity(&p, &o).map_err(api_error)?, "options")
 }
 
 /// `backbone(params, { mode, basis, aMax, n, shapeSigma })`: ω_nl(a) = ω + Γ a² (Fig. 4a) and
@@ -84,9 +143,10 @@ pub fn nonlinearity(params: JsValue, options: JsValue) -> Result<JsValue, JsErro
 /// Float64Array.
 #[wasm_bindgen]
 pub fn backbone(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
-    let p = params_from(params)?;
-    let o: api::BackboneOptions = options_from(options, &["mode", "basis", "aMax", "n", "shapeSigma"])?;
+    let p = params_in(&params)?;
+    let o: api::BackboneOptions = options_in(&options)?;
     let mut r = api::backbone(&p, &o).map_err(api_error)?;
+    check_finite(&r, "options")?;
     let a = std::mem::take(&mut r.a);
     let sigma = std::mem::take(&mut r.sigma);
     let omega_nl = std::mem::take(&mut r.omega_nl);
@@ -103,9 +163,10 @@ pub fn backbone(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
 /// P8, A2, B1, C along the curve. Arrays are Float64Array (stability: Array of booleans).
 #[wasm_bindgen(js_name = primaryResonance)]
 pub fn primary_resonance(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
-    let p = params_from(params)?;
-    let o: api::PrimaryOptions = options_from(options, &["mode", "lambda", "xi", "sigma", "n", "basis", "outputs"])?;
+    let p = params_in(&params)?;
+    let o: api::PrimaryOptions = options_in(&options)?;
     let mut r = api::primary_resonance(&p, &o).map_err(api_error)?;
+    check_finite(&r, "options")?;
     let branches = std::mem::take(&mut r.branches);
     let out = to_js(&r)?;
     let arr = Array::new();
@@ -135,9 +196,9 @@ pub fn primary_resonance(params: JsValue, options: JsValue) -> Result<JsValue, J
 /// boundaries of the unstable region (Fig. 7).
 #[wasm_bindgen(js_name = foldLoci)]
 pub fn fold_loci(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
-    let p = params_from(params)?;
-    let o: api::FoldLociOptions = options_from(options, &["mode", "xi", "sigma", "n", "basis"])?;
-    to_js(&api::fold_loci(&p, &o).map_err(api_error)?)
+    let p = params_in(&params)?;
+    let o: api::FoldLociOptions = options_in(&options)?;
+    out(&api::fold_loci(&p, &o).map_err(api_error)?, "options")
 }
 
 /// `internalResonance(params, { m, n, excited, sigma2, xi, lambda | sigma1, lambdaRange,
@@ -146,12 +207,10 @@ pub fn fold_loci(params: JsValue, options: JsValue) -> Result<JsValue, JsError> 
 /// Float64Array of 4 values (p_m, q_m, p_n, q_n) per point, `stable` an Array of booleans.
 #[wasm_bindgen(js_name = internalResonance)]
 pub fn internal_resonance(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
-    let p = params_from(params)?;
-    let o: api::InternalOptions = options_from(
-        options,
-        &["m", "n", "excited", "sigma2", "xi", "lambda", "sigma1", "lambdaRange", "sigma1Range", "maxSteps"],
-    )?;
+    let p = params_in(&params)?;
+    let o: api::InternalOptions = options_in(&options)?;
     let mut r = api::internal_resonance(&p, &o).map_err(api_error)?;
+    check_finite(&r, "options")?;
     let branches = std::mem::take(&mut r.branches);
     let out = to_js(&r)?;
     let arr = Array::new();
@@ -197,11 +256,9 @@ pub fn internal_resonance_presets() -> Result<JsValue, JsError> {
 /// `frames`, through the exact kinematics; with the reference configuration, for drawing.
 #[wasm_bindgen]
 pub fn configuration(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
-    let p = params_from(params)?;
-    let options = typed_to_array(options, "x")?;
-    let options = typed_list_to_arrays(options, "xs")?;
-    let o: api::ConfigurationOptions = options_from(options, &["x", "xs"])?;
-    to_js(&api::configuration(&p, &o).map_err(api_error)?)
+    let p = params_in(&params)?;
+    let o: api::ConfigurationOptions = options_in(&options)?;
+    out(&api::configuration(&p, &o).map_err(api_error)?, "options")
 }
 
 /// `primaryConfigurations(params, { mode, lambda, xi, bigOmega, samples, basis })`: every
@@ -209,311 +266,180 @@ pub fn configuration(params: JsValue, options: JsValue) -> Result<JsValue, JsErr
 /// with its stability and the battery's configuration at `samples` instants of one period.
 #[wasm_bindgen(js_name = primaryConfigurations)]
 pub fn primary_configurations(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
-    let p = params_from(params)?;
-    let o: api::PrimaryConfigurationOptions = options_from(options, &["mode", "lambda", "xi", "bigOmega", "samples", "basis"])?;
-    to_js(&api::primary_configurations(&p, &o).map_err(api_error)?)
+    let p = params_in(&params)?;
+    let o: api::PrimaryConfigurationOptions = options_in(&options)?;
+    out(&api::primary_configurations(&p, &o).map_err(api_error)?, "options")
 }
 
 /// `timeSweep(params, options, onProgress)`: frequency sweep by time integration of the exact
 /// equations (paper protocol: 500 periods, Δt = T/40, state carried over, up and down).
-/// `onProgress(progress)` (optional) is called after every frequency and every ~5000 steps
-/// with `{ done, total, bigOmega, direction, point }`; returning `false` cancels (the call then
-/// throws "timeSweep: time sweep cancelled after k frequencies"). Divergence throws an Error
-/// naming Ω and t. With `framesAt: Ω`, the points nearest to Ω carry `frames`: the states over
-/// their last period (`frameSamples`, default 24), for `configuration(params, { xs: frames })`.
-/// `load: "mode"` replaces the roller loads by the generalized force that drives the reported
-/// mode only (the single-mode theory's forcing); default `"rollers"`.
+/// `onProgress(progress)` (optional) is called after every frequency (`point` set) and, in
+/// between, about every 15 ms of work (`point: null`), with `{ done, total, bigOmega,
+/// direction, stepsDone, stepsPlanned, point }`. Returning exactly `false` cancels, on any
+/// call including the last one (the call then throws "onProgress: returned false: the time
+/// sweep was cancelled after k of n frequencies"); any other value (`undefined`, `true`, …)
+/// continues. If it throws, the sweep stops with "onProgress: threw …". An integration
+/// failure names `options.stepsPerPeriod`, with Ω and t. With `framesAt: Ω`, the points
+/// nearest to Ω carry `frames`: the states over their last period (`frameSamples`, default
+/// 24), for `configuration(params, { xs: frames })`. `load: "mode"` replaces the roller loads
+/// by the generalized force that drives the reported mode only (the single-mode theory's
+/// forcing); default `"rollers"`.
 #[wasm_bindgen(js_name = timeSweep)]
 pub fn time_sweep(params: JsValue, options: JsValue, on_progress: JsValue) -> Result<JsValue, JsError> {
-    let p = params_from(params)?;
-    let o: api::TimeSweepOptions = options_from(
-        options,
-        &["omega", "n", "direction", "periods", "stepsPerPeriod", "lambda", "rhoInf", "measurePeriods", "earlyStop", "mode", "framesAt", "frameSamples", "load"],
-    )?;
-    let cb = if on_progress.is_undefined() || on_progress.is_null() {
-        None
-    } else {
-        Some(on_progress.dyn_into::<js_sys::Function>().map_err(|_| JsError::new("onProgress: must be a function"))?)
-    };
-    let mut callback_error: Option<String> = None;
-    let mut progress = |pr: &crate::integrator::sweep::Progress| -> bool {
-        let Some(f) = &cb else { return true };
+    let p = params_in(&params)?;
+    let o: api::TimeSweepOptions = options_in(&options)?;
+    let mut cb = ProgressCallback::new(&on_progress)?;
+    let r = api::time_sweep(&p, &o, &mut |pr| cb.call(pr));
+    cb.finish()?;
+    out(&r.map_err(api_error)?, "options")
+}
+
+// ---------------------------------------------------------------------------------------------
+// Boundary helpers (reuse them for every new binding: see the module documentation).
+
+/// Inert plain data from a caller's value (module documentation, rule 1): the snapshot, or an
+/// Error naming the part that could not be read (`params.mTb: could not be read (threw …)`).
+pub fn plain_in(v: &JsValue, root: &str) -> Result<Plain, JsError> {
+    let text = rb_snapshot(v, MAX_DEPTH, MAX_VALUES, MAX_STRING).map_err(|e| error(&format!("{root}: could not be read ({})", thrown(&e))))?;
+    if let Some(json) = text.strip_prefix('J') {
+        return Plain::from_snapshot(json).map_err(|m| error(&m));
+    }
+    let rest = text.strip_prefix('E').unwrap_or("");
+    let (path, reason): (Vec<serde_json::Value>, String) =
+        serde_json::from_str(rest).unwrap_or_else(|_| (Vec::new(), "could not be read".to_string()));
+    let segs: Vec<Segment> = path
+        .into_iter()
+        .map(|s| match s {
+            serde_json::Value::Number(n) => Segment::Index(n.as_u64().unwrap_or(0) as usize),
+            serde_json::Value::String(k) => Segment::Key(k),
+            other => Segment::Key(other.to_string()),
+        })
+        .collect();
+    Err(error(&format!("{}: {reason}", input::path_string(root, &segs))))
+}
+
+/// `params` → [`Params`] (snapshot, then [`input::read`]; the value rules are
+/// `Params::validate`'s, applied by every API call).
+pub fn params_in(v: &JsValue) -> Result<Params, JsError> {
+    input::read(&plain_in(v, "params")?, "params", false).map_err(|e| error(&e.to_string()))
+}
+
+/// `options` (`undefined` or `null`: all defaults) → `T`: every unknown key is rejected, every
+/// error names the option. The value rules are checked by `crate::api`.
+pub fn options_in<T: DeserializeOwned>(v: &JsValue) -> Result<T, JsError> {
+    input::read(&plain_in(v, "options")?, "options", true).map_err(|e| error(&e.to_string()))
+}
+
+/// A progress callback (`onProgress`): `undefined` or `null` for none, else a function, called
+/// through `Function::call1` (which catches) at most every [`PROGRESS_INTERVAL_MS`] for
+/// partial reports and always for finished points; only a returned `false` cancels.
+pub struct ProgressCallback {
+    f: Option<js_sys::Function>,
+    last: f64,
+    threw: Option<String>,
+}
+
+impl ProgressCallback {
+    /// Check the argument (typeof only: no caller code runs).
+    pub fn new(v: &JsValue) -> Result<Self, JsError> {
+        let f = if v.is_undefined() || v.is_null() {
+            None
+        } else if v.is_function() {
+            Some(v.clone().unchecked_into::<js_sys::Function>())
+        } else {
+            let t = v.js_typeof().as_string().unwrap_or_default();
+            let got = match t.as_str() {
+                "object" => "an object".to_string(),
+                "string" => "a string".to_string(),
+                other => format!("a {other}"),
+            };
+            return Err(error(&format!("onProgress: must be a function or undefined (got {got})")));
+        };
+        Ok(ProgressCallback { f, last: f64::NEG_INFINITY, threw: None })
+    }
+
+    /// Report `pr`; false to cancel (the callback returned `false` or threw).
+    pub fn call<T: Serialize + HasPoint>(&mut self, pr: &T) -> bool {
+        let Some(f) = &self.f else { return true };
+        if self.threw.is_some() {
+            return false;
+        }
+        let now = js_sys::Date::now();
+        if !pr.has_point() && now - self.last < PROGRESS_INTERVAL_MS {
+            return true;
+        }
+        self.last = now;
         let Ok(arg) = to_js(pr) else { return true };
         match f.call1(&JsValue::NULL, &arg) {
             Ok(v) => v.as_bool() != Some(false),
             Err(e) => {
-                callback_error = Some(js_message(e));
+                self.threw = Some(thrown(&e));
                 false
             }
         }
-    };
-    let r = api::time_sweep(&p, &o, &mut progress);
-    if let Some(m) = callback_error {
-        return Err(JsError::new(&format!("onProgress: threw {m}")));
     }
-    to_js(&r.map_err(api_error)?)
+
+    /// The error to throw if the callback threw.
+    pub fn finish(self) -> Result<(), JsError> {
+        match self.threw {
+            Some(m) => Err(error(&format!("onProgress: {m}"))),
+            None => Ok(()),
+        }
+    }
 }
 
-// ---------------------------------------------------------------------------------------------
-// Conversion helpers (private; reuse them for every new binding).
-
-/// A copy of the options object with the typed array under `key` (if any) as a plain Array,
-/// so that serde reads it as a sequence.
-fn typed_to_array(options: JsValue, key: &str) -> Result<JsValue, JsError> {
-    if !is_plain_object(&options) {
-        return Ok(options);
-    }
-    let v = Reflect::get(&options, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
-    if let Some(t) = v.dyn_ref::<Float64Array>() {
-        let copy = Object::assign(&Object::new(), options.unchecked_ref::<Object>());
-        let arr: Array = t.to_vec().into_iter().map(JsValue::from_f64).collect();
-        set(&copy, key, &arr)?;
-        return Ok(copy.into());
-    }
-    Ok(options)
+/// A progress report that may carry a finished point (always forwarded to the callback).
+pub trait HasPoint {
+    /// True for a report after a finished step of the computation (a frequency).
+    fn has_point(&self) -> bool;
 }
 
-/// As [`typed_to_array`] for an Array of typed arrays under `key`.
-fn typed_list_to_arrays(options: JsValue, key: &str) -> Result<JsValue, JsError> {
-    if !is_plain_object(&options) {
-        return Ok(options);
+impl HasPoint for crate::integrator::sweep::Progress {
+    fn has_point(&self) -> bool {
+        self.point.is_some()
     }
-    let v = Reflect::get(&options, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
-    if !Array::is_array(&v) {
-        return Ok(options);
+}
+
+/// What a JS exception was, in words ("threw Error: boom"), without running code that throws.
+fn thrown(e: &JsValue) -> String {
+    rb_describe_thrown(e).unwrap_or_else(|_| "threw a value that cannot be described".into())
+}
+
+/// A thrown JS `Error` with a message cut to [`MAX_MESSAGE_CHARS`].
+fn error(msg: &str) -> JsError {
+    JsError::new(&truncate(msg, MAX_MESSAGE_CHARS))
+}
+
+/// A result with a NaN or ±Infinity anywhere is an error (module documentation, rule 4). The
+/// API's rules are meant to make this unreachable; the fuzz suite counts it as a failure.
+pub fn check_finite<T: Serialize>(r: &T, root: &str) -> Result<(), JsError> {
+    match api::finite::first_non_finite(r) {
+        None => Ok(()),
+        Some(at) => Err(error(&format!(
+            "{root}: these inputs give a non-finite result ({at} is NaN or infinite): they lie outside the range where the model is meaningful"
+        ))),
     }
-    let list = Array::from(&v);
-    let out = Array::new();
-    for item in list.iter() {
-        match item.dyn_ref::<Float64Array>() {
-            Some(t) => out.push(&t.to_vec().into_iter().map(JsValue::from_f64).collect::<Array>()),
-            None => out.push(&item),
-        };
-    }
-    let copy = Object::assign(&Object::new(), options.unchecked_ref::<Object>());
-    set(&copy, key, &out)?;
-    Ok(copy.into())
+}
+
+/// [`check_finite`], then [`to_js`].
+pub fn out<T: Serialize>(r: &T, root: &str) -> Result<JsValue, JsError> {
+    check_finite(r, root)?;
+    to_js(r)
 }
 
 /// Rust → plain JS value (objects, arrays, numbers; no `Map`, no `BigInt`).
 fn to_js<T: Serialize + ?Sized>(v: &T) -> Result<JsValue, JsError> {
-    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(|e| {
-            JsError::new(&format!(
-                "internal: cannot convert the result to JS: {}",
-                js_message(e.into())
-            ))
-        })
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).map_err(|_| error("internal: cannot convert the result to JS"))
 }
 
 /// An [`ApiError`] as a thrown JS `Error` (its message already starts with the field).
 fn api_error(e: ApiError) -> JsError {
-    JsError::new(&e.message)
+    error(&e.message)
 }
 
-/// Options object (or `undefined` for all defaults) → `T`: only the listed keys are allowed;
-/// errors start with `options` and name the key. Value rules are checked by `crate::api`.
-fn options_from<T: DeserializeOwned>(v: JsValue, known: &[&str]) -> Result<T, JsError> {
-    let v = if v.is_undefined() || v.is_null() { Object::new().into() } else { v };
-    if !is_plain_object(&v) {
-        return Err(JsError::new(&format!("options: must be a plain object (got {})", describe(&v))));
-    }
-    for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
-        let k = key.as_string().unwrap_or_default();
-        if !known.contains(&k.as_str()) {
-            return Err(JsError::new(&format!("options.{k}: unknown option (expected one of: {})", known.join(", "))));
-        }
-    }
-    serde_wasm_bindgen::from_value::<T>(v.clone()).map_err(|e| {
-        let msg = js_message(e.into());
-        // serde names the field in backticks for a missing field; for a wrong value, find the key
-        // whose removal makes the error go away (or turn into "missing field `key`").
-        let mut field = msg.split('`').nth(1).filter(|f| known.contains(f)).map(|f| f.to_string());
-        if field.is_none() {
-            for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
-                let k = key.as_string().unwrap_or_default();
-                let copy = Object::assign(&Object::new(), v.unchecked_ref::<Object>());
-                let _ = Reflect::delete_property(&copy, &key);
-                match serde_wasm_bindgen::from_value::<T>(copy.into()) {
-                    Ok(_) => field = Some(k),
-                    Err(e2) => {
-                        if js_message(e2.into()).contains(&format!("`{k}`")) {
-                            field = Some(k);
-                        }
-                    }
-                }
-                if field.is_some() {
-                    break;
-                }
-            }
-        }
-        let field = field.map(|f| format!("options.{f}")).unwrap_or_else(|| "options".into());
-        JsError::new(&format!("{field}: {msg}"))
-    })
-}
-
-/// JS object → [`Params`], with errors naming the field (`params.hP[3]: invalid type ...`).
-fn params_from(v: JsValue) -> Result<Params, JsError> {
-    from_js(v, "params", &Params::default())
-}
-
-/// JS value → `T`, checked against `template` (a complete value of `T`, e.g. its default):
-/// - `v` must be a plain object;
-/// - no key that `template` lacks (serde_wasm_bindgen reads only the declared fields, so
-///   `deny_unknown_fields` alone would never fire), recursively in nested objects;
-/// - arrays must have the template's length (serde_wasm_bindgen ignores extra elements);
-/// - a serde error is located by substituting the user's values into the template one field
-///   at a time, so that the message names the field even for "invalid type" errors.
-fn from_js<T: DeserializeOwned + Serialize>(
-    v: JsValue,
-    name: &str,
-    template: &T,
-) -> Result<T, JsError> {
-    if !is_plain_object(&v) {
-        return Err(JsError::new(&format!(
-            "{name}: must be a plain object (got {})",
-            describe(&v)
-        )));
-    }
-    let tmpl = to_js(template)?;
-    check_shape(&v, &tmpl, name)?;
-    match serde_wasm_bindgen::from_value::<T>(v.clone()) {
-        Ok(t) => Ok(t),
-        Err(e) => {
-            let msg = js_message(e.into());
-            let mut path = Vec::new();
-            let field = if locate::<T>(&tmpl, &mut path, &v, &tmpl) {
-                format_path(name, &path)
-            } else {
-                name.to_string()
-            };
-            Err(JsError::new(&format!("{field}: {msg}")))
-        }
-    }
-}
-
-/// Unknown keys and array lengths, recursively.
-fn check_shape(v: &JsValue, tmpl: &JsValue, path: &str) -> Result<(), JsError> {
-    if Array::is_array(tmpl) {
-        if let Some(a) = v.dyn_ref::<Array>() {
-            let want = tmpl.unchecked_ref::<Array>().length();
-            if a.length() != want {
-                return Err(JsError::new(&format!(
-                    "{path}: must be an array of length {want} (got length {})",
-                    a.length()
-                )));
-            }
-        }
-        return Ok(());
-    }
-    if !is_plain_object(tmpl) || !is_plain_object(v) {
-        return Ok(());
-    }
-    for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
-        let k = key.as_string().unwrap_or_default();
-        let child = format!("{path}.{k}");
-        let has = Reflect::has(tmpl, &key).unwrap_or(false);
-        if !has {
-            let known: Vec<String> = Object::keys(tmpl.unchecked_ref::<Object>())
-                .iter()
-                .filter_map(|k| k.as_string())
-                .collect();
-            return Err(JsError::new(&format!(
-                "{child}: unknown field (expected one of: {})",
-                known.join(", ")
-            )));
-        }
-        let tv = Reflect::get(tmpl, &key).unwrap_or(JsValue::UNDEFINED);
-        let uv = Reflect::get(v, &key).unwrap_or(JsValue::UNDEFINED);
-        check_shape(&uv, &tv, &child)?;
-    }
-    Ok(())
-}
-
-/// Find the first field of `user` (at `path` below `root`) whose value, put into the template,
-/// makes deserialization fail; descend into objects and arrays. Returns false if none does.
-fn locate<T: DeserializeOwned>(
-    root: &JsValue,
-    path: &mut Vec<String>,
-    user: &JsValue,
-    tmpl: &JsValue,
-) -> bool {
-    if !tmpl.is_object() || !user.is_object() {
-        return false;
-    }
-    for key in Object::keys(tmpl.unchecked_ref::<Object>()).iter() {
-        let k = key.as_string().unwrap_or_default();
-        let uv = Reflect::get(user, &key).unwrap_or(JsValue::UNDEFINED);
-        path.push(k);
-        let candidate = set_path(root, path, &uv);
-        if serde_wasm_bindgen::from_value::<T>(candidate).is_err() {
-            let tv = Reflect::get(tmpl, &key).unwrap_or(JsValue::UNDEFINED);
-            locate::<T>(root, path, &uv, &tv);
-            return true;
-        }
-        path.pop();
-    }
-    false
-}
-
-/// Copy of `root` with the value at `path` replaced (shallow copies along the path only).
-fn set_path(root: &JsValue, path: &[String], value: &JsValue) -> JsValue {
-    let Some((head, rest)) = path.split_first() else {
-        return value.clone();
-    };
-    let copy: JsValue = if Array::is_array(root) {
-        Array::from(root).slice(0, u32::MAX).into()
-    } else {
-        Object::assign(&Object::new(), root.unchecked_ref::<Object>()).into()
-    };
-    let key = JsValue::from_str(head);
-    let inner = Reflect::get(root, &key).unwrap_or(JsValue::UNDEFINED);
-    let _ = Reflect::set(&copy, &key, &set_path(&inner, rest, value));
-    copy
-}
-
-/// `params`, `["hP", "3"]` → `params.hP[3]`.
-fn format_path(name: &str, path: &[String]) -> String {
-    let mut s = name.to_string();
-    for p in path {
-        if !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()) {
-            s.push_str(&format!("[{p}]"));
-        } else {
-            s.push('.');
-            s.push_str(p);
-        }
-    }
-    s
-}
-
-fn is_plain_object(v: &JsValue) -> bool {
-    v.is_object() && !Array::is_array(v) && !v.is_function()
-}
-
-fn describe(v: &JsValue) -> String {
-    if v.is_undefined() {
-        "undefined".into()
-    } else if v.is_null() {
-        "null".into()
-    } else if Array::is_array(v) {
-        "an array".into()
-    } else {
-        v.js_typeof().as_string().unwrap_or_else(|| "?".into())
-    }
-}
-
-/// Message of a JS `Error` (without the "Error: " prefix of `String(err)`).
-fn js_message(e: JsValue) -> String {
-    match e.dyn_ref::<js_sys::Error>() {
-        Some(err) => String::from(err.message()),
-        None => e.as_string().unwrap_or_else(|| format!("{e:?}")),
-    }
-}
-
+/// Set a key of an object this module created (never a caller's).
 fn set(obj: &JsValue, key: &str, value: &JsValue) -> Result<(), JsError> {
-    Reflect::set(obj, &JsValue::from_str(key), value)
-        .map(|_| ())
-        .map_err(|e| JsError::new(&format!("internal: cannot set {key}: {}", js_message(e))))
+    Reflect::set(obj, &JsValue::from_str(key), value).map(|_| ()).map_err(|_| error(&format!("internal: cannot set {key}")))
 }
 
 /// `Vec<Vec<f64>>` → JS Array of Float64Array.
