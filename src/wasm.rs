@@ -65,7 +65,7 @@ const MAX_VALUES: u32 = 500_000;
 /// Longest string or key in a snapshot.
 const MAX_STRING: u32 = 1000;
 /// Shortest time between two partial progress calls of a long computation [ms].
-const PROGRESS_INTERVAL_MS: f64 = 15.0;
+const PROGRESS_INTERVAL_MS: f64 = 10.0;
 
 #[wasm_bindgen(module = "/src/snapshot.js")]
 extern "C" {
@@ -274,7 +274,7 @@ pub fn primary_configurations(params: JsValue, options: JsValue) -> Result<JsVal
 /// `timeSweep(params, options, onProgress)`: frequency sweep by time integration of the exact
 /// equations (paper protocol: 500 periods, Δt = T/40, state carried over, up and down).
 /// `onProgress(progress)` (optional) is called after every frequency (`point` set) and, in
-/// between, about every 15 ms of work (`point: null`), with `{ done, total, bigOmega,
+/// between, about every 10 ms of work (`point: null`), with `{ done, total, bigOmega,
 /// direction, stepsDone, stepsPlanned, point }`. Returning exactly `false` cancels, on any
 /// call including the last one (the call then throws "onProgress: returned false: the time
 /// sweep was cancelled after k of n frequencies"); any other value (`undefined`, `true`, …)

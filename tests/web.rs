@@ -484,3 +484,199 @@ fn configurations_from_js() {
     let msg = error_message(configuration(defaults(), o.into()));
     assert!(msg.starts_with("options.x: must have one value per DOF"), "{msg}");
 }
+
+// ---------------------------------------------------------------------------------------------
+// Issue 12 (hardening): regression tests of the JS-boundary defects, written with the exports
+// that exist before and after the fix (wasm memory read through wasm_bindgen::memory()).
+
+/// Run JS source (the body of a function) and return its value.
+fn js(body: &str) -> JsValue {
+    js_sys::Function::new_no_args(body).call0(&JsValue::NULL).expect("test JS runs")
+}
+
+fn call(f: &JsValue, args: &[JsValue]) -> JsValue {
+    let f = f.unchecked_ref::<js_sys::Function>();
+    let a: Array = args.iter().cloned().collect();
+    f.apply(&JsValue::NULL, &a).expect("test JS runs")
+}
+
+fn wasm_memory_bytes() -> f64 {
+    wasm_bindgen::memory().unchecked_into::<js_sys::WebAssembly::Memory>().buffer().unchecked_into::<js_sys::ArrayBuffer>().byte_length() as f64
+}
+
+/// No serde or Rust wording, no long digit runs, a capped length.
+fn plain_words(msg: &str) {
+    for bad in ["invalid type", "expected usize", "expected f64", "unit value", "JsValue", "enum ", "struct ", "Some(", "None", "{ ", "Reflect.get", "floating point"] {
+        assert!(!msg.contains(bad), "{bad:?} in: {msg}");
+    }
+    let longest = msg.split(|c: char| !c.is_ascii_digit()).map(str::len).max().unwrap_or(0);
+    assert!(longest <= 7, "a number with {longest} digits: {msg}");
+    assert!(msg.chars().count() <= 400, "{} characters: {msg}", msg.chars().count());
+}
+
+/// Defect 1: a throwing getter, Proxy trap or option getter never breaks the instance; each
+/// call throws an Error naming the field; 10,000 such calls leave the module working, its
+/// results bit-identical and its memory where it was.
+#[wasm_bindgen_test]
+fn defect1_throwing_getters_and_traps_leave_the_module_working() {
+    let omega0 = numbers(&get(&modal(defaults()).unwrap(), "omega"));
+    let getter = js("return (p, key, what) => { const q = JSON.parse(JSON.stringify(p)); Object.defineProperty(q, key, { enumerable: true, get() { throw what; } }); return q; }");
+    let proxy_get = js("return (p) => new Proxy(JSON.parse(JSON.stringify(p)), { get() { throw new TypeError('trap'); } })");
+    let proxy_keys = js("return (p) => new Proxy(JSON.parse(JSON.stringify(p)), { ownKeys() { throw new Error('keys'); } })");
+    let revoked = js("return () => { const r = Proxy.revocable({}, {}); r.revoke(); return r.proxy; }");
+    let opt = |key: &str, base: &str| call(&getter, &[js(&format!("return {base}")), key.into(), js("return new Error('boom')")]);
+    let x3 = js("return () => { const x = new Array(30).fill(0); Object.defineProperty(x, 3, { get() { throw new Error('x3'); } }); return { x }; }");
+    let boom = js("return new Error('boom')");
+    let mem0 = wasm_memory_bytes();
+    let mut seen = std::collections::BTreeSet::new();
+    for k in 0..10_000 {
+        let msg = match k % 10 {
+            0 => error_message(modal(call(&getter, &[defaults(), "mTb".into(), boom.clone()]))),
+            1 => error_message(modal(call(&getter, &[defaults(), "damping".into(), JsValue::UNDEFINED]))),
+            2 => error_message(modal(call(&proxy_get, &[defaults()]))),
+            3 => error_message(modal(call(&proxy_keys, &[defaults()]))),
+            4 => error_message(internal_resonance(defaults(), opt("m", "{ n: 3 }"))),
+            5 => error_message(time_sweep(defaults(), opt("periods", "{ n: 1 }"), JsValue::UNDEFINED)),
+            6 => error_message(backbone(defaults(), opt("mode", "{}"))),
+            7 => error_message(configuration(defaults(), call(&x3, &[]))),
+            8 => error_message(primary_resonance(call(&revoked, &[]), JsValue::UNDEFINED)),
+            _ => error_message(nonlinearity(defaults(), call(&getter, &[js("return {}"), "modes".into(), 42.into()]))),
+        };
+        if k < 10 {
+            plain_words(&msg);
+            seen.insert(msg);
+        }
+    }
+    let seen: Vec<String> = seen.into_iter().collect();
+    for want in [
+        "params.mTb: could not be read (threw Error: boom)",
+        "params.damping: could not be read (threw undefined)",
+        "params.dB: could not be read (threw TypeError: trap)",
+        "params: could not be read (threw Error: keys)",
+        "options.m: could not be read (threw Error: boom)",
+        "options.periods: could not be read (threw Error: boom)",
+        "options.mode: could not be read (threw Error: boom)",
+        "options.x[3]: could not be read (threw Error: x3)",
+        "options.modes: could not be read (threw 42)",
+    ] {
+        assert!(seen.iter().any(|m| m == want), "missing {want:?} in {seen:#?}");
+    }
+    assert!(seen.iter().any(|m| m.starts_with("params: could not be read (threw TypeError: ")), "revoked proxy: {seen:#?}");
+    // the module works, its results are bit-identical, its memory did not grow
+    let omega1 = numbers(&get(&modal(defaults()).unwrap(), "omega"));
+    assert_eq!(omega0.iter().map(|w| w.to_bits()).collect::<Vec<_>>(), omega1.iter().map(|w| w.to_bits()).collect::<Vec<_>>());
+    let grown = wasm_memory_bytes() - mem0;
+    assert!(grown <= 1048576.0, "wasm memory grew by {grown} bytes over 10,000 throwing calls");
+}
+
+/// Defect 3: bad option values name the option.
+#[wasm_bindgen_test]
+fn defect3_bad_option_values_name_the_option() {
+    let m = error_message(backbone(defaults(), js("return { mode: 1.5, n: 1.5 }")));
+    assert_eq!(m, "options.mode: must be a whole number >= 0 (got 1.5)");
+    let m = error_message(time_sweep(defaults(), js("return { direction: 'Up', stepsPerPeriod: -1 }"), JsValue::UNDEFINED));
+    assert_eq!(m, "options.direction: must be one of \"up\", \"down\", \"both\" (got the string \"Up\")");
+    let m = error_message(configuration(defaults(), js("return { x: 'x', xs: null }")));
+    assert_eq!(m, "options.x: must be an array (got the string \"x\")");
+    let m = error_message(configuration(defaults(), js("return { xs: [[1, 2], 'a'] }")));
+    assert_eq!(m, "options.xs[1]: must be an array (got the string \"a\")");
+    let m = error_message(nonlinearity(defaults(), js("return { modes: [1, -2] }")));
+    assert_eq!(m, "options.modes[1]: must be a whole number >= 0 (got -2)");
+}
+
+/// Defect 4: unknown fields named like Object.prototype members are rejected, at the top level
+/// and in `damping`, own `__proto__` included.
+#[wasm_bindgen_test]
+fn defect4_prototype_named_fields_are_unknown() {
+    let add = js("return (p, path, key) => { const q = JSON.parse(JSON.stringify(p)); const o = path ? q[path] : q; Object.defineProperty(o, key, { value: 1, enumerable: true, writable: true, configurable: true }); return q; }");
+    for key in ["constructor", "toString", "valueOf", "hasOwnProperty", "isPrototypeOf", "__proto__", "__defineGetter__"] {
+        for path in ["", "damping"] {
+            let p = call(&add, &[defaults(), path.into(), key.into()]);
+            let m = error_message(modal(p));
+            let field = if path.is_empty() { format!("params.{key}") } else { format!("params.{path}.{key}") };
+            assert!(m.starts_with(&format!("{field}: unknown field (expected one of: ")), "{m}");
+        }
+    }
+    // own __proto__ from JSON.parse, as a stored parameter file could carry it
+    let p = js("return (p) => JSON.parse(JSON.stringify(p).replace('{', '{\"__proto__\":{\"x\":1},'))");
+    let m = error_message(modal(call(&p, &[defaults()])));
+    assert!(m.starts_with("params.__proto__: unknown field"), "{m}");
+    let m = error_message(backbone(defaults(), js("return { mode: 1, toString: 1 }")));
+    assert!(m.starts_with("options.toString: unknown option"), "{m}");
+}
+
+/// Defect 7: messages in the page's words.
+#[wasm_bindgen_test]
+fn defect7_messages_in_plain_words() {
+    let with = js("return (p, key, v) => { const q = JSON.parse(JSON.stringify(p)); q[key] = v; return q; }");
+    let m = error_message(modal(call(&with, &[defaults(), "mTb".into(), JsValue::NULL])));
+    assert_eq!(m, "params.mTb: must be a number (got null)");
+    let m = error_message(modal(call(&with, &[defaults(), "nb".into(), 2.5.into()])));
+    assert_eq!(m, "params.nb: must be a whole number >= 0 (got 2.5)");
+    let m = error_message(internal_resonance(defaults(), js("return { excited: 'k' }")));
+    assert_eq!(m, "options.excited: must be one of \"m\", \"n\" (got the string \"k\")");
+    let m = error_message(modal(js("return new Map()")));
+    assert_eq!(m, "params: must be a plain object (got a Map)");
+    let m = error_message(time_sweep(defaults(), js("return { omega: [1e300, 1e300] }"), JsValue::UNDEFINED));
+    assert_eq!(m, "options.omega: must lie within [1e-4, 1000] (got [1e300, 1e300])");
+    let opts = || js("return { n: 1, periods: 2, omega: [0.36, 0.36], direction: 'up' }");
+    for (body, want) in [
+        ("throw undefined", "onProgress: threw undefined"),
+        ("throw 'stop'", "onProgress: threw the string \"stop\""),
+        ("throw { code: 3 }", "onProgress: threw an object that is not an Error"),
+        ("throw new RangeError('too far')", "onProgress: threw RangeError: too far"),
+    ] {
+        let f = js(&format!("return () => {{ {body}; }}"));
+        let m = error_message(time_sweep(defaults(), opts(), f));
+        assert_eq!(m, want);
+    }
+    let m = error_message(time_sweep(defaults(), opts(), js("return {}")));
+    assert_eq!(m, "onProgress: must be a function or undefined (got an object)");
+    for m in [
+        error_message(backbone(defaults(), js("return { mode: 'one' }"))),
+        error_message(primary_resonance(defaults(), js("return { sigma: [-1e300, 1e300] }"))),
+        error_message(modal(call(&with, &[defaults(), "cableTension".into(), 1e300.into()]))),
+        error_message(primary_resonance(defaults(), js("return { basis: null }"))),
+    ] {
+        plain_words(&m);
+    }
+}
+
+/// Defect 8 (from JS, at the issue's large size): partial progress about every 10 ms, a cancel
+/// returns within 50 ms, only `false` cancels, also on the last call.
+#[wasm_bindgen_test]
+fn defect8_progress_and_cancellation_from_js() {
+    let big = js("return (p) => Object.assign(JSON.parse(JSON.stringify(p)), { ne: 400, nb: 10 })");
+    let p = call(&big, &[defaults()]);
+    let stamps = std::rc::Rc::new(std::cell::RefCell::new(Vec::<f64>::new()));
+    let requested = std::rc::Rc::new(std::cell::Cell::new(f64::NAN));
+    let (s2, r2) = (stamps.clone(), requested.clone());
+    let cb = Closure::<dyn FnMut(JsValue) -> JsValue>::new(move |_p: JsValue| {
+        let now = js_sys::Date::now();
+        let mut s = s2.borrow_mut();
+        s.push(now);
+        if now - s[0] >= 1500.0 {
+            r2.set(now);
+            return JsValue::FALSE;
+        }
+        JsValue::UNDEFINED // anything but false continues
+    });
+    let o = js("return { n: 2, periods: 100, stepsPerPeriod: 10000, omega: [0.36, 0.37] }");
+    let m = error_message(time_sweep(p, o, cb.as_ref().clone()));
+    let latency = js_sys::Date::now() - requested.get();
+    assert!(m.contains("cancelled"), "{m}");
+    let s = stamps.borrow();
+    let mut gaps: Vec<f64> = s.windows(2).map(|w| w[1] - w[0]).collect();
+    gaps.sort_by(f64::total_cmp);
+    assert!(gaps.len() >= 40, "only {} progress calls in 1.5 s", s.len());
+    let (median, p99) = (gaps[gaps.len() / 2], gaps[gaps.len() * 99 / 100]);
+    assert!(median <= 20.0 && p99 <= 40.0, "progress calls {median} ms (median), {p99} ms (99th percentile) apart");
+    assert!(latency <= 50.0, "the cancel took {latency} ms");
+    // false on the last call cancels; true and undefined continue
+    let one = || js("return { n: 1, periods: 2, omega: [0.36, 0.36], direction: 'up' }");
+    let last_false = js("return (pr) => pr.point === null");
+    assert!(error_message(time_sweep(defaults(), one(), last_false)).contains("cancelled"));
+    for keep in ["return () => true", "return () => undefined", "return () => 0", "return () => null"] {
+        assert!(time_sweep(defaults(), one(), js(keep)).is_ok(), "{keep} must not cancel");
+    }
+}
