@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Every test: native (cargo test --release) and WebAssembly in Node (wasm-pack test --node).
+# Every test: native (cargo test --release), WebAssembly in Node (wasm-pack test --node), the
+# fuzz suite of the Node package (scripts/fuzz.sh, CI budget) and the browser tests.
 # Exits non-zero if any suite fails; all suites run even if an earlier one fails.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -25,7 +26,11 @@ run native cargo test --release --no-fail-fast
 # `-- --test web`: only tests/web.rs is run on wasm32 (the native integration tests and
 # examples use native-only dev-dependencies).
 run wasm-node wasm-pack test --node --release -- --test web
-# Browser tests (to be added): headless Chromium driven by playwright-core, e.g.
+# Fuzz suite (tests/fuzz/): 5,000 random hostile calls of every export and a storm of 10,000
+# calls whose inputs throw while read, about a minute; `bash scripts/fuzz.sh --mode long` runs
+# 120,000.
+run fuzz bash scripts/fuzz.sh
+# Browser tests: headless Chromium driven by playwright-core.
 run browser bash scripts/test-browser.sh
 
 echo

@@ -13,6 +13,13 @@ const toText = Object.prototype.toString;
 const stringify = JSON.stringify;
 const fnCall = Function.prototype.call;
 
+// A count in a message: exact up to 1e6, then 3 significant digits (4.29e9).
+function count3(n) {
+  if (n < 1e6) return String(n);
+  const e = Math.floor(Math.log10(n));
+  return `${Number((n / 10 ** e).toPrecision(3))}e${e}`;
+}
+
 function cut(s, n) {
   return s.length > n ? `${s.slice(0, n - 1)}\u2026` : s;
 }
@@ -66,7 +73,7 @@ export function rb_snapshot(value, maxDepth, maxValues, maxString) {
     if (tag === 'Object') return 'an object of a class (not a plain object)';
     return `${/^[AEIOU]/.test(tag) ? 'an' : 'a'} ${cut(tag, 40)}`;
   };
-  const tooLarge = (n) => fail(`is too large (${n} values; at most ${maxValues} values in all)`);
+  const tooLarge = (n) => fail(`is too large (${count3(n)} values; at most ${count3(maxValues)} values in all)`);
   function one(v, depth) {
     switch (typeof v) {
       case 'number':
@@ -75,7 +82,7 @@ export function rb_snapshot(value, maxDepth, maxValues, maxString) {
         if (v === -Infinity) return '{"x":"-Infinity"}';
         return v === 0 && 1 / v < 0 ? '-0.0' : String(v);
       case 'string':
-        if (v.length > maxString) throw fail(`is too long (${v.length} characters; at most ${maxString})`);
+        if (v.length > maxString) throw fail(`is too long (${count3(v.length)} characters; at most ${maxString})`);
         return quote(v);
       case 'boolean':
         return v ? 'true' : 'false';
@@ -94,7 +101,7 @@ export function rb_snapshot(value, maxDepth, maxValues, maxString) {
     if (depth >= maxDepth) throw fail(`is nested too deeply (more than ${maxDepth} levels)`);
     let kind;
     try {
-      if (isView(v) || isArray(v)) kind = 'list';
+      if ((isView(v) && fnCall.call(toText, v) !== '[object DataView]') || isArray(v)) kind = 'list';
       else {
         const p = protoOf(v);
         kind = p === null || protoOf(p) === null ? 'object' : 'other';
@@ -128,7 +135,7 @@ export function rb_snapshot(value, maxDepth, maxValues, maxString) {
     for (let i = 0; i < ks.length; i++) {
       const k = ks[i];
       path.push(k);
-      if (k.length > maxString) throw fail(`is a key that is too long (${k.length} characters; at most ${maxString})`);
+      if (k.length > maxString) throw fail(`is a key that is too long (${count3(k.length)} characters; at most ${maxString})`);
       let x;
       try { x = v[k]; } catch (e) { throw unreadable(e); }
       // a key whose value is undefined is absent (as in JSON)

@@ -285,7 +285,8 @@ fn defect7_messages_print_numbers_with_a_few_digits() {
     msgs.extend(api::modal(&q).err().map(|e| e.message));
     assert_eq!(msgs.len(), 5, "every call must fail: {msgs:?}");
     for m in &msgs {
-        let longest = m.split(|c: char| !c.is_ascii_digit()).map(str::len).max().unwrap_or(0);
+        // significant digits of the longest number (leading zeros of 0.00107831 do not count)
+        let longest = m.split(|c: char| !c.is_ascii_digit() && c != '.').map(|t| t.replace('.', "").trim_start_matches('0').len()).max().unwrap_or(0);
         assert!(longest <= 7, "a number with {longest} digits: {m}");
         assert!(m.len() <= 400, "{m}");
     }

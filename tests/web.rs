@@ -509,7 +509,8 @@ fn plain_words(msg: &str) {
     for bad in ["invalid type", "expected usize", "expected f64", "unit value", "JsValue", "enum ", "struct ", "Some(", "None", "{ ", "Reflect.get", "floating point"] {
         assert!(!msg.contains(bad), "{bad:?} in: {msg}");
     }
-    let longest = msg.split(|c: char| !c.is_ascii_digit()).map(str::len).max().unwrap_or(0);
+    // significant digits of the longest number (leading zeros of 0.00107831 do not count)
+    let longest = msg.split(|c: char| !c.is_ascii_digit() && c != '.').map(|t| t.replace('.', "").trim_start_matches('0').len()).max().unwrap_or(0);
     assert!(longest <= 7, "a number with {longest} digits: {msg}");
     assert!(msg.chars().count() <= 400, "{} characters: {msg}", msg.chars().count());
 }

@@ -106,7 +106,7 @@ pub const MAX_STATES: usize = 1000;
 
 fn check_state(field: &str, x: &[f64], n: usize) -> Result<(), ApiError> {
     if x.len() != n {
-        return Err(ApiError::option(field, format!("must have one value per DOF ({n}, see modal().dofs; got {})", x.len())));
+        return Err(ApiError::option(field, format!("must have one value per DOF ({n}, see modal().dofs; got {})", num(x.len() as f64))));
     }
     for (i, v) in x.iter().enumerate() {
         let f = format!("{field}[{i}]");
@@ -130,7 +130,7 @@ pub fn configuration(p: &Params, o: &ConfigurationOptions) -> Result<Configurati
         check_state("options.x", x, n)?;
     }
     if o.xs.len() > MAX_STATES {
-        return Err(ApiError::option("options.xs", format!("must hold at most {MAX_STATES} states (got {})", o.xs.len())));
+        return Err(ApiError::option("options.xs", format!("must hold at most {MAX_STATES} states (got {})", num(o.xs.len() as f64))));
     }
     for (k, x) in o.xs.iter().enumerate() {
         check_state(&format!("options.xs[{k}]"), x, n)?;
@@ -222,7 +222,7 @@ pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Re
         return Err(ApiError::option("options.bigOmega", format!("must lie in (0, 1000] (got {})", num(w))));
     }
     if !(4..=720).contains(&o.samples) {
-        return Err(ApiError::option("options.samples", format!("must lie in [4, 720] (got {})", o.samples)));
+        return Err(ApiError::option("options.samples", format!("must lie in [4, 720] (got {})", num(o.samples as f64))));
     }
     let data = ModeData::new(&pr, m, o.basis);
     let md = data.modulation(xi, lambda);

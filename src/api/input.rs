@@ -311,8 +311,8 @@ fn unexpected_words(u: de::Unexpected) -> String {
     use de::Unexpected as U;
     match u {
         U::Bool(b) => b.to_string(),
-        U::Unsigned(v) => v.to_string(),
-        U::Signed(v) => v.to_string(),
+        U::Unsigned(v) => num(v as f64),
+        U::Signed(v) => num(v as f64),
         U::Float(v) => num(v),
         U::Char(c) => format!("the string {}", quoted(&c.to_string())),
         U::Str(s) => format!("the string {}", quoted(s)),
@@ -335,6 +335,10 @@ impl de::Error for DeError {
         DeError::rule(format!("must be {} (got {})", expected_words(exp), unexpected_words(unexp)))
     }
     fn invalid_value(unexp: de::Unexpected, exp: &dyn de::Expected) -> Self {
+        // serde's usize visitor on a 32-bit target: a whole number too large for it
+        if let (de::Unexpected::Unsigned(v), "usize") = (unexp, exp.to_string().as_str()) {
+            return DeError::rule(format!("must be a whole number of at most {} (got {})", num(usize::MAX as f64), num(v as f64)));
+        }
         DeError::rule(format!("must be {} (got {})", expected_words(exp), unexpected_words(unexp)))
     }
     fn invalid_length(len: usize, exp: &dyn de::Expected) -> Self {

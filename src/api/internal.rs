@@ -298,7 +298,7 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
         ));
     }
     if !(10..=100_000).contains(&o.max_steps) {
-        return Err(ApiError::option("options.maxSteps", format!("must be in [10, 100000] (got {})", o.max_steps)));
+        return Err(ApiError::option("options.maxSteps", format!("must be in [10, 100000] (got {})", num(o.max_steps as f64))));
     }
     let curve = match (o.lambda, o.sigma1) {
         (Some(_), Some(_)) => {

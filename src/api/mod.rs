@@ -159,7 +159,7 @@ pub struct NonlinearityResult {
 
 fn check_mode(field: &str, mode: usize, n: usize) -> Result<usize, ApiError> {
     if mode < 1 || mode > n {
-        return Err(ApiError::option(field, format!("must be a mode number in [1, {n}] (got {mode})")));
+        return Err(ApiError::option(field, format!("must be a mode number in [1, {n}] (got {})", num(mode as f64))));
     }
     Ok(mode - 1)
 }
@@ -182,7 +182,7 @@ fn prepare(p: &Params) -> Result<Prepared, ApiError> {
 pub fn nonlinearity(p: &Params, o: &NonlinearityOptions) -> Result<NonlinearityResult, ApiError> {
     let pr = prepare(p)?;
     if o.modes.is_empty() || o.modes.len() > pr.sys.n {
-        return Err(ApiError::option("options.modes", format!("must list 1 to {} mode numbers", pr.sys.n)));
+        return Err(ApiError::option("options.modes", format!("must list 1 to {} mode numbers (got {})", pr.sys.n, num(o.modes.len() as f64))));
     }
     let ops = Operators::new(&pr.sys);
     let all: Vec<usize> = (0..pr.sys.n).collect();
@@ -296,7 +296,7 @@ pub fn backbone(p: &Params, o: &BackboneOptions) -> Result<BackboneResult, ApiEr
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     if o.n < 2 || o.n > 10_000 {
-        return Err(ApiError::option("options.n", format!("must lie in [2, 10000] (got {})", o.n)));
+        return Err(ApiError::option("options.n", format!("must lie in [2, 10000] (got {})", num(o.n as f64))));
     }
     let w = pr.modal.omega[m];
     let ss = finite_opt("options.shapeSigma", o.shape_sigma)?;
@@ -758,7 +758,7 @@ pub fn fold_loci(p: &Params, o: &FoldLociOptions) -> Result<FoldLociResult, ApiE
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     if o.xi.is_empty() || o.xi.len() > 50 {
-        return Err(ApiError::option("options.xi", "must list 1 to 50 values"));
+        return Err(ApiError::option("options.xi", format!("must list 1 to 50 values (got {})", num(o.xi.len() as f64))));
     }
     let (s0, s1) = sigma_window(&o.sigma, o.n, pr.modal.omega[m])?;
     let data = ModeData::new(&pr, m, o.basis);
@@ -891,13 +891,13 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
         return Err(ApiError::option("options.omega", format!("must lie within {} (got {})", pair(wlo, whi), pair(w0, w1))));
     }
     if o.n < 1 || o.n > 2000 {
-        return Err(ApiError::option("options.n", format!("must lie in [1, 2000] (got {})", o.n)));
+        return Err(ApiError::option("options.n", format!("must lie in [1, 2000] (got {})", num(o.n as f64))));
     }
     if o.periods < 1 || o.periods > 100_000 {
-        return Err(ApiError::option("options.periods", format!("must lie in [1, 100000] (got {})", o.periods)));
+        return Err(ApiError::option("options.periods", format!("must lie in [1, 100000] (got {})", num(o.periods as f64))));
     }
     if o.steps_per_period < 8 || o.steps_per_period > 10_000 {
-        return Err(ApiError::option("options.stepsPerPeriod", format!("must lie in [8, 10000] (got {})", o.steps_per_period)));
+        return Err(ApiError::option("options.stepsPerPeriod", format!("must lie in [8, 10000] (got {})", num(o.steps_per_period as f64))));
     }
     let lambda = finite_opt("options.lambda", o.lambda)?;
     if lambda.abs() > 1e3 {
@@ -908,7 +908,7 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
         return Err(ApiError::option("options.rhoInf", format!("must lie in [0, 1] (got {})", num(rho))));
     }
     if o.measure_periods < 1 || o.measure_periods > 100_000 {
-        return Err(ApiError::option("options.measurePeriods", format!("must lie in [1, 100000] (got {})", o.measure_periods)));
+        return Err(ApiError::option("options.measurePeriods", format!("must lie in [1, 100000] (got {})", num(o.measure_periods as f64))));
     }
     if let Some(e) = o.early_stop {
         if !(e.is_finite() && e > 0.0 && e <= 1.0) {
@@ -922,7 +922,7 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
         }
     }
     if o.frame_samples < 1 || o.frame_samples > 1000 {
-        return Err(ApiError::option("options.frameSamples", format!("must lie in [1, 1000] (got {})", o.frame_samples)));
+        return Err(ApiError::option("options.frameSamples", format!("must lie in [1, 1000] (got {})", num(o.frame_samples as f64))));
     }
     let so = SweepOptions {
         omega: [w0, w1],

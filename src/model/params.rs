@@ -332,7 +332,7 @@ impl Params {
                 detail: format!(
                     "must lie in [9, 400] so that every contact point P1..P8 is a cable node \
                      (at least one element per side span and per gap) (got {})",
-                    self.ne
+                    num(self.ne as f64)
                 ),
             });
         }

@@ -1,0 +1,95 @@
+// The fuzz suite's table: one entry per export of the wasm package, with its arguments, its
+// option keys and a generator of typical values for each (mutations are applied on top, see
+// gen.mjs), and checks of an OK result beyond "finite". A new export is fuzzed by adding one
+// entry here (e.g. periodicResponse: args ['params', 'options', 'onProgress'], its options).
+
+const mode = (r) => (r.chance(0.8) ? r.int(1, 4) : r.int(1, 30));
+const basis = (r) => r.pick(['full', 'oneMode']);
+const window = (r) => { const a = r.real(-0.1, 0.05); return [a, a + r.log(1e-4, 0.15)]; };
+const ascending = (a) => a.every((x, i) => i === 0 || a[i - 1] <= x);
+
+export const EXPORTS = [
+  { name: 'defaultParams', args: [] },
+  { name: 'internalResonancePresets', args: [] },
+  {
+    name: 'modal',
+    args: ['params'],
+    check: (r) => (ascending(r.omega) && r.omega[0] > 0 ? null : 'omega not positive ascending'),
+  },
+  {
+    name: 'nonlinearity',
+    args: ['params', 'options'],
+    options: { modes: (r) => Array.from({ length: r.int(1, 5) }, () => mode(r)) },
+  },
+  {
+    name: 'backbone',
+    args: ['params', 'options'],
+    required: ['mode'],
+    options: { mode, basis, aMax: (r) => r.log(1e-3, 3), n: (r) => r.int(2, 400), shapeSigma: (r) => r.real(-0.1, 0.1) },
+    check: (r) => (ascending(Array.from(r.a)) ? null : 'a not ascending'),
+  },
+  {
+    name: 'primaryResonance',
+    args: ['params', 'options'],
+    options: {
+      mode, basis, lambda: (r) => r.log(1e-6, 1), xi: (r) => (r.chance(0.2) ? 0 : r.log(1e-3, 10)), sigma: window,
+      n: (r) => r.int(8, 600), outputs: (r) => r.chance(0.5),
+    },
+  },
+  {
+    name: 'foldLoci',
+    args: ['params', 'options'],
+    options: { mode, basis, xi: (r) => Array.from({ length: r.int(1, 6) }, () => (r.chance(0.2) ? 0 : r.log(1e-3, 5))), sigma: window, n: (r) => r.int(8, 600) },
+  },
+  {
+    name: 'internalResonance',
+    args: ['params', 'options'],
+    options: {
+      m: (r) => (r.chance(0.9) ? 1 : r.int(1, 6)), n: (r) => (r.chance(0.9) ? 3 : r.int(2, 8)), excited: (r) => r.pick(['m', 'n']),
+      sigma2: (r) => (r.chance(0.3) ? null : r.real(-0.05, 0.05)), xi: (r) => r.log(0.1, 10), lambda: (r) => r.log(1e-4, 3),
+      sigma1: (r) => r.real(-0.05, 0.05), lambdaRange: (r) => { const a = r.log(1e-6, 0.1); return [a, a * r.log(2, 1e4)]; },
+      sigma1Range: (r) => { const a = r.real(-0.1, 0.05); return [a, a + r.log(1e-3, 0.15)]; }, maxSteps: (r) => r.int(10, 3000),
+    },
+    // lambda and sigma1 together are an error; presets are the realistic cases
+    preset: (r, api) => r.pick(api.internalResonancePresets()).options,
+  },
+  {
+    name: 'configuration',
+    args: ['params', 'options'],
+    options: {
+      x: (r, n) => (r.chance(0.5) ? new Float64Array(n).map(() => r.real(-0.3, 0.3)) : Array.from({ length: n }, () => r.real(-0.3, 0.3))),
+      xs: (r, n) => Array.from({ length: r.int(0, 6) }, () => new Float64Array(n).map(() => r.real(-0.3, 0.3))),
+    },
+    atLeastOne: ['x', 'xs'],
+  },
+  {
+    name: 'primaryConfigurations',
+    args: ['params', 'options'],
+    options: {
+      mode, basis, lambda: (r) => r.log(1e-6, 1), xi: (r) => (r.chance(0.2) ? 0 : r.log(1e-3, 10)),
+      bigOmega: (r) => r.real(0.2, 1.2), samples: (r) => r.int(4, 60),
+    },
+  },
+  {
+    name: 'timeSweep',
+    args: ['params', 'options', 'onProgress'],
+    // kept small: a sweep without a cancelling callback must end by itself within the budget
+    options: {
+      omega: (r) => { const a = r.real(0.3, 0.4); return [a, a + r.real(0, 0.05)]; }, n: (r) => r.int(1, 3),
+      direction: (r) => r.pick(['up', 'down', 'both']), periods: (r) => r.int(1, 4), stepsPerPeriod: (r) => r.int(8, 60),
+      lambda: (r) => r.log(1e-5, 1e-2), rhoInf: (r) => r.real(0, 1), measurePeriods: (r) => r.int(1, 4),
+      earlyStop: (r) => (r.chance(0.5) ? null : r.log(1e-6, 0.1)), mode, framesAt: (r) => r.real(0.3, 0.45),
+      frameSamples: (r) => r.int(1, 30), load: (r) => r.pick(['rollers', 'mode']),
+    },
+    check: (r) => (ascending(r.up.map((p) => p.bigOmega)) && ascending(r.down.map((p) => -p.bigOmega)) ? null : 'sweep order'),
+  },
+];
+
+/** Keys of the caller's objects that an error may name, per root, for an export. */
+export function knownKeys(entry, defaults) {
+  return {
+    params: new Set(Object.keys(defaults)),
+    options: new Set(Object.keys(entry.options ?? {})),
+    onProgress: new Set(),
+  };
+}
