@@ -337,6 +337,50 @@ test('the time sweep runs in the worker: progress, frame rate, cancel', async ()
   await context.close();
 });
 
+test('a failed worker instance (injected trap) is replaced: the next sweep runs; the page is not stuck', async () => {
+  const { page, context, errors } = await open('view=primary&sw.n=2&sw.periods=5&sw.lambda=0.001&sw.dir=up');
+  await page.evaluate(() => { window.__rb.inject.workerTrap = true; });
+  await page.click('#sweep-run');
+  await page.waitForFunction(() => /^Sweep stopped: /.test(document.getElementById('sweep-status').textContent), null, { timeout: 60000 });
+  assert.match(await page.textContent('#sweep-status'), /WebAssembly instance failed \(unreachable \(injected failure\)\); a fresh worker runs the next sweep/);
+  assert.equal(await page.isEnabled('#sweep-run'), true, 'the run button is enabled again');
+  assert.equal(await page.isEnabled('#sweep-cancel'), false);
+  // the page still computes, and the next sweep runs in a fresh worker
+  await edit(page, '#x-lambda', '0.005');
+  assert.equal(await page.isVisible('#stale'), false);
+  await page.click('#sweep-run');
+  await page.waitForFunction(() => /^Done: 2 frequencies/.test(document.getElementById('sweep-status').textContent), null, { timeout: 60000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a failed main-thread instance (injected trap) is restarted and the page recomputes', async () => {
+  const { page, context, errors } = await open();
+  const w0 = await page.textContent('#modes-table tbody tr td.omega');
+  await page.evaluate(() => { window.__rb.inject.libraryTrap = true; });
+  // the edit's recomputation meets the failure: a message, then a fresh instance recomputes
+  await page.fill('#in-cableTension', '300000');
+  await page.waitForFunction(() => window.__rb.libraryRestarts === 1, null, { timeout: 30000 });
+  await page.waitForFunction(() => window.__rb.lastRecompute && window.__rb.lastRecompute.ok && window.__rb.recomputes.length >= 3, null, { timeout: 30000 });
+  await settled(page);
+  assert.equal(await page.isVisible('#stale'), false);
+  const w1 = await page.textContent('#modes-table tbody tr td.omega');
+  assert.notEqual(w1, w0, 'the table shows the edited parameters');
+  const expected = await page.evaluate(async () => {
+    const lib = await import('./pkg/roller_battery.js');
+    const p = lib.defaultParams();
+    p.cableTension = 300000;
+    return lib.modal(p).omega[0];
+  });
+  assert.ok(Math.abs(Number(w1) - expected) <= 5e-7, `shown ${w1}, modal() ${expected}`);
+  assert.ok((await page.evaluate(() => window.__rb.errors)).some((e) => /wasm instance failed: unreachable \(injected failure\)/.test(e)));
+  // further edits work on the new instance
+  await edit(page, '#in-cableTension', '455069.89593223954');
+  assert.equal(await page.textContent('#modes-table tbody tr td.omega'), w0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a parallel sweep (two workers) draws its states at the excitation Ω on Fig. 6e–f', async () => {
   // three frequencies around the excitation Ω = 0.3623 (default), a few periods each
   // (with the load on mode 1 only, the forcing of the single-mode theory)

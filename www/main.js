@@ -12,9 +12,12 @@ import { createPrimaryView } from './primary.js';
 import { createInternalView } from './internal.js';
 import { createSpeedMapView } from './speedmap.js';
 import { setLibrary } from './geometry.js';
+import { loadLibrary } from './library.js';
 
-// Test and debugging hook (read-only use): timings of the recomputations, readiness.
-const rb = (window.__rb = { ready: false, recomputes: [], lastRecompute: null, errors: [] });
+// Test and debugging hook (read-only use, except `inject`): timings of the recomputations,
+// readiness, restarts of the wasm instance; `inject.libraryTrap` / `inject.workerTrap` make the
+// next library call / sweep fail as a trap would (tests of the recovery).
+const rb = (window.__rb = { ready: false, recomputes: [], lastRecompute: null, errors: [], libraryRestarts: 0, inject: { libraryTrap: false, workerTrap: false } });
 
 const PRESETS = [
   ['', 'Case study (default)'],
@@ -27,10 +30,17 @@ const PRESETS = [
 
 async function main() {
   let lib;
+  let schedule = () => {};
   try {
-    lib = await import('./pkg/roller_battery.js');
-    await lib.default();
-    lib.init();
+    // a trap of the instance restarts it (library.js); the page then recomputes everything
+    lib = await loadLibrary({
+      onBroken: (err) => rb.errors.push(`wasm instance failed: ${errorMessage(err)}`),
+      onRestart: (n) => {
+        rb.libraryRestarts = n;
+        status('The WebAssembly instance was restarted after a failure; recomputing.');
+        schedule();
+      },
+    });
     setLibrary(lib);
   } catch (err) {
     fatal(`Cannot load the WebAssembly package ./pkg/roller_battery.js (build it with scripts/serve.sh): ${errorMessage(err)}`);
@@ -42,8 +52,16 @@ async function main() {
   const form = $('params-form');
 
   let pendingT0 = null;
-  const run = rafDebounce(() => recompute());
-  const schedule = () => {
+  // an unexpected exception ends this recomputation with a message, never the page
+  const run = rafDebounce(() => recompute().catch((err) => {
+    const box = $('fatal');
+    box.textContent = `Unexpected error: ${errorMessage(err)}`;
+    box.hidden = false;
+    $('views').classList.toggle('stale', !!state);
+    $('stale').hidden = !state;
+    rb.ready = true;
+  }));
+  schedule = () => {
     if (pendingT0 === null) pendingT0 = performance.now();
     run();
   };

@@ -22,9 +22,10 @@ export class SweepRunner {
 
   spawn(slot) {
     const w = new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module', name: `time-sweep-${slot}` });
-    w.onmessage = (e) => this.handle(slot, e.data);
+    w.onmessage = (e) => this.handle(slot, e.data, w);
     w.onerror = (e) => {
       e.preventDefault();
+      this.drop(slot, w);
       this.fail(`worker failed: ${e.message || 'cannot start the module worker'}`);
     };
     this.workers[slot] = w;
@@ -39,11 +40,15 @@ export class SweepRunner {
     const parts = options.direction === 'parallel' ? ['up', 'down'] : [options.direction];
     this.running = {
       id, params, options, t0: performance.now(), total: null, stepsPerFreq: periods * spp, points: [],
-      parts: parts.map((direction) => ({ direction, done: 0, total: null, chunks: 0, result: null })),
+      parts: parts.map((direction) => ({ direction, done: 0, total: null, partial: 0, result: null })),
     };
+    // test hook: fail this run as a trap of the worker's instance would (window.__rb.inject)
+    const inject = globalThis.window?.__rb?.inject;
+    const trap = inject?.workerTrap ? 'trap' : undefined;
+    if (inject) inject.workerTrap = false;
     parts.forEach((direction, slot) => {
       const w = this.workers[slot] ?? this.spawn(slot);
-      w.postMessage({ type: 'run', id, params, options: parts.length > 1 ? { ...options, direction } : options });
+      w.postMessage({ type: 'run', id, params, options: parts.length > 1 ? { ...options, direction } : options, inject: trap });
     });
     this.onEvent({ type: 'start', run: this.running });
   }
@@ -65,6 +70,12 @@ export class SweepRunner {
     this.workers = [];
   }
 
+  /** Terminate worker `w` of `slot` (its instance is broken): the next run starts a fresh one. */
+  drop(slot, w) {
+    w.terminate();
+    if (this.workers[slot] === w) this.workers[slot] = undefined;
+  }
+
   fail(message, elapsed) {
     const run = this.running;
     if (!run) return;
@@ -74,8 +85,10 @@ export class SweepRunner {
     this.onEvent({ type: 'error', run, message, elapsed: elapsed ?? performance.now() - run.t0 });
   }
 
-  handle(slot, m) {
+  handle(slot, m, w) {
     if (m.type === 'ready') return;
+    // a broken instance is replaced whatever run it belonged to
+    if (m.type === 'error' && m.broken) this.drop(slot, w);
     const run = this.running;
     if (!run || m.id !== run.id) return;
     const part = run.parts[slot];
@@ -84,11 +97,11 @@ export class SweepRunner {
       part.total = p.total;
       if (p.point) {
         part.done = p.done;
-        part.chunks = 0;
+        part.partial = 0;
         run.points.push({ ...p.point, direction: p.direction });
-      } else part.chunks += 1;
-      // partial frequency: progress comes about every 5000 steps
-      const partial = (q) => (run.stepsPerFreq > 0 && q.total !== null && q.done < q.total ? Math.min(0.95, (q.chunks * 5000) / run.stepsPerFreq) : 0);
+      } else part.partial = p.stepsPlanned > 0 ? Math.min(0.95, p.stepsDone / p.stepsPlanned) : 0;
+      // the frequency in progress counts with the share of its steps done
+      const partial = (q) => (q.total !== null && q.done < q.total ? q.partial : 0);
       const known = run.parts.every((q) => q.total !== null);
       const total = run.parts.reduce((s, q) => s + (q.total ?? p.total), 0);
       const done = run.parts.reduce((s, q) => s + q.done, 0);
