@@ -266,6 +266,21 @@ fn defect6_no_nan_or_infinity_in_ok_results() {
     );
 }
 
+/// Found by the fuzz suite's long run (case 108282): at a tiny load without damping the fold's
+/// residual was NaN (ωa/F overflowed and met a vanishing factor); also the phases.
+#[test]
+fn defect6_tiny_load_without_damping_gives_finite_folds_and_phases() {
+    let p = Params::default();
+    for json in [
+        r#"{"basis":"oneMode","lambda":3.798976540829374e-263,"xi":0,"n":586}"#,
+        r#"{"lambda":1e-300,"xi":0}"#,
+        r#"{"mode":2,"lambda":2.3e-308,"xi":0,"sigma":[-0.5,0.5]}"#,
+    ] {
+        let r = api::primary_resonance(&p, &options(json));
+        finite_or_named(json, r, &["options.lambda"]);
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Defect 7 (plain-Rust part): numbers printed with a few significant digits.
 

@@ -525,7 +525,7 @@ fn sigma_window(sigma: &[f64; 2], n: usize, omega: f64) -> Result<(f64, f64), Ap
         ));
     }
     if !(8..=20_000).contains(&n) {
-        return Err(ApiError::option("options.n", format!("must lie in [8, 20000] (got {n})")));
+        return Err(ApiError::option("options.n", format!("must lie in [8, 20000] (got {})", num(n as f64))));
     }
     Ok((s0, s1))
 }

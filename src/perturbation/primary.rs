@@ -63,12 +63,13 @@ pub struct Fold {
 }
 
 impl Modulation {
-    /// G(a, σ) of eq. (33), written with the ratio ωa/F (no square of F or a alone, which
-    /// underflow below 1e−154).
+    /// G(a, σ) of eq. (33), as `s² − 1` with `s = a·sqrt(C² + 4(Γa² − σ)²)/(F/ω)`: no square
+    /// of F or a alone (which underflow below 1e−154) and no product of an overflowing ωa/F with
+    /// a vanishing factor (NaN at tiny loads).
     pub fn g(&self, a: f64, sigma: f64) -> f64 {
         let (w, c, f, gm) = (self.omega, self.damping, self.force, self.gamma);
-        let r = w * a / f;
-        r * r * (c * c + 4.0 * (gm * a * a - sigma).powi(2)) - 1.0
+        let s = a * c.hypot(2.0 * (gm * a * a - sigma)) / (f / w);
+        (s - 1.0) * (s + 1.0)
     }
 
     /// Largest amplitude of the curve, a_max = F/(ωC) (infinite without damping, or when the
@@ -184,12 +185,10 @@ impl Modulation {
         0.25 * self.damping * self.damping + (sigma - g * a * a) * (sigma - 3.0 * g * a * a)
     }
 
-    /// Phase γ at a fixed point.
+    /// Phase γ at a fixed point: `sin γ = −Cωa/F`, `cos γ = 2ωa(σ − Γa²)/F`; atan2 is
+    /// invariant under the common factor ωa/F, which is left out (it overflows at tiny loads).
     pub fn phase(&self, a: f64, sigma: f64) -> f64 {
-        let r = self.omega * a / self.force;
-        let s = -self.damping * r;
-        let c = 2.0 * r * (sigma - self.gamma * a * a);
-        s.atan2(c)
+        (-self.damping).atan2(2.0 * (sigma - self.gamma * a * a))
     }
 
     fn point(&self, b: usize, a: f64) -> FrcPoint {

@@ -85,11 +85,13 @@ export function buildCase(api, seed, i, { huge = true } = {}) {
       const thrown = r.pick(THROWN);
       let calls = 0;
       progress = () => { if (calls++ >= k) throw thrown(); return true; };
+      deterministic = k === 0; // partial calls come by time, so call k > 0 falls at varying steps
       what.push(`onProgress throws at call ${k}`);
     } else if (c < 0.13) {
       const k = r.int(0, 8);
       let calls = 0;
       progress = () => calls++ < k;
+      deterministic = k === 0;
       what.push(`onProgress false at call ${k}`);
     } else if (c < 0.17) {
       progress = r.pick(WRONG_TYPES)();
@@ -112,7 +114,8 @@ export function buildCase(api, seed, i, { huge = true } = {}) {
     }
   }
   for (const a of entry.args) args.push(a === 'params' ? params : a === 'options' ? options : progress);
-  if (r.chance(0.01) && args.length) {
+  // (a sweep without its callback runs the paper protocol unless its options are small)
+  if (r.chance(0.01) && args.length && (entry.name !== 'timeSweep' || quiet)) {
     args.pop(); // a missing argument
     what.push('last argument missing');
   }
@@ -141,7 +144,8 @@ export function errorKind(msg) {
     ['combination', /combination/], ['range', /must (lie|be) (in|within|0 or in)|must be (> 0|>= 0)|must be 0|at most|must list|must be \[/],
     ['order', /ordered/], ['cancelled', /cancelled/], ['callback threw', /^threw /], ['callback type', /must be a function/],
     ['integration', /time integration failed/], ['no load on mode', /no component/], ['continuation', /fixed point|corrector|stopped after/],
-    ['2:1 pair', /2:1|quadratic interaction|must be above/], ['guard: non-finite result', /non-finite result/],
+    ['2:1 pair', /2:1|quadratic interaction|must be above/], ['DOF count', /one value per DOF/], ['x or xs', /give x/],
+    ['invalid length', /invalid length/], ['guard: non-finite result', /non-finite result/],
   ];
   for (const [k, re] of kinds) if (re.test(rule)) return k;
   return 'other';

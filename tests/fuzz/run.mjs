@@ -84,6 +84,7 @@ function record(m) {
     (stats.errorExamples[m.kind] ??= []).length < 3 && stats.errorExamples[m.kind].push(m.message);
   }
   if (m.mem) stats.peakWasmBytes = Math.max(stats.peakWasmBytes, m.mem);
+  if (stats.calls % 10000 === 0) console.log(`  … ${stats.calls} calls, ${stats.failures} failures, ${((performance.now() - t0) / 1000).toFixed(0)} s`);
   stats.slowest.push({ case: m.i, export: m.name, ms: m.ms, what: m.what });
   stats.slowest.sort((a, b) => b.ms - a.ms);
   stats.slowest.length = Math.min(stats.slowest.length, 5);
