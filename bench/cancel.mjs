@@ -36,7 +36,7 @@ for (let k = 0; k < requests; k++) {
     if (!/cancelled/.test(e.message)) throw e;
   }
   const end = performance.now();
-  lat.push(end - Math.min(at, seen ?? at));
+  if (seen !== null) lat.push(end - at); // (a sweep that ended before the request has none)
 }
 gaps.sort((a, b) => a - b);
 const q = (f) => gaps[Math.min(gaps.length - 1, Math.floor(f * gaps.length))];
@@ -44,4 +44,4 @@ const f1 = (x) => x.toFixed(1);
 console.log(`timeSweep at ne = ${ne}, nb = ${nb}, ${spp} steps per period (${requests} cancels at random times 1–3 s after the start):`);
 console.log(`  first progress call after ${firsts.map(f1).join(', ')} ms (set-up)`);
 console.log(`  gaps between progress calls: median ${f1(q(0.5))} ms, 99th percentile ${f1(q(0.99))} ms, largest ${f1(gaps[gaps.length - 1])} ms (${gaps.length} gaps)`);
-console.log(`  cancel latency (request to return): ${lat.map(f1).join(', ')} ms; largest ${f1(Math.max(...lat))} ms`);
+console.log(lat.length ? `  cancel latency (request to return): ${lat.map(f1).join(', ')} ms; largest ${f1(Math.max(...lat))} ms` : '  (every sweep ended before its cancel request)');
