@@ -14,6 +14,7 @@ use crate::harmonic::stability::MonodromyOptions;
 use crate::harmonic::switching::{follow_subharmonic, SwitchError};
 use crate::model::Params;
 use nalgebra::DVector;
+use crate::text::{num, pair};
 use serde::{Deserialize, Serialize};
 
 /// Which parameter a branch follows.
@@ -153,14 +154,9 @@ fn default_max_angle() -> f64 {
 }
 
 impl Default for PeriodicOptions {
+    /// The defaults of every field (as an empty options object gets them).
     fn default() -> Self {
-        serde_json_free_default()
-    }
-}
-
-/// The defaults of every field (as serde fills them).
-fn serde_json_free_default() -> PeriodicOptions {
-    PeriodicOptions {
+        PeriodicOptions {
         mode: 1,
         modes: None,
         lambda: default_lambda(),
@@ -185,6 +181,7 @@ fn serde_json_free_default() -> PeriodicOptions {
         tolerance: default_tolerance(),
         max_angle: default_max_angle(),
         convergence: true,
+        }
     }
 }
 
@@ -401,24 +398,24 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
     }
     let l = finite_opt("options.lambda", o.lambda)?;
     if !(l > 0.0) {
-        return Err(ApiError::option("options.lambda", format!("must be > 0 (got {l:.4})")));
+        return Err(ApiError::option("options.lambda", format!("must be > 0 (got {})", num(l))));
     }
     let xi = finite_opt("options.xi", o.xi)?;
     if !(0.0..=100.0).contains(&xi) {
-        return Err(ApiError::option("options.xi", format!("must lie in [0, 100] (got {xi:.4})")));
+        return Err(ApiError::option("options.xi", format!("must lie in [0, 100] (got {})", num(xi))));
     }
     let (w0, w1) = (finite_opt("options.omega[0]", o.omega[0])?, finite_opt("options.omega[1]", o.omega[1])?);
     if !(w0 > 0.0 && w1 > w0) {
-        return Err(ApiError::option("options.omega", format!("must be [min, max] with 0 < min < max (got [{w0:.4}, {w1:.4}])")));
+        return Err(ApiError::option("options.omega", format!("must be [min, max] with 0 < min < max (got {})", pair(w0, w1))));
     }
     let (l0, l1) = (finite_opt("options.lambdaRange[0]", o.lambda_range[0])?, finite_opt("options.lambdaRange[1]", o.lambda_range[1])?);
     if !(l0 > 0.0 && l1 > l0) {
-        return Err(ApiError::option("options.lambdaRange", format!("must be [min, max] with 0 < min < max (got [{l0:.3e}, {l1:.3e}])")));
+        return Err(ApiError::option("options.lambdaRange", format!("must be [min, max] with 0 < min < max (got {})", pair(l0, l1))));
     }
     if let Some(w) = o.big_omega {
         let w = finite_opt("options.bigOmega", w)?;
         if !(w > 0.0) {
-            return Err(ApiError::option("options.bigOmega", format!("must be > 0 (got {w:.4})")));
+            return Err(ApiError::option("options.bigOmega", format!("must be > 0 (got {})", num(w))));
         }
     }
     if o.max_steps < 2 || o.max_steps > 5000 {
@@ -426,7 +423,7 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
     }
     let ms = finite_opt("options.maxStep", o.max_step)?;
     if !(ms > 0.0 && ms <= 1.0) {
-        return Err(ApiError::option("options.maxStep", format!("must lie in (0, 1] (got {ms:.4})")));
+        return Err(ApiError::option("options.maxStep", format!("must lie in (0, 1] (got {})", num(ms))));
     }
     if o.stability_steps < 16 || o.stability_steps > 4096 {
         return Err(ApiError::option("options.stabilitySteps", format!("must be an integer in [16, 4096] (got {})", o.stability_steps)));
@@ -437,7 +434,7 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
             return Err(ApiError::option("options.framesAt", "is only available with continuation \"omega\""));
         }
         if !(w0..=w1).contains(&wa) {
-            return Err(ApiError::option("options.framesAt", format!("must lie in the window [{w0:.4}, {w1:.4}] (got {wa:.4})")));
+            return Err(ApiError::option("options.framesAt", format!("must lie in the window {} (got {})", pair(w0, w1), num(wa))));
         }
     }
     if o.frame_samples < 1 || o.frame_samples > 1000 {
@@ -445,11 +442,11 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
     }
     let t = finite_opt("options.tolerance", o.tolerance)?;
     if !(t > 0.0 && t < 1.0) {
-        return Err(ApiError::option("options.tolerance", format!("must lie in (0, 1) (got {t:.4})")));
+        return Err(ApiError::option("options.tolerance", format!("must lie in (0, 1) (got {})", num(t))));
     }
     let ma = finite_opt("options.maxAngle", o.max_angle)?;
     if !(ma > 0.0 && ma <= 3.14) {
-        return Err(ApiError::option("options.maxAngle", format!("must lie in (0, 3.14] rad (got {ma:.4})")));
+        return Err(ApiError::option("options.maxAngle", format!("must lie in (0, 3.14] rad (got {})", num(ma))));
     }
     Ok(Checked { modes: modes.iter().map(|m| m - 1).collect(), h, n })
 }
@@ -595,7 +592,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
             jacobians: br.jacobians,
         };
         for pt in &br.points {
-            let x = full_coefficients(h_b, &pt.z, pt.big_omega, pt.lambda).map_err(|e| ApiError::option("options.omega", format!("the cable–beam subsystem is singular at harmonic {} (frequency {:.4})", e.k, e.frequency)))?;
+            let x = full_coefficients(h_b, &pt.z, pt.big_omega, pt.lambda).map_err(|e| ApiError::option("options.omega", format!("the cable–beam subsystem is singular at harmonic {} (frequency {})", e.k, num(e.frequency))))?;
             let so = solution_outputs(sys, hh, &x, &mpsi, 64 * nu);
             out.big_omega.push(pt.big_omega);
             out.lambda.push(pt.lambda);
@@ -781,6 +778,16 @@ fn states_at(hb: &Hb<BatteryModel>, hb2: &Hb<BatteryModel>, raw: &[(HbBranch, Op
     out
 }
 
+/// Progress of [`instability_tongue`]: force responses done of the total.
+#[derive(Clone, Copy, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct TongueProgress {
+    /// Done.
+    pub done: usize,
+    /// Total (grid and refinement).
+    pub total: usize,
+}
+
 /// Options of [`instability_tongue`].
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
@@ -901,18 +908,18 @@ pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMu
     }
     let xi = finite_opt("options.xi", o.xi)?;
     if !(0.0..=100.0).contains(&xi) {
-        return Err(ApiError::option("options.xi", format!("must lie in [0, 100] (got {xi:.4})")));
+        return Err(ApiError::option("options.xi", format!("must lie in [0, 100] (got {})", num(xi))));
     }
     let (l0, l1) = (finite_opt("options.lambdaRange[0]", o.lambda_range[0])?, finite_opt("options.lambdaRange[1]", o.lambda_range[1])?);
     if !(l0 > 0.0 && l1 > l0) {
-        return Err(ApiError::option("options.lambdaRange", format!("must be [min, max] with 0 < min < max (got [{l0:.3e}, {l1:.3e}])")));
+        return Err(ApiError::option("options.lambdaRange", format!("must be [min, max] with 0 < min < max (got {})", pair(l0, l1))));
     }
     let (wm, wn) = (c0.modal.omega[m], c0.modal.omega[n]);
     let window = match o.omega {
         Some(w) => {
             let (a, b) = (finite_opt("options.omega[0]", w[0])?, finite_opt("options.omega[1]", w[1])?);
             if !(a > 0.0 && b > a) {
-                return Err(ApiError::option("options.omega", format!("must be [min, max] with 0 < min < max (got [{a:.4}, {b:.4}])")));
+                return Err(ApiError::option("options.omega", format!("must be [min, max] with 0 < min < max (got {})", pair(a, b))));
             }
             [a, b]
         }

@@ -143,7 +143,7 @@ pub enum BranchError {
 impl std::fmt::Display for BranchError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            BranchError::NoStart { big_omega, lambda } => write!(f, "no periodic solution converged at Omega = {big_omega:.5}, lambda = {lambda:.3e}"),
+            BranchError::NoStart { big_omega, lambda } => write!(f, "no periodic solution converged at Omega = {}, lambda = {}", crate::text::num(*big_omega), crate::text::num(*lambda)),
             BranchError::Singular => write!(f, "the harmonic-balance Jacobian is singular at the starting point"),
         }
     }

@@ -66,7 +66,7 @@ pub fn follow_subharmonic<M: HbModel + ?Sized>(hb1: &Hb<M>, hb2: &Hb<M>, pd: &Hb
     let nq = hb1.model.nq();
     let (dir, rel) = pd_direction(hb1, &pd.z, pd.big_omega, pd.lambda)?;
     if rel > 1e-2 {
-        return Err(SwitchError(format!("the odd-harmonic block is not singular there (smallest singular value {rel:.2e} of the largest)")));
+        return Err(SwitchError(format!("the odd-harmonic block is not singular there (smallest singular value {} of the largest)", crate::text::num(rel))));
     }
     let z2 = embed_even(&pd.z, nq, hb1.basis.h);
     let p = match o.free {
