@@ -771,16 +771,19 @@ test('exact overlay on the 2:1 force response: a long run is cancelled, a short 
   assert.deepEqual(json.options.exact.options.modes, [1, 3]);
   assert.ok(json.curves.some((c) => c.name === 'force exact branch 1 (subharmonic)' && c.columns.am.length > 3));
   assert.match(page.url(), /ir\.exact=1.*ir\.exactH=3.*ir\.exactLmax=0\.01/);
-  // the exact frequency response at the curve's λ = 8.27e−3 does not start: the library's
-  // message names the option; the last complete result stays, marked
+  // the exact frequency response at the curve's λ = 8.27e−3: Newton from rest does not
+  // converge at the window's first Ω, so the library enters it along the force response there;
+  // it draws on the frequency-response figure
+  const runs0 = await page.evaluate(() => window.__rb.exact.ir.runs.length);
   await page.selectOption('#ir-exact-curve', 'frequency');
-  await page.waitForFunction(() => (window.__rb.exact?.ir?.errors.length ?? 0) > 0, null, { timeout: 60000 });
-  assert.match(await page.textContent('#ir-exact-status'), /^Harmonic balance stopped: options\.omega: no periodic solution converged at Omega = /);
+  await page.waitForFunction((k) => window.__rb.exact.ir.runs.length > k, runs0, { timeout: 120000 });
   await settled(page);
-  assert.ok((await traces(page, 'ir.force')).some((t) => /previous inputs/.test(t.name)));
-  // a bad H: the library's rule at the field
+  assert.ok((await traces(page, 'ir.frequency')).some((t) => /^a_n exact, H = 3/.test(t.name) && t.x.length > 3));
+  // a bad H: the library's rule at the field; the last complete result stays, marked
   await page.fill('#ir-exact-h', '30');
-  await page.waitForFunction(() => (window.__rb.exact?.ir?.errors.length ?? 0) > 1, null, { timeout: 60000 });
+  await page.waitForFunction(() => (window.__rb.exact?.ir?.errors.length ?? 0) > 0, null, { timeout: 60000 });
+  await settled(page);
+  assert.ok((await traces(page, 'ir.frequency')).some((t) => /previous inputs/.test(t.name)));
   assert.match(await page.textContent('#ir-exact-h-err'), /^options\.harmonics: must be an integer in \[1, 25\] \(got 30\)/);
   // the page stays usable
   await page.click('#tab-primary');

@@ -451,6 +451,18 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
     Ok(Checked { modes: modes.iter().map(|m| m - 1).collect(), h, n })
 }
 
+/// The parameters with every Rayleigh coefficient d_l scaled by ξ (C → ξ C, so C_m → ξ C_m for
+/// every mode, as ξ acts in the modulation equations).
+fn damping_scaled(p: &Params, xi: f64) -> Params {
+    let mut ps = p.clone();
+    ps.damping.theta_a.iter_mut().for_each(|d| *d *= xi);
+    ps.damping.theta_b.iter_mut().for_each(|d| *d *= xi);
+    ps.damping.theta_c *= xi;
+    ps.damping.cable *= xi;
+    ps.damping.beam *= xi;
+    ps
+}
+
 fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
     let field = match o.continuation {
         Continuation::Omega => "options.omega",
@@ -463,17 +475,10 @@ fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
 /// every point; returning false stops the branch being continued (stop "cancelled") and skips
 /// the rest.
 pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnMut(&PeriodicProgress) -> bool) -> Result<PeriodicResult, ApiError> {
-    // ξ scales every damping coefficient
     let c0 = prepare(p)?;
     let nmodes = c0.sys.n;
     let ck = check(o, nmodes)?;
-    let mut ps = p.clone();
-    ps.damping.theta_a.iter_mut().for_each(|d| *d *= o.xi);
-    ps.damping.theta_b.iter_mut().for_each(|d| *d *= o.xi);
-    ps.damping.theta_c *= o.xi;
-    ps.damping.cable *= o.xi;
-    ps.damping.beam *= o.xi;
-    let pr = if o.xi == 1.0 { c0 } else { prepare(&ps)? };
+    let pr = if o.xi == 1.0 { c0 } else { prepare(&damping_scaled(p, o.xi))? };
     let (sys, lin, modal) = (&pr.sys, &pr.lin, &pr.modal);
     let m = o.mode - 1;
     let psi = modal.shape(m);
@@ -925,13 +930,7 @@ pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMu
         }
         None => [wn.min(2.0 * wm) - 0.02, wn.max(2.0 * wm) + 0.02],
     };
-    let mut ps = p.clone();
-    ps.damping.theta_a.iter_mut().for_each(|d| *d *= xi);
-    ps.damping.theta_b.iter_mut().for_each(|d| *d *= xi);
-    ps.damping.theta_c *= xi;
-    ps.damping.cable *= xi;
-    ps.damping.beam *= xi;
-    let pr = if xi == 1.0 { c0 } else { prepare(&ps)? };
+    let pr = if xi == 1.0 { c0 } else { prepare(&damping_scaled(p, xi))? };
     let (sys, lin, modal) = (&pr.sys, &pr.lin, &pr.modal);
     let psi_n = modal.shape(n);
     let load = match o.load {

@@ -230,22 +230,7 @@ impl Basis {
 
     /// Values at an arbitrary phase τ of the `d`-th τ-derivative (d ≤ 2) of m signals.
     pub fn eval_at(&self, coef: &[f64], m: usize, tau: f64, d: usize, out: &mut [f64]) {
-        out[..m].iter_mut().for_each(|v| *v = 0.0);
-        if d == 0 {
-            out[..m].copy_from_slice(&coef[..m]);
-        }
-        for k in 1..=self.h {
-            let (sn, c) = (k as f64 * tau).sin_cos();
-            let kf = k as f64;
-            for i in 0..m {
-                let (a, b) = (coef[(2 * k - 1) * m + i], coef[2 * k * m + i]);
-                out[i] += match d {
-                    0 => a * c + b * sn,
-                    1 => kf * (b * c - a * sn),
-                    _ => -kf * kf * (a * c + b * sn),
-                };
-            }
-        }
+        eval_coefficients(self.h, coef, m, tau, d, out);
     }
 
     /// Fourier coefficients (`nh × m`) of m sampled signals (`N × m`) by the discrete sums.
@@ -289,6 +274,27 @@ impl Basis {
         let mut s_ = DMatrix::zeros(len, mmax + 1);
         s_.gemm(inv, &vals, &st, 0.0);
         Sums { len, mmax, c: c.data.into(), s: s_.data.into() }
+    }
+}
+
+/// Values at phase τ of the `d`-th τ-derivative (d ≤ 2) of m signals with coefficients `coef`
+/// (slots of 0..=h), into `out`.
+pub fn eval_coefficients(h: usize, coef: &[f64], m: usize, tau: f64, d: usize, out: &mut [f64]) {
+    out[..m].iter_mut().for_each(|v| *v = 0.0);
+    if d == 0 {
+        out[..m].copy_from_slice(&coef[..m]);
+    }
+    for k in 1..=h {
+        let (sn, c) = (k as f64 * tau).sin_cos();
+        let kf = k as f64;
+        for i in 0..m {
+            let (a, b) = (coef[(2 * k - 1) * m + i], coef[2 * k * m + i]);
+            out[i] += match d {
+                0 => a * c + b * sn,
+                1 => kf * (b * c - a * sn),
+                _ => -kf * kf * (a * c + b * sn),
+            };
+        }
     }
 }
 

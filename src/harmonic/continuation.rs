@@ -302,14 +302,9 @@ pub fn trace<P: ArcProblem, O: Clone>(
     progress: &mut dyn FnMut(usize, &DVector<f64>) -> bool,
 ) -> Result<ArcCurve<O>, &'static str> {
     let mut sc = Scaled { p: prob, s: st.scale.clone(), jacobians: std::cell::Cell::new(0) };
-    let (y, js, it, res) = sc.correct_fixed(y0, st.param, y0[st.param], st).ok_or("the starting point did not converge")?;
-    let t_seed = dir0.component_div(&st.scale);
-    let t_seed = t_seed.normalize();
-    let (t, det_sign) = sc.tangent(&js, &t_seed).ok_or("singular Jacobian at the starting point")?;
-    let obs = observe(&y, &t, None);
-    let mut start = ArcPoint { y, t, det_sign, iterations: it, residual: res, obs };
-    sc.adapt(&mut start, st);
-    Ok(run(&mut sc, start, st, observe, progress))
+    let first = sc.correct_fixed(y0, st.param, y0[st.param], st).ok_or("the starting point did not converge")?;
+    let t_seed = dir0.component_div(&st.scale).normalize();
+    begin(&mut sc, first, &t_seed, st, observe, progress)
 }
 
 /// Continue from a known point and tangent (e.g. a branch point and the bifurcating direction):
@@ -326,16 +321,31 @@ pub fn trace_from<P: ArcProblem, O: Clone>(
     let t0 = dir0.component_div(&st.scale).normalize();
     let mut h = st.h0;
     while h >= st.h_min {
-        if let Some((y, js, it, res)) = sc.correct(y0, &t0, h, st) {
-            let (t, det_sign) = sc.tangent(&js, &t0).ok_or("singular Jacobian at the first point")?;
-            let obs = observe(&y, &t, None);
-            let mut start = ArcPoint { y, t, det_sign, iterations: it, residual: res, obs };
-            sc.adapt(&mut start, st);
-            return Ok(run(&mut sc, start, st, observe, progress));
+        if let Some(first) = sc.correct(y0, &t0, h, st) {
+            return begin(&mut sc, first, &t0, st, observe, progress);
         }
         h *= 0.5;
     }
     Err("no point converged next to the starting point")
+}
+
+/// The first point (corrected y, its Jacobian, iterations, residual) with its tangent oriented
+/// by `t_seed`, observed, then the run.
+#[allow(clippy::type_complexity)]
+fn begin<P: ArcProblem, O: Clone>(
+    sc: &mut Scaled<P>,
+    first: (DVector<f64>, DMatrix<f64>, usize, f64),
+    t_seed: &DVector<f64>,
+    st: &ArcSettings,
+    observe: &mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>,
+    progress: &mut dyn FnMut(usize, &DVector<f64>) -> bool,
+) -> Result<ArcCurve<O>, &'static str> {
+    let (y, js, it, res) = first;
+    let (t, det_sign) = sc.tangent(&js, t_seed).ok_or("singular Jacobian at the first point")?;
+    let obs = observe(&y, &t, None);
+    let mut start = ArcPoint { y, t, det_sign, iterations: it, residual: res, obs };
+    sc.adapt(&mut start, st);
+    Ok(run(sc, start, st, observe, progress))
 }
 
 fn run<P: ArcProblem, O: Clone>(

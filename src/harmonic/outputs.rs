@@ -50,13 +50,8 @@ pub fn full_coefficients<M: HbModel + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: 
 
 /// The state x(τ) at phase τ of the base period from full coefficients.
 pub fn state_at(h: usize, x: &[f64], n: usize, tau: f64) -> Vec<f64> {
-    let mut out = x[..n].to_vec();
-    for k in 1..=h {
-        let (s, c) = (k as f64 * tau).sin_cos();
-        for i in 0..n {
-            out[i] += x[(2 * k - 1) * n + i] * c + x[2 * k * n + i] * s;
-        }
-    }
+    let mut out = vec![0.0; n];
+    super::basis::eval_coefficients(h, x, n, tau, 0, &mut out);
     out
 }
 

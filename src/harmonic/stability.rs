@@ -32,6 +32,7 @@
 //! eigenvalues sit at the edges k = ±H, and |Im μ| alone misassigns near the strip's edges,
 //! BifurcationKit.jl issues 176, 343). Dense and O((N(2H+1))³): for tests and small systems.
 
+use super::basis::eval_coefficients;
 use super::model::{HbModel, LocalIn, LocalOut};
 use nalgebra::{Complex, DMatrix};
 
@@ -62,25 +63,6 @@ pub struct OrbitView<'a> {
     pub nu: usize,
 }
 
-fn eval_coef(h: usize, coef: &[f64], m: usize, tau: f64, d: usize, out: &mut [f64]) {
-    out[..m].iter_mut().for_each(|v| *v = 0.0);
-    if d == 0 {
-        out[..m].copy_from_slice(&coef[..m]);
-    }
-    for k in 1..=h {
-        let (sn, c) = (k as f64 * tau).sin_cos();
-        let kf = k as f64;
-        for i in 0..m {
-            let (a, b) = (coef[(2 * k - 1) * m + i], coef[2 * k * m + i]);
-            out[i] += match d {
-                0 => a * c + b * sn,
-                1 => kf * (b * c - a * sn),
-                _ => -kf * kf * (a * c + b * sn),
-            };
-        }
-    }
-}
-
 /// The model's local blocks (into `out`) at time t on the orbit.
 pub fn local_at<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, t: f64, out: &mut LocalOut) {
     let (nq, ni) = (model.nq(), model.nu());
@@ -89,8 +71,8 @@ pub fn local_at<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, t: f64, out: &m
     let mut q = [vec![0.0; nq], vec![0.0; nq], vec![0.0; nq]];
     let mut u = [vec![0.0; ni], vec![0.0; ni], vec![0.0; ni]];
     for d in 0..3 {
-        eval_coef(orb.h, orb.q, nq, tau, d, &mut q[d]);
-        eval_coef(orb.h, orb.u, ni, tau, d, &mut u[d]);
+        eval_coefficients(orb.h, orb.q, nq, tau, d, &mut q[d]);
+        eval_coefficients(orb.h, orb.u, ni, tau, d, &mut u[d]);
         let f = w.powi(d as i32);
         q[d].iter_mut().for_each(|v| *v *= f);
         u[d].iter_mut().for_each(|v| *v *= f);
