@@ -7,6 +7,12 @@
 //! `cargo run --release --example bench_periodic -- [repeats=3] [sweep_points=0: as many as the
 //! FRC] [periods=2000] [steps_per_period=320]`
 use roller_battery::api::{periodic_response, PeriodicOptions};
+use roller_battery::harmonic::branch::{continue_branch, BranchOptions, StabilityMethod, Start};
+use roller_battery::harmonic::model::{BatteryLoad, BatteryModel};
+use roller_battery::harmonic::outputs::full_coefficients;
+use roller_battery::harmonic::problem::{solve_fixed, Free};
+use roller_battery::harmonic::residual::Hb;
+use roller_battery::harmonic::stability::MonodromyOptions;
 use roller_battery::integrator::sweep::{time_sweep_parallel, Direction, SweepOptions};
 use roller_battery::modal::modal_analysis;
 use roller_battery::model::{Linear, Params, System};
@@ -51,25 +57,60 @@ fn main() {
     println!("converged sweep ({ns} + {ns} frequencies, {periods} periods, T/{spp}, up and down on two threads): {:.1} s, {} steps", ts, sw.steps);
     // each sweep point against the nearest exact stable amplitude at its Ω (interpolated on the
     // stable stretches of the exact branch)
-    let mut worst: f64 = 0.0;
-    let mut n_cmp = 0;
-    for pt in sw.up.iter().chain(&sw.down) {
+    let folds: Vec<f64> = r.special_points.iter().filter(|s| s.branch == 0 && format!("{:?}", s.kind) == "LP").map(|s| s.big_omega).collect();
+    // the exact solution at each sweep Ω: Newton at that Ω from the stable branch interval that
+    // brackets it, the one nearest to the sweep's amplitude (the core branch gives the
+    // coefficients; its points are those of the timed call)
+    let model = BatteryModel::new(&sys, &lin, BatteryLoad::rollers_in_phase());
+    let hb = Hb::new(&model, r.harmonics, r.samples, 1);
+    let bo = BranchOptions { free: Free::Omega { lambda: o.lambda }, range: o.omega, from_max: false, h_max: o.max_step, max_steps: o.max_steps,
+        stability: StabilityMethod::Monodromy(MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8 }), detect_pd: true, max_amplitude: o.max_angle, tol: 1e-6,
+        stop_at_pd: false, parent_stable_side: None };
+    let core = continue_branch(&hb, &bo, Start::Rest, &mut |_, _, _| true).expect("branch");
+    let mpsi = &lin.m * md.shape(0);
+    let amp = |z: &[f64], w: f64| -> f64 {
+        let x = full_coefficients(&hb, z, w, o.lambda).unwrap();
+        let n = sys.n;
+        let p = |s: usize| (0..n).map(|i| mpsi[i] * x[s * n + i]).sum::<f64>();
+        p(1).hypot(p(2))
+    };
+    let mut rows: Vec<(f64, f64, f64, f64, &str)> = Vec::new();
+    for (pt, dir) in sw.up.iter().map(|p| (p, "up")).chain(sw.down.iter().map(|p| (p, "down"))) {
         let w = pt.big_omega;
         let mut best: Option<f64> = None;
-        for i in 0..npts - 1 {
-            let (w0, w1) = (b.big_omega[i], b.big_omega[i + 1]);
-            if (w0 - w) * (w1 - w) <= 0.0 && w0 != w1 && b.stable[i] == Some(true) && b.stable[i + 1] == Some(true) {
-                let a = b.amplitude[i] + (w - w0) / (w1 - w0) * (b.amplitude[i + 1] - b.amplitude[i]);
-                if best.map_or(true, |x| (x - pt.modal_amplitude).abs() > (a - pt.modal_amplitude).abs()) {
-                    best = Some(a);
+        let cp = &core.points;
+        for i in 0..cp.len() - 1 {
+            let (w0, w1) = (cp[i].big_omega, cp[i + 1].big_omega);
+            if (w0 - w) * (w1 - w) <= 0.0 && w0 != w1 && cp[i].stable == Some(true) && cp[i + 1].stable == Some(true) {
+                let th = (w - w0) / (w1 - w0);
+                let z0: Vec<f64> = cp[i].z.iter().zip(&cp[i + 1].z).map(|(a, b)| a + th * (b - a)).collect();
+                if let Some(sol) = solve_fixed(&hb, &z0, w, o.lambda, 1e-10, 1e-12, 20) {
+                    let a = amp(&sol.z, w);
+                    if best.map_or(true, |x| (x - pt.modal_amplitude).abs() > (a - pt.modal_amplitude).abs()) {
+                        best = Some(a);
+                    }
                 }
             }
         }
         if let Some(a) = best {
-            worst = worst.max(((pt.modal_amplitude - a) / a).abs());
-            n_cmp += 1;
+            let dfold = folds.iter().map(|f| (f - w).abs()).fold(f64::INFINITY, f64::min);
+            rows.push(((pt.modal_amplitude - a) / a, w, pt.modal_amplitude, dfold, dir));
         }
     }
-    println!("sweep vs exact stable branch: {n_cmp} points, largest difference {:.3} % (interpolated between exact points)", 100.0 * worst);
+    rows.sort_by(|x, y| y.0.abs().total_cmp(&x.0.abs()));
+    let within = |tol: f64| rows.iter().filter(|r| r.0.abs() <= tol).count();
+    let far: Vec<_> = rows.iter().filter(|r| r.3 >= 2e-3).collect();
+    println!(
+        "sweep vs the exact stable solution at its Ω: {} points, {} within 0.5 %, {} within 2 %; largest {:.2} %; at least 2e-3 from a fold: {} points, largest {:.2} %",
+        rows.len(),
+        within(5e-3),
+        within(2e-2),
+        100.0 * rows.first().map_or(0.0, |r| r.0.abs()),
+        far.len(),
+        100.0 * far.first().map_or(0.0, |r| r.0.abs())
+    );
+    for r in rows.iter().take(5) {
+        println!("  Omega {:.5} ({}): sweep {:.5}, {:+.2} % off the exact branch, {:.1e} from a fold", r.1, r.4, r.2, 100.0 * r.0, r.3);
+    }
     println!("speed-up: {:.0}x (sweep time / exact FRC time, scaled to the same number of frequencies: {:.0}x)", ts / times[0], ts / times[0] * npts as f64 / ns as f64);
 }

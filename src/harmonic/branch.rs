@@ -372,6 +372,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         param: m,
         range: o.range,
         refine_iterations: 30,
+        chord: true,
         // LP and PD refined (exact harmonic-balance tests); NS reported at the point after
         // the crossing (each trial would cost a monodromy)
         refine: vec![true, true, false],

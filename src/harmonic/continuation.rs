@@ -58,6 +58,9 @@ pub struct ArcSettings {
     pub range: [f64; 2],
     /// Illinois trials per special point.
     pub refine_iterations: usize,
+    /// Chord corrector: the first iterate's Jacobian serves the later iterations (rebuilt when
+    /// the contraction is slower than 0.3); the tangent then comes from that Jacobian too.
+    pub chord: bool,
     /// Per observer test: refine its sign changes (true) or report them at the second point of
     /// the step (false, e.g. tests that cost a stability computation per trial); missing
     /// entries refine.
@@ -158,6 +161,8 @@ struct Scaled<'a, P: ArcProblem> {
     p: &'a P,
     s: DVector<f64>,
     jacobians: std::cell::Cell<usize>,
+    /// The scaled Jacobian at the last converged point (chord corrector).
+    chord_j: std::cell::RefCell<Option<(DVector<f64>, DMatrix<f64>)>>,
 }
 
 impl<P: ArcProblem> Scaled<'_, P> {
@@ -203,27 +208,70 @@ impl<P: ArcProblem> Scaled<'_, P> {
         Some((t, sign * ((logs + nt.ln()) / (m + 1) as f64).exp()))
     }
     /// Newton corrector from y_k + h t_k (scaled) with the arclength constraint.
+    /// Newton corrector from y_k + h t_k (scaled) with the arclength constraint; returns the
+    /// point, the Jacobian at it, the iterations and ‖F‖∞. With `st.chord` the iteration
+    /// matrix is the Jacobian at y_k (kept from the point's own correction) bordered by t_k, a
+    /// residual per iteration, rebuilt at the iterate when the contraction is slower than 0.3;
+    /// the Jacobian at the converged point is then evaluated once (it gives the tangent, the
+    /// next step's iteration matrix and the observer's evaluation, all exact at the point).
     fn correct(&self, yk: &DVector<f64>, tk: &DVector<f64>, h: f64, st: &ArcSettings) -> Option<(DVector<f64>, DMatrix<f64>, usize, f64)> {
         let m = self.m();
         let mut y = yk + self.s.component_mul(tk) * h;
         let mut prev = f64::INFINITY;
-        for it in 1..=st.max_newton {
-            let (f, js) = self.eval(&y)?;
+        let bordered = |js: &DMatrix<f64>| {
             let mut a = DMatrix::zeros(m + 1, m + 1);
-            a.view_mut((0, 0), (m, m + 1)).copy_from(&js);
+            a.view_mut((0, 0), (m, m + 1)).copy_from(js);
             a.row_mut(m).copy_from(&tk.transpose());
+            a.lu()
+        };
+        let mut lu = None;
+        if st.chord {
+            if let Some((yc, jc)) = self.chord_j.borrow().as_ref() {
+                if yc == yk {
+                    lu = Some(bordered(jc));
+                }
+            }
+        }
+        let mut last_js: Option<DMatrix<f64>> = None;
+        let mut rebuilds = 0;
+        for it in 1..=st.max_newton {
+            let f = if lu.is_some() && st.chord {
+                let (f, _) = self.p.eval(&y, false)?;
+                if !f.iter().all(|v| v.is_finite()) {
+                    return None;
+                }
+                f
+            } else {
+                let (f, js) = self.eval(&y)?;
+                lu = Some(bordered(&js));
+                last_js = Some(js);
+                rebuilds += 1;
+                f
+            };
             let mut rhs = DVector::zeros(m + 1);
             rhs.rows_mut(0, m).copy_from(&(-&f));
             let dyh = (&y - yk).component_div(&self.s);
             rhs[m] = h - tk.dot(&dyh);
-            let d = a.lu().solve(&rhs)?;
+            let d = lu.as_ref()?.solve(&rhs)?;
             let dn = d.amax();
-            if !dn.is_finite() || (it > 2 && dn > 0.5 * prev) {
+            if !dn.is_finite() || (it > 2 && dn > 0.5 * prev && (!st.chord || rebuilds > 1)) {
                 return None;
             }
             y += self.s.component_mul(&d);
             if dn <= st.tol {
+                let js = if st.chord {
+                    // the Jacobian at the converged point
+                    let (_, js) = self.eval(&y)?;
+                    *self.chord_j.borrow_mut() = Some((y.clone(), js.clone()));
+                    js
+                } else {
+                    last_js?
+                };
                 return Some((y, js, it, f.amax()));
+            }
+            // chord: rebuild at the next iterate when the contraction is slow
+            if st.chord && it > 1 && dn > 0.3 * prev {
+                lu = None;
             }
             prev = dn;
         }
@@ -301,7 +349,7 @@ pub fn trace<P: ArcProblem, O: Clone>(
     observe: &mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>,
     progress: &mut dyn FnMut(usize, &DVector<f64>) -> bool,
 ) -> Result<ArcCurve<O>, &'static str> {
-    let mut sc = Scaled { p: prob, s: st.scale.clone(), jacobians: std::cell::Cell::new(0) };
+    let mut sc = Scaled { p: prob, s: st.scale.clone(), jacobians: std::cell::Cell::new(0), chord_j: std::cell::RefCell::new(None) };
     let first = sc.correct_fixed(y0, st.param, y0[st.param], st).ok_or("the starting point did not converge")?;
     let t_seed = dir0.component_div(&st.scale).normalize();
     begin(&mut sc, first, &t_seed, st, observe, progress)
@@ -317,7 +365,7 @@ pub fn trace_from<P: ArcProblem, O: Clone>(
     observe: &mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>,
     progress: &mut dyn FnMut(usize, &DVector<f64>) -> bool,
 ) -> Result<ArcCurve<O>, &'static str> {
-    let mut sc = Scaled { p: prob, s: st.scale.clone(), jacobians: std::cell::Cell::new(0) };
+    let mut sc = Scaled { p: prob, s: st.scale.clone(), jacobians: std::cell::Cell::new(0), chord_j: std::cell::RefCell::new(None) };
     let t0 = dir0.component_div(&st.scale).normalize();
     let mut h = st.h0;
     while h >= st.h_min {
@@ -436,7 +484,7 @@ fn run<P: ArcProblem, O: Clone>(
             curve.stop = ArcStop::Cancelled;
             break;
         }
-        if it <= 3 {
+        if it <= if st.chord { 5 } else { 3 } {
             h = (h * 1.5).min(st.h_max);
         }
         cur = pt;
