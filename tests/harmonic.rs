@@ -166,8 +166,8 @@ fn modal_amplitude(hb: &Hb<BatteryModel>, z: &[f64], w: f64, mpsi: &DVector<f64>
 }
 
 /// HB against the converged integration at ≥ 10 stable points across the window, folds
-/// included: each integration starts 10 % off the HB state (so it must converge to it on its
-/// own) and runs 1200 periods (e^−5.7 of the transient left) at T/320 (0.16 % step error).
+/// included: each integration starts off the HB state (so it must converge to it on its own)
+/// and runs 1500–2000 periods (e^−7 of the transient left) at T/640 (0.04 % step error).
 fn hb_vs_integration(modal_load: bool) {
     let (sys, lin) = setup();
     let modal = modal_analysis(&sys, &lin).unwrap();
@@ -180,7 +180,10 @@ fn hb_vs_integration(modal_load: bool) {
     let br = frc(&model, &hb);
     // stable points nearest to target frequencies on each stable stretch, and the two points
     // next to each fold
-    let stable: Vec<usize> = (0..br.points.len()).filter(|&i| br.points[i].stable == Some(true)).collect();
+    // the targets' picks keep 2e-3 from the folds too (a narrow basin and an ill-conditioned
+    // amplitude there; the points next to the folds are added below with a smaller offset)
+    let fold_w: Vec<f64> = br.special.iter().filter(|s| format!("{:?}", s.kind) == "LP").map(|s| br.points[s.index].big_omega).collect();
+    let stable: Vec<usize> = (0..br.points.len()).filter(|&i| br.points[i].stable == Some(true) && fold_w.iter().all(|f| (f - br.points[i].big_omega).abs() >= 2e-3)).collect();
     let mut picks: Vec<usize> = Vec::new();
     for target in [0.30, 0.33, 0.35, 0.36, 0.365, 0.355, 0.362, 0.37, 0.38, 0.39, 0.40] {
         // nearest stable point not already picked, on either stable stretch
@@ -217,14 +220,17 @@ fn hb_vs_integration(modal_load: bool) {
         let w = pt.big_omega;
         let (x0, v0) = initial_state(&hb, &pt.z, w, sys.n);
         let a_hb = modal_amplitude(&hb, &pt.z, w, &mpsi, sys.n);
-        // the mode-1 component of the state 5 % off (2 % next to a fold, whose basin is
-        // narrow), 1500 periods (2000 next to a fold): e^−7 of the transient left
-        let (f, periods) = if near_fold.contains(&i) { (0.02, 2000) } else { (0.05, 1500) };
+        // the mode-1 component of the state 5 % off — 2 % next to a fold and on the upper
+        // branch (a > 0.1), whose basin is narrow (the converged sweeps leave it at
+        // Ω = 0.356–0.358) — for 1500 periods (2000 next to a fold): e^−7 of the transient left
+        let narrow = near_fold.contains(&i) || a_hb > 0.1;
+        let (f, periods) = if near_fold.contains(&i) { (0.02, 2000) } else if narrow { (0.02, 1500) } else { (0.05, 1500) };
         let q0: f64 = mpsi.iter().zip(&x0).map(|(a, b)| a * b).sum();
         let qd0: f64 = mpsi.iter().zip(&v0).map(|(a, b)| a * b).sum();
         let x0s: Vec<f64> = x0.iter().zip(psi.iter()).map(|(x, p)| x - f * q0 * p).collect();
         let v0s: Vec<f64> = v0.iter().zip(psi.iter()).map(|(v, p)| v - f * qd0 * p).collect();
-        let a_int = integrate(&sys, &lin, if modal_load { Some(&g) } else { None }, w, &x0s, &v0s, periods, 320, 20, &mpsi);
+        // T/640: its step error (0.04 % at Ω = 0.375, README) well below the 0.5 % bar
+        let a_int = integrate(&sys, &lin, if modal_load { Some(&g) } else { None }, w, &x0s, &v0s, periods, 640, 20, &mpsi);
         let rel = (a_int - a_hb) / a_hb;
         println!("Omega {w:.5}{}: HB {a_hb:.5} integration {a_int:.5} ({:+.3} %)", if near_fold.contains(&i) { " (next to a fold)" } else { "" }, 100.0 * rel);
         worst = worst.max(rel.abs());

@@ -273,8 +273,8 @@ pub struct Convergence {
     pub harmonics: usize,
     /// H + 2 of the check.
     pub check_harmonics: usize,
-    /// Branch and point checked (the largest amplitude of branch 0 at least three points from
-    /// its special points).
+    /// Branch and point checked: the largest amplitude of branch 0 farther than 2 % of the
+    /// range from its special points (the next candidates if Newton with H + 2 fails there).
     pub branch: usize,
     /// Point index.
     pub index: usize,
@@ -638,33 +638,51 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
         }
         branches.push(out);
     }
-    // truncation check at the largest amplitude of branch 0 away from its special points
-    // (Newton at fixed parameters is singular at a fold)
+    // truncation check at the largest amplitude of branch 0 away from its special points:
+    // Newton at fixed parameters is singular at a fold, and next to one the H + 2 solution may
+    // lie beyond it; so points within 2 % of the range (in the free parameter) of a special
+    // point are skipped, and up to five candidates are tried, largest amplitude first
     let convergence = if o.convergence && !branches[0].amplitude.is_empty() {
         let b = &branches[0];
-        let near_special = |i: usize| raw[0].0.special.iter().any(|s| (s.index as i64 - i as i64).abs() <= 2);
-        let (idx, &amp) = b.amplitude.iter().enumerate().filter(|(i, _)| !near_special(*i)).fold((0, &0.0), |acc, (i, a)| if a > acc.1 { (i, a) } else { acc });
-        let pt = &raw[0].0.points[idx];
+        let par = |i: usize| match o.continuation {
+            Continuation::Omega => b.big_omega[i],
+            Continuation::Lambda => b.lambda[i],
+        };
+        let width = (range[1] - range[0]).abs();
+        let specials: Vec<f64> = raw[0].0.special.iter().map(|s| par(s.index)).collect();
+        let mut cands: Vec<usize> = (0..b.amplitude.len()).filter(|&i| specials.iter().all(|&q| (par(i) - q).abs() > 0.02 * width)).collect();
+        cands.sort_by(|&i, &j| b.amplitude[j].total_cmp(&b.amplitude[i]));
         let h2 = ck.h + 2;
-        let hbc = Hb::new(&model, h2, ck.n + 8, 1);
-        let nq = 7;
-        let mut z2 = vec![0.0; hbc.dim()];
-        z2[..pt.z.len()].copy_from_slice(&pt.z);
-        let _ = nq;
-        let check = solve_fixed(&hbc, &z2, pt.big_omega, pt.lambda, 1e-10, 1e-12, 30).and_then(|s| {
-            let x = full_coefficients(&hbc, &s.z, pt.big_omega, pt.lambda).ok()?;
-            let so = solution_outputs(sys, h2, &x, &mpsi[nm..], 64);
-            Some(so.modal_harmonics[0][1])
-        });
-        Some(Convergence {
-            harmonics: ck.h,
-            check_harmonics: h2,
-            branch: 0,
-            index: idx,
-            amplitude: amp,
-            amplitude_check: check,
-            relative_change: check.map(|c| (c - amp) / amp),
-            top_share_max: branches.iter().flat_map(|b| b.top_share.iter().copied()).fold(0.0, f64::max),
+        let hbc = Hb::new(&model, h2, 4 * h2 + 4, 1);
+        let mut found = None;
+        for &idx in cands.iter().take(5) {
+            let pt = &raw[0].0.points[idx];
+            let mut z2 = vec![0.0; hbc.dim()];
+            z2[..pt.z.len()].copy_from_slice(&pt.z);
+            let check = solve_fixed(&hbc, &z2, pt.big_omega, pt.lambda, 1e-10, 1e-12, 30).and_then(|s| {
+                let x = full_coefficients(&hbc, &s.z, pt.big_omega, pt.lambda).ok()?;
+                let so = solution_outputs(sys, h2, &x, &mpsi[nm..], 64);
+                Some(so.modal_harmonics[0][1])
+            });
+            if check.is_some() || found.is_none() {
+                found = Some((idx, check));
+            }
+            if check.is_some() {
+                break;
+            }
+        }
+        found.map(|(idx, check)| {
+            let amp = b.amplitude[idx];
+            Convergence {
+                harmonics: ck.h,
+                check_harmonics: h2,
+                branch: 0,
+                index: idx,
+                amplitude: amp,
+                amplitude_check: check,
+                relative_change: check.map(|c| (c - amp) / amp),
+                top_share_max: branches.iter().flat_map(|b| b.top_share.iter().copied()).fold(0.0, f64::max),
+            }
         })
     } else {
         None

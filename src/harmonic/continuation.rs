@@ -260,8 +260,24 @@ impl<P: ArcProblem> Scaled<'_, P> {
             y += self.s.component_mul(&d);
             if dn <= st.tol {
                 let js = if st.chord {
-                    // the Jacobian at the converged point
-                    let (_, js) = self.eval(&y)?;
+                    // the Jacobian at the converged point, and one Newton update with it (the
+                    // chord's linear convergence leaves an error of the order of tol; this
+                    // brings it to the order of tol²)
+                    let (f1, js) = self.eval(&y)?;
+                    let a = {
+                        let mut a = DMatrix::zeros(m + 1, m + 1);
+                        a.view_mut((0, 0), (m, m + 1)).copy_from(&js);
+                        a.row_mut(m).copy_from(&tk.transpose());
+                        a
+                    };
+                    let mut rhs = DVector::zeros(m + 1);
+                    rhs.rows_mut(0, m).copy_from(&(-&f1));
+                    rhs[m] = h - tk.dot(&(&y - yk).component_div(&self.s));
+                    if let Some(d1) = a.lu().solve(&rhs) {
+                        if d1.amax().is_finite() && d1.amax() <= 10.0 * st.tol {
+                            y += self.s.component_mul(&d1);
+                        }
+                    }
                     *self.chord_j.borrow_mut() = Some((y.clone(), js.clone()));
                     js
                 } else {
