@@ -63,7 +63,6 @@ pub fn frames(h: usize, x: &[f64], n: usize, count: usize) -> Vec<Vec<f64>> {
 /// Outputs of a solution with full coefficients `x` (module doc); `mpsi[m] = M0 ψ_m`.
 pub fn solution_outputs(sys: &System, h: usize, x: &[f64], mpsi: &[DVector<f64>], samples: usize) -> SolutionOutputs {
     let n = sys.n;
-    let nh = 2 * h + 1;
     let modal_harmonics = mpsi
         .iter()
         .map(|mp| {
@@ -106,6 +105,5 @@ pub fn solution_outputs(sys: &System, h: usize, x: &[f64], mpsi: &[DVector<f64>]
     let total: f64 = (1..=h).map(energy).sum();
     let top: f64 = (h.saturating_sub(1).max(1)..=h).map(energy).sum();
     let top_share = if total > 0.0 { (top / total).sqrt() } else { 0.0 };
-    let _ = nh;
     SolutionOutputs { modal_harmonics, peaks, max_angle, top_share }
 }

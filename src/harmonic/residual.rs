@@ -156,6 +156,9 @@ pub struct Hb<'m, M: HbModel + ?Sized> {
     /// ν: ω_b = Ω/ν, the load at harmonic ν.
     pub nu: usize,
     slots: Vec<Slot>,
+    /// The receptances of the last Ω (keyed by its bits): the evaluations of a λ continuation,
+    /// and those after a branch at the same Ω, need them again.
+    last_recs: std::cell::RefCell<Option<(u64, Vec<Receptance>)>>,
 }
 
 impl<'m, M: HbModel + ?Sized> Hb<'m, M> {
@@ -163,7 +166,7 @@ impl<'m, M: HbModel + ?Sized> Hb<'m, M> {
     pub fn new(model: &'m M, h: usize, n: usize, nu: usize) -> Self {
         let basis = Basis::new(h, n, 2 * h + 1 + nu);
         let slots = slots(&(0..=h).collect::<Vec<_>>());
-        Hb { model, basis, nu, slots }
+        Hb { model, basis, nu, slots, last_recs: std::cell::RefCell::new(None) }
     }
 
     /// Number of unknowns n_q (2H + 1).
@@ -178,8 +181,15 @@ impl<'m, M: HbModel + ?Sized> Hb<'m, M> {
 
     /// Receptances at 0..=H for Ω.
     pub fn receptances(&self, big_omega: f64) -> Result<Vec<Receptance>, SingularSubsystem> {
+        if let Some((bits, recs)) = self.last_recs.borrow().as_ref() {
+            if *bits == big_omega.to_bits() {
+                return Ok(recs.clone());
+            }
+        }
         let ks: Vec<usize> = (0..=self.basis.h).collect();
-        receptances(self.model, &ks, big_omega / self.nu as f64, self.nu)
+        let recs = receptances(self.model, &ks, big_omega / self.nu as f64, self.nu)?;
+        *self.last_recs.borrow_mut() = Some((big_omega.to_bits(), recs.clone()));
+        Ok(recs)
     }
 
     /// Samples of q, q̇, q̈ (N × n_q each) of the coefficients z at ω_b.

@@ -334,11 +334,9 @@ pub fn hill_exponents<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, hh: usize
         acc
     };
     let hi = hh as i64;
-    let nm = (4 * hh + 1) as usize;
     let mh: Vec<DMatrix<C>> = (-2 * hi..=2 * hi).map(|m| coef(&|l| &l.m, m)).collect();
     let ch: Vec<DMatrix<C>> = (-2 * hi..=2 * hi).map(|m| coef(&|l| &l.c, m)).collect();
     let kh: Vec<DMatrix<C>> = (-2 * hi..=2 * hi).map(|m| coef(&|l| &l.k, m)).collect();
-    let _ = nm;
     let nb = 2 * hh + 1;
     let dim = nf * nb;
     // μ² 𝕄 + μ 𝔾 + 𝕂 with 𝕄_jk = M̂_{j−k}, 𝔾_jk = Ĉ_{j−k} + 2ikω M̂_{j−k},
