@@ -11,6 +11,7 @@ pub mod calibration;
 pub mod harmonic;
 pub mod continuation;
 pub mod integrator;
+pub mod loads;
 pub mod modal;
 pub mod model;
 pub mod operators;

@@ -261,6 +261,18 @@ pub fn configuration(params: JsValue, options: JsValue) -> Result<JsValue, JsErr
     out(&api::configuration(&p, &o).map_err(api_error)?, "options")
 }
 
+/// `rollerLoads(params, { x | xs | states })`: contact forces N_i = N_i,static + K_i f_c Δ_i [N]
+/// of the rollers P1..P8 for one state `x` (→ `forces`, `deflections`), for each state of `xs`
+/// (→ `forcesXs`, and `stats` over them as samples of one motion: min, max, amplitude, lift-off
+/// margin min N/N_static, load ratio max N/allowable) and for each motion of `states` (a list of
+/// lists of states → `motions`). The static loads come from `params.staticLoads`.
+#[wasm_bindgen(js_name = rollerLoads)]
+pub fn roller_loads(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_in(&params)?;
+    let o: api::RollerLoadOptions = options_in(&options)?;
+    out(&api::roller_loads(&p, &o).map_err(api_error)?, "options")
+}
+
 /// `primaryConfigurations(params, { mode, lambda, xi, bigOmega, samples, basis })`: every
 /// steady state of the primary resonance at Ω (three in the multistable range of Fig. 6e–f)
 /// with its stability and the battery's configuration at `samples` instants of one period.

@@ -104,7 +104,7 @@ pub const MAX_COORDINATE: f64 = 1e6;
 /// Most states in `xs`.
 pub const MAX_STATES: usize = 1000;
 
-fn check_state(field: &str, x: &[f64], n: usize) -> Result<(), ApiError> {
+pub(super) fn check_state(field: &str, x: &[f64], n: usize) -> Result<(), ApiError> {
     if x.len() != n {
         return Err(ApiError::option(field, format!("must have one value per DOF ({n}, see modal().dofs; got {})", num(x.len() as f64))));
     }
@@ -190,6 +190,8 @@ pub struct SteadyState {
     pub frames: Vec<Configuration>,
     /// Largest displacement of any point over the period [m].
     pub max_displacement: f64,
+    /// Contact forces of the rollers over the period (x1 + x2, parabola-refined extremes).
+    pub rollers: crate::loads::RollerStats,
 }
 
 /// Result of [`primary_configurations`].
@@ -231,6 +233,7 @@ pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Re
     let psi = pr.modal.shape(m);
     let n = pr.sys.n;
     let reference = config_of(&pr.sys, &vec![0.0; n]);
+    let law = crate::loads::ContactLaw::new(p, &pr.sys);
     let mut states = Vec::new();
     for a in md.amplitudes_at(sigma) {
         let mut frames = Vec::with_capacity(o.samples);
@@ -244,7 +247,8 @@ pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Re
             }
             frames.push(c);
         }
-        states.push(SteadyState { a, phase: md.phase(a, sigma), stable: md.det(a, sigma) > 0.0 && md.damping > 0.0, frames, max_displacement: dmax });
+        let rollers = law.stats(&super::loads::primary_range(&pr.sys, &psi, &data.fb, a));
+        states.push(SteadyState { a, phase: md.phase(a, sigma), stable: md.det(a, sigma) > 0.0 && md.damping > 0.0, frames, max_displacement: dmax, rollers });
     }
     Ok(PrimaryConfigurationResult { mode: o.mode, big_omega: w, sigma, names: POINT_NAMES.to_vec(), reference, states })
 }

@@ -126,6 +126,9 @@ pub struct InternalBranch {
     pub rejected: usize,
     /// Largest relative residual of the modulation equations over the points.
     pub max_residual: f64,
+    /// Contact forces of the rollers per point, from the first-order state
+    /// x = Re(z_m e^{iτ})ψ_m + Re(z_n e^{2iτ})ψ_n through the exact kinematics.
+    pub rollers: super::loads::RollerSeries,
 }
 
 /// Link to a parent branch's special point.
@@ -200,6 +203,9 @@ pub struct InternalResult {
     pub special_points: Vec<InternalSpecialPoint>,
     /// Closed-form saturation (Ω ≈ ω_n, force response): λ*, a_n* and the two-mode a_m at λ_max.
     pub saturation: Option<Saturation>,
+    /// Roller loads along the branches (parameter λ of a force response, Ω of a frequency
+    /// response): where a roller first lifts off or is overloaded.
+    pub roller_loads: super::loads::RollerSummary,
 }
 
 /// A named paper case.
@@ -362,8 +368,13 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
     let omega_of = |p: f64| if lambda_axis { w_exc + fixed } else { w_exc + p };
     let mut branches = Vec::new();
     let mut specials: Vec<(usize, usize, SpecialKind)> = Vec::new(); // (branch, point index, kind)
+    let law = crate::loads::ContactLaw::new(p, &pr.sys);
+    let (psi_m, psi_n) = (pr.modal.shape(m), pr.modal.shape(n));
+    let mut branch_stats = Vec::new();
     for (bi, b) in res.branches.iter().enumerate() {
         let pts = &b.branch.points;
+        let stats: Vec<crate::loads::RollerStats> =
+            pts.iter().map(|q| law.stats(&super::loads::two_mode_range(&pr.sys, &psi_m, &psi_n, &[q.u[0], q.u[1], q.u[2], q.u[3]]))).collect();
         let am: Vec<f64> = pts.iter().map(|q| q.u[0].hypot(q.u[1])).collect();
         let an: Vec<f64> = pts.iter().map(|q| q.u[2].hypot(q.u[3])).collect();
         branches.push(InternalBranch {
@@ -382,7 +393,9 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
             steps: b.branch.steps,
             rejected: b.branch.rejected,
             max_residual: b.branch.max_residual,
+            rollers: super::loads::RollerSeries::of(&stats),
         });
+        branch_stats.push(stats);
         for sp in &b.branch.special {
             specials.push((bi, sp.index + 1, sp.kind));
         }
@@ -429,7 +442,21 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
             }
         }
     }
+    let roller_loads = {
+        let bl: Vec<super::loads::BranchLoads> = branches
+            .iter()
+            .zip(&branch_stats)
+            .map(|(b, st)| super::loads::BranchLoads {
+                branch: b.index,
+                param: if lambda_axis { &b.param } else { &b.big_omega },
+                stats: st,
+                stable: b.stable.iter().map(|&s| Some(s)).collect(),
+            })
+            .collect();
+        super::loads::summarize(&law, if lambda_axis { "lambda" } else { "bigOmega" }, &bl)
+    };
     Ok(InternalResult {
+        roller_loads,
         m: o.m,
         n: o.n,
         excited: o.excited,

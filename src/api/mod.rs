@@ -419,6 +419,8 @@ pub struct FrcBranch {
     /// Peak |u·e2| over a period (nondimensional) of P8, A2, B1, C, per point: x1 + x2
     /// reconstruction through the exact kinematics.
     pub outputs: Option<PointOutputs>,
+    /// Contact forces of the rollers per point (with `outputs`), from the same x1 + x2 states.
+    pub rollers: Option<loads::RollerSeries>,
 }
 
 /// Output amplitudes at the paper's points (Fig. 6a–d).
@@ -476,6 +478,9 @@ pub struct PrimaryResult {
     pub backbone_sigma: Vec<f64>,
     /// Backbone amplitudes.
     pub backbone_a: Vec<f64>,
+    /// Roller loads along the FRC (with `outputs`): margins, where a roller first lifts off or
+    /// is overloaded (parameter Ω).
+    pub roller_loads: Option<loads::RollerSummary>,
 }
 
 /// Range of the load λ of the asymptotic calls (primaryResonance, primaryConfigurations):
@@ -638,6 +643,8 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
     let raw = md.branches(4 * o.n, a_lo.min(0.5 * md.a_max()), a_cap);
     let folds_raw = md.folds(&raw);
     let psi = pr.modal.shape(m);
+    let law = crate::loads::ContactLaw::new(p, &pr.sys);
+    let mut branch_stats: Vec<Vec<crate::loads::RollerStats>> = Vec::new();
     let mut branches = Vec::new();
     let mut keep_idx: Vec<Vec<usize>> = Vec::new();
     for (b, br) in raw.iter().enumerate() {
@@ -659,6 +666,10 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
         } else {
             None
         };
+        let stats: Vec<crate::loads::RollerStats> =
+            if o.outputs { pts.iter().map(|(_, q)| law.stats(&loads::primary_range(&pr.sys, &psi, fb, q.a))).collect() } else { vec![] };
+        let rollers = o.outputs.then(|| loads::RollerSeries::of(&stats));
+        branch_stats.push(stats);
         branches.push(FrcBranch {
             index: b,
             sigma: pts.iter().map(|(_, q)| q.sigma).collect(),
@@ -667,6 +678,7 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
             phase: pts.iter().map(|(_, q)| q.phase).collect(),
             stable: pts.iter().map(|(_, q)| q.stable).collect(),
             outputs,
+            rollers,
         });
     }
     let folds = folds_raw
@@ -679,6 +691,14 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
             FoldPoint { kind: "fold".into(), branch: f.branch, index, sigma: f.sigma, big_omega: md.omega + f.sigma, a: f.a, residual: f.residual.abs() }
         })
         .collect();
+    let roller_loads = o.outputs.then(|| {
+        let bl: Vec<loads::BranchLoads> = branches
+            .iter()
+            .zip(&branch_stats)
+            .map(|(b, st)| loads::BranchLoads { branch: b.index, param: &b.big_omega, stats: st, stable: b.stable.iter().map(|&s| Some(s)).collect() })
+            .collect();
+        loads::summarize(&law, "bigOmega", &bl)
+    });
     let top = md.a_max().min(a_cap);
     let backbone_a: Vec<f64> = (0..101).map(|i| top * i as f64 / 100.0).collect();
     Ok(PrimaryResult {
@@ -690,6 +710,7 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
         folds,
         backbone_sigma: backbone_a.iter().map(|a| md.gamma * a * a).collect(),
         backbone_a,
+        roller_loads,
     })
 }
 
@@ -782,7 +803,7 @@ pub fn fold_loci(p: &Params, o: &FoldLociOptions) -> Result<FoldLociResult, ApiE
     Ok(FoldLociResult { mode: o.mode, omega: data.omega, gamma: data.fb.gamma, loci })
 }
 
-use crate::integrator::sweep::{self, Direction, Progress, SweepError, SweepOptions, SweepResult};
+use crate::integrator::sweep::{self, Direction, Progress, SweepError, SweepOptions};
 
 /// Options of [`time_sweep`] (nondimensional Ω).
 #[derive(Clone, Debug, Deserialize)]
@@ -879,7 +900,7 @@ pub const SWEEP_OMEGA_RANGE: (f64, f64) = (1e-4, 1e3);
 /// work in between (see [`crate::integrator::sweep`]); returning false cancels, also on the
 /// last call. An integration failure names `options.stepsPerPeriod`; a cancel names
 /// `onProgress`.
-pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Progress) -> bool) -> Result<SweepResult, ApiError> {
+pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Progress) -> bool) -> Result<loads::TimeSweepResult, ApiError> {
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     let (w0, w1) = (finite_opt("options.omega[0]", o.omega[0])?, finite_opt("options.omega[1]", o.omega[1])?);
@@ -943,18 +964,21 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
         Direction::Both => 2 * o.n,
         _ => o.n,
     };
-    sweep::time_sweep(&pr.sys, &pr.lin, &pr.modal.shape(m), &so, progress).map_err(|e| match e {
+    let r = sweep::time_sweep(&pr.sys, &pr.lin, &pr.modal.shape(m), &so, progress).map_err(|e| match e {
         SweepError::Cancelled { done } => ApiError::option("onProgress", format!("returned false: the time sweep was cancelled after {done} of {total} frequencies")),
         SweepError::Integration { big_omega, error } => ApiError::option(
             "options.stepsPerPeriod",
             format!("the time integration failed at Ω = {}: {error}; raise stepsPerPeriod, lower lambda or change omega", num(big_omega)),
         ),
-    })
+    })?;
+    Ok(loads::sweep_loads(p, &pr.sys, r))
 }
 
 mod configuration;
 pub use configuration::{configuration, primary_configurations, Configuration, ConfigurationOptions, ConfigurationResult, PrimaryConfigurationOptions, PrimaryConfigurationResult, SteadyState};
 mod internal;
+pub mod loads;
 mod periodic;
 pub use periodic::{instability_tongue, periodic_response, TongueOptions, TongueProgress, TongueResult, TongueTip, Comparison, Continuation, Convergence, PeriodicBranch, PeriodicOptions, PeriodicParent, PeriodicProgress, PeriodicResult, PeriodicSpecialPoint, PeriodicState};
+pub use loads::{roller_loads, RollerLoadOptions, RollerLoadResult, RollerSeries, RollerSummary};
 pub use internal::{internal_resonance, internal_resonance_presets, ExcitedMode, InternalBranch, InternalOptions, InternalPreset, InternalResult, InternalSpecialPoint};

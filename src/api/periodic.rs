@@ -224,6 +224,8 @@ pub struct PeriodicBranch {
     /// Top-harmonic share of the angles (truncation indicator, module doc of
     /// `harmonic::outputs`).
     pub top_share: Vec<f64>,
+    /// Contact forces of the rollers per point (exact state over the period).
+    pub rollers: super::loads::RollerSeries,
     /// Stable per point (null without stability).
     pub stable: Vec<Option<bool>>,
     /// Largest |ρ| of the monodromy multipliers per point (null without stability).
@@ -326,6 +328,8 @@ pub struct PeriodicState {
     pub stable: Option<bool>,
     /// States x (DOF order) over one period of the branch's base frequency.
     pub frames: Vec<Vec<f64>>,
+    /// Contact forces of the rollers over the period.
+    pub rollers: crate::loads::RollerStats,
 }
 
 /// Result of [`periodic_response`].
@@ -354,6 +358,8 @@ pub struct PeriodicResult {
     pub states: Vec<PeriodicState>,
     /// Subharmonic branches that could not be started (PD index and reason).
     pub notes: Vec<String>,
+    /// Roller loads along the branches (parameter Ω or λ, that of the continuation).
+    pub roller_loads: super::loads::RollerSummary,
 }
 
 /// Progress report.
@@ -569,6 +575,8 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
     let mut branches = Vec::new();
     let mut special_points = Vec::new();
     let nm = ck.modes.len();
+    let law = crate::loads::ContactLaw::new(p, sys);
+    let mut branch_stats: Vec<Vec<crate::loads::RollerStats>> = Vec::new();
     for (bi, (br, parent)) in raw.iter().enumerate() {
         let h_b = if br.nu == 1 { &hb } else { &hb2 };
         let hh = h_b.basis.h;
@@ -586,6 +594,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
             outputs: if o.outputs { Some(super::PointOutputs { p8: vec![], a2: vec![], b1: vec![], c: vec![] }) } else { None },
             max_angle: vec![],
             top_share: vec![],
+            rollers: Default::default(),
             stable: vec![],
             max_multiplier: vec![],
             multipliers: if o.multipliers { Some(vec![]) } else { None },
@@ -596,6 +605,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
             rejected: br.rejected,
             jacobians: br.jacobians,
         };
+        let mut stats = Vec::with_capacity(br.points.len());
         for pt in &br.points {
             let x = full_coefficients(h_b, &pt.z, pt.big_omega, pt.lambda).map_err(|e| ApiError::option("options.omega", format!("the cable–beam subsystem is singular at harmonic {} (frequency {})", e.k, num(e.frequency))))?;
             let so = solution_outputs(sys, hh, &x, &mpsi, 64 * nu);
@@ -617,6 +627,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
             }
             out.max_angle.push(so.max_angle);
             out.top_share.push(so.top_share);
+            stats.push(law.stats(&so.contact));
             out.stable.push(pt.stable);
             out.max_multiplier.push(if pt.multipliers.is_empty() { None } else { Some(pt.multipliers.iter().map(|r| r.norm()).fold(0.0, f64::max)) });
             if let Some(ml) = out.multipliers.as_mut() {
@@ -625,6 +636,8 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
             out.iterations.push(pt.iterations);
             out.residual.push(pt.residual);
         }
+        out.rollers = super::loads::RollerSeries::of(&stats);
+        branch_stats.push(stats);
         for s in &br.special {
             special_points.push(PeriodicSpecialPoint {
                 kind: s.kind,
@@ -693,10 +706,23 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
         None
     };
     let states = match o.frames_at {
-        Some(wa) => states_at(&hb, &hb2, &raw, wa, o.frame_samples, sys.n, &mpsi[nm]),
+        Some(wa) => states_at(sys, &law, &hb, &hb2, &raw, wa, o.frame_samples, &mpsi[nm]),
         None => vec![],
     };
+    let roller_loads = {
+        let (name, params): (&'static str, Vec<&Vec<f64>>) = match o.continuation {
+            Continuation::Omega => ("bigOmega", branches.iter().map(|b| &b.big_omega).collect()),
+            Continuation::Lambda => ("lambda", branches.iter().map(|b| &b.lambda).collect()),
+        };
+        let bl: Vec<super::loads::BranchLoads> = branches
+            .iter()
+            .enumerate()
+            .map(|(i, b)| super::loads::BranchLoads { branch: i, param: params[i], stats: &branch_stats[i], stable: b.stable.clone() })
+            .collect();
+        super::loads::summarize(&law, name, &bl)
+    };
     Ok(PeriodicResult {
+        roller_loads,
         harmonics: ck.h,
         samples: ck.n,
         mode: o.mode,
@@ -773,7 +799,9 @@ fn compare(p: &Params, o: &PeriodicOptions, b: &PeriodicBranch) -> Result<Compar
 
 /// Every solution at Ω = wa: on each branch, each crossing of wa between consecutive points
 /// is solved by Newton at fixed Ω from the interpolated coefficients.
-fn states_at(hb: &Hb<BatteryModel>, hb2: &Hb<BatteryModel>, raw: &[(HbBranch, Option<PeriodicParent>)], wa: f64, count: usize, n: usize, mpsi: &DVector<f64>) -> Vec<PeriodicState> {
+#[allow(clippy::too_many_arguments)]
+fn states_at(sys: &crate::model::System, law: &crate::loads::ContactLaw, hb: &Hb<BatteryModel>, hb2: &Hb<BatteryModel>, raw: &[(HbBranch, Option<PeriodicParent>)], wa: f64, count: usize, mpsi: &DVector<f64>) -> Vec<PeriodicState> {
+    let n = sys.n;
     let mut out = Vec::new();
     for (bi, (br, _)) in raw.iter().enumerate() {
         let h_b = if br.nu == 1 { hb } else { hb2 };
@@ -795,7 +823,8 @@ fn states_at(hb: &Hb<BatteryModel>, hb2: &Hb<BatteryModel>, raw: &[(HbBranch, Op
                 proj(2 * br.nu - 1).hypot(proj(2 * br.nu))
             };
             let stable = if th < 0.5 { a.stable } else { b.stable };
-            out.push(PeriodicState { branch: bi, big_omega: wa, lambda: a.lambda, amplitude: amp, stable, frames: frames(hh, &x, n, count) });
+            let rollers = law.stats(&crate::loads::DeflectionRange::of_periodic(sys, 64 * br.nu, |tau| crate::harmonic::outputs::state_at(hh, &x, n, tau)));
+            out.push(PeriodicState { branch: bi, big_omega: wa, lambda: a.lambda, amplitude: amp, stable, frames: frames(hh, &x, n, count), rollers });
         }
     }
     out

@@ -13,6 +13,8 @@
 //!   through it and its neighbours), as the sweep measures them.
 //! - Top-harmonic share: `√(Σ_{k > H−2} |Q_k|²) / √(Σ_{k ≥ 1} |Q_k|²)` over the seven angles —
 //!   the energy the truncation leaves at its edge (small when H suffices).
+//! - Contact deflections Δ_i of the rollers over the period, for the roller forces
+//!   ([`crate::loads::contact`]).
 
 use super::model::HbModel;
 use super::residual::{Hb, SingularSubsystem, Want};
@@ -30,6 +32,9 @@ pub struct SolutionOutputs {
     pub max_angle: f64,
     /// Top-harmonic share of the angles.
     pub top_share: f64,
+    /// Range of the contact deflections Δ_i over the period (parabola-refined extremes of the
+    /// same samples; the roller forces follow by [`crate::loads::ContactLaw`]).
+    pub contact: crate::loads::DeflectionRange,
 }
 
 /// Coefficients of the full state (slots × n, DOF order of the system) of a solution.
@@ -83,8 +88,12 @@ pub fn solution_outputs(sys: &System, h: usize, x: &[f64], mpsi: &[DVector<f64>]
     let k = samples.max(8);
     let mut u = [vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k]];
     let mut max_angle: f64 = 0.0;
+    let mut delta = [vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k]];
     for s in 0..k {
         let st = state_at(h, x, n, 2.0 * std::f64::consts::PI * s as f64 / k as f64);
+        for (i, d) in sys.contact_deflections(&st).iter().enumerate() {
+            delta[i][s] = *d;
+        }
         for a in &st[..7] {
             max_angle = max_angle.max(a.abs());
         }
@@ -105,5 +114,9 @@ pub fn solution_outputs(sys: &System, h: usize, x: &[f64], mpsi: &[DVector<f64>]
     let total: f64 = (1..=h).map(energy).sum();
     let top: f64 = (h.saturating_sub(1).max(1)..=h).map(energy).sum();
     let top_share = if total > 0.0 { (top / total).sqrt() } else { 0.0 };
-    SolutionOutputs { modal_harmonics, peaks, max_angle, top_share }
+    let mut contact = crate::loads::DeflectionRange::default();
+    for i in 0..8 {
+        (contact.min[i], contact.max[i]) = crate::loads::periodic_extremes(&delta[i]);
+    }
+    SolutionOutputs { modal_harmonics, peaks, max_angle, top_share, contact }
 }

@@ -98,6 +98,13 @@ pub struct SweepPoint {
     /// drawing: `api::configuration` with `xs` = these states.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub frames: Vec<Vec<f64>>,
+    /// Smallest contact deflection Δ_i of each roller over the measurement window
+    /// (nondimensional; [`crate::model::System::contact_deflections`], local extremes refined by
+    /// a parabola): the contact forces follow as N_i,static + K_i f_c Δ_i
+    /// ([`crate::loads::contact`]).
+    pub contact_min: [f64; 8],
+    /// Largest Δ_i over the window.
+    pub contact_max: [f64; 8],
 }
 
 /// Progress report.
@@ -212,6 +219,7 @@ pub fn time_sweep(
         let mut prev_block: Option<f64> = None;
         let mut periods_done = 0;
         let mut last = (0.0, [0.0f64; 4]);
+        let mut last_contact = crate::loads::DeflectionRange { min: [0.0; 8], max: [0.0; 8] };
         let mut steps_here = 0usize;
         // Ring of the states of the last period, at the recorded frequency only.
         let record = frames_w == Some(w) && o.frame_samples > 0;
@@ -221,6 +229,7 @@ pub fn time_sweep(
             let measuring = o.early_stop.is_some() || periods_done + block >= o.periods;
             let (mut sc, mut ss) = (0.0, 0.0);
             let mut peak = [0.0f64; 4];
+            let mut contact = crate::loads::contact::ExtremeTracker::default();
             for _ in 0..block * spp {
                 ig.step().map_err(|e| SweepError::Integration { big_omega: w, error: e })?;
                 steps_here += 1;
@@ -245,12 +254,14 @@ pub fn time_sweep(
                     for (j, &i) in [7usize, 9, 12, 14].iter().enumerate() {
                         peak[j] = peak[j].max((r[i][1] - refp[i][1]).abs());
                     }
+                    contact.push(&sys.contact_deflections(&ig.x));
                 }
             }
             periods_done += block;
             if measuring {
                 let amp = 2.0 * (sc * sc + ss * ss).sqrt() / (block * spp) as f64;
                 last = (amp, peak);
+                last_contact = contact.range;
                 if let (Some(tol), Some(p)) = (o.early_stop, prev_block) {
                     if (amp - p).abs() <= tol * amp.max(1e-300) {
                         break;
@@ -277,6 +288,8 @@ pub fn time_sweep(
             } else {
                 vec![]
             },
+            contact_min: last_contact.min,
+            contact_max: last_contact.max,
         };
         res.steps += ig.stats.steps;
         res.newton_iterations += ig.stats.iterations;

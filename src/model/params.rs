@@ -35,6 +35,7 @@
 //! | `damping.cable`, `damping.beam` | N s/m | 0 or [1e−9, 1e9] | 0: undamped |
 //! | `ne` | – | [9, 400] | one element per side span and per gap at least |
 //! | `nb` | – | [1, 10] | cantilever modes |
+//! | `staticLoads.*` | rad, N | see [`crate::loads::static_loads`] | static roller loads, allowable load |
 
 use serde::{Deserialize, Serialize};
 use crate::text::num;
@@ -114,6 +115,12 @@ pub struct Params {
     pub ne: usize,
     /// Number of cantilever Galerkin modes N_b, in [1, 10].
     pub nb: usize,
+    /// Static roller loads and the allowable roller load (not in the paper: SPEC §9, issue 13;
+    /// ranges and defaults in [`crate::loads::static_loads`]). They do not enter the equations
+    /// of motion (the contact springs are linear about the static state), only the contact
+    /// forces N_i = N_i,static + K_i f_c Δ_i.
+    #[serde(default)]
+    pub static_loads: crate::loads::StaticLoads,
 }
 
 /// A parameter rejected by [`Params::validate`]: names the field and the rule it broke.
@@ -275,6 +282,11 @@ impl Params {
     /// Check every field against its range (module documentation); the first broken rule is
     /// returned with the field's JSON name.
     pub fn validate(&self) -> Result<(), ParamError> {
+        self.validate_model()?;
+        self.static_loads.validate()
+    }
+
+    fn validate_model(&self) -> Result<(), ParamError> {
         use ranges::*;
         for (name, arr, pos) in [
             ("dB", &self.d_b[..], true),

@@ -402,6 +402,25 @@ impl System {
         }
     }
 
+    /// Exact deflections of the eight contact springs, `Δ_i = (r_Pi − r_Pi0)·e2 − w_i`
+    /// (eqs. 1–2, the same kinematics as [`Self::add_stiffness`]): positive when the roller
+    /// moves along e2 towards the rope more than the rope node does, i.e. the contact spring
+    /// is compressed further. Nondimensional (lengths in L_hb); the spring force is `K_i Δ_i`.
+    pub fn contact_deflections(&self, x: &[f64]) -> [f64; 8] {
+        let v = self.tip_of(x);
+        let sc = Self::trig(x);
+        let mut out = [0.0; 8];
+        for (i, o) in out.iter_mut().enumerate() {
+            let mut delta = v * self.g[1] - x[self.contact_dof[i]];
+            for &(k, d) in &self.chains[i].links[..3] {
+                let (s, c) = sc[k];
+                delta += s * d[0] + c * d[1] - d[1];
+            }
+            *o = delta;
+        }
+        out
+    }
+
     /// Exact positions (nondimensional, battery frame, relative to the reference position of
     /// C) of P1..P8, A1..A4, B1, B2, C for the state `x`.
     pub fn positions(&self, x: &[f64]) -> [[f64; 2]; 15] {

@@ -63,6 +63,17 @@ export const EXPORTS = [
     atLeastOne: ['x', 'xs'],
   },
   {
+    name: 'rollerLoads',
+    args: ['params', 'options'],
+    options: {
+      x: (r, n) => (r.chance(0.5) ? new Float64Array(n).map(() => r.real(-0.3, 0.3)) : Array.from({ length: n }, () => r.real(-0.3, 0.3))),
+      xs: (r, n) => Array.from({ length: r.int(0, 6) }, () => new Float64Array(n).map(() => r.real(-0.3, 0.3))),
+      states: (r, n) => Array.from({ length: r.int(0, 3) }, () => Array.from({ length: r.int(1, 4) }, () => new Float64Array(n).map(() => r.real(-0.3, 0.3)))),
+    },
+    atLeastOne: ['x', 'xs', 'states'],
+    check: (r) => (r.staticLoads.every((v) => v > 0) && (!r.stats || r.stats.min.every((v, i) => v <= r.stats.max[i])) ? null : 'static loads > 0, min <= max'),
+  },
+  {
     name: 'primaryConfigurations',
     args: ['params', 'options'],
     options: {
