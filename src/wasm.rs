@@ -186,10 +186,27 @@ pub fn primary_resonance(params: JsValue, options: JsValue) -> Result<JsValue, J
             set(&q, "c", &Float64Array::from(&po.c[..]))?;
             set(&o, "outputs", &q)?;
         }
+        if let Some(rs) = &b.rollers {
+            set(&o, "rollers", &roller_series(rs)?)?;
+        }
         arr.push(&o);
     }
     set(&out, "branches", &arr)?;
     Ok(out)
+}
+
+/// A branch's roller loads: margins and load ratios as Float64Array, min and max forces as
+/// Arrays of Float64Array (8 per point).
+fn roller_series(rs: &api::RollerSeries) -> Result<JsValue, JsError> {
+    let q = Object::new();
+    let rows = |v: &[[f64; 8]]| float64_arrays(&v.iter().map(|r| r.to_vec()).collect::<Vec<_>>());
+    set(&q, "min", &rows(&rs.min))?;
+    set(&q, "max", &rows(&rs.max))?;
+    set(&q, "margin", &Float64Array::from(&rs.margin[..]))?;
+    set(&q, "loadRatio", &Float64Array::from(&rs.load_ratio[..]))?;
+    set(&q, "criticalRoller", &to_js(&rs.critical_roller)?)?;
+    set(&q, "valid", &to_js(&rs.valid)?)?;
+    Ok(q.into())
 }
 
 /// `foldLoci(params, { mode, xi: [...], sigma: [min, max], n, basis })`: eq. (34) per ξ, the

@@ -3,7 +3,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use roller_battery::model::Params;
-use roller_battery::wasm::{backbone, configuration, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, instability_tongue, modal, nonlinearity, periodic_response, primary_configurations, primary_resonance, time_sweep};
+use roller_battery::wasm::{backbone, configuration, default_params, roller_loads, fold_loci, init, internal_resonance, internal_resonance_presets, instability_tongue, modal, nonlinearity, periodic_response, primary_configurations, primary_resonance, time_sweep};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
@@ -759,4 +759,55 @@ fn defect8_progress_and_cancellation_from_js() {
     for keep in ["return () => true", "return () => undefined", "return () => 0", "return () => null"] {
         assert!(time_sweep(defaults(), one(), js(keep)).is_ok(), "{keep} must not cancel");
     }
+}
+
+/// `rollerLoads` from JS: the static state carries the static loads, a state that pulls a cable
+/// node off its roller is flagged, the FRC and the configurations carry roller loads, and a
+/// bad static load names its field.
+#[wasm_bindgen_test]
+fn roller_loads_from_js() {
+    let p = defaults();
+    let statics = get(&p, "staticLoads");
+    assert_eq!(get(&statics, "deflectionAngle").as_f64(), Some(0.24));
+    let m = modal(defaults()).expect("modal");
+    let n = Array::from(&get(&m, "dofs")).length() as usize;
+    let o = Object::new();
+    set(&o, "x", Float64Array::from(&vec![0.0; n][..]).into());
+    let r = roller_loads(defaults(), o.into()).expect("rollerLoads");
+    let st = numbers(&get(&r, "staticLoads"));
+    assert_eq!(numbers(&get(&r, "forces")), st);
+    assert!(st.iter().all(|v| (v - 2.0 * 455069.89593223954 * (0.24f64 / 16.0).sin()).abs() < 1e-6));
+    // P4's cable node pushed off by twice the static load over its stiffness: margin −1
+    let k = numbers(&get(&r, "stiffness"));
+    let mut x = vec![0.0; n];
+    let xs = Array::new();
+    xs.push(&Float64Array::from(&x[..]));
+    let j = numbers(&get(&r, "contactDofs"))[3] as usize;
+    x[j] = 2.0 * st[3] / k[3];
+    xs.push(&Float64Array::from(&x[..]));
+    let o = Object::new();
+    set(&o, "xs", xs.into());
+    let r = roller_loads(defaults(), o.into()).expect("rollerLoads xs");
+    let stats = get(&r, "stats");
+    assert_eq!(get(&stats, "liftsOff").as_bool(), Some(true));
+    assert_eq!(get(&stats, "criticalRoller").as_f64(), Some(4.0));
+    assert!((get(&stats, "minMargin").as_f64().unwrap() + 1.0).abs() < 1e-9);
+    // the FRC carries per-point roller loads and a summary
+    let f = primary_resonance(defaults(), Object::new().into()).expect("primaryResonance");
+    let rl = get(&f, "rollerLoads");
+    assert!(get(&rl, "firstLiftOff").is_object(), "lift-off at the paper's λ");
+    let b0 = Array::from(&get(&f, "branches")).get(0);
+    let margins = Array::from(&get(&get(&b0, "rollers"), "margin"));
+    assert_eq!(margins.length(), Array::from(&get(&b0, "a")).length());
+    // a bad static load is named
+    let p = defaults();
+    set(&get(&p, "staticLoads"), "allowableLoad", JsValue::from_f64(-3.0));
+    let msg = error_message(roller_loads(p, Object::new().into()));
+    assert!(msg.starts_with("params.staticLoads.allowableLoad: must be > 0"), "{msg}");
+    let p = defaults();
+    set(&get(&p, "staticLoads"), "shares", JsValue::from_str("sideways"));
+    let msg = error_message(modal(p));
+    assert!(msg.starts_with("params.staticLoads.shares"), "{msg}");
+    let msg = error_message(roller_loads(defaults(), Object::new().into()));
+    assert!(msg.starts_with("options.x: give x"), "{msg}");
 }

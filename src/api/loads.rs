@@ -173,6 +173,8 @@ pub struct RollerLoadResult {
     pub allowable_load: f64,
     /// K_i f_c [N] per unit nondimensional deflection.
     pub stiffness: [f64; 8],
+    /// Index in x (0-based, DOF order) of the cable node under each roller: Δ_i = u_Pi·e2 − x[j].
+    pub contact_dofs: [usize; 8],
     /// N_i of `x` [N].
     pub forces: Option<[f64; 8]>,
     /// Δ_i of `x` (nondimensional).
@@ -221,6 +223,7 @@ pub fn roller_loads(p: &Params, o: &RollerLoadOptions) -> Result<RollerLoadResul
         static_loads: law.statics,
         allowable_load: law.allowable,
         stiffness: law.stiffness,
+        contact_dofs: sys.contact_dof,
         forces: deflections.map(|d| law.forces(&d)),
         deflections,
         forces_xs: o.xs.iter().map(|x| law.forces(&sys.contact_deflections(x))).collect(),
