@@ -59,6 +59,36 @@ fn main() {
     let o = PeriodicOptions { lambda, omega: [0.30, 0.40], ..Default::default() };
     let h = periodic_response(&p, &o, &mut |_| true).unwrap();
     report("exact periodic responses (harmonic balance, roller loads)", &h.roller_loads, t.elapsed().as_secs_f64());
+    // the largest λ without lift-off along each FRC (bisection in log λ on the smallest margin)
+    let bisect = |name: &str, margin: &dyn Fn(f64) -> f64| {
+        let t = std::time::Instant::now();
+        let (mut lo, mut hi) = (1e-7f64, lambda);
+        if margin(hi) > 0.0 {
+            println!("\n{name}: no lift-off up to λ = {lambda:.3e}");
+            return;
+        }
+        for _ in 0..30 {
+            let mid = (lo * hi).sqrt();
+            if margin(mid) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            if hi / lo < 1.001 {
+                break;
+            }
+        }
+        println!("\n{name}: lift-off from λ = {:.4e} ({:.3} kN per roller; {:.1}× below the paper's λ) ({:.1} s)", hi, hi * sys.scales.force / 1e3, lambda / hi, t.elapsed().as_secs_f64());
+    };
+    bisect("asymptotic FRC", &|l| {
+        let po = PrimaryOptions { lambda: l, ..po.clone() };
+        primary_resonance(&p, &po).unwrap().roller_loads.unwrap().min_margin.unwrap().value
+    });
+    bisect("exact periodic responses (stable points)", &|l| {
+        let o = PeriodicOptions { lambda: l, subharmonic: 1, convergence: false, compare: false, ..o.clone() };
+        let h = periodic_response(&p, &o, &mut |_| true).unwrap();
+        h.roller_loads.min_margin_stable.map(|e| e.value).unwrap_or(1.0)
+    });
     let t = std::time::Instant::now();
     let so: TimeSweepOptions = serde_json::from_value(serde_json::json!({ "omega": [0.30, 0.40], "n": n, "periods": periods, "stepsPerPeriod": spp, "lambda": lambda })).unwrap();
     let s = time_sweep(&p, &so, &mut |_| true).unwrap();

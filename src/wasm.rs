@@ -109,6 +109,12 @@ pub fn default_params() -> Result<JsValue, JsError> {
     to_js(&Params::default())
 }
 
+/// `version()`: the crate version of this build (for reports and exports).
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
+
 /// `memoryBytes()`: the size of this instance's wasm linear memory in bytes (a diagnostic:
 /// the fuzz suite checks that it stays bounded; wasm memory never shrinks).
 #[wasm_bindgen(js_name = memoryBytes)]

@@ -14,6 +14,14 @@ export const PAPER = {
   maxOmega: 7.5, // the Ω it corresponds to (§3)
 };
 
+/**
+ * Rope data for the rope-passing excitations (SPEC §9): a 6-strand rope of about 40 mm has a
+ * lay length of about 6.5–7 diameters (0.27 m) and a strand pitch of lay/6 (0.045 m): at 4–6
+ * m/s these give the 14–22 Hz lay and the 80–130 Hz strand-passing frequencies of Kopanakis
+ * (ISR 2012). Put the rope's own values.
+ */
+export const ROPE = { strandPitch: '0.045', layLength: '0.27' };
+
 export const kmhFromOmega = (omega, lper, tc) => ((omega * lper) / (2 * Math.PI * tc)) * 3.6;
 export const omegaFromKmh = (kmh, lper, tc) => (2 * Math.PI * (kmh / 3.6) * tc) / lper;
 
@@ -33,6 +41,9 @@ export class Excitation {
     this.vc = textField(fs, { id: 'x-vc', label: 'Vc: cable speed', unit: 'km/h', onInput: () => this.fromSpeed() });
     this.lper = textField(fs, { id: 'x-lper', label: 'Lper: interwire distance', unit: 'm', value: this.defaults.lper, onInput: () => this.fromOmega(true) });
     this.omega = textField(fs, { id: 'x-omega', label: 'Ω = 2π Vc tc/Lper', unit: '–', value: this.defaults.omega, onInput: () => this.fromOmega(true) });
+    // rope-passing excitations (SPEC §9, Kopanakis): strand passing V/pitch and lay V/lay length
+    this.pitch = textField(fs, { id: 'x-pitch', label: 'strand pitch (f = Vc / pitch)', unit: 'm', value: ROPE.strandPitch, onInput: () => this.fromOmega(true) });
+    this.lay = textField(fs, { id: 'x-lay', label: 'rope lay length (f = Vc / lay)', unit: 'm', value: ROPE.layLength, onInput: () => this.fromOmega(true) });
     this.speedNote = el('p', { class: 'hint', 'aria-live': 'polite' });
     fs.appendChild(this.speedNote);
     const d = this.defaults;
@@ -40,6 +51,8 @@ export class Excitation {
     url.add('x.lambda', numberInput(this.lambda.input, { def: d.lambda }));
     url.add('x.xi', numberInput(this.xi.input, { def: d.xi }));
     url.add('x.lper', numberInput(this.lper.input, { def: d.lper }));
+    url.add('x.pitch', numberInput(this.pitch.input, { def: ROPE.strandPitch }));
+    url.add('x.lay', numberInput(this.lay.input, { def: ROPE.layLength }));
     const om = numberInput(this.omega.input, { def: d.omega });
     url.add('x.omega', { ...om, set: (v) => { this.omega.input.value = v; this.fromOmega(false); } });
     this.fromOmega(false);
@@ -51,7 +64,11 @@ export class Excitation {
     const l = parseNumber(this.lper.input.value);
     if (w !== null && l !== null && l > 0) {
       this.vc.input.value = kmhFromOmega(w, l, this.tc).toPrecision(5);
-      this.speedNote.textContent = `Ω = ${fmt(w, 5)} ↔ Vc = ${this.vc.input.value} km/h = ${fmt((w * l) / (2 * Math.PI * this.tc), 4)} m/s (tc = ${fmt(this.tc * 1e3, 4)} ms)`;
+      const ms = (w * l) / (2 * Math.PI * this.tc);
+      const pitch = parseNumber(this.pitch.input.value);
+      const lay = parseNumber(this.lay.input.value);
+      const rope = pitch > 0 && lay > 0 ? `; at this speed the strands pass a roller at ${fmt(ms / pitch, 4)} Hz and the rope lay at ${fmt(ms / lay, 4)} Hz` : '';
+      this.speedNote.textContent = `Ω = ${fmt(w, 5)} ↔ Vc = ${this.vc.input.value} km/h = ${fmt(ms, 4)} m/s (tc = ${fmt(this.tc * 1e3, 4)} ms)${rope}`;
     }
     if (notify) this.onChange();
   }
@@ -90,6 +107,8 @@ export class Excitation {
     out.xi = num(this.xi, 'x.xi');
     out.lper = num(this.lper, 'x.lper', (v) => (v > 0 ? null : 'x.lper: must be > 0'));
     out.omega = num(this.omega, 'x.omega', (v) => (v > 0 ? null : 'x.omega: must be > 0'));
+    out.pitch = num(this.pitch, 'x.pitch', (v) => (v > 0 ? null : 'x.pitch: must be > 0'));
+    out.lay = num(this.lay, 'x.lay', (v) => (v > 0 ? null : 'x.lay: must be > 0'));
     this.vc.setError(null);
     out.vc = ok ? kmhFromOmega(out.omega, out.lper, this.tc) : null;
     return ok ? { exc: out } : { errors: true };

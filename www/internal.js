@@ -4,6 +4,7 @@
 // internalResonance(params, options); the paper's cases come from internalResonancePresets().
 import { el, fmt, parseNumber } from './util.js';
 import { PlotCard, branchTraces, plain } from './plot.js';
+import { liftOffTrace, summaryText } from './rollers.js';
 import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
 import { PAPER } from './excitation.js';
@@ -119,8 +120,23 @@ export function createInternalView(ctx) {
       const kind = plain(b.kind);
       tr.push(...branchTraces(x, b.am, b.stable, { name: 'a_m', hover: `a_m, ${kind} branch ${b.index}`, color: BLACK, legendgroup: 'am', showlegend: i === 0 }));
       tr.push(...branchTraces(x, b.an, b.stable, { name: 'a_n', hover: `a_n, ${kind} branch ${b.index}`, color: GREY, legendgroup: 'an', showlegend: i === 0 }));
-      curves.push({ name: `branch ${b.index} (${b.kind})`, columns: { [r.parameter]: b.param, bigOmega: b.bigOmega, am: b.am, an: b.an, stable: b.stable } });
+      curves.push({ name: `branch ${b.index} (${b.kind})`, columns: { [r.parameter]: b.param, bigOmega: b.bigOmega, am: b.am, an: b.an, stable: b.stable, ...(b.rollers ? { liftOffMargin: b.rollers.margin, withinModel: b.rollers.valid } : {}) } });
     });
+    // points where a roller's force reaches zero (first-order states): outside the model
+    const lx = [];
+    const ly = [];
+    const lv = [];
+    for (const b of r.branches) {
+      if (!b.rollers) continue;
+      const x = xKey === 'param' ? b.param : b.bigOmega;
+      for (const [y] of [[b.am], [b.an]]) {
+        lx.push(...x);
+        ly.push(...y);
+        lv.push(...b.rollers.valid);
+      }
+    }
+    const lt = liftOffTrace(lx, ly, lv);
+    if (lt) tr.push(lt);
     const sp = r.specialPoints ?? [];
     if (sp.length) {
       const label = (p) => plain(p.paperLabel ? `${p.label} (${p.paperLabel})` : p.label);
@@ -188,6 +204,9 @@ export function createInternalView(ctx) {
       const c = r0.coefficients ?? {};
       summary.textContent = `Modes ${r0.m} and ${r0.n}: ω_m = ${fmt(r0.omegaM, 5)}, ω_n = ${fmt(r0.omegaNModel, 5)}, σ2 used ${fmt(r0.sigma2, 4)} (model ${fmt(r0.sigma2Model, 4)}), ξ = ${fmt(r0.xi, 3)}, Λ_m = ${fmt(c.lambdaM, 4)}, Λ_n = ${fmt(c.lambdaN, 4)}, modal forces per λ ${fmt(r0.forcePerLambda?.[0], 4)}, ${fmt(r0.forcePerLambda?.[1], 4)}.` +
         (rf && rf.saturation ? ` Saturation: λ* = ${fmt(rf.saturation.lambdaStar, 4)}, a_n* = ${fmt(rf.saturation.anSaturated, 4)}.` : '') +
+        (rf && rf.rollerLoads ? ` ${summaryText(rf.rollerLoads, { what: 'Roller loads along the force response (first-order states)' })}` : '') +
+        (rq && rq.rollerLoads ? ` ${summaryText(rq.rollerLoads, { what: 'Roller loads along the frequency response' })}` : '') +
+        ((rf && rf.rollerLoads.invalidPoints) || (rq && rq.rollerLoads.invalidPoints) ? ' Orange ×: a roller’s force reaches zero there — the rope lifts off, outside the model.' : '') +
         (notes.length ? `\n${notes.join('\n')}` : '');
     } else summary.textContent = notes.join('\n');
     exact.overlay.sync(state, { fo, rf, qo, rq });

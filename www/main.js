@@ -11,8 +11,10 @@ import { createNonlinearityView } from './nonlinearity.js';
 import { createPrimaryView } from './primary.js';
 import { createInternalView } from './internal.js';
 import { createSpeedMapView } from './speedmap.js';
+import { createLoadsView } from './loads.js';
 import { setLibrary } from './geometry.js';
 import { loadLibrary } from './library.js';
+import { buildReport } from './report.js';
 
 // Test and debugging hook (read-only use, except `inject`): timings of the recomputations,
 // readiness, restarts of the wasm instance; `inject.libraryTrap` / `inject.workerTrap` make the
@@ -25,6 +27,7 @@ const PRESETS = [
   ['view=nonlinearity', 'Fig. 4–5, Table 2: nonlinearity of modes 1–4'],
   ['view=primary', 'Fig. 6: primary resonance of mode 1, λ = 8.27e−3, Ω = 0.3623'],
   ['view=primary&pr.xis=1,0.5', 'Fig. 7: damping scale ξ = 1 and 0.5, fold loci'],
+  ['view=loads', 'Roller loads and lift-off along the FRC of mode 1'],
   ['view=speedmap', 'Cable-speed map of the case study'],
 ];
 
@@ -86,8 +89,14 @@ async function main() {
     params: () => state && state.params,
     state: () => state,
     internalPresets: [],
+    // a view whose inputs from another view changed (e.g. the exact overlay or a sweep that
+    // the Roller loads view draws) is recomputed when next shown
+    invalidate: (id) => {
+      const v = views.find((w) => w.id === id);
+      if (v) v.version = -1;
+    },
   };
-  const views = [createModesView, createNonlinearityView, createPrimaryView, createInternalView, createSpeedMapView].map((f) => f(ctx));
+  const views = [createModesView, createNonlinearityView, createPrimaryView, createInternalView, createLoadsView, createSpeedMapView].map((f) => f(ctx));
   const tabs = $('tabs');
   const panels = $('panels');
   let active = views[0];
@@ -162,6 +171,34 @@ async function main() {
     } catch {
       status('The link to this state is the address in the address bar.');
     }
+  });
+
+  // printable report of the last valid state: built (preview below the page), then printed
+  async function openReport() {
+    if (!state) {
+      status('No valid parameters yet: fix the marked fields first.');
+      return null;
+    }
+    writeUrl();
+    const box = $('report');
+    box.hidden = false;
+    rb.report = { ready: false };
+    try {
+      const figures = await buildReport(lib, state, $('report-body'));
+      rb.report = { ready: true, figures };
+      return figures;
+    } catch (err) {
+      rb.report = { ready: true, error: errorMessage(err) };
+      $('report-body').textContent = `The report could not be built: ${errorMessage(err)}`;
+      return null;
+    }
+  }
+  $('print-report').addEventListener('click', async () => {
+    if ((await openReport()) !== null) window.print();
+  });
+  $('report-print').addEventListener('click', () => window.print());
+  $('report-close').addEventListener('click', () => {
+    $('report').hidden = true;
   });
 
   function applyFragment(frag) {

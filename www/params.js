@@ -35,6 +35,10 @@ export const FIELD_META = {
   'damping.thetaC': { group: 'damping', label: 'dθC: main balancer', unit: 'N·m·s/rad' },
   'damping.cable': { group: 'damping', label: 'dp: cable nodes', unit: 'N·s/m' },
   'damping.beam': { group: 'damping', label: 'dq: beam coordinates', unit: 'N·s/m' },
+  'staticLoads.deflectionAngle': { group: 'rollers', label: 'β: rope deflection by the battery (total)', unit: 'rad' },
+  'staticLoads.shares': { group: 'rollers', label: 'shares of β per roller', unit: '–', choice: [['equal', 'equal per roller'], ['pitch', 'by roller pitch (rollers on an arc)']] },
+  'staticLoads.perRoller': { group: 'rollers', label: 'static loads per roller (all blank: from β)', unit: 'N', items: P8, optionalArray: 8 },
+  'staticLoads.allowableLoad': { group: 'rollers', label: 'allowable roller load', unit: 'N' },
 };
 
 export const GROUPS = [
@@ -44,6 +48,7 @@ export const GROUPS = [
   ['beam', 'Hoisting beam'],
   ['contacts', 'Contacts'],
   ['damping', 'Damping'],
+  ['rollers', 'Roller loads (static, allowable)'],
   ['other', 'Other'],
 ];
 
@@ -63,6 +68,13 @@ function setPath(obj, path, value) {
   let o = obj;
   for (const k of ks.slice(0, -1)) o = o[k];
   o[ks[ks.length - 1]] = value;
+}
+
+/** The text of a value for a field: a choice as is, an absent optional array as blanks. */
+function valueText(f, v) {
+  if (f && f.choice) return String(v);
+  if (v === null || v === undefined) return f && f.optional ? new Array(f.length).fill('').join(',') : '';
+  return (Array.isArray(v) ? v : [v]).map(numText).join(',');
 }
 
 /** A fieldset inside <details open>, so groups can be folded on a small screen. */
@@ -91,13 +103,20 @@ export class ParamEditor {
     for (const [path, value] of flatFields(defaults)) {
       const meta = FIELD_META[path] ?? { group: 'other', label: path, unit: '' };
       const fs = groupBoxes.get(meta.group) ?? groupBoxes.get('other');
-      const array = Array.isArray(value);
-      const values = array ? value : [value];
+      // an optional array (null: not given) is edited as that many blank inputs
+      const array = Array.isArray(value) || !!meta.optionalArray;
+      const values = Array.isArray(value) ? value : meta.optionalArray ? (value ?? new Array(meta.optionalArray).fill(null)) : [value];
       const row = el('div', { class: array ? 'field array' : 'field', 'data-path': path });
       const labelId = `lbl-${safeId(path)}`;
       const msg = el('p', { class: 'field-error', id: `err-${safeId(path)}`, role: 'alert', hidden: true });
       const inputs = values.map((v, i) => {
         const id = `in-${safeId(path)}${array ? `-${i}` : ''}`;
+        if (meta.choice) {
+          const sel = el('select', { id, 'data-path': path, 'aria-describedby': msg.id }, meta.choice.map(([cv, t]) => el('option', { value: cv, text: t })));
+          sel.value = v;
+          sel.addEventListener('change', () => this.onChange());
+          return sel;
+        }
         const itemName = array ? (meta.items?.[i] ?? String(i + 1)) : '';
         const input = el('input', {
           id,
@@ -110,7 +129,7 @@ export class ParamEditor {
           'aria-describedby': msg.id,
           'aria-label': array ? `${meta.label} [${meta.unit}], ${itemName}` : undefined,
         });
-        input.value = numText(v);
+        input.value = v === null ? '' : numText(v);
         input.addEventListener('input', () => this.onChange());
         if (array) return el('label', { class: 'item', for: id }, [el('span', { text: itemName }), input]);
         return input;
@@ -127,6 +146,8 @@ export class ParamEditor {
         inputs: array ? inputs.map((l) => l.querySelector('input')) : inputs,
         length: values.length,
         integer: !!meta.integer,
+        choice: meta.choice ? meta.choice.map((c) => c[0]) : null,
+        optional: !!meta.optionalArray,
       });
     }
     for (const [g, fs] of groupBoxes) if (fs.children.length > 1) form.appendChild(collapsible(fs, GROUPS.find((x) => x[0] === g)[1]));
@@ -138,7 +159,7 @@ export class ParamEditor {
   }
   defaultText(path) {
     const v = path.split('.').reduce((o, k) => o[k], this.defaults);
-    return (Array.isArray(v) ? v : [v]).map(numText).join(',');
+    return valueText(this.fields.get(path), v);
   }
   setText(path, text) {
     const f = this.fields.get(path);
@@ -148,6 +169,8 @@ export class ParamEditor {
   /** Check a URL value: right count of strict numbers. Returns an error text or null. */
   checkText(path, text) {
     const f = this.fields.get(path);
+    if (f.choice) return f.choice.includes(text) ? null : `must be one of ${f.choice.join(', ')}`;
+    if (f.optional && text.split(',').every((t) => t.trim() === '')) return null;
     const parts = text.split(',');
     if (parts.length !== f.length) return f.array ? `must list ${f.length} numbers separated by commas` : 'must be one number';
     for (const s of parts) if (parseNumber(s) === null) return `"${s}" is not a number`;
@@ -157,7 +180,7 @@ export class ParamEditor {
     for (const path of this.fields.keys()) this.setText(path, this.defaultText(path));
   }
   setAll(params) {
-    for (const [path, v] of flatFields(params)) if (this.fields.has(path)) this.setText(path, (Array.isArray(v) ? v : [v]).map(numText).join(','));
+    for (const [path, v] of flatFields(params)) if (this.fields.has(path)) this.setText(path, valueText(this.fields.get(path), v));
   }
 
   /** Parse the inputs. Returns { params } or { errors: [{ path, index, message }] }. */
@@ -165,7 +188,20 @@ export class ParamEditor {
     const params = structuredClone(this.defaults);
     const errors = [];
     for (const [path, f] of this.fields) {
+      if (f.choice) {
+        setPath(params, path, f.inputs[0].value);
+        continue;
+      }
+      if (f.optional && f.inputs.every((inp) => inp.value.trim() === '')) {
+        setPath(params, path, null);
+        continue;
+      }
+      const some = f.optional && f.inputs.some((inp) => inp.value.trim() === '');
       const vals = f.inputs.map((inp, i) => {
+        if (some && inp.value.trim() === '') {
+          errors.push({ path, index: i, message: `${path}[${i}]: give all ${f.length} values or leave all blank` });
+          return null;
+        }
         const v = parseNumber(inp.value);
         if (v === null) errors.push({ path, index: f.array ? i : null, message: `${path}${f.array ? `[${i}]` : ''}: "${inp.value}" is not a number` });
         return v;

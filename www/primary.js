@@ -12,6 +12,7 @@ import { SweepRunner } from './sweep.js';
 import { PAPER } from './excitation.js';
 import { createPrimaryExact } from './primary-exact.js';
 import { EXACT_COLOR } from './exact.js';
+import { liftOffTrace, sweepPointLoads } from './rollers.js';
 
 const OUTPUTS = [['p8', 'P8', 'a'], ['a2', 'A2', 'b'], ['b1', 'B1', 'c'], ['c', 'C', 'd']];
 
@@ -74,7 +75,7 @@ export function createPrimaryView(ctx) {
   const progress = el('progress', { id: 'sweep-progress', max: '1', value: '0', 'aria-label': 'sweep progress' });
   const sweepStatus = el('span', { class: 'sweep-status', id: 'sweep-status', role: 'status', text: 'No sweep run yet.' });
   // exact periodic responses (harmonic balance) in a worker, drawn over the FRCs
-  const exact = createPrimaryExact(ctx, { last: () => last, load: load.select, redraw: () => { drawFrcs(); redrawConfigurations(); } });
+  const exact = createPrimaryExact(ctx, { last: () => last, load: load.select, redraw: () => { drawFrcs(); redrawConfigurations(); ctx.invalidate?.('loads'); } });
 
   const g1 = el('div', { class: 'grid' });
   const g2 = el('div', { class: 'grid' });
@@ -126,8 +127,28 @@ export function createPrimaryView(ctx) {
       const y = key === 'a' ? b.a : b.outputs ? b.outputs[key] : null;
       if (!y) return;
       tr.push(...branchTraces(b.bigOmega, y, b.stable, { name: `branch ${b.index + 1}`, color: COLORS[i % 2 === 0 ? 0 : 1], showlegend }).map(ax));
-      curves.push({ name: `${key} branch ${b.index + 1}`, columns: { bigOmega: b.bigOmega, sigma: b.sigma, [key]: y, stable: b.stable } });
+      curves.push({ name: `${key} branch ${b.index + 1}`, columns: { bigOmega: b.bigOmega, sigma: b.sigma, [key]: y, stable: b.stable, ...(b.rollers ? { liftOffMargin: b.rollers.margin, withinModel: b.rollers.valid } : {}) } });
     });
+    // points where a roller's force reaches zero: outside the model, marked
+    const lo = [];
+    r.branches.forEach((b) => {
+      const y = key === 'a' ? b.a : b.outputs ? b.outputs[key] : null;
+      if (y && b.rollers) lo.push([b.bigOmega, y, b.rollers.valid]);
+    });
+    const ex0 = exact.overlay.visible();
+    if (ex0 && ex0.fresh) {
+      for (const b of ex0.result.branches) {
+        const y = key === 'a' ? b.amplitude : b.outputs ? b.outputs[key] : null;
+        if (y && b.rollers) lo.push([b.bigOmega, y, b.rollers.valid]);
+      }
+    }
+    if (r.rollerLoads) {
+      const pts = sweep.points.map((p) => [p, sweepPointLoads(r.rollerLoads, p)]).filter(([, q]) => q);
+      if (pts.length) lo.push([pts.map(([p]) => p.bigOmega), pts.map(([p]) => (key === 'a' ? p.modalAmplitude : p[key])), pts.map(([, q]) => q.valid)]);
+    }
+    const flat = lo.reduce((acc, [x, y, v]) => { acc[0].push(...x); acc[1].push(...y); acc[2].push(...v); return acc; }, [[], [], []]);
+    const lt = liftOffTrace(flat[0], flat[1], flat[2], { showlegend });
+    if (lt) tr.push(ax(lt));
     if (key === 'a') {
       const bw = r.backboneSigma.map((x) => r.modulation.omega + x);
       tr.push(ax({ type: 'scatter', mode: 'lines', name: 'backbone', x: bw, y: r.backboneA, line: { color: '#555', dash: 'dot', width: 1.5 } }));
@@ -244,7 +265,8 @@ export function createPrimaryView(ctx) {
     const band = folds.length >= 2 ? [folds[0], folds[folds.length - 1]] : null;
     summary.textContent = `Mode ${exc.mode}: ω = ${fmt(md.omega, 5)}, Γ = ${fmt(md.gamma, 4)} (${md.gamma < 0 ? 'softening' : 'hardening'}), C_m = ${fmt(md.damping, 4)}, F = λ|ψᵀf0| = ${fmt(md.force, 4)}, peak a = F/(ωC) = ${fmt(r.aMax, 4)}. ` +
       (band ? `Folds at Ω = ${folds.map((w) => fmt(w, 5)).join(', ')}: multistable for ${fmt(band[0], 5)} < Ω < ${fmt(band[1], 5)}. ` : 'No fold in the window: no multistability. ') +
-      `At Ω = ${fmt(exc.omega, 5)}: ${cr.length} solution(s), ${stable.length} stable.`;
+      `At Ω = ${fmt(exc.omega, 5)}: ${cr.length} solution(s), ${stable.length} stable.` +
+      (r.rollerLoads && r.rollerLoads.invalidPoints ? ` Warning: on ${r.rollerLoads.invalidPoints} FRC points (${r.rollerLoads.invalidStablePoints} stable, orange ×) a roller’s force reaches zero — the rope lifts off and the model (bilateral contact springs) no longer applies${r.rollerLoads.firstLiftOff ? `; first at Ω = ${fmt(r.rollerLoads.firstLiftOff.param, 5)}, P${r.rollerLoads.firstLiftOff.roller}` : ''} (Roller loads view).` : '');
     drawConfigurations(state, r, stable, opts);
     drawFig7(state, r, xiList, lociXi, opts);
   }
@@ -466,6 +488,7 @@ export function createPrimaryView(ctx) {
         redrawConfigurations();
       }
       redrawSoon(true);
+      ctx.invalidate?.('loads');
       progress.value = 1;
       sweepStatus.textContent = `Done: ${ev.result.up.length + ev.result.down.length} frequencies, ${ev.result.steps} steps in ${fmtTime(ev.elapsed)}.`;
       runBtn.disabled = false;
@@ -526,7 +549,7 @@ export function createPrimaryView(ctx) {
       sweepStatus.textContent = e.message;
       return;
     }
-    sweep = { points: [], key: last.key, load: options.load };
+    sweep = { points: [], key: last.key, load: options.load, lambda: options.lambda };
     drawFrcs();
     redrawConfigurations();
     runner.start(state.params, options);
@@ -538,6 +561,12 @@ export function createPrimaryView(ctx) {
     drawFrcs();
     redrawConfigurations();
   });
+
+  // for the Roller loads view: the exact overlay's result and the sweep points of a key
+  ctx.primary = {
+    exact: () => exact.overlay.visible(),
+    sweep: (key) => (sweep.key === key && sweep.points.length ? { points: sweep.points, lambda: sweep.lambda } : null),
+  };
 
   return {
     id: 'primary', title: 'Primary resonance', panel, update, stop: stopConfAnimation,

@@ -6,6 +6,7 @@ import { PlotCard, COLORS } from './plot.js';
 import { textField } from './controls.js';
 import { numberInput } from './url-state.js';
 import { kmhFromOmega, PAPER } from './excitation.js';
+import { LIFTOFF_COLOR } from './rollers.js';
 
 const NMODES = 8;
 
@@ -37,6 +38,64 @@ export function createSpeedMapView(ctx) {
     tol.setError(null);
     const tc = modal.tc;
     const kmh = (w) => kmhFromOmega(w, exc.lper, tc);
+    const { rows, bands, single, liftoff } = speedRows(lib, state, t);
+    const color = { mode: COLORS[1], pair: COLORS[0], multi: '#d68910', liftoff: LIFTOFF_COLOR, overload: '#7b241c', strand: '#17a2b8', lay: '#6d4c41' };
+    const names = { mode: 'near a mode', pair: 'near a 2:1 pair', multi: 'multistable band', liftoff: 'rope lifts off a roller', overload: 'roller overloaded', strand: 'strand passing = f_s', lay: 'rope lay = f_s' };
+    // the map covers the modes' and the 2:1 pairs' speeds and the cable speed; bands beyond
+    // (strand and lay rows of high modes) are listed in the table
+    const core = rows.filter((r) => r.kind === 'mode' || r.kind === 'pair' || r.kind === 'multi');
+    const top = Math.max(...core.map((r) => r.hi), exc.vc, ...rows.filter((r) => r.kind === 'liftoff' || r.kind === 'overload').map((r) => r.hi)) * 1.05;
+    const shown = rows.filter((r) => r.lo < top);
+    card.setHeight(Math.max(420, 16 * new Set(shown.map((r) => r.label)).size + 110));
+    const traces = Object.keys(names).filter((k) => shown.some((r) => r.kind === k)).map((k) => {
+      const rs = shown.filter((r) => r.kind === k);
+      return {
+        type: 'bar', orientation: 'h', name: names[k],
+        y: rs.map((r) => r.label), x: rs.map((r) => r.hi - r.lo), base: rs.map((r) => r.lo),
+        customdata: rs.map((r) => [r.lo, r.hi]), marker: { color: color[k] },
+        hovertemplate: '%{y}: %{customdata[0]:.3g}–%{customdata[1]:.3g} km/h<extra></extra>',
+      };
+    });
+    const vmax = kmhFromOmega(PAPER.maxOmega, exc.lper, tc);
+    const shapes = [
+      { type: 'line', xref: 'x', yref: 'paper', x0: exc.vc, x1: exc.vc, y0: 0, y1: 1, line: { color: '#2e8b57', width: 2 } },
+    ];
+    const ann = [{ x: exc.vc, xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: `Vc = ${fmt(exc.vc, 4)} km/h`, showarrow: false, font: { color: '#2e8b57', size: 11 } }];
+    card.render(traces, {
+      barmode: 'overlay',
+      xaxis: { title: { text: 'cable speed Vc [km/h]' }, range: [0, top] },
+      yaxis: { autorange: 'reversed', automargin: true },
+      shapes,
+      annotations: ann,
+      margin: { l: 150, r: 16, t: 30, b: 48 },
+    }, {
+      parameters: params,
+      options: { lambda: exc.lambda, xi: exc.xi, lper: exc.lper, tolerance: t, tc },
+      curves: rows.map((r) => ({ name: r.label, columns: { vcLow_kmh: [r.lo], vcHigh_kmh: [r.hi], vcCenter_kmh: [r.center] } })),
+    });
+    summary.textContent = `Lper = ${fmt(exc.lper, 4)} m, tc = ${fmt(tc * 1e3, 4)} ms: 1 km/h ↔ ΔΩ = ${fmt(PAPER.maxOmega / vmax, 4)}. The paper's largest cable speed (nondimensional 2.8e−2, Ω = 7.5) is ${fmt(vmax, 4)} km/h here. Rope-passing excitations: strand passing f = Vc / ${fmt(exc.pitch, 3)} m, rope lay f = Vc / ${fmt(exc.lay, 3)} m (Excitation group); each row “strand passing = f_s” is the speed Vc = f_s · pitch. Lift-off on the stable FRC of mode(s): ${liftoff.length ? liftoff.join(', ') : 'none'} (Roller loads group: static and allowable loads). Multistable bands found for mode(s): ${bands.length ? bands.join(', ') : 'none'} (primary resonance, Γ in the full basis, folds searched in ω/2 < Ω < 3ω/2).${single.length ? ` ${single.join('; ')}.` : ''}`;
+    table.replaceChildren(
+      el('caption', { text: 'Cable-speed ranges' }),
+      el('thead', {}, [el('tr', {}, ['what', 'Vc from [km/h]', 'to [km/h]', 'centre [km/h]', 'details'].map((x) => el('th', { scope: 'col', text: x })))]),
+      el('tbody', {}, rows.map((r) => el('tr', {}, [el('td', { text: r.label }), el('td', { class: 'num', text: fmt(r.lo, 4) }), el('td', { class: 'num', text: fmt(r.hi, 4) }), el('td', { class: 'num', text: fmt(r.center, 4) }), el('td', { text: r.detail })]))),
+    );
+  }
+
+  return { id: 'speedmap', title: 'Cable-speed map', panel, update, cards: [card] };
+}
+
+/**
+ * The rows of the cable-speed map for tolerance t: near each mode, near each 2:1 pair, the
+ * multistable band of each mode's primary resonance (folds at λ, ξ), the speeds where a roller
+ * lifts off or is overloaded on the stable asymptotic FRC of each mode, and the speeds at which
+ * the strand-passing (Vc / strand pitch) or rope-lay (Vc / lay length) frequency meets a natural
+ * frequency f_s (Vc = f_s · length). Returns { rows: [{ label, lo, hi, kind, center, detail }],
+ * bands, single, liftoff }.
+ */
+export function speedRows(lib, state, t) {
+  const { params, modal, exc } = state;
+    const tc = modal.tc;
+    const kmh = (w) => kmhFromOmega(w, exc.lper, tc);
     const rows = []; // { label, lo, hi, kind, detail }
     const nm = Math.min(NMODES, modal.omega.length);
     for (let s = 0; s < nm; s++) {
@@ -50,12 +109,14 @@ export function createSpeedMapView(ctx) {
       }
     }
     const bands = [];
+    const fracs = [];
     const single = [];
     for (let s = 0; s < nm; s++) {
       const w = modal.omega[s];
       let r;
       try {
-        r = lib.primaryResonance(params, { mode: s + 1, lambda: exc.lambda, xi: exc.xi, sigma: [-0.5 * w, 0.5 * w], outputs: false, n: 200 });
+        r = lib.primaryResonance(params, { mode: s + 1, lambda: exc.lambda, xi: exc.xi, sigma: [-0.5 * w, 0.5 * w], outputs: true, n: 200 });
+        fracs.push([s, r]);
       } catch (e) {
         if (/^options\.mode/.test(e.message)) continue; // no load on this mode
         throw e;
@@ -70,41 +131,38 @@ export function createSpeedMapView(ctx) {
         single.push(`mode ${s + 1}: one fold at Ω = ${fmt(folds[0], 5)} (${fmt(kmh(folds[0]), 4)} km/h), the other outside ω/2 < Ω < 3ω/2`);
       }
     }
-    const color = { mode: COLORS[1], pair: COLORS[0], multi: '#d68910' };
-    const traces = ['mode', 'pair', 'multi'].map((k) => {
-      const rs = rows.filter((r) => r.kind === k);
-      return {
-        type: 'bar', orientation: 'h', name: { mode: 'near a mode', pair: 'near a 2:1 pair', multi: 'multistable band' }[k],
-        y: rs.map((r) => r.label), x: rs.map((r) => r.hi - r.lo), base: rs.map((r) => r.lo),
-        customdata: rs.map((r) => [r.lo, r.hi]), marker: { color: color[k] },
-        hovertemplate: '%{y}: %{customdata[0]:.3g}–%{customdata[1]:.3g} km/h<extra></extra>',
-      };
-    });
-    const vmax = kmhFromOmega(PAPER.maxOmega, exc.lper, tc);
-    const shapes = [
-      { type: 'line', xref: 'x', yref: 'paper', x0: exc.vc, x1: exc.vc, y0: 0, y1: 1, line: { color: '#2e8b57', width: 2 } },
-    ];
-    const ann = [{ x: exc.vc, xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: `Vc = ${fmt(exc.vc, 4)} km/h`, showarrow: false, font: { color: '#2e8b57', size: 11 } }];
-    const top = Math.max(...rows.map((r) => r.hi), exc.vc) * 1.05;
-    card.render(traces, {
-      barmode: 'overlay',
-      xaxis: { title: { text: 'cable speed Vc [km/h]' }, range: [0, top] },
-      yaxis: { autorange: 'reversed', automargin: true },
-      shapes,
-      annotations: ann,
-      margin: { l: 150, r: 16, t: 30, b: 48 },
-    }, {
-      parameters: params,
-      options: { lambda: exc.lambda, xi: exc.xi, lper: exc.lper, tolerance: t, tc },
-      curves: rows.map((r) => ({ name: r.label, columns: { vcLow_kmh: [r.lo], vcHigh_kmh: [r.hi], vcCenter_kmh: [r.center] } })),
-    });
-    summary.textContent = `Lper = ${fmt(exc.lper, 4)} m, tc = ${fmt(tc * 1e3, 4)} ms: 1 km/h ↔ ΔΩ = ${fmt(PAPER.maxOmega / vmax, 4)}. The paper's largest cable speed (nondimensional 2.8e−2, Ω = 7.5) is ${fmt(vmax, 4)} km/h here. Multistable bands found for mode(s): ${bands.length ? bands.join(', ') : 'none'} (primary resonance, Γ in the full basis, folds searched in ω/2 < Ω < 3ω/2).${single.length ? ` ${single.join('; ')}.` : ''}`;
-    table.replaceChildren(
-      el('caption', { text: 'Cable-speed ranges' }),
-      el('thead', {}, [el('tr', {}, ['what', 'Vc from [km/h]', 'to [km/h]', 'centre [km/h]', 'details'].map((x) => el('th', { scope: 'col', text: x })))]),
-      el('tbody', {}, rows.map((r) => el('tr', {}, [el('td', { text: r.label }), el('td', { class: 'num', text: fmt(r.lo, 4) }), el('td', { class: 'num', text: fmt(r.hi, 4) }), el('td', { class: 'num', text: fmt(r.center, 4) }), el('td', { text: r.detail })]))),
-    );
-  }
-
-  return { id: 'speedmap', title: 'Cable-speed map', panel, update, cards: [card] };
+    // lift-off / overload bands: Ω intervals of stable FRC points beyond the limits, as speeds
+    const liftoff = [];
+    for (const [s, r] of fracs) {
+      for (const [kind, bad, what] of [['liftoff', (b, i) => !b.rollers.valid[i], 'lift-off'], ['overload', (b, i) => b.rollers.loadRatio[i] > 1, 'overload']]) {
+        const iv = [];
+        for (const b of r.branches) {
+          if (!b.rollers) continue;
+          let lo = null;
+          let hi = null;
+          b.bigOmega.forEach((w, i) => {
+            if (b.stable[i] && bad(b, i)) {
+              lo = lo === null ? w : Math.min(lo, w);
+              hi = hi === null ? w : Math.max(hi, w);
+            }
+          });
+          if (lo !== null) iv.push([lo, hi]);
+        }
+        if (!iv.length) continue;
+        const lo = Math.min(...iv.map((v) => v[0]));
+        const hi = Math.max(...iv.map((v) => v[1]));
+        rows.push({ label: `${what}, mode ${s + 1}`, kind, lo: kmh(lo), hi: kmh(hi), center: kmh(0.5 * (lo + hi)), detail: `stable asymptotic states with ${kind === 'liftoff' ? 'a roller force ≤ 0 (outside the model)' : 'a roller force above the allowable load'} for Ω in [${fmt(lo, 5)}, ${fmt(hi, 5)}] (λ = ${fmt(exc.lambda, 3)}, ξ = ${fmt(exc.xi, 3)})` });
+        if (kind === 'liftoff') liftoff.push(s + 1);
+      }
+    }
+    // rope-passing excitations: Vc = f_s · length puts f = Vc / length on f_s
+    for (const [len, what, kind] of [[exc.pitch, 'strand passing', 'strand'], [exc.lay, 'rope lay', 'lay']]) {
+      if (!(len > 0)) continue;
+      for (let s = 0; s < nm; s++) {
+        const f = modal.freqHz[s];
+        const v = f * len * 3.6;
+        rows.push({ label: `${what} = f${s + 1}`, kind, lo: v * (1 - t), hi: v * (1 + t), center: v, detail: `Vc / ${fmt(len, 3)} m = f${s + 1} = ${fmt(f, 4)} Hz at Vc = ${fmt(v, 4)} km/h` });
+      }
+    }
+    return { rows, bands, single, liftoff };
 }

@@ -10,6 +10,7 @@ const ascending = (a) => a.every((x, i) => i === 0 || a[i - 1] <= x);
 
 export const EXPORTS = [
   { name: 'defaultParams', args: [] },
+  { name: 'version', args: [] },
   { name: 'internalResonancePresets', args: [] },
   {
     name: 'modal',
