@@ -59,13 +59,20 @@ fn main() {
     let o = PeriodicOptions { lambda, omega: [0.30, 0.40], ..Default::default() };
     let h = periodic_response(&p, &o, &mut |_| true).unwrap();
     report("exact periodic responses (harmonic balance, roller loads)", &h.roller_loads, t.elapsed().as_secs_f64());
-    // the largest λ without lift-off along each FRC (bisection in log λ on the smallest margin)
+    // the smallest λ with lift-off along each FRC: a scan up from 1e−5 by factors 1.25 to the
+    // first λ whose smallest margin is ≤ 0 (the margin need not be monotonic in λ over the
+    // whole range once the FRC folds), then bisection in log λ inside that bracket
     let bisect = |name: &str, margin: &dyn Fn(f64) -> f64| {
         let t = std::time::Instant::now();
-        let (mut lo, mut hi) = (1e-7f64, lambda);
-        if margin(hi) > 0.0 {
-            println!("\n{name}: no lift-off up to λ = {lambda:.3e}");
-            return;
+        let mut lo = 1e-5f64;
+        let mut hi = lo;
+        while margin(hi) > 0.0 {
+            lo = hi;
+            hi *= 1.25;
+            if hi > lambda {
+                println!("\n{name}: no lift-off up to λ = {lambda:.3e}");
+                return;
+            }
         }
         for _ in 0..30 {
             let mid = (lo * hi).sqrt();
