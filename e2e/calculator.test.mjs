@@ -246,7 +246,8 @@ test('an invalid value shows the library message at its field; results stay, mar
   const w0 = await page.textContent('#modes-table tbody tr td.omega');
   await edit(page, '#in-mP-3', '0');
   assert.equal(await page.isVisible('#err-mP'), true);
-  assert.equal((await page.textContent('#err-mP')).trim(), expected);
+  // the page names the field as it labels it (P4, counting from 1), the rule is the library's
+  assert.equal((await page.textContent('#err-mP')).trim(), `mP of P4 (roller masses): ${expected.replace(/^params\.mP\[3\]: /, '')}`);
   assert.equal(await page.getAttribute('#in-mP-3', 'aria-invalid'), 'true');
   assert.equal(await page.inputValue('#in-mP-3'), '0', 'what was typed is kept');
   assert.equal(await page.isVisible('#stale'), true);
@@ -262,7 +263,7 @@ test('an invalid value shows the library message at its field; results stay, mar
   await edit(page, '#in-beamLength', '2.8805070233156833');
   assert.equal(await page.isVisible('#stale'), false);
   await edit(page, '#x-lambda', '-1');
-  assert.match(await page.textContent('#x-lambda-err'), /^x\.lambda|^options\.lambda: must be > 0/);
+  assert.match(await page.textContent('#x-lambda-err'), /^λ \(load per roller F\/fc\): must be > 0/);
   assert.equal(await page.isVisible('#stale'), true);
   await edit(page, '#x-lambda', '0.00827');
   assert.equal(await page.isVisible('#stale'), false);

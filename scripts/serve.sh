@@ -8,7 +8,7 @@ export PATH="${CARGO_HOME:-${HOME:-/root}/.cargo}/bin:$PATH"
 bash scripts/setup.sh
 bash scripts/wasm-build.sh --release --target web --out-dir www/pkg
 # The plotting library comes from the npm registry (package-lock.json) and is served from www/vendor/.
-if [ ! -f node_modules/plotly.js-dist-min/plotly.min.js ]; then
+if [ ! -f node_modules/plotly.js-basic-dist-min/plotly-basic.min.js ]; then
   npm ci --no-audit --no-fund
 fi
 node scripts/www-vendor.mjs

@@ -1,7 +1,8 @@
 // Excitation: excited mode, load λ, damping scale ξ, and the frequency Ω, which can be given as
 // cable speed V_c [km/h] with interwire distance L_per [m]: Ω = 2π V_c t_c / L_per (paper §2:
 // Ω = 2π V_c/L_per in the units of §2.3). Ω is the stored value; V_c follows it.
-import { el, parseNumber, fmt } from './util.js';
+import { el, parseNumber, fmt, plainMessage, quote } from './util.js';
+import { parseQuantity } from './units.js';
 import { collapsible } from './params.js';
 import { textField } from './controls.js';
 import { numberInput } from './url-state.js';
@@ -12,6 +13,16 @@ export const PAPER = {
   omegaMultistable: 0.3623, // Ω of Fig. 6e–f
   maxCableSpeedNd: 2.8e-2, // largest nondimensional cable speed (§3)
   maxOmega: 7.5, // the Ω it corresponds to (§3)
+};
+
+/** The page's names of the excitation fields (in messages). */
+export const LABELS = {
+  mode: 'Excited mode m',
+  lambda: 'λ (load per roller F/fc)',
+  xi: 'ξ (damping scale)',
+  vc: 'Vc (cable speed)',
+  lper: 'Lper (interwire distance)',
+  omega: 'Ω (excitation frequency)',
 };
 
 export const kmhFromOmega = (omega, lper, tc) => ((omega * lper) / (2 * Math.PI * tc)) * 3.6;
@@ -48,7 +59,7 @@ export class Excitation {
   /** Ω or L_per edited (or t_c changed): recompute V_c. */
   fromOmega(notify) {
     const w = parseNumber(this.omega.input.value);
-    const l = parseNumber(this.lper.input.value);
+    const l = parseQuantity(this.lper.input.value, 'm').value ?? null;
     if (w !== null && l !== null && l > 0) {
       this.vc.input.value = kmhFromOmega(w, l, this.tc).toPrecision(5);
       this.speedNote.textContent = `Ω = ${fmt(w, 5)} ↔ Vc = ${this.vc.input.value} km/h = ${fmt((w * l) / (2 * Math.PI * this.tc), 4)} m/s (tc = ${fmt(this.tc * 1e3, 4)} ms)`;
@@ -58,8 +69,8 @@ export class Excitation {
 
   /** V_c edited: recompute Ω. */
   fromSpeed() {
-    const v = parseNumber(this.vc.input.value);
-    const l = parseNumber(this.lper.input.value);
+    const v = parseQuantity(this.vc.input.value, 'km/h').value ?? null;
+    const l = parseQuantity(this.lper.input.value, 'm').value ?? null;
     if (v !== null && l !== null && l > 0) {
       this.omega.input.value = omegaFromKmh(v, l, this.tc).toPrecision(6);
       this.speedNote.textContent = `Vc = ${fmt(v, 5)} km/h ↔ Ω = ${this.omega.input.value}`;
@@ -78,28 +89,34 @@ export class Excitation {
   read() {
     const out = {};
     let ok = true;
-    const num = (f, name, rule) => {
-      const v = parseNumber(f.input.value);
-      let m = v === null ? `${name}: "${f.input.value}" is not a number` : rule ? rule(v) : null;
+    const num = (f, name, rule, unit = '') => {
+      const r = parseQuantity(f.input.value, unit);
+      const v = r.error ? null : r.value;
+      const m = r.error ? `${name}: ${r.error}` : rule ? rule(v) : null;
       f.setError(m);
       if (m) ok = false;
       return v;
     };
-    out.mode = num(this.mode, 'x.mode', (v) => (Number.isInteger(v) && v >= 1 ? null : 'x.mode: must be a mode number ≥ 1'));
-    out.lambda = num(this.lambda, 'x.lambda');
-    out.xi = num(this.xi, 'x.xi');
-    out.lper = num(this.lper, 'x.lper', (v) => (v > 0 ? null : 'x.lper: must be > 0'));
-    out.omega = num(this.omega, 'x.omega', (v) => (v > 0 ? null : 'x.omega: must be > 0'));
-    this.vc.setError(null);
+    out.mode = num(this.mode, LABELS.mode, (v) => (Number.isInteger(v) && v >= 1 ? null : `${LABELS.mode}: must be a mode number ≥ 1`));
+    out.lambda = num(this.lambda, LABELS.lambda);
+    out.xi = num(this.xi, LABELS.xi);
+    out.lper = num(this.lper, LABELS.lper, (v) => (v > 0 ? null : `${LABELS.lper}: must be > 0`), 'm');
+    out.omega = num(this.omega, LABELS.omega, (v) => (v > 0 ? null : `${LABELS.omega}: must be > 0`));
+    // the cable speed follows Ω; text in it that is not a speed is an error, never ignored
+    const vcText = this.vc.input.value.trim();
+    const vcr = vcText === '' ? { value: null } : parseQuantity(vcText, 'km/h');
+    const vcErr = vcr.error ? `${LABELS.vc}: ${vcr.error}` : vcr.value !== null && !(vcr.value > 0) ? `${LABELS.vc}: must be > 0 km/h (got ${quote(vcText, 20)})` : null;
+    this.vc.setError(vcErr);
+    if (vcErr) ok = false;
     out.vc = ok ? kmhFromOmega(out.omega, out.lper, this.tc) : null;
     return ok ? { exc: out } : { errors: true };
   }
 
   /** Show a library options error (options.lambda / options.xi / options.mode) at its field. */
   markOption(message) {
-    const m = /^options\.(lambda|xi|mode)\b/.exec(message);
+    const m = /^options\.(lambda|xi|mode)\b(?:\[\d+\])?:?\s*/.exec(message);
     if (!m) return false;
-    ({ lambda: this.lambda, xi: this.xi, mode: this.mode })[m[1]].setError(message);
+    ({ lambda: this.lambda, xi: this.xi, mode: this.mode })[m[1]].setError(`${LABELS[m[1]]}: ${plainMessage(message.slice(m[0].length))}`);
     return true;
   }
 }

@@ -1,8 +1,8 @@
 // The calculator page: parameter editor, views, URL state. ES modules, no framework; the
 // asymptotic views call the wasm API on the main thread (a few ms each), the time integrator
 // runs in a module worker (sweep.js / sweep-worker.js).
-import { el, $, errorMessage, rafDebounce } from './util.js';
-import { ParamEditor } from './params.js';
+import { el, $, errorMessage, rafDebounce, cap } from './util.js';
+import { ParamEditor, pageMessage } from './params.js';
 import { UrlState } from './url-state.js';
 import { Excitation } from './excitation.js';
 import { registry } from './plot.js';
@@ -168,7 +168,10 @@ async function main() {
     const problems = url.apply(frag);
     exc.fromOmega(false);
     const box = $('url-message');
-    box.textContent = problems.length ? `${problems.join('\n')}\n(The other values of the link were applied.)` : '';
+    // every problem capped, and at most 12 of them: a link can be of any length
+    const shown = problems.slice(0, 12).map((p) => cap(p, 300));
+    if (problems.length > 12) shown.push(`… and ${problems.length - 12} more`);
+    box.textContent = problems.length ? `${shown.join('\n')}\n(The other values of the link were applied.)` : '';
     box.hidden = problems.length === 0;
     return problems;
   }
@@ -210,7 +213,7 @@ async function main() {
       } catch (err) {
         ok = false;
         const msg = errorMessage(err);
-        if (!editor.markMessage(msg)) general.push(msg);
+        if (!editor.markMessage(msg)) general.push(pageMessage(msg));
       }
     }
     let viewOk = true;
@@ -223,7 +226,7 @@ async function main() {
       } catch (err) {
         viewOk = false;
         const msg = errorMessage(err);
-        if (!exc.markOption(msg) && !editor.markMessage(msg)) general.push(msg);
+        if (!exc.markOption(msg) && !editor.markMessage(msg)) general.push(pageMessage(msg));
       }
     }
     const stale = !ok || !viewOk;

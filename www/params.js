@@ -2,7 +2,8 @@
 // library's fields); the metadata below only gives groups, labels and units. Inputs are text
 // fields: what the user typed is never rewritten; invalid values are marked at the field with
 // the library's message.
-import { el, parseNumber, numText } from './util.js';
+import { el, parseNumber, numText, inputText, plainMessage } from './util.js';
+import { parseQuantity } from './units.js';
 
 /** Field metadata: group, label (plain text), unit, element names for arrays. */
 const P8 = ['P1', 'P2', 'P3', 'P4', 'P5', 'P6', 'P7', 'P8'];
@@ -75,6 +76,56 @@ export function collapsible(fs, title) {
 const safeId = (s) => s.replace(/[^A-Za-z0-9]/g, '-');
 
 /**
+ * Show `v` in an input with a few significant digits and keep the full value beside it: the
+ * input reads back as the full value while its text is unchanged (so a default of 17 digits
+ * is shown as 455070, and still computes and links as 455069.89593223954).
+ */
+export function setNumber(input, v) {
+  input.value = inputText(v);
+  input.__full = { shown: input.value, value: v };
+  input.title = input.value === String(v) ? '' : `full value ${numText(v)}`;
+}
+
+/** The value of an input: its kept full value while its text is as shown, else the text parsed. */
+export function inputValue(input, parse = parseNumber) {
+  const t = input.value.trim();
+  if (input.__full && t === input.__full.shown) return input.__full.value;
+  return parse(t);
+}
+
+/** The text of an input for the URL: its full value while unchanged, else what was typed. */
+function inputUrlText(input) {
+  const t = input.value.trim();
+  if (input.__full && t === input.__full.shown) return numText(input.__full.value);
+  return t;
+}
+
+/**
+ * The page's name of a parameter (as the editor labels it, elements counted from 1):
+ * `mP` [3] → "mP of P4 (roller masses)", `cableTension` → "N0 (cable tension)".
+ */
+export function fieldLabel(path, index = null) {
+  const meta = FIELD_META[path];
+  if (!meta) return index === null ? path : `${path}[${index + 1}]`;
+  const i = meta.label.indexOf(':');
+  const sym = i > 0 ? meta.label.slice(0, i) : meta.label;
+  const what = i > 0 ? meta.label.slice(i + 1).trim() : '';
+  const item = index === null ? '' : ` of ${meta.items?.[index] ?? `element ${index + 1}`}`;
+  return `${sym}${item}${what ? ` (${what})` : ''}`;
+}
+
+/**
+ * A library message about a parameter in the page's words: "params.mP[3]: must be > 0 (got 0)"
+ * → "mP of P4 (roller masses): must be > 0 (got 0)". Other messages pass (capped, plain).
+ */
+export function pageMessage(message) {
+  const text = plainMessage(message);
+  const m = /^params\.([A-Za-z0-9_.]+?)(?:\[(\d+)\])?:\s*/.exec(text);
+  if (!m || !FIELD_META[m[1]]) return text;
+  return `${fieldLabel(m[1], m[2] === undefined ? null : Number(m[2]))}: ${text.slice(m[0].length)}`;
+}
+
+/**
  * The editor. `onChange()` is called on every edit. Fields: path → { inputs: [input], array }.
  */
 export class ParamEditor {
@@ -110,7 +161,7 @@ export class ParamEditor {
           'aria-describedby': msg.id,
           'aria-label': array ? `${meta.label} [${meta.unit}], ${itemName}` : undefined,
         });
-        input.value = numText(v);
+        setNumber(input, v);
         input.addEventListener('input', () => this.onChange());
         if (array) return el('label', { class: 'item', for: id }, [el('span', { text: itemName }), input]);
         return input;
@@ -134,7 +185,7 @@ export class ParamEditor {
 
   /** Current text of a field, arrays as comma lists (for the URL). */
   text(path) {
-    return this.fields.get(path).inputs.map((i) => i.value.trim()).join(',');
+    return this.fields.get(path).inputs.map(inputUrlText).join(',');
   }
   defaultText(path) {
     const v = path.split('.').reduce((o, k) => o[k], this.defaults);
@@ -143,14 +194,27 @@ export class ParamEditor {
   setText(path, text) {
     const f = this.fields.get(path);
     const parts = f.array ? text.split(',') : [text];
-    f.inputs.forEach((inp, i) => (inp.value = parts[i] ?? ''));
+    f.inputs.forEach((inp, i) => {
+      const t = parts[i] ?? '';
+      const v = parseNumber(t);
+      if (v !== null) setNumber(inp, v);
+      else {
+        inp.value = t;
+        inp.__full = null;
+        inp.title = '';
+      }
+    });
   }
   /** Check a URL value: right count of strict numbers. Returns an error text or null. */
   checkText(path, text) {
     const f = this.fields.get(path);
     const parts = text.split(',');
     if (parts.length !== f.length) return f.array ? `must list ${f.length} numbers separated by commas` : 'must be one number';
-    for (const s of parts) if (parseNumber(s) === null) return `"${s}" is not a number`;
+    const unit = (FIELD_META[path] ?? {}).unit;
+    for (const s of parts) {
+      const r = parseQuantity(s, unit);
+      if (r.error) return r.error;
+    }
     return null;
   }
   reset() {
@@ -165,9 +229,15 @@ export class ParamEditor {
     const params = structuredClone(this.defaults);
     const errors = [];
     for (const [path, f] of this.fields) {
+      const unit = (FIELD_META[path] ?? {}).unit;
       const vals = f.inputs.map((inp, i) => {
-        const v = parseNumber(inp.value);
-        if (v === null) errors.push({ path, index: f.array ? i : null, message: `${path}${f.array ? `[${i}]` : ''}: "${inp.value}" is not a number` });
+        let why = null;
+        const v = inputValue(inp, (t) => {
+          const r = parseQuantity(t, unit);
+          why = r.error ?? null;
+          return r.error ? null : r.value;
+        });
+        if (v === null) errors.push({ path, index: f.array ? i : null, message: `${fieldLabel(path, f.array ? i : null)}: ${why ?? 'is not a number'}` });
         return v;
       });
       setPath(params, path, f.array ? vals : vals[0]);
@@ -191,7 +261,7 @@ export class ParamEditor {
   markMessage(message) {
     const m = /^params\.([A-Za-z0-9_.]+?)(?:\[(\d+)\])?:/.exec(message);
     if (!m) return false;
-    return this.mark(m[1], m[2] === undefined ? null : Number(m[2]), message);
+    return this.mark(m[1], m[2] === undefined ? null : Number(m[2]), pageMessage(message));
   }
 
   mark(path, index, message) {

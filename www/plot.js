@@ -10,10 +10,17 @@ export { Plotly };
 /** id → PlotCard, every plot of the page. */
 export const registry = new Map();
 
+// Everything is computed and kept locally: no Plotly logo, no "Share chart" / cloud upload,
+// no "Edit in Chart Studio" link, no server URL (the card's own buttons export).
 const CONFIG = {
   responsive: true,
   displaylogo: false,
-  modeBarButtonsToRemove: ['select2d', 'lasso2d', 'toImage'],
+  showSendToCloud: false,
+  showEditInChartStudio: false,
+  showLink: false,
+  sendData: false,
+  plotlyServerURL: '',
+  modeBarButtonsToRemove: ['select2d', 'lasso2d', 'toImage', 'sendChartToCloud', 'sendDataToCloud', 'editInChartStudio'],
 };
 
 /** Drawing statistics (read by the tests). */

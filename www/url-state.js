@@ -90,8 +90,8 @@ export function numberInput(input, { def, integer = false, count = 1, min, allow
     for (const s of parts) {
       const t = s.trim();
       if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(t) || !Number.isFinite(Number(t))) return `"${s.slice(0, 40)}" is not a number`;
-      if (integer && !Number.isInteger(Number(t))) return `"${t}" is not an integer`;
-      if (min !== undefined && Number(t) < min) return `${t} is below ${min}`;
+      if (integer && !Number.isInteger(Number(t))) return `"${t.length > 40 ? `${t.slice(0, 39)}…` : t}" is not an integer`;
+      if (min !== undefined && Number(t) < min) return `${Number(t)} is below ${min}`;
     }
     return null;
   };
@@ -104,7 +104,7 @@ export function selectInput(select, def) {
     get: () => select.value,
     set: (v) => (select.value = v),
     def: () => def,
-    check: (v) => ([...select.options].some((o) => o.value === v) ? null : `must be one of ${[...select.options].map((o) => o.value).join(', ')}`),
+    check: (v) => ([...select.options].some((o) => o.value === v) ? null : `must be one of ${[...select.options].map((o) => o.value || '(empty)').join(', ').slice(0, 300)}`),
   };
 }
 

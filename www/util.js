@@ -41,9 +41,17 @@ export function parseList(s) {
   return out;
 }
 
-/** Shortest round-tripping text of a number (for inputs and the URL). */
+/** Shortest round-tripping text of a number (for the URL and exports). */
 export function numText(v) {
   return String(v);
+}
+
+/** A number as an input shows it: 6 significant digits (the full value is kept beside it). */
+export function inputText(v) {
+  if (typeof v !== 'number' || !Number.isFinite(v)) return String(v);
+  if (Number.isInteger(v) && Math.abs(v) < 1e15) return String(v);
+  const s = Number(v.toPrecision(6)).toString();
+  return s.length <= String(v).length ? s : String(v);
 }
 
 /** Display format with `d` significant digits. */
@@ -55,8 +63,35 @@ export function fmt(v, d = 4) {
   return v.toExponential(d - 1);
 }
 
+/** Longest message the page shows (the library caps its own at 400 characters). */
+export const MAX_MESSAGE = 400;
+
+/** `text` cut to `n` characters, ending in "…" when cut. */
+export function cap(text, n = MAX_MESSAGE) {
+  const s = String(text);
+  return s.length > n ? `${s.slice(0, n - 1)}…` : s;
+}
+
+/** What the user typed, quoted and cut to `n` characters (never echoed whole). */
+export function quote(text, n = 40) {
+  return `"${cap(text, n)}"`;
+}
+
+/**
+ * A message in the page's words: capped, and any deserializer wording that might still reach
+ * the page ("invalid type: floating point `9.5`, expected usize") turned into a plain rule.
+ */
+export function plainMessage(text) {
+  let s = String(text);
+  s = s.replace(/invalid type: ([^,`]*?)\s*`([^`]*)`, expected (?:usize|u32|u64|an? integer)/g, 'must be a whole number >= 0 (got $2)');
+  s = s.replace(/invalid type: ([^,]*?), expected ([^()\n]+)/g, 'must be $2 (got $1)');
+  s = s.replace(/\b(?:usize|u32|u64)\b/g, 'whole number');
+  s = s.replace(/\bf64\b/g, 'number');
+  return cap(s);
+}
+
 export function errorMessage(e) {
-  return e && e.message ? e.message : String(e);
+  return plainMessage(e && e.message ? e.message : String(e));
 }
 
 /** Debounce to the next animation frame (coalesces bursts of input events). */

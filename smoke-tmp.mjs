@@ -1,0 +1,16 @@
+import { chromium } from 'playwright-core';
+const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: ['--headless','--no-sandbox','--disable-gpu'] });
+const vp = process.env.VP ? process.env.VP.split('x').map(Number) : [1400, 900];
+const ctx = await browser.newContext({ viewport: { width: vp[0], height: vp[1] } });
+const page = await ctx.newPage();
+const errors = [];
+page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+page.on('pageerror', (e) => errors.push(e.message));
+await page.goto('http://127.0.0.1:8715/index.html' + (process.env.HASH ? '#' + process.env.HASH : ''));
+await page.waitForFunction(() => window.__rb && window.__rb.ready, null, { timeout: 60000 });
+await page.waitForTimeout(800);
+const fn = process.env.JS ? new Function('page', `return (async () => { ${process.env.JS} })()`) : null;
+if (fn) console.log(JSON.stringify(await fn(page), null, 1));
+if (process.env.SHOT) await page.screenshot({ path: process.env.SHOT, fullPage: !!process.env.FULL });
+console.log('errors', errors);
+await browser.close();
