@@ -17,4 +17,4 @@ port="${PORT:-8080}"
 host="${HOST:-127.0.0.1}"
 echo
 echo "Serving www/ at http://localhost:${port}/  (Ctrl-C to stop)"
-exec python3 -m http.server "$port" --bind "$host" --directory www
+exec python3 scripts/serve.py "$port" --bind "$host" --directory www

@@ -2,7 +2,7 @@
 # Idempotent toolchain setup for a fresh machine that already has Rust (rustup) and Node:
 #   - the wasm32-unknown-unknown target,
 #   - wasm-pack (built with cargo if missing),
-# (wasm-opt is not needed: it is disabled in Cargo.toml, see the note there.)
+# (wasm-opt comes from the npm package binaryen, installed by `npm ci`; scripts/wasm-build.sh runs it.)
 # wasm-pack builds the matching wasm-bindgen-cli itself on first use (about 3-7 minutes once)
 # when its download fails.
 set -euo pipefail

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Browser end-to-end tests: headless Debian Chromium driven by playwright-core (npm), against
-# the page served by python3's http.server on a free port. Screenshots of every view and the
+# the page served by scripts/serve.py (python3's http.server with gzip) on a free port. Screenshots of every view and the
 # exported files go to artifacts/ (gitignored); measured numbers to artifacts/metrics.json.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -22,7 +22,7 @@ fi
 
 port="$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()')"
 mkdir -p artifacts
-python3 -m http.server "$port" --bind 127.0.0.1 --directory www > artifacts/http-server.log 2>&1 &
+python3 scripts/serve.py "$port" --bind 127.0.0.1 --directory www > artifacts/http-server.log 2>&1 &
 server=$!
 trap 'kill "$server" 2>/dev/null || true' EXIT
 for _ in $(seq 1 50); do
