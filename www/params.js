@@ -66,11 +66,14 @@ function setPath(obj, path, value) {
   o[ks[ks.length - 1]] = value;
 }
 
-/** A fieldset inside <details open>, so groups can be folded on a small screen. */
-export function collapsible(fs, title) {
+/** A narrow screen (a phone): results first, parameter groups folded at load. */
+export const narrowScreen = () => typeof matchMedia === 'function' && matchMedia('(max-width: 700px)').matches;
+
+/** A fieldset inside <details>, open except on a narrow screen (where groups start folded). */
+export function collapsible(fs, title, { open } = {}) {
   const legend = fs.querySelector('legend');
   if (legend) legend.classList.add('visually-hidden');
-  return el('details', { open: true, class: 'group-box', 'data-group': fs.dataset.group }, [el('summary', { text: title }), fs]);
+  return el('details', { open: open ?? !narrowScreen(), class: 'group-box', 'data-group': fs.dataset.group }, [el('summary', { text: title }), fs]);
 }
 
 const safeId = (s) => s.replace(/[^A-Za-z0-9]/g, '-');
