@@ -4,7 +4,7 @@
 // PlotCard: caption, note, PNG / SVG / CSV / JSON export, registered by id.
 import { el, fmt } from './util.js';
 import { registry } from './plot.js';
-import { download, exportTools, toCSV, toJSON } from './export.js';
+import { download, exportTools, toCSV, toJSON, exportName } from './export.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 const svgEl = (tag, attrs = {}) => {
@@ -137,7 +137,7 @@ export class DrawingCard {
   }
 
   filename() {
-    return `roller-battery-${this.id.replace(/[^a-z0-9]+/gi, '-')}`;
+    return exportName(this.id);
   }
 
   async exportImage(format) {

@@ -3,6 +3,36 @@
 
 import { el } from './util.js';
 
+/**
+ * What every export carries besides its figure: the case's name (in the file name) and a
+ * caption (parameters and units, in PNG / SVG). main.js sets it; the defaults are neutral.
+ */
+export const exportInfo = { caseName: () => 'case', caption: () => [] };
+export function setExportInfo(o) {
+  Object.assign(exportInfo, o);
+}
+
+/** A file name: roller-battery-<case>-<figure id> (letters, digits and dashes). */
+export function exportName(id) {
+  const slug = (t) => String(t).replace(/[^a-z0-9]+/gi, '-').replace(/^-|-$/g, '').slice(0, 60) || 'case';
+  return `roller-battery-${slug(exportInfo.caseName())}-${slug(id)}`;
+}
+
+/** A data: URL (as Plotly.toImage returns) as a Blob, without fetch (the CSP allows none). */
+export function dataUrlBlob(url) {
+  const comma = url.indexOf(',');
+  const head = url.slice(5, comma);
+  const mime = head.split(';')[0] || 'application/octet-stream';
+  const body = url.slice(comma + 1);
+  if (/;base64$/.test(head)) {
+    const bin = atob(body);
+    const bytes = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+    return new Blob([bytes], { type: mime });
+  }
+  return new Blob([decodeURIComponent(body)], { type: mime });
+}
+
 export function download(filename, mime, text) {
   const blob = text instanceof Blob ? text : new Blob([text], { type: mime });
   const url = URL.createObjectURL(blob);

@@ -10,7 +10,33 @@ import { PAPER } from './excitation.js';
 import { createInternalExact } from './internal-exact.js';
 
 const BLACK = '#111';
+const rb = (typeof window !== 'undefined' && window.__rb) || {};
 const GREY = '#8c8c8c';
+
+/**
+ * Text positions of special-point labels: points sorted along x; a point close to the previous
+ * one (within 4 % of the x span, on a log axis in decades) takes the next position of a cycle
+ * around the marker, so that neighbouring labels do not overlap.
+ */
+export function labelPositions(xs, ys, logX) {
+  const X = xs.map((x) => (logX ? Math.log10(Math.max(x, 1e-300)) : x));
+  const span = Math.max(...X) - Math.min(...X) || 1;
+  const Ymax = Math.max(...ys.map(Math.abs), 1e-300);
+  const order = X.map((x, i) => i).sort((a, b) => X[a] - X[b]);
+  const cycle = ['top center', 'bottom center', 'middle right', 'middle left', 'top right', 'bottom left', 'top left', 'bottom right'];
+  const out = new Array(xs.length).fill('top center');
+  let k = 0;
+  for (let j = 0; j < order.length; j++) {
+    const i = order[j];
+    if (j > 0) {
+      const prev = order[j - 1];
+      const near = Math.abs(X[i] - X[prev]) < 0.04 * span && Math.abs(ys[i] - ys[prev]) < 0.15 * Ymax;
+      k = near ? k + 1 : 0;
+    }
+    out[i] = cycle[k % cycle.length];
+  }
+  return out;
+}
 
 export function createInternalView(ctx) {
   const { lib } = ctx;
@@ -124,11 +150,14 @@ export function createInternalView(ctx) {
     const sp = r.specialPoints ?? [];
     if (sp.length) {
       const label = (p) => plain(p.paperLabel ? `${p.label} (${p.paperLabel})` : p.label);
+      // one label per point (on a_m; the a_n marker has the same name in its hover), placed
+      // around the point in turn so that labels of neighbouring points do not overlap
+      const positions = labelPositions(sp.map((p) => (xKey === 'param' ? p.param : p.bigOmega)), sp.map((p) => p.am), xKey === 'param' && r.parameter === 'lambda');
       for (const [key, color] of [['am', BLACK], ['an', GREY]]) {
         tr.push({
-          type: 'scatter', mode: 'markers+text', name: key === 'am' ? 'special points' : 'special points (a_n)', showlegend: key === 'am',
+          type: 'scatter', mode: key === 'am' ? 'markers+text' : 'markers', name: key === 'am' ? 'special points' : 'special points (a_n)', showlegend: key === 'am',
           x: sp.map((p) => (xKey === 'param' ? p.param : p.bigOmega)), y: sp.map((p) => p[key]),
-          text: sp.map(label), textposition: 'top center', textfont: { size: 10, color: '#c0392b' },
+          text: sp.map(label), textposition: positions, textfont: { size: 10, color: '#c0392b' }, cliponaxis: false,
           marker: { symbol: sp.map((p) => (p.kind === 'LP' ? 'x' : p.kind === 'HB' ? 'star' : 'diamond')), size: 9, color: '#c0392b', line: { width: 1, color } },
           hovertemplate: '%{text}: %{x:.5g}, %{y:.4g}<extra></extra>',
         });
@@ -138,7 +167,28 @@ export function createInternalView(ctx) {
     return { tr, curves };
   }
 
-  const yAxis = () => (yScale.select.value === 'log' ? { type: 'log', title: { text: 'modal amplitude' }, exponentformat: 'e' } : { title: { text: 'modal amplitude' }, rangemode: 'tozero' });
+  /**
+   * The amplitude axis. Log: everything. Linear: scaled to the stable branches and the special
+   * points (the unstable single-mode a_n grows to 1e3–1e4 at λ = 1–10 and would flatten the
+   * saturation plateau, the growth of a_m and the special points onto the axis); what lies
+   * above is clipped, and the figure's note says so.
+   */
+  const yAxis = (r) => {
+    if (yScale.select.value === 'log') return { axis: { type: 'log', title: { text: 'modal amplitude' }, exponentformat: 'e' }, clipped: false };
+    let top = 0;
+    let all = 0;
+    for (const b of r.branches) {
+      for (let j = 0; j < b.am.length; j++) {
+        const v = Math.max(b.am[j], b.an[j]);
+        all = Math.max(all, v);
+        if (b.stable[j]) top = Math.max(top, v);
+      }
+    }
+    for (const p of r.specialPoints ?? []) top = Math.max(top, p.am, p.an);
+    if (!(top > 0) || all <= 1.3 * top) return { axis: { title: { text: 'modal amplitude' }, rangemode: 'tozero' }, clipped: false };
+    return { axis: { title: { text: 'modal amplitude' }, range: [0, 1.25 * top] }, clipped: true, top: 1.25 * top, all };
+  };
+  const clipNote = (y) => (y.clipped ? ` Amplitude axis scaled to the stable branches and special points (up to ${fmt(y.top, 3)}); unstable branches reach ${fmt(y.all, 3)} above it (log axis: all).` : '');
 
   function update(state) {
     if (!available) return;
@@ -171,8 +221,25 @@ export function createInternalView(ctx) {
     let rf;
     let rq;
     const notes = [];
+    let extended = null;
     try {
       rf = lib.internalResonance(params, fo);
+      // The paper's λ ranges (presets, the default [1e-4, 1]) were set for the paper's λ*; this
+      // model's λ* can lie below them, and then only unstable single-mode branches would be
+      // drawn. Unless λ min was typed, the range is extended down to λ*/5 so that the
+      // saturation and the two-mode branch show; the note gives the paper's range and λ/λ*.
+      const lstar = rf.saturation?.lambdaStar;
+      const lo = (fo.lambdaRange ?? rf.lambdaRange ?? [1e-4, 1])[0];
+      const hi = (fo.lambdaRange ?? rf.lambdaRange ?? [1e-4, 1])[1];
+      if (lstar > 0 && lstar < lo) {
+        const typed = f.lmin.input.value.trim() !== '' && !presetSel.select.value;
+        if (!typed) {
+          const lo2 = Number((lstar / 5).toPrecision(1));
+          const r2 = lib.internalResonance(params, { ...fo, lambdaRange: [lo2, hi] });
+          extended = { from: lo, to: lo2, lstar };
+          rf = r2;
+        } else notes.push(`λ* = ${fmt(lstar, 3)} lies below λ min = ${fmt(lo, 3)}: lower λ min to see the saturation.`);
+      }
     } catch (e) {
       if (!markOption(e.message, 'force')) throw e;
       notes.push(e.message);
@@ -202,9 +269,12 @@ export function createInternalView(ctx) {
         shapes.push({ type: 'line', xref: 'x', yref: 'paper', x0: rf.saturation.lambdaStar, x1: rf.saturation.lambdaStar, y0: 0, y1: 1, line: { color: '#2e8b57', dash: 'dot', width: 1 } });
         ann.push({ x: Math.log10(rf.saturation.lambdaStar), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ*', showarrow: false, font: { color: '#2e8b57', size: 10 } });
       }
-      force.setNote(`σ1 = ${fmt(rf.fixed, 4)}, excited: ${rf.excited}. ${exact.note('force')}`.trim());
+      const yf = yAxis(rf);
+      const ext = extended ? ` λ range extended from ${fmt(extended.from, 3)} (the paper's) down to ${fmt(extended.to, 3)}: this model's λ* = ${fmt(extended.lstar, 3)}; the paper's λ = 8.27e−3 and 0.21 are ${fmt(8.27e-3 / extended.lstar, 3)} and ${fmt(0.21 / extended.lstar, 3)} λ* here.` : '';
+      force.setNote(`σ1 = ${fmt(rf.fixed, 4)}, excited: ${rf.excited}.${ext}${clipNote(yf)} ${exact.note('force')}`.trim());
+      rb.internalExtended = extended;
       force.setHeight(ex.tr.length ? 440 : 340); // room for the exact legend
-      force.render(tr, { xaxis: { type: 'log', title: { text: 'λ' }, exponentformat: 'e' }, yaxis: yAxis(), shapes, annotations: ann, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
+      force.render(tr, { xaxis: { type: 'log', title: { text: 'λ' }, exponentformat: 'e' }, yaxis: yf.axis, shapes, annotations: ann, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
         { parameters: params, options: { ...fo, exact: exact.exportInfo() }, curves });
       // Fig. 9b
       const rt = [];
@@ -236,9 +306,10 @@ export function createInternalView(ctx) {
       const ex = exact.traces('frequency');
       tr.push(...ex.tr);
       curves.push(...ex.curves);
-      freq.setNote(`λ = ${fmt(rq.fixed, 4)}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1. ${exact.note('frequency')}`.trim());
+      const yq = yAxis(rq);
+      freq.setNote(`λ = ${fmt(rq.fixed, 4)}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1.${clipNote(yq)} ${exact.note('frequency')}`.trim());
       freq.setHeight(ex.tr.length ? 440 : 340); // room for the exact legend
-      freq.render(tr, { xaxis: { title: { text: 'σ1 = Ω − ω_excited' } }, yaxis: yAxis(), legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
+      freq.render(tr, { xaxis: { title: { text: 'σ1 = Ω − ω_excited' } }, yaxis: yq.axis, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
         { parameters: params, options: { ...qo, exact: exact.exportInfo() }, curves });
     }
   }

@@ -3,7 +3,7 @@
 // mode and the tests can find it.
 import Plotly from './vendor/plotly.mjs';
 import { el } from './util.js';
-import { download, exportTools, toCSV, toJSON } from './export.js';
+import { download, exportTools, toCSV, toJSON, exportInfo, exportName, dataUrlBlob } from './export.js';
 
 export { Plotly };
 
@@ -153,12 +153,36 @@ export class PlotCard {
   }
 
   filename() {
-    return `roller-battery-${this.id.replace(/[^a-z0-9]+/gi, '-')}`;
+    return exportName(this.id);
+  }
+
+  /**
+   * The figure as PNG / SVG with its title, its note and a caption of the case (name,
+   * parameters, units) under the axes; the legend moves to the right so the caption has room.
+   */
+  imageFigure() {
+    const lines = [...exportInfo.caption(), ...(this.note.hidden ? [] : [this.note.textContent])].flatMap((l) => wrap(String(l), 150)).slice(0, 14);
+    const base = this.plotDiv.layout ?? {};
+    const m = base.margin ?? BASE_LAYOUT.margin;
+    const captionPx = 14 * lines.length + 12;
+    const layout = {
+      ...base,
+      title: { text: plain(this.title), x: 0.01, xanchor: 'left', font: { size: 14 } },
+      legend: { orientation: 'v', x: 1.02, xanchor: 'left', y: 1, yanchor: 'top', font: { size: 10 } },
+      margin: { ...m, t: 56, r: 230, b: 64 + captionPx },
+      annotations: [
+        ...(base.annotations ?? []),
+        { xref: 'paper', yref: 'paper', x: 0, y: 0, xanchor: 'left', yanchor: 'top', yshift: -52, align: 'left', showarrow: false, font: { size: 10, color: '#333' }, text: lines.map(plain).join('<br>') },
+      ],
+    };
+    return { data: this.plotDiv.data, layout, height: 560 + captionPx };
   }
 
   async exportImage(format) {
     await this.flush();
-    return Plotly.downloadImage(this.plotDiv, { format, filename: this.filename(), width: 900, height: 560 });
+    const fig = this.imageFigure();
+    const url = await Plotly.toImage({ data: fig.data, layout: fig.layout }, { format, width: 1100, height: fig.height });
+    download(`${this.filename()}.${format}`, format === 'svg' ? 'image/svg+xml' : 'image/png', dataUrlBlob(url));
   }
 
   exportData(kind) {
@@ -209,6 +233,20 @@ export function branchTraces(x, y, stable, { name, color, legendgroup, showlegen
       hovertemplate: `${hover ?? name}<br>%{x:.5g}, %{y:.5g}<extra>${r.stable ? 'stable' : 'unstable'}</extra>`,
     };
   });
+}
+
+/** `text` broken into lines of at most `n` characters at spaces. */
+function wrap(text, n) {
+  const out = [];
+  let line = '';
+  for (const w of text.split(/\s+/)) {
+    if (line && line.length + 1 + w.length > n) {
+      out.push(line);
+      line = w;
+    } else line = line ? `${line} ${w}` : w;
+  }
+  if (line) out.push(line);
+  return out;
 }
 
 /** Plotly renders a subset of HTML in names and annotations: escape any text that is not ours. */

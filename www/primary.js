@@ -4,6 +4,8 @@
 // range (Fig. 6e–f); the unstable regions and the fold loci against ξ (Fig. 7).
 import { el, fmt, parseNumber, parseList } from './util.js';
 import { PlotCard, COLORS, branchTraces } from './plot.js';
+
+const XI_COLORS = ['#1f5fbf', '#c0392b', '#2e8b57', '#d68910', '#8e44ad', '#17a2b8', '#6d4c41', '#222222'];
 import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
 import { batteryGeometry, configuration, maxDisplacement, span } from './geometry.js';
@@ -399,6 +401,15 @@ export function createPrimaryView(ctx) {
     });
   }
 
+  /** Colour, line width, dash and fill of the i-th of n ξ values (Figs. 7a–b). */
+  function xiStyle(i, n) {
+    const color = XI_COLORS[i % XI_COLORS.length];
+    const width = n <= 1 ? 2 : Math.max(1.2, 5 - (3.8 * i) / (n - 1));
+    const dash = ['solid', 'dash', 'dot', 'dashdot', 'longdash', 'longdashdot'][i % 6];
+    const rgb = color.match(/\w\w/g).map((h) => parseInt(h, 16));
+    return { color, width, dash, fill: `rgba(${rgb.join(',')},0.16)` };
+  }
+
   function drawFig7(state, r0, xiList, lociXi, opts) {
     const { lib } = ctx;
     const { params } = state;
@@ -407,17 +418,19 @@ export function createPrimaryView(ctx) {
     const tr = [];
     const curves = [];
     xiList.forEach((xi, i) => {
-      const color = ['#1f5fbf', '#222', '#c0392b', '#2e8b57', '#8e44ad'][i % 5];
+      // one colour, width and (for the loci) dash per ξ: the FRCs of nearby ξ nearly coincide
+      // away from the peak, so the first is drawn widest and each next one narrower on top
+      const { color, width, fill } = xiStyle(i, xiList.length);
       const l = loci.loci[i];
       if (l.bigOmega.length) {
         tr.push({
-          type: 'scatter', mode: 'lines', fill: 'toself', name: `unstable region, ξ = ${fmt(xi, 3)}`,
+          type: 'scatter', mode: 'lines', fill: 'toself', name: `unstable region, ξ = ${fmt(xi, 3)}`, legendgroup: `xi${i}`,
           x: [...l.bigOmega, ...[...l.bigOmega].reverse()], y: [...l.aLow, ...[...l.aHigh].reverse()],
-          line: { width: 0.5, color }, fillcolor: color === '#222' ? 'rgba(0,0,0,0.18)' : 'rgba(31,95,191,0.18)', opacity: 0.9, hoverinfo: 'skip',
+          line: { width: 0.5, color }, fillcolor: fill, opacity: 0.9, hoverinfo: 'skip',
         });
       }
       const r = lib.primaryResonance(params, { ...opts, xi, outputs: false });
-      r.branches.forEach((b, j) => tr.push(...branchTraces(b.bigOmega, b.a, b.stable, { name: `FRC ξ = ${fmt(xi, 3)}`, color, legendgroup: `xi${i}`, showlegend: j === 0 })));
+      r.branches.forEach((b, j) => tr.push(...branchTraces(b.bigOmega, b.a, b.stable, { name: `FRC ξ = ${fmt(xi, 3)}`, color, width, legendgroup: `xi${i}`, showlegend: j === 0 })));
       r.branches.forEach((b) => curves.push({ name: `FRC xi=${xi} branch ${b.index + 1}`, columns: { bigOmega: b.bigOmega, a: b.a, stable: b.stable } }));
       curves.push({ name: `unstable region xi=${xi}`, columns: { bigOmega: l.bigOmega, aLow: l.aLow, aHigh: l.aHigh } });
     });
@@ -430,10 +443,10 @@ export function createPrimaryView(ctx) {
     const tb = [];
     const cb = [];
     lb.loci.forEach((l, i) => {
-      const color = COLORS[i % COLORS.length];
+      const { color, width, dash } = xiStyle(i, lb.loci.length);
       if (!l.bigOmega.length) return;
-      tb.push({ type: 'scatter', mode: 'lines', name: `ξ = ${fmt(l.xi, 3)}`, legendgroup: `l${i}`, x: Array.from(l.bigOmega), y: Array.from(l.aHigh), line: { color, width: 2 } });
-      tb.push({ type: 'scatter', mode: 'lines', name: `ξ = ${fmt(l.xi, 3)} (lower)`, legendgroup: `l${i}`, showlegend: false, x: Array.from(l.bigOmega), y: Array.from(l.aLow), line: { color, width: 2 } });
+      tb.push({ type: 'scatter', mode: 'lines', name: `ξ = ${fmt(l.xi, 3)}`, legendgroup: `l${i}`, x: Array.from(l.bigOmega), y: Array.from(l.aHigh), line: { color, width, dash } });
+      tb.push({ type: 'scatter', mode: 'lines', name: `ξ = ${fmt(l.xi, 3)} (lower)`, legendgroup: `l${i}`, showlegend: false, x: Array.from(l.bigOmega), y: Array.from(l.aLow), line: { color, width, dash } });
       cb.push({ name: `fold locus xi=${l.xi}`, columns: { bigOmega: l.bigOmega, aLow: l.aLow, aHigh: l.aHigh } });
     });
     fig7b.setNote(`Cusps (σ_c = sign(Γ)(√3/2)C): ${lb.loci.map((l) => `ξ = ${fmt(l.xi, 2)}: Ω = ${fmt(lb.omega + l.cuspSigma, 5)}`).join(', ')}`);
