@@ -3,6 +3,7 @@
 // Ω = 2π V_c/L_per in the units of §2.3). Ω is the stored value; V_c follows it.
 import { el, parseNumber, fmt, plainMessage, quote } from './util.js';
 import { parseQuantity } from './units.js';
+import { dangerBox, SERVICE_KMH } from './danger.js';
 import { collapsible } from './params.js';
 import { textField } from './controls.js';
 import { numberInput } from './url-state.js';
@@ -23,6 +24,7 @@ export const LABELS = {
   vc: 'Vc (cable speed)',
   lper: 'Lper (interwire distance)',
   omega: 'Ω (excitation frequency)',
+  vmax: 'Service speeds up to',
 };
 
 export const kmhFromOmega = (omega, lper, tc) => ((omega * lper) / (2 * Math.PI * tc)) * 3.6;
@@ -46,11 +48,16 @@ export class Excitation {
     this.omega = textField(fs, { id: 'x-omega', label: 'Ω = 2π Vc tc/Lper', unit: '–', value: this.defaults.omega, onInput: () => this.fromOmega(true) });
     this.speedNote = el('p', { class: 'hint', 'aria-live': 'polite' });
     fs.appendChild(this.speedNote);
+    this.vmax = textField(fs, { id: 'x-vmax', label: 'Service speeds up to', unit: 'km/h', value: String(SERVICE_KMH), onInput: edit });
+    this.engNote = el('p', { class: 'hint', id: 'x-eng' });
+    this.danger = dangerBox();
+    fs.append(this.engNote, this.danger.element);
     const d = this.defaults;
     url.add('x.mode', numberInput(this.mode.input, { def: d.mode, integer: true, min: 1 }));
     url.add('x.lambda', numberInput(this.lambda.input, { def: d.lambda }));
     url.add('x.xi', numberInput(this.xi.input, { def: d.xi }));
     url.add('x.lper', numberInput(this.lper.input, { def: d.lper }));
+    url.add('x.vmax', { get: () => this.vmax.input.value.trim(), set: (v) => (this.vmax.input.value = v), def: () => String(SERVICE_KMH), check: (v) => parseQuantity(v, 'km/h').error ?? null });
     const om = numberInput(this.omega.input, { def: d.omega });
     url.add('x.omega', { ...om, set: (v) => { this.omega.input.value = v; this.fromOmega(false); } });
     this.fromOmega(false);
@@ -102,6 +109,7 @@ export class Excitation {
     out.xi = num(this.xi, LABELS.xi);
     out.lper = num(this.lper, LABELS.lper, (v) => (v > 0 ? null : `${LABELS.lper}: must be > 0`), 'm');
     out.omega = num(this.omega, LABELS.omega, (v) => (v > 0 ? null : `${LABELS.omega}: must be > 0`));
+    out.vmax = num(this.vmax, LABELS.vmax, (v) => (v > 0 && v <= 1000 ? null : `${LABELS.vmax}: must be in (0, 1000] km/h`), 'km/h');
     // the cable speed follows Ω; text in it that is not a speed is an error, never ignored
     const vcText = this.vc.input.value.trim();
     const vcr = vcText === '' ? { value: null } : parseQuantity(vcText, 'km/h');

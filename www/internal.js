@@ -110,9 +110,9 @@ export function createInternalView(ctx) {
   // exact periodic responses (harmonic balance) in a worker; a result recomputes the view
   const exact = createInternalExact(ctx, { redraw: () => ctx.schedule() });
   panel.append(el('h2', { text: '2:1 internal resonance (paper §5.2)' }), msg, controls, summary, exact.element, grid);
-  const force = new PlotCard(grid, { id: 'ir.force', title: 'Force response: a_m (black), a_n (grey) against λ (Figs. 8a, 9a, 10a, 11a, 12a)', height: 340 });
+  const force = new PlotCard(grid, { id: 'ir.force', title: 'Force response: a_m (black), a_n (grey) against λ (Figs. 8a, 9a, 10a, 11a, 12a)', height: 340, units: { xaxis: 'lambda' } });
   const freq = new PlotCard(grid, { id: 'ir.frequency', title: 'Frequency response: a_m (black), a_n (grey) against σ1 (Figs. 8b, 10b, 11b–c, 12b)', height: 340 });
-  const ratio = new PlotCard(grid, { id: 'ir.ratio', title: 'Ratio a_m / a_n against λ (Fig. 9b)', height: 300 });
+  const ratio = new PlotCard(grid, { id: 'ir.ratio', title: 'Ratio a_m / a_n against λ (Fig. 9b)', height: 300, units: { xaxis: 'lambda' } });
   if (!available) for (const c of [force, freq, ratio]) c.setNote('Not available in this build.');
 
   function opt(fld, name, integer = false) {

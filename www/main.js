@@ -5,7 +5,10 @@ import { el, $, errorMessage, rafDebounce, cap } from './util.js';
 import { ParamEditor, pageMessage } from './params.js';
 import { UrlState } from './url-state.js';
 import { Excitation } from './excitation.js';
-import { registry } from './plot.js';
+import { registry, unitScales } from './plot.js';
+import { dangerSummary } from './danger.js';
+import { setUnitSystem } from './units.js';
+import { selectInput } from './url-state.js';
 import { setExportInfo } from './export.js';
 import { fmt } from './util.js';
 import { createModesView } from './modes.js';
@@ -192,6 +195,34 @@ async function main() {
     schedule();
   });
 
+  // the excitation in engineering units, the danger summary, the unit factors of the figures
+  function updateExcitationInfo(st) {
+    const { modal: m, exc: x } = st;
+    unitScales.omega = (x.lper * 3.6) / (2 * Math.PI * m.tc);
+    unitScales.length = m.lengthScale * 1e3;
+    unitScales.lambda = m.forceScale / 1e3;
+    exc.engNote.textContent = `Excitation ${fmt(x.omega / (2 * Math.PI * m.tc), 4)} Hz; load per roller F = λ fc = ${fmt((x.lambda * m.forceScale) / 1e3, 4)} kN (fc = ${fmt(m.forceScale / 1e3, 4)} kN); length unit Lhb = ${fmt(m.lengthScale, 4)} m.`;
+    try {
+      const d = dangerSummary(lib, st, x.vmax);
+      exc.danger.show(d);
+      rb.danger = { level: d.level, lines: d.lines, near: d.near.map((n) => n.mode), band: d.band?.mode ?? null, crossed: d.crossed.length };
+    } catch (err) {
+      exc.danger.clear(`Danger summary unavailable: ${errorMessage(err)}`);
+    }
+  }
+
+  // the unit toggle of the results: model (nondimensional) or engineering units
+  const unitSel = el('select', { id: 'units' }, [el('option', { value: 'model', text: 'Results: model units (nondimensional)' }), el('option', { value: 'eng', text: 'Results: engineering units (km/h, mm, kN, Hz)' })]);
+  const unitLabel = el('label', { for: 'units', text: 'Units', class: 'visually-hidden' });
+  $('preset').closest('.toolbar').append(unitLabel, unitSel);
+  const uc = selectInput(unitSel, 'model');
+  url.add('units', { ...uc, set: (v) => { unitSel.value = v; setUnitSystem(v); } });
+  unitSel.addEventListener('change', () => {
+    setUnitSystem(unitSel.value);
+    for (const v of views) v.version = -1;
+    schedule();
+  });
+
   let version = 0;
   async function recompute() {
     const tStart = performance.now();
@@ -212,6 +243,7 @@ async function main() {
         exc.setTc(modal.tc);
         const again = exc.read();
         next = { params: r.params, modal, exc: again.exc, version: ++version };
+        updateExcitationInfo(next);
       } catch (err) {
         ok = false;
         const msg = errorMessage(err);

@@ -3,6 +3,7 @@
 // mode and the tests can find it.
 import Plotly from './vendor/plotly.mjs';
 import { el } from './util.js';
+import { engineering } from './units.js';
 import { download, exportTools, toCSV, toJSON, exportInfo, exportName, dataUrlBlob } from './export.js';
 
 export { Plotly };
@@ -86,10 +87,69 @@ const BASE_LAYOUT = {
   plot_bgcolor: '#ffffff',
 };
 
+/**
+ * Factors from the model's nondimensional quantities to engineering units, for the unit toggle
+ * (main.js sets them from the last valid state): Ω → cable speed [km/h], a displacement in
+ * units of L_hb → [mm], λ → load per roller [kN].
+ */
+export const unitScales = { omega: null, length: null, lambda: null };
+const UNIT_TITLE = {
+  omega: () => 'Vc [km/h]',
+  length: (t) => `${t.replace(/ \[Lhb\]$/, '')} [mm]`,
+  lambda: () => 'load per roller F = λ fc [kN]',
+};
+
+/**
+ * The figure in engineering units: every trace, shape, annotation and range on an axis named
+ * in `units` ({ xaxis: 'omega', yaxis2: 'length', ... }) scaled by its factor, the axis title
+ * replaced. The exported CSV / JSON stay in model units (their columns say so).
+ */
+export function toEngineering(traces, layout, units) {
+  const f = {};
+  for (const [axis, kind] of Object.entries(units)) if (unitScales[kind] > 0) f[axis] = { k: unitScales[kind], kind };
+  if (!Object.keys(f).length) return { traces, layout };
+  const ax = (ref, xy) => (ref && ref !== 'paper' && !/domain/.test(ref) ? `${xy}axis${ref.slice(1)}` : null);
+  const isLog = (a) => layout[a]?.type === 'log';
+  const scale = (a, v) => (v === null || v === undefined || typeof v !== 'number' ? v : v * f[a].k);
+  const out = traces.map((t) => {
+    const c = { ...t };
+    for (const xy of ['x', 'y']) {
+      const a = ax(t[`${xy}axis`] ?? xy, xy);
+      if (a && f[a] && t[xy]) c[xy] = Array.from(t[xy], (v) => scale(a, v));
+    }
+    return c;
+  });
+  const L = { ...layout };
+  for (const [a, { k, kind }] of Object.entries(f)) {
+    const old = L[a] ?? {};
+    const title = typeof old.title === 'object' ? old.title.text ?? '' : old.title ?? '';
+    L[a] = { ...old, title: { ...(typeof old.title === 'object' ? old.title : {}), text: UNIT_TITLE[kind](title) } };
+    if (Array.isArray(old.range)) L[a].range = old.range.map((v) => (isLog(a) ? v + Math.log10(k) : v * k));
+  }
+  L.shapes = (layout.shapes ?? []).map((sh) => {
+    const c = { ...sh };
+    const xa = ax(sh.xref, 'x');
+    const ya = ax(sh.yref, 'y');
+    if (xa && f[xa]) [c.x0, c.x1] = [scale(xa, sh.x0), scale(xa, sh.x1)];
+    if (ya && f[ya]) [c.y0, c.y1] = [scale(ya, sh.y0), scale(ya, sh.y1)];
+    return c;
+  });
+  L.annotations = (layout.annotations ?? []).map((an) => {
+    const c = { ...an };
+    const xa = ax(an.xref, 'x');
+    const ya = ax(an.yref, 'y');
+    if (xa && f[xa] && typeof an.x === 'number') c.x = isLog(xa) ? an.x + Math.log10(f[xa].k) : an.x * f[xa].k;
+    if (ya && f[ya] && typeof an.y === 'number') c.y = isLog(ya) ? an.y + Math.log10(f[ya].k) : an.y * f[ya].k;
+    return c;
+  });
+  return { traces: out, layout: L };
+}
+
 export class PlotCard {
   /** @param {HTMLElement} parent @param {{id: string, title: string, height?: number}} o */
-  constructor(parent, { id, title, height = 320, wide = false }) {
+  constructor(parent, { id, title, height = 320, wide = false, units = null }) {
     this.id = id;
+    this.units = units;
     this.title = title;
     this.data = null;
     this.plotDiv = el('div', { class: 'plot', role: 'img', 'aria-label': title, style: undefined });
@@ -125,7 +185,8 @@ export class PlotCard {
 
   flush() {
     if (!this.pending) return Promise.resolve();
-    const { traces, layout } = this.pending;
+    let { traces, layout } = this.pending;
+    if (this.units && engineering()) ({ traces, layout } = toEngineering(traces, layout, this.units));
     this.pending = null;
     this.rendered = true;
     const t0 = performance.now();

@@ -4,6 +4,7 @@
 // range (Fig. 6e–f); the unstable regions and the fold loci against ξ (Fig. 7).
 import { el, fmt, parseNumber, parseList } from './util.js';
 import { PlotCard, COLORS, branchTraces } from './plot.js';
+import { engineering } from './units.js';
 
 const XI_COLORS = ['#1f5fbf', '#c0392b', '#2e8b57', '#d68910', '#8e44ad', '#17a2b8', '#6d4c41', '#222222'];
 import { textField, selectField } from './controls.js';
@@ -89,8 +90,8 @@ export function createPrimaryView(ctx) {
     el('h3', { text: 'Configurations at the excitation Ω (Fig. 6e–f)' }), g2,
     el('h3', { text: 'Damping and unstable regions (Fig. 7)' }), g3,
   );
-  const frc = new PlotCard(g1, { id: 'pr.frc', title: 'Modal amplitude a (FRC, eq. 33)', height: 330 });
-  const outputs = new PlotCard(g1, { id: 'pr.outputs', title: 'Peak e2 displacements of P8, A2, B1, C, nondimensional (Fig. 6a–d)', height: 440 });
+  const frc = new PlotCard(g1, { id: 'pr.frc', title: 'Modal amplitude a (FRC, eq. 33)', height: 330, units: { xaxis: 'omega' } });
+  const outputs = new PlotCard(g1, { id: 'pr.outputs', title: 'Peak e2 displacements of P8, A2, B1, C (Fig. 6a–d)', height: 440, units: { xaxis: 'omega', xaxis2: 'omega', xaxis3: 'omega', xaxis4: 'omega', yaxis: 'length', yaxis2: 'length', yaxis3: 'length', yaxis4: 'length' } });
   const confLow = new DrawingCard(g2, { id: 'pr.confLow', title: 'Low-amplitude response (Fig. 6e)', height: 260 });
   const confHigh = new DrawingCard(g2, { id: 'pr.confHigh', title: 'High-amplitude response (Fig. 6f)', height: 260 });
   for (const c of [confLow, confHigh]) {
@@ -98,8 +99,8 @@ export function createPrimaryView(ctx) {
     c.animBtn.addEventListener('click', () => toggleConfAnimation());
     c.tools.prepend(c.animBtn);
   }
-  const fig7a = new PlotCard(g3, { id: 'pr.fig7a', title: 'FRCs and unstable regions for the ξ values (Fig. 7a)', height: 330 });
-  const fig7b = new PlotCard(g3, { id: 'pr.fig7b', title: 'Fold loci for the ξ values (Fig. 7b)', height: 330 });
+  const fig7a = new PlotCard(g3, { id: 'pr.fig7a', title: 'FRCs and unstable regions for the ξ values (Fig. 7a)', height: 330, units: { xaxis: 'omega' } });
+  const fig7b = new PlotCard(g3, { id: 'pr.fig7b', title: 'Fold loci for the ξ values (Fig. 7b)', height: 330, units: { xaxis: 'omega' } });
 
   let last = null; // { state, result, renders: Map(card → [traces, layout, data]) }
   let sweep = { points: [], key: null };
@@ -191,12 +192,29 @@ export function createPrimaryView(ctx) {
       tr.push(...t.tr);
       curves.push(...t.curves);
       layout[`xaxis${sfx}`] = { title: { text: 'Ω', standoff: 2 } };
-      layout[`yaxis${sfx}`] = { title: { text: `|u·e2| ${name}`, standoff: 2 }, rangemode: 'tozero', exponentformat: 'e' };
+      layout[`yaxis${sfx}`] = { title: { text: `|u·e2| ${name} [Lhb]`, standoff: 2 }, rangemode: 'tozero', exponentformat: 'e' };
       layout.shapes.push(...exact.shapes(`x${sfx}`, `y${sfx} domain`), ...lines(`x${sfx}`));
       layout.annotations.push({ xref: `x${sfx} domain`, yref: `y${sfx} domain`, x: 0.98, y: 1.0, xanchor: 'right', yanchor: 'bottom', showarrow: false, text: `(${fig}) ${name}`, font: { size: 11 } });
     });
     outputs.setNote([sweepNote, exact.note(true)].filter(Boolean).join(' '));
     outputs.render(tr, layout, { parameters: state.params, options: { ...opts, exact: exact.exportInfo() }, curves });
+  }
+
+  /** In engineering units: the largest stable P8 displacement [mm], its acceleration [m/s²], where. */
+  function engineeringLine(state, r) {
+    if (!engineering()) return '';
+    const { modal, exc } = state;
+    let best = null;
+    for (const b of r.branches) {
+      const y = b.outputs?.p8;
+      if (!y) continue;
+      for (let j = 0; j < y.length; j++) if (b.stable[j] && (!best || y[j] > best.u)) best = { u: y[j], w: b.bigOmega[j] };
+    }
+    if (!best) return '';
+    const mm = best.u * modal.lengthScale * 1e3;
+    const acc = (best.w / modal.tc) ** 2 * best.u * modal.lengthScale;
+    const kmh = (best.w * exc.lper * 3.6) / (2 * Math.PI * modal.tc);
+    return ` Largest stable P8 displacement ${fmt(mm, 4)} mm (peak acceleration ${fmt(acc, 4)} m/s²) at Vc = ${fmt(kmh, 4)} km/h, ${fmt(best.w / (2 * Math.PI * modal.tc), 4)} Hz; F = ${fmt((exc.lambda * modal.forceScale) / 1e3, 4)} kN per roller.`;
   }
 
   function update(state) {
@@ -246,7 +264,7 @@ export function createPrimaryView(ctx) {
     const band = folds.length >= 2 ? [folds[0], folds[folds.length - 1]] : null;
     summary.textContent = `Mode ${exc.mode}: ω = ${fmt(md.omega, 5)}, Γ = ${fmt(md.gamma, 4)} (${md.gamma < 0 ? 'softening' : 'hardening'}), C_m = ${fmt(md.damping, 4)}, F = λ|ψᵀf0| = ${fmt(md.force, 4)}, peak a = F/(ωC) = ${fmt(r.aMax, 4)}. ` +
       (band ? `Folds at Ω = ${folds.map((w) => fmt(w, 5)).join(', ')}: multistable for ${fmt(band[0], 5)} < Ω < ${fmt(band[1], 5)}. ` : 'No fold in the window: no multistability. ') +
-      `At Ω = ${fmt(exc.omega, 5)}: ${cr.length} solution(s), ${stable.length} stable.`;
+      `At Ω = ${fmt(exc.omega, 5)}: ${cr.length} solution(s), ${stable.length} stable.` + engineeringLine(state, r);
     drawConfigurations(state, r, stable, opts);
     drawFig7(state, r, xiList, lociXi, opts);
   }

@@ -20,7 +20,7 @@ export function createSpeedMapView(ctx) {
   panel.append(el('h2', { text: 'Cable-speed map' }),
     el('p', { class: 'hint', text: 'Ω = 2π Vc tc / Lper (paper §2): with the interwire distance Lper of the Excitation group, each band below is the range of cable speeds that puts Ω within the tolerance of a natural frequency, of a 2:1 pair, or inside the multistable band (between the folds of the primary-resonance FRC at the chosen λ and ξ).' }),
     controls, summary, grid, el('div', { class: 'table-wrap' }, [table]));
-  const card = new PlotCard(grid, { id: 'sm.map', title: 'Cable speeds that excite each mode, 2:1 pair and multistable band', height: 420, wide: true });
+  const card = new PlotCard(grid, { id: 'sm.map', title: 'Cable speeds that excite each mode, 2:1 pair and multistable band', height: 520, wide: true });
 
   function update(state) {
     const { lib } = ctx;
@@ -38,7 +38,9 @@ export function createSpeedMapView(ctx) {
     const tc = modal.tc;
     const kmh = (w) => kmhFromOmega(w, exc.lper, tc);
     const rows = []; // { label, lo, hi, kind, detail }
-    const nm = Math.min(NMODES, modal.omega.length);
+    // every mode up to the top of the service range (at least the lowest eight)
+    const vmax = exc.vmax ?? 30;
+    const nm = Math.min(modal.omega.length, Math.max(NMODES, modal.omega.filter((w) => kmh(w * (1 - t)) <= vmax).length));
     for (let s = 0; s < nm; s++) {
       const w = modal.omega[s];
       rows.push({ label: `mode ${s + 1}`, kind: 'mode', lo: kmh(w * (1 - t)), hi: kmh(w * (1 + t)), center: kmh(w), detail: `ω${s + 1} = ${fmt(w, 5)} (${fmt(modal.freqHz[s], 4)} Hz)` });
@@ -80,12 +82,15 @@ export function createSpeedMapView(ctx) {
         hovertemplate: '%{y}: %{customdata[0]:.3g}–%{customdata[1]:.3g} km/h<extra></extra>',
       };
     });
-    const vmax = kmhFromOmega(PAPER.maxOmega, exc.lper, tc);
+    const vPaper = kmhFromOmega(PAPER.maxOmega, exc.lper, tc);
     const shapes = [
+      { type: 'rect', xref: 'x', yref: 'paper', x0: 0, x1: vmax, y0: 0, y1: 1, fillcolor: 'rgba(46,139,87,0.06)', line: { width: 0 }, layer: 'below' },
+      { type: 'line', xref: 'x', yref: 'paper', x0: vmax, x1: vmax, y0: 0, y1: 1, line: { color: '#2e8b57', width: 1, dash: 'dash' } },
       { type: 'line', xref: 'x', yref: 'paper', x0: exc.vc, x1: exc.vc, y0: 0, y1: 1, line: { color: '#2e8b57', width: 2 } },
     ];
     const ann = [{ x: exc.vc, xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: `Vc = ${fmt(exc.vc, 4)} km/h`, showarrow: false, font: { color: '#2e8b57', size: 11 } }];
-    const top = Math.max(...rows.map((r) => r.hi), exc.vc) * 1.05;
+    const top = Math.max(vmax, exc.vc) * 1.05;
+    ann.push({ x: vmax, xref: 'x', yref: 'paper', y: 0, yanchor: 'top', text: `service range to ${fmt(vmax, 3)} km/h`, showarrow: false, font: { color: '#2e8b57', size: 10 } });
     card.render(traces, {
       barmode: 'overlay',
       xaxis: { title: { text: 'cable speed Vc [km/h]' }, range: [0, top] },
@@ -98,7 +103,7 @@ export function createSpeedMapView(ctx) {
       options: { lambda: exc.lambda, xi: exc.xi, lper: exc.lper, tolerance: t, tc },
       curves: rows.map((r) => ({ name: r.label, columns: { vcLow_kmh: [r.lo], vcHigh_kmh: [r.hi], vcCenter_kmh: [r.center] } })),
     });
-    summary.textContent = `Lper = ${fmt(exc.lper, 4)} m, tc = ${fmt(tc * 1e3, 4)} ms: 1 km/h ↔ ΔΩ = ${fmt(PAPER.maxOmega / vmax, 4)}. The paper's largest cable speed (nondimensional 2.8e−2, Ω = 7.5) is ${fmt(vmax, 4)} km/h here. Multistable bands found for mode(s): ${bands.length ? bands.join(', ') : 'none'} (primary resonance, Γ in the full basis, folds searched in ω/2 < Ω < 3ω/2).${single.length ? ` ${single.join('; ')}.` : ''}`;
+    summary.textContent = `Lper = ${fmt(exc.lper, 4)} m, tc = ${fmt(tc * 1e3, 4)} ms: 1 km/h ↔ ΔΩ = ${fmt(PAPER.maxOmega / vPaper, 4)}. The paper's largest cable speed (nondimensional 2.8e−2, Ω = 7.5) is ${fmt(vPaper, 4)} km/h here; the map covers the service range up to ${fmt(vmax, 3)} km/h (Excitation group). Multistable bands found for mode(s): ${bands.length ? bands.join(', ') : 'none'} (primary resonance, Γ in the full basis, folds searched in ω/2 < Ω < 3ω/2).${single.length ? ` ${single.join('; ')}.` : ''}`;
     table.replaceChildren(
       el('caption', { text: 'Cable-speed ranges' }),
       el('thead', {}, [el('tr', {}, ['what', 'Vc from [km/h]', 'to [km/h]', 'centre [km/h]', 'details'].map((x) => el('th', { scope: 'col', text: x })))]),
