@@ -8,9 +8,9 @@ import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
 import { PAPER } from './excitation.js';
 import { createInternalExact } from './internal-exact.js';
+import { validityWarnings } from './validity.js';
 
 const BLACK = '#111';
-const rb = (typeof window !== 'undefined' && window.__rb) || {};
 const GREY = '#8c8c8c';
 
 /**
@@ -257,6 +257,13 @@ export function createInternalView(ctx) {
         (rf && rf.saturation ? ` Saturation: λ* = ${fmt(rf.saturation.lambdaStar, 4)}, a_n* = ${fmt(rf.saturation.anSaturated, 4)}.` : '') +
         (notes.length ? `\n${notes.join('\n')}` : '');
     } else summary.textContent = notes.join('\n');
+    const wf = rf ? validityWarnings({ kind: 'internal', result: rf, state }) : [];
+    const wq = rq ? validityWarnings({ kind: 'internal', result: rq, state, lambda: qo.lambda }) : [];
+    force.setWarnings(wf);
+    ratio.setWarnings(wf);
+    freq.setWarnings(wq);
+    ctx.rb.validity = { ...(ctx.rb.validity ?? {}), internalForce: wf, internalFrequency: wq };
+    for (const [w, what] of [...wf.map((w) => [w, 'force response']), ...wq.map((w) => [w, 'frequency response'])]) summary.appendChild(el('span', { class: 'summary-warning', text: `⚠ ${what}: ${w.text}` }));
     exact.overlay.sync(state, { fo, rf, qo, rq });
     if (rf) {
       const { tr, curves } = curveTraces(rf, 'param');
@@ -272,7 +279,7 @@ export function createInternalView(ctx) {
       const yf = yAxis(rf);
       const ext = extended ? ` λ range extended from ${fmt(extended.from, 3)} (the paper's) down to ${fmt(extended.to, 3)}: this model's λ* = ${fmt(extended.lstar, 3)}; the paper's λ = 8.27e−3 and 0.21 are ${fmt(8.27e-3 / extended.lstar, 3)} and ${fmt(0.21 / extended.lstar, 3)} λ* here.` : '';
       force.setNote(`σ1 = ${fmt(rf.fixed, 4)}, excited: ${rf.excited}.${ext}${clipNote(yf)} ${exact.note('force')}`.trim());
-      rb.internalExtended = extended;
+      ctx.rb.internalExtended = extended;
       force.setHeight(ex.tr.length ? 440 : 340); // room for the exact legend
       force.render(tr, { xaxis: { type: 'log', title: { text: 'λ' }, exponentformat: 'e' }, yaxis: yf.axis, shapes, annotations: ann, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
         { parameters: params, options: { ...fo, exact: exact.exportInfo() }, curves });

@@ -85,6 +85,7 @@ async function main() {
   let state = null; // last valid { params, modal, exc, version }
   const ctx = {
     lib,
+    rb,
     url,
     schedule,
     defaults,

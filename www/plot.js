@@ -155,9 +155,12 @@ export class PlotCard {
     this.plotDiv = el('div', { class: 'plot', role: 'img', 'aria-label': title, style: undefined });
     this.plotDiv.style.height = `${height}px`;
     this.note = el('p', { class: 'plot-note', hidden: true });
+    this.warning = el('p', { class: 'plot-warning', role: 'alert', hidden: true });
+    this.warnings = [];
     this.tools = exportTools(this, title);
     this.card = el('figure', { class: wide ? 'plot-card wide' : 'plot-card', 'data-plot-id': id }, [
       el('figcaption', { text: title }),
+      this.warning,
       this.plotDiv,
       this.note,
       this.tools,
@@ -187,6 +190,13 @@ export class PlotCard {
     if (!this.pending) return Promise.resolve();
     let { traces, layout } = this.pending;
     if (this.units && engineering()) ({ traces, layout } = toEngineering(traces, layout, this.units));
+    if (this.warnings.length) {
+      const err = this.warnings.some((w) => w.level === 'error');
+      layout = {
+        ...layout,
+        annotations: [...(layout.annotations ?? []), { xref: 'paper', yref: 'paper', x: 0.5, y: 0.98, xanchor: 'center', yanchor: 'top', showarrow: false, text: `⚠ ${err ? 'far ' : ''}outside the model's validity`, font: { color: '#8a1c12', size: 13 }, bgcolor: 'rgba(253,236,234,0.9)', bordercolor: '#8a1c12', borderwidth: 1 }],
+      };
+    }
     this.pending = null;
     this.rendered = true;
     const t0 = performance.now();
@@ -206,6 +216,14 @@ export class PlotCard {
     if (this.plotDiv.style.height === h) return;
     this.plotDiv.style.height = h;
     this.resizeOnFlush = true;
+  }
+
+  /** Validity warnings of the figure's result ([{ level, text }], validity.js): shown above it and on it. */
+  setWarnings(list) {
+    this.warnings = list ?? [];
+    this.warning.textContent = this.warnings.map((w) => `⚠ ${w.text}`).join('\n');
+    this.warning.hidden = this.warnings.length === 0;
+    this.card.classList.toggle('warned', this.warnings.length > 0);
   }
 
   setNote(text) {

@@ -1,0 +1,101 @@
+// Validity warnings: a result outside the model's assumptions is drawn with a visible warning
+// on its figure and in its view's summary, not as if it were valid.
+//
+// The asymptotic results (primary resonance eq. 33, the 2:1 modulation equations) rest on
+//  - small rotations: the equations of motion are expanded to third order about the reference
+//    configuration (eq. 7); the first neglected terms of sin / cos are θ²/20 and θ²/30 of the
+//    kept cubic ones, so beyond ROTATION_BOUND = 1 rad they exceed 5 % of them, and a balancer
+//    turned by a radian is far from the geometry the model describes;
+//  - the multiple-scales ordering: modal amplitudes a = O(ε) ≪ 1 (AMPLITUDE_BOUND = 1 in units
+//    of L_hb) and the load a perturbation of the prestressed cable (load per roller below
+//    LOAD_BOUND = 10 times the cable tension N0; the paper's own λ = 2.5 of Fig. 8 is about 35 N0
+//    on the case study and is flagged).
+// Each check is one function of the same input; validityWarnings() runs them all, so further
+// checks (the lift-off of a roller, issue 13) are added by appending to CHECKS.
+
+/** Largest balancer rotation [rad] the results are drawn without a warning. */
+export const ROTATION_BOUND = 1;
+/** Largest load per roller, in units of the cable tension N0, taken as a perturbation. */
+export const LOAD_BOUND = 10;
+/** Largest modal amplitude (units of L_hb) the asymptotic ordering is taken to hold for. */
+export const AMPLITUDE_BOUND = 1;
+
+/** Largest |ψ| over the rotation DOFs (θA, θB, θC) of a mode (1-based), per unit amplitude. */
+export function rotationPerAmplitude(modal, mode) {
+  const psi = modal.shapes[mode - 1];
+  let r = 0;
+  modal.dofs.forEach((d, k) => {
+    if (/^θ|^theta/.test(d)) r = Math.max(r, Math.abs(psi[k]));
+  });
+  return r;
+}
+
+/**
+ * The largest stable amplitudes of a result, per mode: [{ mode, a, at }] where `at` says where
+ * (Ω or λ). `input.kind` is 'primary' (result of primaryResonance) or 'internal' (result of
+ * internalResonance).
+ */
+function peaks(input) {
+  const { kind, result: r } = input;
+  const out = [];
+  if (kind === 'primary') {
+    let best = { a: 0, at: null };
+    for (const b of r.branches) for (let j = 0; j < b.a.length; j++) if (b.stable[j] && b.a[j] > best.a) best = { a: b.a[j], at: `Ω = ${fmtShort(b.bigOmega[j])}` };
+    out.push({ mode: r.mode ?? input.mode, ...best });
+  } else if (kind === 'internal') {
+    for (const [key, mode] of [['am', r.m], ['an', r.n]]) {
+      let best = { a: 0, at: null };
+      for (const b of r.branches) for (let j = 0; j < b[key].length; j++) if (b.stable[j] && b[key][j] > best.a) best = { a: b[key][j], at: `${r.parameter === 'lambda' ? 'λ' : 'σ1'} = ${fmtShort(b.param[j])}` };
+      out.push({ mode, ...best });
+    }
+  }
+  return out;
+}
+
+const fmtShort = (v) => (Math.abs(v) >= 1e-3 && Math.abs(v) < 1e5 ? String(Number(v.toPrecision(4))) : v.toExponential(2));
+
+/** Rotations beyond ROTATION_BOUND on a stable branch. */
+function rotationCheck(input) {
+  const { modal } = input.state;
+  const ps = peaks(input);
+  const rot = ps.reduce((s, p) => s + p.a * rotationPerAmplitude(modal, p.mode), 0);
+  if (!(rot > ROTATION_BOUND)) return [];
+  const where = ps.filter((p) => p.at).map((p) => `a${ps.length > 1 ? `(mode ${p.mode})` : ''} = ${fmtShort(p.a)} at ${p.at}`).join(', ');
+  return [{ level: rot > 10 * ROTATION_BOUND ? 'error' : 'warning', text: `Rotations up to ${fmtShort(rot)} rad on a stable branch (${where}): beyond the small-rotation bound of ${ROTATION_BOUND} rad of the third-order model; the curves are drawn as computed but are outside the model's assumptions.` }];
+}
+
+/** Modal amplitudes that are not small (the multiple-scales ordering a = O(ε)). */
+function orderingCheck(input) {
+  const ps = peaks(input).filter((p) => p.a > AMPLITUDE_BOUND);
+  if (!ps.length) return [];
+  return [{ level: 'warning', text: `Modal amplitude ${ps.map((p) => `${fmtShort(p.a)} (mode ${p.mode})`).join(', ')} > ${AMPLITUDE_BOUND}: far above the asymptotic ordering a ≪ 1 of the multiple-scales solution.` }];
+}
+
+/** A load per roller above the cable tension: not a perturbation of the prestressed cable. */
+function loadCheck(input) {
+  const { params, modal } = input.state;
+  const lambda = input.lambda;
+  if (!(lambda > 0)) return [];
+  const F = lambda * modal.forceScale;
+  if (!(F > LOAD_BOUND * params.cableTension)) return [];
+  return [{ level: 'warning', text: `Load per roller F = λ fc = ${fmtShort(F / 1e3)} kN is ${fmtShort(F / params.cableTension)} times the cable tension N0 = ${fmtShort(params.cableTension / 1e3)} kN (λ = ${fmtShort(lambda)}; bound ${LOAD_BOUND} N0): far above the asymptotic ordering of the load.` }];
+}
+
+/** The checks, in order; append one to add a warning (e.g. roller lift-off). */
+export const CHECKS = [rotationCheck, orderingCheck, loadCheck];
+
+/**
+ * Warnings of a result: a list of { level: 'warning' | 'error', text }.
+ * `input` = { kind: 'primary' | 'internal', result, state: { params, modal, exc }, lambda }.
+ */
+export function validityWarnings(input) {
+  const out = [];
+  for (const check of CHECKS) {
+    try {
+      out.push(...check(input));
+    } catch (e) {
+      out.push({ level: 'warning', text: `validity check failed: ${e && e.message ? e.message : e}` });
+    }
+  }
+  return out;
+}
