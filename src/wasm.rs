@@ -109,6 +109,13 @@ pub fn default_params() -> Result<JsValue, JsError> {
     to_js(&Params::default())
 }
 
+/// `caseStudies()`: the named parameter sets `{ id, name, reproduces, givesUp, params }`, the
+/// default (`joint-fit`, = `defaultParams()`) first.
+#[wasm_bindgen(js_name = caseStudies)]
+pub fn case_studies() -> Result<JsValue, JsError> {
+    to_js(&api::cases::case_studies())
+}
+
 /// `memoryBytes()`: the size of this instance's wasm linear memory in bytes (a diagnostic:
 /// the fuzz suite checks that it stays bounded; wasm memory never shrinks).
 #[wasm_bindgen(js_name = memoryBytes)]

@@ -3,7 +3,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use roller_battery::model::Params;
-use roller_battery::wasm::{backbone, configuration, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, instability_tongue, modal, nonlinearity, periodic_response, primary_configurations, primary_resonance, time_sweep};
+use roller_battery::wasm::{backbone, case_studies, configuration, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, instability_tongue, modal, nonlinearity, periodic_response, primary_configurations, primary_resonance, time_sweep};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
@@ -66,6 +66,34 @@ fn default_params_round_trip() {
     let json = js_sys::JSON::stringify(&js).unwrap();
     let parsed = js_sys::JSON::parse(&String::from(json)).unwrap();
     assert!(modal(parsed).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn case_studies_list_the_default_first_and_each_runs() {
+    let cs = case_studies().expect("caseStudies");
+    assert!(Array::is_array(&cs));
+    let cs = Array::from(&cs);
+    assert!(cs.length() >= 2);
+    let first = cs.get(0);
+    assert_eq!(get(&first, "id").as_string().as_deref(), Some("joint-fit"));
+    // the default's params are defaultParams()
+    let a = String::from(js_sys::JSON::stringify(&get(&first, "params")).unwrap());
+    let b = String::from(js_sys::JSON::stringify(&defaults()).unwrap());
+    assert_eq!(a, b);
+    let mut ids = vec![];
+    for c in cs.iter() {
+        for k in ["id", "name", "reproduces", "givesUp"] {
+            assert!(get(&c, k).as_string().is_some_and(|s| !s.is_empty()), "{k}");
+        }
+        ids.push(get(&c, "id").as_string().unwrap());
+        let m = modal(get(&c, "params")).expect("modal of a case study");
+        assert!(get(&m, "omega").is_object());
+    }
+    assert!(ids.iter().any(|i| i == "table1-exact"));
+    // the Table-1-exact set gives ω1 = 0.376 to 1e-7
+    let t1 = &cs.iter().find(|c| get(c, "id").as_string().as_deref() == Some("table1-exact")).unwrap();
+    let w1 = numbers(&get(&modal(get(t1, "params")).unwrap(), "omega"))[0];
+    assert!((w1 / 0.376 - 1.0).abs() < 1e-7, "omega1 = {w1}");
 }
 
 #[wasm_bindgen_test]

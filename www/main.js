@@ -56,6 +56,7 @@ async function main() {
   const url = new UrlState();
   const form = $('params-form');
 
+  const ctx0 = {};
   let pendingT0 = null;
   // an unexpected exception ends this recomputation with a message, never the page
   const run = rafDebounce(() => recompute().catch((err) => {
@@ -72,6 +73,28 @@ async function main() {
   };
 
   const editor = new ParamEditor(form, defaults, schedule);
+  // case studies (caseStudies() of the library): the selected one is the editor's defaults, so
+  // a link holds `case=<id>` and only the fields that differ from it
+  const cases = typeof lib.caseStudies === 'function' ? lib.caseStudies() : [{ id: 'joint-fit', name: 'Case study', reproduces: '', givesUp: '', params: defaults }];
+  const caseSel = $('case');
+  for (const c of cases) caseSel.appendChild(el('option', { value: c.id, text: c.name }));
+  const caseInfo = $('case-info');
+  const currentCase = () => cases.find((c) => c.id === caseSel.value) ?? cases[0];
+  function selectCase(id) {
+    caseSel.value = cases.some((c) => c.id === id) ? id : cases[0].id;
+    const c = currentCase();
+    editor.setDefaults(c.params);
+    caseInfo.textContent = c.reproduces ? `Reproduces: ${c.reproduces}. Gives up: ${c.givesUp}.` : '';
+  }
+  url.add('case', { first: true, get: () => caseSel.value, set: (v) => selectCase(v), def: () => cases[0].id, check: (v) => (cases.some((c) => c.id === v) ? null : `must be one of ${cases.map((c) => c.id).join(', ')}`) });
+  caseSel.addEventListener('change', () => {
+    selectCase(caseSel.value);
+    editor.reset();
+    schedule();
+  });
+  selectCase(cases[0].id);
+  ctx0.caseName = () => `${currentCase().id}${editor.modified() ? '-modified' : ''}`;
+  ctx0.caseLabel = () => `${currentCase().name}${editor.modified() ? ' (modified)' : ''}`;
   for (const path of editor.fields.keys()) {
     url.add(`p.${path}`, {
       get: () => editor.text(path),
@@ -84,6 +107,7 @@ async function main() {
 
   let state = null; // last valid { params, modal, exc, version }
   const ctx = {
+    ...ctx0,
     lib,
     rb,
     url,

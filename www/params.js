@@ -220,6 +220,15 @@ export class ParamEditor {
     }
     return null;
   }
+  /** Make `params` the defaults (a case study): reset and URL defaults follow them. */
+  setDefaults(params) {
+    this.defaults = structuredClone(params);
+  }
+  /** True when some field differs from the defaults. */
+  modified() {
+    for (const path of this.fields.keys()) if (this.text(path) !== this.defaultText(path)) return true;
+    return false;
+  }
   reset() {
     for (const path of this.fields.keys()) this.setText(path, this.defaultText(path));
   }

@@ -69,9 +69,12 @@ export class UrlState {
       applied.add(key);
       pending.push([c, value]);
     }
-    // controls not in the URL go back to their defaults, so a link reproduces the page
-    for (const [k, c] of this.controls) if (!applied.has(k)) c.set(c.def());
-    for (const [c, v] of pending) c.set(v);
+    // controls marked `first` (the case study, which sets the other fields' defaults) are set
+    // before the rest; then the controls not in the URL go back to their defaults, so a link
+    // reproduces the page
+    for (const [k, c] of this.controls) if (c.first) c.set(applied.has(k) ? pending.find(([q]) => q === c)[1] : c.def());
+    for (const [k, c] of this.controls) if (!applied.has(k) && !c.first) c.set(c.def());
+    for (const [c, v] of pending) if (!c.first) c.set(v);
     return problems;
   }
 

@@ -1,6 +1,7 @@
 //! The JS API contract (SPEC §5) as plain Rust: serde structs in camelCase and functions that
 //! return `Result<_, ApiError>`. The wasm binding module only converts and forwards.
 
+pub mod cases;
 pub mod finite;
 pub mod input;
 

@@ -17,6 +17,70 @@
 
 use super::params::{Damping, Params};
 
+/// A named parameter set of the paper's battery, with what it reproduces and what it gives up.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseStudy {
+    /// Stable identifier (`joint-fit`, `table1-exact`).
+    pub id: &'static str,
+    /// Short name for a selector.
+    pub name: &'static str,
+    /// What it reproduces of the paper, measured.
+    pub reproduces: &'static str,
+    /// What it gives up, measured.
+    pub gives_up: &'static str,
+    pub params: Params,
+}
+
+/// The case studies, the default first. One list: a new calibration is one more entry.
+pub fn case_studies() -> Vec<CaseStudy> {
+    vec![
+        CaseStudy {
+            id: "joint-fit",
+            name: "Joint fit of Table 1 and Table 2 (default)",
+            reproduces: "Table 1 within 1.82 % (σ2 = ω3 − 2ω1 = −0.0180); one-mode Γ1..Γ4 softening and stiffness-dominated at 1.27, 0.51, 1.75, 0.61 times Table 2, with the paper's split signs; Fig. 6 multistable at Ω = 0.3623 (λ = 8.27e−3)",
+            gives_up: "Table 1 to 1.8 % instead of exactly; several values at their bounds (the 0.30 m pitch of P4–P5); three Fig. 5 coefficient signs",
+            params: case_study(),
+        },
+        CaseStudy {
+            id: "table1-exact",
+            name: "Table 1 exact (earlier defaults)",
+            reproduces: "Table 1: all eight ω within 1.3e−8 relative (worst ω7, 1.23e−8), σ2 = ω3 − 2ω1 = −0.0180 (symmetric family, contact stiffness ≥ 1e8 N/m)",
+            gives_up: "Table 2: the one-mode Γ is hardening (the paper's is softening), the full-basis Γ softening; the damping was set for ζ1 ≈ 0.3 %, not for Fig. 6 at the paper's λ",
+            params: table1_exact(),
+        },
+    ]
+}
+
+/// The earlier defaults (commit 0743129, "Case study polished to Table 1 within 1.2e-8"): the best
+/// Table-1-only optimum of the calibration tool's multi-start in the symmetric family, contact
+/// stiffness ≥ 1e8 N/m; Table 2 not fitted. Damping chosen for ζ1 ≈ 0.3 %.
+pub fn table1_exact() -> Params {
+    Params {
+        d_b: [1.131199451012004; 2],
+        h_b: [0.24258204305612163; 2],
+        d_a: [0.4648393821194194; 4],
+        h_a: [0.42112787720406497; 4],
+        d_p: [0.18771108573346895; 8],
+        h_p: [-0.6574256233830875; 8],
+        phi_r: 0.5550929544990097,
+        m_p: [10.36200931929736; 8],
+        m_a: [103.69261082584082; 4],
+        m_b: [19.41364232896816; 2],
+        m_tb: 65.3680757462349,
+        cable_tension: 290108.4738321597,
+        cable_mass: 3.869069824168939,
+        span_left: 1.8356505486286367,
+        span_right: 1.8356505486286367,
+        beam_ei: 208594780.2238918,
+        beam_mass: 245.76353179953975,
+        beam_length: 2.8805070233156833,
+        contact_stiffness: [1413561164.077212; 8],
+        damping: Damping { theta_a: [20.0; 4], theta_b: [20.0; 2], theta_c: 20.0, cable: 8.0, beam: 1000.0 },
+        ne: 20,
+        nb: 4,
+    }
+}
+
 impl Default for Params {
     fn default() -> Self {
         case_study()

@@ -11,6 +11,7 @@ const ascending = (a) => a.every((x, i) => i === 0 || a[i - 1] <= x);
 export const EXPORTS = [
   { name: 'defaultParams', args: [] },
   { name: 'internalResonancePresets', args: [] },
+  { name: 'caseStudies', args: [] },
   {
     name: 'modal',
     args: ['params'],
