@@ -85,6 +85,20 @@ export class Excitation {
     this.onChange();
   }
 
+  /** Set fields from a loaded case ({ mode, lambda, xi, omega, lper, vmax }, numbers). */
+  setValues(x) {
+    // a value equal to the default keeps the default's text (so the link stays short)
+    const def = { ...this.defaults, vmax: String(SERVICE_KMH) };
+    const put = (f, k) => x[k] !== undefined && (f.input.value = Number(def[k]) === x[k] ? def[k] : String(x[k]));
+    put(this.mode, 'mode');
+    put(this.lambda, 'lambda');
+    put(this.xi, 'xi');
+    put(this.lper, 'lper');
+    put(this.omega, 'omega');
+    put(this.vmax, 'vmax');
+    this.fromOmega(false);
+  }
+
   setTc(tc) {
     if (tc !== this.tc) {
       this.tc = tc;

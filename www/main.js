@@ -16,6 +16,7 @@ import { createNonlinearityView } from './nonlinearity.js';
 import { createPrimaryView } from './primary.js';
 import { createInternalView } from './internal.js';
 import { createSpeedMapView } from './speedmap.js';
+import { createCasesView } from './cases.js';
 import { setLibrary } from './geometry.js';
 import { loadLibrary } from './library.js';
 
@@ -117,7 +118,15 @@ async function main() {
     state: () => state,
     internalPresets: [],
   };
-  const views = [createModesView, createNonlinearityView, createPrimaryView, createInternalView, createSpeedMapView].map((f) => f(ctx));
+  // a loaded case file (cases.js validated it): its case study, parameters and excitation
+  ctx.loadCase = (c) => {
+    const id = String(c.caseId ?? '').replace(/-modified$/, '');
+    if (cases.some((x) => x.id === id)) selectCase(id);
+    editor.setAll(c.params);
+    exc.setValues(c.excitation);
+    schedule();
+  };
+  const views = [createModesView, createNonlinearityView, createPrimaryView, createInternalView, createSpeedMapView, createCasesView].map((f) => f(ctx));
   const tabs = $('tabs');
   const panels = $('panels');
   let active = views[0];

@@ -175,6 +175,16 @@ export function createPrimaryView(ctx) {
     const sweepNote = sweep.points.length && sweep.key !== last.key ? 'Sweep points were computed for other parameters.' : '';
     const lineNote = `Green dotted: the excitation Ω = ${fmt(exc.omega, 5)}; grey dash-dot: the paper's Ω = 0.3623 (Fig. 6e–f).`;
     const a = frcTraces(r, 'a', 'x', 'y', true);
+    // a pinned baseline (Cases view): its FRC under the current one, grey
+    const bl = ctx.baseline?.frc;
+    if (bl) {
+      bl.branches.forEach((b, j) => {
+        const t = branchTraces(b.bigOmega, b.a, b.stable, { name: `baseline (${ctx.baseline.label})`, color: '#9a9a9a', legendgroup: 'baseline', showlegend: j === 0, width: 1.5 });
+        t.forEach((x) => (x.line.dash = x.line.dash === 'solid' ? 'dot' : 'dashdot'));
+        a.tr.unshift(...t);
+        a.curves.push({ name: `baseline branch ${b.index + 1}`, columns: { bigOmega: b.bigOmega, a: b.a, stable: b.stable } });
+      });
+    }
     frc.setNote([lineNote, sweepNote, exact.note()].filter(Boolean).join(' '));
     // taller with the exact overlay: its legend entries would squeeze the plot
     frc.setHeight(exact.overlay.visible() ? 450 : 330);
