@@ -3,8 +3,8 @@
 // the unit toggle, unit-suffixed inputs, the danger summary, validity warnings, the Fig. 11a
 // preset's two-mode branch, a baseline comparison, a save → load round trip, a capped message
 // for a 100 kB URL value and the bytes transferred at load. Run by scripts/test-browser.sh.
-// Screenshots of every view go to artifacts/screenshots/ and (viewport only, for the README)
-// to docs/screenshots/.
+// Screenshots of every view go to artifacts/screenshots/ (full page) and, viewport only, to
+// artifacts/screenshots/readme/ (scripts/readme-screenshots.mjs copies those to docs/screenshots/).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync, readFileSync, existsSync } from 'node:fs';
@@ -15,7 +15,7 @@ import { chromium } from 'playwright-core';
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const ART = join(ROOT, 'artifacts');
 const SHOTS = join(ART, 'screenshots');
-const DOCSHOTS = join(ROOT, 'docs', 'screenshots');
+const DOCSHOTS = join(SHOTS, 'readme');
 const DOWNLOADS = join(ART, 'downloads');
 for (const d of [SHOTS, DOCSHOTS, DOWNLOADS]) mkdirSync(d, { recursive: true });
 const BASE = process.env.BASE_URL ?? 'http://127.0.0.1:8080/';
@@ -98,7 +98,7 @@ for (const [vpName, viewport] of Object.entries(VIEWPORTS)) {
       widths[v] = await overflow(page);
       assert.ok(widths[v] <= 0, `${v}: the page is ${widths[v]} px wider than the ${viewport.width} px viewport`);
       await page.screenshot({ path: join(SHOTS, `${vpName}-${v}.png`), fullPage: true });
-      await page.screenshot({ path: join(DOCSHOTS, `${vpName}-${v}.png`) });
+      await page.screenshot({ path: join(DOCSHOTS, `${vpName}-${v}.jpg`), type: 'jpeg', quality: 55 });
       // Plotly's cloud / share / Chart Studio buttons are gone, its own zoom tools stay
       const titles = await page.$$eval('.modebar-btn', (bs) => bs.map((b) => b.getAttribute('data-title') ?? ''));
       assert.ok(!titles.some((t) => /share|cloud|chart studio/i.test(t)), titles.join(', '));

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Every test: native (cargo test --release), WebAssembly in Node (wasm-pack test --node), the
-# fuzz suite of the Node package (scripts/fuzz.sh, CI budget) and the browser tests.
+# fuzz suite of the Node package (scripts/fuzz.sh, CI budget), the TypeScript declarations
+# (scripts/check-dts.sh) and the browser tests.
 # Exits non-zero if any suite fails; all suites run even if an earlier one fails.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -30,6 +31,9 @@ run wasm-node wasm-pack test --node --release -- --test web
 # calls whose inputs throw while read, about a minute; `bash scripts/fuzz.sh --mode long` runs
 # 120,000.
 run fuzz bash scripts/fuzz.sh
+# TypeScript declarations (typed from the Rust structs): tsc --noEmit on a file using the API,
+# against the pkg-node the fuzz suite built.
+run dts env SKIP_WASM_BUILD=1 bash scripts/check-dts.sh
 # Browser tests: headless Chromium driven by playwright-core.
 run browser bash scripts/test-browser.sh
 

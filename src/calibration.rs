@@ -60,6 +60,7 @@ pub const TABLE1: [f64; 8] = [0.376, 0.581, 0.734, 0.96, 1.02, 1.109, 1.163, 1.7
 pub const VELOCITY_SCALE_BAND: [f64; 2] = [280.0, 320.0];
 
 /// How a parameter set compares with Table 1.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Table1Report {
@@ -236,6 +237,7 @@ pub fn fit_variables_joint(hmax: f64) -> Vec<FitVariable> {
 }
 
 /// How a parameter set compares with Table 2 (one-mode Γ of eq. 27, modes 1..4) and Fig. 5.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Table2Report {

@@ -103,15 +103,20 @@ pub fn init() {
     });
 }
 
+// TypeScript declarations of every input and output type, generated from the Rust structs
+// (src/api/typescript.rs, checked up to date by its unit test); the bindings below name them.
+#[wasm_bindgen(typescript_custom_section)]
+const API_TYPES: &'static str = include_str!("api/typescript.d.ts");
+
 /// `defaultParams()`: the built-in case study (SI units) as a plain JS object.
-#[wasm_bindgen(js_name = defaultParams)]
+#[wasm_bindgen(js_name = defaultParams, unchecked_return_type = "Params")]
 pub fn default_params() -> Result<JsValue, JsError> {
     to_js(&Params::default())
 }
 
 /// `caseStudies()`: the named parameter sets `{ id, name, reproduces, givesUp, params }`, the
 /// default (`joint-fit`, = `defaultParams()`) first.
-#[wasm_bindgen(js_name = caseStudies)]
+#[wasm_bindgen(js_name = caseStudies, unchecked_return_type = "CaseStudy[]")]
 pub fn case_studies() -> Result<JsValue, JsError> {
     to_js(&api::cases::case_studies())
 }
@@ -125,8 +130,8 @@ pub fn memory_bytes() -> f64 {
 
 /// `modal(params)`: linear modes `{ omega, freqHz, tc, shapes, dofs, ratios, ... }`;
 /// `shapes` is an Array of Float64Array (one per mode, over the DOFs of `dofs`).
-#[wasm_bindgen]
-pub fn modal(params: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "ModalResult")]
+pub fn modal(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let mut r = api::modal(&p).map_err(api_error)?;
     check_finite(&r, "params")?;
@@ -138,8 +143,8 @@ pub fn modal(params: JsValue) -> Result<JsValue, JsError> {
 
 /// `nonlinearity(params, { modes })`: Γ in the full basis and the one-mode projection, the
 /// Table 2 split and the coefficients of eq. (24) per mode.
-#[wasm_bindgen]
-pub fn nonlinearity(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "NonlinearityResult")]
+pub fn nonlinearity(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<NonlinearityOptions>")] options: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let o: api::NonlinearityOptions = options_in(&options)?;
     out(&api::nonlinearity(&p, &o).map_err(api_error)?, "options")
@@ -148,8 +153,8 @@ pub fn nonlinearity(params: JsValue, options: JsValue) -> Result<JsValue, JsErro
 /// `backbone(params, { mode, basis, aMax, n, shapeSigma })`: ω_nl(a) = ω + Γ a² (Fig. 4a) and
 /// the nonlinear mode shape at σ = shapeSigma (Fig. 4b–c); `a`, `sigma`, `omegaNl` are
 /// Float64Array.
-#[wasm_bindgen]
-pub fn backbone(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "BackboneResult")]
+pub fn backbone(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<BackboneOptions>")] options: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let o: api::BackboneOptions = options_in(&options)?;
     let mut r = api::backbone(&p, &o).map_err(api_error)?;
@@ -168,8 +173,8 @@ pub fn backbone(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
 /// the closed-form FRC of eq. (33) on both sides of the backbone with stability per point
 /// (Jacobian of eq. 32), the fold points, the backbone, and the peak e2 displacements of
 /// P8, A2, B1, C along the curve. Arrays are Float64Array (stability: Array of booleans).
-#[wasm_bindgen(js_name = primaryResonance)]
-pub fn primary_resonance(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = primaryResonance, unchecked_return_type = "PrimaryResult")]
+pub fn primary_resonance(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<PrimaryOptions>")] options: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let o: api::PrimaryOptions = options_in(&options)?;
     let mut r = api::primary_resonance(&p, &o).map_err(api_error)?;
@@ -201,8 +206,8 @@ pub fn primary_resonance(params: JsValue, options: JsValue) -> Result<JsValue, J
 
 /// `foldLoci(params, { mode, xi: [...], sigma: [min, max], n, basis })`: eq. (34) per ξ, the
 /// boundaries of the unstable region (Fig. 7).
-#[wasm_bindgen(js_name = foldLoci)]
-pub fn fold_loci(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = foldLoci, unchecked_return_type = "FoldLociResult")]
+pub fn fold_loci(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<FoldLociOptions>")] options: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let o: api::FoldLociOptions = options_in(&options)?;
     out(&api::fold_loci(&p, &o).map_err(api_error)?, "options")
@@ -212,8 +217,8 @@ pub fn fold_loci(params: JsValue, options: JsValue) -> Result<JsValue, JsError> 
 /// sigma1Range, maxSteps })`: 2:1 internal resonance (paper §5.2). Per branch, `param`,
 /// `bigOmega`, `am`, `an`, `ratio` (or null), `maxRealEigenvalue` are Float64Array, `state` a
 /// Float64Array of 4 values (p_m, q_m, p_n, q_n) per point, `stable` an Array of booleans.
-#[wasm_bindgen(js_name = internalResonance)]
-pub fn internal_resonance(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = internalResonance, unchecked_return_type = "InternalResult")]
+pub fn internal_resonance(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<InternalOptions>")] options: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let o: api::InternalOptions = options_in(&options)?;
     let mut r = api::internal_resonance(&p, &o).map_err(api_error)?;
@@ -252,7 +257,7 @@ pub fn internal_resonance(params: JsValue, options: JsValue) -> Result<JsValue, 
 
 /// `internalResonancePresets()`: the paper's cases (Figs. 8–12) as `{ id, title, options }`,
 /// the options ready for `internalResonance`.
-#[wasm_bindgen(js_name = internalResonancePresets)]
+#[wasm_bindgen(js_name = internalResonancePresets, unchecked_return_type = "InternalPreset[]")]
 pub fn internal_resonance_presets() -> Result<JsValue, JsError> {
     to_js(&api::internal_resonance_presets())
 }
@@ -261,8 +266,8 @@ pub fn internal_resonance_presets() -> Result<JsValue, JsError> {
 /// nodes (metres, battery frame, relative to C) for the generalized coordinates `x` (Array or
 /// Float64Array, DOF order of `modal().dofs`) → `displaced`, and for each state of `xs` →
 /// `frames`, through the exact kinematics; with the reference configuration, for drawing.
-#[wasm_bindgen]
-pub fn configuration(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "ConfigurationResult")]
+pub fn configuration(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<ConfigurationOptions>")] options: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let o: api::ConfigurationOptions = options_in(&options)?;
     out(&api::configuration(&p, &o).map_err(api_error)?, "options")
@@ -271,8 +276,8 @@ pub fn configuration(params: JsValue, options: JsValue) -> Result<JsValue, JsErr
 /// `primaryConfigurations(params, { mode, lambda, xi, bigOmega, samples, basis })`: every
 /// steady state of the primary resonance at Ω (three in the multistable range of Fig. 6e–f)
 /// with its stability and the battery's configuration at `samples` instants of one period.
-#[wasm_bindgen(js_name = primaryConfigurations)]
-pub fn primary_configurations(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = primaryConfigurations, unchecked_return_type = "PrimaryConfigurationResult")]
+pub fn primary_configurations(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<PrimaryConfigurationOptions>")] options: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let o: api::PrimaryConfigurationOptions = options_in(&options)?;
     out(&api::primary_configurations(&p, &o).map_err(api_error)?, "options")
@@ -291,8 +296,8 @@ pub fn primary_configurations(params: JsValue, options: JsValue) -> Result<JsVal
 /// 24), for `configuration(params, { xs: frames })`. `load: "mode"` replaces the roller loads
 /// by the generalized force that drives the reported mode only (the single-mode theory's
 /// forcing); default `"rollers"`.
-#[wasm_bindgen(js_name = timeSweep)]
-pub fn time_sweep(params: JsValue, options: JsValue, on_progress: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = timeSweep, unchecked_return_type = "SweepResult")]
+pub fn time_sweep(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<TimeSweepOptions>")] options: JsValue, #[wasm_bindgen(unchecked_param_type = "((progress: Progress) => unknown) | undefined")] on_progress: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let o: api::TimeSweepOptions = options_in(&options)?;
     let mut cb = ProgressCallback::new(&on_progress)?;
@@ -310,8 +315,8 @@ pub fn time_sweep(params: JsValue, options: JsValue, on_progress: JsValue) -> Re
 /// `stable` and `maxMultiplier` Arrays (null without stability). `onProgress(progress)`
 /// (optional) is called after every point with `{ branch, points, bigOmega, lambda }`;
 /// returning exactly `false` stops the continuation (the branch ends with stop "cancelled").
-#[wasm_bindgen(js_name = periodicResponse)]
-pub fn periodic_response(params: JsValue, options: JsValue, on_progress: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = periodicResponse, unchecked_return_type = "PeriodicResult")]
+pub fn periodic_response(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<PeriodicOptions>")] options: JsValue, #[wasm_bindgen(unchecked_param_type = "((progress: PeriodicProgress) => unknown) | undefined")] on_progress: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let o: api::PeriodicOptions = options_in(&options)?;
     let mut cb = ProgressCallback::new(&on_progress)?;
@@ -374,8 +379,8 @@ pub fn periodic_response(params: JsValue, options: JsValue, on_progress: JsValue
 /// grid, the tip refined in Ω) against the asymptotic λ*(Ω). `onProgress({ done, total })`
 /// after each force response; returning exactly `false` stops the scan (the result holds what
 /// was done).
-#[wasm_bindgen(js_name = instabilityTongue)]
-pub fn instability_tongue(params: JsValue, options: JsValue, on_progress: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = instabilityTongue, unchecked_return_type = "TongueResult")]
+pub fn instability_tongue(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<TongueOptions>")] options: JsValue, #[wasm_bindgen(unchecked_param_type = "((progress: TongueProgress) => unknown) | undefined")] on_progress: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
     let o: api::TongueOptions = options_in(&options)?;
     let mut cb = ProgressCallback::new(&on_progress)?;

@@ -6,6 +6,7 @@ use crate::model::Params;
 use serde::Serialize;
 
 /// One case study: `{ id, name, reproduces, givesUp, params }` (params as `defaultParams()`).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Debug, Clone, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct CaseStudy {

@@ -10,6 +10,7 @@ use crate::model::{Params, System, POINT_NAMES};
 use serde::{Deserialize, Serialize};
 
 /// Positions of the battery for one state, in metres, battery frame, relative to C's reference.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Configuration {
@@ -23,6 +24,7 @@ pub struct Configuration {
 }
 
 /// Result of [`configuration`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct ConfigurationResult {
@@ -41,6 +43,7 @@ pub struct ConfigurationResult {
 }
 
 /// Options of [`configuration`]: one state `x`, or many `xs` (one model set-up for all).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct ConfigurationOptions {
@@ -146,6 +149,7 @@ pub fn configuration(p: &Params, o: &ConfigurationOptions) -> Result<Configurati
 }
 
 /// Options of [`primary_configurations`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct PrimaryConfigurationOptions {
@@ -177,6 +181,7 @@ fn samples_default() -> usize {
 }
 
 /// One steady state at Ω.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SteadyState {
@@ -193,6 +198,7 @@ pub struct SteadyState {
 }
 
 /// Result of [`primary_configurations`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PrimaryConfigurationResult {

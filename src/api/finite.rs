@@ -235,12 +235,14 @@ mod tests {
     use super::first_non_finite;
     use serde::Serialize;
 
+    #[cfg_attr(test, derive(ts_rs::TS))]
     #[derive(Serialize)]
     #[serde(rename_all = "camelCase")]
     struct Inner {
         big_omega: Vec<f64>,
         a_max: Option<f64>,
     }
+    #[cfg_attr(test, derive(ts_rs::TS))]
     #[derive(Serialize)]
     struct Outer {
         branches: Vec<Inner>,

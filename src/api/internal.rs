@@ -10,6 +10,7 @@ use crate::perturbation::two_to_one::{Excited, InteractionCoefficients, PairData
 use serde::{Deserialize, Serialize};
 
 /// Which mode of the pair the load excites.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum ExcitedMode {
@@ -22,6 +23,7 @@ pub enum ExcitedMode {
 /// Options of [`internal_resonance`]. Give at most one of `lambda` (→ frequency-response
 /// curve over `sigma1Range`) and `sigma1` (→ force-response curve over `lambdaRange`; the
 /// default, with σ1 = 0).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct InternalOptions {
@@ -91,6 +93,7 @@ impl Default for InternalOptions {
 }
 
 /// One branch, in physical terms.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct InternalBranch {
@@ -102,20 +105,27 @@ pub struct InternalBranch {
     /// bifurcates from.
     pub parent: Option<ParentRef>,
     /// Continued parameter per point: λ (force response) or σ1 (frequency response).
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub param: Vec<f64>,
     /// Forcing frequency Ω = ω_excited + σ1 per point.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub big_omega: Vec<f64>,
     /// Modal amplitude a_m per point.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub am: Vec<f64>,
     /// Modal amplitude a_n per point.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub an: Vec<f64>,
     /// a_m / a_n per point (Fig. 9b); absent on the single-mode branch (a_m = a_n·0).
+    #[cfg_attr(test, ts(type = "Float64Array | null"))]
     pub ratio: Option<Vec<f64>>,
     /// Cartesian unknowns (p_m, q_m, p_n, q_n) per point, z = p + iq.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub state: Vec<[f64; 4]>,
     /// Stability per point (eigenvalues of the Jacobian of the modulation equations).
     pub stable: Vec<bool>,
     /// Largest real part of the Jacobian's eigenvalues per point.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub max_real_eigenvalue: Vec<f64>,
     /// Why the branch ended: "rangeEnd", "branchPoint" (back on the single-mode branch),
     /// "loop", "runaway".
@@ -129,6 +139,7 @@ pub struct InternalBranch {
 }
 
 /// Link to a parent branch's special point.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct ParentRef {
@@ -139,6 +150,7 @@ pub struct ParentRef {
 }
 
 /// A labelled special point.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct InternalSpecialPoint {
@@ -165,6 +177,7 @@ pub struct InternalSpecialPoint {
 }
 
 /// Result of [`internal_resonance`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct InternalResult {
@@ -203,6 +216,7 @@ pub struct InternalResult {
 }
 
 /// A named paper case.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct InternalPreset {

@@ -2,6 +2,7 @@
 //! return `Result<_, ApiError>`. The wasm binding module only converts and forwards.
 
 pub mod cases;
+pub mod typescript;
 pub mod finite;
 pub mod input;
 
@@ -39,6 +40,7 @@ impl std::fmt::Display for ApiError {
 }
 
 /// Result of [`modal`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct ModalResult {
@@ -53,6 +55,7 @@ pub struct ModalResult {
     /// Characteristic force f_c [N].
     pub force_scale: f64,
     /// Mass-normalized shapes: `shapes[s]` is ψ_{s+1} over the DOFs (Float64Array in JS).
+    #[cfg_attr(test, ts(type = "Float64Array[]"))]
     pub shapes: Vec<Vec<f64>>,
     /// DOF names in SPEC order.
     pub dofs: Vec<String>,
@@ -106,6 +109,7 @@ use crate::perturbation::{full_basis_gamma, one_mode_coefficients, ModalCoeffici
 use serde::Deserialize;
 
 /// Options of [`nonlinearity`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct NonlinearityOptions {
@@ -125,6 +129,7 @@ impl Default for NonlinearityOptions {
 }
 
 /// Nonlinearity of one mode (paper §4, Table 2, Fig. 5).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct ModeNonlinearity {
@@ -151,6 +156,7 @@ pub struct ModeNonlinearity {
 }
 
 /// Result of [`nonlinearity`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct NonlinearityResult {
@@ -211,6 +217,7 @@ pub fn nonlinearity(p: &Params, o: &NonlinearityOptions) -> Result<NonlinearityR
 }
 
 /// Modal basis of the second-order solution.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Basis {
@@ -221,6 +228,7 @@ pub enum Basis {
 }
 
 /// Options of [`backbone`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct BackboneOptions {
@@ -252,6 +260,7 @@ fn default_shape_sigma() -> f64 {
 
 /// Nonlinear mode shape at one point of the backbone (x1 + x2 at the phase of maximum
 /// displacement: `x = aψ + a²/2 X21 + a²/4 X22`).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct NonlinearShape {
@@ -271,6 +280,7 @@ pub struct NonlinearShape {
 }
 
 /// Result of [`backbone`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct BackboneResult {
@@ -283,10 +293,13 @@ pub struct BackboneResult {
     /// Γ_m in that basis.
     pub gamma: f64,
     /// Amplitudes a (Float64Array in JS).
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub a: Vec<f64>,
     /// σ = Γ a² (eq. 22).
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub sigma: Vec<f64>,
     /// ω_nl = ω + Γ a².
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub omega_nl: Vec<f64>,
     /// Nonlinear mode shape at `shapeSigma`, if Γ and σ have the same sign.
     pub shape: Option<NonlinearShape>,
@@ -356,6 +369,7 @@ pub fn backbone(p: &Params, o: &BackboneOptions) -> Result<BackboneResult, ApiEr
 use crate::perturbation::primary::{FrcPoint, Modulation};
 
 /// Options of [`primary_resonance`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct PrimaryOptions {
@@ -402,18 +416,23 @@ fn default_frc_n() -> usize {
 }
 
 /// One branch of the FRC (0: left of the backbone, 1: right).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct FrcBranch {
     /// Branch index.
     pub index: usize,
     /// Detuning σ per point.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub sigma: Vec<f64>,
     /// Excitation frequency Ω = ω + σ.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub big_omega: Vec<f64>,
     /// Modal amplitude a.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub a: Vec<f64>,
     /// Phase γ.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub phase: Vec<f64>,
     /// Stability per point (Jacobian of eq. 32).
     pub stable: Vec<bool>,
@@ -423,20 +442,26 @@ pub struct FrcBranch {
 }
 
 /// Output amplitudes at the paper's points (Fig. 6a–d).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PointOutputs {
     /// P8.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub p8: Vec<f64>,
     /// A2.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub a2: Vec<f64>,
     /// B1.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub b1: Vec<f64>,
     /// C.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub c: Vec<f64>,
 }
 
 /// A labelled fold point.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct FoldPoint {
@@ -457,6 +482,7 @@ pub struct FoldPoint {
 }
 
 /// Result of [`primary_resonance`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PrimaryResult {
@@ -695,6 +721,7 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
 }
 
 /// Options of [`fold_loci`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct FoldLociOptions {
@@ -721,6 +748,7 @@ fn default_xis() -> Vec<f64> {
 
 /// Fold locus (eq. 34) for one ξ: for each σ with 4σ² ≥ 3C², the two amplitudes bounding the
 /// unstable region (Fig. 7a); NaN-free (σ values without real folds are omitted).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct FoldLocus {
@@ -741,6 +769,7 @@ pub struct FoldLocus {
 }
 
 /// Result of [`fold_loci`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct FoldLociResult {
@@ -786,6 +815,7 @@ pub fn fold_loci(p: &Params, o: &FoldLociOptions) -> Result<FoldLociResult, ApiE
 use crate::integrator::sweep::{self, Direction, Progress, SweepError, SweepOptions, SweepResult};
 
 /// Options of [`time_sweep`] (nondimensional Ω).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct TimeSweepOptions {
@@ -834,6 +864,7 @@ pub struct TimeSweepOptions {
 }
 
 /// Where the load of a time sweep acts.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum SweepLoad {

@@ -18,6 +18,7 @@ use crate::text::{num, pair};
 use serde::{Deserialize, Serialize};
 
 /// Which parameter a branch follows.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Continuation {
@@ -29,6 +30,7 @@ pub enum Continuation {
 }
 
 /// Options of [`periodic_response`] (nondimensional Ω and λ).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct PeriodicOptions {
@@ -186,6 +188,7 @@ impl Default for PeriodicOptions {
 }
 
 /// A parent reference: the special point a branch bifurcated from.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PeriodicParent {
@@ -196,6 +199,7 @@ pub struct PeriodicParent {
 }
 
 /// One branch of periodic solutions.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PeriodicBranch {
@@ -206,33 +210,43 @@ pub struct PeriodicBranch {
     /// The period doubling it starts from (subharmonic branches).
     pub parent: Option<PeriodicParent>,
     /// Ω per point.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub big_omega: Vec<f64>,
     /// λ per point.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub lambda: Vec<f64>,
     /// Amplitude at Ω of the modal coordinate of `mode` (ψᵀM0x; the sweep's a_m).
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub amplitude: Vec<f64>,
     /// Per reported mode (order of `modes`): its amplitude at Ω.
+    #[cfg_attr(test, ts(type = "Float64Array[]"))]
     pub amplitudes: Vec<Vec<f64>>,
     /// Per reported mode: its amplitude at Ω/2 (zero on Ω-periodic branches).
+    #[cfg_attr(test, ts(type = "Float64Array[]"))]
     pub sub_amplitudes: Vec<Vec<f64>>,
     /// Harmonic content of `mode` per point: amplitude at each harmonic k = 0..=H_b of Ω/ν.
+    #[cfg_attr(test, ts(type = "Float64Array[]"))]
     pub harmonic_content: Vec<Vec<f64>>,
     /// Peak |u·e2| over the period (nondimensional) of P8, A2, B1, C (with `outputs`).
     pub outputs: Option<super::PointOutputs>,
     /// Largest |balancer angle| over the period (rad).
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub max_angle: Vec<f64>,
     /// Top-harmonic share of the angles (truncation indicator, module doc of
     /// `harmonic::outputs`).
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub top_share: Vec<f64>,
     /// Stable per point (null without stability).
     pub stable: Vec<Option<bool>>,
     /// Largest |ρ| of the monodromy multipliers per point (null without stability).
     pub max_multiplier: Vec<Option<f64>>,
     /// Multipliers per point as [re, im] pairs (with `multipliers`).
+    #[cfg_attr(test, ts(type = "Float64Array[] | null"))]
     pub multipliers: Option<Vec<Vec<[f64; 2]>>>,
     /// Newton iterations of each point's corrector.
     pub iterations: Vec<usize>,
     /// ‖R‖∞ per point.
+    #[cfg_attr(test, ts(type = "Float64Array"))]
     pub residual: Vec<f64>,
     /// Why the branch ended: rangeEnd, maxSteps, stepTooSmall, runaway, loop, observer
     /// (returned to the Ω-periodic branch), cancelled.
@@ -246,6 +260,7 @@ pub struct PeriodicBranch {
 }
 
 /// A special point.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PeriodicSpecialPoint {
@@ -266,6 +281,7 @@ pub struct PeriodicSpecialPoint {
 }
 
 /// The truncation check.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Convergence {
@@ -289,6 +305,7 @@ pub struct Convergence {
 }
 
 /// The asymptotic FRC against the exact stable branch.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Comparison {
@@ -311,6 +328,7 @@ pub struct Comparison {
 }
 
 /// The solutions at `framesAt`.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PeriodicState {
@@ -329,6 +347,7 @@ pub struct PeriodicState {
 }
 
 /// Result of [`periodic_response`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PeriodicResult {
@@ -357,6 +376,7 @@ pub struct PeriodicResult {
 }
 
 /// Progress report.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PeriodicProgress {
@@ -802,6 +822,7 @@ fn states_at(hb: &Hb<BatteryModel>, hb2: &Hb<BatteryModel>, raw: &[(HbBranch, Op
 }
 
 /// Progress of [`instability_tongue`]: force responses done of the total.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct TongueProgress {
@@ -812,6 +833,7 @@ pub struct TongueProgress {
 }
 
 /// Options of [`instability_tongue`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct TongueOptions {
@@ -864,6 +886,7 @@ fn default_tongue_steps() -> usize {
 }
 
 /// A tip of a threshold curve.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct TongueTip {
@@ -877,6 +900,7 @@ pub struct TongueTip {
 }
 
 /// Result of [`instability_tongue`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct TongueResult {

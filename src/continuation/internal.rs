@@ -76,6 +76,7 @@ pub enum Curve {
 }
 
 /// Kind of branch.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum BranchKind {
@@ -88,6 +89,7 @@ pub enum BranchKind {
 }
 
 /// A branch with its kind and, for two-mode branches, where it comes from.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct IrBranch {
@@ -100,6 +102,7 @@ pub struct IrBranch {
 }
 
 /// Everything computed for one curve.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct IrCurves {

@@ -101,6 +101,7 @@ impl Default for Settings {
 }
 
 /// One continued point.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Point {
@@ -119,6 +120,7 @@ pub struct Point {
 }
 
 /// Kind of special point.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub enum SpecialKind {
     /// Fold (limit point, saddle-node).
@@ -130,6 +132,7 @@ pub enum SpecialKind {
 }
 
 /// A refined special point.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SpecialPoint {
@@ -152,6 +155,7 @@ pub struct SpecialPoint {
 }
 
 /// Why a branch ended.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Stop {
@@ -170,6 +174,7 @@ pub enum Stop {
 }
 
 /// A continued branch.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Branch {

@@ -70,6 +70,8 @@ pub struct BranchOptions {
 }
 
 /// Kind of special point.
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(test, ts(rename = "PeriodicSpecialKind"))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 pub enum SpecialKind {
     /// Fold.

@@ -76,6 +76,7 @@ pub struct ArcSettings {
 }
 
 /// Why a curve ended.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum ArcStop {

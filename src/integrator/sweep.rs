@@ -21,6 +21,7 @@ use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
 /// Sweep direction.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Direction {
@@ -69,6 +70,7 @@ pub struct SweepOptions {
 }
 
 /// Steady state at one frequency.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SweepPoint {
@@ -101,6 +103,7 @@ pub struct SweepPoint {
 }
 
 /// Progress report.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Progress {
@@ -147,6 +150,7 @@ impl std::fmt::Display for SweepError {
 }
 
 /// Result of a sweep.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SweepResult {

@@ -5,6 +5,7 @@
 use serde::Serialize;
 
 /// A near-integer frequency ratio between two modes (1-based mode numbers).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize, PartialEq)]
 #[serde(rename_all = "camelCase")]
 pub struct Resonance {
@@ -21,6 +22,7 @@ pub struct Resonance {
 }
 
 /// Ratios and flagged pairs.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct RatioReport {

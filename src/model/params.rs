@@ -41,6 +41,7 @@ use crate::text::num;
 use std::fmt;
 
 /// Viscous damping coefficients `d_l` of paper eq. (6), per DOF group, SI units.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct Damping {
@@ -65,6 +66,7 @@ impl Damping {
 
 /// Parameters of the 30-DOF roller battery model (default: the identified case study, see
 /// [`crate::model::case_study`]). All lengths in m, masses in kg, forces in N, angles in rad.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct Params {

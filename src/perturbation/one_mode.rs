@@ -18,6 +18,7 @@ use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
 /// The six modal coefficients of eq. (24).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "camelCase")]
 pub struct ModalCoefficients {
@@ -36,6 +37,7 @@ pub struct ModalCoefficients {
 }
 
 /// Γ by eq. (27) with its Table 2 split.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct GammaSplit {

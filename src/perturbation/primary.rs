@@ -17,6 +17,7 @@
 use serde::Serialize;
 
 /// Data of the modulation equations of one mode.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Modulation {
@@ -31,6 +32,7 @@ pub struct Modulation {
 }
 
 /// One point of the frequency-response curve.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct FrcPoint {
@@ -47,6 +49,7 @@ pub struct FrcPoint {
 }
 
 /// A fold (saddle-node) point on the curve.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Fold {

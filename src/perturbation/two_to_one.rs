@@ -43,6 +43,7 @@ use nalgebra::{DMatrix, DVector, Matrix4, Vector4};
 use serde::Serialize;
 
 /// Which mode the load excites.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Excited {
@@ -53,6 +54,7 @@ pub enum Excited {
 }
 
 /// Quadratic interaction coefficients of the pair (m, n), with their split by origin.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct InteractionCoefficients {
@@ -104,6 +106,7 @@ pub fn interaction_coefficients_at(ops: &dyn NonlinearOps, wm: f64, wn: f64, pm:
 }
 
 /// Everything the modulation equations of the pair need, independent of λ, σ1 and ξ.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PairData {
@@ -145,6 +148,7 @@ impl PairData {
 }
 
 /// Which quantity a continuation varies.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Parameter {
@@ -351,6 +355,7 @@ impl TwoToOne {
 }
 
 /// Closed-form two-mode solution for Ω ≈ ω_n at the current (λ, σ1).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Saturation {

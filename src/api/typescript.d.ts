@@ -1,0 +1,1650 @@
+// Generated from the Rust structs by src/api/typescript.rs (ts-rs); do not edit.
+// `UPDATE_TS=1 cargo test --lib typescript` rewrites it.
+export type ArcStop = "rangeEnd" | "maxSteps" | "stepTooSmall" | "runaway" | "loop" | "observer" | "cancelled";
+export type BackboneOptions = { 
+/**
+ * 1-based mode number.
+ */
+mode: number, 
+/**
+ * "full" (default) or "oneMode".
+ */
+basis: Basis, 
+/**
+ * Largest modal amplitude a (default: where |Γ| a² = 0.1 ω).
+ */
+aMax: number | null, 
+/**
+ * Number of points, in [2, 10000] (default 101).
+ */
+n: number, 
+/**
+ * Detuning σ at which the nonlinear mode shape (Fig. 4b–c) is returned (default −0.01).
+ */
+shapeSigma: number, };
+export type BackboneResult = { 
+/**
+ * 1-based mode.
+ */
+mode: number, 
+/**
+ * Basis used.
+ */
+basis: Basis, 
+/**
+ * ω_m.
+ */
+omega: number, 
+/**
+ * Γ_m in that basis.
+ */
+gamma: number, 
+/**
+ * Amplitudes a (Float64Array in JS).
+ */
+a: Float64Array, 
+/**
+ * σ = Γ a² (eq. 22).
+ */
+sigma: Float64Array, 
+/**
+ * ω_nl = ω + Γ a².
+ */
+omegaNl: Float64Array, 
+/**
+ * Nonlinear mode shape at `shapeSigma`, if Γ and σ have the same sign.
+ */
+shape: NonlinearShape | null, };
+export type Basis = "full" | "oneMode";
+export type BranchKind = "singleMode" | "twoMode" | "coupled";
+export type CaseStudy = { id: string, name: string, reproduces: string, givesUp: string, params: Params, };
+export type Comparison = { 
+/**
+ * Tolerance.
+ */
+tolerance: number, 
+/**
+ * Exact stable points compared: Ω.
+ */
+bigOmega: Array<number>, 
+/**
+ * Exact amplitude.
+ */
+exact: Array<number>, 
+/**
+ * Nearest stable asymptotic amplitude at that Ω within a factor 2 (null: none — eq. 33
+ * has no stable state of that kind there).
+ */
+asymptotic: Array<number | null>, 
+/**
+ * (asymptotic − exact)/exact (null where no counterpart).
+ */
+relativeDifference: Array<number | null>, 
+/**
+ * Ω intervals (per stable stretch of the exact branch) where |difference| > tolerance or
+ * no stable asymptotic counterpart exists.
+ */
+exceeds: Array<[number, number]>, 
+/**
+ * Largest |relative difference| where a counterpart exists.
+ */
+maxAbsDifference: number, };
+export type Configuration = { 
+/**
+ * P1..P8, A1..A4, B1, B2, C (names in [`ConfigurationResult::names`]).
+ */
+points: Array<[number, number]>, 
+/**
+ * Cable nodes from the left support to the right support (supports fixed).
+ */
+cable: Array<[number, number]>, 
+/**
+ * The hoisting beam, 25 points from the clamp (a beam length from C along the global
+ * horizontal −e1⁰) to the tip C: deflection `L Σ φ_b(ξ) q_b` along e2⁰.
+ */
+beam: Array<[number, number]>, };
+export type ConfigurationOptions = { 
+/**
+ * Generalized coordinates in the DOF order of `modal().dofs` (nondimensional).
+ */
+x: Array<number> | null, 
+/**
+ * Several states (e.g. the frames of an animation).
+ */
+xs: Array<Array<number>>, };
+export type ConfigurationResult = { 
+/**
+ * Point names.
+ */
+names: Array<string>, 
+/**
+ * Reference configuration (x = 0).
+ */
+reference: Configuration, 
+/**
+ * The configuration of `x` (absent when only `xs` is given).
+ */
+displaced: Configuration | null, 
+/**
+ * The configurations of `xs`, in order.
+ */
+frames: Array<Configuration>, 
+/**
+ * e2⁰ (global vertical) in the battery frame: the beam tip C moves along it.
+ */
+vertical: [number, number], 
+/**
+ * Length scale L_hb [m] (x is nondimensional: lengths in L_hb, angles in rad).
+ */
+lengthScale: number, };
+export type Continuation = "omega" | "lambda";
+export type Convergence = { 
+/**
+ * H used.
+ */
+harmonics: number, 
+/**
+ * H + 2 of the check.
+ */
+checkHarmonics: number, 
+/**
+ * Branch and point checked: the largest amplitude of branch 0 farther than 2 % of the
+ * range from its special points (the next candidates if Newton with H + 2 fails there).
+ */
+branch: number, 
+/**
+ * Point index.
+ */
+index: number, 
+/**
+ * Amplitude with H.
+ */
+amplitude: number, 
+/**
+ * Amplitude with H + 2 (null if Newton did not converge).
+ */
+amplitudeCheck: number | null, 
+/**
+ * Relative change.
+ */
+relativeChange: number | null, 
+/**
+ * Largest top-harmonic share over all points.
+ */
+topShareMax: number, };
+export type Damping = { 
+/**
+ * Rotational damping of the balancers A1..A4 [N·m·s/rad], each 0 or in [1e−9, 1e9].
+ */
+thetaA: [number, number, number, number], 
+/**
+ * Rotational damping of the balancers B1, B2 [N·m·s/rad], each 0 or in [1e−9, 1e9].
+ */
+thetaB: [number, number], 
+/**
+ * Rotational damping of the main balancer about C [N·m·s/rad], 0 or in [1e−9, 1e9].
+ */
+thetaC: number, 
+/**
+ * Damping of every free cable node p2..p_ne [N·s/m], 0 or in [1e−9, 1e9].
+ */
+cable: number, 
+/**
+ * Damping of every beam Galerkin coordinate q_b [N·s/m], 0 or in [1e−9, 1e9].
+ */
+beam: number, };
+export type Direction = "up" | "down" | "both";
+export type ExcitedMode = "m" | "n";
+export type FoldLociOptions = { 
+/**
+ * 1-based mode (default 1).
+ */
+mode: number, 
+/**
+ * Damping scales ξ (default 0, 0.2, …, 1 as in Fig. 7b).
+ */
+xi: Array<number>, 
+/**
+ * Detuning window (default ±0.06).
+ */
+sigma: [number, number], 
+/**
+ * Points, in [8, 20000] (default 400).
+ */
+n: number, 
+/**
+ * Basis of Γ.
+ */
+basis: Basis, };
+export type FoldLociResult = { 
+/**
+ * Mode.
+ */
+mode: number, 
+/**
+ * ω, Γ.
+ */
+omega: number, 
+/**
+ * Γ.
+ */
+gamma: number, 
+/**
+ * One locus per ξ.
+ */
+loci: Array<FoldLocus>, };
+export type FoldLocus = { 
+/**
+ * ξ.
+ */
+xi: number, 
+/**
+ * Scaled modal damping ξ C_m.
+ */
+damping: number, 
+/**
+ * σ values.
+ */
+sigma: Array<number>, 
+/**
+ * Ω = ω + σ.
+ */
+bigOmega: Array<number>, 
+/**
+ * Lower fold amplitude.
+ */
+aLow: Array<number>, 
+/**
+ * Upper fold amplitude.
+ */
+aHigh: Array<number>, 
+/**
+ * Cusp: the σ where the two folds are born, σ_c = sign(Γ)·(√3/2)C.
+ */
+cuspSigma: number, };
+export type FoldPoint = { 
+/**
+ * "fold".
+ */
+kind: string, 
+/**
+ * Branch index and nearest point index on it.
+ */
+branch: number, 
+/**
+ * Point index.
+ */
+index: number, 
+/**
+ * σ, Ω and a at the fold.
+ */
+sigma: number, 
+/**
+ * Ω.
+ */
+bigOmega: number, 
+/**
+ * Amplitude.
+ */
+a: number, 
+/**
+ * |G(a, σ)| of eq. (33) at the fold.
+ */
+residual: number, };
+export type FrcBranch = { 
+/**
+ * Branch index.
+ */
+index: number, 
+/**
+ * Detuning σ per point.
+ */
+sigma: Float64Array, 
+/**
+ * Excitation frequency Ω = ω + σ.
+ */
+bigOmega: Float64Array, 
+/**
+ * Modal amplitude a.
+ */
+a: Float64Array, 
+/**
+ * Phase γ.
+ */
+phase: Float64Array, 
+/**
+ * Stability per point (Jacobian of eq. 32).
+ */
+stable: Array<boolean>, 
+/**
+ * Peak |u·e2| over a period (nondimensional) of P8, A2, B1, C, per point: x1 + x2
+ * reconstruction through the exact kinematics.
+ */
+outputs: PointOutputs | null, };
+export type InteractionCoefficients = { 
+/**
+ * Λ_m (all terms).
+ */
+lambdaM: number, 
+/**
+ * Λ_n (all terms).
+ */
+lambdaN: number, 
+/**
+ * Stiffness (g2) part of Λ_m.
+ */
+lambdaMStiffness: number, 
+/**
+ * Velocity (d2) part of Λ_m.
+ */
+lambdaMVelocity: number, 
+/**
+ * Inertia (i2) part of Λ_m.
+ */
+lambdaMInertia: number, 
+/**
+ * Stiffness (g2) part of Λ_n.
+ */
+lambdaNStiffness: number, 
+/**
+ * Velocity (d2) part of Λ_n.
+ */
+lambdaNVelocity: number, 
+/**
+ * Inertia (i2) part of Λ_n.
+ */
+lambdaNInertia: number, };
+export type InternalBranch = { 
+/**
+ * Index in `branches`.
+ */
+index: number, 
+/**
+ * "singleMode" (Ω ≈ ω_n, a_m = 0), "twoMode" (bifurcated from it) or "coupled" (Ω ≈ ω_m).
+ */
+kind: BranchKind, 
+/**
+ * For a two-mode branch: the branch and the special point (index in `specialPoints`) it
+ * bifurcates from.
+ */
+parent: ParentRef | null, 
+/**
+ * Continued parameter per point: λ (force response) or σ1 (frequency response).
+ */
+param: Float64Array, 
+/**
+ * Forcing frequency Ω = ω_excited + σ1 per point.
+ */
+bigOmega: Float64Array, 
+/**
+ * Modal amplitude a_m per point.
+ */
+am: Float64Array, 
+/**
+ * Modal amplitude a_n per point.
+ */
+an: Float64Array, 
+/**
+ * a_m / a_n per point (Fig. 9b); absent on the single-mode branch (a_m = a_n·0).
+ */
+ratio: Float64Array | null, 
+/**
+ * Cartesian unknowns (p_m, q_m, p_n, q_n) per point, z = p + iq.
+ */
+state: Float64Array, 
+/**
+ * Stability per point (eigenvalues of the Jacobian of the modulation equations).
+ */
+stable: Array<boolean>, 
+/**
+ * Largest real part of the Jacobian's eigenvalues per point.
+ */
+maxRealEigenvalue: Float64Array, 
+/**
+ * Why the branch ended: "rangeEnd", "branchPoint" (back on the single-mode branch),
+ * "loop", "runaway".
+ */
+stop: Stop, 
+/**
+ * Accepted continuation steps.
+ */
+steps: number, 
+/**
+ * Rejected steps.
+ */
+rejected: number, 
+/**
+ * Largest relative residual of the modulation equations over the points.
+ */
+maxResidual: number, };
+export type InternalOptions = { 
+/**
+ * Lower mode m (1-based, default 1).
+ */
+m: number, 
+/**
+ * Upper mode n with ω_n ≈ 2ω_m (1-based, default 3).
+ */
+n: number, 
+/**
+ * Excited mode, "m" or "n" (default "n").
+ */
+excited: ExcitedMode, 
+/**
+ * Internal detuning σ2 = ω_n − 2ω_m; default (absent or null) the model's own.
+ */
+sigma2: number | null, 
+/**
+ * Damping scale ξ in (0, 100] (C → ξC, default 1).
+ */
+xi: number, 
+/**
+ * Fixed load λ > 0: frequency-response curve in σ1.
+ */
+lambda: number | null, 
+/**
+ * Fixed external detuning σ1 = Ω − ω_excited: force-response curve in λ (the default, σ1 = 0).
+ */
+sigma1: number | null, 
+/**
+ * λ range of a force-response curve, 0 < min < max ≤ 1e3 (default [1e-4, 10]).
+ */
+lambdaRange: [number, number], 
+/**
+ * σ1 range of a frequency-response curve, min < max, |σ1| ≤ 1 (default [−0.02, 0.02]).
+ */
+sigma1Range: [number, number], 
+/**
+ * Step cap per branch, in [10, 100000] (default 20000).
+ */
+maxSteps: number, };
+export type InternalPreset = { 
+/**
+ * Identifier ("fig8a", …).
+ */
+id: string, 
+/**
+ * What it shows.
+ */
+title: string, 
+/**
+ * Options for [`internal_resonance`].
+ */
+options: InternalOptions, };
+export type InternalResult = { 
+/**
+ * Modes (1-based).
+ */
+m: number, 
+/**
+ * Upper mode.
+ */
+n: number, 
+/**
+ * Excited mode.
+ */
+excited: ExcitedMode, 
+/**
+ * "lambda" (force response) or "sigma1" (frequency response).
+ */
+parameter: string, 
+/**
+ * The fixed value of the other one (σ1 or λ).
+ */
+fixed: number, 
+/**
+ * ω_m.
+ */
+omegaM: number, 
+/**
+ * ω_n of the model.
+ */
+omegaNModel: number, 
+/**
+ * σ2 used.
+ */
+sigma2: number, 
+/**
+ * The model's own σ2 = ω_n − 2ω_m.
+ */
+sigma2Model: number, 
+/**
+ * ξ.
+ */
+xi: number, 
+/**
+ * Interaction coefficients Λ_m, Λ_n with their stiffness / velocity / inertia parts.
+ */
+coefficients: InteractionCoefficients, 
+/**
+ * Modal damping ξψ_mᵀCψ_m and ξψ_nᵀCψ_n.
+ */
+damping: [number, number], 
+/**
+ * Modal forces per unit λ, ψ_mᵀf0 and ψ_nᵀf0.
+ */
+forcePerLambda: [number, number], 
+/**
+ * Branches.
+ */
+branches: Array<InternalBranch>, 
+/**
+ * Special points of all branches.
+ */
+specialPoints: Array<InternalSpecialPoint>, 
+/**
+ * Closed-form saturation (Ω ≈ ω_n, force response): λ*, a_n* and the two-mode a_m at λ_max.
+ */
+saturation: Saturation | null, };
+export type InternalSpecialPoint = { 
+/**
+ * "LP" (fold), "BP" (branch point) or "HB" (Hopf).
+ */
+kind: SpecialKind, 
+/**
+ * Label, numbered per kind in order of the parameter: "BP1", "LP2", …
+ */
+label: string, 
+/**
+ * The paper's letter (Figs. 11–12, Ω ≈ ω_n): see the README.
+ */
+paperLabel: string | null, 
+/**
+ * Branch index.
+ */
+branch: number, 
+/**
+ * Index of the point on its branch (the special point is that point).
+ */
+index: number, 
+/**
+ * λ or σ1.
+ */
+param: number, 
+/**
+ * Ω.
+ */
+bigOmega: number, 
+/**
+ * a_m.
+ */
+am: number, 
+/**
+ * a_n.
+ */
+an: number, 
+/**
+ * Relative residual of the equations at the refined point.
+ */
+residual: number, };
+export type ModalCoefficients = { 
+/**
+ * Quadratic inertial c_i2.
+ */
+ci2: number, 
+/**
+ * Quadratic velocity c_d2.
+ */
+cd2: number, 
+/**
+ * Quadratic stiffness c_k2.
+ */
+ck2: number, 
+/**
+ * Cubic inertial c_i3.
+ */
+ci3: number, 
+/**
+ * Cubic velocity c_d3.
+ */
+cd3: number, 
+/**
+ * Cubic stiffness c_k3.
+ */
+ck3: number, };
+export type ModalResult = { 
+/**
+ * Nondimensional ω_s, ascending (all N_s modes).
+ */
+omega: Array<number>, 
+/**
+ * Dimensional frequencies ω_s/(2π t_c) [Hz].
+ */
+freqHz: Array<number>, 
+/**
+ * Characteristic time t_c [s].
+ */
+tc: number, 
+/**
+ * Characteristic length L_hb [m].
+ */
+lengthScale: number, 
+/**
+ * Characteristic force f_c [N].
+ */
+forceScale: number, 
+/**
+ * Mass-normalized shapes: `shapes[s]` is ψ_{s+1} over the DOFs (Float64Array in JS).
+ */
+shapes: Float64Array[], 
+/**
+ * DOF names in SPEC order.
+ */
+dofs: Array<string>, 
+/**
+ * "symmetric" | "skew-symmetric" | "mixed" per mode.
+ */
+symmetry: Array<string>, 
+/**
+ * Mirror correlation per mode (+1 symmetric, −1 skew).
+ */
+symmetryIndex: Array<number>, 
+/**
+ * Frequency ratios of the lowest eight modes to ω1 and ω2 with 2:1 / 3:1 flags.
+ */
+ratios: RatioReport, 
+/**
+ * Modal damping ratios ζ_s = ψ_sᵀ C ψ_s / (2 ω_s).
+ */
+dampingRatio: Array<number>, 
+/**
+ * Modal forcing per unit λ, ψ_sᵀ f0.
+ */
+modalForce: Array<number>, 
+/**
+ * max |ΨᵀMΨ − I|.
+ */
+orthonormalityError: number, };
+export type ModeNonlinearity = { 
+/**
+ * 1-based mode number.
+ */
+mode: number, 
+/**
+ * Linear ω_m.
+ */
+omega: number, 
+/**
+ * Γ_m with the full modal basis (eqs. 9–22).
+ */
+gammaFull: number, 
+/**
+ * Γ_m of the one-mode projection, eq. (27), all terms (Table 2 "All").
+ */
+gammaOneMode: number, 
+/**
+ * Eq. (27) with inertial terms only (Table 2 "Inertia").
+ */
+gammaInertia: number, 
+/**
+ * Eq. (27) with velocity terms only.
+ */
+gammaVelocity: number, 
+/**
+ * Eq. (27) with stiffness terms only.
+ */
+gammaStiffness: number, 
+/**
+ * Modal coefficients of eq. (24) (Fig. 5).
+ */
+coeffs: ModalCoefficients, 
+/**
+ * Mode (1-based) with the smallest second-harmonic divisor |ω_s² − 4ω_m²| in the full basis.
+ */
+smallDivisorMode: number, 
+/**
+ * That divisor (a small value flags a near 2:1 internal resonance).
+ */
+smallDivisor: number, };
+export type Modulation = { 
+/**
+ * Linear frequency ω_m.
+ */
+omega: number, 
+/**
+ * Effective nonlinearity Γ_m.
+ */
+gamma: number, 
+/**
+ * Modal damping C_m (already scaled by ξ).
+ */
+damping: number, 
+/**
+ * Modal forcing amplitude F = |λ ψᵀ f0|.
+ */
+force: number, };
+export type NonlinearShape = { 
+/**
+ * Detuning σ of the shape.
+ */
+sigma: number, 
+/**
+ * Amplitude a with Γ a² = σ (NaN-free: absent when σ and Γ have opposite signs).
+ */
+a: number, 
+/**
+ * Generalized coordinates (nondimensional), DOF order of `modal().dofs`.
+ */
+x: Array<number>, 
+/**
+ * Linear part a ψ alone.
+ */
+linear: Array<number>, 
+/**
+ * Displaced positions of P1..P8, A1..A4, B1, B2, C in the battery frame [m], relative to C's
+ * reference position.
+ */
+points: Array<[number, number]>, 
+/**
+ * Reference positions of the same points [m].
+ */
+reference: Array<[number, number]>, };
+export type NonlinearityOptions = { 
+/**
+ * 1-based mode numbers (default [1, 2, 3, 4]).
+ */
+modes: Array<number>, };
+export type NonlinearityResult = { 
+/**
+ * One entry per requested mode.
+ */
+modes: Array<ModeNonlinearity>, };
+export type Params = { 
+/**
+ * Half distance B1–B2 along e1, per B hinge [m], in [0.001, 20].
+ */
+dB: [number, number], 
+/**
+ * Drop of B1, B2 below C along −e2 [m], in [−5, 5].
+ */
+hB: [number, number], 
+/**
+ * Half distance between the A hinges of one B balancer, per A hinge [m], in [0.001, 20].
+ */
+dA: [number, number, number, number], 
+/**
+ * Drop of A1..A4 below their B hinge [m], in [−5, 5].
+ */
+hA: [number, number, number, number], 
+/**
+ * Half distance between the two contact points of one A balancer, per contact point [m],
+ * in [0.001, 20].
+ */
+dP: [number, number, number, number, number, number, number, number], 
+/**
+ * Drop of the contact points P1..P8 below their A hinge [m], in [−5, 5].
+ */
+hP: [number, number, number, number, number, number, number, number], 
+/**
+ * Inclination φ_R of the battery frame with respect to the horizontal [rad], in [−π/3, π/3].
+ */
+phiR: number, 
+/**
+ * Equivalent roller masses lumped at P1..P8 [kg], each in [0.1, 1e5].
+ */
+mP: [number, number, number, number, number, number, number, number], 
+/**
+ * Masses lumped at the hinges A1..A4 [kg], each 0 or in [0.001, 1e5].
+ */
+mA: [number, number, number, number], 
+/**
+ * Masses lumped at the hinges B1, B2 [kg], each 0 or in [0.001, 1e5].
+ */
+mB: [number, number], 
+/**
+ * Part of the battery mass acting at C (vertical motion of the beam tip) [kg], 0 or in [0.001, 1e6].
+ */
+mTb: number, 
+/**
+ * Cable pretension N0 [N], in [10, 1e8].
+ */
+cableTension: number, 
+/**
+ * Cable mass per unit length ρA_c [kg/m], in [0.001, 1000].
+ */
+cableMass: number, 
+/**
+ * Free cable length L1 from the left support to P1 [m], in [0.01, 1e4].
+ */
+spanLeft: number, 
+/**
+ * Free cable length L2 from P8 to the right support [m], in [0.01, 1e4].
+ */
+spanRight: number, 
+/**
+ * Flexural stiffness EI_hb of the hoisting beam [N·m²], in [100, 1e14].
+ */
+beamEi: number, 
+/**
+ * Mass per unit length ρA_hb of the hoisting beam [kg/m], in [0.01, 1e6].
+ */
+beamMass: number, 
+/**
+ * Length L_hb of the cantilever hoisting beam [m], in [0.1, 1000].
+ */
+beamLength: number, 
+/**
+ * Stiffness K_i of the quasi-rigid contact springs at P1..P8 [N/m], each in [1, 1e15].
+ */
+contactStiffness: [number, number, number, number, number, number, number, number], 
+/**
+ * Per-DOF viscous damping d_l (paper eq. 6).
+ */
+damping: Damping, 
+/**
+ * Number of cable finite elements ne, in [9, 400]; every P_i must fall on a node, which
+ * needs at least one element per span (2 side spans + 7 gaps).
+ */
+ne: number, 
+/**
+ * Number of cantilever Galerkin modes N_b, in [1, 10].
+ */
+nb: number, };
+export type ParentRef = { 
+/**
+ * Parent branch index.
+ */
+branch: number, 
+/**
+ * Index in `specialPoints`.
+ */
+special: number, };
+export type PeriodicBranch = { 
+/**
+ * "periodic" (period of Ω) or "subharmonic" (period of Ω/2).
+ */
+kind: string, 
+/**
+ * ν: base frequency Ω/ν of its harmonics.
+ */
+nu: number, 
+/**
+ * The period doubling it starts from (subharmonic branches).
+ */
+parent: PeriodicParent | null, 
+/**
+ * Ω per point.
+ */
+bigOmega: Float64Array, 
+/**
+ * λ per point.
+ */
+lambda: Float64Array, 
+/**
+ * Amplitude at Ω of the modal coordinate of `mode` (ψᵀM0x; the sweep's a_m).
+ */
+amplitude: Float64Array, 
+/**
+ * Per reported mode (order of `modes`): its amplitude at Ω.
+ */
+amplitudes: Float64Array[], 
+/**
+ * Per reported mode: its amplitude at Ω/2 (zero on Ω-periodic branches).
+ */
+subAmplitudes: Float64Array[], 
+/**
+ * Harmonic content of `mode` per point: amplitude at each harmonic k = 0..=H_b of Ω/ν.
+ */
+harmonicContent: Float64Array[], 
+/**
+ * Peak |u·e2| over the period (nondimensional) of P8, A2, B1, C (with `outputs`).
+ */
+outputs: PointOutputs | null, 
+/**
+ * Largest |balancer angle| over the period (rad).
+ */
+maxAngle: Float64Array, 
+/**
+ * Top-harmonic share of the angles (truncation indicator, module doc of
+ * `harmonic::outputs`).
+ */
+topShare: Float64Array, 
+/**
+ * Stable per point (null without stability).
+ */
+stable: Array<boolean | null>, 
+/**
+ * Largest |ρ| of the monodromy multipliers per point (null without stability).
+ */
+maxMultiplier: Array<number | null>, 
+/**
+ * Multipliers per point as [re, im] pairs (with `multipliers`).
+ */
+multipliers: Float64Array[] | null, 
+/**
+ * Newton iterations of each point's corrector.
+ */
+iterations: Array<number>, 
+/**
+ * ‖R‖∞ per point.
+ */
+residual: Float64Array, 
+/**
+ * Why the branch ended: rangeEnd, maxSteps, stepTooSmall, runaway, loop, observer
+ * (returned to the Ω-periodic branch), cancelled.
+ */
+stop: ArcStop, 
+/**
+ * Accepted steps.
+ */
+steps: number, 
+/**
+ * Rejected steps.
+ */
+rejected: number, 
+/**
+ * Jacobian evaluations.
+ */
+jacobians: number, };
+export type PeriodicOptions = { 
+/**
+ * 1-based mode whose modal amplitude is the main output (and the mode forced by
+ * `load: "mode"`); default 1.
+ */
+mode: number, 
+/**
+ * 1-based modes whose modal amplitudes are reported (default: `[mode]`), at most 30.
+ */
+modes: Array<number> | null, 
+/**
+ * Load amplitude λ per roller for `continuation: "omega"` (default 8.27e−3), > 0.
+ */
+lambda: number, 
+/**
+ * Damping scale ξ ≥ 0 (every Rayleigh coefficient d_l → ξ d_l; C_m → ξ C_m as in Fig. 7);
+ * default 1, at most 100.
+ */
+xi: number, 
+/**
+ * Ω window [min, max] for `continuation: "omega"` (default [0.30, 0.40]).
+ */
+omega: [number, number], 
+/**
+ * Highest harmonic H of Ω, in [1, 25] (default 7: converged to 0.1 % in amplitude on the
+ * default case, README); the Ω/2 branches use 2H harmonics of Ω/2 (the same resolution).
+ */
+harmonics: number, 
+/**
+ * AFT time samples per period of Ω, in [2H + 2, 512] (default 4H + 4).
+ */
+samples: number | null, 
+/**
+ * 1: Ω-periodic responses only; 2 (default): also the Ω/2 subharmonic branches that
+ * bifurcate at period doublings (base frequency Ω/2).
+ */
+subharmonic: number, 
+/**
+ * "rollers" (default): λ cos Ωt e2 at each roller through the exact kinematics; "mode":
+ * the generalized force λ cos Ωt M0 ψ_m ψ_mᵀ B(0), which forces mode m only.
+ */
+load: SweepLoad, 
+/**
+ * "omega" (default) or "lambda".
+ */
+continuation: Continuation, 
+/**
+ * Ω of a λ continuation (default ω of `mode`).
+ */
+bigOmega: number | null, 
+/**
+ * λ range of a λ continuation (default [1e−4, 3e−2]: beyond, the Ω ≈ ω3 response reaches
+ * balancer rotations of 0.5 rad and its branch folds many times), 0 < min < max.
+ */
+lambdaRange: [number, number], 
+/**
+ * Step cap per branch, in [2, 5000] (default 400).
+ */
+maxSteps: number, 
+/**
+ * Largest step (scaled arclength: amplitudes by their largest value so far, the parameter
+ * by its range), in (0, 1] (default 0.1).
+ */
+maxStep: number, 
+/**
+ * Compute Floquet stability (default true).
+ */
+stability: boolean, 
+/**
+ * Time steps per period of Ω of the monodromy matrix, in [16, 4096] (default 64).
+ */
+stabilitySteps: number, 
+/**
+ * Peak e2 displacements of P8, A2, B1, C per point (default true).
+ */
+outputs: boolean, 
+/**
+ * Return every point's Floquet multipliers (default true).
+ */
+multipliers: boolean, 
+/**
+ * Ω at which every solution on every branch is returned with its states over one period
+ * (`frames`, for `configuration()`); absent: none. Only with `continuation: "omega"`.
+ */
+framesAt: number | null, 
+/**
+ * States per period in `frames`, in [1, 1000] (default 24).
+ */
+frameSamples: number, 
+/**
+ * Compare the asymptotic FRC (eq. 33, full basis) with the exact stable branch (default
+ * true; Ω continuation only).
+ */
+compare: boolean, 
+/**
+ * Relative difference above which the asymptotic curve is marked (default 0.05), in (0, 1).
+ */
+tolerance: number, 
+/**
+ * Runaway bound on the balancer angles over the period, rad, in (0, 3.14] (default 1.5).
+ */
+maxAngle: number, 
+/**
+ * Re-solve the largest-amplitude point with H + 2 harmonics and report the change
+ * (default true).
+ */
+convergence: boolean, };
+export type PeriodicParent = { 
+/**
+ * Branch index.
+ */
+branch: number, 
+/**
+ * Point index on it.
+ */
+index: number, };
+export type PeriodicProgress = { 
+/**
+ * Branch being continued.
+ */
+branch: number, 
+/**
+ * Points on it so far.
+ */
+points: number, 
+/**
+ * Current Ω.
+ */
+bigOmega: number, 
+/**
+ * Current λ.
+ */
+lambda: number, };
+export type PeriodicResult = { 
+/**
+ * H.
+ */
+harmonics: number, 
+/**
+ * AFT samples per period of Ω.
+ */
+samples: number, 
+/**
+ * Mode of `amplitude`.
+ */
+mode: number, 
+/**
+ * Reported modes.
+ */
+modes: Array<number>, 
+/**
+ * Linear ω of `mode`.
+ */
+omegaMode: number, 
+/**
+ * The branches: 0 the Ω-periodic one, then the subharmonic ones.
+ */
+branches: Array<PeriodicBranch>, 
+/**
+ * Special points of every branch.
+ */
+specialPoints: Array<PeriodicSpecialPoint>, 
+/**
+ * Truncation check.
+ */
+convergence: Convergence | null, 
+/**
+ * Asymptotic vs exact.
+ */
+comparison: Comparison | null, 
+/**
+ * Solutions at `framesAt`.
+ */
+states: Array<PeriodicState>, 
+/**
+ * Subharmonic branches that could not be started (PD index and reason).
+ */
+notes: Array<string>, };
+export type PeriodicSpecialKind = "LP" | "BP" | "PD" | "NS";
+export type PeriodicSpecialPoint = { 
+/**
+ * "LP" (fold), "BP" (branch point), "PD" (period doubling), "NS" (Neimark–Sacker).
+ */
+kind: PeriodicSpecialKind, 
+/**
+ * Branch index.
+ */
+branch: number, 
+/**
+ * Point index on the branch (the special point is a point of the branch).
+ */
+index: number, 
+/**
+ * Ω.
+ */
+bigOmega: number, 
+/**
+ * λ.
+ */
+lambda: number, 
+/**
+ * Amplitude at Ω of `mode`.
+ */
+amplitude: number, 
+/**
+ * Amplitude at Ω/2 of `mode`.
+ */
+subAmplitude: number, };
+export type PeriodicState = { 
+/**
+ * Branch it lies on.
+ */
+branch: number, 
+/**
+ * Ω (= framesAt).
+ */
+bigOmega: number, 
+/**
+ * λ.
+ */
+lambda: number, 
+/**
+ * Amplitude at Ω of `mode`.
+ */
+amplitude: number, 
+/**
+ * Stability of the nearest branch point.
+ */
+stable: boolean | null, 
+/**
+ * States x (DOF order) over one period of the branch's base frequency.
+ */
+frames: Array<Array<number>>, };
+export type PointOutputs = { 
+/**
+ * P8.
+ */
+p8: Float64Array, 
+/**
+ * A2.
+ */
+a2: Float64Array, 
+/**
+ * B1.
+ */
+b1: Float64Array, 
+/**
+ * C.
+ */
+c: Float64Array, };
+export type PrimaryConfigurationOptions = { 
+/**
+ * 1-based mode (default 1).
+ */
+mode: number, 
+/**
+ * Load λ (default 8.27e−3).
+ */
+lambda: number, 
+/**
+ * Damping scale ξ (default 1).
+ */
+xi: number, 
+/**
+ * Forcing frequency Ω (default 0.3623, Fig. 6e–f).
+ */
+bigOmega: number, 
+/**
+ * Samples over one period, in [4, 720] (default 48).
+ */
+samples: number, 
+/**
+ * Basis of Γ and of the second-order solution (default "full").
+ */
+basis: Basis, };
+export type PrimaryConfigurationResult = { 
+/**
+ * Mode.
+ */
+mode: number, 
+/**
+ * Ω and σ = Ω − ω.
+ */
+bigOmega: number, 
+/**
+ * Detuning.
+ */
+sigma: number, 
+/**
+ * Point names.
+ */
+names: Array<string>, 
+/**
+ * Reference configuration.
+ */
+reference: Configuration, 
+/**
+ * Every steady state at Ω, ascending amplitude (three in the multistable range).
+ */
+states: Array<SteadyState>, };
+export type PrimaryOptions = { 
+/**
+ * 1-based mode (default 1).
+ */
+mode: number, 
+/**
+ * Nondimensional load amplitude λ = F/f_c per roller (default 8.27e−3, paper §5.1).
+ */
+lambda: number, 
+/**
+ * Damping scale ξ ≥ 0 (C_m → ξ C_m, Fig. 7; default 1).
+ */
+xi: number, 
+/**
+ * Detuning window [σ_min, σ_max] (default ±0.06).
+ */
+sigma: [number, number], 
+/**
+ * Points per branch, in [8, 20000] (default 400).
+ */
+n: number, 
+/**
+ * Basis of Γ: "full" (default, paper §5) or "oneMode".
+ */
+basis: Basis, 
+/**
+ * Return the physical output amplitudes of P8, A2, B1, C (default true).
+ */
+outputs: boolean, };
+export type PrimaryResult = { 
+/**
+ * Mode.
+ */
+mode: number, 
+/**
+ * Modulation data (ω, Γ, C_m, F).
+ */
+modulation: Modulation, 
+/**
+ * Modal force per unit λ, ψᵀ f0.
+ */
+modalForcePerLambda: number, 
+/**
+ * Peak amplitude F/(ωC); `null` without damping (ξ = 0 or no damping in the parameters),
+ * where the curve has no peak.
+ */
+aMax: number | null, 
+/**
+ * The branches.
+ */
+branches: Array<FrcBranch>, 
+/**
+ * Fold points.
+ */
+folds: Array<FoldPoint>, 
+/**
+ * Backbone σ = Γ a² over the plotted amplitudes.
+ */
+backboneSigma: Array<number>, 
+/**
+ * Backbone amplitudes.
+ */
+backboneA: Array<number>, };
+export type Progress = { 
+/**
+ * Frequencies done so far (all directions).
+ */
+done: number, 
+/**
+ * Total frequencies.
+ */
+total: number, 
+/**
+ * Ω being (or just) integrated.
+ */
+bigOmega: number, 
+/**
+ * "up" or "down".
+ */
+direction: string, 
+/**
+ * Steps taken at this Ω so far (all of them when `point` is set).
+ */
+stepsDone: number, 
+/**
+ * Steps of the full protocol at this Ω (periods × stepsPerPeriod; an early stop ends sooner).
+ */
+stepsPlanned: number, 
+/**
+ * The point just finished, if any.
+ */
+point: SweepPoint | null, };
+export type RatioReport = { 
+/**
+ * ω_s/ω_1 for s = 1..count.
+ */
+toFirst: Array<number>, 
+/**
+ * ω_s/ω_2 for s = 1..count.
+ */
+toSecond: Array<number>, 
+/**
+ * Relative tolerance used for flagging, |ratio/k − 1| ≤ tol.
+ */
+tolerance: number, 
+/**
+ * Flagged pairs with m ∈ {1, 2}.
+ */
+pairs: Array<Resonance>, };
+export type Resonance = { 
+/**
+ * Lower mode m.
+ */
+m: number, 
+/**
+ * Higher mode n.
+ */
+n: number, 
+/**
+ * Integer k of the k:1 ratio (2 or 3).
+ */
+order: number, 
+/**
+ * ω_n / ω_m.
+ */
+ratio: number, 
+/**
+ * Detuning σ = ω_n − k ω_m.
+ */
+detuning: number, };
+export type Saturation = { 
+/**
+ * Saturated amplitude of the excited mode n on the two-mode branch, `sqrt(ν_m² + ¼C_m²)/|k_m|`.
+ */
+anSaturated: number, 
+/**
+ * Load at which the single-mode response reaches it (loses stability) at this σ1.
+ */
+lambdaStar: number, 
+/**
+ * Amplitudes a_m of the two-mode solutions at this λ (0, 1 or 2 of them), ascending.
+ */
+amTwoMode: Array<number>, 
+/**
+ * Amplitude a_n of the single-mode solution at this λ.
+ */
+anSingleMode: number, };
+export type SpecialKind = "LP" | "BP" | "HB";
+export type SteadyState = { 
+/**
+ * Modal amplitude a.
+ */
+a: number, 
+/**
+ * Phase γ of eq. (32) (response lags the load by −γ).
+ */
+phase: number, 
+/**
+ * Stability (Jacobian of eq. 32).
+ */
+stable: boolean, 
+/**
+ * Configurations at τ = 2πk/samples over one period, x(τ) = aψ cos τ + ½a² X21 cos 2τ + ¼a² X22.
+ */
+frames: Array<Configuration>, 
+/**
+ * Largest displacement of any point over the period [m].
+ */
+maxDisplacement: number, };
+export type Stop = "rangeEnd" | "branchPoint" | "loop" | "runaway" | "maxSteps" | "stepTooSmall";
+export type SweepLoad = "rollers" | "mode";
+export type SweepPoint = { 
+/**
+ * Ω.
+ */
+bigOmega: number, 
+/**
+ * First-harmonic amplitude of the modal coordinate of the chosen mode.
+ */
+modalAmplitude: number, 
+/**
+ * Peak |u·e2| of P8, A2, B1, C over the window (nondimensional).
+ */
+p8: number, 
+/**
+ * A2.
+ */
+a2: number, 
+/**
+ * B1.
+ */
+b1: number, 
+/**
+ * C.
+ */
+c: number, 
+/**
+ * Periods integrated at this Ω.
+ */
+periods: number, 
+/**
+ * Steps taken at this Ω.
+ */
+steps: number, 
+/**
+ * Newton iterations at this Ω.
+ */
+newtonIterations: number, 
+/**
+ * Half steps taken at this Ω where a full step's Newton iteration failed (0 when every
+ * step converged at Δt).
+ */
+substeps: number, 
+/**
+ * States x (nondimensional, DOF order) over the last period at the frequency nearest to
+ * [`SweepOptions::frames_at`], evenly spaced in time; empty elsewhere. Positions for
+ * drawing: `api::configuration` with `xs` = these states.
+ */
+frames: Array<Array<number>>, };
+export type SweepResult = { 
+/**
+ * Points of the upward sweep, in the order integrated.
+ */
+up: Array<SweepPoint>, 
+/**
+ * Points of the downward sweep, in the order integrated.
+ */
+down: Array<SweepPoint>, 
+/**
+ * Total steps.
+ */
+steps: number, 
+/**
+ * Total Newton iterations.
+ */
+newtonIterations: number, 
+/**
+ * Iteration-matrix rebuilds.
+ */
+refreshes: number, 
+/**
+ * Half steps after Newton failures, in total.
+ */
+substeps: number, };
+export type TimeSweepOptions = { 
+/**
+ * Ω range [min, max] (default [0.30, 0.40], around ω1).
+ */
+omega: [number, number], 
+/**
+ * Number of frequencies, in [1, 2000] (default 60).
+ */
+n: number, 
+/**
+ * "up", "down" or "both" (default "both").
+ */
+direction: Direction, 
+/**
+ * Periods per frequency, in [1, 100000] (paper: 500).
+ */
+periods: number, 
+/**
+ * Steps per period, in [8, 10000] (paper: 40).
+ */
+stepsPerPeriod: number, 
+/**
+ * Load amplitude λ (default 8.27e−3).
+ */
+lambda: number, 
+/**
+ * ρ∞ of generalized-α, in [0, 1] (default 0.8).
+ */
+rhoInf: number, 
+/**
+ * Periods of the steady-state window (default 10).
+ */
+measurePeriods: number, 
+/**
+ * Early stop on the block-to-block change of the modal amplitude (e.g. 1e−4); absent or
+ * null: the paper protocol (all periods).
+ */
+earlyStop: number | null, 
+/**
+ * 1-based mode whose modal amplitude is reported (default 1).
+ */
+mode: number, 
+/**
+ * Ω inside `omega` at which (at the nearest grid frequency, in each direction) the states
+ * over the last period are returned as `frames` (Fig. 6e–f from the sweeps; positions by
+ * `configuration(params, { xs: frames })`); absent: none.
+ */
+framesAt: number | null, 
+/**
+ * Number of frames over that period, in [1, 1000] (default 24).
+ */
+frameSamples: number, 
+/**
+ * Where the load acts: "rollers" (default) or "mode" (see [`SweepLoad`]).
+ */
+load: SweepLoad, };
+export type TongueOptions = { 
+/**
+ * 1-based lower mode m of the 2:1 pair (default 1).
+ */
+m: number, 
+/**
+ * 1-based upper mode n ≈ 2m (default 3).
+ */
+n: number, 
+/**
+ * Ω window (default: from min(ω_n, 2ω_m) − 0.02 to max(ω_n, 2ω_m) + 0.02).
+ */
+omega: [number, number] | null, 
+/**
+ * Frequencies of the scan, in [2, 200] (default 13).
+ */
+points: number, 
+/**
+ * Golden-section steps refining the tip, in [0, 40] (default 8).
+ */
+refine: number, 
+/**
+ * λ range searched (default [1e−5, 0.05]), 0 < min < max.
+ */
+lambdaRange: [number, number], 
+/**
+ * Highest harmonic H of Ω, in [1, 25] (default 7).
+ */
+harmonics: number, 
+/**
+ * Damping scale ξ in [0, 100] (default 1).
+ */
+xi: number, 
+/**
+ * "rollers" (default) or "mode" (the generalized force on mode n only).
+ */
+load: SweepLoad, 
+/**
+ * Step cap of each force-response continuation, in [2, 5000] (default 150).
+ */
+maxSteps: number, };
+export type TongueProgress = { 
+/**
+ * Done.
+ */
+done: number, 
+/**
+ * Total (grid and refinement).
+ */
+total: number, };
+export type TongueResult = { 
+/**
+ * ω_m, ω_n and σ2 = ω_n − 2ω_m of the model.
+ */
+omegaM: number, 
+/**
+ * ω_n.
+ */
+omegaN: number, 
+/**
+ * σ2.
+ */
+sigma2: number, 
+/**
+ * Scan frequencies.
+ */
+bigOmega: Array<number>, 
+/**
+ * Exact threshold: λ of the first period doubling of the force response at each Ω (null:
+ * none in the range).
+ */
+lambda: Array<number | null>, 
+/**
+ * Modal amplitude of n at Ω at each threshold.
+ */
+amplitudeN: Array<number | null>, 
+/**
+ * Exact tip (refined).
+ */
+tip: TongueTip | null, 
+/**
+ * Asymptotic threshold λ*(σ1 = Ω − ω_n) of the 2:1 modulation equations at the same Ω
+ * (the single-mode solution's loss of stability, `TwoToOne::saturation`; null where the
+ * coefficients give none).
+ */
+lambdaStar: Array<number | null>, 
+/**
+ * Asymptotic tip: the smallest λ* on a 2001-point grid of the window.
+ */
+asymptoticTip: TongueTip, 
+/**
+ * Exact tip λ over the asymptotic tip λ.
+ */
+ratio: number | null, 
+/**
+ * Force-response continuations run.
+ */
+evaluations: number, };
+export type TongueTip = { 
+/**
+ * Ω.
+ */
+bigOmega: number, 
+/**
+ * λ.
+ */
+lambda: number, 
+/**
+ * Modal amplitude of n at Ω there (exact tip; the single-mode amplitude for the
+ * asymptotic one).
+ */
+amplitudeN: number, };

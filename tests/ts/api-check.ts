@@ -1,0 +1,35 @@
+// Type check of the package's TypeScript declarations (scripts/check-dts.sh: tsc --noEmit on
+// this file against the built Node package): the API is typed from the Rust structs, so these
+// uses compile and the `@ts-expect-error` lines must fail to (they would not if a type were any).
+import * as rb from '../../pkg-node/roller_battery.js';
+import type { Params, ModalResult, PrimaryResult, InternalResult, CaseStudy, NonlinearityResult } from '../../pkg-node/roller_battery.js';
+
+const p: Params = rb.defaultParams();
+const tension: number = p.cableTension;
+const masses: number[] = p.mP;
+const m: ModalResult = rb.modal({ ...p, cableTension: tension * 1.1 });
+const w1: number = m.omega[0];
+const shape: Float64Array = m.shapes[0];
+const pairs: number = m.ratios.pairs.filter((q) => q.order === 2).length;
+const nl: NonlinearityResult = rb.nonlinearity(p, { modes: [1, 2] });
+const g: number = nl.modes[0].gammaFull;
+const pr: PrimaryResult = rb.primaryResonance(p, { mode: 1, lambda: 8.27e-3, xi: 1 });
+const a: Float64Array = pr.branches[0].a;
+const peak: number | null = pr.aMax;
+const ir: InternalResult = rb.internalResonance(p, { m: 1, n: 3, excited: 'n', sigma1: 0 });
+const lstar: number | undefined = ir.saturation?.lambdaStar;
+const cases: CaseStudy[] = rb.caseStudies();
+const gives: string = cases[0].givesUp;
+const sweep = rb.timeSweep(p, { omega: [0.3, 0.4], n: 3 }, (pg) => pg.done < pg.total);
+const up: number = sweep.up.length;
+
+// @ts-expect-error: modal takes parameters, not a number
+rb.modal(42);
+// @ts-expect-error: omega is an array of numbers
+const wrong: string = m.omega;
+// @ts-expect-error: there is no such field in the parameters
+const nope = p.cableTensionX;
+// @ts-expect-error: excited is "m" or "n"
+rb.internalResonance(p, { excited: 'x' });
+
+export const used = [tension, masses, w1, shape, pairs, g, a, peak, lstar, gives, up, wrong, nope];
