@@ -6,7 +6,7 @@ const page = await ctx.newPage();
 const errors = [];
 page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
 page.on('pageerror', (e) => errors.push(e.message));
-await page.goto('http://127.0.0.1:8715/index.html' + (process.env.HASH ? '#' + process.env.HASH : ''));
+await page.goto('http://127.0.0.1:8716/index.html' + (process.env.HASH ? '#' + process.env.HASH : ''));
 await page.waitForFunction(() => window.__rb && window.__rb.ready, null, { timeout: 60000 });
 await page.waitForTimeout(800);
 const fn = process.env.JS ? new Function('page', `return (async () => { ${process.env.JS} })()`) : null;

@@ -54,6 +54,7 @@ export function createInternalView(ctx) {
     lmin: textField(controls, { id: 'ir-lmin', label: 'λ min', placeholder: 'default', size: 7, onInput: s }),
     lmax: textField(controls, { id: 'ir-lmax', label: 'λ max', placeholder: 'default', size: 7, onInput: s }),
     lambda: textField(controls, { id: 'ir-lambda', label: 'frequency response at λ', placeholder: 'excitation λ', size: 8, onInput: s }),
+    lrel: textField(controls, { id: 'ir-lrel', label: '… or at λ/λ*', placeholder: '—', size: 6, onInput: s, hint: "the load as a multiple of this model's saturation threshold λ* (the paper's λ* differs)" }),
     smin: textField(controls, { id: 'ir-smin', label: 'σ1 min', placeholder: 'default', size: 7, onInput: s }),
     smax: textField(controls, { id: 'ir-smax', label: 'σ1 max', placeholder: 'default', size: 7, onInput: s }),
   };
@@ -244,6 +245,16 @@ export function createInternalView(ctx) {
       if (!markOption(e.message, 'force')) throw e;
       notes.push(e.message);
     }
+    // the frequency response's load as a multiple of λ* (presets keep the paper's λ; the note
+    // says what that is in units of this model's λ*, and λ/λ* gives the equivalent load)
+    const lrel = opt(f.lrel, 'ir.lrel');
+    const lstarF = rf?.saturation?.lambdaStar;
+    if (lrel !== undefined) {
+      const m = f.lambda.input.value.trim() !== '' ? '… or at λ/λ*: give λ or λ/λ*, not both' : !(lrel > 0) ? '… or at λ/λ*: must be > 0' : !(lstarF > 0) ? '… or at λ/λ*: no saturation threshold λ* for these options (force response)' : null;
+      f.lrel.setError(m);
+      if (m) throw Object.assign(new Error(m), { local: true });
+      qo.lambda = lrel * lstarF;
+    }
     try {
       rq = lib.internalResonance(params, qo);
     } catch (e) {
@@ -314,7 +325,8 @@ export function createInternalView(ctx) {
       tr.push(...ex.tr);
       curves.push(...ex.curves);
       const yq = yAxis(rq);
-      freq.setNote(`λ = ${fmt(rq.fixed, 4)}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1.${clipNote(yq)} ${exact.note('frequency')}`.trim());
+      const rel = lstarF > 0 ? ` = ${fmt(rq.fixed / lstarF, 4)} λ* (this model's λ* = ${fmt(lstarF, 3)}; enter λ/λ* for an equivalent load)` : '';
+      freq.setNote(`λ = ${fmt(rq.fixed, 4)}${rel}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1.${clipNote(yq)} ${exact.note('frequency')}`.trim());
       freq.setHeight(ex.tr.length ? 440 : 340); // room for the exact legend
       freq.render(tr, { xaxis: { title: { text: 'σ1 = Ω − ω_excited' } }, yaxis: yq.axis, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
         { parameters: params, options: { ...qo, exact: exact.exportInfo() }, curves });
