@@ -110,6 +110,10 @@ for (const [vpName, viewport] of Object.entries(VIEWPORTS)) {
       const open = await page.$$eval('#params-form details.group-box', (ds) => ds.filter((d) => d.open).length);
       assert.equal(open, 0, 'parameter groups start folded on a phone');
     }
+    // parameter values are shown whole (6 significant digits), not cut off by their box
+    await page.$$eval('#params-form details.group-box', (ds) => ds.forEach((d) => (d.open = true)));
+    const cut = await page.$$eval('#params-form input[type=text]', (is) => is.filter((i) => i.scrollWidth > i.clientWidth + 1).map((i) => `${i.id}=${i.value}`));
+    assert.deepEqual(cut, [], 'inputs whose text is cut off');
     metrics[`${vpName}Overflow`] = widths;
     assert.deepEqual(errors, []);
     await context.close();

@@ -2,7 +2,7 @@
 // asymptotic views call the wasm API on the main thread (a few ms each), the time integrator
 // runs in a module worker (sweep.js / sweep-worker.js).
 import { el, $, errorMessage, rafDebounce, cap } from './util.js';
-import { ParamEditor, pageMessage } from './params.js';
+import { ParamEditor, pageMessage, narrowScreen } from './params.js';
 import { UrlState } from './url-state.js';
 import { Excitation } from './excitation.js';
 import { registry, unitScales } from './plot.js';
@@ -80,6 +80,7 @@ async function main() {
   const caseSel = $('case');
   for (const c of cases) caseSel.appendChild(el('option', { value: c.id, text: c.name }));
   const caseInfo = $('case-info');
+  $('case-details').open = !narrowScreen();
   const currentCase = () => cases.find((c) => c.id === caseSel.value) ?? cases[0];
   function selectCase(id) {
     caseSel.value = cases.some((c) => c.id === id) ? id : cases[0].id;
@@ -239,6 +240,11 @@ async function main() {
     try {
       const d = dangerSummary(lib, st, x.vmax);
       exc.danger.show(d);
+      // the same verdict in one line above the views (on a phone the Excitation group is below them)
+      const top = $('danger-top');
+      top.dataset.level = d.level;
+      top.textContent = `${{ danger: 'Danger', warn: 'Caution', ok: 'Clear' }[d.level]} at Vc = ${fmt(d.vc, 4)} km/h: ${d.near.length ? d.near.slice(0, 2).map((n) => `mode ${n.mode} ${n.detuning >= 0 ? '+' : '−'}${fmt(Math.abs(100 * n.detuning), 2)} % (${n.dkmh >= 0 ? '+' : '−'}${fmt(Math.abs(n.dkmh), 3)} km/h)`).join(', ') : 'no mode within 10 %'}${d.band ? `; inside the multistable band of mode ${d.band.mode}` : ''}; ${d.crossed.length} resonance(s) crossed up to ${fmt(x.vmax, 3)} km/h (Excitation group).`;
+      top.hidden = false;
       rb.danger = { level: d.level, lines: d.lines, near: d.near.map((n) => n.mode), band: d.band?.mode ?? null, crossed: d.crossed.length };
     } catch (err) {
       exc.danger.clear(`Danger summary unavailable: ${errorMessage(err)}`);
@@ -248,7 +254,7 @@ async function main() {
   // the unit toggle of the results: model (nondimensional) or engineering units
   const unitSel = el('select', { id: 'units' }, [el('option', { value: 'model', text: 'Results: model units (nondimensional)' }), el('option', { value: 'eng', text: 'Results: engineering units (km/h, mm, kN, Hz)' })]);
   const unitLabel = el('label', { for: 'units', text: 'Units', class: 'visually-hidden' });
-  $('preset').closest('.toolbar').append(unitLabel, unitSel);
+  $('preset').closest('.toolbar').append(el('span', { class: 'tb' }, [unitLabel, unitSel]));
   const uc = selectInput(unitSel, 'model');
   url.add('units', { ...uc, set: (v) => { unitSel.value = v; setUnitSystem(v); } });
   unitSel.addEventListener('change', () => {

@@ -60,8 +60,10 @@ export function parseQuantity(text, fieldUnit) {
   if (v === null) return { error: `${quote(t)} is not a number` };
   const unit = normalize(m[2]);
   const dim = dimensionOf(fieldUnit);
-  if (!dim) return { error: `${quote(t)}: this field is nondimensional, give a number without a unit` };
+  if (!dim) return { error: dimensionOf(unit) ? `${quote(t)}: this field is nondimensional, give a number without a unit` : `${quote(t)} is not a number` };
   const units = DIMENSIONS[dim];
+  const dimName = dim.replace(/([A-Z])/g, ' $1').toLowerCase();
+  if (!dimensionOf(unit)) return { error: `${quote(t)} is not a number (nor a number with a unit of ${dimName}: ${Object.keys(units).join(', ')})` };
   if (!Object.hasOwn(units, unit)) {
     return { error: `${quote(t)}: ${quote(m[2], 12)} is not a unit of ${dim.replace(/([A-Z])/g, ' $1').toLowerCase()} (use ${Object.keys(units).join(', ')})` };
   }
