@@ -8,7 +8,7 @@ import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
 import { PAPER } from './excitation.js';
 import { createInternalExact } from './internal-exact.js';
-import { validityWarnings } from './validity.js';
+import { validityWarnings, validitySummary } from './validity.js';
 
 const BLACK = '#111';
 const GREY = '#8c8c8c';
@@ -59,12 +59,12 @@ export function createInternalView(ctx) {
     smax: textField(controls, { id: 'ir-smax', label: 'σ1 max', placeholder: 'default', size: 7, onInput: s }),
   };
   const excited = selectField(controls, { id: 'ir-excited', label: 'excited mode', options: [['n', 'Ω ≈ ω_n (n excited)'], ['m', 'Ω ≈ ω_m (m excited)']], value: 'n', onChange: s });
-  const yScale = selectField(controls, { id: 'ir-yscale', label: 'amplitude axis', options: [['linear', 'linear'], ['log', 'log']], value: 'linear', onChange: s });
+  const yScale = selectField(controls, { id: 'ir-yscale', label: 'amplitude axis', options: [['auto', 'auto (log when the stable amplitudes span 3 decades)'], ['linear', 'linear, scaled to the stable branches'], ['log', 'log']], value: 'auto', onChange: s });
   const presetSel = selectField(controls, { id: 'ir-preset', label: 'paper case', options: [['', '—'], ...presets.map((p) => [p.id, p.title])], value: '' });
   for (const [k, fld] of Object.entries(f)) ctx.url.add(`ir.${k}`, numberInput(fld.input, { def: '', allowEmpty: true, integer: k === 'm' || k === 'n' }));
   ctx.url.add('ir.excited', selectInput(excited.select, 'n'));
   ctx.url.add('ir.case', selectInput(presetSel.select, ''));
-  ctx.url.add('ir.yscale', selectInput(yScale.select, 'linear'));
+  ctx.url.add('ir.yscale', selectInput(yScale.select, 'auto'));
   for (const p of presets) ctx.internalPresets.push([`view=internal&ir.case=${p.id}&${presetFragment(p.options)}`, `${p.title} (2:1)`]);
   presetSel.select.addEventListener('change', () => {
     const p = presets.find((q) => q.id === presetSel.select.value);
@@ -175,16 +175,21 @@ export function createInternalView(ctx) {
    * above is clipped, and the figure's note says so.
    */
   const yAxis = (r) => {
-    if (yScale.select.value === 'log') return { axis: { type: 'log', title: { text: 'modal amplitude' }, exponentformat: 'e' }, clipped: false };
     let top = 0;
     let all = 0;
+    let low = Infinity;
     for (const b of r.branches) {
       for (let j = 0; j < b.am.length; j++) {
         const v = Math.max(b.am[j], b.an[j]);
         all = Math.max(all, v);
-        if (b.stable[j]) top = Math.max(top, v);
+        if (b.stable[j]) {
+          top = Math.max(top, v);
+          for (const w of [b.am[j], b.an[j]]) if (w > 1e-12) low = Math.min(low, w);
+        }
       }
     }
+    const mode = yScale.select.value === 'auto' ? (top > 0 && top / low > 1e3 ? 'log' : 'linear') : yScale.select.value;
+    if (mode === 'log') return { axis: { type: 'log', title: { text: 'modal amplitude (log)' }, exponentformat: 'e' }, clipped: false };
     for (const p of r.specialPoints ?? []) top = Math.max(top, p.am, p.an);
     if (!(top > 0) || all <= 1.3 * top) return { axis: { title: { text: 'modal amplitude' }, rangemode: 'tozero' }, clipped: false };
     return { axis: { title: { text: 'modal amplitude' }, range: [0, 1.25 * top] }, clipped: true, top: 1.25 * top, all };
@@ -274,7 +279,7 @@ export function createInternalView(ctx) {
     ratio.setWarnings(wf);
     freq.setWarnings(wq);
     ctx.rb.validity = { ...(ctx.rb.validity ?? {}), internalForce: wf, internalFrequency: wq };
-    for (const [w, what] of [...wf.map((w) => [w, 'force response']), ...wq.map((w) => [w, 'frequency response'])]) summary.appendChild(el('span', { class: 'summary-warning', text: `⚠ ${what}: ${w.text}` }));
+    for (const [w, what] of [[wf, 'Force response'], [wq, 'Frequency response']]) if (w.length) summary.appendChild(el('span', { class: 'summary-warning', text: `⚠ ${what} ${validitySummary(w)}` }));
     exact.overlay.sync(state, { fo, rf, qo, rq });
     if (rf) {
       const { tr, curves } = curveTraces(rf, 'param');

@@ -5,7 +5,7 @@
 import { el, fmt, parseNumber, parseList } from './util.js';
 import { PlotCard, COLORS, branchTraces } from './plot.js';
 import { engineering } from './units.js';
-import { validityWarnings } from './validity.js';
+import { validityWarnings, validitySummary } from './validity.js';
 
 const XI_COLORS = ['#1f5fbf', '#c0392b', '#2e8b57', '#d68910', '#8e44ad', '#17a2b8', '#6d4c41', '#222222'];
 import { textField, selectField } from './controls.js';
@@ -280,7 +280,7 @@ export function createPrimaryView(ctx) {
     summary.textContent = `Mode ${exc.mode}: ω = ${fmt(md.omega, 5)}, Γ = ${fmt(md.gamma, 4)} (${md.gamma < 0 ? 'softening' : 'hardening'}), C_m = ${fmt(md.damping, 4)}, F = λ|ψᵀf0| = ${fmt(md.force, 4)}, peak a = F/(ωC) = ${fmt(r.aMax, 4)}. ` +
       (band ? `Folds at Ω = ${folds.map((w) => fmt(w, 5)).join(', ')}: multistable for ${fmt(band[0], 5)} < Ω < ${fmt(band[1], 5)}. ` : 'No fold in the window: no multistability. ') +
       `At Ω = ${fmt(exc.omega, 5)}: ${cr.length} solution(s), ${stable.length} stable.` + engineeringLine(state, r);
-    for (const w of warns) summary.appendChild(el('span', { class: 'summary-warning', text: `⚠ ${w.text}` }));
+    if (warns.length) summary.appendChild(el('span', { class: 'summary-warning', text: `⚠ The FRC is ${validitySummary(warns)}` }));
     drawConfigurations(state, r, stable, opts);
     drawFig7(state, r, xiList, lociXi, opts);
   }

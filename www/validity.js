@@ -61,14 +61,14 @@ function rotationCheck(input) {
   const rot = ps.reduce((s, p) => s + p.a * rotationPerAmplitude(modal, p.mode), 0);
   if (!(rot > ROTATION_BOUND)) return [];
   const where = ps.filter((p) => p.at).map((p) => `a${ps.length > 1 ? `(mode ${p.mode})` : ''} = ${fmtShort(p.a)} at ${p.at}`).join(', ');
-  return [{ level: rot > 10 * ROTATION_BOUND ? 'error' : 'warning', text: `Rotations up to ${fmtShort(rot)} rad on a stable branch (${where}): beyond the small-rotation bound of ${ROTATION_BOUND} rad of the third-order model; the curves are drawn as computed but are outside the model's assumptions.` }];
+  return [{ level: rot > 10 * ROTATION_BOUND ? 'error' : 'warning', short: `rotations up to ${fmtShort(rot)} rad (bound ${ROTATION_BOUND} rad)`, text: `Rotations up to ${fmtShort(rot)} rad on a stable branch (${where}): beyond the small-rotation bound of ${ROTATION_BOUND} rad of the third-order model; the curves are drawn as computed but are outside the model's assumptions.` }];
 }
 
 /** Modal amplitudes that are not small (the multiple-scales ordering a = O(ε)). */
 function orderingCheck(input) {
   const ps = peaks(input).filter((p) => p.a > AMPLITUDE_BOUND);
   if (!ps.length) return [];
-  return [{ level: 'warning', text: `Modal amplitude ${ps.map((p) => `${fmtShort(p.a)} (mode ${p.mode})`).join(', ')} > ${AMPLITUDE_BOUND}: far above the asymptotic ordering a ≪ 1 of the multiple-scales solution.` }];
+  return [{ level: 'warning', short: `modal amplitude ${fmtShort(Math.max(...ps.map((p) => p.a)))} (bound ${AMPLITUDE_BOUND})`, text: `Modal amplitude ${ps.map((p) => `${fmtShort(p.a)} (mode ${p.mode})`).join(', ')} > ${AMPLITUDE_BOUND}: far above the asymptotic ordering a ≪ 1 of the multiple-scales solution.` }];
 }
 
 /** A load per roller above the cable tension: not a perturbation of the prestressed cable. */
@@ -78,14 +78,19 @@ function loadCheck(input) {
   if (!(lambda > 0)) return [];
   const F = lambda * modal.forceScale;
   if (!(F > LOAD_BOUND * params.cableTension)) return [];
-  return [{ level: 'warning', text: `Load per roller F = λ fc = ${fmtShort(F / 1e3)} kN is ${fmtShort(F / params.cableTension)} times the cable tension N0 = ${fmtShort(params.cableTension / 1e3)} kN (λ = ${fmtShort(lambda)}; bound ${LOAD_BOUND} N0): far above the asymptotic ordering of the load.` }];
+  return [{ level: 'warning', short: `load per roller ${fmtShort(F / params.cableTension)} N0 (bound ${LOAD_BOUND} N0)`, text: `Load per roller F = λ fc = ${fmtShort(F / 1e3)} kN is ${fmtShort(F / params.cableTension)} times the cable tension N0 = ${fmtShort(params.cableTension / 1e3)} kN (λ = ${fmtShort(lambda)}; bound ${LOAD_BOUND} N0): far above the asymptotic ordering of the load.` }];
 }
 
 /** The checks, in order; append one to add a warning (e.g. roller lift-off). */
 export const CHECKS = [rotationCheck, orderingCheck, loadCheck];
 
+/** One line for a view's summary: "outside the model's validity: rotations up to …; …". */
+export function validitySummary(list) {
+  return list.length ? `outside the model's validity: ${list.map((w) => w.short ?? w.text).join('; ')} (details on the figure).` : '';
+}
+
 /**
- * Warnings of a result: a list of { level: 'warning' | 'error', text }.
+ * Warnings of a result: a list of { level: 'warning' | 'error', text, short }.
  * `input` = { kind: 'primary' | 'internal', result, state: { params, modal, exc }, lambda }.
  */
 export function validityWarnings(input) {
