@@ -4,15 +4,16 @@
 import { parseNumber, quote } from './util.js';
 
 /**
- * Dimensions: each a map unit → factor to the dimension's SI unit (the first entry). Every
- * field unit of the page belongs to one of them.
+ * Dimensions: each a map unit → factor to the dimension's SI unit (the first entry), a number
+ * or a ratio [numerator, denominator] (so that 8 m/s is 28.8 km/h exactly). Every field unit
+ * of the page belongs to one of them.
  */
 const DIMENSIONS = {
   length: { m: 1, mm: 1e-3, cm: 1e-2, km: 1e3 },
   force: { N: 1, kN: 1e3, MN: 1e6 },
   mass: { kg: 1, g: 1e-3, t: 1e3 },
-  speed: { 'm/s': 1, 'km/h': 1 / 3.6 },
-  angle: { rad: 1, mrad: 1e-3, deg: Math.PI / 180, '°': Math.PI / 180 },
+  speed: { 'm/s': 1, 'km/h': [1, 3.6] },
+  angle: { rad: 1, mrad: 1e-3, deg: [Math.PI, 180], '°': [Math.PI, 180] },
   stiffness: { 'N/m': 1, 'kN/m': 1e3, 'MN/m': 1e6, 'kN/mm': 1e6, 'N/mm': 1e3 },
   massPerLength: { 'kg/m': 1, 't/m': 1e3 },
   flexural: { 'N·m²': 1, 'kN·m²': 1e3, 'MN·m²': 1e6 },
@@ -67,7 +68,9 @@ export function parseQuantity(text, fieldUnit) {
   if (!Object.hasOwn(units, unit)) {
     return { error: `${quote(t)}: ${quote(m[2], 12)} is not a unit of ${dim.replace(/([A-Z])/g, ' $1').toLowerCase()} (use ${Object.keys(units).join(', ')})` };
   }
-  const value = (v * units[unit]) / units[fieldUnit];
+  const [nu, du] = [].concat(units[unit], 1);
+  const [nf, df] = [].concat(units[fieldUnit], 1);
+  const value = unit === fieldUnit ? v : (v * nu * df) / (du * nf);
   return Number.isFinite(value) ? { value } : { error: `${quote(t)} is out of range` };
 }
 
