@@ -39,4 +39,8 @@ if [ "$release" = 1 ] && [ "${WASM_OPT:-1}" != 0 ]; then
   mv "$wasm.opt" "$wasm"
   echo "[wasm-build] wasm-opt $(node_modules/.bin/wasm-opt --version | awk '{print $3}'): $wasm $before -> $(wc -c < "$wasm") bytes"
 fi
+# wasm-bindgen 0.2.130 indents the declarations that follow non-ASCII text in the TypeScript
+# section (the parameter docs' "B1–B2", "…") by hundreds of spaces: whitespace only, but
+# unreadable; strip runs of 40 or more leading spaces.
+sed -i -E 's/^ {40,}//' "$out_dir/roller_battery.d.ts"
 node scripts/check-pkg.mjs "$out_dir" "$target"
