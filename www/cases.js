@@ -80,7 +80,7 @@ export function createCasesView(ctx) {
   const grid = el('div', { class: 'grid' });
   panel.append(el('h2', { text: 'Cases: baseline, save and load, sensitivity' }), actions, message, status, el('div', { class: 'table-wrap' }, [table]), sens, grid);
   const frcCard = new PlotCard(grid, { id: 'cs.frc', title: 'FRC of the excited mode: current (colour) and baseline (grey)', height: 330, units: { xaxis: 'omega' } });
-  const sensCard = new PlotCard(grid, { id: 'cs.sensitivity', title: 'Natural frequencies against one parameter', height: 360 });
+  const sensCard = new PlotCard(grid, { id: 'cs.sensitivity', title: 'Natural frequencies against one parameter', height: 360, units: { yaxis: 'hz' } });
 
   let baseline = null; // { label, params, exc, modal, gamma, frc }
   let last = null;

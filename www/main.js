@@ -236,6 +236,7 @@ async function main() {
     unitScales.omega = (x.lper * 3.6) / (2 * Math.PI * m.tc);
     unitScales.length = m.lengthScale * 1e3;
     unitScales.lambda = m.forceScale / 1e3;
+    unitScales.hz = 1 / (2 * Math.PI * m.tc);
     exc.engNote.textContent = `Excitation ${fmt(x.omega / (2 * Math.PI * m.tc), 4)} Hz; load per roller F = λ fc = ${fmt((x.lambda * m.forceScale) / 1e3, 4)} kN (fc = ${fmt(m.forceScale / 1e3, 4)} kN); length unit Lhb = ${fmt(m.lengthScale, 4)} m.`;
     try {
       const d = dangerSummary(lib, st, x.vmax);

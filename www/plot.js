@@ -92,11 +92,12 @@ const BASE_LAYOUT = {
  * (main.js sets them from the last valid state): Ω → cable speed [km/h], a displacement in
  * units of L_hb → [mm], λ → load per roller [kN].
  */
-export const unitScales = { omega: null, length: null, lambda: null };
+export const unitScales = { omega: null, length: null, lambda: null, hz: null };
 const UNIT_TITLE = {
   omega: () => 'Vc [km/h]',
   length: (t) => `${t.replace(/ \[Lhb\]$/, '')} [mm]`,
   lambda: () => 'load per roller F = λ fc [kN]',
+  hz: () => 'f [Hz]',
 };
 
 /**
