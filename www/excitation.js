@@ -1,7 +1,9 @@
 // Excitation: excited mode, load λ, damping scale ξ, and the frequency Ω, which can be given as
 // cable speed V_c [km/h] with interwire distance L_per [m]: Ω = 2π V_c t_c / L_per (paper §2:
 // Ω = 2π V_c/L_per in the units of §2.3). Ω is the stored value; V_c follows it.
-import { el, parseNumber, fmt } from './util.js';
+import { el, parseNumber, fmt, plainMessage, quote } from './util.js';
+import { parseQuantity } from './units.js';
+import { dangerBox, SERVICE_KMH } from './danger.js';
 import { collapsible } from './params.js';
 import { textField } from './controls.js';
 import { numberInput } from './url-state.js';
@@ -21,6 +23,18 @@ export const PAPER = {
  * (ISR 2012). Put the rope's own values.
  */
 export const ROPE = { strandPitch: '0.045', layLength: '0.27' };
+/** The page's names of the excitation fields (in messages). */
+export const LABELS = {
+  mode: 'Excited mode m',
+  lambda: 'λ (load per roller F/fc)',
+  xi: 'ξ (damping scale)',
+  vc: 'Vc (cable speed)',
+  lper: 'Lper (interwire distance)',
+  omega: 'Ω (excitation frequency)',
+  vmax: 'Service speeds up to',
+  pitch: 'strand pitch',
+  lay: 'rope lay length',
+};
 
 export const kmhFromOmega = (omega, lper, tc) => ((omega * lper) / (2 * Math.PI * tc)) * 3.6;
 export const omegaFromKmh = (kmh, lper, tc) => (2 * Math.PI * (kmh / 3.6) * tc) / lper;
@@ -46,6 +60,10 @@ export class Excitation {
     this.lay = textField(fs, { id: 'x-lay', label: 'rope lay length (f = Vc / lay)', unit: 'm', value: ROPE.layLength, onInput: () => this.fromOmega(true) });
     this.speedNote = el('p', { class: 'hint', 'aria-live': 'polite' });
     fs.appendChild(this.speedNote);
+    this.vmax = textField(fs, { id: 'x-vmax', label: 'Service speeds up to', unit: 'km/h', value: String(SERVICE_KMH), onInput: edit });
+    this.engNote = el('p', { class: 'hint', id: 'x-eng' });
+    this.danger = dangerBox();
+    fs.append(this.engNote, this.danger.element);
     const d = this.defaults;
     url.add('x.mode', numberInput(this.mode.input, { def: d.mode, integer: true, min: 1 }));
     url.add('x.lambda', numberInput(this.lambda.input, { def: d.lambda }));
@@ -53,6 +71,7 @@ export class Excitation {
     url.add('x.lper', numberInput(this.lper.input, { def: d.lper }));
     url.add('x.pitch', numberInput(this.pitch.input, { def: ROPE.strandPitch }));
     url.add('x.lay', numberInput(this.lay.input, { def: ROPE.layLength }));
+    url.add('x.vmax', { get: () => this.vmax.input.value.trim(), set: (v) => (this.vmax.input.value = v), def: () => String(SERVICE_KMH), check: (v) => parseQuantity(v, 'km/h').error ?? null });
     const om = numberInput(this.omega.input, { def: d.omega });
     url.add('x.omega', { ...om, set: (v) => { this.omega.input.value = v; this.fromOmega(false); } });
     this.fromOmega(false);
@@ -61,12 +80,12 @@ export class Excitation {
   /** Ω or L_per edited (or t_c changed): recompute V_c. */
   fromOmega(notify) {
     const w = parseNumber(this.omega.input.value);
-    const l = parseNumber(this.lper.input.value);
+    const l = parseQuantity(this.lper.input.value, 'm').value ?? null;
     if (w !== null && l !== null && l > 0) {
       this.vc.input.value = kmhFromOmega(w, l, this.tc).toPrecision(5);
       const ms = (w * l) / (2 * Math.PI * this.tc);
-      const pitch = parseNumber(this.pitch.input.value);
-      const lay = parseNumber(this.lay.input.value);
+      const pitch = parseQuantity(this.pitch.input.value, 'm').value ?? null;
+      const lay = parseQuantity(this.lay.input.value, 'm').value ?? null;
       const rope = pitch > 0 && lay > 0 ? `; at this speed the strands pass a roller at ${fmt(ms / pitch, 4)} Hz and the rope lay at ${fmt(ms / lay, 4)} Hz` : '';
       this.speedNote.textContent = `Ω = ${fmt(w, 5)} ↔ Vc = ${this.vc.input.value} km/h = ${fmt(ms, 4)} m/s (tc = ${fmt(this.tc * 1e3, 4)} ms)${rope}`;
     }
@@ -75,13 +94,29 @@ export class Excitation {
 
   /** V_c edited: recompute Ω. */
   fromSpeed() {
-    const v = parseNumber(this.vc.input.value);
-    const l = parseNumber(this.lper.input.value);
+    const v = parseQuantity(this.vc.input.value, 'km/h').value ?? null;
+    const l = parseQuantity(this.lper.input.value, 'm').value ?? null;
     if (v !== null && l !== null && l > 0) {
       this.omega.input.value = omegaFromKmh(v, l, this.tc).toPrecision(6);
       this.speedNote.textContent = `Vc = ${fmt(v, 5)} km/h ↔ Ω = ${this.omega.input.value}`;
     }
     this.onChange();
+  }
+
+  /** Set fields from a loaded case ({ mode, lambda, xi, omega, lper, vmax }, numbers). */
+  setValues(x) {
+    // a value equal to the default keeps the default's text (so the link stays short)
+    const def = { ...this.defaults, vmax: String(SERVICE_KMH), pitch: ROPE.strandPitch, lay: ROPE.layLength };
+    const put = (f, k) => x[k] !== undefined && (f.input.value = Number(def[k]) === x[k] ? def[k] : String(x[k]));
+    put(this.mode, 'mode');
+    put(this.lambda, 'lambda');
+    put(this.xi, 'xi');
+    put(this.lper, 'lper');
+    put(this.omega, 'omega');
+    put(this.vmax, 'vmax');
+    put(this.pitch, 'pitch');
+    put(this.lay, 'lay');
+    this.fromOmega(false);
   }
 
   setTc(tc) {
@@ -95,30 +130,37 @@ export class Excitation {
   read() {
     const out = {};
     let ok = true;
-    const num = (f, name, rule) => {
-      const v = parseNumber(f.input.value);
-      let m = v === null ? `${name}: "${f.input.value}" is not a number` : rule ? rule(v) : null;
+    const num = (f, name, rule, unit = '') => {
+      const r = parseQuantity(f.input.value, unit);
+      const v = r.error ? null : r.value;
+      const m = r.error ? `${name}: ${r.error}` : rule ? rule(v) : null;
       f.setError(m);
       if (m) ok = false;
       return v;
     };
-    out.mode = num(this.mode, 'x.mode', (v) => (Number.isInteger(v) && v >= 1 ? null : 'x.mode: must be a mode number ≥ 1'));
-    out.lambda = num(this.lambda, 'x.lambda');
-    out.xi = num(this.xi, 'x.xi');
-    out.lper = num(this.lper, 'x.lper', (v) => (v > 0 ? null : 'x.lper: must be > 0'));
-    out.omega = num(this.omega, 'x.omega', (v) => (v > 0 ? null : 'x.omega: must be > 0'));
-    out.pitch = num(this.pitch, 'x.pitch', (v) => (v > 0 ? null : 'x.pitch: must be > 0'));
-    out.lay = num(this.lay, 'x.lay', (v) => (v > 0 ? null : 'x.lay: must be > 0'));
-    this.vc.setError(null);
+    out.mode = num(this.mode, LABELS.mode, (v) => (Number.isInteger(v) && v >= 1 ? null : `${LABELS.mode}: must be a mode number ≥ 1`));
+    out.lambda = num(this.lambda, LABELS.lambda);
+    out.xi = num(this.xi, LABELS.xi);
+    out.lper = num(this.lper, LABELS.lper, (v) => (v > 0 ? null : `${LABELS.lper}: must be > 0`), 'm');
+    out.omega = num(this.omega, LABELS.omega, (v) => (v > 0 ? null : `${LABELS.omega}: must be > 0`));
+    out.pitch = num(this.pitch, LABELS.pitch, (v) => (v > 0 ? null : `${LABELS.pitch}: must be > 0`), 'm');
+    out.lay = num(this.lay, LABELS.lay, (v) => (v > 0 ? null : `${LABELS.lay}: must be > 0`), 'm');
+    out.vmax = num(this.vmax, LABELS.vmax, (v) => (v > 0 && v <= 1000 ? null : `${LABELS.vmax}: must be in (0, 1000] km/h`), 'km/h');
+    // the cable speed follows Ω; text in it that is not a speed is an error, never ignored
+    const vcText = this.vc.input.value.trim();
+    const vcr = vcText === '' ? { value: null } : parseQuantity(vcText, 'km/h');
+    const vcErr = vcr.error ? `${LABELS.vc}: ${vcr.error}` : vcr.value !== null && !(vcr.value > 0) ? `${LABELS.vc}: must be > 0 km/h (got ${quote(vcText, 20)})` : null;
+    this.vc.setError(vcErr);
+    if (vcErr) ok = false;
     out.vc = ok ? kmhFromOmega(out.omega, out.lper, this.tc) : null;
     return ok ? { exc: out } : { errors: true };
   }
 
   /** Show a library options error (options.lambda / options.xi / options.mode) at its field. */
   markOption(message) {
-    const m = /^options\.(lambda|xi|mode)\b/.exec(message);
+    const m = /^options\.(lambda|xi|mode)\b(?:\[\d+\])?:?\s*/.exec(message);
     if (!m) return false;
-    ({ lambda: this.lambda, xi: this.xi, mode: this.mode })[m[1]].setError(message);
+    ({ lambda: this.lambda, xi: this.xi, mode: this.mode })[m[1]].setError(`${LABELS[m[1]]}: ${plainMessage(message.slice(m[0].length))}`);
     return true;
   }
 }

@@ -1,17 +1,23 @@
 // The calculator page: parameter editor, views, URL state. ES modules, no framework; the
 // asymptotic views call the wasm API on the main thread (a few ms each), the time integrator
 // runs in a module worker (sweep.js / sweep-worker.js).
-import { el, $, errorMessage, rafDebounce } from './util.js';
-import { ParamEditor } from './params.js';
+import { el, $, errorMessage, rafDebounce, cap } from './util.js';
+import { ParamEditor, pageMessage, narrowScreen } from './params.js';
 import { UrlState } from './url-state.js';
 import { Excitation } from './excitation.js';
-import { registry } from './plot.js';
+import { registry, unitScales } from './plot.js';
+import { dangerSummary } from './danger.js';
+import { setUnitSystem } from './units.js';
+import { selectInput } from './url-state.js';
+import { setExportInfo } from './export.js';
+import { fmt } from './util.js';
 import { createModesView } from './modes.js';
 import { createNonlinearityView } from './nonlinearity.js';
 import { createPrimaryView } from './primary.js';
 import { createInternalView } from './internal.js';
 import { createSpeedMapView } from './speedmap.js';
 import { createLoadsView } from './loads.js';
+import { createCasesView } from './cases.js';
 import { setLibrary } from './geometry.js';
 import { loadLibrary } from './library.js';
 import { buildReport } from './report.js';
@@ -54,6 +60,7 @@ async function main() {
   const url = new UrlState();
   const form = $('params-form');
 
+  const ctx0 = {};
   let pendingT0 = null;
   // an unexpected exception ends this recomputation with a message, never the page
   const run = rafDebounce(() => recompute().catch((err) => {
@@ -70,6 +77,29 @@ async function main() {
   };
 
   const editor = new ParamEditor(form, defaults, schedule);
+  // case studies (caseStudies() of the library): the selected one is the editor's defaults, so
+  // a link holds `case=<id>` and only the fields that differ from it
+  const cases = typeof lib.caseStudies === 'function' ? lib.caseStudies() : [{ id: 'joint-fit', name: 'Case study', reproduces: '', givesUp: '', params: defaults }];
+  const caseSel = $('case');
+  for (const c of cases) caseSel.appendChild(el('option', { value: c.id, text: c.name }));
+  const caseInfo = $('case-info');
+  $('case-details').open = !narrowScreen();
+  const currentCase = () => cases.find((c) => c.id === caseSel.value) ?? cases[0];
+  function selectCase(id) {
+    caseSel.value = cases.some((c) => c.id === id) ? id : cases[0].id;
+    const c = currentCase();
+    editor.setDefaults(c.params);
+    caseInfo.textContent = c.reproduces ? `Reproduces: ${c.reproduces}. Gives up: ${c.givesUp}.` : '';
+  }
+  url.add('case', { first: true, get: () => caseSel.value, set: (v) => selectCase(v), def: () => cases[0].id, check: (v) => (cases.some((c) => c.id === v) ? null : `must be one of ${cases.map((c) => c.id).join(', ')}`) });
+  caseSel.addEventListener('change', () => {
+    selectCase(caseSel.value);
+    editor.reset();
+    schedule();
+  });
+  selectCase(cases[0].id);
+  ctx0.caseName = () => `${currentCase().id}${editor.modified() ? '-modified' : ''}`;
+  ctx0.caseLabel = () => `${currentCase().name}${editor.modified() ? ' (modified)' : ''}`;
   for (const path of editor.fields.keys()) {
     url.add(`p.${path}`, {
       get: () => editor.text(path),
@@ -82,7 +112,9 @@ async function main() {
 
   let state = null; // last valid { params, modal, exc, version }
   const ctx = {
+    ...ctx0,
     lib,
+    rb,
     url,
     schedule,
     defaults,
@@ -96,7 +128,15 @@ async function main() {
       if (v) v.version = -1;
     },
   };
-  const views = [createModesView, createNonlinearityView, createPrimaryView, createInternalView, createLoadsView, createSpeedMapView].map((f) => f(ctx));
+  // a loaded case file (cases.js validated it): its case study, parameters and excitation
+  ctx.loadCase = (c) => {
+    const id = String(c.caseId ?? '').replace(/-modified$/, '');
+    if (cases.some((x) => x.id === id)) selectCase(id);
+    editor.setAll(c.params);
+    exc.setValues(c.excitation);
+    schedule();
+  };
+  const views = [createModesView, createNonlinearityView, createPrimaryView, createInternalView, createLoadsView, createSpeedMapView, createCasesView].map((f) => f(ctx));
   const tabs = $('tabs');
   const panels = $('panels');
   let active = views[0];
@@ -205,7 +245,10 @@ async function main() {
     const problems = url.apply(frag);
     exc.fromOmega(false);
     const box = $('url-message');
-    box.textContent = problems.length ? `${problems.join('\n')}\n(The other values of the link were applied.)` : '';
+    // every problem capped, and at most 12 of them: a link can be of any length
+    const shown = problems.slice(0, 12).map((p) => cap(p, 300));
+    if (problems.length > 12) shown.push(`… and ${problems.length - 12} more`);
+    box.textContent = problems.length ? `${shown.join('\n')}\n(The other values of the link were applied.)` : '';
     box.hidden = problems.length === 0;
     return problems;
   }
@@ -221,6 +264,40 @@ async function main() {
   window.addEventListener('hashchange', () => {
     if (location.hash.replace(/^#/, '') === written) return;
     applyFragment(location.hash);
+    schedule();
+  });
+
+  // the excitation in engineering units, the danger summary, the unit factors of the figures
+  function updateExcitationInfo(st) {
+    const { modal: m, exc: x } = st;
+    unitScales.omega = (x.lper * 3.6) / (2 * Math.PI * m.tc);
+    unitScales.length = m.lengthScale * 1e3;
+    unitScales.lambda = m.forceScale / 1e3;
+    unitScales.hz = 1 / (2 * Math.PI * m.tc);
+    exc.engNote.textContent = `Excitation ${fmt(x.omega / (2 * Math.PI * m.tc), 4)} Hz; load per roller F = λ fc = ${fmt((x.lambda * m.forceScale) / 1e3, 4)} kN (fc = ${fmt(m.forceScale / 1e3, 4)} kN); length unit Lhb = ${fmt(m.lengthScale, 4)} m.`;
+    try {
+      const d = dangerSummary(lib, st, x.vmax);
+      exc.danger.show(d);
+      // the same verdict in one line above the views (on a phone the Excitation group is below them)
+      const top = $('danger-top');
+      top.dataset.level = d.level;
+      top.textContent = `${{ danger: 'Danger', warn: 'Caution', ok: 'Clear' }[d.level]} at Vc = ${fmt(d.vc, 4)} km/h: ${d.near.length ? d.near.slice(0, 2).map((n) => `mode ${n.mode} ${n.detuning >= 0 ? '+' : '−'}${fmt(Math.abs(100 * n.detuning), 2)} % (${n.dkmh >= 0 ? '+' : '−'}${fmt(Math.abs(n.dkmh), 3)} km/h)`).join(', ') : 'no mode within 10 %'}${d.band ? `; inside the multistable band of mode ${d.band.mode}` : ''}; ${d.crossed.length} resonance(s) crossed up to ${fmt(x.vmax, 3)} km/h (Excitation group).`;
+      top.hidden = false;
+      rb.danger = { level: d.level, lines: d.lines, near: d.near.map((n) => n.mode), band: d.band?.mode ?? null, crossed: d.crossed.length };
+    } catch (err) {
+      exc.danger.clear(`Danger summary unavailable: ${errorMessage(err)}`);
+    }
+  }
+
+  // the unit toggle of the results: model (nondimensional) or engineering units
+  const unitSel = el('select', { id: 'units' }, [el('option', { value: 'model', text: 'Results: model units (nondimensional)' }), el('option', { value: 'eng', text: 'Results: engineering units (km/h, mm, kN, Hz)' })]);
+  const unitLabel = el('label', { for: 'units', text: 'Units', class: 'visually-hidden' });
+  $('preset').closest('.toolbar').append(el('span', { class: 'tb' }, [unitLabel, unitSel]));
+  const uc = selectInput(unitSel, 'model');
+  url.add('units', { ...uc, set: (v) => { unitSel.value = v; setUnitSystem(v); } });
+  unitSel.addEventListener('change', () => {
+    setUnitSystem(unitSel.value);
+    for (const v of views) v.version = -1;
     schedule();
   });
 
@@ -244,10 +321,11 @@ async function main() {
         exc.setTc(modal.tc);
         const again = exc.read();
         next = { params: r.params, modal, exc: again.exc, version: ++version };
+        updateExcitationInfo(next);
       } catch (err) {
         ok = false;
         const msg = errorMessage(err);
-        if (!editor.markMessage(msg)) general.push(msg);
+        if (!editor.markMessage(msg)) general.push(pageMessage(msg));
       }
     }
     let viewOk = true;
@@ -260,7 +338,7 @@ async function main() {
       } catch (err) {
         viewOk = false;
         const msg = errorMessage(err);
-        if (!exc.markOption(msg) && !editor.markMessage(msg)) general.push(msg);
+        if (!exc.markOption(msg) && !editor.markMessage(msg)) general.push(pageMessage(msg));
       }
     }
     const stale = !ok || !viewOk;
@@ -278,6 +356,20 @@ async function main() {
     rb.ready = true;
   }
 
+  // every PNG / SVG export carries the case and its main parameters as a caption
+  setExportInfo({
+    caseName: () => ctx.caseName?.() ?? 'case-study',
+    caption: () => {
+      if (!state) return [];
+      const { params: p, modal: m, exc: x } = state;
+      return [
+        `Case: ${ctx.caseLabel?.() ?? 'case study'}. Roller battery calculator (after Appl. Sci. 2021, 11, 9486); computed ${new Date().toISOString().slice(0, 16)}Z.`,
+        `N0 = ${fmt(p.cableTension / 1e3, 5)} kN, ρAc = ${fmt(p.cableMass, 4)} kg/m, L1 = ${fmt(p.spanLeft, 4)} m, L2 = ${fmt(p.spanRight, 4)} m, Lhb = ${fmt(p.beamLength, 4)} m, EIhb = ${fmt(p.beamEi, 4)} N·m², ρAhb = ${fmt(p.beamMass, 4)} kg/m, φR = ${fmt(p.phiR, 4)} rad, K(P1) = ${fmt(p.contactStiffness[0], 4)} N/m, mP(P1) = ${fmt(p.mP[0], 4)} kg, ne = ${p.ne}, Nb = ${p.nb}.`,
+        `Excitation: mode ${x.mode}, λ = ${fmt(x.lambda, 4)} (F = ${fmt((x.lambda * m.forceScale) / 1e3, 4)} kN per roller), ξ = ${fmt(x.xi, 3)}, Ω = ${fmt(x.omega, 5)} (Vc = ${fmt(x.vc, 4)} km/h at Lper = ${fmt(x.lper, 4)} m).`,
+        `Units: Ω, σ, λ and modal amplitudes nondimensional (paper §2.3: time tc = ${fmt(m.tc * 1e3, 4)} ms, length Lhb = ${fmt(m.lengthScale, 4)} m, force fc = ${fmt(m.forceScale, 4)} N); physical quantities as the axis titles say.`,
+      ];
+    },
+  });
   ctx.schedule = schedule;
   ctx.writeUrl = writeUrl;
   const problems = applyFragment(location.hash);

@@ -3,17 +3,25 @@
 // mode and the tests can find it.
 import Plotly from './vendor/plotly.mjs';
 import { el } from './util.js';
-import { download, exportTools, toCSV, toJSON } from './export.js';
+import { engineering } from './units.js';
+import { download, exportTools, toCSV, toJSON, exportInfo, exportName, dataUrlBlob } from './export.js';
 
 export { Plotly };
 
 /** id → PlotCard, every plot of the page. */
 export const registry = new Map();
 
+// Everything is computed and kept locally: no Plotly logo, no "Share chart" / cloud upload,
+// no "Edit in Chart Studio" link, no server URL (the card's own buttons export).
 const CONFIG = {
   responsive: true,
   displaylogo: false,
-  modeBarButtonsToRemove: ['select2d', 'lasso2d', 'toImage'],
+  showSendToCloud: false,
+  showEditInChartStudio: false,
+  showLink: false,
+  sendData: false,
+  plotlyServerURL: '',
+  modeBarButtonsToRemove: ['select2d', 'lasso2d', 'toImage', 'sendChartToCloud', 'sendDataToCloud', 'editInChartStudio'],
 };
 
 /** Drawing statistics (read by the tests). */
@@ -79,18 +87,81 @@ const BASE_LAYOUT = {
   plot_bgcolor: '#ffffff',
 };
 
+/**
+ * Factors from the model's nondimensional quantities to engineering units, for the unit toggle
+ * (main.js sets them from the last valid state): Ω → cable speed [km/h], a displacement in
+ * units of L_hb → [mm], λ → load per roller [kN].
+ */
+export const unitScales = { omega: null, length: null, lambda: null, hz: null };
+const UNIT_TITLE = {
+  omega: () => 'Vc [km/h]',
+  length: (t) => `${t.replace(/ \[Lhb\]$/, '')} [mm]`,
+  lambda: () => 'load per roller F = λ fc [kN]',
+  hz: () => 'f [Hz]',
+};
+
+/**
+ * The figure in engineering units: every trace, shape, annotation and range on an axis named
+ * in `units` ({ xaxis: 'omega', yaxis2: 'length', ... }) scaled by its factor, the axis title
+ * replaced. The exported CSV / JSON stay in model units (their columns say so).
+ */
+export function toEngineering(traces, layout, units) {
+  const f = {};
+  for (const [axis, kind] of Object.entries(units)) if (unitScales[kind] > 0) f[axis] = { k: unitScales[kind], kind };
+  if (!Object.keys(f).length) return { traces, layout };
+  const ax = (ref, xy) => (ref && ref !== 'paper' && !/domain/.test(ref) ? `${xy}axis${ref.slice(1)}` : null);
+  const isLog = (a) => layout[a]?.type === 'log';
+  const scale = (a, v) => (v === null || v === undefined || typeof v !== 'number' ? v : v * f[a].k);
+  const out = traces.map((t) => {
+    const c = { ...t };
+    for (const xy of ['x', 'y']) {
+      const a = ax(t[`${xy}axis`] ?? xy, xy);
+      if (a && f[a] && t[xy]) c[xy] = Array.from(t[xy], (v) => scale(a, v));
+    }
+    return c;
+  });
+  const L = { ...layout };
+  for (const [a, { k, kind }] of Object.entries(f)) {
+    const old = L[a] ?? {};
+    const title = typeof old.title === 'object' ? old.title.text ?? '' : old.title ?? '';
+    L[a] = { ...old, title: { ...(typeof old.title === 'object' ? old.title : {}), text: UNIT_TITLE[kind](title) } };
+    if (Array.isArray(old.range)) L[a].range = old.range.map((v) => (isLog(a) ? v + Math.log10(k) : v * k));
+  }
+  L.shapes = (layout.shapes ?? []).map((sh) => {
+    const c = { ...sh };
+    const xa = ax(sh.xref, 'x');
+    const ya = ax(sh.yref, 'y');
+    if (xa && f[xa]) [c.x0, c.x1] = [scale(xa, sh.x0), scale(xa, sh.x1)];
+    if (ya && f[ya]) [c.y0, c.y1] = [scale(ya, sh.y0), scale(ya, sh.y1)];
+    return c;
+  });
+  L.annotations = (layout.annotations ?? []).map((an) => {
+    const c = { ...an };
+    const xa = ax(an.xref, 'x');
+    const ya = ax(an.yref, 'y');
+    if (xa && f[xa] && typeof an.x === 'number') c.x = isLog(xa) ? an.x + Math.log10(f[xa].k) : an.x * f[xa].k;
+    if (ya && f[ya] && typeof an.y === 'number') c.y = isLog(ya) ? an.y + Math.log10(f[ya].k) : an.y * f[ya].k;
+    return c;
+  });
+  return { traces: out, layout: L };
+}
+
 export class PlotCard {
   /** @param {HTMLElement} parent @param {{id: string, title: string, height?: number}} o */
-  constructor(parent, { id, title, height = 320, wide = false }) {
+  constructor(parent, { id, title, height = 320, wide = false, units = null }) {
     this.id = id;
+    this.units = units;
     this.title = title;
     this.data = null;
     this.plotDiv = el('div', { class: 'plot', role: 'img', 'aria-label': title, style: undefined });
     this.plotDiv.style.height = `${height}px`;
     this.note = el('p', { class: 'plot-note', hidden: true });
+    this.warning = el('p', { class: 'plot-warning', role: 'alert', hidden: true });
+    this.warnings = [];
     this.tools = exportTools(this, title);
     this.card = el('figure', { class: wide ? 'plot-card wide' : 'plot-card', 'data-plot-id': id }, [
       el('figcaption', { text: title }),
+      this.warning,
       this.plotDiv,
       this.note,
       this.tools,
@@ -118,7 +189,15 @@ export class PlotCard {
 
   flush() {
     if (!this.pending) return Promise.resolve();
-    const { traces, layout } = this.pending;
+    let { traces, layout } = this.pending;
+    if (this.units && engineering()) ({ traces, layout } = toEngineering(traces, layout, this.units));
+    if (this.warnings.length) {
+      const err = this.warnings.some((w) => w.level === 'error');
+      layout = {
+        ...layout,
+        annotations: [...(layout.annotations ?? []), { xref: 'paper', yref: 'paper', x: 0.5, y: 0.98, xanchor: 'center', yanchor: 'top', showarrow: false, text: `⚠ ${err ? 'far ' : ''}outside the model's validity`, font: { color: '#8a1c12', size: 13 }, bgcolor: 'rgba(253,236,234,0.9)', bordercolor: '#8a1c12', borderwidth: 1 }],
+      };
+    }
     this.pending = null;
     this.rendered = true;
     const t0 = performance.now();
@@ -140,18 +219,50 @@ export class PlotCard {
     this.resizeOnFlush = true;
   }
 
+  /** Validity warnings of the figure's result ([{ level, text }], validity.js): shown above it and on it. */
+  setWarnings(list) {
+    this.warnings = list ?? [];
+    this.warning.textContent = this.warnings.map((w) => `⚠ ${w.text}`).join('\n');
+    this.warning.hidden = this.warnings.length === 0;
+    this.card.classList.toggle('warned', this.warnings.length > 0);
+  }
+
   setNote(text) {
     this.note.textContent = text || '';
     this.note.hidden = !text;
   }
 
   filename() {
-    return `roller-battery-${this.id.replace(/[^a-z0-9]+/gi, '-')}`;
+    return exportName(this.id);
+  }
+
+  /**
+   * The figure as PNG / SVG with its title, its note and a caption of the case (name,
+   * parameters, units) under the axes; the legend moves to the right so the caption has room.
+   */
+  imageFigure() {
+    const lines = [...exportInfo.caption(), ...(this.note.hidden ? [] : [this.note.textContent])].flatMap((l) => wrap(String(l), 150)).slice(0, 14);
+    const base = this.plotDiv.layout ?? {};
+    const m = base.margin ?? BASE_LAYOUT.margin;
+    const captionPx = 14 * lines.length + 12;
+    const layout = {
+      ...base,
+      title: { text: plain(this.title), x: 0.01, xanchor: 'left', font: { size: 14 } },
+      legend: { orientation: 'v', x: 1.02, xanchor: 'left', y: 1, yanchor: 'top', font: { size: 10 } },
+      margin: { ...m, t: 56, r: 230, b: 64 + captionPx },
+      annotations: [
+        ...(base.annotations ?? []),
+        { xref: 'paper', yref: 'paper', x: 0, y: 0, xanchor: 'left', yanchor: 'top', yshift: -52, align: 'left', showarrow: false, font: { size: 10, color: '#333' }, text: lines.map(plain).join('<br>') },
+      ],
+    };
+    return { data: this.plotDiv.data, layout, height: 560 + captionPx };
   }
 
   async exportImage(format) {
     await this.flush();
-    return Plotly.downloadImage(this.plotDiv, { format, filename: this.filename(), width: 900, height: 560 });
+    const fig = this.imageFigure();
+    const url = await Plotly.toImage({ data: fig.data, layout: fig.layout }, { format, width: 1100, height: fig.height });
+    download(`${this.filename()}.${format}`, format === 'svg' ? 'image/svg+xml' : 'image/png', dataUrlBlob(url));
   }
 
   exportData(kind) {
@@ -202,6 +313,20 @@ export function branchTraces(x, y, stable, { name, color, legendgroup, showlegen
       hovertemplate: `${hover ?? name}<br>%{x:.5g}, %{y:.5g}<extra>${r.stable ? 'stable' : 'unstable'}</extra>`,
     };
   });
+}
+
+/** `text` broken into lines of at most `n` characters at spaces. */
+function wrap(text, n) {
+  const out = [];
+  let line = '';
+  for (const w of text.split(/\s+/)) {
+    if (line && line.length + 1 + w.length > n) {
+      out.push(line);
+      line = w;
+    } else line = line ? `${line} ${w}` : w;
+  }
+  if (line) out.push(line);
+  return out;
 }
 
 /** Plotly renders a subset of HTML in names and annotations: escape any text that is not ours. */

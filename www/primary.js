@@ -4,6 +4,10 @@
 // range (Fig. 6e–f); the unstable regions and the fold loci against ξ (Fig. 7).
 import { el, fmt, parseNumber, parseList } from './util.js';
 import { PlotCard, COLORS, branchTraces } from './plot.js';
+import { engineering } from './units.js';
+import { validityWarnings, validitySummary } from './validity.js';
+
+const XI_COLORS = ['#1f5fbf', '#c0392b', '#2e8b57', '#d68910', '#8e44ad', '#17a2b8', '#6d4c41', '#222222'];
 import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
 import { batteryGeometry, configuration, maxDisplacement, span } from './geometry.js';
@@ -88,8 +92,8 @@ export function createPrimaryView(ctx) {
     el('h3', { text: 'Configurations at the excitation Ω (Fig. 6e–f)' }), g2,
     el('h3', { text: 'Damping and unstable regions (Fig. 7)' }), g3,
   );
-  const frc = new PlotCard(g1, { id: 'pr.frc', title: 'Modal amplitude a (FRC, eq. 33)', height: 330 });
-  const outputs = new PlotCard(g1, { id: 'pr.outputs', title: 'Peak e2 displacements of P8, A2, B1, C, nondimensional (Fig. 6a–d)', height: 440 });
+  const frc = new PlotCard(g1, { id: 'pr.frc', title: 'Modal amplitude a (FRC, eq. 33)', height: 330, units: { xaxis: 'omega' } });
+  const outputs = new PlotCard(g1, { id: 'pr.outputs', title: 'Peak e2 displacements of P8, A2, B1, C (Fig. 6a–d)', height: 440, units: { xaxis: 'omega', xaxis2: 'omega', xaxis3: 'omega', xaxis4: 'omega', yaxis: 'length', yaxis2: 'length', yaxis3: 'length', yaxis4: 'length' } });
   const confLow = new DrawingCard(g2, { id: 'pr.confLow', title: 'Low-amplitude response (Fig. 6e)', height: 260 });
   const confHigh = new DrawingCard(g2, { id: 'pr.confHigh', title: 'High-amplitude response (Fig. 6f)', height: 260 });
   for (const c of [confLow, confHigh]) {
@@ -97,8 +101,8 @@ export function createPrimaryView(ctx) {
     c.animBtn.addEventListener('click', () => toggleConfAnimation());
     c.tools.prepend(c.animBtn);
   }
-  const fig7a = new PlotCard(g3, { id: 'pr.fig7a', title: 'FRCs and unstable regions for the ξ values (Fig. 7a)', height: 330 });
-  const fig7b = new PlotCard(g3, { id: 'pr.fig7b', title: 'Fold loci for the ξ values (Fig. 7b)', height: 330 });
+  const fig7a = new PlotCard(g3, { id: 'pr.fig7a', title: 'FRCs and unstable regions for the ξ values (Fig. 7a)', height: 330, units: { xaxis: 'omega' } });
+  const fig7b = new PlotCard(g3, { id: 'pr.fig7b', title: 'Fold loci for the ξ values (Fig. 7b)', height: 330, units: { xaxis: 'omega' } });
 
   let last = null; // { state, result, renders: Map(card → [traces, layout, data]) }
   let sweep = { points: [], key: null };
@@ -192,6 +196,16 @@ export function createPrimaryView(ctx) {
     const sweepNote = sweep.points.length && sweep.key !== last.key ? 'Sweep points were computed for other parameters.' : '';
     const lineNote = `Green dotted: the excitation Ω = ${fmt(exc.omega, 5)}; grey dash-dot: the paper's Ω = 0.3623 (Fig. 6e–f).`;
     const a = frcTraces(r, 'a', 'x', 'y', true);
+    // a pinned baseline (Cases view): its FRC under the current one, grey
+    const bl = ctx.baseline?.frc;
+    if (bl) {
+      bl.branches.forEach((b, j) => {
+        const t = branchTraces(b.bigOmega, b.a, b.stable, { name: `baseline (${ctx.baseline.label})`, color: '#9a9a9a', legendgroup: 'baseline', showlegend: j === 0, width: 1.5 });
+        t.forEach((x) => (x.line.dash = x.line.dash === 'solid' ? 'dot' : 'dashdot'));
+        a.tr.unshift(...t);
+        a.curves.push({ name: `baseline branch ${b.index + 1}`, columns: { bigOmega: b.bigOmega, a: b.a, stable: b.stable } });
+      });
+    }
     frc.setNote([lineNote, sweepNote, exact.note()].filter(Boolean).join(' '));
     // taller with the exact overlay: its legend entries would squeeze the plot
     frc.setHeight(exact.overlay.visible() ? 450 : 330);
@@ -210,12 +224,29 @@ export function createPrimaryView(ctx) {
       tr.push(...t.tr);
       curves.push(...t.curves);
       layout[`xaxis${sfx}`] = { title: { text: 'Ω', standoff: 2 } };
-      layout[`yaxis${sfx}`] = { title: { text: `|u·e2| ${name}`, standoff: 2 }, rangemode: 'tozero', exponentformat: 'e' };
+      layout[`yaxis${sfx}`] = { title: { text: `|u·e2| ${name} [Lhb]`, standoff: 2 }, rangemode: 'tozero', exponentformat: 'e' };
       layout.shapes.push(...exact.shapes(`x${sfx}`, `y${sfx} domain`), ...lines(`x${sfx}`));
       layout.annotations.push({ xref: `x${sfx} domain`, yref: `y${sfx} domain`, x: 0.98, y: 1.0, xanchor: 'right', yanchor: 'bottom', showarrow: false, text: `(${fig}) ${name}`, font: { size: 11 } });
     });
     outputs.setNote([sweepNote, exact.note(true)].filter(Boolean).join(' '));
     outputs.render(tr, layout, { parameters: state.params, options: { ...opts, exact: exact.exportInfo() }, curves });
+  }
+
+  /** In engineering units: the largest stable P8 displacement [mm], its acceleration [m/s²], where. */
+  function engineeringLine(state, r) {
+    if (!engineering()) return '';
+    const { modal, exc } = state;
+    let best = null;
+    for (const b of r.branches) {
+      const y = b.outputs?.p8;
+      if (!y) continue;
+      for (let j = 0; j < y.length; j++) if (b.stable[j] && (!best || y[j] > best.u)) best = { u: y[j], w: b.bigOmega[j] };
+    }
+    if (!best) return '';
+    const mm = best.u * modal.lengthScale * 1e3;
+    const acc = (best.w / modal.tc) ** 2 * best.u * modal.lengthScale;
+    const kmh = (best.w * exc.lper * 3.6) / (2 * Math.PI * modal.tc);
+    return ` Largest stable P8 displacement ${fmt(mm, 4)} mm (peak acceleration ${fmt(acc, 4)} m/s²) at Vc = ${fmt(kmh, 4)} km/h, ${fmt(best.w / (2 * Math.PI * modal.tc), 4)} Hz; F = ${fmt((exc.lambda * modal.forceScale) / 1e3, 4)} kN per roller.`;
   }
 
   function update(state) {
@@ -256,6 +287,10 @@ export function createPrimaryView(ctx) {
     const key = JSON.stringify([params, exc.mode, exc.lambda, exc.xi]);
     last = { r, state, opts, key };
     exact.overlay.sync(state);
+    const warns = validityWarnings({ kind: 'primary', result: r, state, lambda: exc.lambda });
+    frc.setWarnings(warns);
+    outputs.setWarnings(warns);
+    ctx.rb && (ctx.rb.validity = { ...(ctx.rb.validity ?? {}), primary: warns });
     drawFrcs();
     // summary + configurations at Ω
     const md = r.modulation;
@@ -265,8 +300,8 @@ export function createPrimaryView(ctx) {
     const band = folds.length >= 2 ? [folds[0], folds[folds.length - 1]] : null;
     summary.textContent = `Mode ${exc.mode}: ω = ${fmt(md.omega, 5)}, Γ = ${fmt(md.gamma, 4)} (${md.gamma < 0 ? 'softening' : 'hardening'}), C_m = ${fmt(md.damping, 4)}, F = λ|ψᵀf0| = ${fmt(md.force, 4)}, peak a = F/(ωC) = ${fmt(r.aMax, 4)}. ` +
       (band ? `Folds at Ω = ${folds.map((w) => fmt(w, 5)).join(', ')}: multistable for ${fmt(band[0], 5)} < Ω < ${fmt(band[1], 5)}. ` : 'No fold in the window: no multistability. ') +
-      `At Ω = ${fmt(exc.omega, 5)}: ${cr.length} solution(s), ${stable.length} stable.` +
-      (r.rollerLoads && r.rollerLoads.invalidPoints ? ` Warning: on ${r.rollerLoads.invalidPoints} FRC points (${r.rollerLoads.invalidStablePoints} stable, orange ×) a roller’s force reaches zero — the rope lifts off and the model (bilateral contact springs) no longer applies${r.rollerLoads.firstLiftOff ? `; first at Ω = ${fmt(r.rollerLoads.firstLiftOff.param, 5)}, P${r.rollerLoads.firstLiftOff.roller}` : ''} (Roller loads view).` : '');
+      `At Ω = ${fmt(exc.omega, 5)}: ${cr.length} solution(s), ${stable.length} stable.` + engineeringLine(state, r);
+    if (warns.length) summary.appendChild(el('span', { class: 'summary-warning', text: `⚠ The FRC is ${validitySummary(warns)}` }));
     drawConfigurations(state, r, stable, opts);
     drawFig7(state, r, xiList, lociXi, opts);
   }
@@ -421,6 +456,15 @@ export function createPrimaryView(ctx) {
     });
   }
 
+  /** Colour, line width, dash and fill of the i-th of n ξ values (Figs. 7a–b). */
+  function xiStyle(i, n) {
+    const color = XI_COLORS[i % XI_COLORS.length];
+    const width = n <= 1 ? 2 : Math.max(1.2, 5 - (3.8 * i) / (n - 1));
+    const dash = ['solid', 'dash', 'dot', 'dashdot', 'longdash', 'longdashdot'][i % 6];
+    const rgb = color.match(/\w\w/g).map((h) => parseInt(h, 16));
+    return { color, width, dash, fill: `rgba(${rgb.join(',')},0.16)` };
+  }
+
   function drawFig7(state, r0, xiList, lociXi, opts) {
     const { lib } = ctx;
     const { params } = state;
@@ -429,17 +473,19 @@ export function createPrimaryView(ctx) {
     const tr = [];
     const curves = [];
     xiList.forEach((xi, i) => {
-      const color = ['#1f5fbf', '#222', '#c0392b', '#2e8b57', '#8e44ad'][i % 5];
+      // one colour, width and (for the loci) dash per ξ: the FRCs of nearby ξ nearly coincide
+      // away from the peak, so the first is drawn widest and each next one narrower on top
+      const { color, width, fill } = xiStyle(i, xiList.length);
       const l = loci.loci[i];
       if (l.bigOmega.length) {
         tr.push({
-          type: 'scatter', mode: 'lines', fill: 'toself', name: `unstable region, ξ = ${fmt(xi, 3)}`,
+          type: 'scatter', mode: 'lines', fill: 'toself', name: `unstable region, ξ = ${fmt(xi, 3)}`, legendgroup: `xi${i}`,
           x: [...l.bigOmega, ...[...l.bigOmega].reverse()], y: [...l.aLow, ...[...l.aHigh].reverse()],
-          line: { width: 0.5, color }, fillcolor: color === '#222' ? 'rgba(0,0,0,0.18)' : 'rgba(31,95,191,0.18)', opacity: 0.9, hoverinfo: 'skip',
+          line: { width: 0.5, color }, fillcolor: fill, opacity: 0.9, hoverinfo: 'skip',
         });
       }
       const r = lib.primaryResonance(params, { ...opts, xi, outputs: false });
-      r.branches.forEach((b, j) => tr.push(...branchTraces(b.bigOmega, b.a, b.stable, { name: `FRC ξ = ${fmt(xi, 3)}`, color, legendgroup: `xi${i}`, showlegend: j === 0 })));
+      r.branches.forEach((b, j) => tr.push(...branchTraces(b.bigOmega, b.a, b.stable, { name: `FRC ξ = ${fmt(xi, 3)}`, color, width, legendgroup: `xi${i}`, showlegend: j === 0 })));
       r.branches.forEach((b) => curves.push({ name: `FRC xi=${xi} branch ${b.index + 1}`, columns: { bigOmega: b.bigOmega, a: b.a, stable: b.stable } }));
       curves.push({ name: `unstable region xi=${xi}`, columns: { bigOmega: l.bigOmega, aLow: l.aLow, aHigh: l.aHigh } });
     });
@@ -452,10 +498,10 @@ export function createPrimaryView(ctx) {
     const tb = [];
     const cb = [];
     lb.loci.forEach((l, i) => {
-      const color = COLORS[i % COLORS.length];
+      const { color, width, dash } = xiStyle(i, lb.loci.length);
       if (!l.bigOmega.length) return;
-      tb.push({ type: 'scatter', mode: 'lines', name: `ξ = ${fmt(l.xi, 3)}`, legendgroup: `l${i}`, x: Array.from(l.bigOmega), y: Array.from(l.aHigh), line: { color, width: 2 } });
-      tb.push({ type: 'scatter', mode: 'lines', name: `ξ = ${fmt(l.xi, 3)} (lower)`, legendgroup: `l${i}`, showlegend: false, x: Array.from(l.bigOmega), y: Array.from(l.aLow), line: { color, width: 2 } });
+      tb.push({ type: 'scatter', mode: 'lines', name: `ξ = ${fmt(l.xi, 3)}`, legendgroup: `l${i}`, x: Array.from(l.bigOmega), y: Array.from(l.aHigh), line: { color, width, dash } });
+      tb.push({ type: 'scatter', mode: 'lines', name: `ξ = ${fmt(l.xi, 3)} (lower)`, legendgroup: `l${i}`, showlegend: false, x: Array.from(l.bigOmega), y: Array.from(l.aLow), line: { color, width, dash } });
       cb.push({ name: `fold locus xi=${l.xi}`, columns: { bigOmega: l.bigOmega, aLow: l.aLow, aHigh: l.aHigh } });
     });
     fig7b.setNote(`Cusps (σ_c = sign(Γ)(√3/2)C): ${lb.loci.map((l) => `ξ = ${fmt(l.xi, 2)}: Ω = ${fmt(lb.omega + l.cuspSigma, 5)}`).join(', ')}`);

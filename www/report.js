@@ -48,7 +48,7 @@ export async function buildReport(lib, state, box, { url = location.href } = {})
   // FRC with folds and roller loads
   const r = lib.primaryResonance(params, { mode: exc.mode, lambda: exc.lambda, xi: exc.xi });
   const rl = r.rollerLoads;
-  const { rows } = speedRows(lib, state, modal.ratios.tolerance);
+  const { rows, vmax } = speedRows(lib, state, modal.ratios.tolerance);
   box.replaceChildren(
     el('header', { class: 'report-head' }, [
       el('h1', { text: 'Roller battery dynamics: case report' }),
@@ -73,7 +73,7 @@ export async function buildReport(lib, state, box, { url = location.href } = {})
   const mTr = [];
   r.branches.forEach((b, i) => b.rollers && mTr.push(...branchTraces(b.bigOmega, Array.from(b.rollers.margin), b.stable, { name: `branch ${b.index + 1}`, color: COLORS[i % 2 === 0 ? 0 : 1] })));
   const kinds = [...new Set(rows.map((q) => q.kind))];
-  const top = Math.max(...rows.filter((q) => q.kind === 'mode' || q.kind === 'pair').map((q) => q.hi), exc.vc) * 1.05;
+  const top = Math.max(vmax, exc.vc) * 1.05;
   const shown = rows.filter((q) => q.lo < top);
   const sTr = kinds.map((k, i) => {
     const rs = shown.filter((q) => q.kind === k);

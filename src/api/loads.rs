@@ -13,18 +13,24 @@ use crate::text::num;
 use serde::{Deserialize, Serialize};
 
 /// Contact forces along one branch, per point.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Default, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct RollerSeries {
     /// Smallest N_i over the period per point [N] (8 per point, P1..P8).
+    #[cfg_attr(test, ts(type = "(Float64Array | number[])[]"))]
     pub min: Vec<[f64; 8]>,
     /// Largest N_i per point [N].
+    #[cfg_attr(test, ts(type = "(Float64Array | number[])[]"))]
     pub max: Vec<[f64; 8]>,
-    /// Smallest lift-off margin min N_i / N_i,static over the rollers, per point.
+    /// Smallest lift-off margin min N_i / N_i,static over the rollers, per point
+    /// (Float64Array in `primaryResonance`, an Array elsewhere).
+    #[cfg_attr(test, ts(type = "Float64Array | number[]"))]
     pub margin: Vec<f64>,
     /// Its roller (1-based), per point.
     pub critical_roller: Vec<usize>,
     /// Largest max N_i / allowable load, per point.
+    #[cfg_attr(test, ts(type = "Float64Array | number[]"))]
     pub load_ratio: Vec<f64>,
     /// Within the model (no roller lifts off), per point.
     pub valid: Vec<bool>,
@@ -45,6 +51,7 @@ impl RollerSeries {
 }
 
 /// The extreme point of a result.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Extreme {
@@ -63,6 +70,7 @@ pub struct Extreme {
 }
 
 /// Roller loads of a whole result.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct RollerSummary {
@@ -148,6 +156,7 @@ pub fn summarize(law: &ContactLaw, parameter: &'static str, branches: &[BranchLo
 }
 
 /// Options of [`roller_loads`]: one state, several states, or several motions.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct RollerLoadOptions {
@@ -164,6 +173,7 @@ pub struct RollerLoadOptions {
 }
 
 /// Result of [`roller_loads`].
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct RollerLoadResult {
@@ -257,6 +267,7 @@ pub fn two_mode_range(sys: &System, psi_m: &nalgebra::DVector<f64>, psi_n: &nalg
 
 /// Result of `timeSweep`: the sweep (its fields at the top level, as before) and the roller
 /// loads of its points (over each point's measurement window).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct TimeSweepResult {
@@ -268,6 +279,7 @@ pub struct TimeSweepResult {
 }
 
 /// Roller loads of a sweep.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SweepRollerLoads {

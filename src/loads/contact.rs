@@ -43,6 +43,7 @@ pub struct DeflectionRange {
 }
 
 /// Contact forces of the eight rollers over one response.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct RollerStats {

@@ -9,6 +9,7 @@ use super::contact::RollerStats;
 use serde::Serialize;
 
 /// What fails.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum FailureKind {
@@ -19,6 +20,7 @@ pub enum FailureKind {
 }
 
 /// One crossing along a branch.
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Failure {

@@ -38,6 +38,7 @@ pub const STATIC_LOAD_RANGE: (f64, f64) = (1.0, 1e8);
 pub const ALLOWABLE_RANGE: (f64, f64) = (1.0, 1e9);
 
 /// How the total deflection is shared among the rollers (module doc).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Shares {
@@ -49,6 +50,7 @@ pub enum Shares {
 }
 
 /// Static loads and the allowable load of the rollers (module doc for ranges and defaults).
+#[cfg_attr(test, derive(ts_rs::TS))]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct StaticLoads {

@@ -12,6 +12,7 @@ export const EXPORTS = [
   { name: 'defaultParams', args: [] },
   { name: 'version', args: [] },
   { name: 'internalResonancePresets', args: [] },
+  { name: 'caseStudies', args: [] },
   {
     name: 'modal',
     args: ['params'],
