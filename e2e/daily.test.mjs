@@ -241,8 +241,14 @@ test('danger summary for a cable speed: near modes, 2:1 pairs, multistable band,
   await context.close();
 });
 
-test('validity warning at a large λ, none at the paper\'s', async () => {
+test('validity warning at a large λ; at the paper\'s λ only the lift-off of a roller, none at a small λ', async () => {
   const { page, context, errors } = await open('view=primary');
+  // at the paper's λ = 8.27e−3 (52 kN per roller against 13.65 kN static) the rope lifts off
+  // near the peak (issue 13): that is the only warning there
+  assert.equal(await page.isVisible('[data-plot-id="pr.frc"] .plot-warning'), true);
+  assert.match(await page.textContent('[data-plot-id="pr.frc"] .plot-warning'), /^[^]*lifts off there, outside the model[^]*$/);
+  assert.doesNotMatch(await page.textContent('[data-plot-id="pr.frc"] .plot-warning'), /small-rotation|cable tension|ordering/);
+  await edit(page, '#x-lambda', '1e-5');
   assert.equal(await page.isVisible('[data-plot-id="pr.frc"] .plot-warning'), false);
   await edit(page, '#x-lambda', '50');
   assert.equal(await page.isVisible('[data-plot-id="pr.frc"] .plot-warning'), true);

@@ -96,15 +96,15 @@ test('lift-off is marked on the FRC; a bad static load is named at its field', a
   const frc = await traces(page, 'pr.frc');
   const lo = frc.find((t) => /lifts off/.test(t.name ?? ''));
   assert.ok(lo && lo.x.length > 0, 'lift-off markers at the paper’s λ');
-  assert.match(await page.textContent('#pr-summary'), /Warning: on \d+ FRC points/);
+  assert.match(await page.textContent('#pr-summary'), /outside the model's validity: the rope lifts off a roller \(first at Ω = 0\.3\d+, P\d\)/);
   await page.fill('#x-lambda', '1e-5');
-  await page.waitForFunction(() => !/Warning: on/.test(document.getElementById('pr-summary').textContent));
+  await page.waitForFunction(() => !/lifts off/.test(document.getElementById('pr-summary').textContent));
   await settled(page);
   assert.ok(!(await traces(page, 'pr.frc')).some((t) => /lifts off/.test(t.name ?? '')), 'no marker without lift-off');
   await page.fill('#in-staticLoads-deflectionAngle', '-1');
   await page.waitForFunction(() => !document.getElementById('stale').hidden);
   const msg = await page.textContent('#err-staticLoads-deflectionAngle');
-  assert.match(msg, /^params\.staticLoads\.deflectionAngle: must be > 0/);
+  assert.match(msg, /^β \(rope deflection by the battery \(total\)\): must be > 0/);
   assert.equal(await page.inputValue('#in-staticLoads-deflectionAngle'), '-1', 'what the user typed is kept');
   // per-roller loads: all or none
   await page.fill('#in-staticLoads-deflectionAngle', '0.24');
