@@ -333,7 +333,7 @@ pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Resu
         }
     };
     let ops = Operators::new(&pr.sys);
-    let pair = PairData::new(&ops, &pr.modal.omega, &pr.modal.shapes, &pr.lin.c, &pr.lin.f0, m, n, sigma2);
+    let pair = PairData::new(&ops, &pr.modal.omega, &pr.modal.shapes, &pr.lin.c, &pr.lin.f0, m, n, sigma2).with_load(&pr.lin, &pr.modal.shapes, m, n);
     let (coeffs, cm, cn) = (pair.coeffs, pair.damping_m, pair.damping_n);
     let excited = match o.excited {
         ExcitedMode::M => Excited::M,

@@ -63,8 +63,13 @@ pub struct ModalResult {
     pub ratios: RatioReport,
     /// Modal damping ratios ζ_s = ψ_sᵀ C ψ_s / (2 ω_s).
     pub damping_ratio: Vec<f64>,
-    /// Modal forcing per unit λ, ψ_sᵀ f0.
+    /// Modal forcing per unit λ: ψ_sᵀ f0 (signed) for the in-phase loads; under the
+    /// travelling-wave load (`params.lPer > 0`) the modulus of the complex modal force
+    /// ψ_sᵀ f0 − i ψ_sᵀ f0s (`crate::model::load`).
     pub modal_force: Vec<f64>,
+    /// Phase ε_s [rad] of the complex modal force (the mode's load is |f| cos(Ωt + ε_s)); 0 for
+    /// in-phase loads.
+    pub modal_force_phase: Vec<f64>,
     /// max |ΨᵀMΨ − I|.
     pub orthonormality_error: f64,
 }
@@ -77,10 +82,13 @@ pub fn modal(p: &Params) -> Result<ModalResult, ApiError> {
     let mut shapes = Vec::with_capacity(n);
     let mut damping_ratio = Vec::with_capacity(n);
     let mut modal_force = Vec::with_capacity(n);
+    let mut modal_force_phase = Vec::with_capacity(n);
     for s in 0..n {
         let psi = m.shape(s);
         damping_ratio.push((psi.transpose() * &lin.c * &psi)[(0, 0)] / (2.0 * m.omega[s]));
-        modal_force.push(psi.dot(&lin.f0));
+        let mf = crate::model::load::modal_force(&lin, &psi);
+        modal_force.push(mf.effective());
+        modal_force_phase.push(mf.shift());
         shapes.push(psi.as_slice().to_vec());
     }
     Ok(ModalResult {
@@ -95,6 +103,7 @@ pub fn modal(p: &Params) -> Result<ModalResult, ApiError> {
         ratios: frequency_ratios(&m.omega, 8, 0.05),
         damping_ratio,
         modal_force,
+        modal_force_phase,
         orthonormality_error: m.orthonormality_error,
         omega: m.omega,
     })
@@ -571,7 +580,7 @@ impl ModeData {
         let fb = full_basis_gamma(&ops, &pr.modal.omega, &pr.modal.shapes, m, &b);
         let psi = pr.modal.shape(m);
         let cm = (psi.transpose() * &pr.lin.c * &psi)[(0, 0)];
-        ModeData { omega: pr.modal.omega[m], fb, cm, fm: psi.dot(&pr.lin.f0) }
+        ModeData { omega: pr.modal.omega[m], fb, cm, fm: crate::model::load::modal_force(&pr.lin, &psi).effective() }
     }
 
     /// Modulation data with damping scale ξ and load λ.

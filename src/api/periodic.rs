@@ -483,7 +483,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
     let m = o.mode - 1;
     let psi = modal.shape(m);
     let load = match o.load {
-        SweepLoad::Rollers => BatteryLoad::rollers_in_phase(),
+        SweepLoad::Rollers => BatteryLoad::rollers(sys),
         SweepLoad::Mode => BatteryLoad::single_mode(lin, &psi),
     };
     let model = BatteryModel::new(sys, lin, load);
@@ -952,7 +952,7 @@ pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMu
     let (sys, lin, modal) = (&pr.sys, &pr.lin, &pr.modal);
     let psi_n = modal.shape(n);
     let load = match o.load {
-        SweepLoad::Rollers => BatteryLoad::rollers_in_phase(),
+        SweepLoad::Rollers => BatteryLoad::rollers(sys),
         SweepLoad::Mode => BatteryLoad::single_mode(lin, &psi_n),
     };
     let model = BatteryModel::new(sys, lin, load);
@@ -973,7 +973,7 @@ pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMu
     // asymptotic λ*(σ1) (computed on the undamped-scaled system: ξ enters TwoToOne)
     let ops = crate::operators::Operators::new(&pr.sys);
     let sigma2 = wn - 2.0 * wm;
-    let pair = crate::perturbation::two_to_one::PairData::new(&ops, &modal.omega, &modal.shapes, &lin.c, &lin.f0, m, n, sigma2);
+    let pair = crate::perturbation::two_to_one::PairData::new(&ops, &modal.omega, &modal.shapes, &lin.c, &lin.f0, m, n, sigma2).with_load(lin, &modal.shapes, m, n);
     let star = |w: f64| -> (f64, f64) {
         let tt = crate::perturbation::two_to_one::TwoToOne { pair, excited: crate::perturbation::two_to_one::Excited::N, lambda: 1.0, sigma1: w - wn, xi: 1.0 };
         tt.saturation().map_or((f64::INFINITY, 0.0), |s| (s.lambda_star, s.an_saturated))

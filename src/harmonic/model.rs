@@ -131,11 +131,20 @@ impl BatteryLoad {
     pub fn rollers_in_phase() -> Self {
         BatteryLoad { rollers: [[1.0, 0.0]; 8], generalized: Vec::new() }
     }
+    /// The roller loads of `sys`: in phase, or the travelling wave `λ cos(Ωt − φ_i)` =
+    /// `λ (cos φ_i cos Ωt + sin φ_i sin Ωt)` at P_{i+1} ([`crate::model::load`]).
+    pub fn rollers(sys: &System) -> Self {
+        match &sys.phases {
+            None => Self::rollers_in_phase(),
+            Some(ph) => BatteryLoad { rollers: core::array::from_fn(|i| [ph[i].cos(), ph[i].sin()]), generalized: Vec::new() },
+        }
+    }
     /// The generalized force `λ cos Ωt M0 ψ (ψᵀ B(0))`: the roller loads' component on mode ψ
-    /// at rest, and nothing on the other modes (ΨᵀM0Ψ = I).
+    /// at rest, and nothing on the other modes (ΨᵀM0Ψ = I). Under the travelling-wave load
+    /// ψᵀB(0) is the modulus of the complex modal force (its phase is a time shift).
     pub fn single_mode(lin: &Linear, psi: &DVector<f64>) -> Self {
         // B(0) = −f0
-        let g = &lin.m * psi * (-psi.dot(&lin.f0));
+        let g = &lin.m * psi * (-crate::model::load::modal_force(lin, psi).effective());
         BatteryLoad { rollers: [[0.0; 2]; 8], generalized: g.iter().copied().collect() }
     }
 }

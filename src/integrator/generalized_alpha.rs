@@ -1,5 +1,7 @@
 //! Generalized-α time integration of the exact nonlinear equations of motion
-//! `r(x, ẋ, ẍ, t) = I(x, ẍ) + V(x, ẋ) + D ẋ + G(x) − λ cos(Ωt) B(x) = 0` (paper eq. 6), with
+//! `r(x, ẋ, ẍ, t) = I(x, ẍ) + V(x, ẋ) + D ẋ + G(x) − λ cos(Ωt) B(x) = 0` (paper eq. 6) — or,
+//! under the travelling-wave load ([`crate::model::load`], [`System::phases`]),
+//! `… − λ Σ_i cos(Ωt − φ_i) J_Pi(x)ᵀ e2 = 0` — with
 //! optionally a constant-shape generalized force `cos(Ωt) g` added to the load
 //! ([`GenAlpha::extra_load`]).
 //!
@@ -432,10 +434,10 @@ impl<'a> GenAlpha<'a> {
     /// (all columns by jets) to round-off (tested).
     pub fn tangent(&self, x: &[f64], v: &[f64], a: &[f64], t: f64) -> DMatrix<f64> {
         let n = self.sys.n;
-        let f = self.lambda * (self.big_omega * t).cos();
+        let f = self.sys.roller_loads(self.lambda, self.big_omega, t);
         let mut tan = AngleTangent::default();
         let mut res = vec![0.0; n];
-        self.sys.residual_tangent_into(x, v, a, f, self.bp, self.gp, &mut res, &mut tan);
+        self.sys.residual_tangent_loads_into(x, v, a, &f, self.bp, self.gp, &mut res, &mut tan);
         let b0 = self.sys.beam_dof();
         let mut s = DMatrix::zeros(n, n);
         s.view_mut((NA, NA), (n - NA, n - NA)).copy_from(&self.lin_block.d);
@@ -460,7 +462,8 @@ impl<'a> GenAlpha<'a> {
         s
     }
 
-    /// The iteration matrix with every column by jets (reference for [`Self::tangent`]).
+    /// The iteration matrix with every column by jets (reference for [`Self::tangent`]; the
+    /// in-phase load λ cos Ωt only).
     pub fn tangent_full(&self, x: &[f64], v: &[f64], a: &[f64], t: f64) -> DMatrix<f64> {
         let n = self.sys.n;
         let mut s = self.sys.mass_matrix(x);
@@ -495,8 +498,13 @@ impl<'a> GenAlpha<'a> {
     }
 
     fn residual_at(&mut self, x: &[f64], v: &[f64], a: &[f64], t: f64) {
-        let f = if self.lambda != 0.0 { self.lambda * (self.big_omega * t).cos() } else { 0.0 };
-        self.sys.residual_into(x, v, a, f, &mut self.res);
+        if self.sys.phases.is_some() && self.lambda != 0.0 {
+            let f = self.sys.roller_loads(self.lambda, self.big_omega, t);
+            self.sys.residual_loads_into(x, v, a, &f, &mut self.res);
+        } else {
+            let f = if self.lambda != 0.0 { self.lambda * (self.big_omega * t).cos() } else { 0.0 };
+            self.sys.residual_into(x, v, a, f, &mut self.res);
+        }
         self.subtract_extra_load(t);
     }
 
@@ -666,6 +674,8 @@ impl<'a> GenAlpha<'a> {
         let (am, af, beta, gamma) = (self.am, self.af, self.beta, self.gamma);
         let t1 = self.t + h;
         let f = if self.lambda != 0.0 { self.lambda * (self.big_omega * t1).cos() } else { 0.0 };
+        // per-roller loads λ cos(Ωt − φ_i) of the travelling wave (None: all f)
+        let fr = if self.sys.phases.is_some() && self.lambda != 0.0 { Some(self.sys.roller_loads(self.lambda, self.big_omega, t1)) } else { None };
         // The step in the unknown ẍ_{n+1}: a_{n+1} = c ẍ_{n+1} + a_b,
         // x_{n+1} = x_b + h² β a_{n+1}, ẋ_{n+1} = v_b + h γ a_{n+1} (scheme equations above).
         let c = (1.0 - af) / (1.0 - am);
@@ -708,7 +718,10 @@ impl<'a> GenAlpha<'a> {
         let result = loop {
             if it < self.newton_tangents || self.stale {
                 // residual and the exact iteration matrix at this iterate, one kernel pass
-                self.sys.residual_tangent_into(&xn, &vn, &acc1, f, self.bp, self.gp, &mut self.res, &mut self.tan);
+                match &fr {
+                    Some(fr) => self.sys.residual_tangent_loads_into(&xn, &vn, &acc1, fr, self.bp, self.gp, &mut self.res, &mut self.tan),
+                    None => self.sys.residual_tangent_into(&xn, &vn, &acc1, f, self.bp, self.gp, &mut self.res, &mut self.tan),
+                }
                 self.stats.refreshes += 1;
                 prev = f64::INFINITY;
                 self.stale = !self.factor();
@@ -716,7 +729,10 @@ impl<'a> GenAlpha<'a> {
                     break Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: f64::NAN });
                 }
             } else {
-                self.sys.residual_into(&xn, &vn, &acc1, f, &mut self.res);
+                match &fr {
+                    Some(fr) => self.sys.residual_loads_into(&xn, &vn, &acc1, fr, &mut self.res),
+                    None => self.sys.residual_into(&xn, &vn, &acc1, f, &mut self.res),
+                }
             }
             self.subtract_extra_load(t1);
             // after the first update r₂ lies in the interface range (see `solve`)

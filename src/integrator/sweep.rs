@@ -64,7 +64,9 @@ pub struct SweepOptions {
     /// `λ cos Ωt M0 ψ (ψᵀ B(0))` (B(0) = −f0, the roller loads at rest), whose modal components
     /// vanish for every other mode (ΨᵀM0Ψ = I) and equal the roller loads' for this one, instead
     /// of the roller loads
-    /// `λ cos Ωt B(x)`: the forcing the single-mode modulation equations (31)–(32) assume.
+    /// `λ cos Ωt B(x)`: the forcing the single-mode modulation equations (31)–(32) assume. Under
+    /// the travelling-wave load ψᵀB(0) is replaced by the modulus of the complex modal force
+    /// ([`crate::model::load::ModalForce::effective`]; its phase is a time shift).
     pub modal_load: bool,
 }
 
@@ -189,7 +191,7 @@ pub fn time_sweep(
     let mpsi = &lin.m * psi;
     // λ M0 ψ (ψᵀ B(0)) = −λ M0 ψ (ψᵀ f0) for `modal_load`: in the residual `r − cos Ωt g` it has
     // the roller loads' component on ψ at rest, with their sign (−λ cos Ωt ψᵀB(0))
-    let modal_force: Vec<f64> = if o.modal_load { (&mpsi * (-o.lambda * psi.dot(&lin.f0))).iter().copied().collect() } else { vec![] };
+    let modal_force: Vec<f64> = if o.modal_load { (&mpsi * (-o.lambda * crate::model::load::modal_force(lin, psi).effective())).iter().copied().collect() } else { vec![] };
     let mut x = vec![0.0; n];
     let mut v = vec![0.0; n];
     let mut res = SweepResult { up: vec![], down: vec![], steps: 0, newton_iterations: 0, refreshes: 0, substeps: 0 };

@@ -48,5 +48,6 @@ pub fn case_study() -> Params {
         damping: Damping { theta_a: [10.0; 4], theta_b: [10.0; 2], theta_c: 10.0, cable: 4.0, beam: 500.0 },
         ne: 20,
         nb: 4,
+        l_per: 0.0,
     }
 }

@@ -3,7 +3,9 @@
 //! - `M[:, j] = I(0, e_j)` (the inertial forces are linear in ẍ at x = 0),
 //! - `K[:, j] = ∂G/∂x_j (0)`, the ε¹ coefficient of `G(ε e_j)` computed with jets (exact),
 //! - `C = diag(d_l)` (paper eq. 6),
-//! - `f0 = −B(0)` per unit λ, so that eq. (7) reads `… + λ f0 cos Ωt = 0`.
+//! - `f0 = −B(0)` per unit λ, so that eq. (7) reads `… + λ f0 cos Ωt = 0`; under the
+//!   travelling-wave load ([`super::load`]) `λ (f0 cos Ωt + f0s sin Ωt)` with
+//!   `f0 = −Σ_i cos φ_i b_i`, `f0s = −Σ_i sin φ_i b_i`, `b_i = J_Pi(0)ᵀ e2`.
 
 use super::system::System;
 use crate::scalar::Jet;
@@ -18,8 +20,12 @@ pub struct Linear {
     pub k: DMatrix<f64>,
     /// Damping matrix C = diag(d_l).
     pub c: DMatrix<f64>,
-    /// Forcing vector f0 per unit λ (eq. 7 sign convention).
+    /// Forcing vector f0 per unit λ (eq. 7 sign convention): the cos Ωt part of the load.
     pub f0: DVector<f64>,
+    /// The sin Ωt part f0s of the load per unit λ (zero for the in-phase loads).
+    pub f0s: DVector<f64>,
+    /// The loads are the paper's in-phase ones (`f0s = 0`; no [`System::phases`]).
+    pub in_phase: bool,
 }
 
 impl Linear {
@@ -53,9 +59,24 @@ impl Linear {
         let m = (&m + m.transpose()) * 0.5;
         let k = (&k + k.transpose()) * 0.5;
         let c = DMatrix::from_diagonal(&DVector::from_vec(sys.damping.clone()));
-        let mut b = vec![0.0; n];
-        sys.add_load(&zero, &mut b);
-        let f0 = -DVector::from_vec(b);
-        Linear { m, k, c, f0 }
+        let (f0, f0s) = match &sys.phases {
+            None => {
+                let mut b = vec![0.0; n];
+                sys.add_load(&zero, &mut b);
+                (-DVector::from_vec(b), DVector::zeros(n))
+            }
+            Some(ph) => {
+                let (mut fc, mut fs) = (DVector::zeros(n), DVector::zeros(n));
+                for (bi, &p) in sys.roller_columns_at_rest().iter().zip(ph) {
+                    let (sp, cp) = p.sin_cos();
+                    for j in 0..n {
+                        fc[j] -= cp * bi[j];
+                        fs[j] -= sp * bi[j];
+                    }
+                }
+                (fc, fs)
+            }
+        };
+        Linear { m, k, c, f0, f0s, in_phase: sys.phases.is_none() }
     }
 }

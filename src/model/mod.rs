@@ -4,6 +4,7 @@
 pub mod beam;
 pub mod case_study;
 pub mod linear;
+pub mod load;
 pub mod mesh;
 pub mod params;
 pub mod system;

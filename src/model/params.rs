@@ -35,6 +35,7 @@
 //! | `damping.cable`, `damping.beam` | N s/m | 0 or [1e−9, 1e9] | 0: undamped |
 //! | `ne` | – | [9, 400] | one element per side span and per gap at least |
 //! | `nb` | – | [1, 10] | cantilever modes |
+//! | `lPer` | m | 0 or [0.001, 100] | interwire distance L_per of the travelling-wave roller load ([`crate::model::load`]); 0: the paper's equal, in-phase loads |
 
 use serde::{Deserialize, Serialize};
 use crate::text::num;
@@ -114,6 +115,14 @@ pub struct Params {
     pub ne: usize,
     /// Number of cantilever Galerkin modes N_b, in [1, 10].
     pub nb: usize,
+    /// Load model: the interwire distance L_per of the rope's outer layer [m], 0 or in
+    /// [0.001, 100]. With L_per > 0 roller i, at the arc position s_i (its e1 abscissa), sees the
+    /// strands with the phase φ_i = 2π s_i / L_per: `F cos(Ωt − φ_i) e2` (the travelling-wave
+    /// load of [`crate::model::load`]); 0 (the default when absent) is the paper's eq. (7) load,
+    /// `F cos Ωt e2` at every roller in phase (L_per → ∞). The paper's data give
+    /// L_per = 2π·0.028/7.5 L_hb = 0.02346 L_hb ([`crate::model::load::paper_l_per`]).
+    #[serde(default)]
+    pub l_per: f64,
 }
 
 /// A parameter rejected by [`Params::validate`]: names the field and the rule it broke.
@@ -255,6 +264,8 @@ pub mod ranges {
     pub const ROTATIONAL_DAMPING: Range = (1e-9, 1e9, "N m s/rad");
     /// damping.cable, damping.beam (or 0) [N s/m].
     pub const DAMPING: Range = (1e-9, 1e9, "N s/m");
+    /// lPer (or 0: in-phase loads) [m]: from 1 mm (a wire) to 100 m.
+    pub const L_PER: Range = (1e-3, 100.0, "m");
 }
 
 impl Params {
@@ -323,6 +334,7 @@ impl Params {
         zero_or("damping.thetaC", self.damping.theta_c, ROTATIONAL_DAMPING)?;
         zero_or("damping.cable", self.damping.cable, DAMPING)?;
         zero_or("damping.beam", self.damping.beam, DAMPING)?;
+        zero_or("lPer", self.l_per, L_PER)?;
         if self.nb < 1 || self.nb > 10 {
             return Err(ParamError::OutOfRange { field: "nb".into(), value: self.nb as f64, min: 1.0, max: 10.0, unit: "", zero: false });
         }

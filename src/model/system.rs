@@ -143,6 +143,9 @@ pub struct System {
     pub damping: Vec<f64>,
     /// Cable mesh (dimensional abscissae in m).
     pub mesh: CableMesh,
+    /// Phases φ_i = 2π s_i / L_per of the travelling-wave roller loads `λ cos(Ωt − φ_i)` at
+    /// P1..P8 ([`crate::model::load`]); `None`: the paper's in-phase loads `λ cos Ωt`.
+    pub phases: Option<[f64; 8]>,
 }
 
 /// DOF names in SPEC order.
@@ -242,6 +245,7 @@ impl System {
             cable_mu: p.cable_mass / p.beam_mass,
             damping,
             mesh,
+            phases: super::load::roller_phases(p),
         };
         Ok(sys)
     }
@@ -399,6 +403,36 @@ impl System {
             for bb in 0..self.nb {
                 out[b0 + bb] += T::cst(self.g[1] * self.tip[bb]);
             }
+        }
+    }
+
+    /// The generalized forces `b_i = J_Pi(0)ᵀ e2` of a unit load e2 at each roller P_{i+1} in
+    /// the reference configuration (full DOF order; `Σ_i b_i = B(0)`, the columns of
+    /// [`Self::add_load`] one roller at a time).
+    pub fn roller_columns_at_rest(&self) -> Vec<Vec<f64>> {
+        let b0 = self.beam_dof();
+        self.chains[..8]
+            .iter()
+            .map(|ch| {
+                let mut col = vec![0.0; self.n];
+                for &(k, d) in &ch.links[..3] {
+                    col[k] += d[0];
+                }
+                for bb in 0..self.nb {
+                    col[b0 + bb] += self.g[1] * self.tip[bb];
+                }
+                col
+            })
+            .collect()
+    }
+
+    /// The roller loads `f_i = λ cos(Ωt − φ_i)` at time t (all `λ cos Ωt` without
+    /// [`Self::phases`]).
+    #[inline]
+    pub fn roller_loads(&self, lambda: f64, big_omega: f64, t: f64) -> [f64; 8] {
+        match &self.phases {
+            None => [lambda * (big_omega * t).cos(); 8],
+            Some(ph) => core::array::from_fn(|i| lambda * (big_omega * t - ph[i]).cos()),
         }
     }
 

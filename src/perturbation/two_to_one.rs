@@ -142,6 +142,17 @@ impl PairData {
             force_n: pn.dot(f0),
         }
     }
+
+    /// The pair with the modal forces of the loads of `lin` ([`crate::model::load::ModalForce::
+    /// effective`]: ψᵀf0 for in-phase loads, the modulus of the complex modal force of the
+    /// travelling wave; only the excited mode's force enters eqs. 43–46, so its phase is a time
+    /// shift). `shapes` as in [`Self::new`].
+    pub fn with_load(mut self, lin: &crate::model::Linear, shapes: &DMatrix<f64>, m: usize, n: usize) -> PairData {
+        let f = |k: usize| crate::model::load::modal_force(lin, &shapes.column(k).into_owned()).effective();
+        self.force_m = f(m);
+        self.force_n = f(n);
+        self
+    }
 }
 
 /// Which quantity a continuation varies.
