@@ -8,6 +8,7 @@
 
 pub mod api;
 pub mod calibration;
+pub mod claims;
 pub mod harmonic;
 pub mod continuation;
 pub mod integrator;

@@ -25,6 +25,12 @@ impl Default for Params {
 
 /// The identified case study.
 pub fn case_study() -> Params {
+    case_study_joint_fit()
+}
+
+/// The joint fit of Table 1 and Table 2 with the paper's in-phase roller loads (module doc; the
+/// default case study).
+pub fn case_study_joint_fit() -> Params {
     Params {
         d_b: [1.4533551073903843; 2],
         h_b: [0.1316694658745918; 2],
@@ -50,4 +56,11 @@ pub fn case_study() -> Params {
         nb: 4,
         l_per: 0.0,
     }
+}
+
+/// The recalibrated case study (issue 14; provisional).
+pub fn case_study_recalibrated() -> Params {
+    let mut p = case_study_joint_fit();
+    p.l_per = super::load::paper_l_per(p.beam_length);
+    p
 }
