@@ -58,9 +58,26 @@ pub fn case_study_joint_fit() -> Params {
     }
 }
 
-/// The recalibrated case study (issue 14; provisional).
+/// The recalibrated case study (issue 14): the joint fit's geometry, masses and stiffnesses
+/// (so Table 1, Table 2 and the Fig. 5 signs are those of [`case_study_joint_fit`]) under the
+/// travelling-wave roller load, with the damping and the load model fitted to the paper's
+/// figures by `cargo run --release --example recalibrate` (a grid over L_per within ±5 % of the
+/// paper's 0.02346 L_hb and a damping scale ξ within modal damping ratios of 0.2–2 %; every claim
+/// of `crate::claims` evaluated on the best of the grid):
+/// - L_per = 0.0776 m = 0.02425 L_hb (+3.4 % on the paper's data), which puts |f1| = 0.072 per
+///   unit λ on the rocking mode (6× the in-phase loads' 0.0122) and |f3| = 0.096 on mode 3 (14×
+///   less than in phase: 1.36), |f2| = 2.24, |f4| = 1.63;
+/// - every damping coefficient 6.2 times the joint fit's: ζ1..ζ4 = 0.47 %, 0.63 %, 0.57 %, 0.89 %.
+///
+/// What holds and what it gives up (`cargo run --release --example claims -- recal exact`,
+/// docs/CASE_STUDY.md): Table 1 (1.8 %), Table 2 (factor 1.96), Figs. 6, 7b, 9b, 11b, 11c, 12b
+/// hold; the Fig. 5 signs do not (21 of 24, the joint fit's geometry), and the exact FRC agrees
+/// with eq. (33) within 5 % on 64 % of the stable range only (the first-order detuning of eq. 33
+/// below Ω = 0.33). The claims hang on the phases: a few tenths of a millimetre of roller
+/// position change |f1| by tens of per cent (`modal_force_range`).
 pub fn case_study_recalibrated() -> Params {
     let mut p = case_study_joint_fit();
-    p.l_per = super::load::paper_l_per(p.beam_length);
+    p.l_per = 0.0776;
+    p.damping = Damping { theta_a: [62.0; 4], theta_b: [62.0; 2], theta_c: 62.0, cable: 24.8, beam: 3100.0 };
     p
 }
