@@ -47,17 +47,19 @@ pub struct Claim {
     pub paper: String,
     /// Ours, in words and numbers.
     pub ours: String,
-    /// The measured number the claim is judged on (module table).
-    pub value: f64,
-    /// Signed distance to the boundary, ≥ 0 iff it holds.
+    /// The measured number the claim is judged on (module table); `None` where it could not be
+    /// measured (e.g. no branch through λ) or is infinite (a wrong sign of Γ).
+    pub value: Option<f64>,
+    /// Signed distance to the boundary, ≥ 0 iff it holds (clamped to [−50, 50]; −1 where the
+    /// value could not be measured).
     pub margin: f64,
     /// The claim holds for these parameters.
     pub holds: bool,
 }
 
 fn claim(id: &'static str, figure: &'static str, paper: impl Into<String>, ours: String, value: f64, margin: f64) -> Claim {
-    let margin = if margin.is_nan() { -1.0 } else { margin };
-    Claim { id, figure, paper: paper.into(), ours, value, margin, holds: margin >= 0.0 }
+    let margin = if margin.is_nan() || value.is_nan() { -1.0 } else { margin.clamp(-50.0, 50.0) };
+    Claim { id, figure, paper: paper.into(), ours, value: Some(value).filter(|v| v.is_finite()), margin, holds: margin >= 0.0 }
 }
 
 fn g(v: f64) -> String {

@@ -201,6 +201,24 @@ pub fn fold_loci(params: JsValue, options: JsValue) -> Result<JsValue, JsError> 
     out(&api::fold_loci(&p, &o).map_err(api_error)?, "options")
 }
 
+/// `paperClaims(params, { exact })`: the paper's claims about its case for these parameters,
+/// `{ claims: [{ id, figure, paper, ours, value, margin, holds }], holding }` (issue 14).
+#[wasm_bindgen(js_name = paperClaims)]
+pub fn paper_claims(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_in(&params)?;
+    let o: api::PaperClaimsOptions = options_in(&options)?;
+    out(&api::paper_claims(&p, &o).map_err(api_error)?, "options")
+}
+
+/// `modalForces(params, { modes, tolerance })`: the complex modal forces of the roller loads
+/// per mode and their range over a ± position tolerance [m] of every roller (issue 14).
+#[wasm_bindgen(js_name = modalForces)]
+pub fn modal_forces(params: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_in(&params)?;
+    let o: api::ModalForcesOptions = options_in(&options)?;
+    out(&api::modal_forces(&p, &o).map_err(api_error)?, "options")
+}
+
 /// `internalResonance(params, { m, n, excited, sigma2, xi, lambda | sigma1, lambdaRange,
 /// sigma1Range, maxSteps })`: 2:1 internal resonance (paper §5.2). Per branch, `param`,
 /// `bigOmega`, `am`, `an`, `ratio` (or null), `maxRealEigenvalue` are Float64Array, `state` a

@@ -184,6 +184,9 @@ pub struct SteadyState {
     pub a: f64,
     /// Phase γ of eq. (32) (response lags the load by −γ).
     pub phase: f64,
+    /// Phase ε of the complex modal force (`crate::model::load`; 0 for in-phase loads): the
+    /// frames' τ is `Ωt + ε − γ`, i.e. x1 = aψ cos(Ωt + ε − γ) in the time of the roller loads.
+    pub force_phase: f64,
     /// Stability (Jacobian of eq. 32).
     pub stable: bool,
     /// Configurations at τ = 2πk/samples over one period, x(τ) = aψ cos τ + ½a² X21 cos 2τ + ¼a² X22.
@@ -244,7 +247,7 @@ pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Re
             }
             frames.push(c);
         }
-        states.push(SteadyState { a, phase: md.phase(a, sigma), stable: md.det(a, sigma) > 0.0 && md.damping > 0.0, frames, max_displacement: dmax });
+        states.push(SteadyState { a, phase: md.phase(a, sigma), force_phase: data.shift, stable: md.det(a, sigma) > 0.0 && md.damping > 0.0, frames, max_displacement: dmax });
     }
     Ok(PrimaryConfigurationResult { mode: o.mode, big_omega: w, sigma, names: POINT_NAMES.to_vec(), reference, states })
 }

@@ -472,8 +472,12 @@ pub struct PrimaryResult {
     pub mode: usize,
     /// Modulation data (ω, Γ, C_m, F).
     pub modulation: Modulation,
-    /// Modal force per unit λ, ψᵀ f0.
+    /// Modal force per unit λ: ψᵀ f0 for in-phase loads, the modulus of the complex modal
+    /// force under the travelling-wave load (`params.lPer > 0`).
     pub modal_force_per_lambda: f64,
+    /// Phase ε of the complex modal force [rad] (0 in phase): the response is
+    /// x1 = aψ cos(Ωt + ε − γ) with γ of `branches[].phase`.
+    pub modal_force_phase: f64,
     /// Peak amplitude F/(ωC); `null` without damping (ξ = 0 or no damping in the parameters),
     /// where the curve has no peak.
     pub a_max: Option<f64>,
@@ -568,6 +572,8 @@ struct ModeData {
     fb: crate::perturbation::FullBasisGamma,
     cm: f64,
     fm: f64,
+    /// Phase ε of the complex modal force (0 in phase): x1 = aψ cos(Ωt + ε − γ).
+    shift: f64,
 }
 
 impl ModeData {
@@ -580,7 +586,8 @@ impl ModeData {
         let fb = full_basis_gamma(&ops, &pr.modal.omega, &pr.modal.shapes, m, &b);
         let psi = pr.modal.shape(m);
         let cm = (psi.transpose() * &pr.lin.c * &psi)[(0, 0)];
-        ModeData { omega: pr.modal.omega[m], fb, cm, fm: crate::model::load::modal_force(&pr.lin, &psi).effective() }
+        let mf = crate::model::load::modal_force(&pr.lin, &psi);
+        ModeData { omega: pr.modal.omega[m], fb, cm, fm: mf.effective(), shift: mf.shift() }
     }
 
     /// Modulation data with damping scale ξ and load λ.
@@ -694,6 +701,7 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
         mode: o.mode,
         modulation: md,
         modal_force_per_lambda: fm,
+        modal_force_phase: data.shift,
         a_max: Some(md.a_max()).filter(|a| a.is_finite()),
         branches,
         folds,
@@ -963,7 +971,11 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
 
 mod configuration;
 pub use configuration::{configuration, primary_configurations, Configuration, ConfigurationOptions, ConfigurationResult, PrimaryConfigurationOptions, PrimaryConfigurationResult, SteadyState};
+mod claims;
 mod internal;
+mod load;
 mod periodic;
+pub use claims::{paper_claims, PaperClaimsOptions, PaperClaimsResult};
+pub use load::{modal_forces, ModalForcesOptions, ModalForcesResult, ModeForce};
 pub use periodic::{instability_tongue, periodic_response, TongueOptions, TongueProgress, TongueResult, TongueTip, Comparison, Continuation, Convergence, PeriodicBranch, PeriodicOptions, PeriodicParent, PeriodicProgress, PeriodicResult, PeriodicSpecialPoint, PeriodicState};
 pub use internal::{internal_resonance, internal_resonance_presets, ExcitedMode, InternalBranch, InternalOptions, InternalPreset, InternalResult, InternalSpecialPoint};

@@ -141,6 +141,9 @@ pub fn modal_force_range(c: &[f64; 8], phases: &[f64; 8], l_per: f64, tol: f64) 
     };
     let nominal = modulus(phases);
     let e = 2.0 * PI * tol / l_per;
+    if e == 0.0 {
+        return ForceRange { min: nominal, max: nominal, nominal, aligned };
+    }
     if e >= PI {
         let cmax = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         return ForceRange { min: (2.0 * cmax - aligned).max(0.0), max: aligned, nominal, aligned };

@@ -42,6 +42,19 @@ export const EXPORTS = [
     options: { mode, basis, xi: (r) => Array.from({ length: r.int(1, 6) }, () => (r.chance(0.2) ? 0 : r.log(1e-3, 5))), sigma: window, n: (r) => r.int(8, 600) },
   },
   {
+    name: 'paperClaims',
+    args: ['params', 'options'],
+    // exact (a harmonic-balance FRC) is seconds: rarely
+    options: { exact: (r) => r.chance(0.05) },
+    check: (r) => (Array.isArray(r.claims) && r.claims.every((c) => typeof c.holds === 'boolean' && (c.margin >= 0) === c.holds) ? null : 'holds disagrees with margin'),
+  },
+  {
+    name: 'modalForces',
+    args: ['params', 'options'],
+    options: { modes: (r) => Array.from({ length: r.int(1, 8) }, () => mode(r)), tolerance: (r) => (r.chance(0.2) ? 0 : r.log(1e-5, 0.1)) },
+    check: (r) => (r.modes.every((m) => m.range[0] <= m.modulus * (1 + 1e-12) && m.modulus <= m.range[1] * (1 + 1e-12) && m.range[1] <= m.aligned * (1 + 1e-12)) ? null : 'modulus outside its range'),
+  },
+  {
     name: 'internalResonance',
     args: ['params', 'options'],
     options: {

@@ -1,0 +1,34 @@
+//! `paperClaims(params, { exact })`: the paper's claims about its case, evaluated for the given
+//! parameters (issue 14; the method and the claims are documented in [`crate::claims`]).
+
+use super::ApiError;
+use crate::claims::Claim;
+use crate::model::Params;
+use serde::{Deserialize, Serialize};
+
+/// Options of [`paper_claims`].
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct PaperClaimsOptions {
+    /// Also the exact-FRC agreement of Fig. 6 (`fig6Exact`: a harmonic-balance FRC of mode 1,
+    /// about 0.6 s natively, 1–2 s in wasm); default false.
+    #[serde(default)]
+    pub exact: bool,
+}
+
+/// Result of [`paper_claims`].
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PaperClaimsResult {
+    /// One entry per claim: `{ id, figure, paper, ours, value, margin, holds }`.
+    pub claims: Vec<Claim>,
+    /// How many hold.
+    pub holding: usize,
+}
+
+/// `paperClaims(params, { exact })`.
+pub fn paper_claims(p: &Params, o: &PaperClaimsOptions) -> Result<PaperClaimsResult, ApiError> {
+    let claims = crate::claims::paper_claims(p, o.exact)?;
+    let holding = claims.iter().filter(|c| c.holds).count();
+    Ok(PaperClaimsResult { claims, holding })
+}
