@@ -87,7 +87,9 @@ fn modal_forces_api_ranges_and_errors() {
     let f1 = &r.modes[0];
     assert!(f1.range[1] / f1.range[0] > 1.5, "{:?}", f1.range);
     let z = api::modal_forces(&p, &ModalForcesOptions { modes: Some(vec![1]), tolerance: 0.0 }).unwrap();
-    assert_eq!(z.modes[0].range, [z.modes[0].modulus; 2]);
+    // zero tolerance: the nominal |Σ c_i e^{−iφ_i}| (a sum over rollers, equal to ψᵀf0's modulus to round-off)
+    let m0 = &z.modes[0];
+    assert!(m0.range[0] == m0.range[1] && (m0.range[0] - m0.modulus).abs() < 1e-13 * m0.modulus, "{:?} vs {}", m0.range, m0.modulus);
     let e = api::modal_forces(&p, &ModalForcesOptions { modes: None, tolerance: 0.5 }).err().unwrap().to_string();
     assert!(e.starts_with("options.tolerance: must lie in [0, 0.1] m"), "{e}");
     let inphase = api::modal_forces(&case_study(), &ModalForcesOptions::default()).unwrap();
