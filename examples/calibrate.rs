@@ -22,14 +22,18 @@
 //! families), `--kmin` (lower contact stiffness bound), `--phimin` (lower φ_R bound: φ_R is what
 //! excites mode 1, SPEC §3), `--relaxed` (bounds of a large battery), `--out=FILE` (JSON of the
 //! best set; `--out` with `--joint`/`--polish`/`--hop` writes every result as FILE_k.json),
-//! `--signs` (weight of the sign hinges relative to `--w2`), `--seed`, `--patience`.
+//! `--signs` (weight of the sign hinges relative to `--w2`), `--seed`, `--patience`,
+//! `--claims=W` (issue 14: adds the load model and the damping to the unknowns,
+//! `calibration::fit_variables_load`, and the figure claims of `src/claims.rs` as hinge
+//! residuals of weight W, `calibration::claim_residuals`; a local method: the global search over
+//! L_per, whose phases make |f_m| oscillate fast, is `examples/recalibrate.rs`).
 //! Run: `cargo run --release --example calibrate -- [options]`; it prints the fitted values, both
 //! residuals and a Rust `Params` literal for `src/model/case_study.rs`.
 
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 use roller_battery::calibration::{
-    fit_variables, fit_variables_grouped, fit_variables_joint, joint_residuals, table1_report, table2_report, FitVariable, JointWeights,
+    claim_residuals, fit_variables, fit_variables_grouped, fit_variables_joint, fit_variables_load, joint_residuals, CLAIM_RESIDUALS, table1_report, table2_report, FitVariable, JointWeights,
     JOINT_RESIDUALS, TABLE1, TABLE2_ALL,
 };
 use roller_battery::model::Params;
@@ -63,7 +67,14 @@ impl Fit {
     }
 
     fn residuals_at(&self, z: &DVector<f64>) -> DVector<f64> {
-        let mut r = joint_residuals(&self.params_of(z), &self.w).unwrap_or_else(|_| vec![10.0; JOINT_RESIDUALS]);
+        let p = self.params_of(z);
+        let mut r = joint_residuals(&p, &self.w).unwrap_or_else(|_| vec![10.0; JOINT_RESIDUALS]);
+        let w3: f64 = arg("claims", 0.0);
+        if w3 > 0.0 {
+            let c = claim_residuals(&p, w3);
+            debug_assert_eq!(c.len(), CLAIM_RESIDUALS);
+            r.extend(c);
+        }
         r.extend((0..z.len()).map(|i| self.prior * (z[i] - self.z0[i])));
         DVector::from_vec(r)
     }
@@ -117,6 +128,9 @@ fn vars() -> Vec<FitVariable> {
         "joint" => fit_variables_joint(hmax),
         _ => fit_variables(),
     };
+    if arg("claims", 0.0) > 0.0 {
+        v.extend(fit_variables_load());
+    }
     for f in v.iter_mut() {
         match f.name {
             "contactStiffness" => f.lo = arg("kmin", if family == "symmetric" { 1e8 } else { 1e7 }),
@@ -159,7 +173,8 @@ fn summary(p: &Params) -> (f64, f64, String) {
         "Table 1 max|rel| {:.2e}, sigma2 {:+.4}, L/tc {:.0} m/s, pitch {:.2} m | Gamma/paper {} (worst x{:.2}), split signs {:?}, Fig. 5 signs {:?} | phiR {:.3}, K {:.2e}",
         t1.max_rel_error, t1.sigma2, t1.velocity_scale, t1.min_roller_pitch, ratios.join(" "), t2.worst_factor, t2.split_signs_ok, t2.fig5_signs_ok, p.phi_r, p.contact_stiffness[0]
     );
-    (t1.max_rel_error, t2.worst_factor, line)
+    let claims = roller_battery::claims::paper_claims(p, false).map(|c| c.iter().map(|c| format!("{}{}", c.id, if c.holds { "+" } else { "-" })).collect::<Vec<_>>().join(" ")).unwrap_or_default();
+    (t1.max_rel_error, t2.worst_factor, format!("{line} | claims {claims}"))
 }
 
 fn main() {

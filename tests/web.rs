@@ -3,7 +3,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use roller_battery::model::Params;
-use roller_battery::wasm::{backbone, configuration, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, instability_tongue, modal, nonlinearity, periodic_response, primary_configurations, primary_resonance, time_sweep};
+use roller_battery::wasm::{backbone, configuration, default_params, fold_loci, init, internal_resonance, internal_resonance_presets, instability_tongue, modal, modal_forces, nonlinearity, paper_claims, periodic_response, primary_configurations, primary_resonance, time_sweep};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
@@ -759,4 +759,43 @@ fn defect8_progress_and_cancellation_from_js() {
     for keep in ["return () => true", "return () => undefined", "return () => 0", "return () => null"] {
         assert!(time_sweep(defaults(), one(), js(keep)).is_ok(), "{keep} must not cancel");
     }
+}
+
+/// `paperClaims` and `modalForces` from JS (issue 14): the claims of the default (joint-fit)
+/// case and of the recalibrated one as the library computes them; named errors.
+#[wasm_bindgen_test]
+fn paper_claims_and_modal_forces_from_js() {
+    let r = paper_claims(defaults(), obj(&[])).expect("paperClaims");
+    let claims = Array::from(&get(&r, "claims"));
+    let by_id = |c: &Array, id: &str| c.iter().find(|x| get(x, "id").as_string().as_deref() == Some(id)).unwrap_or_else(|| panic!("{id}"));
+    assert!(claims.length() >= 10);
+    for c in claims.iter() {
+        assert_eq!(get(&c, "holds").as_bool().unwrap(), get(&c, "margin").as_f64().unwrap() >= 0.0);
+        assert!(get(&c, "paper").as_string().is_some() && get(&c, "ours").as_string().is_some());
+    }
+    // the issue's measurements of the default: λ* = 3.47e−5 (Fig. 11c fails), Fig. 6 holds
+    assert!(!get(&by_id(&claims, "fig11c"), "holds").as_bool().unwrap());
+    assert!((get(&by_id(&claims, "fig11c"), "value").as_f64().unwrap() - 3.47e-5).abs() < 1e-7);
+    assert!(get(&by_id(&claims, "fig6"), "holds").as_bool().unwrap());
+    // the recalibrated case, built through the params object: every figure claim but Fig. 5
+    let p = serde_wasm_bindgen::to_value(&roller_battery::model::case_study::case_study_recalibrated()).unwrap();
+    let r = paper_claims(p.clone(), obj(&[])).expect("paperClaims");
+    let claims = Array::from(&get(&r, "claims"));
+    let failing: Vec<String> = claims.iter().filter(|c| !get(c, "holds").as_bool().unwrap()).map(|c| get(&c, "id").as_string().unwrap()).collect();
+    assert_eq!(failing, vec!["fig5".to_string()]);
+    let m = error_message(paper_claims(defaults(), obj(&[("exact", JsValue::from_str("yes"))])));
+    assert!(m.starts_with("options.exact"), "{m}");
+    let f = modal_forces(p.clone(), obj(&[("tolerance", 2e-4.into())])).expect("modalForces");
+    assert_eq!(get(&f, "load").as_string().unwrap(), "travelling");
+    let modes = Array::from(&get(&f, "modes"));
+    let m1 = modes.get(0);
+    let range = numbers(&get(&m1, "range"));
+    let modulus = get(&m1, "modulus").as_f64().unwrap();
+    assert!(range[0] <= modulus && modulus <= range[1] && range[1] > 1.5 * range[0], "{range:?} {modulus}");
+    let m = error_message(modal_forces(p, obj(&[("tolerance", (-1.0).into())])));
+    assert!(m.starts_with("options.tolerance: must lie in [0, 0.1] m"), "{m}");
+    let bad = defaults();
+    set(&bad, "lPer", 1e-5.into());
+    let m = error_message(paper_claims(bad, obj(&[])));
+    assert!(m.starts_with("params.lPer: must be 0 or in [0.001, 100] m"), "{m}");
 }

@@ -13,6 +13,7 @@ import { createInternalView } from './internal.js';
 import { createSpeedMapView } from './speedmap.js';
 import { setLibrary } from './geometry.js';
 import { loadLibrary } from './library.js';
+import { ClaimsPanel } from './claims.js';
 
 // Test and debugging hook (read-only use, except `inject`): timings of the recomputations,
 // readiness, restarts of the wasm instance; `inject.libraryTrap` / `inject.workerTrap` make the
@@ -87,6 +88,7 @@ async function main() {
     state: () => state,
     internalPresets: [],
   };
+  const claims = new ClaimsPanel($('claims'), lib);
   const views = [createModesView, createNonlinearityView, createPrimaryView, createInternalView, createSpeedMapView].map((f) => f(ctx));
   const tabs = $('tabs');
   const panels = $('panels');
@@ -131,6 +133,7 @@ async function main() {
       w.tab.setAttribute('aria-selected', String(on));
       w.tab.tabIndex = on ? 0 : -1;
     }
+    if (state) claims.update(state.params, v.id);
     if (user) {
       writeUrl();
       if (state && v.version !== state.version) schedule();
@@ -220,6 +223,7 @@ async function main() {
         await target.update(next);
         target.version = next.version;
         state = next;
+        claims.update(next.params, active.id);
       } catch (err) {
         viewOk = false;
         const msg = errorMessage(err);

@@ -35,6 +35,7 @@ export const FIELD_META = {
   'damping.thetaC': { group: 'damping', label: 'dθC: main balancer', unit: 'N·m·s/rad' },
   'damping.cable': { group: 'damping', label: 'dp: cable nodes', unit: 'N·s/m' },
   'damping.beam': { group: 'damping', label: 'dq: beam coordinates', unit: 'N·s/m' },
+  lPer: { group: 'other', label: 'Lper: interwire distance of the roller loads (0: in phase)', unit: 'm' },
 };
 
 export const GROUPS = [
