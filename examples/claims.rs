@@ -1,5 +1,5 @@
 //! The paper-claims table (issue 14, `src/claims.rs`) for a parameter set:
-//! `cargo run --release --example claims -- [params.json | joint | recal] [lPer=<m>] [exact]`
+//! `cargo run --release --example claims -- [params.json | joint | recal] [lPer=<m>] [exact] [dump=FILE]`
 //! (default: the default case study; `recal`: the recalibrated case).
 use roller_battery::claims::paper_claims;
 use roller_battery::model::case_study;
@@ -17,6 +17,9 @@ fn main() {
         if let Some(v) = a.strip_prefix("lPer=") {
             p.l_per = v.parse().expect("lPer");
         }
+    }
+    if let Some(f) = args.iter().find_map(|a| a.strip_prefix("dump=")) {
+        std::fs::write(f, serde_json::to_string_pretty(&p).unwrap()).expect("write dump");
     }
     let exact = args.iter().any(|a| a == "exact");
     let t = std::time::Instant::now();
