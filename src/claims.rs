@@ -137,7 +137,18 @@ pub fn paper_claims(p: &Params, exact: bool) -> Result<Vec<Claim>, ApiError> {
         signs as f64 - 24.0,
     ));
     // Fig. 6: eq. (33) at σ = 0.3623 − ω1
-    let pr = primary_resonance(p, &PrimaryOptions { mode: 1, lambda: LAMBDA_PAPER, xi: 1.0, sigma: [-0.1, 0.1], n: 400, basis: Basis::Full, outputs: false })?;
+    // windows within ±ω1 (the APIs' rule), the paper's otherwise
+    let w1 = t1.omega[0];
+    let (sw6, sw7) = (0.1f64.min(0.9 * w1), 0.06f64.min(0.9 * w1));
+    const P6: &str = "mode 1 at λ = 8.27e−3, ξ = 1: softening, multistable at Ω = 0.3623";
+    let pr = primary_resonance(p, &PrimaryOptions { mode: 1, lambda: LAMBDA_PAPER, xi: 1.0, sigma: [-sw6, sw6], n: 400, basis: Basis::Full, outputs: false });
+    let pr = match pr {
+        Ok(pr) => pr,
+        Err(e) => {
+            out.push(unevaluated("fig6", "Fig. 6", P6, e));
+            return rest(p, out, exact, sw7);
+        }
+    };
     let md = pr.modulation;
     let s6 = OMEGA_MULTISTABLE - md.omega;
     let m6 = multistability_margin(&md, s6);
@@ -145,7 +156,7 @@ pub fn paper_claims(p: &Params, exact: bool) -> Result<Vec<Claim>, ApiError> {
     out.push(claim(
         "fig6",
         "Fig. 6",
-        "mode 1 at λ = 8.27e−3, ξ = 1: softening, multistable at Ω = 0.3623",
+        P6,
         format!(
             "Γ1 = {:.3e}, folds at Ω = {}; {} at 0.3623 (|f1| = {:.3e} per unit λ, C1 = {:.3e})",
             md.gamma,
@@ -157,84 +168,60 @@ pub fn paper_claims(p: &Params, exact: bool) -> Result<Vec<Claim>, ApiError> {
         m6,
         m6,
     ));
+    rest(p, out, exact, sw7)
+}
+
+/// A claim that cannot be evaluated for these parameters (e.g. no 2:1 pair of modes 1 and 3):
+/// it does not hold, and `ours` says why (the library's message for the call it needed).
+fn unevaluated(id: &'static str, figure: &'static str, paper: impl Into<String>, e: ApiError) -> Claim {
+    claim(id, figure, paper, format!("cannot be evaluated for these parameters (the library: {e})"), f64::NAN, -1.0)
+}
+
+/// The claims after Fig. 6 (Figs. 7b, 9b, 11b/c, 12b and, with `exact`, the exact FRC).
+fn rest(p: &Params, mut out: Vec<Claim>, exact: bool, sw7: f64) -> Result<Vec<Claim>, ApiError> {
     // Fig. 7b: nested fold loci
     let xis = vec![0.2, 0.4, 0.6, 0.8, 1.0];
-    let fl = fold_loci(p, &FoldLociOptions { mode: 1, xi: xis.clone(), sigma: [-0.06, 0.06], n: 400, basis: Basis::Full })?;
-    let mut nested = true;
-    let mut empty = Vec::new();
-    for (k, l) in fl.loci.iter().enumerate() {
-        if l.sigma.is_empty() {
-            empty.push(format!("{}", xis[k]));
-            nested = false;
-        }
-        if k > 0 {
-            let prev = &fl.loci[k - 1];
-            for (i, s) in l.sigma.iter().enumerate() {
-                match prev.sigma.iter().position(|t| t == s) {
-                    Some(j) if prev.a_low[j] <= l.a_low[i] * (1.0 + 1e-12) && l.a_high[i] <= prev.a_high[j] * (1.0 + 1e-12) => {}
-                    _ => nested = false,
-                }
-            }
-        }
+    const P7: &str = "fold loci for ξ = 0.2, 0.4, …, 1 nested (the unstable region shrinks with damping)";
+    match fold_loci(p, &FoldLociOptions { mode: 1, xi: xis.clone(), sigma: [-sw7, sw7], n: 400, basis: Basis::Full }) {
+        Ok(fl) => out.push(fig7(&fl, &xis, sw7)),
+        Err(e) => out.push(unevaluated("fig7", "Fig. 7b", P7, e)),
     }
-    let cusp = fl.loci.last().map_or(f64::NAN, |l| l.cusp_sigma);
-    out.push(claim(
-        "fig7",
-        "Fig. 7b",
-        "fold loci for ξ = 0.2, 0.4, …, 1 nested (the unstable region shrinks with damping)",
-        format!(
-            "{}{}; cusp of ξ = 1 at σ = {:.3e}",
-            if nested { "nested" } else { "not nested" },
-            if empty.is_empty() { String::new() } else { format!(" (no folds within σ ∈ [−0.06, 0.06] for ξ = {})", empty.join(", ")) },
-            cusp
-        ),
-        if nested { 1.0 } else { 0.0 },
-        if nested { 0.0 } else { -1.0 },
-    ));
     // Fig. 9b: Ω ≈ ω1, σ1 = 0, σ2 = −0.018, force response
+    const P9: &str = "a_m/a_n > 10 at λ = 8.27e−3 (Ω ≈ ω1, σ1 = 0, σ2 = −0.018)";
     let f9 = internal_resonance(
         p,
         &InternalOptions { excited: ExcitedMode::M, sigma2: Some(-0.018), sigma1: Some(0.0), lambda: None, lambda_range: [1e-4, 0.1], ..InternalOptions::default() },
-    )?;
-    let ratio = f9
-        .branches
-        .iter()
-        .find_map(|b| {
-            let k = b.param.windows(2).position(|w| (w[0] - LAMBDA_PAPER) * (w[1] - LAMBDA_PAPER) <= 0.0)?;
-            let (l0, l1) = (b.param[k].ln(), b.param[k + 1].ln());
-            let t = if l1 != l0 { (LAMBDA_PAPER.ln() - l0) / (l1 - l0) } else { 0.0 };
-            let am = b.am[k] + t * (b.am[k + 1] - b.am[k]);
-            let an = b.an[k] + t * (b.an[k + 1] - b.an[k]);
-            Some(am / an)
-        })
-        .unwrap_or(f64::NAN);
-    out.push(claim(
-        "fig9b",
-        "Fig. 9b",
-        "a_m/a_n > 10 at λ = 8.27e−3 (Ω ≈ ω1, σ1 = 0, σ2 = −0.018)",
-        format!("a_m/a_n = {}", g(ratio)),
-        ratio,
-        (ratio / 10.0).ln(),
-    ));
+    );
+    match f9 {
+        Ok(f9) => out.push(fig9(&f9)),
+        Err(e) => out.push(unevaluated("fig9b", "Fig. 9b", P9, e)),
+    }
     // Fig. 11c: λ* at σ1 = σ2 = 0
+    const P11: &str = "λ = 8.27e−3 below λ* (Ω ≈ ω3, σ1 = σ2 = 0): single-mode response only";
     let f11 = internal_resonance(
         p,
         &InternalOptions { excited: ExcitedMode::N, sigma2: Some(0.0), sigma1: Some(0.0), lambda: None, lambda_range: [1e-6, 1.0], max_steps: 20000, ..InternalOptions::default() },
-    )?;
-    let ls = f11.saturation.as_ref().map_or(f64::NAN, |s| s.lambda_star);
-    out.push(claim(
-        "fig11c",
-        "Fig. 11c",
-        "λ = 8.27e−3 below λ* (Ω ≈ ω3, σ1 = σ2 = 0): single-mode response only",
-        format!("λ* = {} ({} × 8.27e−3)", g(ls), g(ls / LAMBDA_PAPER)),
-        ls,
-        (ls / LAMBDA_PAPER).ln(),
-    ));
+    );
+    match f11 {
+        Ok(f11) => {
+            let ls = f11.saturation.as_ref().map_or(f64::NAN, |s| s.lambda_star);
+            out.push(claim("fig11c", "Fig. 11c", P11, format!("λ* = {} ({} × 8.27e−3)", g(ls), g(ls / LAMBDA_PAPER)), ls, (ls / LAMBDA_PAPER).ln()));
+        }
+        Err(e) => out.push(unevaluated("fig11c", "Fig. 11c", P11, e)),
+    }
     for (id, fig, s2) in [("fig11b", "Fig. 11b", 0.0), ("fig12b", "Fig. 12b", -0.018)] {
+        let paper = format!("D, A, C, B inside σ1 ∈ [−0.1, 0.1] at λ = 0.21 (σ2 = {})", if s2 == 0.0 { "0" } else { "−0.018" });
         let r = internal_resonance(
             p,
             &InternalOptions { excited: ExcitedMode::N, sigma2: Some(s2), sigma1: None, lambda: Some(LAMBDA_HIGH), sigma1_range: [-0.4, 0.4], max_steps: 20000, ..InternalOptions::default() },
-        )?;
+        );
+        let r = match r {
+            Ok(r) => r,
+            Err(e) => {
+                out.push(unevaluated(id, fig, paper, e));
+                continue;
+            }
+        };
         let prime = if s2 != 0.0 { "′" } else { "" };
         let mut found = Vec::new();
         let mut worst: f64 = 0.0;
@@ -253,16 +240,69 @@ pub fn paper_claims(p: &Params, exact: bool) -> Result<Vec<Claim>, ApiError> {
         out.push(claim(
             id,
             fig,
-            format!("D, A, C, B inside σ1 ∈ [−0.1, 0.1] at λ = 0.21 (σ2 = {})", if s2 == 0.0 { "0" } else { "−0.018" }),
+            paper,
             format!("σ1: {}{}", found.join(", "), if missing.is_empty() { String::new() } else { format!("; not found on [−0.4, 0.4]: {}", missing.join(", ")) }),
             worst,
             margin,
         ));
     }
     if exact {
-        out.push(exact_agreement(p)?);
+        out.push(match exact_agreement(p) {
+            Ok(c) => c,
+            Err(e) => unevaluated("fig6Exact", "Fig. 6", "time integration and the asymptotics in very good agreement in most of the range of stable solutions", e),
+        });
     }
     Ok(out)
+}
+
+fn fig7(fl: &crate::api::FoldLociResult, xis: &[f64], sw7: f64) -> Claim {
+    let mut nested = true;
+    let mut empty = Vec::new();
+    for (k, l) in fl.loci.iter().enumerate() {
+        if l.sigma.is_empty() {
+            empty.push(format!("{}", xis[k]));
+            nested = false;
+        }
+        if k > 0 {
+            let prev = &fl.loci[k - 1];
+            for (i, s) in l.sigma.iter().enumerate() {
+                match prev.sigma.iter().position(|t| t == s) {
+                    Some(j) if prev.a_low[j] <= l.a_low[i] * (1.0 + 1e-12) && l.a_high[i] <= prev.a_high[j] * (1.0 + 1e-12) => {}
+                    _ => nested = false,
+                }
+            }
+        }
+    }
+    let cusp = fl.loci.last().map_or(f64::NAN, |l| l.cusp_sigma);
+    claim(
+        "fig7",
+        "Fig. 7b",
+        "fold loci for ξ = 0.2, 0.4, …, 1 nested (the unstable region shrinks with damping)",
+        format!(
+            "{}{}; cusp of ξ = 1 at σ = {:.3e}",
+            if nested { "nested" } else { "not nested" },
+            if empty.is_empty() { String::new() } else { format!(" (no folds within σ ∈ [−{sw7}, {sw7}] for ξ = {})", empty.join(", ")) },
+            cusp
+        ),
+        if nested { 1.0 } else { 0.0 },
+        if nested { 0.0 } else { -1.0 },
+    )
+}
+
+fn fig9(f9: &crate::api::InternalResult) -> Claim {
+    let ratio = f9
+        .branches
+        .iter()
+        .find_map(|b| {
+            let k = b.param.windows(2).position(|w| (w[0] - LAMBDA_PAPER) * (w[1] - LAMBDA_PAPER) <= 0.0)?;
+            let (l0, l1) = (b.param[k].ln(), b.param[k + 1].ln());
+            let t = if l1 != l0 { (LAMBDA_PAPER.ln() - l0) / (l1 - l0) } else { 0.0 };
+            let am = b.am[k] + t * (b.am[k + 1] - b.am[k]);
+            let an = b.an[k] + t * (b.an[k + 1] - b.an[k]);
+            Some(am / an)
+        })
+        .unwrap_or(f64::NAN);
+    claim("fig9b", "Fig. 9b", "a_m/a_n > 10 at λ = 8.27e−3 (Ω ≈ ω1, σ1 = 0, σ2 = −0.018)", format!("a_m/a_n = {}", g(ratio)), ratio, (ratio / 10.0).ln())
 }
 
 /// `fig6Exact`: the exact stable FRC of mode 1 (harmonic balance, λ = 8.27e−3, Ω ∈ [0.30, 0.40],
