@@ -214,3 +214,20 @@ fn l_per_out_of_range_is_a_named_error() {
     let q: Params = serde_json::from_value(v).unwrap();
     assert_eq!(q.l_per, 0.0);
 }
+
+/// `load: "travelling"` / `"inPhase"` of the exact periodic responses: the same as setting
+/// `params.lPer` (the paper's 0.02346 L_hb when it is 0) and 0.
+#[test]
+fn load_options_set_the_load_model() {
+    use roller_battery::api::{periodic_response, PeriodicOptions, SweepLoad};
+    let p = Params::default();
+    let mut q = p.clone();
+    q.l_per = paper_l_per(p.beam_length);
+    let o = |load| PeriodicOptions { load, omega: [0.30, 0.31], subharmonic: 1, stability: false, outputs: false, multipliers: false, convergence: false, compare: false, max_steps: 20, ..PeriodicOptions::default() };
+    let amp = |p: &Params, load| periodic_response(p, &o(load), &mut |_| true).unwrap().branches[0].amplitude.clone();
+    let (a, b) = (amp(&p, SweepLoad::Travelling), amp(&q, SweepLoad::Rollers));
+    assert_eq!(a, b);
+    let (c, d) = (amp(&q, SweepLoad::InPhase), amp(&p, SweepLoad::Rollers));
+    assert_eq!(c, d);
+    assert!((a[0] - c[0]).abs() > 1e-3 * c[0], "travelling {} vs in phase {}", a[0], c[0]);
+}

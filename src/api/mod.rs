@@ -844,7 +844,8 @@ pub struct TimeSweepOptions {
     /// Number of frames over that period, in [1, 1000] (default 24).
     #[serde(default = "default_frame_samples")]
     pub frame_samples: usize,
-    /// Where the load acts: "rollers" (default) or "mode" (see [`SweepLoad`]).
+    /// Where the load acts: "rollers" (default), "inPhase", "travelling" or "mode" (see
+    /// [`SweepLoad`]).
     #[serde(default)]
     pub load: SweepLoad,
 }
@@ -853,13 +854,34 @@ pub struct TimeSweepOptions {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum SweepLoad {
-    /// λ cos Ωt at each roller, along e2 (the model's load B(x), paper eq. 6).
+    /// The parameters' roller loads along e2 through the exact J_Pᵀe2 (paper eq. 6): λ cos Ωt at
+    /// every roller for `params.lPer = 0`, the travelling wave λ cos(Ωt − 2π s_i/L_per) otherwise
+    /// (`crate::model::load`).
     #[default]
     Rollers,
+    /// λ cos Ωt at every roller, in phase, whatever `params.lPer` (the paper's eq. 7 load).
+    InPhase,
+    /// The travelling wave λ cos(Ωt − 2π s_i/L_per) with L_per = `params.lPer`, or the paper's
+    /// 0.02346 L_hb when `params.lPer` is 0.
+    Travelling,
     /// The generalized force λ cos Ωt M0 ψ_m ψ_mᵀ f0, which forces the reported mode m only:
     /// the loading of the single-mode modulation equations (31)–(32), to separate their
     /// approximation from the response of the other modes to the roller loads.
     Mode,
+}
+
+impl SweepLoad {
+    /// The parameters with the load model this option asks for ("inPhase": lPer = 0;
+    /// "travelling": lPer, or the paper's value if it is 0; "rollers", "mode": as given).
+    pub fn params(&self, p: &Params) -> Params {
+        let mut q = p.clone();
+        match self {
+            SweepLoad::InPhase => q.l_per = 0.0,
+            SweepLoad::Travelling if q.l_per == 0.0 && q.beam_length.is_finite() => q.l_per = crate::model::load::paper_l_per(q.beam_length),
+            _ => {}
+        }
+        q
+    }
 }
 
 fn default_frame_samples() -> usize {
@@ -897,6 +919,7 @@ pub const SWEEP_OMEGA_RANGE: (f64, f64) = (1e-4, 1e3);
 /// last call. An integration failure names `options.stepsPerPeriod`; a cancel names
 /// `onProgress`.
 pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Progress) -> bool) -> Result<SweepResult, ApiError> {
+    let p = &o.load.params(p);
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     let (w0, w1) = (finite_opt("options.omega[0]", o.omega[0])?, finite_opt("options.omega[1]", o.omega[1])?);

@@ -60,8 +60,11 @@ pub struct PeriodicOptions {
     /// bifurcate at period doublings (base frequency Ω/2).
     #[serde(default = "two")]
     pub subharmonic: usize,
-    /// "rollers" (default): λ cos Ωt e2 at each roller through the exact kinematics; "mode":
-    /// the generalized force λ cos Ωt M0 ψ_m ψ_mᵀ B(0), which forces mode m only.
+    /// "rollers" (default): the parameters' roller loads (λ cos Ωt e2 at each roller for
+    /// `params.lPer = 0`, the travelling wave λ cos(Ωt − 2π s_i/L_per) e2 otherwise) through the
+    /// exact kinematics; "inPhase", "travelling": that load whatever `params.lPer` (see
+    /// [`SweepLoad`]); "mode": the generalized force λ cos Ωt M0 ψ_m |ψ_mᵀ B(0)|, which forces
+    /// mode m only.
     #[serde(default)]
     pub load: SweepLoad,
     /// "omega" (default) or "lambda".
@@ -475,6 +478,7 @@ fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
 /// every point; returning false stops the branch being continued (stop "cancelled") and skips
 /// the rest.
 pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnMut(&PeriodicProgress) -> bool) -> Result<PeriodicResult, ApiError> {
+    let p = &o.load.params(p);
     let c0 = prepare(p)?;
     let nmodes = c0.sys.n;
     let ck = check(o, nmodes)?;
@@ -483,7 +487,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
     let m = o.mode - 1;
     let psi = modal.shape(m);
     let load = match o.load {
-        SweepLoad::Rollers => BatteryLoad::rollers(sys),
+        SweepLoad::Rollers | SweepLoad::InPhase | SweepLoad::Travelling => BatteryLoad::rollers(sys),
         SweepLoad::Mode => BatteryLoad::single_mode(lin, &psi),
     };
     let model = BatteryModel::new(sys, lin, load);
@@ -910,6 +914,7 @@ pub struct TongueResult {
 /// `instabilityTongue(params, options, onProgress)`: the exact period-doubling threshold of the
 /// Ω-periodic response near Ω ≈ 2ω_m ≈ ω_n against the asymptotic λ* ([`crate::harmonic::tongue`]).
 pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMut(usize, usize) -> bool) -> Result<TongueResult, ApiError> {
+    let p = &o.load.params(p);
     let c0 = prepare(p)?;
     let nm = c0.sys.n;
     let m = check_mode("options.m", o.m, nm)?;
@@ -952,7 +957,7 @@ pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMu
     let (sys, lin, modal) = (&pr.sys, &pr.lin, &pr.modal);
     let psi_n = modal.shape(n);
     let load = match o.load {
-        SweepLoad::Rollers => BatteryLoad::rollers(sys),
+        SweepLoad::Rollers | SweepLoad::InPhase | SweepLoad::Travelling => BatteryLoad::rollers(sys),
         SweepLoad::Mode => BatteryLoad::single_mode(lin, &psi_n),
     };
     let model = BatteryModel::new(sys, lin, load);

@@ -92,7 +92,7 @@ export const EXPORTS = [
       direction: (r) => r.pick(['up', 'down', 'both']), periods: (r) => r.int(1, 4), stepsPerPeriod: (r) => r.int(8, 60),
       lambda: (r) => r.log(1e-5, 1e-2), rhoInf: (r) => r.real(0, 1), measurePeriods: (r) => r.int(1, 4),
       earlyStop: (r) => (r.chance(0.5) ? null : r.log(1e-6, 0.1)), mode, framesAt: (r) => r.real(0.3, 0.45),
-      frameSamples: (r) => r.int(1, 30), load: (r) => r.pick(['rollers', 'mode']),
+      frameSamples: (r) => r.int(1, 30), load: (r) => r.pick(['rollers', 'mode', 'inPhase', 'travelling']),
     },
     check: (r) => (ascending(r.up.map((p) => p.bigOmega)) && ascending(r.down.map((p) => -p.bigOmega)) ? null : 'sweep order'),
   },
@@ -103,7 +103,7 @@ export const EXPORTS = [
     options: {
       mode, modes: (r) => Array.from({ length: r.int(1, 3) }, () => mode(r)), lambda: (r) => r.log(1e-6, 3e-2), xi: (r) => (r.chance(0.2) ? 0 : r.log(1e-2, 10)),
       omega: (r) => { const a = r.real(0.3, 0.8); return [a, a + r.log(1e-3, 0.1)]; }, harmonics: (r) => r.int(1, 4), samples: (r) => r.int(4, 40),
-      subharmonic: (r) => r.pick([1, 2]), load: (r) => r.pick(['rollers', 'mode']), continuation: (r) => r.pick(['omega', 'lambda']),
+      subharmonic: (r) => r.pick([1, 2]), load: (r) => r.pick(['rollers', 'mode', 'inPhase', 'travelling']), continuation: (r) => r.pick(['omega', 'lambda']),
       bigOmega: (r) => r.real(0.3, 0.8), lambdaRange: (r) => { const a = r.log(1e-6, 1e-2); return [a, a * r.log(2, 100)]; },
       maxSteps: (r) => r.int(2, 30), maxStep: (r) => r.log(1e-3, 1), stability: (r) => r.chance(0.7), stabilitySteps: (r) => r.int(16, 48),
       outputs: (r) => r.chance(0.5), multipliers: (r) => r.chance(0.5), framesAt: (r) => r.real(0.3, 0.8), frameSamples: (r) => r.int(1, 12),
@@ -117,7 +117,7 @@ export const EXPORTS = [
     options: {
       m: (r) => (r.chance(0.9) ? 1 : r.int(1, 4)), n: (r) => (r.chance(0.9) ? 3 : r.int(2, 8)), omega: (r) => { const a = r.real(0.65, 0.78); return [a, a + r.log(1e-3, 0.05)]; },
       points: (r) => r.int(2, 4), refine: (r) => r.int(0, 2), lambdaRange: (r) => { const a = r.log(1e-6, 1e-3); return [a, a * r.log(2, 1e3)]; },
-      harmonics: (r) => r.int(1, 3), xi: (r) => r.log(0.1, 10), load: (r) => r.pick(['rollers', 'mode']), maxSteps: (r) => r.int(2, 30),
+      harmonics: (r) => r.int(1, 3), xi: (r) => r.log(0.1, 10), load: (r) => r.pick(['rollers', 'mode', 'inPhase', 'travelling']), maxSteps: (r) => r.int(2, 30),
     },
     check: (r) => (r.bigOmega.length === r.lambda.length ? null : 'tongue arrays'),
   },
