@@ -309,37 +309,45 @@ fn fig9(f9: &crate::api::InternalResult) -> Claim {
 /// the parameters' roller loads) against eq. (33): the share of the stable exact branch's Ω
 /// range where they agree within 5 %.
 pub fn exact_agreement(p: &Params) -> Result<Claim, ApiError> {
+    use crate::api::SweepLoad;
+    let (share, c) = agreement(p, SweepLoad::Rollers)?;
+    // the same with mode 1 forced alone (`load: "mode"`): what the perturbation method itself misses
+    let (share_mode, _) = agreement(p, SweepLoad::Mode)?;
+    let ex: Vec<String> = c.exceeds.iter().map(|e| format!("[{:.4}, {:.4}]", e[0], e[1])).collect();
+    Ok(claim(
+        "fig6Exact",
+        "Fig. 6",
+        "time integration and the asymptotics in very good agreement in most of the range of stable solutions (our bar: within 5 % on 80 % of the stable range, Ω ∈ [0.30, 0.40])",
+        format!(
+            "exact stable FRC within 5 % of eq. (33) on {:.0} % of its Ω range (max {:.1} %){}; with mode 1 forced alone (load \"mode\") {:.0} %",
+            100.0 * share,
+            100.0 * c.max_abs_difference,
+            if ex.is_empty() { String::new() } else { format!("; beyond 5 % on {}", ex.join(", ")) },
+            100.0 * share_mode
+        ),
+        share,
+        (share / 0.8).ln(),
+    ))
+}
+
+/// Share of the exact stable Ω range of mode 1's FRC (λ = 8.27e−3, Ω ∈ [0.30, 0.40]) where eq.
+/// (33) is within 5 % of it, under `load`: each compared point counts for half the Ω distance to
+/// its neighbours, at most 0.002 each side (a step across an unstable stretch counts no more).
+fn agreement(p: &Params, load: crate::api::SweepLoad) -> Result<(f64, crate::api::Comparison), ApiError> {
     use crate::api::{periodic_response, PeriodicOptions};
-    let o = PeriodicOptions { subharmonic: 1, outputs: false, multipliers: false, convergence: false, compare: true, tolerance: 0.05, ..PeriodicOptions::default() };
+    let o = PeriodicOptions { subharmonic: 1, outputs: false, multipliers: false, convergence: false, compare: true, tolerance: 0.05, load, ..PeriodicOptions::default() };
     let r = periodic_response(p, &o, &mut |_| true)?;
     let c = r.comparison.ok_or_else(|| ApiError::option("options", "no comparison"))?;
-    // stable Ω range of the exact branch: the compared points, by the spacing around each
     let w = &c.big_omega;
-    let mut total = 0.0;
-    let mut bad = 0.0;
+    let (mut total, mut bad) = (0.0, 0.0);
     for i in 0..w.len() {
         let lo = if i > 0 { 0.5 * (w[i] - w[i - 1]).abs() } else { 0.0 };
         let hi = if i + 1 < w.len() { 0.5 * (w[i + 1] - w[i]).abs() } else { 0.0 };
-        // a step across a gap (unstable stretch) counts only up to 0.002
         let len = lo.min(0.002) + hi.min(0.002);
         total += len;
         if c.relative_difference[i].is_none_or(|d| d.abs() > 0.05) {
             bad += len;
         }
     }
-    let share = if total > 0.0 { 1.0 - bad / total } else { 0.0 };
-    let ex: Vec<String> = c.exceeds.iter().map(|e| format!("[{:.4}, {:.4}]", e[0], e[1])).collect();
-    Ok(claim(
-        "fig6Exact",
-        "Fig. 6",
-        "time integration and the asymptotics in very good agreement in most of the range of stable solutions",
-        format!(
-            "exact stable FRC within 5 % of eq. (33) on {:.0} % of its Ω range (max {:.1} %){}",
-            100.0 * share,
-            100.0 * c.max_abs_difference,
-            if ex.is_empty() { String::new() } else { format!("; beyond 5 % on {}", ex.join(", ")) }
-        ),
-        share,
-        (share / 0.8).ln(),
-    ))
+    Ok((if total > 0.0 { 1.0 - bad / total } else { 0.0 }, c))
 }
