@@ -11,6 +11,10 @@
 //! signs). `cargo run
 //! --release --example case_study` prints them; the README lists what the fit gives up
 //! (values at their bounds, the 0.30 m pitch of P4–P5, three Fig. 5 signs).
+//! [`case_study_recalibrated`] (issue 14) keeps this geometry under the travelling-wave roller
+//! load with a fitted L_per and damping: every figure claim of `crate::claims` holds for it
+//! (docs/CASE_STUDY.md); the default stays the joint fit because the Fig. 5 signs and the
+//! exact-FRC agreement do not.
 //! The damping is not from the paper: half the previous release's per-DOF values, chosen
 //! (`examples/fig6_damping.rs`) so that the mode-1 FRC at the paper's λ = 8.27e−3 is
 //! multistable at Ω = 0.3623 (folds at Ω = 0.3558 and 0.3674), ζ1 = 0.076 %.
@@ -73,8 +77,10 @@ pub fn case_study_joint_fit() -> Params {
 /// docs/CASE_STUDY.md): Table 1 (1.8 %), Table 2 (factor 1.96), Figs. 6, 7b, 9b, 11b, 11c, 12b
 /// hold; the Fig. 5 signs do not (21 of 24, the joint fit's geometry), and the exact FRC agrees
 /// with eq. (33) within 5 % on 64 % of the stable range only (the first-order detuning of eq. 33
-/// below Ω = 0.33). The claims hang on the phases: a few tenths of a millimetre of roller
-/// position change |f1| by tens of per cent (`modal_force_range`).
+/// below Ω = 0.33, the method's own error). The exact model is multistable at Ω = 0.3623 too
+/// (harmonic balance: folds at 0.35791 and 0.36338). The claims hang on the phases: all figure
+/// claims hold for independent roller position errors up to ±0.2 mm (40 of 40 samples), 27 of 40
+/// at ±0.5 mm, 20 of 40 at ±1 mm (`examples/claims_tolerance.rs`, `modal_force_range`).
 pub fn case_study_recalibrated() -> Params {
     let mut p = case_study_joint_fit();
     p.l_per = 0.0776;
