@@ -26,14 +26,15 @@
 //! `--claims=W` (issue 14: adds the load model and the damping to the unknowns,
 //! `calibration::fit_variables_load`, and the figure claims of `src/claims.rs` as hinge
 //! residuals of weight W, `calibration::claim_residuals`; a local method: the global search over
-//! L_per, whose phases make |f_m| oscillate fast, is `examples/recalibrate.rs`).
+//! L_per, whose phases make |f_m| oscillate fast, is `examples/recalibrate.rs`), `--fig5=W` (the
+//! 24 Fig. 5 signs as hinge residuals of weight W, `calibration::fig5_residuals`).
 //! Run: `cargo run --release --example calibrate -- [options]`; it prints the fitted values, both
 //! residuals and a Rust `Params` literal for `src/model/case_study.rs`.
 
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 use roller_battery::calibration::{
-    claim_residuals, fit_variables, fit_variables_grouped, fit_variables_joint, fit_variables_load, joint_residuals, CLAIM_RESIDUALS, table1_report, table2_report, FitVariable, JointWeights,
+    claim_residuals, fig5_residuals, fit_variables, fit_variables_grouped, fit_variables_joint, fit_variables_load, joint_residuals, CLAIM_RESIDUALS, table1_report, table2_report, FitVariable, JointWeights,
     JOINT_RESIDUALS, TABLE1, TABLE2_ALL,
 };
 use roller_battery::model::Params;
@@ -74,6 +75,10 @@ impl Fit {
             let c = claim_residuals(&p, w3);
             debug_assert_eq!(c.len(), CLAIM_RESIDUALS);
             r.extend(c);
+        }
+        let w5: f64 = arg("fig5", 0.0);
+        if w5 > 0.0 {
+            r.extend(fig5_residuals(&p, w5));
         }
         r.extend((0..z.len()).map(|i| self.prior * (z[i] - self.z0[i])));
         DVector::from_vec(r)

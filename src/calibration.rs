@@ -387,3 +387,22 @@ pub fn fit_variables_load() -> Vec<FitVariable> {
         } },
     ]
 }
+
+/// Number of residuals of [`fig5_residuals`].
+pub const FIG5_RESIDUALS: usize = 24;
+
+/// The 24 Fig. 5 signs (modes 1–4: c_i2, c_d2, c_k2 < 0; c_i3, c_d3 > 0; c_k3 < 0) as hinge
+/// residuals `w asinh(violation / s)`, s = 1e−3 of the mode's largest |c|: zero where a sign is
+/// the paper's, growing like a log with the wrong-signed value.
+pub fn fig5_residuals(p: &Params, w: f64) -> Vec<f64> {
+    let Ok(t2) = table2_report(p) else { return vec![w * 10.0; FIG5_RESIDUALS] };
+    let mut r = Vec::with_capacity(FIG5_RESIDUALS);
+    for c in &t2.coeffs {
+        let v = [(c.ci2, -1.0), (c.cd2, -1.0), (c.ck2, -1.0), (c.ci3, 1.0), (c.cd3, 1.0), (c.ck3, -1.0)];
+        let s = 1e-3 * v.iter().fold(0.0f64, |m, (x, _)| m.max(x.abs())).max(1e-300);
+        for (x, sign) in v {
+            r.push(w * ((-sign * x).max(0.0) / s).asinh());
+        }
+    }
+    r
+}
