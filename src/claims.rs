@@ -83,7 +83,7 @@ pub fn multistability_margin(md: &Modulation, sigma: f64) -> f64 {
 }
 
 /// Evaluates every claim of the module table for `p` (`exact`: also `fig6Exact`, the harmonic
-/// balance FRC of mode 1, about a second natively).
+/// balance FRC of mode 1 under the roller loads and under `load: "mode"`, about 0.8 s natively).
 pub fn paper_claims(p: &Params, exact: bool) -> Result<Vec<Claim>, ApiError> {
     let mut out = Vec::new();
     let t1 = table1_report(p).map_err(ApiError::from)?;

@@ -1,7 +1,7 @@
 // "Paper claims" panel (issue 14): each claim the paper makes about its own case, the paper's
 // statement, ours for the current parameters and whether it holds — computed live by the
 // library (paperClaims), never typed in. Shown below the Nonlinearity, Primary and 2:1 views.
-// The exact-FRC agreement of Fig. 6 (a harmonic-balance FRC, 1–2 s) is computed on demand.
+// The exact-FRC agreement of Fig. 6 (two harmonic-balance FRCs, a few seconds) is computed on demand.
 import { el, errorMessage } from './util.js';
 
 const VIEWS = new Set(['nonlinearity', 'primary', 'internal']);
@@ -15,7 +15,7 @@ export class ClaimsPanel {
     this.body = el('tbody');
     this.summary = el('p', { class: 'hint', 'aria-live': 'polite' });
     this.err = el('p', { class: 'error', role: 'alert', hidden: true });
-    this.exactBtn = el('button', { type: 'button', id: 'claims-exact', text: 'Check Fig. 6 against the exact FRC (1–2 s)' });
+    this.exactBtn = el('button', { type: 'button', id: 'claims-exact', text: 'Check Fig. 6 against the exact FRC (a few seconds)' });
     this.exactBtn.addEventListener('click', () => this.compute(true));
     const table = el('table', { id: 'claims-table' }, [
       el('thead', {}, [el('tr', {}, ['Figure', 'The paper', 'Ours (current parameters)', 'Holds'].map((t) => el('th', { scope: 'col', text: t })))]),

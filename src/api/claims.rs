@@ -11,7 +11,8 @@ use serde::{Deserialize, Serialize};
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct PaperClaimsOptions {
     /// Also the exact-FRC agreement of Fig. 6 (`fig6Exact`: a harmonic-balance FRC of mode 1,
-    /// about 0.6 s natively, 1–2 s in wasm); default false.
+    /// twice — under the roller loads and under `load: "mode"` —, about 0.8 s natively and a few
+    /// seconds in wasm); default false.
     #[serde(default)]
     pub exact: bool,
 }
