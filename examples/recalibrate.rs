@@ -125,7 +125,12 @@ fn main() {
             }
         };
         let holds = cl.iter().filter(|c| c.holds).count();
-        let minm = cl.iter().filter(|c| !matches!(c.id, "fig5")).map(|c| c.margin).fold(f64::INFINITY, f64::min);
+        // the figure claims' smallest margin (Fig. 11c against its margin ln 1.5)
+        let minm = cl
+            .iter()
+            .filter(|c| matches!(c.id, "fig6" | "fig9b" | "fig11b" | "fig11c" | "fig12b"))
+            .map(|c| if c.id == "fig11c" { c.margin - 1.5f64.ln() } else { c.margin })
+            .fold(f64::INFINITY, f64::min);
         let summary: Vec<String> = cl.iter().map(|c| format!("{}{}{:+.2}", c.id, if c.holds { "✓" } else { "✗" }, c.margin)).collect();
         println!("  L_per {:.6} m ξ {:.3}: |f1..4| {:.3e} {:.3e} {:.3e} {:.3e}; {holds}/{}: {}", r.0, r.1, r.2[0], r.2[1], r.2[2], r.2[3], cl.len(), summary.join(" "));
         if best.as_ref().is_none_or(|b| (holds, minm) > (b.0, b.1)) {
@@ -133,7 +138,7 @@ fn main() {
         }
     }
     if let Some((h, m, q)) = best {
-        println!("best: {h} claims hold, smallest margin (without fig5) {m:+.3}: lPer = {:?}, damping = {:?}", q.l_per, q.damping);
+        println!("best: {h} claims hold, smallest figure margin {m:+.3}: lPer = {:?}, damping = {:?}", q.l_per, q.damping);
         if let Some(f) = std::env::args().find_map(|a| a.strip_prefix("--out=").map(String::from)) {
             std::fs::write(&f, serde_json::to_string_pretty(&q).unwrap()).unwrap();
             println!("written to {f}");
