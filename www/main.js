@@ -21,6 +21,7 @@ import { createCasesView } from './cases.js';
 import { setLibrary } from './geometry.js';
 import { loadLibrary } from './library.js';
 import { buildReport } from './report.js';
+import { ClaimsPanel } from './claims.js';
 
 // Test and debugging hook (read-only use, except `inject`): timings of the recomputations,
 // readiness, restarts of the wasm instance; `inject.libraryTrap` / `inject.workerTrap` make the
@@ -128,6 +129,7 @@ async function main() {
       if (v) v.version = -1;
     },
   };
+  const claims = new ClaimsPanel($('claims'), lib);
   // a loaded case file (cases.js validated it): its case study, parameters and excitation
   ctx.loadCase = (c) => {
     const id = String(c.caseId ?? '').replace(/-modified$/, '');
@@ -180,6 +182,7 @@ async function main() {
       w.tab.setAttribute('aria-selected', String(on));
       w.tab.tabIndex = on ? 0 : -1;
     }
+    if (state) claims.update(state.params, v.id);
     if (user) {
       writeUrl();
       if (state && v.version !== state.version) schedule();
@@ -335,6 +338,7 @@ async function main() {
         await target.update(next);
         target.version = next.version;
         state = next;
+        claims.update(next.params, active.id);
       } catch (err) {
         viewOk = false;
         const msg = errorMessage(err);

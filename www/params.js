@@ -40,6 +40,7 @@ export const FIELD_META = {
   'staticLoads.shares': { group: 'rollers', label: 'shares of β per roller', unit: '–', choice: [['equal', 'equal per roller'], ['pitch', 'by roller pitch (rollers on an arc)']] },
   'staticLoads.perRoller': { group: 'rollers', label: 'N static: static loads per roller (all blank: from β)', unit: 'N', items: P8, optionalArray: 8 },
   'staticLoads.allowableLoad': { group: 'rollers', label: 'N allow: allowable roller load', unit: 'N' },
+  lPer: { group: 'other', label: 'Lper: interwire distance of the roller loads (0: in phase)', unit: 'm' },
 };
 
 export const GROUPS = [

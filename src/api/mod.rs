@@ -67,8 +67,13 @@ pub struct ModalResult {
     pub ratios: RatioReport,
     /// Modal damping ratios ζ_s = ψ_sᵀ C ψ_s / (2 ω_s).
     pub damping_ratio: Vec<f64>,
-    /// Modal forcing per unit λ, ψ_sᵀ f0.
+    /// Modal forcing per unit λ: ψ_sᵀ f0 (signed) for the in-phase loads; under the
+    /// travelling-wave load (`params.lPer > 0`) the modulus of the complex modal force
+    /// ψ_sᵀ f0 − i ψ_sᵀ f0s (`crate::model::load`).
     pub modal_force: Vec<f64>,
+    /// Phase ε_s [rad] of the complex modal force (the mode's load is |f| cos(Ωt + ε_s)); 0 for
+    /// in-phase loads.
+    pub modal_force_phase: Vec<f64>,
     /// max |ΨᵀMΨ − I|.
     pub orthonormality_error: f64,
 }
@@ -81,10 +86,13 @@ pub fn modal(p: &Params) -> Result<ModalResult, ApiError> {
     let mut shapes = Vec::with_capacity(n);
     let mut damping_ratio = Vec::with_capacity(n);
     let mut modal_force = Vec::with_capacity(n);
+    let mut modal_force_phase = Vec::with_capacity(n);
     for s in 0..n {
         let psi = m.shape(s);
         damping_ratio.push((psi.transpose() * &lin.c * &psi)[(0, 0)] / (2.0 * m.omega[s]));
-        modal_force.push(psi.dot(&lin.f0));
+        let mf = crate::model::load::modal_force(&lin, &psi);
+        modal_force.push(mf.effective());
+        modal_force_phase.push(mf.shift());
         shapes.push(psi.as_slice().to_vec());
     }
     Ok(ModalResult {
@@ -99,6 +107,7 @@ pub fn modal(p: &Params) -> Result<ModalResult, ApiError> {
         ratios: frequency_ratios(&m.omega, 8, 0.05),
         damping_ratio,
         modal_force,
+        modal_force_phase,
         orthonormality_error: m.orthonormality_error,
         omega: m.omega,
     })
@@ -492,8 +501,12 @@ pub struct PrimaryResult {
     pub mode: usize,
     /// Modulation data (ω, Γ, C_m, F).
     pub modulation: Modulation,
-    /// Modal force per unit λ, ψᵀ f0.
+    /// Modal force per unit λ: ψᵀ f0 for in-phase loads, the modulus of the complex modal
+    /// force under the travelling-wave load (`params.lPer > 0`).
     pub modal_force_per_lambda: f64,
+    /// Phase ε of the complex modal force [rad] (0 in phase): the response is
+    /// x1 = aψ cos(Ωt + ε − γ) with γ of `branches[].phase`.
+    pub modal_force_phase: f64,
     /// Peak amplitude F/(ωC); `null` without damping (ξ = 0 or no damping in the parameters),
     /// where the curve has no peak.
     pub a_max: Option<f64>,
@@ -591,6 +604,8 @@ struct ModeData {
     fb: crate::perturbation::FullBasisGamma,
     cm: f64,
     fm: f64,
+    /// Phase ε of the complex modal force (0 in phase): x1 = aψ cos(Ωt + ε − γ).
+    shift: f64,
 }
 
 impl ModeData {
@@ -603,7 +618,8 @@ impl ModeData {
         let fb = full_basis_gamma(&ops, &pr.modal.omega, &pr.modal.shapes, m, &b);
         let psi = pr.modal.shape(m);
         let cm = (psi.transpose() * &pr.lin.c * &psi)[(0, 0)];
-        ModeData { omega: pr.modal.omega[m], fb, cm, fm: psi.dot(&pr.lin.f0) }
+        let mf = crate::model::load::modal_force(&pr.lin, &psi);
+        ModeData { omega: pr.modal.omega[m], fb, cm, fm: mf.effective(), shift: mf.shift() }
     }
 
     /// Modulation data with damping scale ξ and load λ.
@@ -732,6 +748,7 @@ pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult
         mode: o.mode,
         modulation: md,
         modal_force_per_lambda: fm,
+        modal_force_phase: data.shift,
         a_max: Some(md.a_max()).filter(|a| a.is_finite()),
         branches,
         folds,
@@ -879,7 +896,8 @@ pub struct TimeSweepOptions {
     /// Number of frames over that period, in [1, 1000] (default 24).
     #[serde(default = "default_frame_samples")]
     pub frame_samples: usize,
-    /// Where the load acts: "rollers" (default) or "mode" (see [`SweepLoad`]).
+    /// Where the load acts: "rollers" (default), "inPhase", "travelling" or "mode" (see
+    /// [`SweepLoad`]).
     #[serde(default)]
     pub load: SweepLoad,
 }
@@ -889,13 +907,34 @@ pub struct TimeSweepOptions {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub enum SweepLoad {
-    /// λ cos Ωt at each roller, along e2 (the model's load B(x), paper eq. 6).
+    /// The parameters' roller loads along e2 through the exact J_Pᵀe2 (paper eq. 6): λ cos Ωt at
+    /// every roller for `params.lPer = 0`, the travelling wave λ cos(Ωt − 2π s_i/L_per) otherwise
+    /// (`crate::model::load`).
     #[default]
     Rollers,
+    /// λ cos Ωt at every roller, in phase, whatever `params.lPer` (the paper's eq. 7 load).
+    InPhase,
+    /// The travelling wave λ cos(Ωt − 2π s_i/L_per) with L_per = `params.lPer`, or the paper's
+    /// 0.02346 L_hb when `params.lPer` is 0.
+    Travelling,
     /// The generalized force λ cos Ωt M0 ψ_m ψ_mᵀ f0, which forces the reported mode m only:
     /// the loading of the single-mode modulation equations (31)–(32), to separate their
     /// approximation from the response of the other modes to the roller loads.
     Mode,
+}
+
+impl SweepLoad {
+    /// The parameters with the load model this option asks for ("inPhase": lPer = 0;
+    /// "travelling": lPer, or the paper's value if it is 0; "rollers", "mode": as given).
+    pub fn params(&self, p: &Params) -> Params {
+        let mut q = p.clone();
+        match self {
+            SweepLoad::InPhase => q.l_per = 0.0,
+            SweepLoad::Travelling if q.l_per == 0.0 && q.beam_length.is_finite() => q.l_per = crate::model::load::paper_l_per(q.beam_length),
+            _ => {}
+        }
+        q
+    }
 }
 
 fn default_frame_samples() -> usize {
@@ -933,6 +972,7 @@ pub const SWEEP_OMEGA_RANGE: (f64, f64) = (1e-4, 1e3);
 /// last call. An integration failure names `options.stepsPerPeriod`; a cancel names
 /// `onProgress`.
 pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Progress) -> bool) -> Result<loads::TimeSweepResult, ApiError> {
+    let p = &o.load.params(p);
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     let (w0, w1) = (finite_opt("options.omega[0]", o.omega[0])?, finite_opt("options.omega[1]", o.omega[1])?);
@@ -1008,9 +1048,13 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
 
 mod configuration;
 pub use configuration::{configuration, primary_configurations, Configuration, ConfigurationOptions, ConfigurationResult, PrimaryConfigurationOptions, PrimaryConfigurationResult, SteadyState};
+pub mod claims;
 mod internal;
+pub mod load;
 pub mod loads;
 mod periodic;
+pub use claims::{paper_claims, PaperClaimsOptions, PaperClaimsResult};
+pub use load::{modal_forces, ModalForcesOptions, ModalForcesResult, ModeForce};
 pub use periodic::{instability_tongue, periodic_response, TongueOptions, TongueProgress, TongueResult, TongueTip, Comparison, Continuation, Convergence, PeriodicBranch, PeriodicOptions, PeriodicParent, PeriodicProgress, PeriodicResult, PeriodicSpecialPoint, PeriodicState};
 pub use loads::{roller_loads, RollerLoadOptions, RollerLoadResult, RollerSeries, RollerSummary};
 pub use internal::{internal_resonance, internal_resonance_presets, ExcitedMode, InternalBranch, InternalOptions, InternalPreset, InternalResult, InternalSpecialPoint};

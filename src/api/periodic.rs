@@ -62,8 +62,11 @@ pub struct PeriodicOptions {
     /// bifurcate at period doublings (base frequency Ω/2).
     #[serde(default = "two")]
     pub subharmonic: usize,
-    /// "rollers" (default): λ cos Ωt e2 at each roller through the exact kinematics; "mode":
-    /// the generalized force λ cos Ωt M0 ψ_m ψ_mᵀ B(0), which forces mode m only.
+    /// "rollers" (default): the parameters' roller loads (λ cos Ωt e2 at each roller for
+    /// `params.lPer = 0`, the travelling wave λ cos(Ωt − 2π s_i/L_per) e2 otherwise) through the
+    /// exact kinematics; "inPhase", "travelling": that load whatever `params.lPer` (see
+    /// [`SweepLoad`]); "mode": the generalized force λ cos Ωt M0 ψ_m |ψ_mᵀ B(0)|, which forces
+    /// mode m only.
     #[serde(default)]
     pub load: SweepLoad,
     /// "omega" (default) or "lambda".
@@ -501,6 +504,7 @@ fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
 /// every point; returning false stops the branch being continued (stop "cancelled") and skips
 /// the rest.
 pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnMut(&PeriodicProgress) -> bool) -> Result<PeriodicResult, ApiError> {
+    let p = &o.load.params(p);
     let c0 = prepare(p)?;
     let nmodes = c0.sys.n;
     let ck = check(o, nmodes)?;
@@ -509,7 +513,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
     let m = o.mode - 1;
     let psi = modal.shape(m);
     let load = match o.load {
-        SweepLoad::Rollers => BatteryLoad::rollers_in_phase(),
+        SweepLoad::Rollers | SweepLoad::InPhase | SweepLoad::Travelling => BatteryLoad::rollers(sys),
         SweepLoad::Mode => BatteryLoad::single_mode(lin, &psi),
     };
     let model = BatteryModel::new(sys, lin, load);
@@ -963,6 +967,7 @@ pub struct TongueResult {
 /// `instabilityTongue(params, options, onProgress)`: the exact period-doubling threshold of the
 /// Ω-periodic response near Ω ≈ 2ω_m ≈ ω_n against the asymptotic λ* ([`crate::harmonic::tongue`]).
 pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMut(usize, usize) -> bool) -> Result<TongueResult, ApiError> {
+    let p = &o.load.params(p);
     let c0 = prepare(p)?;
     let nm = c0.sys.n;
     let m = check_mode("options.m", o.m, nm)?;
@@ -1005,7 +1010,7 @@ pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMu
     let (sys, lin, modal) = (&pr.sys, &pr.lin, &pr.modal);
     let psi_n = modal.shape(n);
     let load = match o.load {
-        SweepLoad::Rollers => BatteryLoad::rollers_in_phase(),
+        SweepLoad::Rollers | SweepLoad::InPhase | SweepLoad::Travelling => BatteryLoad::rollers(sys),
         SweepLoad::Mode => BatteryLoad::single_mode(lin, &psi_n),
     };
     let model = BatteryModel::new(sys, lin, load);
@@ -1026,7 +1031,7 @@ pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMu
     // asymptotic λ*(σ1) (computed on the undamped-scaled system: ξ enters TwoToOne)
     let ops = crate::operators::Operators::new(&pr.sys);
     let sigma2 = wn - 2.0 * wm;
-    let pair = crate::perturbation::two_to_one::PairData::new(&ops, &modal.omega, &modal.shapes, &lin.c, &lin.f0, m, n, sigma2);
+    let pair = crate::perturbation::two_to_one::PairData::new(&ops, &modal.omega, &modal.shapes, &lin.c, &lin.f0, m, n, sigma2).with_load(lin, &modal.shapes, m, n);
     let star = |w: f64| -> (f64, f64) {
         let tt = crate::perturbation::two_to_one::TwoToOne { pair, excited: crate::perturbation::two_to_one::Excited::N, lambda: 1.0, sigma1: w - wn, xi: 1.0 };
         tt.saturation().map_or((f64::INFINITY, 0.0), |s| (s.lambda_star, s.an_saturated))

@@ -58,6 +58,37 @@ shape: NonlinearShape | null, };
 export type Basis = "full" | "oneMode";
 export type BranchKind = "singleMode" | "twoMode" | "coupled";
 export type CaseStudy = { id: string, name: string, reproduces: string, givesUp: string, params: Params, };
+export type Claim = { 
+/**
+ * Identifier (module table).
+ */
+id: string, 
+/**
+ * The paper's table or figure.
+ */
+figure: string, 
+/**
+ * The paper's value or statement.
+ */
+paper: string, 
+/**
+ * Ours, in words and numbers.
+ */
+ours: string, 
+/**
+ * The measured number the claim is judged on (module table); `None` where it could not be
+ * measured (e.g. no branch through λ) or is infinite (a wrong sign of Γ).
+ */
+value: number | null, 
+/**
+ * Signed distance to the boundary, ≥ 0 iff it holds (clamped to [−50, 50]; −1 where the
+ * value could not be measured).
+ */
+margin: number, 
+/**
+ * The claim holds for these parameters.
+ */
+holds: boolean, };
 export type Comparison = { 
 /**
  * Tolerance.
@@ -672,6 +703,36 @@ cd3: number,
  * Cubic stiffness c_k3.
  */
 ck3: number, };
+export type ModalForcesOptions = { 
+/**
+ * 1-based modes (default 1..8), at most 30.
+ */
+modes: Array<number> | null, 
+/**
+ * Position tolerance of every roller along the rope [m], in [0, 0.1] (default 0.001).
+ */
+tolerance: number, };
+export type ModalForcesResult = { 
+/**
+ * "inPhase" (params.lPer = 0) or "travelling".
+ */
+load: string, 
+/**
+ * L_per [m] (0 in phase).
+ */
+lPer: number, 
+/**
+ * Roller phases φ_i = 2π s_i/L_per [rad] (zeros in phase).
+ */
+phases: [number, number, number, number, number, number, number, number], 
+/**
+ * Tolerance used [m].
+ */
+tolerance: number, 
+/**
+ * Per mode.
+ */
+modes: Array<ModeForce>, };
 export type ModalResult = { 
 /**
  * Nondimensional ω_s, ascending (all N_s modes).
@@ -718,13 +779,54 @@ ratios: RatioReport,
  */
 dampingRatio: Array<number>, 
 /**
- * Modal forcing per unit λ, ψ_sᵀ f0.
+ * Modal forcing per unit λ: ψ_sᵀ f0 (signed) for the in-phase loads; under the
+ * travelling-wave load (`params.lPer > 0`) the modulus of the complex modal force
+ * ψ_sᵀ f0 − i ψ_sᵀ f0s (`crate::model::load`).
  */
 modalForce: Array<number>, 
+/**
+ * Phase ε_s [rad] of the complex modal force (the mode's load is |f| cos(Ωt + ε_s)); 0 for
+ * in-phase loads.
+ */
+modalForcePhase: Array<number>, 
 /**
  * max |ΨᵀMΨ − I|.
  */
 orthonormalityError: number, };
+export type ModeForce = { 
+/**
+ * 1-based mode.
+ */
+mode: number, 
+/**
+ * ψᵀ f0 (the cos Ωt part).
+ */
+re: number, 
+/**
+ * −ψᵀ f0s (minus the sin Ωt part).
+ */
+im: number, 
+/**
+ * |f|.
+ */
+modulus: number, 
+/**
+ * arg f [rad].
+ */
+phase: number, 
+/**
+ * Per roller P1..P8: c_i = −ψᵀ J_Pi(0)ᵀ e2 (f = Σ c_i e^{−iφ_i}).
+ */
+rollers: [number, number, number, number, number, number, number, number], 
+/**
+ * Σ|c_i|: the largest |f| any phases could give.
+ */
+aligned: number, 
+/**
+ * Smallest and largest |f| over the position tolerance (travelling load; the modulus itself
+ * for in-phase loads, which do not depend on the positions' phases).
+ */
+range: [number, number], };
 export type ModeNonlinearity = { 
 /**
  * 1-based mode number.
@@ -819,6 +921,22 @@ export type NonlinearityResult = {
  * One entry per requested mode.
  */
 modes: Array<ModeNonlinearity>, };
+export type PaperClaimsOptions = { 
+/**
+ * Also the exact-FRC agreement of Fig. 6 (`fig6Exact`: a harmonic-balance FRC of mode 1,
+ * twice — under the roller loads and under `load: "mode"` —, about 0.8 s natively and a few
+ * seconds in wasm); default false.
+ */
+exact: boolean, };
+export type PaperClaimsResult = { 
+/**
+ * One entry per claim: `{ id, figure, paper, ours, value, margin, holds }`.
+ */
+claims: Array<Claim>, 
+/**
+ * How many hold.
+ */
+holding: number, };
 export type Params = { 
 /**
  * Half distance B1–B2 along e1, per B hinge [m], in [0.001, 20].
@@ -916,7 +1034,16 @@ nb: number,
  * of motion (the contact springs are linear about the static state), only the contact
  * forces N_i = N_i,static + K_i f_c Δ_i.
  */
-staticLoads: StaticLoads, };
+staticLoads: StaticLoads, 
+/**
+ * Load model: the interwire distance L_per of the rope's outer layer [m], 0 or in
+ * [0.001, 100]. With L_per > 0 roller i, at the arc position s_i (its e1 abscissa), sees the
+ * strands with the phase φ_i = 2π s_i / L_per: `F cos(Ωt − φ_i) e2` (the travelling-wave
+ * load of [`crate::model::load`]); 0 (the default when absent) is the paper's eq. (7) load,
+ * `F cos Ωt e2` at every roller in phase (L_per → ∞). The paper's data give
+ * L_per = 2π·0.028/7.5 L_hb = 0.02346 L_hb ([`crate::model::load::paper_l_per`]).
+ */
+lPer: number, };
 export type ParentRef = { 
 /**
  * Parent branch index.
@@ -1055,8 +1182,11 @@ samples: number | null,
  */
 subharmonic: number, 
 /**
- * "rollers" (default): λ cos Ωt e2 at each roller through the exact kinematics; "mode":
- * the generalized force λ cos Ωt M0 ψ_m ψ_mᵀ B(0), which forces mode m only.
+ * "rollers" (default): the parameters' roller loads (λ cos Ωt e2 at each roller for
+ * `params.lPer = 0`, the travelling wave λ cos(Ωt − 2π s_i/L_per) e2 otherwise) through the
+ * exact kinematics; "inPhase", "travelling": that load whatever `params.lPer` (see
+ * [`SweepLoad`]); "mode": the generalized force λ cos Ωt M0 ψ_m |ψ_mᵀ B(0)|, which forces
+ * mode m only.
  */
 load: SweepLoad, 
 /**
@@ -1364,9 +1494,15 @@ mode: number,
  */
 modulation: Modulation, 
 /**
- * Modal force per unit λ, ψᵀ f0.
+ * Modal force per unit λ: ψᵀ f0 for in-phase loads, the modulus of the complex modal
+ * force under the travelling-wave load (`params.lPer > 0`).
  */
 modalForcePerLambda: number, 
+/**
+ * Phase ε of the complex modal force [rad] (0 in phase): the response is
+ * x1 = aψ cos(Ωt + ε − γ) with γ of `branches[].phase`.
+ */
+modalForcePhase: number, 
 /**
  * Peak amplitude F/(ωC); `null` without damping (ξ = 0 or no damping in the parameters),
  * where the curve has no peak.
@@ -1677,6 +1813,11 @@ a: number,
  */
 phase: number, 
 /**
+ * Phase ε of the complex modal force (`crate::model::load`; 0 for in-phase loads): the
+ * frames' τ is `Ωt + ε − γ`, i.e. x1 = aψ cos(Ωt + ε − γ) in the time of the roller loads.
+ */
+forcePhase: number, 
+/**
  * Stability (Jacobian of eq. 32).
  */
 stable: boolean, 
@@ -1693,7 +1834,7 @@ maxDisplacement: number,
  */
 rollers: RollerStats, };
 export type Stop = "rangeEnd" | "branchPoint" | "loop" | "runaway" | "maxSteps" | "stepTooSmall";
-export type SweepLoad = "rollers" | "mode";
+export type SweepLoad = "rollers" | "inPhase" | "travelling" | "mode";
 export type SweepPoint = { 
 /**
  * Ω.
@@ -1819,7 +1960,8 @@ framesAt: number | null,
  */
 frameSamples: number, 
 /**
- * Where the load acts: "rollers" (default) or "mode" (see [`SweepLoad`]).
+ * Where the load acts: "rollers" (default), "inPhase", "travelling" or "mode" (see
+ * [`SweepLoad`]).
  */
 load: SweepLoad, };
 export type TimeSweepResult = { 

@@ -53,6 +53,10 @@ mod tests {
         c.visit::<api::TimeSweepOptions>();
         c.visit::<api::loads::TimeSweepResult>();
         c.visit::<api::RollerLoadOptions>();
+        c.visit::<api::claims::PaperClaimsOptions>();
+        c.visit::<api::claims::PaperClaimsResult>();
+        c.visit::<api::load::ModalForcesOptions>();
+        c.visit::<api::load::ModalForcesResult>();
         c.visit::<api::RollerLoadResult>();
         c.visit::<crate::integrator::sweep::Progress>();
         c.visit::<internal::InternalOptions>();

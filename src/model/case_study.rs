@@ -11,6 +11,10 @@
 //! signs). `cargo run
 //! --release --example case_study` prints them; the README lists what the fit gives up
 //! (values at their bounds, the 0.30 m pitch of P4–P5, three Fig. 5 signs).
+//! [`case_study_recalibrated`] (issue 14) keeps this geometry under the travelling-wave roller
+//! load with a fitted L_per and damping: every figure claim of `crate::claims` holds for it
+//! (docs/CASE_STUDY.md); the default stays the joint fit because the Fig. 5 signs and the
+//! exact-FRC agreement do not.
 //! The damping is not from the paper: half the previous release's per-DOF values, chosen
 //! (`examples/fig6_damping.rs`) so that the mode-1 FRC at the paper's λ = 8.27e−3 is
 //! multistable at Ω = 0.3623 (folds at Ω = 0.3558 and 0.3674), ζ1 = 0.076 %.
@@ -20,7 +24,7 @@ use super::params::{Damping, Params};
 /// A named parameter set of the paper's battery, with what it reproduces and what it gives up.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CaseStudy {
-    /// Stable identifier (`joint-fit`, `table1-exact`).
+    /// Stable identifier (`joint-fit`, `table1-exact`, `recalibrated`).
     pub id: &'static str,
     /// Short name for a selector.
     pub name: &'static str,
@@ -47,6 +51,13 @@ pub fn case_studies() -> Vec<CaseStudy> {
             reproduces: "Table 1: all eight ω within 1.3e−8 relative (worst ω7, 1.23e−8), σ2 = ω3 − 2ω1 = −0.0180 (symmetric family, contact stiffness ≥ 1e8 N/m)",
             gives_up: "Table 2: the one-mode Γ is hardening (the paper's is softening), the full-basis Γ softening; the damping was set for ζ1 ≈ 0.3 %, not for Fig. 6 at the paper's λ",
             params: table1_exact(),
+        },
+        CaseStudy {
+            id: "recalibrated",
+            name: "Recalibrated to the paper's figures (travelling-wave load)",
+            reproduces: "the joint fit's Table 1 (1.8 %) and Table 2 (factor 1.96) under the travelling-wave roller load (L_per = 0.0776 m) with damping ×6.2 (ζ1..ζ4 0.47–0.89 %): Fig. 6 multistable at Ω = 0.3623 (exact model too), Fig. 7b nested fold loci, Fig. 9b a_m/a_n > 10, Fig. 11c λ* = 0.0189 above 8.27e−3, Figs. 11b/12b D, A, C, B inside σ1 ∈ [−0.1, 0.1]",
+            gives_up: "the Fig. 5 signs (21 of 24, the joint fit's geometry); the exact FRC within 5 % of eq. (33) on 63 % of the stable range only (eq. 33's detuning below Ω = 0.33); the claims need roller positions within about ±0.2 mm (docs/CASE_STUDY.md)",
+            params: case_study_recalibrated(),
         },
     ]
 }
@@ -79,6 +90,7 @@ pub fn table1_exact() -> Params {
         ne: 20,
         nb: 4,
         static_loads: crate::loads::StaticLoads::default(),
+        l_per: 0.0,
     }
 }
 
@@ -90,6 +102,12 @@ impl Default for Params {
 
 /// The identified case study.
 pub fn case_study() -> Params {
+    case_study_joint_fit()
+}
+
+/// The joint fit of Table 1 and Table 2 with the paper's in-phase roller loads (module doc; the
+/// default case study).
+pub fn case_study_joint_fit() -> Params {
     Params {
         d_b: [1.4533551073903843; 2],
         h_b: [0.1316694658745918; 2],
@@ -114,5 +132,32 @@ pub fn case_study() -> Params {
         ne: 20,
         nb: 4,
         static_loads: crate::loads::StaticLoads::default(),
+        l_per: 0.0,
     }
+}
+
+/// The recalibrated case study (issue 14): the joint fit's geometry, masses and stiffnesses
+/// (so Table 1, Table 2 and the Fig. 5 signs are those of [`case_study_joint_fit`]) under the
+/// travelling-wave roller load, with the damping and the load model fitted to the paper's
+/// figures by `cargo run --release --example recalibrate` (a grid over L_per within ±5 % of the
+/// paper's 0.02346 L_hb and a damping scale ξ within modal damping ratios of 0.2–2 %; every claim
+/// of `crate::claims` evaluated on the best of the grid):
+/// - L_per = 0.0776 m = 0.02425 L_hb (+3.4 % on the paper's data), which puts |f1| = 0.072 per
+///   unit λ on the rocking mode (6× the in-phase loads' 0.0122) and |f3| = 0.096 on mode 3 (14×
+///   less than in phase: 1.36), |f2| = 2.24, |f4| = 1.63;
+/// - every damping coefficient 6.2 times the joint fit's: ζ1..ζ4 = 0.47 %, 0.63 %, 0.57 %, 0.89 %.
+///
+/// What holds and what it gives up (`cargo run --release --example claims -- recal exact`,
+/// docs/CASE_STUDY.md): Table 1 (1.8 %), Table 2 (factor 1.96), Figs. 6, 7b, 9b, 11b, 11c, 12b
+/// hold; the Fig. 5 signs do not (21 of 24, the joint fit's geometry), and the exact FRC agrees
+/// with eq. (33) within 5 % on 64 % of the stable range only (the first-order detuning of eq. 33
+/// below Ω = 0.33, the method's own error). The exact model is multistable at Ω = 0.3623 too
+/// (harmonic balance: folds at 0.35791 and 0.36338). The claims hang on the phases: all figure
+/// claims hold for independent roller position errors up to ±0.2 mm (40 of 40 samples), 27 of 40
+/// at ±0.5 mm, 20 of 40 at ±1 mm (`examples/claims_tolerance.rs`, `modal_force_range`).
+pub fn case_study_recalibrated() -> Params {
+    let mut p = case_study_joint_fit();
+    p.l_per = 0.0776;
+    p.damping = Damping { theta_a: [62.0; 4], theta_b: [62.0; 2], theta_c: 62.0, cable: 24.8, beam: 3100.0 };
+    p
 }
