@@ -168,3 +168,15 @@ test('print report: parameters, Table 1, Table 2, FRC, margins and speed map; pr
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the recalibrated case: its travelling-wave Lper against the speed conversion is pointed out', async () => {
+  const { page, context, errors } = await open('case=recalibrated&view=loads');
+  assert.equal(await page.isVisible('#x-lper-note'), true);
+  assert.match(await page.textContent('#x-lper-note'), /uses Lper = 0\.0776 m/);
+  // the roller loads are computed under that load: the summary names the static loads
+  assert.match(await page.textContent('#rl-summary'), /Static loads 13\.65/);
+  await page.fill('#x-lper', '0.0776');
+  await page.waitForFunction(() => document.getElementById('x-lper-note').hidden);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

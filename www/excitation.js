@@ -59,6 +59,9 @@ export class Excitation {
     this.pitch = textField(fs, { id: 'x-pitch', label: 'strand pitch (f = Vc / pitch)', unit: 'm', value: ROPE.strandPitch, onInput: () => this.fromOmega(true) });
     this.lay = textField(fs, { id: 'x-lay', label: 'rope lay length (f = Vc / lay)', unit: 'm', value: ROPE.layLength, onInput: () => this.fromOmega(true) });
     this.speedNote = el('p', { class: 'hint', 'aria-live': 'polite' });
+    // the speed conversion's Lper against the load model's params.lPer (issue 14)
+    this.lperNote = el('p', { class: 'hint', id: 'x-lper-note', hidden: true });
+    this.lper.wrap.appendChild(this.lperNote);
     fs.appendChild(this.speedNote);
     this.vmax = textField(fs, { id: 'x-vmax', label: 'Service speeds up to', unit: 'km/h', value: String(SERVICE_KMH), onInput: edit });
     this.engNote = el('p', { class: 'hint', id: 'x-eng' });
@@ -117,6 +120,18 @@ export class Excitation {
     put(this.pitch, 'pitch');
     put(this.lay, 'lay');
     this.fromOmega(false);
+  }
+
+  /**
+   * The travelling-wave load of the parameters (lPer > 0) and this field describe the same
+   * interwire distance: say so when they differ (by more than 0.1 %), rather than change what
+   * the user typed.
+   */
+  checkLper(params, lper) {
+    const lp = params && params.lPer;
+    const differ = lp > 0 && lper > 0 && Math.abs(lper - lp) > 1e-3 * lp;
+    this.lperNote.hidden = !differ;
+    this.lperNote.textContent = differ ? `The roller-load model uses Lper = ${fmt(lp, 4)} m (parameter lPer, travelling-wave load); this conversion uses ${fmt(lper, 4)} m. For one rope both are its interwire distance.` : '';
   }
 
   setTc(tc) {

@@ -323,6 +323,7 @@ async function main() {
         tModal = performance.now();
         exc.setTc(modal.tc);
         const again = exc.read();
+        exc.checkLper(r.params, again.exc && again.exc.lper);
         next = { params: r.params, modal, exc: again.exc, version: ++version };
         updateExcitationInfo(next);
       } catch (err) {
