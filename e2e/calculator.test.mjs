@@ -15,7 +15,7 @@ const DOWNLOADS = join(ART, 'downloads');
 mkdirSync(SHOTS, { recursive: true });
 mkdirSync(DOWNLOADS, { recursive: true });
 const BASE = process.env.BASE_URL ?? 'http://127.0.0.1:8080/';
-const VIEWS = ['modes', 'nonlinearity', 'primary', 'internal', 'speedmap'];
+const VIEWS = ['modes', 'nonlinearity', 'primary', 'internal', 'loads', 'speedmap'];
 const metrics = {};
 
 let browser;

@@ -19,7 +19,7 @@ const DOCSHOTS = join(SHOTS, 'readme');
 const DOWNLOADS = join(ART, 'downloads');
 for (const d of [SHOTS, DOCSHOTS, DOWNLOADS]) mkdirSync(d, { recursive: true });
 const BASE = process.env.BASE_URL ?? 'http://127.0.0.1:8080/';
-const VIEWS = ['modes', 'nonlinearity', 'primary', 'internal', 'speedmap', 'cases'];
+const VIEWS = ['modes', 'nonlinearity', 'primary', 'internal', 'loads', 'speedmap', 'cases'];
 const VIEWPORTS = { phone: { width: 390, height: 844 }, laptop: { width: 1400, height: 900 } };
 const metrics = {};
 
