@@ -160,15 +160,18 @@ pub fn summarize(law: &ContactLaw, parameter: &'static str, branches: &[BranchLo
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct RollerLoadOptions {
-    /// One state x (DOF order of `modal().dofs`, nondimensional).
+    /// One state x (DOF order of `modal().dofs`, nondimensional; an Array or a Float64Array).
     #[serde(default)]
+    #[cfg_attr(test, ts(type = "ArrayLike<number> | null"))]
     pub x: Option<Vec<f64>>,
     /// Several states: their forces, and the stats over all of them (as samples of one motion,
     /// e.g. the frames of a period).
     #[serde(default)]
+    #[cfg_attr(test, ts(type = "ArrayLike<number>[]"))]
     pub xs: Vec<Vec<f64>>,
     /// Several motions, each a list of states: the stats of each.
     #[serde(default)]
+    #[cfg_attr(test, ts(type = "ArrayLike<number>[][]"))]
     pub states: Vec<Vec<Vec<f64>>>,
 }
 

@@ -1598,18 +1598,18 @@ ratio: number,
 detuning: number, };
 export type RollerLoadOptions = { 
 /**
- * One state x (DOF order of `modal().dofs`, nondimensional).
+ * One state x (DOF order of `modal().dofs`, nondimensional; an Array or a Float64Array).
  */
-x: Array<number> | null, 
+x: ArrayLike<number> | null, 
 /**
  * Several states: their forces, and the stats over all of them (as samples of one motion,
  * e.g. the frames of a period).
  */
-xs: Array<Array<number>>, 
+xs: ArrayLike<number>[], 
 /**
  * Several motions, each a list of states: the stats of each.
  */
-states: Array<Array<Array<number>>>, };
+states: ArrayLike<number>[][], };
 export type RollerLoadResult = { 
 /**
  * N_i,static [N].

@@ -2,7 +2,7 @@
 // this file against the built Node package): the API is typed from the Rust structs, so these
 // uses compile and the `@ts-expect-error` lines must fail to (they would not if a type were any).
 import * as rb from '../../pkg-node/roller_battery.js';
-import type { Params, ModalResult, PrimaryResult, InternalResult, CaseStudy, NonlinearityResult } from '../../pkg-node/roller_battery.js';
+import type { Params, ModalResult, PrimaryResult, InternalResult, CaseStudy, NonlinearityResult, RollerLoadResult, PaperClaimsResult } from '../../pkg-node/roller_battery.js';
 
 const p: Params = rb.defaultParams();
 const tension: number = p.cableTension;
@@ -22,6 +22,16 @@ const cases: CaseStudy[] = rb.caseStudies();
 const gives: string = cases[0].givesUp;
 const sweep = rb.timeSweep(p, { omega: [0.3, 0.4], n: 3 }, (pg) => pg.done < pg.total);
 const up: number = sweep.up.length;
+// roller loads (issue 13): per point and as a summary, with the static loads in the params
+const beta: number = p.staticLoads.deflectionAngle;
+const firstLiftOff: number | undefined = pr.rollerLoads?.firstLiftOff?.param;
+const margins = pr.branches[0].rollers?.margin;
+const rl: RollerLoadResult = rb.rollerLoads(p, { xs: [m.shapes[0]] });
+const liftsOff: boolean | undefined = rl.stats?.liftsOff;
+const sweepMargin: number | undefined = sweep.rollerLoads.summary.minMargin?.value;
+// paper claims (issue 14)
+const claims: PaperClaimsResult = rb.paperClaims(p, {});
+const holds: boolean = claims.claims[0].holds;
 
 // @ts-expect-error: modal takes parameters, not a number
 rb.modal(42);
@@ -31,5 +41,7 @@ const wrong: string = m.omega;
 const nope = p.cableTensionX;
 // @ts-expect-error: excited is "m" or "n"
 rb.internalResonance(p, { excited: 'x' });
+// @ts-expect-error: shares is "equal" or "pitch"
+const badShares: Params = { ...p, staticLoads: { ...p.staticLoads, shares: 'sideways' } };
 
-export const used = [tension, masses, w1, shape, pairs, g, a, peak, lstar, gives, up, wrong, nope];
+export const used = [tension, masses, w1, shape, pairs, g, a, peak, lstar, gives, up, wrong, nope, beta, firstLiftOff, margins, liftsOff, sweepMargin, holds, badShares];
