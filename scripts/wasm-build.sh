@@ -43,4 +43,9 @@ fi
 # section (the parameter docs' "B1–B2", "…") by hundreds of spaces: whitespace only, but
 # unreadable; strip runs of 40 or more leading spaces.
 sed -i -E 's/^ {40,}//' "$out_dir/roller_battery.d.ts"
+# Options and progress callbacks may be omitted (an absent options object is `{}`), which
+# wasm-bindgen's unchecked_param_type cannot say: mark them optional in the declarations.
+sed -i -E -e 's/, options: (Partial<[A-Za-z]+>)/, options?: \1/' \
+  -e 's/, on_progress: \(\((progress: [A-Za-z]+)\) => unknown\) \| undefined\)/, onProgress?: (\1) => unknown)/' \
+  "$out_dir/roller_battery.d.ts"
 node scripts/check-pkg.mjs "$out_dir" "$target"

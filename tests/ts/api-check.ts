@@ -22,6 +22,9 @@ const cases: CaseStudy[] = rb.caseStudies();
 const gives: string = cases[0].givesUp;
 const sweep = rb.timeSweep(p, { omega: [0.3, 0.4], n: 3 }, (pg) => pg.done < pg.total);
 const up: number = sweep.up.length;
+// options and callbacks may be omitted
+const nl4: NonlinearityResult = rb.nonlinearity(p);
+const quiet = rb.timeSweep(p, { omega: [0.3, 0.4], n: 2 });
 
 // @ts-expect-error: modal takes parameters, not a number
 rb.modal(42);
@@ -32,4 +35,4 @@ const nope = p.cableTensionX;
 // @ts-expect-error: excited is "m" or "n"
 rb.internalResonance(p, { excited: 'x' });
 
-export const used = [tension, masses, w1, shape, pairs, g, a, peak, lstar, gives, up, wrong, nope];
+export const used = [tension, masses, w1, shape, pairs, g, a, peak, lstar, gives, up, nl4, quiet, wrong, nope];
