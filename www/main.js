@@ -1,16 +1,15 @@
 // The calculator page: parameter editor, views, URL state. ES modules, no framework; the
 // asymptotic views call the wasm API on the main thread (a few ms each), the time integrator
 // runs in a module worker (sweep.js / sweep-worker.js).
-import { el, $, errorMessage, rafDebounce, cap } from './util.js';
+import { el, $, errorMessage, rafDebounce, cap, fmt } from './util.js';
 import { ParamEditor, pageMessage, narrowScreen } from './params.js';
 import { UrlState } from './url-state.js';
 import { Excitation } from './excitation.js';
 import { registry, unitScales } from './plot.js';
 import { dangerSummary } from './danger.js';
-import { setUnitSystem } from './units.js';
+import { setUnitSystem, engineering } from './units.js';
 import { selectInput } from './url-state.js';
 import { setExportInfo } from './export.js';
-import { fmt } from './util.js';
 import { createModesView } from './modes.js';
 import { createNonlinearityView } from './nonlinearity.js';
 import { createPrimaryView } from './primary.js';
@@ -329,7 +328,9 @@ async function main() {
         `Case: ${ctx.caseLabel?.() ?? 'case study'}. Roller battery calculator (after Appl. Sci. 2021, 11, 9486); computed ${new Date().toISOString().slice(0, 16)}Z.`,
         `N0 = ${fmt(p.cableTension / 1e3, 5)} kN, ρAc = ${fmt(p.cableMass, 4)} kg/m, L1 = ${fmt(p.spanLeft, 4)} m, L2 = ${fmt(p.spanRight, 4)} m, Lhb = ${fmt(p.beamLength, 4)} m, EIhb = ${fmt(p.beamEi, 4)} N·m², ρAhb = ${fmt(p.beamMass, 4)} kg/m, φR = ${fmt(p.phiR, 4)} rad, K(P1) = ${fmt(p.contactStiffness[0], 4)} N/m, mP(P1) = ${fmt(p.mP[0], 4)} kg, ne = ${p.ne}, Nb = ${p.nb}.`,
         `Excitation: mode ${x.mode}, λ = ${fmt(x.lambda, 4)} (F = ${fmt((x.lambda * m.forceScale) / 1e3, 4)} kN per roller), ξ = ${fmt(x.xi, 3)}, Ω = ${fmt(x.omega, 5)} (Vc = ${fmt(x.vc, 4)} km/h at Lper = ${fmt(x.lper, 4)} m).`,
-        `Units: Ω, σ, λ and modal amplitudes nondimensional (paper §2.3: time tc = ${fmt(m.tc * 1e3, 4)} ms, length Lhb = ${fmt(m.lengthScale, 4)} m, force fc = ${fmt(m.forceScale, 4)} N); physical quantities as the axis titles say.`,
+        engineering()
+          ? `Units: engineering (Ω as cable speed Vc [km/h], displacements [mm], λ as the load per roller [kN], as the axis titles say); modal amplitudes nondimensional (tc = ${fmt(m.tc * 1e3, 4)} ms, Lhb = ${fmt(m.lengthScale, 4)} m, fc = ${fmt(m.forceScale, 4)} N).`
+          : `Units: Ω, σ, λ and modal amplitudes nondimensional (paper §2.3: time tc = ${fmt(m.tc * 1e3, 4)} ms, length Lhb = ${fmt(m.lengthScale, 4)} m, force fc = ${fmt(m.forceScale, 4)} N); physical quantities as the axis titles say.`,
       ];
     },
   });
