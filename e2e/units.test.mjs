@@ -56,3 +56,39 @@ test('validity: rotations, amplitudes and loads beyond their bounds are flagged,
   assert.deepEqual(validityWarnings({ kind: 'primary', result: unstable, state, lambda: 8e-3 }), []);
   assert.equal(typeof CHECKS.push, 'function', 'checks are a list to append to (lift-off)');
 });
+
+test('danger summary with the library (Node): near modes, pairs, band and service range', async () => {
+  const { readFileSync, existsSync } = await import('node:fs');
+  const pkg = new URL('../www/pkg/', import.meta.url);
+  if (!existsSync(new URL('roller_battery_bg.wasm', pkg))) {
+    console.log('danger summary: www/pkg not built, skipped (scripts/test-browser.sh builds it)');
+    return;
+  }
+  const lib = await import(new URL('roller_battery.js', pkg).href);
+  lib.initSync({ module: readFileSync(new URL('roller_battery_bg.wasm', pkg)) });
+  const { dangerSummary } = await import('../www/danger.js');
+  const params = lib.defaultParams();
+  const modal = lib.modal(params);
+  const lper = 0.075063;
+  const kmh = (w) => ((w * lper) / (2 * Math.PI * modal.tc)) * 3.6;
+  const exc = (omega, vmax = 30) => ({ mode: 1, lambda: 8.27e-3, xi: 1, omega, lper, vmax });
+  // at the paper's Ω = 0.3623: near mode 1 (−1.9 %), in the 2:1 pair (1, 3), inside the band
+  const d = dangerSummary(lib, { params, modal, exc: exc(0.3623) });
+  assert.equal(d.level, 'danger');
+  assert.equal(d.near[0].mode, 1);
+  assert.ok(Math.abs(d.near[0].detuning - (0.3623 / modal.omega[0] - 1)) < 1e-12);
+  assert.ok(Math.abs(d.near[0].dkmh - (kmh(0.3623) - kmh(modal.omega[0]))) < 1e-12);
+  assert.ok(d.pairs.some((p) => p.m === 1 && p.n === 3 && p.mode === 1));
+  assert.equal(d.band?.mode, 1);
+  const r = lib.primaryResonance(params, { mode: 1, lambda: 8.27e-3, xi: 1, sigma: [-0.5 * modal.omega[0], 0.5 * modal.omega[0]], outputs: false, n: 200 });
+  const folds = r.folds.map((f) => f.bigOmega).sort((a, b) => a - b);
+  assert.ok(folds[0] < 0.3623 && 0.3623 < folds[folds.length - 1], 'the library says Ω = 0.3623 is between the folds');
+  assert.equal(d.crossed.length, Array.from(modal.omega).filter((w) => kmh(w) <= 30).length);
+  // between ω8 and ω9: nothing near, no band
+  const far = dangerSummary(lib, { params, modal, exc: exc((modal.omega[7] + modal.omega[8]) / 2) });
+  assert.equal(far.level, 'ok');
+  assert.deepEqual(far.near, []);
+  // a 2 km/h range crosses only the modes below 2 km/h
+  const slow = dangerSummary(lib, { params, modal, exc: exc(0.3623, 2) });
+  assert.deepEqual(slow.crossed.map((c) => c.mode), Array.from(modal.omega).map((w, i) => [w, i + 1]).filter(([w]) => kmh(w) <= 2).map(([, m]) => m));
+});

@@ -12,9 +12,10 @@ export const SERVICE_KMH = 30;
 
 /**
  * The danger summary of an excitation: { near: [...], pairs: [...], band, crossed, lines }.
- * `state` = { params, modal, exc }; `lib` is the wasm API (primaryResonance for the folds).
+ * `state` = { params, modal, exc }; `lib` is the wasm API (primaryResonance for the folds); the
+ * service range runs up to `vmax` [km/h] (default: `exc.vmax`, else 30).
  */
-export function dangerSummary(lib, state, vmax = SERVICE_KMH) {
+export function dangerSummary(lib, state, vmax = state.exc.vmax ?? SERVICE_KMH) {
   const { params, modal, exc } = state;
   const kmh = (w) => kmhFromOmega(w, exc.lper, modal.tc);
   const W = exc.omega;
