@@ -270,7 +270,7 @@ export function createInternalView(ctx) {
     if (r0) {
       const c = r0.coefficients ?? {};
       summary.textContent = `Modes ${r0.m} and ${r0.n}: ω_m = ${fmt(r0.omegaM, 5)}, ω_n = ${fmt(r0.omegaNModel, 5)}, σ2 used ${fmt(r0.sigma2, 4)} (model ${fmt(r0.sigma2Model, 4)}), ξ = ${fmt(r0.xi, 3)}, Λ_m = ${fmt(c.lambdaM, 4)}, Λ_n = ${fmt(c.lambdaN, 4)}, modal forces per λ ${fmt(r0.forcePerLambda?.[0], 4)}, ${fmt(r0.forcePerLambda?.[1], 4)}.` +
-        (rf && rf.saturation ? ` Saturation: λ* = ${fmt(rf.saturation.lambdaStar, 4)}, a_n* = ${fmt(rf.saturation.anSaturated, 4)}.` : '') +
+        (rf && rf.saturation ? ` Saturation: λ* = ${fmt(rf.saturation.lambdaStar, 4)} (F* = λ* fc = ${fmt((rf.saturation.lambdaStar * state.modal.forceScale) / 1e3, 4)} kN per roller), a_n* = ${fmt(rf.saturation.anSaturated, 4)}.` : '') +
         (notes.length ? `\n${notes.join('\n')}` : '');
     } else summary.textContent = notes.join('\n');
     const wf = rf ? validityWarnings({ kind: 'internal', result: rf, state }) : [];
