@@ -785,7 +785,8 @@ test('exact overlay on the 2:1 force response: a long run is cancelled, a short 
   await page.waitForFunction(() => (window.__rb.exact?.ir?.errors.length ?? 0) > 0, null, { timeout: 60000 });
   await settled(page);
   assert.ok((await traces(page, 'ir.frequency')).some((t) => /previous inputs/.test(t.name)));
-  assert.match(await page.textContent('#ir-exact-h-err'), /^options\.harmonics: must be an integer in \[1, 25\] \(got 30\)/);
+  // the library's rule, named as the page labels the field
+  assert.match(await page.textContent('#ir-exact-h-err'), /^harmonics H: must be an integer in \[1, 25\] \(got 30\)/);
   // the page stays usable
   await page.click('#tab-primary');
   await page.waitForFunction(() => window.__rb.lastRecompute.view === 'primary');

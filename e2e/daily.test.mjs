@@ -202,6 +202,14 @@ test('unit toggle and unit-suffixed inputs', async () => {
   const ne = await page.textContent('#err-ne');
   assert.match(ne, /^ne \(cable elements\): must be a whole number/);
   assert.doesNotMatch(ne, /invalid type|usize|expected/);
+  await edit(page, '#in-ne', '20');
+  // a view's option is named as labelled too, once (at its field, not again in the page's box)
+  await page.click('#tab-primary');
+  await settled(page);
+  await edit(page, '#pr-smin', 'abc');
+  assert.match(await page.textContent('#pr-smin-err'), /^σ min: "abc" is not a number/);
+  assert.equal(await page.isVisible('#fatal'), false);
+  await edit(page, '#pr-smin', '');
   assert.deepEqual(errors, []);
   await context.close();
 });

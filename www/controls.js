@@ -1,5 +1,5 @@
 // Labelled form controls for the views (every input has a <label>; errors appear at the field).
-import { el } from './util.js';
+import { el, plainMessage } from './util.js';
 
 let seq = 0;
 const nextId = (base) => `${base}-${++seq}`;
@@ -13,8 +13,11 @@ export function textField(parent, { id, label, unit, value = '', placeholder, on
   if (onInput) input.addEventListener('input', onInput);
   const wrap = el('div', { class: 'ctl' }, [el('label', { for: inputId, text: unit ? `${label} [${unit}]` : label }), input, msg]);
   parent.appendChild(wrap);
+  // a message shown at the field names it as the page labels it: a leading URL key or option
+  // path ("pr.smin:", "options.harmonics:") becomes the label ("σ min:", "harmonics H:")
+  const relabel = (m) => plainMessage(m).replace(/^(?:[a-z]{1,3}|options)\.[A-Za-z0-9]+(?:\[\d+\])?:\s*/, `${label}: `);
   const setError = (m) => {
-    msg.textContent = m || '';
+    msg.textContent = m ? relabel(m) : '';
     msg.hidden = !m;
     wrap.classList.toggle('invalid', !!m);
     if (m) input.setAttribute('aria-invalid', 'true');

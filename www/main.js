@@ -300,7 +300,8 @@ async function main() {
       } catch (err) {
         viewOk = false;
         const msg = errorMessage(err);
-        if (!exc.markOption(msg) && !editor.markMessage(msg)) general.push(pageMessage(msg));
+        // a view's own check (err.local) is shown at its field already
+        if (!err?.local && !exc.markOption(msg) && !editor.markMessage(msg)) general.push(pageMessage(msg));
       }
     }
     const stale = !ok || !viewOk;
