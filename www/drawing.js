@@ -4,7 +4,7 @@
 // PlotCard: caption, note, PNG / SVG / CSV / JSON export, registered by id.
 import { el, fmt } from './util.js';
 import { registry } from './plot.js';
-import { download, exportTools, toCSV, toJSON, exportName } from './export.js';
+import { download, exportTools, toCSV, toJSON, exportName, exportInfo } from './export.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 const svgEl = (tag, attrs = {}) => {
@@ -126,14 +126,41 @@ export class DrawingCard {
     return { x0: x0 - pad, x1: x1 + pad, y0: y0 - pad, y1: y1 + 3 * pad };
   }
 
+  /** The drawing as SVG text, with its title above and the case's caption (export.js) below. */
   svgText() {
     const clone = this.svg.cloneNode(true);
-    clone.setAttribute('xmlns', NS);
     const [, , w, h] = (this.svg.getAttribute('viewBox') || '0 0 1 1').split(' ').map(Number);
-    clone.setAttribute('width', 900);
-    clone.setAttribute('height', Math.round((900 * h) / w));
+    const W = 900;
+    const H = Math.round((W * h) / w);
+    const title = this.card.querySelector('figcaption')?.textContent ?? this.id;
+    const lines = exportInfo.caption().flatMap((l) => String(l).match(/.{1,150}(\s|$)/g) ?? []).slice(0, 12);
+    const top = 30;
+    const total = top + H + 16 * lines.length + 12;
+    const outer = document.createElementNS(NS, 'svg');
+    outer.setAttribute('xmlns', NS);
+    outer.setAttribute('width', W);
+    outer.setAttribute('height', total);
+    outer.setAttribute('viewBox', `0 0 ${W} ${total}`);
+    const text = (x, y, t, attrs = {}) => {
+      const e = document.createElementNS(NS, 'text');
+      e.setAttribute('x', x);
+      e.setAttribute('y', y);
+      e.setAttribute('font-family', 'system-ui, sans-serif');
+      for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+      e.textContent = t;
+      return e;
+    };
+    const bg = document.createElementNS(NS, 'rect');
+    for (const [k, v] of Object.entries({ x: 0, y: 0, width: W, height: total, fill: '#ffffff' })) bg.setAttribute(k, v);
+    outer.append(bg, text(8, 20, title, { 'font-size': 14, 'font-weight': 600 }));
+    clone.setAttribute('x', 0);
+    clone.setAttribute('y', top);
+    clone.setAttribute('width', W);
+    clone.setAttribute('height', H);
     clone.removeAttribute('style');
-    return { text: new XMLSerializer().serializeToString(clone), width: 900, height: Math.round((900 * h) / w) };
+    outer.appendChild(clone);
+    lines.forEach((l, i) => outer.appendChild(text(8, top + H + 16 * (i + 1), l.trim(), { 'font-size': 11, fill: '#333' })));
+    return { text: new XMLSerializer().serializeToString(outer), width: W, height: total };
   }
 
   filename() {
