@@ -8,7 +8,7 @@ import { fileURLToPath } from 'node:url';
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const from = join(root, 'artifacts', 'screenshots', 'readme');
 const to = join(root, 'docs', 'screenshots');
-const files = [...['modes', 'nonlinearity', 'primary', 'internal', 'speedmap', 'cases'].map((v) => `laptop-${v}.jpg`), 'phone-primary.jpg', 'phone-internal.jpg'];
+const files = [...['modes', 'nonlinearity', 'primary', 'internal', 'loads', 'speedmap', 'cases'].map((v) => `laptop-${v}.jpg`), 'phone-primary.jpg', 'phone-internal.jpg'];
 mkdirSync(to, { recursive: true });
 let missing = 0;
 for (const f of files) {

@@ -32,6 +32,9 @@ const sweepMargin: number | undefined = sweep.rollerLoads.summary.minMargin?.val
 // paper claims (issue 14)
 const claims: PaperClaimsResult = rb.paperClaims(p, {});
 const holds: boolean = claims.claims[0].holds;
+// options and callbacks may be omitted
+const nl4: NonlinearityResult = rb.nonlinearity(p);
+const quiet = rb.timeSweep(p, { omega: [0.3, 0.4], n: 2 });
 
 // @ts-expect-error: modal takes parameters, not a number
 rb.modal(42);
@@ -44,4 +47,4 @@ rb.internalResonance(p, { excited: 'x' });
 // @ts-expect-error: shares is "equal" or "pitch"
 const badShares: Params = { ...p, staticLoads: { ...p.staticLoads, shares: 'sideways' } };
 
-export const used = [tension, masses, w1, shape, pairs, g, a, peak, lstar, gives, up, wrong, nope, beta, firstLiftOff, margins, liftsOff, sweepMargin, holds, badShares];
+export const used = [tension, masses, w1, shape, pairs, g, a, peak, lstar, gives, up, nl4, quiet, wrong, nope, beta, firstLiftOff, margins, liftsOff, sweepMargin, holds, badShares];
