@@ -37,7 +37,6 @@ export function createSpeedMapView(ctx) {
     }
     tol.setError(null);
     const tc = modal.tc;
-    const kmh = (w) => kmhFromOmega(w, exc.lper, tc);
     const { rows, bands, single, liftoff, vmax } = speedRows(lib, state, t);
     const color = { mode: COLORS[1], pair: COLORS[0], multi: '#d68910', liftoff: LIFTOFF_COLOR, overload: '#7b241c', strand: '#17a2b8', lay: '#6d4c41' };
     const names = { mode: 'near a mode', pair: 'near a 2:1 pair', multi: 'multistable band', liftoff: 'rope lifts off a roller', overload: 'roller overloaded', strand: 'strand passing = f_s', lay: 'rope lay = f_s' };

@@ -121,6 +121,18 @@ pub(super) fn check_state(field: &str, x: &[f64], n: usize) -> Result<(), ApiErr
     Ok(())
 }
 
+/// A list of states `xs` under `field`: at most [`MAX_STATES`], each checked by [`check_state`]
+/// as `field[k]`.
+pub(super) fn check_states(field: &str, xs: &[Vec<f64>], n: usize) -> Result<(), ApiError> {
+    if xs.len() > MAX_STATES {
+        return Err(ApiError::option(field, format!("must hold at most {MAX_STATES} states (got {})", num(xs.len() as f64))));
+    }
+    for (k, x) in xs.iter().enumerate() {
+        check_state(&format!("{field}[{k}]"), x, n)?;
+    }
+    Ok(())
+}
+
 /// `configuration(params, { x, xs })`: only the system is assembled (no modal analysis), so a
 /// call costs little more than the kinematics.
 pub fn configuration(p: &Params, o: &ConfigurationOptions) -> Result<ConfigurationResult, ApiError> {
@@ -132,12 +144,7 @@ pub fn configuration(p: &Params, o: &ConfigurationOptions) -> Result<Configurati
     if let Some(x) = &o.x {
         check_state("options.x", x, n)?;
     }
-    if o.xs.len() > MAX_STATES {
-        return Err(ApiError::option("options.xs", format!("must hold at most {MAX_STATES} states (got {})", num(o.xs.len() as f64))));
-    }
-    for (k, x) in o.xs.iter().enumerate() {
-        check_state(&format!("options.xs[{k}]"), x, n)?;
-    }
+    check_states("options.xs", &o.xs, n)?;
     Ok(ConfigurationResult {
         names: POINT_NAMES.to_vec(),
         reference: config_of(&sys, &vec![0.0; n]),

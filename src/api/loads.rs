@@ -5,7 +5,7 @@
 //!
 //! The law and its formulas are in [`crate::loads`]; this file only gathers and shapes.
 
-use super::configuration::{check_state, MAX_STATES};
+use super::configuration::{check_state, check_states, MAX_STATES};
 use super::ApiError;
 use crate::loads::{crossings, first, ContactLaw, DeflectionRange, Failure, FailureKind, RollerStats};
 use crate::model::{Params, System};
@@ -211,12 +211,7 @@ pub fn roller_loads(p: &Params, o: &RollerLoadOptions) -> Result<RollerLoadResul
     if let Some(x) = &o.x {
         check_state("options.x", x, n)?;
     }
-    if o.xs.len() > MAX_STATES {
-        return Err(ApiError::option("options.xs", format!("must hold at most {MAX_STATES} states (got {})", num(o.xs.len() as f64))));
-    }
-    for (k, x) in o.xs.iter().enumerate() {
-        check_state(&format!("options.xs[{k}]"), x, n)?;
-    }
+    check_states("options.xs", &o.xs, n)?;
     let total: usize = o.states.iter().map(|m| m.len()).sum();
     if o.states.len() > MAX_STATES || total > 20 * MAX_STATES {
         return Err(ApiError::option("options.states", format!("must hold at most {MAX_STATES} motions and {} states in all (got {} and {})", 20 * MAX_STATES, num(o.states.len() as f64), num(total as f64))));
@@ -225,9 +220,7 @@ pub fn roller_loads(p: &Params, o: &RollerLoadOptions) -> Result<RollerLoadResul
         if xs.is_empty() {
             return Err(ApiError::option(&format!("options.states[{m}]"), "must hold at least one state"));
         }
-        for (k, x) in xs.iter().enumerate() {
-            check_state(&format!("options.states[{m}][{k}]"), x, n)?;
-        }
+        check_states(&format!("options.states[{m}]"), xs, n)?;
     }
     let law = ContactLaw::new(p, &sys);
     let deflections = o.x.as_ref().map(|x| sys.contact_deflections(x));

@@ -115,10 +115,16 @@ impl DeflectionRange {
         }
         r
     }
+}
 
-    /// True when every bound is finite (at least one state was added, none non-finite).
-    pub fn is_finite(&self) -> bool {
-        self.min.iter().chain(&self.max).all(|v| v.is_finite())
+/// The top of the parabola through three evenly spaced samples around a largest one y0:
+/// `y0 − (y₊ − y₋)² / (8 (y₋ − 2y0 + y₊))` when it opens downwards, else y0 itself.
+pub fn parabola_peak(ym: f64, y0: f64, yp: f64) -> f64 {
+    let den = ym - 2.0 * y0 + yp;
+    if den < 0.0 {
+        y0 - 0.125 * (yp - ym) * (yp - ym) / den
+    } else {
+        y0
     }
 }
 
@@ -132,11 +138,7 @@ pub fn periodic_extremes(u: &[f64]) -> (f64, f64) {
         let hi = u.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         return (lo, hi);
     }
-    let refine = |i: usize, sign: f64| -> f64 {
-        let (ym, y0, yp) = (sign * u[(i + k - 1) % k], sign * u[i], sign * u[(i + 1) % k]);
-        let den = ym - 2.0 * y0 + yp;
-        sign * if den < 0.0 { y0 - 0.125 * (yp - ym) * (yp - ym) / den } else { y0 }
-    };
+    let refine = |i: usize, sign: f64| -> f64 { sign * parabola_peak(sign * u[(i + k - 1) % k], sign * u[i], sign * u[(i + 1) % k]) };
     let imax = (0..k).fold(0, |b, i| if u[i] > u[b] { i } else { b });
     let imin = (0..k).fold(0, |b, i| if u[i] < u[b] { i } else { b });
     (refine(imin, -1.0), refine(imax, 1.0))
@@ -199,13 +201,11 @@ impl ExtremeTracker {
         if self.count >= 2 {
             for i in 0..8 {
                 let (ym, y0, yp) = (self.prev[0][i], self.prev[1][i], d[i]);
-                let den = ym - 2.0 * y0 + yp;
-                let vertex = y0 - 0.125 * (yp - ym) * (yp - ym) / den;
-                if y0 >= ym && y0 >= yp && den < 0.0 {
-                    self.range.max[i] = self.range.max[i].max(vertex);
+                if y0 >= ym && y0 >= yp {
+                    self.range.max[i] = self.range.max[i].max(parabola_peak(ym, y0, yp));
                 }
-                if y0 <= ym && y0 <= yp && den > 0.0 {
-                    self.range.min[i] = self.range.min[i].min(vertex);
+                if y0 <= ym && y0 <= yp {
+                    self.range.min[i] = self.range.min[i].min(-parabola_peak(-ym, -y0, -yp));
                 }
             }
         }
