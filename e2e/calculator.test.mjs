@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync, readFileSync, statSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { BASE, launch, openPage, settled } from './helpers.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const ART = join(ROOT, 'artifacts');
@@ -14,16 +14,12 @@ const SHOTS = join(ART, 'screenshots');
 const DOWNLOADS = join(ART, 'downloads');
 mkdirSync(SHOTS, { recursive: true });
 mkdirSync(DOWNLOADS, { recursive: true });
-const BASE = process.env.BASE_URL ?? 'http://127.0.0.1:8080/';
 const VIEWS = ['modes', 'nonlinearity', 'primary', 'internal', 'loads', 'speedmap'];
 const metrics = {};
 
 let browser;
 before(async () => {
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run', '--disable-sync'],
-  });
+  browser = await launch();
 });
 after(async () => {
   await browser?.close();
@@ -31,42 +27,7 @@ after(async () => {
   console.log('metrics:', JSON.stringify(metrics, null, 2));
 });
 
-/** A fresh page on `hash`, collecting console errors, page errors and CSP violations. */
-async function open(hash = '', { viewport = { width: 1400, height: 1000 }, path = 'index.html' } = {}) {
-  const context = await browser.newContext({ viewport, acceptDownloads: true });
-  const page = await context.newPage();
-  const errors = [];
-  const dialogs = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  page.on('dialog', async (d) => {
-    dialogs.push(d.message());
-    await d.dismiss();
-  });
-  await page.addInitScript(() => {
-    document.addEventListener('securitypolicyviolation', (e) => console.error(`CSP violation: ${e.violatedDirective} ${e.blockedURI}`));
-  });
-  await page.goto(`${BASE}${path}${hash ? `#${hash}` : ''}`);
-  if (path === 'index.html') await ready(page);
-  return { page, context, errors, dialogs };
-}
-
-async function ready(page) {
-  await page.waitForFunction(() => window.__rb && window.__rb.ready, null, { timeout: 60000 });
-  await settled(page);
-}
-
-/** Wait until no recomputation is pending and every figure is drawn. */
-async function settled(page) {
-  await page.evaluate(async () => {
-    const { pendingCount } = await import('./plot.js');
-    const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-    await sleep(30);
-    for (let i = 0; i < 3000 && pendingCount().all > 0; i++) await sleep(10);
-  });
-}
+const open = (hash, o) => openPage(browser, hash, o);
 
 /** Edit an input as a user would and wait for the recomputation it triggers. */
 async function edit(page, selector, value) {

@@ -10,7 +10,7 @@ import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync, readFileSync, existsSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { BASE, launch, openPage, ready, settled } from './helpers.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const ART = join(ROOT, 'artifacts');
@@ -18,17 +18,13 @@ const SHOTS = join(ART, 'screenshots');
 const DOCSHOTS = join(SHOTS, 'readme');
 const DOWNLOADS = join(ART, 'downloads');
 for (const d of [SHOTS, DOCSHOTS, DOWNLOADS]) mkdirSync(d, { recursive: true });
-const BASE = process.env.BASE_URL ?? 'http://127.0.0.1:8080/';
 const VIEWS = ['modes', 'nonlinearity', 'primary', 'internal', 'loads', 'speedmap', 'cases'];
 const VIEWPORTS = { phone: { width: 390, height: 844 }, laptop: { width: 1400, height: 900 } };
 const metrics = {};
 
 let browser;
 before(async () => {
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run', '--disable-sync'],
-  });
+  browser = await launch();
 });
 after(async () => {
   await browser?.close();
@@ -37,32 +33,7 @@ after(async () => {
   console.log('metrics (daily):', JSON.stringify(metrics, null, 2));
 });
 
-async function open(hash = '', viewport = VIEWPORTS.laptop) {
-  const context = await browser.newContext({ viewport, acceptDownloads: true });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  await page.goto(`${BASE}index.html${hash ? `#${hash}` : ''}`);
-  await ready(page);
-  return { page, context, errors };
-}
-
-async function ready(page) {
-  await page.waitForFunction(() => window.__rb && window.__rb.ready, null, { timeout: 60000 });
-  await settled(page);
-}
-
-async function settled(page) {
-  await page.evaluate(async () => {
-    const { pendingCount } = await import('./plot.js');
-    const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-    await sleep(30);
-    for (let i = 0; i < 3000 && pendingCount().all > 0; i++) await sleep(10);
-  });
-}
+const open = (hash = '', viewport = VIEWPORTS.laptop) => openPage(browser, hash, { viewport });
 
 /** Run `action` and wait for the recomputation it triggers. */
 async function recomputed(page, action) {

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync, statSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { BASE, launch, openPage, settled } from './helpers.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const ART = join(ROOT, 'artifacts');
@@ -14,37 +14,14 @@ const SHOTS = join(ART, 'screenshots');
 const DOWNLOADS = join(ART, 'downloads');
 mkdirSync(SHOTS, { recursive: true });
 mkdirSync(DOWNLOADS, { recursive: true });
-const BASE = process.env.BASE_URL ?? 'http://127.0.0.1:8080/';
 
 let browser;
 before(async () => {
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run', '--disable-sync'],
-  });
+  browser = await launch();
 });
 after(async () => browser?.close());
 
-async function open(hash = '', viewport = { width: 1400, height: 1000 }) {
-  const context = await browser.newContext({ viewport, acceptDownloads: true });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('console', (m) => m.type() === 'error' && errors.push(`console: ${m.text()}`));
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  await page.goto(`${BASE}index.html${hash ? `#${hash}` : ''}`);
-  await page.waitForFunction(() => window.__rb && window.__rb.ready, null, { timeout: 60000 });
-  await settled(page);
-  return { page, context, errors };
-}
-
-async function settled(page) {
-  await page.evaluate(async () => {
-    const { pendingCount } = await import('./plot.js');
-    const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-    await sleep(30);
-    for (let i = 0; i < 3000 && pendingCount().all > 0; i++) await sleep(10);
-  });
-}
+const open = (hash = '', viewport = { width: 1400, height: 1000 }) => openPage(browser, hash, { viewport });
 
 const traces = (page, id) => page.evaluate((id) => {
   const d = document.querySelector(`[data-plot-id="${id}"] .plot`);
