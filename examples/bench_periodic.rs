@@ -64,9 +64,9 @@ fn main() {
     let model = BatteryModel::new(&sys, &lin, BatteryLoad::rollers_in_phase());
     let hb = Hb::new(&model, r.harmonics, r.samples, 1);
     let bo = BranchOptions { free: Free::Omega { lambda: o.lambda }, range: o.omega, from_max: false, h_max: o.max_step, max_steps: o.max_steps,
-        stability: StabilityMethod::Monodromy(MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8 }), detect_pd: true, max_amplitude: o.max_angle, tol: 1e-6,
-        stop_at_pd: false, parent_stable_side: None };
-    let core = continue_branch(&hb, &bo, Start::Rest, &mut |_, _, _| true).expect("branch");
+        stability: StabilityMethod::Monodromy(MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8, ..Default::default() }), detect_pd: true, max_amplitude: o.max_angle, tol: 1e-6,
+        stop_at_pd: false };
+    let core = continue_branch(&hb, &bo, Start::Rest, &mut |_| true).expect("branch");
     let mpsi = &lin.m * md.shape(0);
     let amp = |z: &[f64], w: f64| -> f64 {
         let x = full_coefficients(&hb, z, w, o.lambda).unwrap();

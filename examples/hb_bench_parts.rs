@@ -33,8 +33,8 @@ fn main() {
     time("pd test", 50, || { pd_test(&hb, &e, w); });
     let orb = OrbitView { h, q: &z, u: &e.u, big_omega: w, lambda: l, nu: 1 };
     for steps in [32, 64] {
-        time(&format!("monodromy {steps}"), 10, || { monodromy(&model, &orb, &MonodromyOptions { steps, rho_inf: 0.8 }).unwrap(); });
+        time(&format!("monodromy {steps}"), 10, || { monodromy(&model, &orb, &MonodromyOptions { steps, rho_inf: 0.8, ..Default::default() }).unwrap(); });
     }
-    let phi = monodromy(&model, &orb, &MonodromyOptions { steps: 32, rho_inf: 0.8 }).unwrap();
+    let phi = monodromy(&model, &orb, &MonodromyOptions { steps: 32, rho_inf: 0.8, ..Default::default() }).unwrap();
     time("eigenvalues 60", 20, || { eigenvalues(&phi).unwrap(); });
 }

@@ -22,10 +22,10 @@ fn main() {
     let load = if std::env::var("MODE_LOAD").is_ok() { BatteryLoad::single_mode(&lin, &psi) } else { BatteryLoad::rollers_in_phase() };
     let model = BatteryModel::new(&sys, &lin, load);
     let hb = Hb::new(&model, h, 4 * h + 4, 1);
-    let stab = if steps == 0 { StabilityMethod::Off } else { StabilityMethod::Monodromy(MonodromyOptions { steps, rho_inf: 0.8 }) };
-    let o = BranchOptions { free: Free::Omega { lambda }, range: [0.30, 0.40], from_max: false, h_max: hmax, max_steps: 2000, stability: stab, detect_pd: true, max_amplitude: 1.5, tol: 1e-6, stop_at_pd: false, parent_stable_side: None };
+    let stab = if steps == 0 { StabilityMethod::Off } else { StabilityMethod::Monodromy(MonodromyOptions { steps, rho_inf: 0.8, ..Default::default() }) };
+    let o = BranchOptions { free: Free::Omega { lambda }, range: [0.30, 0.40], from_max: false, h_max: hmax, max_steps: 2000, stability: stab, detect_pd: true, max_amplitude: 1.5, tol: 1e-6, stop_at_pd: false };
     let t0 = std::time::Instant::now();
-    let br = continue_branch(&hb, &o, Start::Rest, &mut |_, _, _| true).unwrap();
+    let br = continue_branch(&hb, &o, Start::Rest, &mut |_| true).unwrap();
     let el = t0.elapsed().as_secs_f64();
     let nq = 7;
     for (i, pt) in br.points.iter().enumerate() {

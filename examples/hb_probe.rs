@@ -1,5 +1,5 @@
 //! Probe: monodromy convergence and direct integration next to an HB point (development).
-use roller_battery::harmonic::branch::{continue_branch, orbit_multipliers, BranchOptions, StabilityMethod, Start};
+use roller_battery::harmonic::branch::{continue_branch, BranchOptions, StabilityMethod, Start};
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel, HbModel};
 use roller_battery::harmonic::problem::Free;
 use roller_battery::harmonic::residual::{Hb, Want};
@@ -16,15 +16,16 @@ fn main() {
     let h = 7;
     let hb = Hb::new(&model, h, 4 * h + 4, 1);
     let lambda = 8.27e-3;
-    let o = BranchOptions { free: Free::Omega { lambda }, range: [0.30, 0.40], from_max: false, h_max: 0.1, max_steps: 2000, stability: StabilityMethod::Off, detect_pd: false, max_amplitude: 1.5, tol: 1e-6, stop_at_pd: false, parent_stable_side: None };
+    let o = BranchOptions { free: Free::Omega { lambda }, range: [0.30, 0.40], from_max: false, h_max: 0.1, max_steps: 2000, stability: StabilityMethod::Off, detect_pd: false, max_amplitude: 1.5, tol: 1e-6, stop_at_pd: false };
     let _ = 0;
-    let br = continue_branch(&hb, &o, Start::Rest, &mut |_, _, _| true).unwrap();
+    let br = continue_branch(&hb, &o, Start::Rest, &mut |_| true).unwrap();
     let pt = &br.points[idx];
     let w = pt.big_omega;
     println!("point {idx}: Omega {w:.6}");
     let e = hb.eval(&pt.z, w, lambda, Want::default()).unwrap();
     for steps in [32, 64, 128, 256, 512] {
-        let mu = orbit_multipliers(&hb, &pt.z, &e.u, w, lambda, &MonodromyOptions { steps, rho_inf: 0.8 }).unwrap();
+        let orb = roller_battery::harmonic::stability::OrbitView { h, q: &pt.z, u: &e.u, big_omega: w, lambda, nu: 1 };
+        let mu = roller_battery::harmonic::stability::eigenvalues(&roller_battery::harmonic::stability::monodromy(&model, &orb, &MonodromyOptions { steps, rho_inf: 0.8, ..Default::default() }).unwrap()).unwrap();
         let mut mm: Vec<_> = mu.iter().filter(|m| m.im >= 0.0).collect();
         mm.sort_by(|a, b| b.norm().total_cmp(&a.norm()));
         let s: Vec<String> = mm.iter().take(4).map(|m| format!("{:.5}{:+.5}i |{:.5}|", m.re, m.im, m.norm())).collect();
@@ -33,7 +34,7 @@ fn main() {
     {
         use roller_battery::harmonic::stability::{eigenvalues, monodromy, OrbitView};
         let orb = OrbitView { h, q: &pt.z, u: &e.u, big_omega: w, lambda, nu: 1 };
-        let phi = |s: usize| monodromy(&model, &orb, &MonodromyOptions { steps: s, rho_inf: 0.8 }).unwrap();
+        let phi = |s: usize| monodromy(&model, &orb, &MonodromyOptions { steps: s, rho_inf: 0.8, ..Default::default() }).unwrap();
         for (a, b) in [(16usize, 32usize), (24, 48), (32, 64), (64, 128)] {
             let r = (phi(b) * 4.0 - phi(a)) / 3.0;
             let mu = eigenvalues(&r).unwrap();

@@ -444,7 +444,7 @@ pub fn instability_tongue(#[wasm_bindgen(unchecked_param_type = "Params")] param
 
 impl HasPoint for api::PeriodicProgress {
     fn has_point(&self) -> bool {
-        true
+        self.is_point()
     }
 }
 

@@ -104,14 +104,13 @@ fn frc(model: &BatteryModel, hb: &Hb<BatteryModel>) -> HbBranch {
         from_max: false,
         h_max: 0.1,
         max_steps: 400,
-        stability: StabilityMethod::Monodromy(MonodromyOptions { steps: 64, rho_inf: 0.8 }),
+        stability: StabilityMethod::Monodromy(MonodromyOptions { steps: 64, rho_inf: 0.8, ..Default::default() }),
         detect_pd: true,
         max_amplitude: 1.5,
         tol: 1e-6,
         stop_at_pd: false,
-        parent_stable_side: None,
     };
-    continue_branch(hb, &o, Start::Rest, &mut |_, _, _| true).expect("branch")
+    continue_branch(hb, &o, Start::Rest, &mut |_| true).expect("branch")
 }
 
 /// Integrate the exact equations at Ω from the state `x0, v0` for `periods` periods at T/spp

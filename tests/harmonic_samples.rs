@@ -13,7 +13,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use nalgebra::{Complex, Vector4};
-use roller_battery::harmonic::branch::{continue_branch, orbit_multipliers, pd_test, BranchOptions, HbBranch, SpecialKind, StabilityMethod, Start};
+use roller_battery::harmonic::branch::{continue_branch, pd_test, BranchOptions, HbBranch, SpecialKind, StabilityMethod, Start};
 use roller_battery::harmonic::model::HbModel;
 use roller_battery::harmonic::problem::{solve_fixed, Free};
 use roller_battery::harmonic::residual::{Hb, Want};
@@ -146,7 +146,6 @@ fn omega_options(lambda: f64, range: [f64; 2]) -> BranchOptions {
         max_amplitude: 100.0,
         tol: 1e-10,
         stop_at_pd: false,
-        parent_stable_side: None,
     }
 }
 
@@ -159,7 +158,7 @@ fn duffing_h1_continuation_finds_the_closed_form_folds_and_the_middle_branch_is_
     let hb = Hb::new(&DUF, 1, 16, 1);
     let range = [0.5, 2.0];
     let t0 = std::time::Instant::now();
-    let b = continue_branch(&hb, &omega_options(DUF_LAMBDA, range), Start::Rest, &mut |_, _, _| true).expect("branch");
+    let b = continue_branch(&hb, &omega_options(DUF_LAMBDA, range), Start::Rest, &mut |_| true).expect("branch");
     println!("{} points, {} steps ({} rejected), stop {:?}, {:.1} ms", b.points.len(), b.steps, b.rejected, b.stop, t0.elapsed().as_secs_f64() * 1e3);
     let folds = DUF.single_harmonic_folds(DUF_LAMBDA, range, 400);
     assert_eq!(folds.len(), 2, "{folds:?}");
@@ -203,8 +202,8 @@ fn duffing_h1_continuation_finds_the_closed_form_folds_and_the_middle_branch_is_
     // 512 steps: the default 64 are too coarse here (the stiffness ω² + 3k3q² reaches 6ω²; at
     // Ω = 1.5209 on the upper branch 64 steps give a real pair 1.022, 0.796, 1024 steps
     // 0.899 ± 0.068i)
-    let o7 = BranchOptions { stability: StabilityMethod::Monodromy(MonodromyOptions { steps: 512, rho_inf: 0.8 }), ..omega_options(DUF_LAMBDA, range) };
-    let b7 = continue_branch(&hb7, &o7, Start::Rest, &mut |_, _, _| true).expect("branch");
+    let o7 = BranchOptions { stability: StabilityMethod::Monodromy(MonodromyOptions { steps: 512, rho_inf: 0.8, ..Default::default() }), ..omega_options(DUF_LAMBDA, range) };
+    let b7 = continue_branch(&hb7, &o7, Start::Rest, &mut |_| true).expect("branch");
     let lp7 = specials(&b7, SpecialKind::LP);
     assert_eq!(lp7.len(), 2, "{:?}", b7.special);
     for (&i, f) in lp7.iter().zip(folds.iter().rev()) {
@@ -401,7 +400,7 @@ fn duffing_monodromy_hill_and_rk4_shooting_agree_on_all_three_branches() {
         let mono: Vec<(Vec<C>, f64)> = steps
             .iter()
             .map(|&n| {
-                let phi = monodromy(&DUF, &orb, &MonodromyOptions { steps: n, rho_inf: 0.8 }).unwrap();
+                let phi = monodromy(&DUF, &orb, &MonodromyOptions { steps: n, rho_inf: 0.8, ..Default::default() }).unwrap();
                 let err = (0..2).flat_map(|i| (0..2).map(move |j| (i, j))).map(|(i, j)| (phi[(i, j)] - phi_fd[i][j]).abs()).fold(0.0, f64::max);
                 (eigenvalues(&phi).unwrap(), err)
             })
@@ -532,7 +531,8 @@ fn solve<M: HbModel>(hb: &Hb<M>, z0: &[f64], w: f64, lambda: f64) -> Vec<f64> {
 
 /// Monodromy multipliers of an orbit (n_u = 0) with `steps` per base period.
 fn multipliers<M: HbModel>(hb: &Hb<M>, z: &[f64], w: f64, lambda: f64, steps: usize) -> Vec<C> {
-    orbit_multipliers(hb, z, &[], w, lambda, &MonodromyOptions { steps, rho_inf: 0.8 }).unwrap()
+    let orb = OrbitView { h: hb.basis.h, q: z, u: &[], big_omega: w, lambda, nu: hb.nu };
+    eigenvalues(&monodromy(hb.model, &orb, &MonodromyOptions { steps, rho_inf: 0.8, ..Default::default() }).unwrap()).unwrap()
 }
 
 /// Multipliers by Hill's method with `hh` harmonics.
@@ -710,12 +710,11 @@ fn lambda_options(big_omega: f64, range: [f64; 2], detect_pd: bool) -> BranchOpt
         from_max: false,
         h_max: 0.05,
         max_steps: 500,
-        stability: StabilityMethod::Monodromy(MonodromyOptions { steps: 256, rho_inf: 0.8 }),
+        stability: StabilityMethod::Monodromy(MonodromyOptions { steps: 256, rho_inf: 0.8, ..Default::default() }),
         detect_pd,
         max_amplitude: 1.0,
         tol: 1e-10,
         stop_at_pd: false,
-        parent_stable_side: None,
     }
 }
 
@@ -727,7 +726,7 @@ fn two_to_one_pd_test_of_the_nu1_branch_is_the_nu2_threshold() {
     // ν = 1, H = 3 (harmonics of Ω): the odd-harmonic block has the harmonics 1, 3, 5, 7 of
     // Ω/2, as the ν = 2, H = 7 basis (on twice the samples) has
     let hb1 = Hb::new(&t, 3, 16, 1);
-    let b1 = continue_branch(&hb1, &lambda_options(w, range, true), Start::Rest, &mut |_, _, _| true).expect("ν = 1 branch");
+    let b1 = continue_branch(&hb1, &lambda_options(w, range, true), Start::Rest, &mut |_| true).expect("ν = 1 branch");
     let pd = specials(&b1, SpecialKind::PD);
     assert_eq!(pd.len(), 1, "{:?}", b1.special);
     let lambda_pd = b1.points[pd[0]].lambda;
@@ -766,7 +765,7 @@ fn two_to_one_pd_test_of_the_nu1_branch_is_the_nu2_threshold() {
     // at the same λ: the q1 block of its Jacobian at odd harmonics of Ω/2 is the ν = 1 odd
     // block, so the two differ by the refinements only
     let hb2 = Hb::new(&t, 7, 32, 2);
-    let b2 = continue_branch(&hb2, &lambda_options(w, range, false), Start::Rest, &mut |_, _, _| true).expect("ν = 2 branch");
+    let b2 = continue_branch(&hb2, &lambda_options(w, range, false), Start::Rest, &mut |_| true).expect("ν = 2 branch");
     let bp = specials(&b2, SpecialKind::BP);
     assert_eq!(bp.len(), 1, "{:?}", b2.special);
     let lambda_bp = b2.points[bp[0]].lambda;

@@ -10,6 +10,7 @@ use crate::harmonic::model::{BatteryLoad, BatteryModel};
 use crate::harmonic::outputs::{frames, full_coefficients, solution_outputs};
 use crate::harmonic::problem::{solve_fixed, Free};
 use crate::harmonic::residual::Hb;
+use crate::harmonic::continuation::ArcStop;
 use crate::harmonic::stability::MonodromyOptions;
 use crate::harmonic::switching::{follow_subharmonic, SwitchError};
 use crate::model::Params;
@@ -89,9 +90,15 @@ pub struct PeriodicOptions {
     /// Compute Floquet stability (default true).
     #[serde(default = "yes")]
     pub stability: bool,
-    /// Time steps per period of Ω of the monodromy matrix, in [16, 4096] (default 64).
+    /// Time steps per period of Ω of the coarser of the two monodromy levels, in [16, 4096]
+    /// (default 128; the finer has twice as many; the error of the multipliers is three times
+    /// their difference, `harmonic::stability`).
     #[serde(default = "default_stab_steps")]
     pub stability_steps: usize,
+    /// Largest steps per period of Ω of the finest monodromy level while a multiplier lies
+    /// within its error of the unit circle, in [2 stabilitySteps, 8192] (default 1024).
+    #[serde(default = "default_stab_max_steps")]
+    pub stability_max_steps: usize,
     /// Peak e2 displacements of P8, A2, B1, C per point (default true).
     #[serde(default = "yes")]
     pub outputs: bool,
@@ -146,7 +153,10 @@ fn default_max_step() -> f64 {
     0.1
 }
 fn default_stab_steps() -> usize {
-    64
+    128
+}
+fn default_stab_max_steps() -> usize {
+    1024
 }
 fn default_frame_samples() -> usize {
     24
@@ -178,6 +188,7 @@ impl Default for PeriodicOptions {
         max_step: default_max_step(),
         stability: true,
         stability_steps: default_stab_steps(),
+        stability_max_steps: default_stab_max_steps(),
         outputs: true,
         multipliers: true,
         frames_at: None,
@@ -241,10 +252,24 @@ pub struct PeriodicBranch {
     pub top_share: Vec<f64>,
     /// Contact forces of the rollers per point (exact state over the period).
     pub rollers: super::loads::RollerSeries,
-    /// Stable per point (null without stability).
+    /// Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
+    /// when undecided (a multiplier within its error of the unit circle: a bifurcation point,
+    /// or the step cap) or without stability.
     pub stable: Vec<Option<bool>>,
+    /// Verdict per point: "stable", "unstable" or "undecided" (null without stability); the
+    /// same as `stable` in words.
+    pub verdict: Vec<Option<crate::harmonic::stability::Verdict>>,
     /// Largest |ρ| of the monodromy multipliers per point (null without stability).
     pub max_multiplier: Vec<Option<f64>>,
+    /// Estimated error of the multipliers near the unit circle (and of `maxMultiplier`) per
+    /// point: the difference between two monodromy resolutions (null without stability).
+    pub multiplier_error: Vec<Option<f64>>,
+    /// Steps per base period of the finest monodromy level per point (0 without stability).
+    pub stability_steps: Vec<usize>,
+    /// How the first point was reached: "rest" (Newton from rest), "loadRamp", "loadPath"
+    /// (the force response at the first Ω), "harmonics" (from H = 1, 3, … up), "switch" (a
+    /// branch from a period doubling).
+    pub start: crate::harmonic::branch::StartKind,
     /// Multipliers per point as [re, im] pairs (with `multipliers`).
     #[cfg_attr(test, ts(type = "Float64Array[] | null"))]
     pub multipliers: Option<Vec<Vec<[f64; 2]>>>,
@@ -397,6 +422,38 @@ pub struct PeriodicProgress {
     pub big_omega: f64,
     /// Current λ.
     pub lambda: f64,
+    /// What is being computed: "start" (reaching the first point: Newton, load ramp, load
+    /// path, harmonic homotopy), "continuation" (a point was added) or "stability" (a monodromy
+    /// level of the current point; `stabilitySteps` its steps per base period).
+    pub stage: &'static str,
+    /// Steps per base period of the monodromy level just computed (stage "stability"), else 0.
+    pub stability_steps: usize,
+    /// Harmonics H of the branch's basis.
+    pub harmonics: usize,
+}
+
+impl PeriodicProgress {
+    fn of(branch: usize, h: usize, pr: &crate::harmonic::branch::BranchProgress) -> Self {
+        use crate::harmonic::branch::Stage;
+        PeriodicProgress {
+            branch,
+            points: pr.points,
+            big_omega: pr.big_omega,
+            lambda: pr.lambda,
+            stage: match pr.stage {
+                Stage::Start => "start",
+                Stage::Continuation => "continuation",
+                Stage::Stability => "stability",
+            },
+            stability_steps: pr.stability_steps,
+            harmonics: h,
+        }
+    }
+
+    /// Whether it reports an added point (always forwarded; the others may be throttled).
+    pub fn is_point(&self) -> bool {
+        self.stage == "continuation"
+    }
 }
 
 struct Checked {
@@ -457,6 +514,9 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
     if o.stability_steps < 16 || o.stability_steps > 4096 {
         return Err(ApiError::option("options.stabilitySteps", format!("must be an integer in [16, 4096] (got {})", o.stability_steps)));
     }
+    if o.stability_max_steps < 2 * o.stability_steps || o.stability_max_steps > 8192 {
+        return Err(ApiError::option("options.stabilityMaxSteps", format!("must be an integer in [2 stabilitySteps, 8192] = [{}, 8192] (got {})", 2 * o.stability_steps, o.stability_max_steps)));
+    }
     if let Some(wa) = o.frames_at {
         let wa = finite_opt("options.framesAt", wa)?;
         if o.continuation != Continuation::Omega {
@@ -493,11 +553,19 @@ fn damping_scaled(p: &Params, xi: f64) -> Params {
 }
 
 fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
-    let field = match o.continuation {
-        Continuation::Omega => "options.omega",
-        Continuation::Lambda => "options.lambdaRange",
+    let field = match (o.continuation, &e) {
+        (_, BranchError::Cancelled) => "onProgress",
+        // the force response at the first Ω left the model before reaching λ: the load's fault
+        (Continuation::Omega, BranchError::NoStart { load_path: Some((_, ArcStop::Runaway)), .. }) => "options.lambda",
+        (Continuation::Omega, _) => "options.omega",
+        (Continuation::Lambda, _) => "options.lambdaRange",
     };
-    ApiError::option(field, format!("{e} (try a smaller load, a narrower window or more harmonics)"))
+    let hint = match &e {
+        BranchError::NoStart { load_path: Some((_, ArcStop::Runaway)), .. } => " (try a smaller lambda, or a larger maxAngle if the angles may be larger)",
+        BranchError::NoStart { .. } => " (try another first value of the window, a smaller load or fewer harmonics)",
+        _ => "",
+    };
+    ApiError::option(field, format!("{e}{hint}"))
 }
 
 /// `periodicResponse(params, options, onProgress)` (module doc). `progress` is called after
@@ -528,17 +596,16 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
         from_max: false,
         h_max: o.max_step,
         max_steps: o.max_steps,
-        stability: if o.stability { StabilityMethod::Monodromy(MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8 }) } else { StabilityMethod::Off },
+        stability: if o.stability { StabilityMethod::Monodromy(MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8, max_steps: o.stability_max_steps }) } else { StabilityMethod::Off },
         detect_pd: true,
         max_amplitude: o.max_angle,
         tol: 1e-6,
         stop_at_pd: false,
-        parent_stable_side: None,
     };
     let mut cancelled = false;
     let b0 = {
-        let mut prog = |pts: usize, w: f64, l: f64| {
-            let go = progress(&PeriodicProgress { branch: 0, points: pts, big_omega: w, lambda: l });
+        let mut prog = |pr: &crate::harmonic::branch::BranchProgress| {
+            let go = progress(&PeriodicProgress::of(0, ck.h, pr));
             if !go {
                 cancelled = true;
             }
@@ -554,33 +621,17 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
     if o.subharmonic == 2 && !cancelled {
         let pds: Vec<usize> = raw[0].0.special.iter().filter(|s| s.kind == SpecialKind::PD).map(|s| s.index).collect();
         for (bi, &idx) in pds.iter().enumerate().take(4) {
-            // the parent's stable side of the PD (exchange of stability for the new branch)
-            let par = |pt: &crate::harmonic::branch::HbPoint| match free {
-                Free::Omega { .. } => pt.big_omega,
-                Free::Lambda { .. } => pt.lambda,
-            };
-            let pts = &raw[0].0.points;
-            let side = if idx >= 1 && idx + 1 < pts.len() {
-                let (before, after) = (&pts[idx - 1], &pts[idx + 1]);
-                match (before.stable, after.stable) {
-                    (Some(true), Some(false)) => Some((par(before) - par(&pts[idx])).signum()),
-                    (Some(false), Some(true)) => Some((par(after) - par(&pts[idx])).signum()),
-                    _ => None,
-                }
-            } else {
-                None
-            };
+            // steps per base period 2T: twice those per T
             let bo2 = BranchOptions {
                 stability: match bo.stability {
-                    StabilityMethod::Monodromy(mo) => StabilityMethod::Monodromy(MonodromyOptions { steps: 2 * mo.steps, ..mo }),
+                    StabilityMethod::Monodromy(mo) => StabilityMethod::Monodromy(MonodromyOptions { steps: 2 * mo.steps, max_steps: 2 * mo.max_steps, ..mo }),
                     s => s,
                 },
                 detect_pd: false,
-                parent_stable_side: side,
                 ..bo.clone()
             };
-            let mut prog = |pts: usize, w: f64, l: f64| {
-                let go = progress(&PeriodicProgress { branch: bi + 1, points: pts, big_omega: w, lambda: l });
+            let mut prog = |pr: &crate::harmonic::branch::BranchProgress| {
+                let go = progress(&PeriodicProgress::of(bi + 1, 2 * ck.h, pr));
                 if !go {
                     cancelled = true;
                 }
@@ -620,7 +671,11 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
             top_share: vec![],
             rollers: Default::default(),
             stable: vec![],
+            verdict: vec![],
             max_multiplier: vec![],
+            multiplier_error: vec![],
+            stability_steps: vec![],
+            start: br.start,
             multipliers: if o.multipliers { Some(vec![]) } else { None },
             iterations: vec![],
             residual: vec![],
@@ -653,6 +708,9 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
             out.top_share.push(so.top_share);
             stats.push(law.stats(&so.contact));
             out.stable.push(pt.stable);
+            out.verdict.push(pt.verdict);
+            out.multiplier_error.push(pt.multiplier_error);
+            out.stability_steps.push(pt.stability_steps);
             out.max_multiplier.push(if pt.multipliers.is_empty() { None } else { Some(pt.multipliers.iter().map(|r| r.norm()).fold(0.0, f64::max)) });
             if let Some(ml) = out.multipliers.as_mut() {
                 ml.push(pt.multipliers.iter().map(|r| [r.re, r.im]).collect());

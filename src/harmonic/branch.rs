@@ -8,8 +8,11 @@
 //!   from 1e−3 λ to λ through its folds.
 //! - **Continuation**: [`super::continuation::trace`] on `R(Q; p) = 0`, the harmonic
 //!   coefficients sharing one adaptive scale, the parameter scaled by its range.
-//! - **Stability** of each point: the multipliers ρ of the monodromy matrix
-//!   ([`super::stability::monodromy`]); stable iff every |ρ| < 1.
+//! - **Stability** of each point: the multipliers ρ of the monodromy matrix at two or more
+//!   resolutions with their error e ([`super::stability::floquet`]): *stable* iff every
+//!   |ρ| < 1 − e, *unstable* iff one |ρ| > 1 + e, *undecided* otherwise (a bifurcation point
+//!   itself, or a multiplier the step cap cannot separate from the unit circle). The verdict
+//!   is read off the reported multipliers only, so the two never contradict each other.
 //! - **Special points** (test functions, refined where they change sign):
 //!   - LP, fold: the parameter component of the tangent (a real multiplier through +1);
 //!   - BP, branch point: `det [R_Q R_p; tᵀ]` (the continuation's own test);
@@ -17,15 +20,25 @@
 //!     odd-harmonic block of Ω/2 ([`super::residual::Hb::odd_jacobian`]), exact for the
 //!     harmonic balance (no time discretization), normalized as `sign · |det|^{1/m}`;
 //!   - NS, Neimark–Sacker (a complex pair through the unit circle):
-//!     `Π_{complex pairs, Im ρ > 0} (1 − |ρ|)` from the monodromy multipliers (unchanged when
-//!     a stable pair becomes real).
+//!     `Π_{complex pairs, Im ρ > 0} (1 − |ρ|)` from the multipliers of one fixed monodromy
+//!     resolution (the second level of [`super::stability::floquet`], so the function is
+//!     continuous along the branch whatever the refinement of each point), refined like the
+//!     others (each trial one monodromy); a crossing is kept only if the refined multipliers of
+//!     the located point have a complex pair within their error of the unit circle (else the
+//!     crossing was the discretization's: the point stays on the branch, unlabelled).
+//!   Every special point is a corrected point of the curve between its two neighbours (none
+//!   is a copy of a branch point).
+//! - **Progress**: the callback gets the stage (start, continuation, stability) after every
+//!   point, every start stage and every monodromy level, so a caller hears from a long branch
+//!   at least once per monodromy; returning false cancels at the next of them.
 
 use super::continuation::{trace, trace_from, ArcCurve, ArcSettings, ArcStop, Observation, TEST_BP};
 use super::model::HbModel;
 use super::problem::{solve_fixed, Free, HbArc};
-use super::residual::{Hb, HbEval};
-use super::stability::{eigenvalues, monodromy, MonodromyOptions, OrbitView};
+use super::residual::{Hb, HbEval, Want};
+use super::stability::{eigenvalues, floquet, floquet_to, monodromy, Floquet, MonodromyOptions, OrbitView, Verdict};
 use nalgebra::{Complex, DVector};
+use std::cell::{Cell, RefCell};
 
 /// How stability is computed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,14 +72,51 @@ pub struct BranchOptions {
     pub tol: f64,
     /// End the branch at its first period doubling (a threshold search).
     pub stop_at_pd: bool,
-    /// For a branch born at a pitchfork of its parent (a period doubling, seen in the Ω/2
-    /// basis): the side of the bifurcation value, +1 (parameter above it) or −1, on which the
-    /// parent is stable. By exchange of stability (Seydel 2010, §2.6; Kuznetsov 2004, §4.4) the
-    /// new branch then starts with one real multiplier beyond +1 if it heads to that side
-    /// (subcritical) and none if it heads to the other (supercritical); this is its reference
-    /// count for the verdicts instead of its first monodromy (whose multiplier at +1 the time
-    /// discretization may put on either side). None: the first point's monodromy.
-    pub parent_stable_side: Option<f64>,
+}
+
+/// Stage of a branch computation, for progress reports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// Reaching the first point (Newton, load ramp, load path, harmonics).
+    Start,
+    /// Continuation (after a point).
+    Continuation,
+    /// A monodromy level of a point's stability.
+    Stability,
+}
+
+/// A progress report of a branch.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BranchProgress {
+    /// Points so far.
+    pub points: usize,
+    /// Ω of the current point.
+    pub big_omega: f64,
+    /// λ of the current point.
+    pub lambda: f64,
+    /// What is being computed.
+    pub stage: Stage,
+    /// Steps per base period of the monodromy level just computed (stage Stability).
+    pub stability_steps: usize,
+}
+
+/// How the first point of a branch was reached.
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum StartKind {
+    /// Newton from rest (the linear response after one step).
+    Rest,
+    /// Newton through a geometric ramp of the load from 1e−3 λ.
+    LoadRamp,
+    /// The force response at the first Ω, continued from 1e−3 λ through its folds.
+    LoadPath,
+    /// The solution with fewer harmonics (H = 1, 3, …) as the start of the next.
+    Harmonics,
+    /// Given coefficients (refined by Newton).
+    Given,
+    /// A branch switch.
+    Switch,
 }
 
 /// Kind of special point.
@@ -95,7 +145,13 @@ pub struct HbPoint {
     pub z: Vec<f64>,
     /// Floquet multipliers (empty without stability).
     pub multipliers: Vec<Complex<f64>>,
-    /// Stable (None without stability).
+    /// Estimated error of the multipliers near the unit circle (None without stability).
+    pub multiplier_error: Option<f64>,
+    /// Steps per base period of the finest monodromy level (0 without stability).
+    pub stability_steps: usize,
+    /// Verdict (None without stability).
+    pub verdict: Option<Verdict>,
+    /// Stable: Some(true) or Some(false) when decided, None when undecided or without stability.
     pub stable: Option<bool>,
     /// Newton iterations of its corrector.
     pub iterations: usize,
@@ -131,22 +187,36 @@ pub struct HbBranch {
     pub rejected: usize,
     /// Jacobian evaluations of the continuation (correctors and tangents).
     pub jacobians: usize,
+    /// How the first point was reached.
+    pub start: StartKind,
 }
 
 /// Failure before the first point.
 #[derive(Clone, Debug, PartialEq)]
 pub enum BranchError {
-    /// Newton did not converge at the first parameter value, even with the load ramp.
-    NoStart { big_omega: f64, lambda: f64 },
+    /// No start converged at the first parameter value (rest, load ramp, load path, harmonic
+    /// homotopy); `load_path`: where the force response at the first Ω ended and why, if it
+    /// was tried and did not reach λ.
+    NoStart { big_omega: f64, lambda: f64, load_path: Option<(f64, ArcStop)> },
     /// The continuation could not start (singular Jacobian).
     Singular,
+    /// Cancelled by the progress callback before the first point.
+    Cancelled,
 }
 
 impl std::fmt::Display for BranchError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            BranchError::NoStart { big_omega, lambda } => write!(f, "no periodic solution converged at Omega = {}, lambda = {}", crate::text::num(*big_omega), crate::text::num(*lambda)),
+            BranchError::NoStart { big_omega, lambda, load_path } => {
+                write!(f, "no periodic solution converged at Omega = {}, lambda = {} (tried: Newton from rest, a load ramp from 1e-3 lambda, the force response at this Omega, and fewer harmonics first)", crate::text::num(*big_omega), crate::text::num(*lambda))?;
+                match load_path {
+                    Some((l, ArcStop::Runaway)) => write!(f, "; the force response at this Omega leaves the model (a balancer angle beyond maxAngle) at lambda = {}", crate::text::num(*l)),
+                    Some((l, stop)) => write!(f, "; the force response at this Omega ended at lambda = {} ({stop:?})", crate::text::num(*l)),
+                    None => Ok(()),
+                }
+            }
             BranchError::Singular => write!(f, "the harmonic-balance Jacobian is singular at the starting point"),
+            BranchError::Cancelled => write!(f, "cancelled before the first point"),
         }
     }
 }
@@ -176,10 +246,14 @@ pub fn normalized_det(a: nalgebra::DMatrix<f64>) -> f64 {
 }
 
 /// Multipliers of the orbit (Q = z at Ω, λ) with its interface motion `u` (from its
-/// evaluation).
-pub fn orbit_multipliers<M: HbModel + ?Sized>(hb: &Hb<M>, z: &[f64], u: &[f64], big_omega: f64, lambda: f64, o: &MonodromyOptions) -> Option<Vec<Complex<f64>>> {
+/// evaluation) and their error ([`floquet`]); `tick` after each monodromy level.
+pub fn orbit_floquet<M: HbModel + ?Sized>(hb: &Hb<M>, z: &[f64], u: &[f64], big_omega: f64, lambda: f64, o: &MonodromyOptions, tick: &mut dyn FnMut(usize) -> bool) -> Option<Floquet> {
     let orb = OrbitView { h: hb.basis.h, q: z, u, big_omega, lambda, nu: hb.nu };
-    eigenvalues(&monodromy(hb.model, &orb, o)?)
+    let mut n = o.steps / 2;
+    floquet(hb.model, &orb, o, &mut || {
+        n *= 2;
+        tick(n)
+    })
 }
 
 /// Neimark–Sacker test of a set of multipliers (genuinely complex pairs only).
@@ -199,10 +273,8 @@ pub fn pd_test<M: HbModel + ?Sized>(hb: &Hb<M>, e: &HbEval, big_omega: f64) -> f
 /// What the observer keeps of a point.
 #[derive(Clone, Debug)]
 struct Payload {
-    /// Monodromy multipliers.
-    mult: Vec<Complex<f64>>,
-    /// Period-doubling test (sign: parity of the real multipliers beyond −1).
-    pd: f64,
+    /// Multipliers with their error (None without stability).
+    floquet: Option<Floquet>,
 }
 
 /// Angle below which a complex pair counts as a real pair split by the time discretization
@@ -214,60 +286,13 @@ pub fn genuinely_complex(r: &Complex<f64>) -> bool {
     r.im.abs() > SPLIT_ANGLE.sin() * r.norm()
 }
 
-/// Stability verdicts along a curve (module doc): the parity of the real multipliers beyond
-/// +1 (and −1) from the signs of the exact harmonic-balance determinants, counted from the
-/// first point's monodromy; complex pairs from the monodromy.
-fn verdicts(curve: &ArcCurve<Payload>, with_stability: bool, with_pd: bool, parent_side: Option<f64>, param: usize) -> Vec<Option<bool>> {
-    if !with_stability {
-        return vec![None; curve.points.len()];
-    }
-    // reference: the first point whose real multipliers are all 0.01 away from ±1 (a branch
-    // born at a bifurcation starts with one at ±1)
-    let clear = |m: &[Complex<f64>]| !m.is_empty() && m.iter().all(|r| genuinely_complex(r) || ((r.re - 1.0).abs() > 0.01 && (r.re + 1.0).abs() > 0.01));
-    let count = |m: &[Complex<f64>], plus: bool| m.iter().filter(|r| !genuinely_complex(r) && if plus { r.re > 1.0 } else { r.re < -1.0 }).count();
-    let (r0, n_plus0, n_minus0) = match (parent_side, curve.points.len() >= 2) {
-        (Some(side), true) => {
-            // exchange of stability at the pitchfork the branch starts from
-            let dir = (curve.points[1].y[param] - curve.points[0].y[param]).signum();
-            (0, usize::from(dir == side), count(&curve.points[0].obs.payload.mult, false))
-        }
-        _ => {
-            let r0 = curve.points.iter().position(|p| clear(&p.obs.payload.mult)).unwrap_or(0);
-            let first = &curve.points[r0].obs.payload;
-            (r0, count(&first.mult, true), count(&first.mult, false))
-        }
-    };
-    let first = &curve.points[r0].obs.payload;
-    // sign of det R_Q: for the unit tangent t of [R_Q R_p], det R_Q = t_p det [R_Q R_p; tᵀ]
-    // (Schur complement: t_p − t_Qᵀ R_Q⁻¹ R_p = t_p + |t_Q|²/t_p = 1/t_p), the continuation's
-    // tangent component and bordered determinant (scaling the columns keeps the signs)
-    let detq = |p: &crate::harmonic::continuation::ArcPoint<Payload>| (p.t[param] * p.det_sign).signum();
-    let (s_q0, s_pd0) = (detq(&curve.points[r0]), first.pd.signum());
-    curve
-        .points
-        .iter()
-        .map(|p| {
-            let pl = &p.obs.payload;
-            if pl.mult.is_empty() {
-                return None;
-            }
-            let parity = |s: f64, s0: f64, n0: usize| (n0 + usize::from(s.is_finite() && s0.is_finite() && s != s0)) % 2;
-            let plus_odd = parity(detq(p), s_q0, n_plus0) == 1;
-            let minus_odd = with_pd && parity(pl.pd.signum(), s_pd0, n_minus0) == 1;
-            // an even count can still be two or more: take the monodromy's count then
-            let plus_many = count(&pl.mult, true) >= 2;
-            let minus_many = count(&pl.mult, false) >= 2 || (!with_pd && count(&pl.mult, false) >= 1);
-            let complex_out = pl.mult.iter().any(|r| genuinely_complex(r) && r.norm() > 1.0);
-            Some(!(plus_odd || minus_odd || plus_many || minus_many || complex_out))
-        })
-        .collect()
-}
-
-/// Newton at fixed (Ω, λ) from rest, with a load ramp if needed.
-pub fn start_point<M: HbModel + ?Sized>(hb: &Hb<M>, big_omega: f64, lambda: f64, tol: f64) -> Option<Vec<f64>> {
+/// Newton at fixed (Ω, λ) from `z0` (None: rest), then, if it fails, through a geometric
+/// ramp of the load from 1e−3 λ (10, 20, then 40 stages); which of the two worked.
+pub fn start_point<M: HbModel + ?Sized>(hb: &Hb<M>, z0: Option<&[f64]>, big_omega: f64, lambda: f64, tol: f64) -> Option<(Vec<f64>, StartKind)> {
     let zero = vec![0.0; hb.dim()];
-    if let Some(s) = solve_fixed(hb, &zero, big_omega, lambda, tol, 1e-12, 30) {
-        return Some(s.z);
+    let first = z0.unwrap_or(&zero);
+    if let Some(s) = solve_fixed(hb, first, big_omega, lambda, tol, 1e-12, 30) {
+        return Some((s.z, StartKind::Rest));
     }
     // ramp: λ_k = λ (1e−3)^{1 − k/K}, doubling the stages when a stage fails
     for stages in [10usize, 20, 40] {
@@ -284,7 +309,7 @@ pub fn start_point<M: HbModel + ?Sized>(hb: &Hb<M>, big_omega: f64, lambda: f64,
             }
         }
         if ok {
-            return Some(z);
+            return Some((z, StartKind::LoadRamp));
         }
     }
     None
@@ -306,18 +331,65 @@ pub enum Start {
 /// A start at (Ω, λ) reached along the force response at fixed Ω from 1e−3 λ (pseudo-arclength
 /// through its folds): for windows whose first Ω has a strongly nonlinear response, where
 /// Newton and the load ramp of [`start_point`] fail. Frequency responses only.
-fn load_path_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f64, lambda: f64) -> Option<Vec<f64>> {
+fn load_path_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f64, lambda: f64, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Result<Vec<f64>, Option<(f64, ArcStop)>> {
     if !matches!(o.free, Free::Omega { .. }) {
-        return None;
+        return Err(None);
     }
-    let lo = BranchOptions { free: Free::Lambda { big_omega }, range: [1e-3 * lambda, lambda], from_max: false, stability: StabilityMethod::Off, detect_pd: false, stop_at_pd: false, parent_stable_side: None, ..o.clone() };
-    let br = continue_branch(hb, &lo, Start::Rest, &mut |_, _, _| true).ok()?;
-    let last = br.points.last()?;
-    (br.stop == ArcStop::RangeEnd && (last.lambda - lambda).abs() <= 1e-9 * lambda).then(|| last.z.clone())
+    let lo = BranchOptions { free: Free::Lambda { big_omega }, range: [1e-3 * lambda, lambda], from_max: false, stability: StabilityMethod::Off, detect_pd: false, stop_at_pd: false, ..o.clone() };
+    let br = continue_branch(hb, &lo, Start::Rest, &mut |pr| progress(&BranchProgress { stage: Stage::Start, ..*pr })).map_err(|_| None)?;
+    let last = br.points.last().ok_or(None)?;
+    if br.stop == ArcStop::RangeEnd && (last.lambda - lambda).abs() <= 1e-9 * lambda {
+        Ok(last.z.clone())
+    } else {
+        Err(Some((last.lambda, br.stop)))
+    }
 }
 
-/// Continue a branch (module doc). `progress(points, Ω, λ)` returning false cancels.
-pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start: Start, progress: &mut dyn FnMut(usize, f64, f64) -> bool) -> Result<HbBranch, BranchError> {
+/// The first point of a branch at (Ω, λ) (module doc, "Start"): Newton from rest, the load
+/// ramp, the load path, and then the harmonic homotopy: the same start with H = 1, its
+/// solution padded with zeros as Newton's start for H = 3, 5, … up to H (each level with the
+/// samples per harmonic of `hb`). None if every start fails.
+fn reach_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f64, lambda: f64, homotopy: bool, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Result<(Vec<f64>, StartKind), Option<(f64, ArcStop)>> {
+    let report = |progress: &mut dyn FnMut(&BranchProgress) -> bool| progress(&BranchProgress { points: 0, big_omega, lambda, stage: Stage::Start, stability_steps: 0 });
+    if let Some(r) = start_point(hb, None, big_omega, lambda, o.tol) {
+        return Ok(r);
+    }
+    if !report(progress) {
+        return Err(None);
+    }
+    let path_end = match load_path_start(hb, o, big_omega, lambda, progress) {
+        Ok(z) => return Ok((z, StartKind::LoadPath)),
+        Err(e) => e,
+    };
+    let h = hb.basis.h;
+    // a load path that runs away does not come back with more harmonics
+    if !homotopy || h < 2 || matches!(path_end, Some((_, ArcStop::Runaway))) || !report(progress) {
+        return Err(path_end);
+    }
+    let nq = hb.model.nq();
+    let per = (hb.basis.n as f64 / (2 * h + 1) as f64).max(1.0);
+    let lower = |k: usize| Hb::new(hb.model, k, ((per * (2 * k + 1) as f64).ceil() as usize).max(2 * k + 2), hb.nu);
+    let (mut z, _) = reach_start(&lower(1), o, big_omega, lambda, false, progress).map_err(|_| path_end)?;
+    let mut k = 1;
+    while k < h {
+        // pad the coefficients of H = k to the next level (slots [c0, a1, b1, …] × n_q)
+        let next = (k + 2).min(h);
+        let hk = if next == h { None } else { Some(lower(next)) };
+        let target = hk.as_ref().unwrap_or(hb);
+        let mut zn = vec![0.0; target.dim()];
+        zn[..z.len()].copy_from_slice(&z);
+        debug_assert_eq!(zn.len(), nq * (2 * next + 1));
+        z = solve_fixed(target, &zn, big_omega, lambda, o.tol, 1e-12, 30).ok_or(path_end)?.z;
+        if !report(progress) {
+            return Err(path_end);
+        }
+        k = next;
+    }
+    Ok((z, StartKind::Harmonics))
+}
+
+/// Continue a branch (module doc). `progress` returning false cancels.
+pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start: Start, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Result<HbBranch, BranchError> {
     let m = hb.dim();
     let p0 = match &start {
         Start::Switch { p, .. } => *p,
@@ -333,16 +405,26 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         Free::Omega { lambda } => (p0, lambda),
         Free::Lambda { big_omega } => (big_omega, p0),
     };
-    let (z0, switch_dir) = match &start {
-        Start::At(z) => (z.clone(), None),
-        Start::Rest => (
-            match start_point(hb, w0, l0, o.tol) {
-                Some(z) => z,
-                None => load_path_start(hb, o, w0, l0).ok_or(BranchError::NoStart { big_omega: w0, lambda: l0 })?,
-            },
-            None,
-        ),
-        Start::Switch { z, dir, .. } => (z.clone(), Some(dir.clone())),
+    let cancelled = Cell::new(false);
+    let progress = RefCell::new(progress);
+    let report = |pr: &BranchProgress| -> bool {
+        if cancelled.get() {
+            return false;
+        }
+        let go = (progress.borrow_mut())(pr);
+        if !go {
+            cancelled.set(true);
+        }
+        go
+    };
+    let (z0, switch_dir, start_kind) = match &start {
+        Start::At(z) => (z.clone(), None, StartKind::Given),
+        Start::Rest => match reach_start(hb, o, w0, l0, true, &mut |pr| report(pr)) {
+            Ok((z, k)) => (z, None, k),
+            Err(_) if cancelled.get() => return Err(BranchError::Cancelled),
+            Err(load_path) => return Err(BranchError::NoStart { big_omega: w0, lambda: l0, load_path }),
+        },
+        Start::Switch { z, dir, .. } => (z.clone(), Some(dir.clone()), StartKind::Switch),
     };
     let prob = HbArc::new(hb, o.free);
     let mut y0 = DVector::zeros(m + 1);
@@ -375,9 +457,8 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         range: o.range,
         refine_iterations: 30,
         chord: true,
-        // LP and PD refined (exact harmonic-balance tests); NS reported at the point after
-        // the crossing (each trial would cost a monodromy)
-        refine: vec![true, true, false],
+        // LP, PD and NS refined to the crossing (NS: each trial a monodromy)
+        refine: vec![true, true, true],
         stop_on_test: if o.stop_at_pd { Some(1) } else { None },
         adapt: (0..m).collect(),
     };
@@ -387,24 +468,32 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         let nq = hb.model.nq();
         (0..=hb.basis.h).filter(|k| k % 2 == 1).map(|k| (0..nq).map(|i| y[(2 * k - 1) * nq + i].powi(2) + y[2 * k * nq + i].powi(2)).sum::<f64>()).sum::<f64>().sqrt()
     };
-    let max_odd = std::cell::Cell::new(0.0f64);
-    let last_pd = std::cell::Cell::new(f64::NAN);
-    let points_seen = std::cell::Cell::new(0usize);
+    let max_odd = Cell::new(0.0f64);
+    let last_pd = Cell::new(f64::NAN);
+    let points_seen = Cell::new(0usize);
     let scale_ref = st.scale.clone();
     let mut observe = |y: &DVector<f64>, t: &DVector<f64>, which: Option<usize>| -> Observation<Payload> {
         let z = &y.as_slice()[..m];
         let (w, l) = prob.params(y);
         let lp = t[m];
         // the corrector's last evaluation (within 1e3 tol of y in the starting scale)
-        let (mult, ns, pd) = prob.with_eval_at(y, &scale_ref, 1e3 * o.tol, |e| {
-            let mut mult = Vec::new();
+        let (fl, ns, pd) = prob.with_eval_at(y, &scale_ref, 1e3 * o.tol, |e| {
+            let mut fl = None;
             let mut ns = 1.0;
             if let (StabilityMethod::Monodromy(mo), Some(e)) = (o.stability, e) {
-                if which.is_none() || which == Some(2) {
-                    if let Some(mu) = orbit_multipliers(hb, z, &e.u, w, l, &mo) {
-                        ns = ns_test(&mu);
-                        mult = mu;
+                let pts = points_seen.get();
+                if which.is_none() && !cancelled.get() {
+                    fl = orbit_floquet(hb, z, &e.u, w, l, &mo, &mut |n| report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: n }));
+                    if let Some(f) = &fl {
+                        ns = ns_test(&f.base);
                     }
+                } else if which == Some(2) && !cancelled.get() {
+                    // a trial of the NS refinement: the base level only
+                    let orb = OrbitView { h: hb.basis.h, q: z, u: &e.u, big_omega: w, lambda: l, nu: hb.nu };
+                    if let Some(mu) = monodromy(hb.model, &orb, &MonodromyOptions { steps: 2 * mo.steps, ..mo }).and_then(|p| eigenvalues(&p)) {
+                        ns = ns_test(&mu);
+                    }
+                    report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: 2 * mo.steps });
                 }
             }
             // The PD test at accepted points only where a multiplier lies near −1
@@ -412,7 +501,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             // multipliers move continuously, so elsewhere its last value is carried (always
             // computed at refinement trials, at the first point and without stability).
             let want_pd = o.detect_pd && hb.nu == 1 && (which.is_none() || which == Some(1));
-            let near_minus_one = mult.is_empty() || mult.iter().any(|r| (r + 1.0).norm() < 0.3);
+            let near_minus_one = fl.as_ref().is_none_or(|f| f.multipliers.iter().any(|r| (r + 1.0).norm() < 0.3 + f.error));
             let pd = match (e, want_pd) {
                 (Some(e), true) if which.is_some() || near_minus_one || last_pd.get().is_nan() => {
                     let v = pd_test(hb, e, w);
@@ -425,52 +514,88 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
                 (None, true) => f64::NAN,
                 _ => 1.0,
             };
-            (mult, ns, pd)
+            (fl, ns, pd)
         });
         let runaway = {
             let qs = hb.q_samples(z, w / hb.nu as f64);
             qs[0].iter().fold(0.0f64, |a, v| a.max(v.abs())) > o.max_amplitude
         };
         let mut stop = false;
+        if which.is_none() {
+            points_seen.set(points_seen.get() + 1);
+        }
         if hb.nu == 2 && which.is_none() {
             let on = odd_norm(y);
-            points_seen.set(points_seen.get() + 1);
             max_odd.set(max_odd.get().max(on));
-            stop = points_seen.get() > 3 && on < 1e-3 * max_odd.get();
+            stop = points_seen.get() > 4 && on < 1e-3 * max_odd.get();
         }
-        Observation { tests: vec![lp, pd, ns], payload: Payload { mult, pd }, runaway, stop }
+        Observation { tests: vec![lp, pd, ns], payload: Payload { floquet: fl }, runaway, stop }
     };
     let mut prog = |steps: usize, y: &DVector<f64>| {
         let (w, l) = prob.params(y);
-        progress(steps, w, l)
+        report(&BranchProgress { points: steps, big_omega: w, lambda: l, stage: Stage::Continuation, stability_steps: 0 })
     };
-    let curve: ArcCurve<Payload> = match switch_dir {
+    let mut curve: ArcCurve<Payload> = match switch_dir {
         None => trace(&prob, &y0, &dir, &st, &mut observe, &mut prog),
         Some(_) => trace_from(&prob, &y0, &dir, &st, &mut observe, &mut prog),
     }
     .map_err(|_| BranchError::Singular)?;
-    let verdicts = verdicts(&curve, o.stability != StabilityMethod::Off, o.detect_pd && hb.nu == 1, o.parent_stable_side, m);
+    // NS points: their multipliers refined to the cap, to confirm the crossing (module doc)
+    if let StabilityMethod::Monodromy(mo) = o.stability {
+        for s in curve.special.iter_mut().filter(|s| s.test == 2) {
+            if cancelled.get() {
+                break;
+            }
+            let (w, l) = prob.params(&s.point.y);
+            let z = &s.point.y.as_slice()[..m];
+            let Ok(e) = hb.eval(z, w, l, Want::default()) else { continue };
+            let orb = OrbitView { h: hb.basis.h, q: z, u: &e.u, big_omega: w, lambda: l, nu: hb.nu };
+            let pts = s.index;
+            if let Some(f) = floquet_to(hb.model, &orb, &mo, mo.max_steps, &mut || report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: 0 })) {
+                let idx = s.index + 1;
+                if let Some(p) = curve.points.get_mut(idx) {
+                    p.obs.payload.floquet = Some(f.clone());
+                }
+                s.point.obs.payload.floquet = Some(f);
+            }
+        }
+    }
+    let with_stability = o.stability != StabilityMethod::Off;
     let points: Vec<HbPoint> = curve
         .points
         .iter()
-        .zip(verdicts)
-        .map(|(p, stable)| {
+        .map(|p| {
             let (w, l) = prob.params(&p.y);
+            let fl = p.obs.payload.floquet.as_ref().filter(|_| with_stability);
+            let verdict = fl.map(|f| f.verdict());
             HbPoint {
                 big_omega: w,
                 lambda: l,
                 z: p.y.as_slice()[..m].to_vec(),
-                multipliers: p.obs.payload.mult.clone(),
-                stable,
+                multipliers: fl.map(|f| f.multipliers.clone()).unwrap_or_default(),
+                multiplier_error: fl.map(|f| f.error),
+                stability_steps: fl.map_or(0, |f| f.steps),
+                verdict,
+                stable: match verdict {
+                    Some(Verdict::Stable) => Some(true),
+                    Some(Verdict::Unstable) => Some(false),
+                    _ => None,
+                },
                 iterations: p.iterations,
                 residual: p.residual,
                 tangent: p.t.iter().copied().collect(),
             }
         })
         .collect();
+    // NS crossings of the base level that the refined multipliers do not confirm (module doc)
+    let confirmed = |s: &&crate::harmonic::continuation::ArcSpecial<Payload>| {
+        s.test != 2
+            || s.point.obs.payload.floquet.as_ref().is_none_or(|f| f.multipliers.iter().any(|r| r.im > 0.0 && genuinely_complex(r) && (r.norm() - 1.0).abs() <= f.error.max(1e-6)))
+    };
     let special = curve
         .special
         .iter()
+        .filter(confirmed)
         .map(|s| HbSpecial {
             kind: match s.test {
                 TEST_BP => SpecialKind::BP,
@@ -481,5 +606,5 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             index: s.index + 1,
         })
         .collect();
-    Ok(HbBranch { nu: hb.nu, points, special, stop: curve.stop, steps: curve.steps, rejected: curve.rejected, jacobians: curve.jacobians })
+    Ok(HbBranch { nu: hb.nu, points, special, stop: curve.stop, steps: curve.steps, rejected: curve.rejected, jacobians: curve.jacobians, start: start_kind })
 }

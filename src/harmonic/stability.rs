@@ -21,6 +21,35 @@
 //! amplitude error 6e−7 for ρ∞ = 0.8) and the high contact and cable modes are damped to
 //! multipliers ≈ 0: check by step halving (tested).
 //!
+//! **Accuracy and the verdict** ([`floquet`]): the multipliers of the resolved modes converge
+//! as O(h²) (measured near 2ω1: max|ρ| off by 7.5e−2 at 64 steps, 1.8e−2 at 128, 4.6e−3 at
+//! 256, 1.1e−3 at 512), but the critical multiplier of a nearby bifurcation only from about
+//! 256 steps per period of Ω (at the period doubling Ω = 0.7488 it lies below 0.9948 at 128
+//! steps, at 0.9984 at 256 and 0.99998 at 2048), so the default levels are 128 and 256 per
+//! period of Ω. Each orbit's monodromy is computed at two resolutions n and 2n; the
+//! multipliers reported are the finer ones, and the error of max|ρ| is `e = 3 |Δ|`, Δ the
+//! largest difference between the k-th largest moduli of the two levels among those ≥ 0.95 at
+//! either level (the critical multiplier of a nearby bifurcation may sit under the largest and
+//! converge more slowly): if the errors of successive levels
+//! shrink by a ratio r (4 for O(h²) once asymptotic), the finer one's is Δ/(r − 1), so 3|Δ|
+//! covers r ≥ 4/3 (measured between 64 and 128 steps: r ≥ 1.4 at Ω = 0.7448, 4 elsewhere);
+//! it is conservative by 9 in the asymptotic range. The verdict is *unstable* if
+//! max|ρ| > 1 + e, *stable* if max|ρ| < 1 − e, *undecided* otherwise; while undecided at a
+//! distance d = |max|ρ| − 1|, the steps are doubled again if the O(h²) error e/4^j can fall
+//! below d within the cap (at a bifurcation point itself, d ≈ 0, it cannot, and the point is
+//! not refined in vain).
+//!
+//! What the verdict covers: the moduli are compared level to level largest first (moduli, not
+//! positions: the phases of partly resolved modes move by O(1) between levels). The stiff
+//! contact and cable modes with more than about n/16 oscillations per base period are damped
+//! by the scheme (|R(ωh)| < 1), not resolved: their moduli grow with the steps toward the
+//! physical ones (at Ω = 0.735 the 60th modulus is 0.003 at 64 steps, 0.16 at 512, 0.86 at
+//! 2048, while the largest, 0.99450, a low mode's, is converged to 1e−6 at 128). Their count
+//! (moduli ≥ 1/2 at either level that moved by more than 0.05) is reported as `unresolved`;
+//! the verdict is that of the resolved modes. Richardson extrapolation of Φ itself is not used:
+//! the partly resolved modes come out of `(4Φ₂ₙ − Φₙ)/3` with spurious multipliers up to 5/3
+//! larger (measured: +0.3 on max|ρ| near Ω = 0.72).
+//!
 //! **Hill's method** ([`hill_exponents`]): with `δx = e^{μt} Σ_{k=−H..H} p_k e^{ikω_b t}` and the
 //! complex Fourier coefficients M̂_m, Ĉ_m, K̂_m of the matrices, the harmonic rows give the
 //! quadratic eigenproblem `Σ_k [(μ + ikω)² M̂_{j−k} + (μ + ikω) Ĉ_{j−k} + K̂_{j−k}] p_k = 0`
@@ -121,15 +150,126 @@ pub fn linearized<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, t: f64, out: 
 /// Settings of the monodromy integration.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MonodromyOptions {
-    /// Steps per base period.
+    /// Steps per base period of one monodromy ([`monodromy`]); for [`floquet`], of the coarser
+    /// of its two levels.
     pub steps: usize,
     /// ρ∞ of generalized-α.
     pub rho_inf: f64,
+    /// [`floquet`]: largest steps per base period of the finest level while a multiplier is
+    /// within its error of the unit circle (at least 2 `steps`).
+    pub max_steps: usize,
 }
 
 impl Default for MonodromyOptions {
     fn default() -> Self {
-        MonodromyOptions { steps: 64, rho_inf: 0.8 }
+        MonodromyOptions { steps: 128, rho_inf: 0.8, max_steps: 1024 }
+    }
+}
+
+/// Floquet multipliers with their error estimate and verdict (module doc, "Accuracy").
+#[derive(Clone, Debug, PartialEq)]
+pub struct Floquet {
+    /// Multipliers of the finest level.
+    pub multipliers: Vec<Complex<f64>>,
+    /// Largest |ρ| of the finest level.
+    pub max_abs: f64,
+    /// Estimated error of `max_abs` (and of every modulus ≥ 0.95): 3 × the largest difference
+    /// of the k-th largest moduli ≥ 0.95 of the two finest levels (module doc).
+    pub error: f64,
+    /// Moduli ≥ 1/2 (at either of the two finest levels) that moved by more than 0.05 between
+    /// them: modes the time discretization damps, not resolved (module doc).
+    pub unresolved: usize,
+    /// Steps per base period of the finest level.
+    pub steps: usize,
+    /// Monodromy integrations made (levels).
+    pub levels: usize,
+    /// Multipliers of the second level (2 `steps` of the options), the same resolution at every
+    /// point of a branch, for test functions that must be continuous along it (NS).
+    pub base: Vec<Complex<f64>>,
+}
+
+/// Stability verdict of a periodic orbit from its multipliers and their error.
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Verdict {
+    /// max|ρ| < 1 − error.
+    Stable,
+    /// max|ρ| > 1 + error.
+    Unstable,
+    /// max|ρ| within its error of 1 (a bifurcation point, or the step cap).
+    Undecided,
+}
+
+impl Floquet {
+    /// The verdict (module doc).
+    pub fn verdict(&self) -> Verdict {
+        if self.max_abs > 1.0 + self.error {
+            Verdict::Unstable
+        } else if self.max_abs < 1.0 - self.error {
+            Verdict::Stable
+        } else {
+            Verdict::Undecided
+        }
+    }
+}
+
+/// Compare two levels (module doc): the largest modulus of `fine`, the largest difference of
+/// the k-th largest moduli ≥ 0.95 (at either level), and the number of moduli ≥ 1/2 (at either
+/// level) that moved by more than 0.05.
+fn compare_levels(fine: &[Complex<f64>], coarse: &[Complex<f64>]) -> (f64, f64, usize) {
+    let sorted = |v: &[Complex<f64>]| {
+        let mut m: Vec<f64> = v.iter().map(|r| r.norm()).collect();
+        m.sort_by(|a, b| b.total_cmp(a));
+        m
+    };
+    let (f, c) = (sorted(fine), sorted(coarse));
+    let delta = f.iter().zip(&c).take_while(|(a, b)| a.max(**b) >= 0.95).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let unresolved = f.iter().zip(&c).take_while(|(a, b)| a.max(**b) >= 0.5).filter(|(a, b)| (*a - *b).abs() > 0.05).count();
+    (f.first().copied().unwrap_or(0.0), delta, unresolved)
+}
+
+/// Multipliers of the orbit with their error (module doc, "Accuracy"): monodromies at
+/// `o.steps` and `2 o.steps` steps per base period, then, while a multiplier lies within the
+/// error e of the unit circle at a distance d, doubled again if the O(h²) error `e/4^k` falls
+/// below d within the cap `o.max_steps` (so a point on a bifurcation, d ≈ 0, is not refined in
+/// vain). `tick()` is called after each level (progress; returning false stops the
+/// refinement). None if an integration or an eigenvalue computation fails.
+pub fn floquet<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions, tick: &mut dyn FnMut() -> bool) -> Option<Floquet> {
+    floquet_to(model, orb, o, 0, tick)
+}
+
+/// [`floquet`], refined at least until the finest level has `min_steps` steps (within the cap):
+/// to confirm a crossing of the unit circle found at the base level.
+pub fn floquet_to<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions, min_steps: usize, tick: &mut dyn FnMut() -> bool) -> Option<Floquet> {
+    let n0 = o.steps.max(4);
+    let cap = o.max_steps.max(2 * n0);
+    let level = |n: usize| -> Option<Vec<Complex<f64>>> { eigenvalues(&monodromy(model, orb, &MonodromyOptions { steps: n, ..*o })?) };
+    let mut coarse = level(n0)?;
+    let mut go = tick();
+    let mut n = 2 * n0;
+    let mut fine = level(n)?;
+    let base = fine.clone();
+    let mut levels = 2;
+    loop {
+        let (max_abs, delta, unresolved) = compare_levels(&fine, &coarse);
+        let error = 3.0 * delta;
+        let f = Floquet { multipliers: fine, max_abs, error, unresolved, steps: n, levels, base: base.clone() };
+        go = go && tick();
+        // levels k that would bring the error e/4^k below d (the cap bounds the loop: n doubles)
+        let d = (max_abs - 1.0).abs();
+        let worth = (n < min_steps && 2 * n <= cap)
+            || f.verdict() == Verdict::Undecided && {
+                let k = if d > 0.0 { (error / d).log(4.0).ceil().max(1.0) } else { f64::INFINITY };
+                k <= 12.0 && n.saturating_mul(1usize << k as usize) <= cap
+            };
+        if !go || !worth {
+            return Some(f);
+        }
+        n *= 2;
+        coarse = f.multipliers;
+        fine = level(n)?;
+        levels += 1;
     }
 }
 

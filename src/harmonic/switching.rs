@@ -11,7 +11,7 @@
 //! returns to the Ω-periodic branch (its odd harmonics vanish, at another period doubling) or
 //! at the end of the range.
 
-use super::branch::{continue_branch, BranchOptions, HbBranch, HbPoint, Start};
+use super::branch::{continue_branch, BranchOptions, BranchProgress, HbBranch, HbPoint, Start};
 use super::model::HbModel;
 use super::residual::{Hb, Want};
 
@@ -61,7 +61,7 @@ pub fn pd_direction<M: HbModel + ?Sized>(hb1: &Hb<M>, z1: &[f64], big_omega: f64
 /// Follow the Ω/2 branch from the PD point `pd` of the Ω-periodic branch computed with `hb1`
 /// (H harmonics of Ω); `hb2` is the Ω/2 basis with 2H harmonics. `o` as for the parent branch
 /// (its range and free parameter).
-pub fn follow_subharmonic<M: HbModel + ?Sized>(hb1: &Hb<M>, hb2: &Hb<M>, pd: &HbPoint, o: &BranchOptions, progress: &mut dyn FnMut(usize, f64, f64) -> bool) -> Result<HbBranch, SwitchError> {
+pub fn follow_subharmonic<M: HbModel + ?Sized>(hb1: &Hb<M>, hb2: &Hb<M>, pd: &HbPoint, o: &BranchOptions, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Result<HbBranch, SwitchError> {
     assert!(hb1.nu == 1 && hb2.nu == 2 && hb2.basis.h == 2 * hb1.basis.h);
     let nq = hb1.model.nq();
     let (dir, rel) = pd_direction(hb1, &pd.z, pd.big_omega, pd.lambda)?;

@@ -30,9 +30,8 @@ pub fn first_pd<M: HbModel + ?Sized>(hb: &Hb<M>, big_omega: f64, lambda_range: [
         max_amplitude,
         tol: 1e-6,
         stop_at_pd: true,
-        parent_stable_side: None,
     };
-    let br = continue_branch(hb, &o, Start::Rest, &mut |_, _, _| true).ok()?;
+    let br = continue_branch(hb, &o, Start::Rest, &mut |_| true).ok()?;
     br.special.iter().find(|s| s.kind == SpecialKind::PD).map(|s| {
         let p = &br.points[s.index];
         (p.lambda, p.z.clone())
