@@ -255,7 +255,7 @@ pub struct PeriodicBranch {
     pub residual: Vec<f64>,
     /// Why the branch ended: rangeEnd, maxSteps, stepTooSmall, runaway, loop, observer
     /// (returned to the Ω-periodic branch), cancelled.
-    pub stop: crate::harmonic::continuation::ArcStop,
+    pub stop: crate::continuation::arclength::ArcStop,
     /// Accepted steps.
     pub steps: usize,
     /// Rejected steps.

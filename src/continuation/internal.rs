@@ -1,5 +1,5 @@
 //! Force- and frequency-response curves of the 2:1 internal resonance (paper §5.2, Figs. 8–12):
-//! pseudo-arclength continuation ([`super::pseudo_arclength`]) of the fixed points of the
+//! pseudo-arclength continuation ([`super::equilibria`]) of the fixed points of the
 //! Cartesian modulation equations of [`crate::perturbation::two_to_one`], with branch switching.
 //!
 //! - Ω ≈ ω_n: the single-mode branch (`z_m = 0`, closed form at the start) is continued over the
@@ -14,7 +14,7 @@
 //! Continuation variable: `ln λ` for force-response curves (log axis, λ over decades), σ1 for
 //! frequency-response curves. Isolated branches (isolas) not connected to the start are not found.
 
-use super::pseudo_arclength::{branch_direction, continue_branch, continue_from_branch_point, Branch, ContinuationError, Problem, Settings, SpecialKind, Stop};
+use super::equilibria::{branch_direction, continue_branch, continue_from_branch_point, Branch, ContinuationError, Problem, Settings, SpecialKind, Stop};
 use crate::perturbation::two_to_one::{Excited, Parameter, PairData, Saturation, TwoToOne};
 use nalgebra::{DMatrix, DVector, Vector4};
 use serde::Serialize;

@@ -20,7 +20,7 @@
 //!     `Π_{complex pairs, Im ρ > 0} (1 − |ρ|)` from the monodromy multipliers (unchanged when
 //!     a stable pair becomes real).
 
-use super::continuation::{trace, trace_from, ArcCurve, ArcSettings, ArcStop, Observation, TEST_BP};
+use crate::continuation::arclength::{trace, trace_from, ArcCurve, ArcSettings, ArcStop, Observation, TEST_BP};
 use super::model::HbModel;
 use super::problem::{solve_fixed, Free, HbArc};
 use super::residual::{Hb, HbEval};

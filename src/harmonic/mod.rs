@@ -5,13 +5,13 @@
 //!   roller battery's exact equations as one;
 //! - [`residual`]: the AFT residual with the exact per-harmonic condensation, its Jacobian and
 //!   its Ω and λ derivatives;
-//! - [`continuation`]: pseudo-arclength continuation with step control, caps and special points;
+//! - [`crate::continuation::arclength`]: pseudo-arclength continuation with step control, caps
+//!   and special points;
 //! - [`stability`]: Floquet multipliers by the monodromy matrix and by Hill's method.
 
 pub mod basis;
 pub mod branch;
 pub mod condensation;
-pub mod continuation;
 pub mod model;
 pub mod outputs;
 pub mod problem;
@@ -19,3 +19,6 @@ pub mod residual;
 pub mod stability;
 pub mod switching;
 pub mod tongue;
+
+/// The continuation engine under the path the branch code names it by (`continuation::ArcPoint`).
+pub(crate) use crate::continuation::arclength as continuation;

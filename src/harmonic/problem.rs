@@ -8,7 +8,7 @@
 //! contracting within 1e3·tol of the solution is the round-off floor (near a lightly damped
 //! resonance the Jacobian's condition number is ~1/ζ) and ends it too.
 
-use super::continuation::ArcProblem;
+use crate::continuation::arclength::ArcProblem;
 use super::model::HbModel;
 use super::residual::{Hb, HbEval, Want};
 use nalgebra::{DMatrix, DVector};
