@@ -1,28 +1,62 @@
-//! Pseudo-arclength continuation of the solution curve of `F(y) = 0`, `F: ℝ^{m+1} → ℝ^m`
-//! (Keller 1977; Allgower & Georg, *Introduction to Numerical Continuation Methods*, SIAM 2003,
-//! ch. 2; Seydel, *Practical Bifurcation and Stability Analysis*, 3rd ed., 2010, §4.5–4.7), as
-//! the harmonic-balance branches need it (Krack & Gross 2019, §4.1; NLvib's
-//! `solve_and_continue.m`): y = (harmonic coefficients, Ω) or (…, λ) for one branch, and
-//! (…, Ω, λ) with a bifurcation condition for a two-parameter curve.
+//! The pseudo-arclength engine: the solution curve of `F(y) = 0`, `F: ℝ^{m+1} → ℝ^m`, followed
+//! with step control, tangents, events and caps (Keller 1977; Allgower & Georg, *Introduction to
+//! Numerical Continuation Methods*, SIAM 2003, ch. 2; Seydel, *Practical Bifurcation and
+//! Stability Analysis*, 3rd ed., 2010, §4.5–4.7; the split of BifurcationKit.jl: a problem, an
+//! observer of its points, the driver). Every curve of the crate runs on it:
 //!
-//! In scaled variables `ŷ = y ./ s` (s: [`ArcSettings::scale`]), from a point ŷ_k with unit
-//! tangent t_k the predictor is `ŷ_k + h t_k` and the corrector is Newton on
-//! `F(y) = 0`, `t_k·(ŷ − ŷ_k) = h` (bordered Jacobian `[F_y S; t_kᵀ]`). The tangent at the new
-//! point solves `[F_y S; t_kᵀ] t = e_{m+1}`, normalized (this keeps the orientation through
-//! folds); `det [F_y S; tᵀ]` is the branch-point test (sign change at a simple bifurcation, not
-//! at a fold).
+//! - the harmonic-balance branches (Krack & Gross 2019, §4.1; NLvib's `solve_and_continue.m`):
+//!   y = (harmonic coefficients, Ω) or (…, λ) ([`crate::harmonic::branch`]);
+//! - the equilibria of `u' = R(u, p)` with eigenvalue stability ([`super::equilibria`]), e.g.
+//!   the 2:1 modulation equations ([`super::internal`]);
+//! - a codimension-one curve in two parameters (a fold, period-doubling or lift-off curve in
+//!   (Ω, λ)), see below.
 //!
-//! Step control: ×1.5 after a corrector of ≤ 3 iterations, ×0.5 after a failed corrector or a
-//! tangent turn above `max_turn`; the run ends (never hangs) with one of the [`ArcStop`]
-//! reasons: the watched parameter leaves its range (the last point then lies exactly on the
-//! bound), a step below `h_min`, `max_steps` steps, a runaway state, a closed loop, a stop
-//! requested by the observer or a cancel from the progress callback.
+//! **A codimension-one curve plugs in as any other problem.** Its unknowns are
+//! y = (state Q, the extra unknowns of the defining system, Ω, λ) and F = (the state equations
+//! `R(Q; Ω, λ) = 0`, the bifurcation condition, its normalization): e.g. a fold by the bordered
+//! condition `g(Q, Ω, λ) = 0` (g from `[R_Q b; cᵀ 0] (v, g) = (0, 1)`), or by the minimally
+//! extended `R_Q φ = 0`, `ℓᵀφ = 1` (φ among the unknowns); a period doubling with the odd-
+//! harmonic block in place of R_Q; a lift-off curve with `min_t N_r(t) = 0` of the contact
+//! force. Still m equations in m + 1 unknowns, with `eval` returning F and its full m × (m+1)
+//! Jacobian (the Ω and λ columns included). Nothing here assumes that the last unknown is the
+//! parameter or that the unknowns are a state and one parameter: [`ArcSettings::param`] only
+//! names the unknown whose range ends the curve (Ω or λ, the other then free), `scale` and
+//! [`ArcMethod::origin`] are per unknown, [`ArcSettings::adapt`] names the group sharing a
+//! growing scale (the harmonic coefficients, not φ), the tangent and the bordered determinant
+//! are those of the whole system, and the tests (codimension-two points: cusps,
+//! Bogdanov–Takens, fold–flip) and the payload are the observer's. The start is a refined
+//! special point of a one-parameter branch with its null vector ([`ArcStart::At`] or
+//! [`ArcStart::Fixed`] at the fixed parameter's value).
 //!
-//! Special points: the observer returns test-function values per point; a sign change between
-//! two consecutive points is refined by the Illinois (modified regula falsi) method on the step
-//! length from the first of them, each trial being a corrected point of the curve, at most
-//! `refine_iterations` trials.
+//! The problem ([`ArcProblem`]) gives F and its Jacobian `F_y` (m × (m+1): for `F(u, p)` the
+//! columns `[F_u F_p]`, the parameter derivative last); the observer ([`Observer`]) gives per
+//! point its test functions, a payload (stability …) and runaway/stop flags, may veto a sign
+//! change before it is refined ([`Observer::crossing`]) and may edit the refined events of a
+//! step ([`Observer::events`]). The engine owns the rest:
+//!
+//! - **Scaled variables** `ŷ = (y − o) ./ s` ([`ArcSettings::scale`], [`ArcMethod::origin`]);
+//!   from ŷ_k with unit tangent t_k the predictor is `ŷ_k + h t_k` and the corrector solves
+//!   `F(y) = 0`, `t_k·(ŷ − ŷ_k) = h` ([`super::corrector`]: Newton or chord).
+//! - **Tangent** at the new point: `[F_y S; t_kᵀ] t = e_{m+1}`, normalized (orientation kept
+//!   through folds); `det [F_y S; tᵀ]` is the branch-point test ([`TEST_BP`]; sign change at a
+//!   simple bifurcation, not at a fold), raw or as `sign |det|^{1/(m+1)}` ([`BpTest`]).
+//! - **Step control**: ×1.5 after an easy corrector (≤ 3 Newton or ≤ 5 chord iterations), ×0.5
+//!   after a failed corrector or a tangent turn above `max_turn`. The run ends (never hangs)
+//!   with one of the [`ArcStop`] reasons: the watched unknown `y[param]` leaves its range (the
+//!   last point then lies exactly on the bound), a step below `h_min`, `max_steps` accepted
+//!   steps or 8 × that many attempts, a runaway point, a closed loop, a stop asked by the
+//!   observer (or at the first special point of `stop_on_test`) or a cancel from the progress
+//!   callback.
+//! - **Events**: a sign change of a test between two consecutive points is refined by the
+//!   Illinois method on the step length from the first of them ([`super::events`]).
+//!
+//! The two engines this one replaces differed in a few numerical choices; they are settings
+//! ([`ArcMethod`]), not code paths: the origin of the scaled variables, an absolute or relative
+//! corrector tolerance, the raw or normalized bordered determinant, the Illinois tolerances and
+//! what stands for a refinement that never converged.
 
+use super::corrector::Scaled;
+use super::events::detect;
 use nalgebra::{DMatrix, DVector};
 
 /// A curve `F(y) = 0` with `m` equations in `m + 1` unknowns.
@@ -48,7 +82,8 @@ pub struct ArcSettings {
     pub max_steps: usize,
     /// Newton iterations per corrector.
     pub max_newton: usize,
-    /// Convergence: scaled correction ‖δ/s‖∞ below this.
+    /// Convergence: scaled correction ‖δ/s‖∞ below this (relative to `1 + ‖ŷ‖∞` with
+    /// [`ArcMethod::relative_tol`]).
     pub tol: f64,
     /// Largest tangent turn per step (rad).
     pub max_turn: f64,
@@ -65,14 +100,83 @@ pub struct ArcSettings {
     /// the step (false, e.g. tests that cost a stability computation per trial); missing
     /// entries refine.
     pub refine: Vec<bool>,
-    /// End the curve at the first special point of this observer test (e.g. the first period
-    /// doubling of a force response: its threshold); None: never.
+    /// End the curve at the first special point of this test (observer index or [`TEST_BP`];
+    /// e.g. the first period doubling of a force response: its threshold); None: never.
     pub stop_on_test: Option<usize>,
     /// Unknowns sharing one scale that grows with them: after each point their scale becomes
     /// `max(scale, ‖y_group‖₂)` (e.g. the harmonic coefficients, whose size changes by orders
     /// of magnitude through a resonance: a traverse of the amplitude range then costs a scaled
     /// arclength of order 1; the tangent is rescaled with it). Empty: fixed scales.
     pub adapt: Vec<usize>,
+}
+
+impl Default for ArcSettings {
+    /// Unit scales, h0 = 0.01 in [1e−9, 0.05], 5000 steps, 12 Newton iterations to 1e−13,
+    /// turns ≤ 0.15 rad, y[0] unbounded, 30 Illinois trials, Newton corrector, every test
+    /// refined, no stop test, fixed scales.
+    fn default() -> Self {
+        ArcSettings {
+            scale: DVector::zeros(0),
+            h0: 0.01,
+            h_min: 1e-9,
+            h_max: 0.05,
+            max_steps: 5000,
+            max_newton: 12,
+            tol: 1e-13,
+            max_turn: 0.15,
+            param: 0,
+            range: [f64::NEG_INFINITY, f64::INFINITY],
+            refine_iterations: 30,
+            chord: false,
+            refine: Vec::new(),
+            stop_on_test: None,
+            adapt: Vec::new(),
+        }
+    }
+}
+
+/// The form of the branch-point test `det [F_y S; tᵀ]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BpTest {
+    /// `sign(det) |det|^{1/(m+1)}` from the factorization that gives the tangent (continuous,
+    /// of order one whatever m).
+    Root,
+    /// The determinant itself, from a factorization of `[F_y S; tᵀ]`.
+    Determinant,
+}
+
+/// Numerical choices of the engine (the defaults are the harmonic-balance branches'; the
+/// equilibria of [`super::equilibria`] use [`ArcMethod::equilibria`]).
+#[derive(Clone, Debug)]
+pub struct ArcMethod {
+    /// Origin o of the scaled variables `ŷ = (y − o) ./ s` (empty: zero).
+    pub origin: Vec<f64>,
+    /// Corrector tolerance relative to `1 + ‖ŷ‖∞` (else absolute).
+    pub relative_tol: bool,
+    /// Branch-point test.
+    pub bp_test: BpTest,
+    /// Illinois stops when the bracket is below `refine_tol[0]` × the step or the test below
+    /// `refine_tol[1]` × its larger value at the step's ends.
+    pub refine_tol: [f64; 2],
+    /// A sign change whose refinement never converged is reported at the step's end point
+    /// (else dropped).
+    pub unrefined_at_end: bool,
+}
+
+impl Default for ArcMethod {
+    fn default() -> Self {
+        ArcMethod { origin: Vec::new(), relative_tol: false, bp_test: BpTest::Root, refine_tol: [1e-10, 1e-12], unrefined_at_end: false }
+    }
+}
+
+impl ArcMethod {
+    /// Equilibria with the parameter last, its origin at `p0`: relative tolerance, raw
+    /// determinant, Illinois to round-off.
+    pub fn equilibria(n: usize, p0: f64) -> Self {
+        let mut origin = vec![0.0; n + 1];
+        origin[n] = p0;
+        ArcMethod { origin, relative_tol: true, bp_test: BpTest::Determinant, refine_tol: [1e-14, 1e-13], unrefined_at_end: true }
+    }
 }
 
 /// Why a curve ended.
@@ -116,7 +220,8 @@ pub struct ArcPoint<O> {
     pub y: DVector<f64>,
     /// Unit tangent in scaled variables.
     pub t: DVector<f64>,
-    /// Normalized `det [F_y S; tᵀ]` (branch-point test; its sign is what matters).
+    /// `det [F_y S; tᵀ]` in the form of [`ArcMethod::bp_test`] (branch-point test; its sign is
+    /// what matters).
     pub det_sign: f64,
     /// Newton iterations of its corrector.
     pub iterations: usize,
@@ -124,6 +229,8 @@ pub struct ArcPoint<O> {
     pub residual: f64,
     /// The observer's tests and payload.
     pub obs: Observation<O>,
+    /// Scaled unknowns ŷ (the corrector's own values).
+    pub(crate) yh: DVector<f64>,
 }
 
 /// A refined special point: test `test` changed sign between `points[index]` and
@@ -134,6 +241,17 @@ pub struct ArcSpecial<O> {
     pub test: usize,
     /// Index of the point on the curve.
     pub index: usize,
+    /// The point.
+    pub point: ArcPoint<O>,
+}
+
+/// A special point of one step before it is inserted ([`Observer::events`]).
+#[derive(Clone, Debug)]
+pub struct Event<O> {
+    /// Step length from the step's first point (the events are in its order).
+    pub h: f64,
+    /// Test index (observer's order or [`TEST_BP`]).
+    pub test: usize,
     /// The point.
     pub point: ArcPoint<O>,
 }
@@ -158,270 +276,110 @@ pub struct ArcCurve<O> {
     pub jacobians: usize,
 }
 
-struct Scaled<'a, P: ArcProblem> {
-    p: &'a P,
-    s: DVector<f64>,
-    jacobians: std::cell::Cell<usize>,
-    /// The scaled Jacobian at the last converged point (chord corrector).
-    chord_j: std::cell::RefCell<Option<(DVector<f64>, DMatrix<f64>)>>,
-}
-
-impl<P: ArcProblem> Scaled<'_, P> {
-    fn m(&self) -> usize {
-        self.p.dim()
+/// The observer of a curve's points.
+pub trait Observer<O> {
+    /// Tests and payload of the point y with tangent t; `which = Some(k)` at refinement trials
+    /// of test k (only that test is needed).
+    fn observe(&mut self, y: &DVector<f64>, t: &DVector<f64>, which: Option<usize>) -> Observation<O>;
+    /// Whether the sign change of test k between a and b is a special point (checked before
+    /// its refinement; default: yes).
+    fn crossing(&mut self, _k: usize, _a: &ArcPoint<O>, _b: &ArcPoint<O>) -> bool {
+        true
     }
-    /// F and F_y S at y (unscaled y).
-    fn eval(&self, y: &DVector<f64>) -> Option<(DVector<f64>, DMatrix<f64>)> {
-        self.jacobians.set(self.jacobians.get() + 1);
-        let (f, j) = self.p.eval(y, true)?;
-        let mut j = j?;
-        for c in 0..j.ncols() {
-            let sc = self.s[c];
-            j.column_mut(c).iter_mut().for_each(|v| *v *= sc);
-        }
-        if f.iter().all(|v| v.is_finite()) && j.iter().all(|v| v.is_finite()) {
-            Some((f, j))
-        } else {
-            None
-        }
-    }
-    /// Tangent from the scaled Jacobian, oriented by `t_prev`; (t, the normalized
-    /// `sign(det) |det|^{1/(m+1)}` of `[F_y S; tᵀ]`, continuous along the curve and changing sign
-    /// at a simple branch point).
-    fn tangent(&self, js: &DMatrix<f64>, t_prev: &DVector<f64>) -> Option<(DVector<f64>, f64)> {
-        let m = self.m();
-        let mut a = DMatrix::zeros(m + 1, m + 1);
-        a.view_mut((0, 0), (m, m + 1)).copy_from(js);
-        a.row_mut(m).copy_from(&t_prev.transpose());
-        let mut e = DVector::zeros(m + 1);
-        e[m] = 1.0;
-        let lu = a.lu();
-        let t = lu.solve(&e)?;
-        let nt = t.norm();
-        if !(nt.is_finite() && nt > 0.0) {
-            return None;
-        }
-        // det [J; tᵀ] from the factorization of A = [J; t_prevᵀ] (no second one): the last rows
-        // differ by (t − t_prev)ᵀ and A t̃ = e_{m+1}, so det [J; tᵀ] = det A (1 + (t − t_prev)ᵀ t̃)
-        // = det A · tᵀt̃ = det A · |t̃| (t = t̃/|t̃|, t_prevᵀ t̃ = 1)
-        let t = t / nt;
-        let (sign, logs) = lu_sign_log(&lu);
-        Some((t, sign * ((logs + nt.ln()) / (m + 1) as f64).exp()))
-    }
-    /// Newton corrector from y_k + h t_k (scaled) with the arclength constraint.
-    /// Newton corrector from y_k + h t_k (scaled) with the arclength constraint; returns the
-    /// point, the Jacobian at it, the iterations and ‖F‖∞. With `st.chord` the iteration
-    /// matrix is the Jacobian at y_k (kept from the point's own correction) bordered by t_k, a
-    /// residual per iteration, rebuilt at the iterate when the contraction is slower than 0.3;
-    /// the Jacobian at the converged point is then evaluated once (it gives the tangent, the
-    /// next step's iteration matrix and the observer's evaluation, all exact at the point).
-    fn correct(&self, yk: &DVector<f64>, tk: &DVector<f64>, h: f64, st: &ArcSettings) -> Option<(DVector<f64>, DMatrix<f64>, usize, f64)> {
-        let m = self.m();
-        let mut y = yk + self.s.component_mul(tk) * h;
-        let mut prev = f64::INFINITY;
-        let bordered = |js: &DMatrix<f64>| {
-            let mut a = DMatrix::zeros(m + 1, m + 1);
-            a.view_mut((0, 0), (m, m + 1)).copy_from(js);
-            a.row_mut(m).copy_from(&tk.transpose());
-            a.lu()
-        };
-        let mut lu = None;
-        if st.chord {
-            if let Some((yc, jc)) = self.chord_j.borrow().as_ref() {
-                if yc == yk {
-                    lu = Some(bordered(jc));
-                }
-            }
-        }
-        let mut last_js: Option<DMatrix<f64>> = None;
-        let mut rebuilds = 0;
-        for it in 1..=st.max_newton {
-            let f = if lu.is_some() && st.chord {
-                let (f, _) = self.p.eval(&y, false)?;
-                if !f.iter().all(|v| v.is_finite()) {
-                    return None;
-                }
-                f
-            } else {
-                let (f, js) = self.eval(&y)?;
-                lu = Some(bordered(&js));
-                last_js = Some(js);
-                rebuilds += 1;
-                f
-            };
-            let mut rhs = DVector::zeros(m + 1);
-            rhs.rows_mut(0, m).copy_from(&(-&f));
-            let dyh = (&y - yk).component_div(&self.s);
-            rhs[m] = h - tk.dot(&dyh);
-            let d = lu.as_ref()?.solve(&rhs)?;
-            let dn = d.amax();
-            if !dn.is_finite() || (it > 2 && dn > 0.5 * prev && (!st.chord || rebuilds > 1)) {
-                return None;
-            }
-            y += self.s.component_mul(&d);
-            if dn <= st.tol {
-                let js = if st.chord {
-                    // the Jacobian at the converged point, and one Newton update with it (the
-                    // chord's linear convergence leaves an error of the order of tol; this
-                    // brings it to the order of tol²)
-                    let (f1, js) = self.eval(&y)?;
-                    let a = {
-                        let mut a = DMatrix::zeros(m + 1, m + 1);
-                        a.view_mut((0, 0), (m, m + 1)).copy_from(&js);
-                        a.row_mut(m).copy_from(&tk.transpose());
-                        a
-                    };
-                    let mut rhs = DVector::zeros(m + 1);
-                    rhs.rows_mut(0, m).copy_from(&(-&f1));
-                    rhs[m] = h - tk.dot(&(&y - yk).component_div(&self.s));
-                    if let Some(d1) = a.lu().solve(&rhs) {
-                        if d1.amax().is_finite() && d1.amax() <= 10.0 * st.tol {
-                            y += self.s.component_mul(&d1);
-                        }
-                    }
-                    *self.chord_j.borrow_mut() = Some((y.clone(), js.clone()));
-                    js
-                } else {
-                    last_js?
-                };
-                return Some((y, js, it, f.amax()));
-            }
-            // chord: rebuild at the next iterate when the contraction is slow
-            if st.chord && it > 1 && dn > 0.3 * prev {
-                lu = None;
-            }
-            prev = dn;
-        }
-        None
-    }
-    /// Grow the shared scale of `st.adapt` to the point's size, rescaling its tangent.
-    fn adapt<O>(&mut self, pt: &mut ArcPoint<O>, st: &ArcSettings) {
-        if st.adapt.is_empty() {
-            return;
-        }
-        let big = st.adapt.iter().map(|&i| pt.y[i] * pt.y[i]).sum::<f64>().sqrt();
-        let old = self.s[st.adapt[0]];
-        if big > old && big.is_finite() {
-            // unscaled tangent s·t is kept: t_i ← t_i s_old/s_new on the group
-            for &i in &st.adapt {
-                self.s[i] = big;
-                pt.t[i] *= old / big;
-            }
-            let nt = pt.t.norm();
-            pt.t /= nt;
-        }
-    }
-
-    /// Newton at fixed y[param] = value, from y0.
-    fn correct_fixed(&self, y0: &DVector<f64>, param: usize, value: f64, st: &ArcSettings) -> Option<(DVector<f64>, DMatrix<f64>, usize, f64)> {
-        let m = self.m();
-        let mut y = y0.clone();
-        y[param] = value;
-        for it in 1..=st.max_newton {
-            let (f, js) = self.eval(&y)?;
-            let mut a = DMatrix::zeros(m + 1, m + 1);
-            a.view_mut((0, 0), (m, m + 1)).copy_from(&js);
-            a[(m, param)] = 1.0;
-            let mut rhs = DVector::zeros(m + 1);
-            rhs.rows_mut(0, m).copy_from(&(-&f));
-            let d = a.lu().solve(&rhs)?;
-            let dn = d.amax();
-            if !dn.is_finite() {
-                return None;
-            }
-            y += self.s.component_mul(&d);
-            y[param] = value;
-            if dn <= st.tol {
-                return Some((y, js, it, f.amax()));
-            }
-        }
-        None
+    /// Edit the refined events of the step from a to b (sorted by h; `steps` accepted so far)
+    /// before they are inserted: relabel, drop or add (default: none).
+    fn events(&mut self, _a: &ArcPoint<O>, _b: &ArcPoint<O>, _steps: usize, _events: &mut Vec<Event<O>>) {}
+    /// After each accepted point; false cancels.
+    fn progress(&mut self, _steps: usize, _y: &DVector<f64>) -> bool {
+        true
     }
 }
 
-/// Sign and log |det| of an LU factorization.
-fn lu_sign_log(lu: &nalgebra::linalg::LU<f64, nalgebra::Dyn, nalgebra::Dyn>) -> (f64, f64) {
-    let u = lu.u();
-    let mut sign = if lu.p().determinant::<f64>() < 0.0 { -1.0 } else { 1.0 };
-    let mut logs = 0.0;
-    for i in 0..u.nrows() {
-        let d = u[(i, i)];
-        if d < 0.0 {
-            sign = -sign;
-        }
-        logs += d.abs().max(1e-300).ln();
-    }
-    (sign, logs)
+/// An observer from two closures (observation, progress).
+struct Closures<'a, O> {
+    observe: &'a mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>,
+    progress: &'a mut dyn FnMut(usize, &DVector<f64>) -> bool,
 }
+
+impl<O> Observer<O> for Closures<'_, O> {
+    fn observe(&mut self, y: &DVector<f64>, t: &DVector<f64>, which: Option<usize>) -> Observation<O> {
+        (self.observe)(y, t, which)
+    }
+    fn progress(&mut self, steps: usize, y: &DVector<f64>) -> bool {
+        (self.progress)(steps, y)
+    }
+}
+
+/// How a curve starts (directions in scaled variables, unit length).
+#[derive(Clone, Copy, Debug)]
+pub enum ArcStart<'a> {
+    /// From a near-solution y0, refined by Newton at fixed `y0[param]`; tangent oriented by
+    /// `seed`.
+    Fixed { y0: &'a DVector<f64>, seed: &'a DVector<f64> },
+    /// From a solution y0 as it is; tangent oriented by `seed`.
+    At { y0: &'a DVector<f64>, seed: &'a DVector<f64> },
+    /// From a known point and direction (a branch point and the bifurcating direction): the
+    /// first point solves `F = 0`, `t·(ŷ − ŷ₀) = h` for the largest h = h0/2^k ≥ h_min that
+    /// converges.
+    Along { y0: &'a DVector<f64>, t0: &'a DVector<f64> },
+}
+
+/// The observation closure of [`trace`]: `observe(y, t, which)`.
+pub type ObserveFn<'a, O> = &'a mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>;
+/// The progress closure of [`trace`]: `progress(steps, y)`, false cancels.
+pub type ProgressFn<'a> = &'a mut dyn FnMut(usize, &DVector<f64>) -> bool;
 
 /// Continue the curve through `y0` (a solution, refined by Newton at fixed `y0[param]`) in the
 /// direction `dir0` (unscaled; its sign orients the curve). `observe(y, t, which)` returns the
 /// tests and payload of a point (`which = Some(k)` at refinement trials: only test k is
 /// needed); `progress(steps, y)` returning false cancels.
-pub fn trace<P: ArcProblem, O: Clone>(
-    prob: &P,
-    y0: &DVector<f64>,
-    dir0: &DVector<f64>,
-    st: &ArcSettings,
-    observe: &mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>,
-    progress: &mut dyn FnMut(usize, &DVector<f64>) -> bool,
-) -> Result<ArcCurve<O>, &'static str> {
-    let mut sc = Scaled { p: prob, s: st.scale.clone(), jacobians: std::cell::Cell::new(0), chord_j: std::cell::RefCell::new(None) };
-    let first = sc.correct_fixed(y0, st.param, y0[st.param], st).ok_or("the starting point did not converge")?;
-    let t_seed = dir0.component_div(&st.scale).normalize();
-    begin(&mut sc, first, &t_seed, st, observe, progress)
+pub fn trace<P: ArcProblem, O: Clone>(prob: &P, y0: &DVector<f64>, dir0: &DVector<f64>, st: &ArcSettings, observe: ObserveFn<O>, progress: ProgressFn) -> Result<ArcCurve<O>, &'static str> {
+    trace_closures(prob, y0, dir0, false, st, Closures { observe, progress })
 }
 
-/// Continue from a known point and tangent (e.g. a branch point and the bifurcating direction):
-/// the first point solves `F = 0`, `t·(ŷ − ŷ₀) = h` for the largest h ≤ h0 that converges.
-pub fn trace_from<P: ArcProblem, O: Clone>(
-    prob: &P,
-    y0: &DVector<f64>,
-    dir0: &DVector<f64>,
-    st: &ArcSettings,
-    observe: &mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>,
-    progress: &mut dyn FnMut(usize, &DVector<f64>) -> bool,
-) -> Result<ArcCurve<O>, &'static str> {
-    let mut sc = Scaled { p: prob, s: st.scale.clone(), jacobians: std::cell::Cell::new(0), chord_j: std::cell::RefCell::new(None) };
-    let t0 = dir0.component_div(&st.scale).normalize();
-    let mut h = st.h0;
-    while h >= st.h_min {
-        if let Some(first) = sc.correct(y0, &t0, h, st) {
-            return begin(&mut sc, first, &t0, st, observe, progress);
+/// Continue from a known point and direction (unscaled; e.g. a branch point and the
+/// bifurcating direction): [`ArcStart::Along`].
+pub fn trace_from<P: ArcProblem, O: Clone>(prob: &P, y0: &DVector<f64>, dir0: &DVector<f64>, st: &ArcSettings, observe: ObserveFn<O>, progress: ProgressFn) -> Result<ArcCurve<O>, &'static str> {
+    trace_closures(prob, y0, dir0, true, st, Closures { observe, progress })
+}
+
+/// [`trace`] (`along` false) or [`trace_from`] with the default method.
+fn trace_closures<P: ArcProblem, O: Clone>(prob: &P, y0: &DVector<f64>, dir0: &DVector<f64>, along: bool, st: &ArcSettings, mut obs: Closures<O>) -> Result<ArcCurve<O>, &'static str> {
+    let t = dir0.component_div(&st.scale).normalize();
+    let start = if along { ArcStart::Along { y0, t0: &t } } else { ArcStart::Fixed { y0, seed: &t } };
+    trace_with(prob, start, st, &ArcMethod::default(), &mut obs)
+}
+
+/// Continue a curve from `start` with the numerical choices `me` and the observer `obs`.
+pub fn trace_with<P: ArcProblem, O: Clone>(prob: &P, start: ArcStart, st: &ArcSettings, me: &ArcMethod, obs: &mut dyn Observer<O>) -> Result<ArcCurve<O>, &'static str> {
+    let mut sc = Scaled::new(prob, st, me);
+    let (first, seed) = match start {
+        ArcStart::Fixed { y0, seed } => (sc.correct_fixed(&sc.scale(y0), st.param, y0[st.param], st).ok_or("the starting point did not converge")?, seed),
+        ArcStart::At { y0, seed } => (sc.at(&sc.scale(y0)).ok_or("the evaluation failed at the starting point")?, seed),
+        ArcStart::Along { y0, t0 } => {
+            let yh0 = sc.scale(y0);
+            let mut h = st.h0;
+            let mut first = None;
+            // at most log2(h0/h_min) + 1 halvings
+            while h >= st.h_min && first.is_none() {
+                first = sc.correct(&yh0, t0, h, st).filter(|c| sc.tangent(&c.js, t0).is_some());
+                h *= 0.5;
+            }
+            (first.ok_or("no point converged next to the starting point")?, t0)
         }
-        h *= 0.5;
-    }
-    Err("no point converged next to the starting point")
-}
-
-/// The first point (corrected y, its Jacobian, iterations, residual) with its tangent oriented
-/// by `t_seed`, observed, then the run.
-#[allow(clippy::type_complexity)]
-fn begin<P: ArcProblem, O: Clone>(
-    sc: &mut Scaled<P>,
-    first: (DVector<f64>, DMatrix<f64>, usize, f64),
-    t_seed: &DVector<f64>,
-    st: &ArcSettings,
-    observe: &mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>,
-    progress: &mut dyn FnMut(usize, &DVector<f64>) -> bool,
-) -> Result<ArcCurve<O>, &'static str> {
-    let (y, js, it, res) = first;
-    let (t, det_sign) = sc.tangent(&js, t_seed).ok_or("singular Jacobian at the first point")?;
-    let obs = observe(&y, &t, None);
-    let mut start = ArcPoint { y, t, det_sign, iterations: it, residual: res, obs };
+    };
+    let (t, det_sign) = sc.tangent(&first.js, seed).ok_or("singular Jacobian at the first point")?;
+    let y = sc.unscale_fixed(&first.yh, first.fixed);
+    let o = obs.observe(&y, &t, None);
+    let mut start = ArcPoint { y, t, det_sign, iterations: first.iterations, residual: first.residual, obs: o, yh: first.yh };
     sc.adapt(&mut start, st);
-    Ok(run(sc, start, st, observe, progress))
+    Ok(run(&mut sc, start, st, obs))
 }
 
-fn run<P: ArcProblem, O: Clone>(
-    sc: &mut Scaled<P>,
-    start: ArcPoint<O>,
-    st: &ArcSettings,
-    observe: &mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>,
-    progress: &mut dyn FnMut(usize, &DVector<f64>) -> bool,
-) -> ArcCurve<O> {
+fn run<P: ArcProblem, O: Clone>(sc: &mut Scaled<P>, start: ArcPoint<O>, st: &ArcSettings, obs: &mut dyn Observer<O>) -> ArcCurve<O> {
     let y_first = start.y.clone();
     let t_first = start.t.clone();
+    let mut yh_first = start.yh.clone();
     let stop_now = start.obs.runaway || start.obs.stop;
     let mut cur = start;
     let mut curve = ArcCurve { points: vec![cur.clone()], special: Vec::new(), stop: ArcStop::MaxSteps, steps: 0, rejected: 0, jacobians: 0 };
@@ -432,8 +390,11 @@ fn run<P: ArcProblem, O: Clone>(
     }
     let mut h = st.h0.min(st.h_max);
     let p = st.param;
+    // accepted steps are capped by max_steps; accepted and rejected ones together by
+    // 8 × max_steps (each rejection halves h, so a run of them ends at h_min anyway)
+    let attempts = st.max_steps.saturating_mul(8).max(64);
     loop {
-        if curve.steps >= st.max_steps {
+        if curve.steps >= st.max_steps || curve.steps + curve.rejected >= attempts {
             curve.stop = ArcStop::MaxSteps;
             break;
         }
@@ -441,49 +402,51 @@ fn run<P: ArcProblem, O: Clone>(
             curve.stop = ArcStop::StepTooSmall;
             break;
         }
-        let next = sc.correct(&cur.y, &cur.t, h, st).and_then(|(y, js, it, res)| {
-            let (t, det_sign) = sc.tangent(&js, &cur.t)?;
-            Some((y, t, det_sign, it, res))
-        });
-        let (y, t, det_sign, it, res) = match next {
-            Some(v) if v.1.dot(&cur.t).clamp(-1.0, 1.0).acos() <= st.max_turn || h <= 2.0 * st.h_min => v,
+        let next = sc.correct(&cur.yh, &cur.t, h, st).and_then(|c| sc.tangent(&c.js, &cur.t).map(|td| (c, td)));
+        let (c, (t, det_sign)) = match next {
+            Some(v) if (v.1).0.dot(&cur.t).clamp(-1.0, 1.0).acos() <= st.max_turn || h <= 2.0 * st.h_min => v,
             _ => {
                 curve.rejected += 1;
                 h *= 0.5;
                 continue;
             }
         };
+        let y = sc.unscale(&c.yh);
+        curve.steps += 1;
         // Leaving the range: end exactly on the bound (no observation beyond it).
         let (lo, hi) = (st.range[0], st.range[1]);
         if y[p] > hi || y[p] < lo {
             let bound = if y[p] > hi { hi } else { lo };
             let th = (bound - cur.y[p]) / (y[p] - cur.y[p]);
-            let guess = &cur.y + (&y - &cur.y) * th;
-            if let Some((yb, js, itb, resb)) = sc.correct_fixed(&guess, p, bound, st) {
-                if let Some((tb, ds)) = sc.tangent(&js, &cur.t) {
-                    let obs = observe(&yb, &tb, None);
-                    let pt = ArcPoint { y: yb, t: tb, det_sign: ds, iterations: itb, residual: resb, obs };
-                    detect(sc, &mut curve, &cur, &pt, st, observe);
-                    curve.points.push(pt);
+            let guess = &cur.yh + (&c.yh - &cur.yh) * th;
+            curve.stop = ArcStop::RangeEnd;
+            if let Some(cb) = sc.correct_fixed(&guess, p, bound, st) {
+                if let Some((tb, ds)) = sc.tangent(&cb.js, &cur.t) {
+                    let yb = sc.unscale_fixed(&cb.yh, cb.fixed);
+                    let o = obs.observe(&yb, &tb, None);
+                    let pt = ArcPoint { y: yb, t: tb, det_sign: ds, iterations: cb.iterations, residual: cb.residual, obs: o, yh: cb.yh };
+                    let hb = (&pt.yh - &cur.yh).dot(&cur.t);
+                    if !insert(sc, &mut curve, &cur, &pt, hb, st, obs) {
+                        curve.points.push(pt);
+                    } else {
+                        curve.stop = ArcStop::Observer;
+                    }
                 }
             }
-            curve.steps += 1;
-            curve.stop = ArcStop::RangeEnd;
             break;
         }
-        curve.steps += 1;
-        let obs = observe(&y, &t, None);
-        let pt = ArcPoint { y, t, det_sign, iterations: it, residual: res, obs };
-        let before = curve.special.len();
-        detect(sc, &mut curve, &cur, &pt, st, observe);
-        if st.stop_on_test.is_some() && curve.special[before..].iter().any(|s| Some(s.test) == st.stop_on_test) {
+        let o = obs.observe(&y, &t, None);
+        let pt = ArcPoint { y, t, det_sign, iterations: c.iterations, residual: c.residual, obs: o, yh: c.yh };
+        if insert(sc, &mut curve, &cur, &pt, h, st, obs) {
             curve.stop = ArcStop::Observer;
             break;
         }
         let (runaway, stop) = (pt.obs.runaway, pt.obs.stop);
-        let closed = curve.steps > 3 && (&pt.y - &y_first).component_div(&sc.s).norm() < 0.5 * h && pt.t.dot(&t_first) > 0.0;
+        let closed = curve.steps > 3 && (&pt.yh - &yh_first).norm() < 0.5 * h && pt.t.dot(&t_first) > 0.0;
         let mut pt = pt;
-        sc.adapt(&mut pt, st);
+        if sc.adapt(&mut pt, st) {
+            yh_first = sc.scale(&y_first);
+        }
         curve.points.push(pt.clone());
         if runaway {
             curve.stop = ArcStop::Runaway;
@@ -497,11 +460,11 @@ fn run<P: ArcProblem, O: Clone>(
             curve.stop = ArcStop::Loop;
             break;
         }
-        if !progress(curve.steps, &pt.y) {
+        if !obs.progress(curve.steps, &pt.y) {
             curve.stop = ArcStop::Cancelled;
             break;
         }
-        if it <= if st.chord { 5 } else { 3 } {
+        if c.iterations <= if st.chord { 5 } else { 3 } {
             h = (h * 1.5).min(st.h_max);
         }
         cur = pt;
@@ -510,98 +473,20 @@ fn run<P: ArcProblem, O: Clone>(
     curve
 }
 
-/// Sign changes of the tests (and of the branch-point determinant) between `a` and `b`,
-/// refined and inserted before `b` is pushed.
-fn detect<P: ArcProblem, O: Clone>(
-    sc: &Scaled<P>,
-    curve: &mut ArcCurve<O>,
-    a: &ArcPoint<O>,
-    b: &ArcPoint<O>,
-    st: &ArcSettings,
-    observe: &mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>,
-) {
-    let mut found: Vec<(f64, usize, ArcPoint<O>)> = Vec::new();
-    let h = (&b.y - &a.y).component_div(&sc.s).dot(&a.t);
-    let nt = a.obs.tests.len().min(b.obs.tests.len());
-    for k in 0..nt {
-        let (fa, fb) = (a.obs.tests[k], b.obs.tests[k]);
-        if !(fa.is_finite() && fb.is_finite()) || fa == 0.0 || fa.signum() == fb.signum() {
-            continue;
-        }
-        if !st.refine.get(k).copied().unwrap_or(true) {
-            // reported at b itself (inserted as a copy of b just before it)
-            found.push((h, k, b.clone()));
-            continue;
-        }
-        let pt = refine(sc, a, h, fa, fb, st, &mut |y, t| observe(y, t, Some(k)).tests.get(k).copied().unwrap_or(f64::NAN)).map(|(hm, y, t, ds, it, res)| {
-            let obs = observe(&y, &t, None);
-            (hm, ArcPoint { y, t, det_sign: ds, iterations: it, residual: res, obs })
-        });
-        if let Some((hm, pt)) = pt {
-            found.push((hm, k, pt));
+/// The special points between `a` and `b` (step length h from a), inside the range, edited by
+/// the observer, inserted before `b` is pushed; true if one of them ends the curve
+/// (`stop_on_test`; the later ones are dropped).
+fn insert<P: ArcProblem, O: Clone>(sc: &Scaled<P>, curve: &mut ArcCurve<O>, a: &ArcPoint<O>, b: &ArcPoint<O>, h: f64, st: &ArcSettings, obs: &mut dyn Observer<O>) -> bool {
+    let mut found = detect(sc, a, b, h, st, obs);
+    // special points beyond the range are not reported (the curve ends on its bound)
+    found.retain(|e| e.point.y[st.param] >= st.range[0] && e.point.y[st.param] <= st.range[1]);
+    obs.events(a, b, curve.steps, &mut found);
+    for e in found {
+        curve.special.push(ArcSpecial { test: e.test, index: curve.points.len() - 1, point: e.point.clone() });
+        curve.points.push(e.point);
+        if st.stop_on_test == Some(e.test) {
+            return true;
         }
     }
-    if a.det_sign.signum() != b.det_sign.signum() {
-        let pt = refine(sc, a, h, a.det_sign, b.det_sign, st, &mut |_, _| f64::NAN).map(|(hm, y, t, ds, it, res)| {
-            let obs = observe(&y, &t, None);
-            (hm, ArcPoint { y, t, det_sign: ds, iterations: it, residual: res, obs })
-        });
-        if let Some((hm, pt)) = pt {
-            found.push((hm, TEST_BP, pt));
-        }
-    }
-    found.sort_by(|x, y| x.0.total_cmp(&y.0));
-    for (_, k, pt) in found {
-        curve.special.push(ArcSpecial { test: k, index: curve.points.len() - 1, point: pt.clone() });
-        curve.points.push(pt);
-    }
-}
-
-/// Illinois refinement of a sign change on the step length from `a`; `test(y, t)` gives the
-/// test value at a trial point (NaN: use the normalized branch-point determinant).
-#[allow(clippy::type_complexity)]
-fn refine<P: ArcProblem, O>(
-    sc: &Scaled<P>,
-    a: &ArcPoint<O>,
-    h: f64,
-    fa0: f64,
-    fb0: f64,
-    st: &ArcSettings,
-    test: &mut dyn FnMut(&DVector<f64>, &DVector<f64>) -> f64,
-) -> Option<(f64, DVector<f64>, DVector<f64>, f64, usize, f64)> {
-    let (mut ha, mut fa, mut hb, mut fb) = (0.0, fa0, h, fb0);
-    let det_mode = test(&a.y, &a.t).is_nan();
-    let mut best = None;
-    let mut side = 0i32;
-    for _ in 0..st.refine_iterations {
-        let hm = (ha * fb - hb * fa) / (fb - fa);
-        let hm = if hm.is_finite() && hm > ha && hm < hb { hm } else { 0.5 * (ha + hb) };
-        let Some((y, js, it, res)) = sc.correct(&a.y, &a.t, hm, st) else { break };
-        let Some((t, ds)) = sc.tangent(&js, &a.t) else { break };
-        let fm = if det_mode { ds } else { test(&y, &t) };
-        if !fm.is_finite() {
-            break;
-        }
-        let done = fm == 0.0 || (hb - ha) <= 1e-10 * h.abs().max(1e-300) || fm.abs() <= 1e-12 * fa0.abs().max(fb0.abs());
-        if fm.signum() == fa.signum() {
-            ha = hm;
-            fa = fm;
-            if side == -1 {
-                fb *= 0.5;
-            }
-            side = -1;
-        } else {
-            hb = hm;
-            fb = fm;
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
-        }
-        best = Some((hm, y, t, ds, it, res));
-        if done {
-            break;
-        }
-    }
-    best
+    false
 }

@@ -1,6 +1,7 @@
 //! Force- and frequency-response curves of the 2:1 internal resonance (paper §5.2, Figs. 8–12):
-//! pseudo-arclength continuation ([`super::equilibria`]) of the fixed points of the
-//! Cartesian modulation equations of [`crate::perturbation::two_to_one`], with branch switching.
+//! pseudo-arclength continuation ([`super::equilibria`] on the engine [`super::arclength`]) of
+//! the fixed points of the Cartesian modulation equations of
+//! [`crate::perturbation::two_to_one`], with branch switching.
 //!
 //! - Ω ≈ ω_n: the single-mode branch (`z_m = 0`, closed form at the start) is continued over the
 //!   range; at each branch point (where `k_m² a_n² = ν_m² + ¼C_m²`, the onset of saturation) the
@@ -14,6 +15,7 @@
 //! Continuation variable: `ln λ` for force-response curves (log axis, λ over decades), σ1 for
 //! frequency-response curves. Isolated branches (isolas) not connected to the start are not found.
 
+use super::arclength::ArcSettings;
 use super::equilibria::{branch_direction, continue_branch, continue_from_branch_point, Branch, ContinuationError, Problem, Settings, SpecialKind, Stop};
 use crate::perturbation::two_to_one::{Excited, Parameter, PairData, Saturation, TwoToOne};
 use nalgebra::{DMatrix, DVector, Vector4};
@@ -134,10 +136,7 @@ fn settings_for(curve: &Curve, su: f64, max_steps: usize) -> (Settings, Paramete
         scale_p: (p_max - p_min).abs().max(1e-300),
         p_min,
         p_max,
-        h0: 0.002,
-        h_min: 1e-10,
-        h_max: 0.02,
-        max_steps,
+        arc: ArcSettings { h0: 0.002, h_min: 1e-10, h_max: 0.02, max_steps, ..Settings::default().arc },
         ..Settings::default()
     };
     (s, which)

@@ -5,8 +5,12 @@
 //!   roller battery's exact equations as one;
 //! - [`residual`]: the AFT residual with the exact per-harmonic condensation, its Jacobian and
 //!   its Ω and λ derivatives;
-//! - [`crate::continuation::arclength`]: pseudo-arclength continuation with step control, caps
-//!   and special points;
+//! - [`problem`]: the residual as a curve of the continuation engine
+//!   ([`crate::continuation::arclength`]: step control, caps, special points), Newton at fixed
+//!   parameters;
+//! - [`branch`]: a branch in Ω or λ on that engine, with Floquet stability and LP/BP/PD/NS;
+//!   [`switching`]: the switch to the Ω/2 branch at a period doubling; [`tongue`]: the
+//!   period-doubling threshold over Ω;
 //! - [`stability`]: Floquet multipliers by the monodromy matrix and by Hill's method.
 
 pub mod basis;
