@@ -297,8 +297,8 @@ pub trait Observer<O> {
 
 /// An observer from two closures (observation, progress).
 struct Closures<'a, O> {
-    observe: &'a mut dyn FnMut(&DVector<f64>, &DVector<f64>, Option<usize>) -> Observation<O>,
-    progress: &'a mut dyn FnMut(usize, &DVector<f64>) -> bool,
+    observe: ObserveFn<'a, O>,
+    progress: ProgressFn<'a>,
 }
 
 impl<O> Observer<O> for Closures<'_, O> {

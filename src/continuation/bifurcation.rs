@@ -31,13 +31,13 @@ pub fn bp_direction<P: ArcProblem>(prob: &P, y: &DVector<f64>, t: &DVector<f64>,
     for &i in &idx[..2.min(idx.len())] {
         let v = vt.row(i).transpose();
         let w = &v - t * t.dot(&v);
-        if best.as_ref().map_or(true, |b| w.norm() > b.norm()) {
+        if best.as_ref().is_none_or(|b| w.norm() > b.norm()) {
             best = Some(w);
         }
     }
     let w = best?;
     let nw = w.norm();
-    if !(nw >= 1e-6) {
+    if nw.is_nan() || nw < 1e-6 {
         return None;
     }
     Some(w / nw)

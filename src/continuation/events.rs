@@ -16,7 +16,7 @@
 //! reported at b.
 
 use super::arclength::{ArcPoint, ArcProblem, ArcSettings, Event, Observer, TEST_BP};
-use super::corrector::Scaled;
+use super::corrector::{Corrected, Scaled};
 use nalgebra::DVector;
 
 /// The refined events between a and b (step length h from a), sorted by h.
@@ -43,7 +43,7 @@ pub fn detect<P: ArcProblem, O: Clone>(sc: &Scaled<P>, a: &ArcPoint<O>, b: &ArcP
 #[allow(clippy::too_many_arguments)]
 fn refine<P: ArcProblem, O: Clone>(sc: &Scaled<P>, a: &ArcPoint<O>, h: f64, fa0: f64, fb0: f64, k: usize, st: &ArcSettings, obs: &mut dyn Observer<O>) -> Option<(f64, ArcPoint<O>)> {
     let (mut ha, mut fa, mut hb, mut fb) = (0.0, fa0, h, fb0);
-    let mut best: Option<(f64, DVector<f64>, DVector<f64>, f64, usize, f64)> = None;
+    let mut best: Option<(f64, Corrected, DVector<f64>, f64)> = None;
     let mut side = 0i32;
     for _ in 0..st.refine_iterations {
         let hm = (ha * fb - hb * fa) / (fb - fa);
@@ -71,13 +71,13 @@ fn refine<P: ArcProblem, O: Clone>(sc: &Scaled<P>, a: &ArcPoint<O>, h: f64, fa0:
             }
             side = 1;
         }
-        best = Some((hm, c.yh, t, ds, c.iterations, c.residual));
+        best = Some((hm, c, t, ds));
         if done {
             break;
         }
     }
-    let (hm, yh, t, ds, it, res) = best?;
-    let y = sc.unscale(&yh);
+    let (hm, c, t, ds) = best?;
+    let y = sc.unscale(&c.yh);
     let o = obs.observe(&y, &t, None);
-    Some((hm, ArcPoint { y, t, det_sign: ds, iterations: it, residual: res, obs: o, yh }))
+    Some((hm, ArcPoint { y, t, det_sign: ds, iterations: c.iterations, residual: c.residual, obs: o, yh: c.yh }))
 }
