@@ -32,7 +32,7 @@
 //!   point, every start stage and every monodromy level, so a caller hears from a long branch
 //!   at least once per monodromy; returning false cancels at the next of them.
 
-use super::continuation::{trace, trace_from, ArcCurve, ArcSettings, ArcStop, Observation, TEST_BP};
+use crate::continuation::arclength::{trace, trace_from, ArcCurve, ArcSettings, ArcStop, Observation, TEST_BP};
 use super::model::HbModel;
 use super::problem::{solve_fixed, Free, HbArc};
 use super::residual::{Hb, HbEval, Want};
