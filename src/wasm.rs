@@ -106,7 +106,7 @@ pub fn init() {
 // TypeScript declarations of every input and output type, generated from the Rust structs
 // (src/api/typescript.rs, checked up to date by its unit test); the bindings below name them.
 #[wasm_bindgen(typescript_custom_section)]
-const API_TYPES: &'static str = include_str!("api/typescript.d.ts");
+const API_TYPES: &'static str = include_str!("api/generated/typescript.d.ts");
 
 /// `defaultParams()`: the built-in case study (SI units) as a plain JS object.
 #[wasm_bindgen(js_name = defaultParams, unchecked_return_type = "Params")]

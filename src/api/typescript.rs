@@ -3,7 +3,7 @@
 //! Every serde struct and enum of the API derives `ts_rs::TS` in test builds only
 //! (`#[cfg_attr(test, derive(ts_rs::TS))]`; ts-rs is a dev-dependency, the library does not
 //! depend on it). The unit test below collects the declarations of the API's input and output
-//! types and of everything they contain into `src/api/typescript.d.ts`, which `src/wasm.rs`
+//! types and of everything they contain into `src/api/generated/typescript.d.ts`, which `src/wasm.rs`
 //! includes as wasm-bindgen's `typescript_custom_section`; the bindings name those types in
 //! their signatures (`modal(params: Params): ModalResult`). Fields that the binding hands out
 //! as `Float64Array` are declared so (`#[ts(type = "Float64Array")]`).
@@ -88,12 +88,12 @@ mod tests {
 
     #[test]
     fn typescript_declarations_are_up_to_date() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/api/typescript.d.ts");
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/api/generated/typescript.d.ts");
         let now = declarations();
         if std::env::var("UPDATE_TS").as_deref() == Ok("1") {
             std::fs::write(path, &now).unwrap();
         }
         let committed = std::fs::read_to_string(path).unwrap_or_default();
-        assert!(committed == now, "src/api/typescript.d.ts is out of date: run UPDATE_TS=1 cargo test --lib typescript");
+        assert!(committed == now, "src/api/generated/typescript.d.ts is out of date: run UPDATE_TS=1 cargo test --lib typescript");
     }
 }
