@@ -26,7 +26,7 @@
 //! | `perRoller` | N | null or 8 values in [1, 1e8] | null |
 //! | `allowableLoad` | N | [1, 1e9] | 25 000 |
 
-use super::super::model::params::ParamError;
+use crate::model::error::ParamError;
 use crate::text::num;
 use serde::{Deserialize, Serialize};
 

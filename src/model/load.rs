@@ -3,7 +3,7 @@
 //! The paper's excitation comes from the interwire spacing L_per of the rope's outer layer
 //! (paper §2.2, its ref. [13]): the rope passes every roller at the same speed V_c, so every
 //! roller sees the same frequency Ω = 2π V_c / L_per, but roller i, at the arc position s_i
-//! along the rope (its reference e1 abscissa, [`Params::contact_abscissae`]: the cable is a
+//! along the rope (its reference e1 abscissa, [`crate::model::Params::contact_abscissae`]: the cable is a
 //! straight string along e1), sees the strand pattern `g(s − V_c t)` with the phase
 //! `φ_i = 2π s_i / L_per`:
 //!
@@ -31,7 +31,7 @@
 //! is 2.8e−2 (nondimensional, §3) and corresponds to Ω = 7.5, so
 //! L_per = 2π·0.028/7.5 L_hb = 0.02346 L_hb ([`paper_l_per`], SPEC §3), 75 mm for L_hb = 3.2 m.
 
-use super::params::Params;
+pub use super::system::roller_phases;
 use super::{Linear, System};
 use nalgebra::DVector;
 use serde::Serialize;
@@ -44,16 +44,6 @@ pub const PAPER_L_PER_RATIO: f64 = 2.0 * PI * 2.8e-2 / 7.5;
 /// `0.02346 L_hb` [m].
 pub fn paper_l_per(beam_length: f64) -> f64 {
     PAPER_L_PER_RATIO * beam_length
-}
-
-/// The phases `φ_i = 2π s_i / L_per` of the rollers P1..P8 (s_i: the reference e1 abscissae
-/// relative to C [m]); `None` for `l_per = 0` (the in-phase loads).
-pub fn roller_phases(p: &Params) -> Option<[f64; 8]> {
-    if p.l_per == 0.0 {
-        return None;
-    }
-    let s = p.contact_abscissae();
-    Some(core::array::from_fn(|i| 2.0 * PI * s[i] / p.l_per))
 }
 
 /// The complex modal force per unit λ, `f = ψᵀ f0 − i ψᵀ f0s` (module doc).

@@ -3,6 +3,7 @@
 
 pub mod beam;
 pub mod case_study;
+pub mod error;
 pub mod linear;
 pub mod load;
 pub mod mesh;

@@ -245,7 +245,7 @@ impl System {
             cable_mu: p.cable_mass / p.beam_mass,
             damping,
             mesh,
-            phases: super::load::roller_phases(p),
+            phases: roller_phases(p),
         };
         Ok(sys)
     }
@@ -742,4 +742,15 @@ impl System {
         }
         r
     }
+}
+
+/// The phases `φ_i = 2π s_i / L_per` of the rollers P1..P8 (s_i: the reference e1 abscissae
+/// relative to C [m]); `None` for `l_per = 0` (the in-phase loads): the travelling-wave load of
+/// [`crate::model::load`].
+pub fn roller_phases(p: &Params) -> Option<[f64; 8]> {
+    if p.l_per == 0.0 {
+        return None;
+    }
+    let s = p.contact_abscissae();
+    Some(core::array::from_fn(|i| 2.0 * std::f64::consts::PI * s[i] / p.l_per))
 }
