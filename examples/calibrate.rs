@@ -24,8 +24,8 @@
 //! best set; `--out` with `--joint`/`--polish`/`--hop` writes every result as FILE_k.json),
 //! `--signs` (weight of the sign hinges relative to `--w2`), `--seed`, `--patience`,
 //! `--claims=W` (issue 14: adds the load model and the damping to the unknowns,
-//! `calibration::fit_variables_load`, and the figure claims of `src/claims.rs` as hinge
-//! residuals of weight W, `calibration::claim_residuals`; a local method: the global search over
+//! `calibration::fit_variables_load`, and the figure claims of `src/api/claims/evaluate.rs` as hinge
+//! residuals of weight W, `claims::claim_residuals`; a local method: the global search over
 //! L_per, whose phases make |f_m| oscillate fast, is `examples/recalibrate.rs`), `--fig5=W` (the
 //! 24 Fig. 5 signs as hinge residuals of weight W, `calibration::fig5_residuals`).
 //! Run: `cargo run --release --example calibrate -- [options]`; it prints the fitted values, both
@@ -34,9 +34,10 @@
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 use roller_battery::calibration::{
-    claim_residuals, fig5_residuals, fit_variables, fit_variables_grouped, fit_variables_joint, fit_variables_load, joint_residuals, CLAIM_RESIDUALS, table1_report, table2_report, FitVariable, JointWeights,
+    fig5_residuals, fit_variables, fit_variables_grouped, fit_variables_joint, fit_variables_load, joint_residuals, table1_report, table2_report, FitVariable, JointWeights,
     JOINT_RESIDUALS, TABLE1, TABLE2_ALL,
 };
+use roller_battery::claims::{claim_residuals, CLAIM_RESIDUALS};
 use roller_battery::model::Params;
 
 struct Fit {

@@ -11,7 +11,7 @@
 //! Stage 1 (closed forms, every grid point): the Fig. 6 multistability margin of eq. (33) at
 //! Ω = 0.3623 and ln(λ*/8.27e−3) of Fig. 11c (saturation, σ1 = σ2 = 0), with the modal forces
 //! |f_m| = |Σ_i c_mi e^{−iφ_i}|. Stage 2 (the best `--keep` of stage 1 by the smaller margin, and
-//! by a score that also rewards small forces on modes 2–4): every claim of `src/claims.rs`.
+//! by a score that also rewards small forces on modes 2–4): every claim of `src/api/claims/evaluate.rs`.
 //! `cargo run --release --example recalibrate -- [--band=0.05] [--n=4000] [--keep=40] [--exact]`
 use roller_battery::claims::{multistability_margin, paper_claims, LAMBDA_PAPER, OMEGA_MULTISTABLE};
 use roller_battery::modal::modal_analysis;

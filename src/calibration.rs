@@ -354,27 +354,6 @@ pub fn joint_residuals(p: &Params, w: &JointWeights) -> Result<Vec<f64>, ParamEr
     Ok(r)
 }
 
-/// Number of residuals of [`claim_residuals`].
-pub const CLAIM_RESIDUALS: usize = 5;
-
-/// The figure claims of issue 14 (`crate::claims`) as hinge residuals for the fit, weight `w`:
-/// `w · max(0, t − margin)` for Fig. 6 (multistable at Ω = 0.3623), Fig. 9b (a_m/a_n > 10),
-/// Fig. 11c (λ* > 8.27e−3 with the margin t = ln 1.5), Figs. 11b and 12b (the letters inside
-/// σ1 ∈ [−0.1, 0.1]); t = 0 for the others. A claim that cannot be evaluated counts −1.
-pub fn claim_residuals(p: &Params, w: f64) -> Vec<f64> {
-    let targets = [("fig6", 0.0), ("fig9b", 0.0), ("fig11c", 1.5f64.ln()), ("fig11b", 0.0), ("fig12b", 0.0)];
-    match crate::claims::paper_claims(p, false) {
-        Ok(c) => targets
-            .iter()
-            .map(|(id, t)| {
-                let m = c.iter().find(|c| c.id == *id).map_or(-1.0, |c| c.margin);
-                w * (t - m).max(0.0)
-            })
-            .collect(),
-        Err(_) => vec![w * 2.0; CLAIM_RESIDUALS],
-    }
-}
-
 /// Fit variables of the load model and the damping (issue 14): L_per relative to the paper's
 /// 0.02346 L_hb within ±5 % (its data are given to two digits), and one scale on every
 /// damping coefficient relative to the joint fit's (θ 10 N m s/rad, cable 4 N s/m, beam

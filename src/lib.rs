@@ -3,12 +3,17 @@
 //! Nonlinear dynamics of ropeway roller batteries, after *Nonlinear Dynamic Response of Ropeway
 //! Roller Batteries via an Asymptotic Approach* (Appl. Sci. 2021, 11, 9486).
 //!
-//! The numerical core (`model`, `modal`, `operators`, `calibration`, `samples`) is free of
-//! wasm-bindgen; [`wasm`] (wasm32 only) is the thin binding layer that converts and forwards.
+//! The numerical core (`model`, `modal`, `operators`, `perturbation`, `continuation`,
+//! `harmonic`, `integrator`, `loads`, `calibration`, `samples`) is free of wasm-bindgen and never
+//! imports [`api`]; [`api`] is the JS contract in plain Rust on top of it, and [`wasm`] (wasm32
+//! only) the thin binding layer that converts and forwards (`scripts/check-imports.mjs` checks
+//! the layers).
 
 pub mod api;
 pub mod calibration;
-pub mod claims;
+/// The paper's claims evaluated for a parameter set: [`api::claims::evaluate`] (in the API layer,
+/// as the claims are judged on the API's results), also here for the tools and tests.
+pub use api::claims::evaluate as claims;
 pub mod harmonic;
 pub mod continuation;
 pub mod integrator;

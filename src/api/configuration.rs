@@ -3,7 +3,10 @@
 //! not re-implement them), and the steady states of the primary resonance at one Ω over one
 //! period (Fig. 6e–f, from the asymptotic solution x1 + x2).
 
-use super::{check_force, check_load, check_mode, default_basis, default_lambda, finite_opt, one, one_f, prepare, ApiError, Basis, ModeData};
+use super::checks::{check_force, check_load, check_mode, check_state, check_states, default_basis, default_lambda, finite_opt, one, one_f, prepare, Basis, ModeData};
+use super::error::ApiError;
+use super::loads::primary_range;
+use super::sweep::SWEEP_OMEGA_RANGE;
 use crate::text::num;
 use crate::model::beam::{cantilever_root, cantilever_shape};
 use crate::model::{Params, System, POINT_NAMES};
@@ -99,38 +102,6 @@ fn config_of(sys: &System, x: &[f64]) -> Configuration {
         })
         .collect();
     Configuration { points, cable, beam }
-}
-
-/// Largest |x_i| of a state (nondimensional: angles in rad, displacements in beam lengths).
-pub const MAX_COORDINATE: f64 = 1e6;
-
-/// Most states in `xs`.
-pub const MAX_STATES: usize = 1000;
-
-pub(super) fn check_state(field: &str, x: &[f64], n: usize) -> Result<(), ApiError> {
-    if x.len() != n {
-        return Err(ApiError::option(field, format!("must have one value per DOF ({n}, see modal().dofs; got {})", num(x.len() as f64))));
-    }
-    for (i, v) in x.iter().enumerate() {
-        let f = format!("{field}[{i}]");
-        finite_opt(&f, *v)?;
-        if v.abs() > MAX_COORDINATE {
-            return Err(ApiError::option(&f, format!("must lie in [−1e6, 1e6] (angles in rad, displacements in beam lengths) (got {})", num(*v))));
-        }
-    }
-    Ok(())
-}
-
-/// A list of states `xs` under `field`: at most [`MAX_STATES`], each checked by [`check_state`]
-/// as `field[k]`.
-pub(super) fn check_states(field: &str, xs: &[Vec<f64>], n: usize) -> Result<(), ApiError> {
-    if xs.len() > MAX_STATES {
-        return Err(ApiError::option(field, format!("must hold at most {MAX_STATES} states (got {})", num(xs.len() as f64))));
-    }
-    for (k, x) in xs.iter().enumerate() {
-        check_state(&format!("{field}[{k}]"), x, n)?;
-    }
-    Ok(())
 }
 
 /// `configuration(params, { x, xs })`: only the system is assembled (no modal analysis), so a
@@ -236,7 +207,7 @@ pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Re
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     let (lambda, xi) = check_load(o.lambda, o.xi)?;
     let w = finite_opt("options.bigOmega", o.big_omega)?;
-    if !(w > 0.0 && w <= super::SWEEP_OMEGA_RANGE.1) {
+    if !(w > 0.0 && w <= SWEEP_OMEGA_RANGE.1) {
         return Err(ApiError::option("options.bigOmega", format!("must lie in (0, 1000] (got {})", num(w))));
     }
     if !(4..=720).contains(&o.samples) {
@@ -263,7 +234,7 @@ pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Re
             }
             frames.push(c);
         }
-        let rollers = law.stats(&super::loads::primary_range(&pr.sys, &psi, &data.fb, a));
+        let rollers = law.stats(&primary_range(&pr.sys, &psi, &data.fb, a));
         states.push(SteadyState { a, phase: md.phase(a, sigma), force_phase: data.shift, stable: md.det(a, sigma) > 0.0 && md.damping > 0.0, frames, max_displacement: dmax, rollers });
     }
     Ok(PrimaryConfigurationResult { mode: o.mode, big_omega: w, sigma, names: POINT_NAMES.to_vec(), reference, states })

@@ -1,6 +1,7 @@
 //! `internalResonance(params, options)` and `internalResonancePresets()` (SPEC §5, paper §5.2).
 
-use super::{check_mode, finite_opt, one, one_f, prepare, ApiError};
+use super::checks::{check_mode, finite_opt, one, one_f, prepare};
+use super::error::ApiError;
 use crate::continuation::ContinuationError;
 use crate::text::{num, pair};
 use crate::continuation::internal::{curves, BranchKind, Curve, IrError};

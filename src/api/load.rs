@@ -2,7 +2,8 @@
 //! under the travelling-wave load, their range over a ± position tolerance of every roller
 //! (issue 14; equations in [`crate::model::load`]).
 
-use super::{check_mode, finite_opt, prepare, ApiError};
+use super::checks::{check_mode, finite_opt, prepare};
+use super::error::ApiError;
 use crate::model::load::{modal_force, modal_force_range, roller_contributions};
 use crate::text::num;
 use serde::{Deserialize, Serialize};

@@ -5,8 +5,8 @@
 //!
 //! The law and its formulas are in [`crate::loads`]; this file only gathers and shapes.
 
-use super::configuration::{check_state, check_states, MAX_STATES};
-use super::ApiError;
+use super::checks::{check_state, check_states, MAX_STATES};
+use super::error::ApiError;
 use crate::loads::{crossings, first, ContactLaw, DeflectionRange, Failure, FailureKind, RollerStats};
 use crate::model::{Params, System};
 use crate::text::num;

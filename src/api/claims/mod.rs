@@ -1,9 +1,14 @@
 //! `paperClaims(params, { exact })`: the paper's claims about its case, evaluated for the given
-//! parameters (issue 14; the method and the claims are documented in [`crate::claims`]).
+//! parameters (issue 14; the method and the claims are documented in [`evaluate`], which the
+//! crate also exports as `crate::claims`). The claims sit in the API layer because they are
+//! judged on the API's own results (primaryResonance, foldLoci, internalResonance,
+//! periodicResponse) and quote its messages when a call fails.
 
-use super::ApiError;
-use crate::claims::Claim;
+pub mod evaluate;
+
+use super::error::ApiError;
 use crate::model::Params;
+use evaluate::Claim;
 use serde::{Deserialize, Serialize};
 
 /// Options of [`paper_claims`].
@@ -31,7 +36,7 @@ pub struct PaperClaimsResult {
 
 /// `paperClaims(params, { exact })`.
 pub fn paper_claims(p: &Params, o: &PaperClaimsOptions) -> Result<PaperClaimsResult, ApiError> {
-    let claims = crate::claims::paper_claims(p, o.exact)?;
+    let claims = evaluate::paper_claims(p, o.exact)?;
     let holding = claims.iter().filter(|c| c.holds).count();
     Ok(PaperClaimsResult { claims, holding })
 }

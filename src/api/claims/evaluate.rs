@@ -3,7 +3,7 @@
 //! Each claim is computed from the library (never typed in) and returned as
 //! `{ id, figure, paper, ours, value, margin, holds }`; `margin` is a signed, dimensionless
 //! distance to the claim's boundary (≥ 0 iff it holds; mostly a log ratio), which the
-//! calibration tool uses as a hinge residual (`examples/calibrate.rs --claims`).
+//! calibration tool uses as a hinge residual ([`claim_residuals`], `examples/calibrate.rs --claims`).
 //!
 //! | id | figure | claim (paper) | ours: how it is measured |
 //! | --- | --- | --- | --- |
@@ -351,4 +351,25 @@ fn agreement(p: &Params, load: crate::api::SweepLoad) -> Result<(f64, crate::api
         }
     }
     Ok((if total > 0.0 { 1.0 - bad / total } else { 0.0 }, c))
+}
+
+/// Number of residuals of [`claim_residuals`].
+pub const CLAIM_RESIDUALS: usize = 5;
+
+/// The figure claims of issue 14 (this module) as hinge residuals for the fit, weight `w`:
+/// `w · max(0, t − margin)` for Fig. 6 (multistable at Ω = 0.3623), Fig. 9b (a_m/a_n > 10),
+/// Fig. 11c (λ* > 8.27e−3 with the margin t = ln 1.5), Figs. 11b and 12b (the letters inside
+/// σ1 ∈ [−0.1, 0.1]); t = 0 for the others. A claim that cannot be evaluated counts −1.
+pub fn claim_residuals(p: &Params, w: f64) -> Vec<f64> {
+    let targets = [("fig6", 0.0), ("fig9b", 0.0), ("fig11c", 1.5f64.ln()), ("fig11b", 0.0), ("fig12b", 0.0)];
+    match paper_claims(p, false) {
+        Ok(c) => targets
+            .iter()
+            .map(|(id, t)| {
+                let m = c.iter().find(|c| c.id == *id).map_or(-1.0, |c| c.margin);
+                w * (t - m).max(0.0)
+            })
+            .collect(),
+        Err(_) => vec![w * 2.0; CLAIM_RESIDUALS],
+    }
 }
