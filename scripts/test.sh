@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Every test: native (cargo test --release), WebAssembly in Node (wasm-pack test --node), the
-# fuzz suite of the Node package (scripts/fuzz.sh, CI budget), the TypeScript declarations
-# (scripts/check-dts.sh) and the browser tests.
+# Every test: the import layers (scripts/check-imports.mjs), native (cargo test --release),
+# WebAssembly in Node (wasm-pack test --node), the fuzz suite of the Node package
+# (scripts/fuzz.sh, CI budget), the TypeScript declarations (scripts/check-dts.sh) and the
+# browser tests.
 # Exits non-zero if any suite fails; all suites run even if an earlier one fails.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -23,6 +24,10 @@ run() {
   fi
 }
 
+# Import layers (scripts/check-imports.mjs): no circle of imports between the Rust files, no
+# import from the numerical core into the API or the wasm binding; the page's circles are
+# printed as warnings (`--www-strict` makes them fail).
+run layers node scripts/check-imports.mjs --www
 run native cargo test --release --no-fail-fast
 # `-- --test web`: only tests/web.rs is run on wasm32 (the native integration tests and
 # examples use native-only dev-dependencies).
