@@ -138,7 +138,8 @@ pub struct PrimaryResult {
 
 /// Peak |u·e2| over one period of P8, A2, B1, C for x(τ) = aψ cos τ + a²/2 X21 cos 2τ + a²/4 X22,
 /// through the exact kinematics (only the seven angles and the beam tip enter): 32 samples per
-/// period, the largest refined by a parabola through it and its neighbours.
+/// period, the largest refined by a parabola through it and its neighbours
+/// ([`crate::loads::periodic_abs_peak`]).
 fn output_peaks(sys: &System, psi: &nalgebra::DVector<f64>, fb: &crate::perturbation::FullBasisGamma, a: f64) -> [f64; 4] {
     const IDX: [usize; 4] = [7, 9, 12, 14]; // P8, A2, B1, C in POINT_NAMES
     const K: usize = 32;
@@ -167,14 +168,7 @@ fn output_peaks(sys: &System, psi: &nalgebra::DVector<f64>, fb: &crate::perturba
             u[j][s] = w;
         }
     }
-    let mut peak = [0.0f64; 4];
-    for j in 0..4 {
-        let (imax, _) = u[j].iter().enumerate().fold((0, 0.0f64), |acc, (i, v)| if v.abs() > acc.1 { (i, v.abs()) } else { acc });
-        let (ym, y0, yp) = (u[j][(imax + K - 1) % K].abs(), u[j][imax].abs(), u[j][(imax + 1) % K].abs());
-        let den = ym - 2.0 * y0 + yp;
-        peak[j] = if den < 0.0 { y0 - 0.125 * (yp - ym) * (yp - ym) / den } else { y0 };
-    }
-    peak
+    u.each_ref().map(|u| crate::loads::periodic_abs_peak(u))
 }
 
 /// `primaryResonance(params, { mode, lambda, xi, sigma, n, basis, outputs })`.

@@ -102,13 +102,7 @@ pub fn solution_outputs(sys: &System, h: usize, x: &[f64], mpsi: &[DVector<f64>]
             u[j][s] = (r[pi][1] - refp[pi][1]).abs();
         }
     }
-    let mut peaks = [0.0; 4];
-    for j in 0..4 {
-        let (imax, y0) = u[j].iter().enumerate().fold((0, 0.0f64), |acc, (i, &v)| if v > acc.1 { (i, v) } else { acc });
-        let (ym, yp) = (u[j][(imax + k - 1) % k], u[j][(imax + 1) % k]);
-        let den = ym - 2.0 * y0 + yp;
-        peaks[j] = if den < 0.0 { y0 - 0.125 * (yp - ym) * (yp - ym) / den } else { y0 };
-    }
+    let peaks = u.each_ref().map(|u| crate::loads::periodic_abs_peak(u));
     // top-harmonic share over the angles
     let energy = |k: usize| (0..7).map(|i| x[(2 * k - 1) * n + i].powi(2) + x[2 * k * n + i].powi(2)).sum::<f64>();
     let total: f64 = (1..=h).map(energy).sum();

@@ -144,6 +144,18 @@ pub fn periodic_extremes(u: &[f64]) -> (f64, f64) {
     (refine(imin, -1.0), refine(imax, 1.0))
 }
 
+/// Largest |u| of a periodic signal sampled evenly over one period (the first of equal ones),
+/// refined by [`parabola_peak`] through |u| at it and its two neighbours: the peak displacements
+/// of the asymptotic and the harmonic-balance outputs (P8, A2, B1, C).
+pub fn periodic_abs_peak(u: &[f64]) -> f64 {
+    let k = u.len();
+    let (imax, y0) = u.iter().enumerate().fold((0, 0.0f64), |acc, (i, v)| if v.abs() > acc.1 { (i, v.abs()) } else { acc });
+    if k < 3 {
+        return y0;
+    }
+    parabola_peak(u[(imax + k - 1) % k].abs(), y0, u[(imax + 1) % k].abs())
+}
+
 impl ContactLaw {
     /// The law of the battery `p` (its static loads and allowable load) on the system `sys`
     /// built from it.

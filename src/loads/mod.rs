@@ -12,6 +12,6 @@ pub mod contact;
 pub mod failure;
 pub mod static_loads;
 
-pub use contact::{periodic_extremes, ContactLaw, DeflectionRange, RollerStats};
+pub use contact::{periodic_abs_peak, periodic_extremes, ContactLaw, DeflectionRange, RollerStats};
 pub use failure::{crossings, first, Failure, FailureKind};
 pub use static_loads::{Shares, StaticLoads};
