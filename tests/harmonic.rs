@@ -2,7 +2,10 @@
 //! exact Jacobian and its Ω and λ derivatives against central differences, the small-load
 //! solution against the exact linear response, the monodromy against Hill's method.
 
-use nalgebra::{Complex, DMatrix, DVector};
+mod common;
+
+use common::linear_response;
+use nalgebra::DVector;
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel, HbModel};
 use roller_battery::harmonic::residual::{Hb, Want};
 use roller_battery::model::{Linear, Params, System};
@@ -47,15 +50,6 @@ fn jacobian_and_parameter_derivatives_equal_central_differences() {
     let dl = e.d_lambda.unwrap();
     let fd_l = (hb.eval(&z, w, l + 1e-5, Want::default()).unwrap().r - hb.eval(&z, w, l - 1e-5, Want::default()).unwrap().r) / 2e-5;
     assert!((&fd_l - &dl).amax() < 1e-7 * dl.amax(), "dR/dlambda: {:e} of {:e}", (&fd_l - &dl).amax(), dl.amax());
-}
-
-/// Exact linear response X (complex amplitude, `x = Re(X e^{iΩt})`) of eq. (7):
-/// `(K − Ω²M + iΩC) X = −λ f0`.
-fn linear_response(lin: &Linear, w: f64, l: f64) -> Vec<Complex<f64>> {
-    let n = lin.m.nrows();
-    let z = DMatrix::from_fn(n, n, |i, j| Complex::new(lin.k[(i, j)] - w * w * lin.m[(i, j)], w * lin.c[(i, j)]));
-    let rhs = lin.f0.map(|v| Complex::new(-l * v, 0.0));
-    z.lu().solve(&rhs).unwrap().iter().copied().collect()
 }
 
 #[test]

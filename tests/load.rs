@@ -4,7 +4,9 @@
 //! phases are equal, and the exact time integrator and the harmonic balance under the
 //! travelling load against the exact linear response of eq. (7) at small λ.
 
-use nalgebra::{Complex, DMatrix, DVector};
+mod common;
+
+use common::linear_response;
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel, HbModel};
 use roller_battery::harmonic::residual::{Hb, Want};
 use roller_battery::integrator::sweep::{time_sweep, Direction, SweepOptions};
@@ -110,15 +112,6 @@ fn equal_phases_reduce_to_the_in_phase_load() {
     let xm = a.x.iter().map(|u| u.abs()).fold(0.0, f64::max);
     assert!(d <= 1e-12 * xm, "trajectories differ by {d:e} (|x| {xm:e})");
     assert_eq!(BatteryLoad::rollers(&sys).rollers, BatteryLoad::rollers_in_phase().rollers);
-}
-
-/// Exact linear response X of eq. (7) under the travelling load, `x = Re(X e^{iΩt})`:
-/// `(K − Ω²M + iΩC) X = −λ (f0 − i f0s)`.
-fn linear_response(lin: &Linear, w: f64, l: f64) -> Vec<Complex<f64>> {
-    let n = lin.m.nrows();
-    let z = DMatrix::from_fn(n, n, |i, j| Complex::new(lin.k[(i, j)] - w * w * lin.m[(i, j)], w * lin.c[(i, j)]));
-    let rhs = DVector::from_fn(n, |i, _| Complex::new(-l * lin.f0[i], l * lin.f0s[i]));
-    z.lu().solve(&rhs).unwrap().iter().copied().collect()
 }
 
 /// Started on the linear steady state, the exact equations under the travelling load at

@@ -1,6 +1,7 @@
 //! Roller loads and lift-off (issue 13): static loads, the contact law against independent
 //! kinematics and the linear response, lift-off detection, and named errors.
-use nalgebra::{DMatrix, DVector};
+mod common;
+
 use roller_battery::api::{self, loads::RollerLoadOptions};
 use roller_battery::loads::{periodic_extremes, ContactLaw, Shares};
 use roller_battery::model::{Linear, Params, System};
@@ -61,25 +62,14 @@ fn contact_deflections_match_the_positions() {
 #[test]
 fn linear_response_force_amplitude_is_k_times_the_relative_displacement() {
     // HB at λ = 1e−7 (linear regime) against the complex linear response of eq. (7),
-    // (K − Ω²M + iΩC) X = λ B(0), and the force amplitude K_i f_c |J_i X| with J_i the
+    // (K − Ω²M + iΩC) X = −λ B(0), and the force amplitude K_i f_c |J_i X| with J_i the
     // central-difference Jacobian of Δ_i through the positions
     let p = Params::default();
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     let n = sys.n;
     let (w, lambda) = (0.25, 1e-7);
-    let mut a = DMatrix::zeros(2 * n, 2 * n);
-    let kd = &lin.k - &lin.m * (w * w);
-    let wc = &lin.c * w;
-    a.view_mut((0, 0), (n, n)).copy_from(&kd);
-    a.view_mut((n, n), (n, n)).copy_from(&kd);
-    a.view_mut((0, n), (n, n)).copy_from(&(-&wc));
-    a.view_mut((n, 0), (n, n)).copy_from(&wc);
-    let mut rhs = DVector::zeros(2 * n);
-    for i in 0..n {
-        rhs[i] = lambda * lin.f0[i];
-    }
-    let sol = a.lu().solve(&rhs).unwrap();
+    let x = common::linear_response(&lin, w, lambda);
     let h = 1e-6;
     let law = ContactLaw::new(&p, &sys);
     let o: api::PeriodicOptions = serde_json::from_value(serde_json::json!({ "lambda": lambda, "omega": [0.24, 0.26], "framesAt": w, "subharmonic": 1, "stability": false, "convergence": false, "compare": false })).unwrap();
@@ -94,8 +84,8 @@ fn linear_response_force_amplitude_is_k_times_the_relative_displacement() {
             let mut xm = vec![0.0; n];
             xm[j] = -h;
             let dj = (delta_from_positions(&sys, &xp)[i] - delta_from_positions(&sys, &xm)[i]) / (2.0 * h);
-            jr += dj * sol[j];
-            ji += dj * sol[n + j];
+            jr += dj * x[j].re;
+            ji += dj * x[j].im;
         }
         let amp = law.stiffness[i] * jr.hypot(ji);
         let rel = (st.amplitude[i] - amp).abs() / amp;
