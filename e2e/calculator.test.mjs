@@ -590,7 +590,7 @@ test('exact (harmonic balance) overlay on the primary resonance: worker, progres
   const t0 = Date.now();
   await page.check('#pr-exact');
   await page.waitForFunction(() => /points, Ω = /.test(document.getElementById('pr-exact-status').textContent) || (window.__rb.exact?.pr?.runs.length ?? 0) > 0, null, { timeout: 60000 });
-  assert.ok(page.workers().some((w) => /periodic-worker\.js$/.test(w.url())), 'runs in the module worker');
+  assert.ok(page.workers().some((w) => /\/worker\.js$/.test(w.url())), 'runs in the module worker');
   await page.waitForFunction(() => window.__rb.exact.pr.runs.length > 0, null, { timeout: 120000 });
   const wall = Date.now() - t0;
   await settled(page);

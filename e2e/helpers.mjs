@@ -50,3 +50,45 @@ export async function settled(page) {
     for (let i = 0; i < 3000 && pendingCount().all > 0; i++) await sleep(10);
   });
 }
+
+/**
+ * The layout boxes of the Plotly figures under `root` (a selector; default the whole page) that
+ * intersect where they must not: the subplot panels, the axis titles and the legend of each
+ * figure, pairwise (by more than `tol` px each way). Returns [{ id, a, b, overlap }] (empty when
+ * the figures read), plus, with `inside`, the boxes that leave the viewport.
+ */
+export function figureOverlaps(frameOrPage, { root = 'body', tol = 1, inside = false } = {}) {
+  return frameOrPage.evaluate(({ root, tol, inside }) => {
+    const out = [];
+    const vw = document.documentElement.clientWidth;
+    const vh = document.documentElement.clientHeight;
+    const box = (e) => {
+      const r = e.getBoundingClientRect();
+      return r.width > 0 && r.height > 0 ? { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom } : null;
+    };
+    for (const div of document.querySelector(root).querySelectorAll('.js-plotly-plot')) {
+      if (div.offsetParent === null) continue;
+      const id = div.closest('[data-plot-id]')?.dataset.plotId ?? '?';
+      const items = [];
+      div.querySelectorAll('.draglayer .nsewdrag').forEach((e, i) => items.push([`panel ${i + 1}`, box(e)]));
+      div.querySelectorAll('.infolayer [class*="title"] text, .infolayer [class*="title"]').forEach((e) => {
+        const cls = e.getAttribute('class') ?? '';
+        if (/^g-[xy]\d*title$/.test(cls) && e.textContent.trim()) items.push([cls.slice(2), box(e)]);
+      });
+      const lg = div.querySelector('.infolayer .legend');
+      if (lg) items.push(['legend', box(lg.querySelector('.bg') ?? lg)]);
+      const list = items.filter(([, b]) => b);
+      for (let i = 0; i < list.length; i++) {
+        const [n1, a] = list[i];
+        if (inside && (a.x0 < -tol || a.y0 < -tol || a.x1 > vw + tol || a.y1 > vh + tol)) out.push({ id, a: n1, b: 'viewport', box: a, vw, vh });
+        for (let j = i + 1; j < list.length; j++) {
+          const [n2, b] = list[j];
+          const w = Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0);
+          const h = Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0);
+          if (w > tol && h > tol) out.push({ id, a: n1, b: n2, overlap: [Math.round(w), Math.round(h)] });
+        }
+      }
+    }
+    return out;
+  }, { root, tol, inside });
+}

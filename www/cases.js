@@ -90,7 +90,7 @@ export function createCasesView(ctx) {
     const nl = lib.nonlinearity(params, { modes: GAMMA_MODES.filter((m) => m <= modal.omega.length) });
     let frc = null;
     try {
-      frc = lib.primaryResonance(params, { mode: exc.mode, lambda: exc.lambda, xi: exc.xi, outputs: false });
+      frc = lib.primaryResonance(params, { mode: exc.mode, lambda: exc.lambda, xi: exc.xi, sigma: state.sigma(exc.mode), outputs: false });
     } catch {
       frc = null; // no modal force on this mode: the table still compares
     }

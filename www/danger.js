@@ -3,7 +3,7 @@
 // the primary resonance at the chosen λ and ξ, and, for a service speed range (default up to
 // 30 km/h), the resonances the cable crosses on its way up to the top speed.
 import { el, fmt } from './util.js';
-import { kmhFromOmega } from './excitation.js';
+import { kmhFromOmega } from './units.js';
 
 /** Detuning up to which a mode or pair is reported as "near" (|Ω/ω − 1|). */
 export const NEAR = 0.1;

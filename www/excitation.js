@@ -2,7 +2,7 @@
 // cable speed V_c [km/h] with interwire distance L_per [m]: Ω = 2π V_c t_c / L_per (paper §2:
 // Ω = 2π V_c/L_per in the units of §2.3). Ω is the stored value; V_c follows it.
 import { el, parseNumber, fmt, plainMessage, quote } from './util.js';
-import { parseQuantity } from './units.js';
+import { parseQuantity, kmhFromOmega, omegaFromKmh } from './units.js';
 import { dangerBox, SERVICE_KMH } from './danger.js';
 import { collapsible } from './params.js';
 import { textField } from './controls.js';
@@ -36,8 +36,6 @@ export const LABELS = {
   lay: 'rope lay length',
 };
 
-export const kmhFromOmega = (omega, lper, tc) => ((omega * lper) / (2 * Math.PI * tc)) * 3.6;
-export const omegaFromKmh = (kmh, lper, tc) => (2 * Math.PI * (kmh / 3.6) * tc) / lper;
 
 export class Excitation {
   constructor(form, url, defaults, tc0, onChange) {

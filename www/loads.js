@@ -5,7 +5,7 @@
 // when the Primary view's exact overlay has been computed) and the time-sweep points.
 import { el, fmt } from './util.js';
 import { PlotCard, COLORS, branchTraces } from './plot.js';
-import { kmhFromOmega } from './excitation.js';
+import { kmhFromOmega } from './units.js';
 import { EXACT_COLOR, exactTraces } from './exact.js';
 import { sweepPointLoads, summaryText, LIFTOFF_COLOR } from './rollers.js';
 
@@ -30,7 +30,7 @@ export function createLoadsView(ctx) {
     const { params, exc, modal } = state;
     const kmh = (w) => kmhFromOmega(w, exc.lper, modal.tc);
     const opts = { mode: exc.mode, lambda: exc.lambda, xi: exc.xi };
-    const r = lib.primaryResonance(params, opts);
+    const r = lib.primaryResonance(params, { ...opts, sigma: state.sigma(exc.mode) });
     const pc = lib.primaryConfigurations(params, { ...opts, bigOmega: exc.omega, samples: 4 });
     const law = r.rollerLoads;
     const primary = ctx.primary;

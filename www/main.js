@@ -1,6 +1,6 @@
 // The calculator page: parameter editor, views, URL state. ES modules, no framework; the
 // asymptotic views call the wasm API on the main thread (a few ms each), the time integrator
-// runs in a module worker (sweep.js / sweep-worker.js).
+// runs in a module worker (sweep.js / worker.js).
 import { el, $, errorMessage, rafDebounce, cap, fmt } from './util.js';
 import { ParamEditor, pageMessage, narrowScreen } from './params.js';
 import { UrlState } from './url-state.js';
@@ -20,6 +20,7 @@ import { createCasesView } from './cases.js';
 import { setLibrary } from './geometry.js';
 import { loadLibrary } from './library.js';
 import { buildReport } from './report.js';
+import { defaultSigma } from './sigma.js';
 import { ClaimsPanel } from './claims.js';
 
 // Test and debugging hook (read-only use, except `inject`): timings of the recomputations,
@@ -85,6 +86,12 @@ async function main() {
   const caseInfo = $('case-info');
   $('case-details').open = !narrowScreen();
   const currentCase = () => cases.find((c) => c.id === caseSel.value) ?? cases[0];
+  // the case study's natural frequencies: the default σ windows are relative to them (sigma.js)
+  const caseOmega = new Map();
+  const omegaOfCase = (c) => {
+    if (!caseOmega.has(c.id)) caseOmega.set(c.id, Array.from(lib.modal(c.params).omega));
+    return caseOmega.get(c.id);
+  };
   function selectCase(id) {
     caseSel.value = cases.some((c) => c.id === id) ? id : cases[0].id;
     const c = currentCase();
@@ -181,7 +188,7 @@ async function main() {
       w.tab.setAttribute('aria-selected', String(on));
       w.tab.tabIndex = on ? 0 : -1;
     }
-    if (state) claims.update(state.params, v.id);
+    if (state && !embedId) claims.update(state.params, v.id);
     if (user) {
       writeUrl();
       if (state && v.version !== state.version) schedule();
@@ -263,19 +270,51 @@ async function main() {
       history.replaceState(null, '', frag ? `#${frag}` : location.pathname + location.search);
     }
   }
+  // in-page links (skip link, jump to the parameters, to the cable-speed field) scroll and focus
+  // without touching the fragment, which holds the state; a folded group is opened first
+  document.addEventListener('click', (e) => {
+    const a = e.target.closest?.('a[href^="#"]');
+    const target = a && document.getElementById(a.getAttribute('href').slice(1));
+    if (!target) return;
+    e.preventDefault();
+    for (let d = target.closest('details'); d; d = d.parentElement?.closest('details')) d.open = true;
+    target.scrollIntoView({ block: 'start' });
+    if (target.matches('input, select, button, textarea')) target.focus({ preventScroll: true });
+    else {
+      if (!target.hasAttribute('tabindex')) target.setAttribute('tabindex', '-1');
+      target.focus({ preventScroll: true });
+    }
+  });
   window.addEventListener('hashchange', () => {
     if (location.hash.replace(/^#/, '') === written) return;
     applyFragment(location.hash);
     schedule();
   });
 
-  // the excitation in engineering units, the danger summary, the unit factors of the figures
-  function updateExcitationInfo(st) {
+  // the unit factors of the figures (before the views draw)
+  function setUnitScales(st) {
     const { modal: m, exc: x } = st;
     unitScales.omega = (x.lper * 3.6) / (2 * Math.PI * m.tc);
     unitScales.length = m.lengthScale * 1e3;
     unitScales.lambda = m.forceScale / 1e3;
     unitScales.hz = 1 / (2 * Math.PI * m.tc);
+  }
+
+  // no verdict from inputs that are invalid (or results that could not be computed): the danger
+  // box and the line above the views say so instead of keeping an older or partial verdict
+  function withholdVerdict() {
+    const text = 'No verdict: an input is invalid (see the marked field); the danger summary updates when it is fixed.';
+    exc.danger.clear(text);
+    const top = $('danger-top');
+    top.dataset.level = 'stale';
+    top.textContent = text;
+    top.hidden = false;
+    rb.danger = { level: 'stale', lines: [], near: [], band: null, crossed: 0 };
+  }
+
+  // the excitation in engineering units and the danger summary of a valid state
+  function updateExcitationInfo(st) {
+    const { modal: m, exc: x } = st;
     exc.engNote.textContent = `Excitation ${fmt(x.omega / (2 * Math.PI * m.tc), 4)} Hz; load per roller F = λ fc = ${fmt((x.lambda * m.forceScale) / 1e3, 4)} kN (fc = ${fmt(m.forceScale / 1e3, 4)} kN); length unit Lhb = ${fmt(m.lengthScale, 4)} m.`;
     try {
       const d = dangerSummary(lib, st, x.vmax);
@@ -284,6 +323,7 @@ async function main() {
       const top = $('danger-top');
       top.dataset.level = d.level;
       top.textContent = `${{ danger: 'Danger', warn: 'Caution', ok: 'Clear' }[d.level]} at Vc = ${fmt(d.vc, 4)} km/h: ${d.near.length ? d.near.slice(0, 2).map((n) => `mode ${n.mode} ${n.detuning >= 0 ? '+' : '−'}${fmt(Math.abs(100 * n.detuning), 2)} % (${n.dkmh >= 0 ? '+' : '−'}${fmt(Math.abs(n.dkmh), 3)} km/h)`).join(', ') : 'no mode within 10 %'}${d.band ? `; inside the multistable band of mode ${d.band.mode}` : ''}; ${d.crossed.length} resonance(s) crossed up to ${fmt(x.vmax, 3)} km/h (Excitation group).`;
+      top.append(' ', el('a', { class: 'jump-field', href: '#x-vc', text: 'Edit the cable speed' }));
       top.hidden = false;
       rb.danger = { level: d.level, lines: d.lines, near: d.near.map((n) => n.mode), band: d.band?.mode ?? null, crossed: d.crossed.length };
     } catch (err) {
@@ -323,8 +363,11 @@ async function main() {
         exc.setTc(modal.tc);
         const again = exc.read();
         exc.checkLper(r.params, again.exc && again.exc.lper);
-        next = { params: r.params, modal, exc: again.exc, version: ++version };
-        updateExcitationInfo(next);
+        const ref = omegaOfCase(currentCase());
+        // the FRC's default detuning window of mode m, relative to ω_m (sigma.js)
+        const sigma = (m) => defaultSigma(modal.omega[m - 1], ref[m - 1]);
+        next = { params: r.params, modal, exc: again.exc, sigma, version: ++version };
+        setUnitScales(next);
       } catch (err) {
         ok = false;
         const msg = errorMessage(err);
@@ -338,7 +381,8 @@ async function main() {
         await target.update(next);
         target.version = next.version;
         state = next;
-        claims.update(next.params, active.id);
+        updateExcitationInfo(next);
+        if (!embedId) claims.update(next.params, active.id);
       } catch (err) {
         viewOk = false;
         const msg = errorMessage(err);
@@ -347,6 +391,7 @@ async function main() {
       }
     }
     const stale = !ok || !viewOk;
+    if (stale) withholdVerdict();
     $('views').classList.toggle('stale', stale && !!state);
     $('stale').hidden = !(stale && state);
     const box = $('fatal');
@@ -364,6 +409,22 @@ async function main() {
   // every PNG / SVG export carries the case and its main parameters as a caption
   setExportInfo({
     caseName: () => ctx.caseName?.() ?? 'case-study',
+    // what the CSV / JSON files carry besides the figure's data: version, excitation, units
+    meta: () => {
+      const x = state?.exc;
+      const m = state?.modal;
+      return {
+        version: typeof lib.version === 'function' ? lib.version() : null,
+        engineering: engineering(),
+        scales: { ...unitScales },
+        excitation: x && m ? { mode: x.mode, lambda: x.lambda, xi: x.xi, bigOmega: x.omega, vc_kmh: x.vc, hz: x.omega / (2 * Math.PI * m.tc), lper_m: x.lper, loadPerRoller_kN: (x.lambda * m.forceScale) / 1e3, tc_s: m.tc, lengthScale_m: m.lengthScale } : null,
+      };
+    },
+    // the link "Copy link" gives (the Embed buttons add `&embed=<id>`)
+    link: () => {
+      writeUrl();
+      return location.href;
+    },
     caption: () => {
       if (!state) return [];
       const { params: p, modal: m, exc: x } = state;
@@ -386,12 +447,22 @@ async function main() {
   window.addEventListener('resize', rafDebounce(() => active.cards?.forEach((c) => c.resize())));
 }
 
+/**
+ * Embed mode (`#…&embed=<plot id>`): the card alone, moved to the body, filling the viewport
+ * (style.css: caption line, then the figure taking the rest; Plotly is responsive to it). The
+ * caption links to the calculator on the same state.
+ */
 function enterEmbed(id) {
   const card = registry.get(id);
   document.body.classList.add('embed');
   card.card.classList.add('embedded');
   document.body.appendChild(card.card);
-  for (const c of document.body.children) if (c !== card.card && c.tagName !== 'SCRIPT') c.hidden = true;
+  for (const c of document.body.children) if (c !== card.card && c instanceof HTMLElement && c.tagName !== 'SCRIPT') c.hidden = true;
+  const open = el('a', { class: 'embed-open', target: '_blank', rel: 'noopener', text: 'open in the calculator ↗', title: 'The calculator on this state, with every parameter and figure' });
+  const setHref = () => (open.href = location.href.replace(/([#&])embed=[^&]*&?/, '$1').replace(/[#&]$/, ''));
+  setHref();
+  window.addEventListener('hashchange', setHref);
+  card.card.querySelector('figcaption').after(open);
 }
 
 function status(text) {

@@ -1,4 +1,6 @@
-// Main-thread side of the harmonic-balance worker (periodic-worker.js): start, progress,
+import { spawnWorker } from './jobs.js';
+
+// Main-thread side of the harmonic-balance worker (worker.js, job periodicResponse): start, progress,
 // cancel (terminates the worker: immediate; a fresh worker is started for the next run), and
 // a broken worker (its wasm instance trapped or never loaded) is replaced. One run at a time:
 // starting a run while one is going cancels it.
@@ -27,13 +29,10 @@ export class PeriodicRunner {
   }
 
   spawn() {
-    const w = new Worker(new URL('./periodic-worker.js', import.meta.url), { type: 'module', name: this.name });
-    w.onmessage = (e) => this.handle(e.data, w);
-    w.onerror = (e) => {
-      e.preventDefault();
+    const w = spawnWorker(this.name, (m, w) => this.handle(m, w), (message, w) => {
       this.drop(w);
-      this.fail(`worker failed: ${e.message || 'cannot start the module worker'}`);
-    };
+      this.fail(message);
+    });
     this.worker = w;
     return w;
   }
@@ -42,7 +41,7 @@ export class PeriodicRunner {
     if (this.running) this.cancel({ restart: true });
     const id = ++this.id;
     this.running = { id, params, options, tag, t0: performance.now(), points: 0, perBranch: [], last: null };
-    (this.worker ?? this.spawn()).postMessage({ type: 'run', id, params, options });
+    (this.worker ?? this.spawn()).postMessage({ type: 'run', id, job: 'periodicResponse', params, options });
     this.onEvent({ type: 'start', run: this.running });
     return id;
   }

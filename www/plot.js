@@ -146,20 +146,47 @@ export function toEngineering(traces, layout, units) {
   return { traces: out, layout: L };
 }
 
+/** Width [px] of a figure below which a card's `narrow` layout applies (phones). */
+export const NARROW_PX = 520;
+
+/**
+ * The layout as drawn: a horizontal legend below the axes goes to the bottom of the figure
+ * (`yref: 'container'`: Plotly reserves its height below the margins, so it never runs into the
+ * x-axis title however small the figure), and every axis grows the margins to hold its tick
+ * labels and title (`automargin`) instead of drawing them over the legend or a neighbouring panel.
+ */
+export function placeLegendAndAxes(layout) {
+  const L = { ...layout };
+  const lg = L.legend;
+  if (lg && lg.orientation === 'h' && lg.y < 0) L.legend = { ...lg, yref: 'container', y: 0, yanchor: 'bottom' };
+  for (const k of Object.keys(L)) if (/^[xy]axis\d*$/.test(k) && L[k].automargin === undefined) L[k] = { ...L[k], automargin: true };
+  if (!L.xaxis) L.xaxis = { automargin: true };
+  if (!L.yaxis) L.yaxis = { automargin: true };
+  return L;
+}
+
 export class PlotCard {
-  /** @param {HTMLElement} parent @param {{id: string, title: string, height?: number}} o */
-  constructor(parent, { id, title, height = 320, wide = false, units = null }) {
+  /**
+   * @param {HTMLElement} parent
+   * @param {{id: string, title: string, height?: number, narrow?: (layout: object) => { layout: object, height?: number }}} o
+   * `narrow`: the layout (and height) below NARROW_PX of width, e.g. stacked panels on a phone;
+   * `span: 2`: two grid columns on a wide screen.
+   */
+  constructor(parent, { id, title, height = 320, wide = false, span = 1, units = null, narrow = null }) {
     this.id = id;
     this.units = units;
+    this.narrow = narrow;
+    this.wasNarrow = null;
     this.title = title;
     this.data = null;
     this.plotDiv = el('div', { class: 'plot', role: 'img', 'aria-label': title, style: undefined });
     this.plotDiv.style.height = `${height}px`;
+    this.baseHeight = height;
     this.note = el('p', { class: 'plot-note', hidden: true });
     this.warning = el('p', { class: 'plot-warning', role: 'alert', hidden: true });
     this.warnings = [];
     this.tools = exportTools(this, title);
-    this.card = el('figure', { class: wide ? 'plot-card wide' : 'plot-card', 'data-plot-id': id }, [
+    this.card = el('figure', { class: `plot-card${wide ? ' wide' : ''}${span === 2 ? ' span2' : ''}`, 'data-plot-id': id }, [
       el('figcaption', { text: title }),
       this.warning,
       this.plotDiv,
@@ -187,9 +214,22 @@ export class PlotCard {
     return Promise.resolve();
   }
 
+  /** True when the figure is narrower than NARROW_PX (a phone). */
+  isNarrow() {
+    const w = this.plotDiv.clientWidth || this.card.clientWidth;
+    return w > 0 && w < NARROW_PX;
+  }
+
   flush() {
     if (!this.pending) return Promise.resolve();
+    this.lastRaw = this.pending;
     let { traces, layout } = this.pending;
+    this.wasNarrow = this.isNarrow();
+    if (this.narrow && this.wasNarrow) {
+      const n = this.narrow(layout);
+      layout = n.layout;
+      this.applyHeight(n.height ?? this.baseHeight);
+    } else if (this.narrow) this.applyHeight(this.baseHeight);
     if (this.units && engineering()) ({ traces, layout } = toEngineering(traces, layout, this.units));
     if (this.warnings.length) {
       const err = this.warnings.some((w) => w.level === 'error');
@@ -201,7 +241,7 @@ export class PlotCard {
     this.pending = null;
     this.rendered = true;
     const t0 = performance.now();
-    let p = Plotly.react(this.plotDiv, traces, layout, CONFIG);
+    let p = Plotly.react(this.plotDiv, traces, placeLegendAndAxes(layout), CONFIG);
     stats.draws += 1;
     stats.drawMs += performance.now() - t0;
     if (this.resizeOnFlush) {
@@ -213,6 +253,11 @@ export class PlotCard {
 
   /** Set the figure's height (px); applied at its next draw (the embed mode's CSS overrides it). */
   setHeight(px) {
+    this.baseHeight = px;
+    this.applyHeight(px);
+  }
+
+  applyHeight(px) {
     const h = `${px}px`;
     if (this.plotDiv.style.height === h) return;
     this.plotDiv.style.height = h;
@@ -272,7 +317,14 @@ export class PlotCard {
   }
 
   resize() {
-    if (this.rendered && this.plotDiv.offsetParent !== null) Plotly.Plots.resize(this.plotDiv);
+    if (!this.rendered || this.plotDiv.offsetParent === null) return;
+    // across the phone width: the other layout (e.g. Fig. 6a–d stacked or 2×2)
+    if (this.narrow && this.lastRaw && this.isNarrow() !== this.wasNarrow) {
+      this.pending = this.lastRaw;
+      this.flush();
+      return;
+    }
+    Plotly.Plots.resize(this.plotDiv);
   }
 }
 

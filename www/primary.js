@@ -2,7 +2,7 @@
 // of P8, A2, B1, C (Fig. 6a–d) with stable branches solid, unstable dashed, folds marked and the
 // time-integration sweep overlaid as it arrives; the two configurations in the multistable
 // range (Fig. 6e–f); the unstable regions and the fold loci against ξ (Fig. 7).
-import { el, fmt, parseNumber, parseList } from './util.js';
+import { el, fmt, parseNumber, parseList, plainMessage } from './util.js';
 import { PlotCard, COLORS, branchTraces } from './plot.js';
 import { engineering } from './units.js';
 import { validityWarnings, validitySummary } from './validity.js';
@@ -92,8 +92,11 @@ export function createPrimaryView(ctx) {
     el('h3', { text: 'Configurations at the excitation Ω (Fig. 6e–f)' }), g2,
     el('h3', { text: 'Damping and unstable regions (Fig. 7)' }), g3,
   );
+  // Fig. 6a–d over two grid columns on a wide screen (its four panels need the width), stacked below NARROW_PX
   const frc = new PlotCard(g1, { id: 'pr.frc', title: 'Modal amplitude a (FRC, eq. 33)', height: 330, units: { xaxis: 'omega' } });
-  const outputs = new PlotCard(g1, { id: 'pr.outputs', title: 'Peak e2 displacements of P8, A2, B1, C (Fig. 6a–d)', height: 440, units: { xaxis: 'omega', xaxis2: 'omega', xaxis3: 'omega', xaxis4: 'omega', yaxis: 'length', yaxis2: 'length', yaxis3: 'length', yaxis4: 'length' } });
+  // on a phone the four panels are stacked (a 2×2 grid of 150 px panels overlaps itself)
+  const stacked = (layout) => ({ layout: { ...layout, xaxis3: { ...layout.xaxis3, title: undefined }, grid: { ...layout.grid, rows: 4, columns: 1, ygap: 0.1 } }, height: 4 * 230 });
+  const outputs = new PlotCard(g1, { id: 'pr.outputs', title: 'Peak e2 displacements of P8, A2, B1, C (Fig. 6a–d)', height: 440, narrow: stacked, span: 2, units: { xaxis: 'omega', xaxis2: 'omega', xaxis3: 'omega', xaxis4: 'omega', yaxis: 'length', yaxis2: 'length', yaxis3: 'length', yaxis4: 'length' } });
   const confLow = new DrawingCard(g2, { id: 'pr.confLow', title: 'Low-amplitude response (Fig. 6e)', height: 260 });
   const confHigh = new DrawingCard(g2, { id: 'pr.confHigh', title: 'High-amplitude response (Fig. 6f)', height: 260 });
   for (const c of [confLow, confHigh]) {
@@ -217,14 +220,15 @@ export function createPrimaryView(ctx) {
     // Fig. 6a–d: one figure, four panels
     const tr = [];
     const curves = [];
-    const layout = { grid: { rows: 2, columns: 2, pattern: 'independent', xgap: 0.12, ygap: 0.22 }, margin: { l: 56, r: 10, t: 24, b: 44 }, annotations: [], shapes: [] };
+    const layout = { grid: { rows: 2, columns: 2, pattern: 'independent', xgap: 0.2, ygap: 0.22 }, margin: { l: 56, r: 10, t: 24, b: 44 }, annotations: [], shapes: [] };
     OUTPUTS.forEach(([k, name, fig], i) => {
       const sfx = i === 0 ? '' : String(i + 1);
       const t = frcTraces(r, k, `x${sfx}`, `y${sfx}`, i === 0);
       tr.push(...t.tr);
       curves.push(...t.curves);
-      layout[`xaxis${sfx}`] = { title: { text: 'Ω', standoff: 2 } };
-      layout[`yaxis${sfx}`] = { title: { text: `|u·e2| ${name} [Lhb]`, standoff: 2 }, rangemode: 'tozero', exponentformat: 'e' };
+      // the Ω title under the bottom row only: in the gap above a panel it would run into it
+      layout[`xaxis${sfx}`] = i >= 2 ? { title: { text: 'Ω', standoff: 2 } } : {};
+      layout[`yaxis${sfx}`] = { title: { text: `${name}: |u·e2| [Lhb]`, standoff: 2 }, rangemode: 'tozero', exponentformat: 'e' };
       layout.shapes.push(...exact.shapes(`x${sfx}`, `y${sfx} domain`), ...lines(`x${sfx}`));
       layout.annotations.push({ xref: `x${sfx} domain`, yref: `y${sfx} domain`, x: 0.98, y: 1.0, xanchor: 'right', yanchor: 'bottom', showarrow: false, text: `(${fig}) ${name}`, font: { size: 11 } });
     });
@@ -268,12 +272,17 @@ export function createPrimaryView(ctx) {
       }
     }
     xisLoci.setError(null);
-    const opts = { mode: exc.mode, lambda: exc.lambda, xi: exc.xi, basis: basis.select.value };
+    // the default window follows ω_m (sigma.js); the placeholders say which it is
+    const sigma0 = state.sigma(exc.mode);
+    smin.input.placeholder = `${fmt(sigma0[0], 3)} (default)`;
+    smax.input.placeholder = `${fmt(sigma0[1], 3)} (default)`;
+    const opts = { mode: exc.mode, lambda: exc.lambda, xi: exc.xi, basis: basis.select.value, sigma: sigma0 };
     if (sig[0] !== undefined || sig[1] !== undefined) {
       if (sig[0] === undefined || sig[1] === undefined) {
         const f = sig[0] === undefined ? smin : smax;
-        f.setError('give both σ min and σ max (or neither)');
-        throw new Error('pr.sigma: give both σ min and σ max (or neither)');
+        const m = `${f === smin ? 'σ min' : 'σ max'}: give both σ min and σ max (or neither)`;
+        f.setError(m);
+        throw Object.assign(new Error(m), { local: true });
       }
       opts.sigma = sig;
     }
@@ -281,7 +290,14 @@ export function createPrimaryView(ctx) {
     try {
       r = lib.primaryResonance(params, opts);
     } catch (e) {
-      if (/^options\.sigma/.test(e.message)) smin.setError(e.message);
+      // the window's rule in the page's names, at the fields the user typed
+      const m = /^options\.sigma(?:\[(\d)\])?:?\s*/.exec(e.message);
+      if (m && opts.sigma === sig) {
+        const f = m[1] === '1' ? smax : smin;
+        const text = `${m[1] === undefined ? 'σ min, σ max' : f === smin ? 'σ min' : 'σ max'}: ${plainMessage(e.message.slice(m[0].length))}`;
+        f.setError(text);
+        throw Object.assign(new Error(text), { local: true });
+      }
       throw e;
     }
     const key = JSON.stringify([params, exc.mode, exc.lambda, exc.xi]);

@@ -8,7 +8,7 @@ import { Plotly, COLORS, branchTraces } from './plot.js';
 import { FIELD_META, flatFields } from './params.js';
 import { TABLE1 } from './modes.js';
 import { TABLE2 } from './nonlinearity.js';
-import { kmhFromOmega } from './excitation.js';
+import { kmhFromOmega } from './units.js';
 import { speedRows } from './speedmap.js';
 import { LIFTOFF_COLOR, summaryText } from './rollers.js';
 
@@ -46,7 +46,7 @@ export async function buildReport(lib, state, box, { url = location.href } = {})
   const nl = lib.nonlinearity(params, { modes: [1, 2, 3, 4] });
   const t2 = nl.modes.map((m, i) => [String(m.mode), fmt(m.gammaFull, 4), fmt(m.gammaOneMode, 4), fmt(TABLE2[i][0], 3), fmt(m.gammaOneMode / TABLE2[i][0], 3)]);
   // FRC with folds and roller loads
-  const r = lib.primaryResonance(params, { mode: exc.mode, lambda: exc.lambda, xi: exc.xi });
+  const r = lib.primaryResonance(params, { mode: exc.mode, lambda: exc.lambda, xi: exc.xi, sigma: state.sigma(exc.mode) });
   const rl = r.rollerLoads;
   const { rows, vmax } = speedRows(lib, state, modal.ratios.tolerance);
   box.replaceChildren(

@@ -5,7 +5,8 @@ import { el, fmt, parseNumber } from './util.js';
 import { PlotCard, COLORS } from './plot.js';
 import { textField } from './controls.js';
 import { numberInput } from './url-state.js';
-import { kmhFromOmega, PAPER } from './excitation.js';
+import { PAPER } from './excitation.js';
+import { kmhFromOmega } from './units.js';
 import { LIFTOFF_COLOR } from './rollers.js';
 
 const NMODES = 8;

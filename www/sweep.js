@@ -1,4 +1,6 @@
-// Main-thread side of the time-sweep workers: start, progress with an estimate of time left,
+import { spawnWorker } from './jobs.js';
+
+// Main-thread side of the time-sweep workers (worker.js, job timeSweep): start, progress with an estimate of time left,
 // cancel (terminates the workers: immediate, fresh workers are started for the next run).
 // Direction 'parallel' runs the up and the down sweep at the same time in two workers (each
 // its own wasm instance; the down sweep starts from rest at Ω_max instead of the up sweep's
@@ -21,13 +23,10 @@ export class SweepRunner {
   }
 
   spawn(slot) {
-    const w = new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module', name: `time-sweep-${slot}` });
-    w.onmessage = (e) => this.handle(slot, e.data, w);
-    w.onerror = (e) => {
-      e.preventDefault();
+    const w = spawnWorker(`time-sweep-${slot}`, (m, w) => this.handle(slot, m, w), (message, w) => {
       this.drop(slot, w);
-      this.fail(`worker failed: ${e.message || 'cannot start the module worker'}`);
-    };
+      this.fail(message);
+    });
     this.workers[slot] = w;
     return w;
   }
@@ -48,7 +47,7 @@ export class SweepRunner {
     if (inject) inject.workerTrap = false;
     parts.forEach((direction, slot) => {
       const w = this.workers[slot] ?? this.spawn(slot);
-      w.postMessage({ type: 'run', id, params, options: parts.length > 1 ? { ...options, direction } : options, inject: trap });
+      w.postMessage({ type: 'run', id, job: 'timeSweep', params, options: parts.length > 1 ? { ...options, direction } : options, inject: trap });
     });
     this.onEvent({ type: 'start', run: this.running });
   }

@@ -92,3 +92,10 @@ export function setUnitSystem(s) {
 }
 export const onUnitSystem = (f) => listeners.add(f);
 export const engineering = () => system === 'eng';
+
+/**
+ * Cable speed V_c [km/h] ↔ excitation Ω (nondimensional, time unit tc [s]) for the interwire
+ * distance L_per [m]: Ω = 2π V_c tc / L_per (paper §2).
+ */
+export const kmhFromOmega = (omega, lper, tc) => ((omega * lper) / (2 * Math.PI * tc)) * 3.6;
+export const omegaFromKmh = (kmh, lper, tc) => (2 * Math.PI * (kmh / 3.6) * tc) / lper;

@@ -1,0 +1,129 @@
+// Browser tests of the page for a design review (issue 22): an error only at a field the user
+// touched and no verdict from invalid inputs (item 2), the exports' excitation, version and
+// units (item 10). Run by scripts/test-browser.sh.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync, readFileSync } from 'node:fs';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launch, openPage, settled } from './helpers.mjs';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
+const DOWNLOADS = join(ROOT, 'artifacts', 'downloads', 'review');
+mkdirSync(DOWNLOADS, { recursive: true });
+
+let browser;
+before(async () => {
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+});
+
+async function edit(page, sel, value) {
+  const n = await page.evaluate(() => window.__rb.recomputes.length);
+  await page.fill(sel, value);
+  await page.waitForFunction((k) => window.__rb.recomputes.length > k, n, { timeout: 60000 });
+  await settled(page);
+}
+const visibleErrors = (page) => page.$$eval('.field-error', (es) => es.filter((e) => !e.hidden).map((e) => `${e.id}: ${e.textContent}`));
+const frcOmega = (page) => page.evaluate(() => {
+  const d = document.querySelector('[data-plot-id="pr.frc"] .plot');
+  const xs = d.data.filter((t) => /^branch/.test(t.name ?? '')).flatMap((t) => Array.from(t.x));
+  return [Math.min(...xs), Math.max(...xs)];
+});
+
+test('item 2: a heavy roller moves the default σ window with ω1; no verdict from invalid inputs', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=primary');
+  const w0 = await frcOmega(page);
+  assert.match(await page.getAttribute('#pr-smin', 'placeholder'), /^−?-?0\.06 \(default\)$/);
+  await edit(page, '#in-mP-0', '80 t');
+  // no error anywhere (the user touched only P1's mass), results fresh, the FRC around the new ω1
+  assert.deepEqual(await visibleErrors(page), []);
+  assert.equal(await page.isVisible('#stale'), false);
+  const st = await page.evaluate(() => ({ ok: window.__rb.lastRecompute.ok, danger: window.__rb.danger.level }));
+  assert.equal(st.ok, true);
+  assert.notEqual(st.danger, 'stale');
+  const w1 = await page.evaluate(async () => {
+    const l = await import('./pkg/roller_battery.js');
+    const p = l.defaultParams();
+    p.mP[0] = 80000;
+    return l.modal(p).omega[0];
+  });
+  const [a, b] = await frcOmega(page);
+  assert.ok(w1 < 0.06, `ω1 = ${w1} with 80 t: the library's ±0.06 would be outside [−ω, ω]`);
+  assert.ok(a > 0 && a < w1 && b > w1 && b < 2 * w1, `FRC window [${a}, ${b}] around ω1 = ${w1} (was [${w0}])`);
+  assert.ok(Math.abs((b - w1) / w1 - (w0[1] - 0.3623) / 0.3623) < 0.2, 'the same relative width');
+  const ph = await page.getAttribute('#pr-smin', 'placeholder');
+  assert.match(ph, /\(default\)$/);
+  assert.ok(Math.abs(Number(ph.split(' ')[0].replace('−', '-')) - (a - w1)) < 0.02 * w1, `placeholder ${ph}`);
+  // an explicit window outside [−ω, ω]: the rule at σ min in the page's words; no verdict
+  await edit(page, '#pr-smin', '-1');
+  await edit(page, '#pr-smax', '1');
+  const err = await page.textContent('#pr-smin-err');
+  assert.match(err, /^σ min, σ max: must lie within \[/);
+  assert.doesNotMatch(err, /options\./);
+  assert.equal(await page.isVisible('#stale'), true);
+  assert.equal(await page.getAttribute('#danger-top', 'data-level'), 'stale');
+  assert.match(await page.textContent('#danger-top'), /^No verdict: an input is invalid/);
+  assert.equal(await page.getAttribute('#danger', 'data-level'), 'stale');
+  assert.equal(await page.inputValue('#pr-smin'), '-1', 'what was typed stays');
+  await edit(page, '#pr-smin', '');
+  await edit(page, '#pr-smax', '');
+  assert.notEqual(await page.getAttribute('#danger-top', 'data-level'), 'stale');
+  // an invalid parameter: no verdict either
+  await edit(page, '#in-mP-3', '0');
+  assert.equal(await page.getAttribute('#danger-top', 'data-level'), 'stale');
+  assert.equal(await page.evaluate(() => window.__rb.danger.level), 'stale');
+  await edit(page, '#in-mP-3', '72.6719');
+  assert.notEqual(await page.getAttribute('#danger-top', 'data-level'), 'stale');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+async function grab(page, id, kind, tag) {
+  const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), page.click(`[data-plot-id="${id}"] .plot-tools button:text-is("${kind}")`)]);
+  const path = join(DOWNLOADS, `${tag}-${dl.suggestedFilename()}`);
+  await dl.saveAs(path);
+  return readFileSync(path, 'utf8');
+}
+const parseCsv = (text) => {
+  const lines = text.trim().split('\n');
+  const meta = Object.fromEntries(lines.filter((l) => l.startsWith('# ') && l.includes('=')).map((l) => [l.slice(2, l.indexOf('=')), l.slice(l.indexOf('=') + 1)]));
+  const rows = lines.filter((l) => !l.startsWith('#'));
+  return { meta, header: rows[0].split(','), rows: rows.slice(1).map((r) => r.split(',')) };
+};
+
+test('item 10: CSV and JSON carry the excitation (Ω, Vc), the version and the column units; CSV in engineering units', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=primary');
+  const version = await page.evaluate(async () => (await import('./pkg/roller_battery.js')).version());
+  const model = parseCsv(await grab(page, 'pr.outputs', 'CSV', 'model'));
+  assert.equal(model.meta.version, version);
+  const x = JSON.parse(model.meta.excitation);
+  assert.equal(x.bigOmega, 0.3623);
+  assert.ok(x.vc_kmh > 0 && Math.abs(x.vc_kmh - Number(await page.inputValue('#x-vc'))) < 1e-3 * x.vc_kmh, `Vc ${x.vc_kmh}`);
+  assert.match(model.meta.units, /^model/);
+  for (const h of ['bigOmega [1/tc]', 'p8 [Lhb]', 'sigma [1/tc]']) assert.ok(model.header.includes(h), `${h} in ${model.header}`);
+  const json = JSON.parse(await grab(page, 'pr.frc', 'JSON', 'model'));
+  assert.equal(json.version, version);
+  assert.equal(json.excitation.bigOmega, 0.3623);
+  assert.equal(json.units.bigOmega, '1/tc');
+  assert.equal(json.units.a, '–');
+  // engineering units: Ω as Vc [km/h], displacements in mm, the same rows
+  const n = await page.evaluate(() => window.__rb.recomputes.length);
+  await page.selectOption('#units', 'eng');
+  await page.waitForFunction((k) => window.__rb.recomputes.length > k, n);
+  await settled(page);
+  const eng = parseCsv(await grab(page, 'pr.outputs', 'CSV', 'eng'));
+  assert.match(eng.meta.units, /^engineering/);
+  assert.ok(eng.header.includes('Vc [km/h]') && eng.header.includes('p8 [mm]'), String(eng.header));
+  assert.ok(!eng.header.includes('bigOmega [1/tc]'));
+  const col = (t, h) => t.header.indexOf(h);
+  const r0 = model.rows.find((r) => r[col(model, 'p8 [Lhb]')] !== '');
+  const e0 = eng.rows.find((r) => r[col(eng, 'p8 [mm]')] !== '');
+  const k = x.vc_kmh / x.bigOmega;
+  assert.ok(Math.abs(Number(e0[col(eng, 'Vc [km/h]')]) - k * Number(r0[col(model, 'bigOmega [1/tc]')])) < 1e-9 * k, 'Ω × km/h per unit Ω');
+  assert.ok(Math.abs(Number(e0[col(eng, 'p8 [mm]')]) - 1e3 * x.lengthScale_m * Number(r0[col(model, 'p8 [Lhb]')])) < 1e-9, 'Lhb → mm');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
