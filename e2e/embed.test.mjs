@@ -135,6 +135,17 @@ for (const width of [390, 768, 1400]) {
     for (const v of VIEWS) {
       await page.click(`#tab-${v}`);
       await settled(page);
+      if (v === 'primary' && width === 1400) {
+        // with sweep points drawn (their legend entries wrap the legend to more rows)
+        for (const [sel, val] of [['#sw-n', '5'], ['#sw-periods', '60'], ['#sw-lambda', '0.001']]) await page.fill(sel, val);
+        await page.selectOption('#sw-dir', 'both');
+        await page.click('#sweep-run');
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('sweep-status').textContent), null, { timeout: 120000 });
+        await page.waitForTimeout(100);
+        await settled(page);
+        const n = await page.evaluate(() => document.querySelector('[data-plot-id="pr.frc"] .plot').data.filter((t) => /time integration/.test(t.name)).length);
+        assert.equal(n, 2, 'up and down sweep points drawn');
+      }
       const bad = await figureOverlaps(page, { root: `#view-${v}` });
       found[v] = bad;
       if (bad.length) await page.screenshot({ path: join(SHOTS, `overlap-${width}-${v}.png`), fullPage: true });

@@ -127,3 +127,30 @@ test('item 10: CSV and JSON carry the excitation (Ω, Vc), the version and the c
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('item 6: on a phone a jump link leads to the parameters, the danger line to the cable-speed field; the state stays in the URL', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=primary&x.lambda=0.005', { viewport: { width: 390, height: 844 } });
+  const hash = await page.evaluate(() => location.hash);
+  assert.equal(await page.isVisible('#jump-params'), true);
+  const before = await page.evaluate(() => document.getElementById('editor').getBoundingClientRect().top);
+  assert.ok(before > 2000, `the parameters start ${before} px down`);
+  await page.click('#jump-params');
+  await page.waitForTimeout(200);
+  const top = await page.evaluate(() => document.getElementById('editor').getBoundingClientRect().top);
+  assert.ok(top >= -2 && top < 400, `the parameters on screen (${top}; the page ends below them)`);
+  assert.equal(await page.evaluate(() => location.hash), hash, 'the fragment keeps the state');
+  assert.equal(await page.isVisible('#url-message'), false);
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.click('#danger-top a.jump-field');
+  await page.waitForTimeout(200);
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'x-vc');
+  assert.equal(await page.isVisible('#x-vc'), true, 'the folded Excitation group is opened');
+  const r = await page.evaluate(() => document.getElementById('x-vc').getBoundingClientRect().top);
+  assert.ok(r >= 0 && r < 844, `the field on screen (${r})`);
+  assert.equal(await page.evaluate(() => location.hash), hash);
+  // hidden on a laptop
+  await page.setViewportSize({ width: 1400, height: 900 });
+  assert.equal(await page.isVisible('#jump-params'), false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
