@@ -154,3 +154,33 @@ test('item 6: on a phone a jump link leads to the parameters, the danger line to
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('item 5: the speed map labels every row, one distinct colour per kind, labels inside, a usable width on a phone', async () => {
+  for (const viewport of [{ width: 390, height: 844 }, { width: 1400, height: 900 }]) {
+    const { page, context, errors } = await openPage(browser, 'view=speedmap', { viewport });
+    const r = await page.evaluate(() => {
+      const d = document.querySelector('[data-plot-id="sm.map"] .plot');
+      const ticks = [...d.querySelectorAll('.yaxislayer-above .ytick text, .yaxislayer-above text')].map((t) => t.textContent);
+      const rows = new Set(d.data.flatMap((t) => t.y));
+      const svg = d.querySelector('.main-svg').getBoundingClientRect();
+      const ann = [...d.querySelectorAll('.annotation')].map((a) => a.getBoundingClientRect()).map((b) => [b.left, b.top, b.right, b.bottom]);
+      const panel = d.querySelector('.draglayer .nsewdrag').getBoundingClientRect();
+      return { ticks, rows: [...rows], colors: d.data.map((t) => t.marker.color), names: d.data.map((t) => t.name), svg: [svg.left, svg.top, svg.right, svg.bottom], ann, panelWidth: panel.width, table: document.querySelectorAll('#speed-table tbody tr').length };
+    });
+    assert.deepEqual([...r.ticks].sort(), [...r.rows].sort(), 'every row labelled');
+    assert.ok(r.rows.length >= 8 && r.rows.every((y) => /^mode \d+ · /.test(y)), String(r.rows));
+    assert.ok(r.table > r.rows.length, 'the table lists every range');
+    assert.equal(new Set(r.colors).size, r.colors.length, `one colour per kind: ${r.colors}`);
+    const hex = (c) => c.match(/\w\w/g).map((h) => parseInt(h, 16));
+    const far = (a, b) => Math.hypot(...hex(a).map((v, i) => v - hex(b)[i]));
+    for (let i = 0; i < r.colors.length; i++) for (let j = i + 1; j < r.colors.length; j++) assert.ok(far(r.colors[i], r.colors[j]) > 90, `${r.names[i]} vs ${r.names[j]}: ${r.colors[i]} ${r.colors[j]}`);
+    for (const a of r.ann) assert.ok(a[0] >= r.svg[0] - 1 && a[2] <= r.svg[2] + 1 && a[1] >= r.svg[1] - 1, `label inside the figure: ${a} in ${r.svg}`);
+    for (let i = 0; i < r.ann.length; i++) for (let j = i + 1; j < r.ann.length; j++) {
+      const [a, b] = [r.ann[i], r.ann[j]];
+      assert.ok(Math.min(a[2], b[2]) - Math.max(a[0], b[0]) <= 1 || Math.min(a[3], b[3]) - Math.max(a[1], b[1]) <= 1, `labels apart: ${a} / ${b}`);
+    }
+    assert.ok(r.panelWidth >= 0.6 * viewport.width - 40, `plot ${r.panelWidth} px wide at ${viewport.width}`);
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});

@@ -4,12 +4,12 @@
 // only #report is printed, one section per page where it fits). Computed afresh from the
 // library for the current inputs, so it does not depend on which views were opened.
 import { el, fmt } from './util.js';
-import { Plotly, COLORS, branchTraces } from './plot.js';
+import { Plotly, COLORS, branchTraces, placeLegendAndAxes } from './plot.js';
 import { FIELD_META, flatFields } from './params.js';
 import { TABLE1 } from './modes.js';
 import { TABLE2 } from './nonlinearity.js';
 import { kmhFromOmega } from './units.js';
-import { speedRows } from './speedmap.js';
+import { speedRows, speedMapFigure } from './speedmap.js';
 import { LIFTOFF_COLOR, summaryText } from './rollers.js';
 
 const PRINT_LAYOUT = { font: { family: 'system-ui, sans-serif', size: 10 }, margin: { l: 56, r: 12, t: 28, b: 40 }, paper_bgcolor: '#fff', plot_bgcolor: '#fff', legend: { orientation: 'h', y: -0.25, yanchor: 'top' } };
@@ -72,18 +72,13 @@ export async function buildReport(lib, state, box, { url = location.href } = {})
   if (r.folds.length) frcTr.push({ type: 'scatter', mode: 'markers', name: 'folds', x: r.folds.map((f) => f.bigOmega), y: r.folds.map((f) => f.a), marker: { symbol: 'x', size: 9, color: '#000' } });
   const mTr = [];
   r.branches.forEach((b, i) => b.rollers && mTr.push(...branchTraces(b.bigOmega, Array.from(b.rollers.margin), b.stable, { name: `branch ${b.index + 1}`, color: COLORS[i % 2 === 0 ? 0 : 1] })));
-  const kinds = [...new Set(rows.map((q) => q.kind))];
-  const top = Math.max(vmax, exc.vc) * 1.05;
-  const shown = rows.filter((q) => q.lo < top);
-  const sTr = kinds.map((k, i) => {
-    const rs = shown.filter((q) => q.kind === k);
-    return { type: 'bar', orientation: 'h', name: k, y: rs.map((q) => q.label), x: rs.map((q) => q.hi - q.lo), base: rs.map((q) => q.lo), marker: { color: COLORS[i % COLORS.length] } };
-  });
+  // the view's figure (speedmap.js): the same rows, colours, labels and operating-speed line
+  const sm = speedMapFigure(rows, { vmax, vc: exc.vc, hz: modal.freqHz });
   const draw = (div, traces, layout, size = FIG) => Plotly.newPlot(div, traces, { ...PRINT_LAYOUT, ...size, ...layout }, { staticPlot: true, displayModeBar: false });
   await Promise.all([
     draw(figs[0], frcTr, { xaxis: { title: { text: 'Ω' } }, yaxis: { title: { text: 'modal amplitude a' }, rangemode: 'tozero' } }),
     draw(figs[1], mTr, { xaxis: { title: { text: 'Ω' } }, yaxis: { title: { text: 'min N / N_static' } }, shapes: [{ type: 'line', xref: 'paper', x0: 0, x1: 1, yref: 'y', y0: 0, y1: 0, line: { color: LIFTOFF_COLOR } }] }),
-    draw(figs[2], sTr, { barmode: 'overlay', xaxis: { title: { text: 'cable speed Vc [km/h]' }, range: [0, top] }, yaxis: { autorange: 'reversed', automargin: true, tickfont: { size: 8 } }, margin: { l: 130, r: 12, t: 20, b: 40 } }, { width: 680, height: Math.max(320, 12 * shown.length + 90) }),
+    draw(figs[2], sm.traces, placeLegendAndAxes({ ...sm.layout, font: PRINT_LAYOUT.font }), { width: 680, height: Math.min(sm.height, 520) }),
   ]);
   return figs.length;
 }

@@ -2,7 +2,7 @@
 // near each mode, near the 2:1 pairs, and inside the multistable band of the primary
 // resonance at the chosen λ and ξ, the operator's question.
 import { el, fmt, parseNumber } from './util.js';
-import { PlotCard, COLORS } from './plot.js';
+import { PlotCard } from './plot.js';
 import { textField } from './controls.js';
 import { numberInput } from './url-state.js';
 import { PAPER } from './excitation.js';
@@ -22,7 +22,9 @@ export function createSpeedMapView(ctx) {
   panel.append(el('h2', { text: 'Cable-speed map' }),
     el('p', { class: 'hint', text: 'Ω = 2π Vc tc / Lper (paper §2): with the interwire distance Lper of the Excitation group, each band below is the range of cable speeds that puts Ω within the tolerance of a natural frequency, of a 2:1 pair, or inside the multistable band (between the folds of the primary-resonance FRC at the chosen λ and ξ).' }),
     controls, summary, grid, el('div', { class: 'table-wrap' }, [table]));
-  const card = new PlotCard(grid, { id: 'sm.map', title: 'Cable speeds that excite each mode, 2:1 pair and multistable band', height: 520, wide: true });
+  // on a phone the service-range label goes one line up (beside the Vc label it would collide)
+  const narrow = (layout) => ({ layout: { ...layout, margin: { ...layout.margin, t: 46 }, annotations: layout.annotations.map((a) => (a.name === 'service' ? { ...a, yshift: 18 } : a)) } });
+  const card = new PlotCard(grid, { id: 'sm.map', title: 'Cable speeds that excite each mode, 2:1 pair and multistable band', height: 520, wide: true, narrow });
 
   function update(state) {
     const { lib } = ctx;
@@ -39,42 +41,15 @@ export function createSpeedMapView(ctx) {
     tol.setError(null);
     const tc = modal.tc;
     const { rows, bands, single, liftoff, vmax } = speedRows(lib, state, t);
-    const color = { mode: COLORS[1], pair: COLORS[0], multi: '#d68910', liftoff: LIFTOFF_COLOR, overload: '#7b241c', strand: '#17a2b8', lay: '#6d4c41' };
-    const names = { mode: 'near a mode', pair: 'near a 2:1 pair', multi: 'multistable band', liftoff: 'rope lifts off a roller', overload: 'roller overloaded', strand: 'strand passing = f_s', lay: 'rope lay = f_s' };
-    const top = Math.max(vmax, exc.vc) * 1.05;
-    // the plot shows the rows that start within the plotted range; the table lists every row
-    const shown = rows.filter((r) => r.lo < top);
-    card.setHeight(Math.max(520, 14 * new Set(shown.map((r) => r.label)).size + 110));
-    const traces = Object.keys(names).filter((k) => shown.some((r) => r.kind === k)).map((k) => {
-      const rs = shown.filter((r) => r.kind === k);
-      return {
-        type: 'bar', orientation: 'h', name: names[k],
-        y: rs.map((r) => r.label), x: rs.map((r) => r.hi - r.lo), base: rs.map((r) => r.lo),
-        customdata: rs.map((r) => [r.lo, r.hi]), marker: { color: color[k] },
-        hovertemplate: '%{y}: %{customdata[0]:.3g}–%{customdata[1]:.3g} km/h<extra></extra>',
-      };
-    });
-    const vPaper = kmhFromOmega(PAPER.maxOmega, exc.lper, tc);
-    const shapes = [
-      { type: 'rect', xref: 'x', yref: 'paper', x0: 0, x1: vmax, y0: 0, y1: 1, fillcolor: 'rgba(46,139,87,0.06)', line: { width: 0 }, layer: 'below' },
-      { type: 'line', xref: 'x', yref: 'paper', x0: vmax, x1: vmax, y0: 0, y1: 1, line: { color: '#2e8b57', width: 1, dash: 'dash' } },
-      { type: 'line', xref: 'x', yref: 'paper', x0: exc.vc, x1: exc.vc, y0: 0, y1: 1, line: { color: '#2e8b57', width: 2 } },
-    ];
-    const ann = [{ x: exc.vc, xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: `Vc = ${fmt(exc.vc, 4)} km/h`, showarrow: false, font: { color: '#2e8b57', size: 11 } }];
-    ann.push({ x: vmax, xref: 'x', yref: 'paper', y: 0, yanchor: 'top', text: `service range to ${fmt(vmax, 3)} km/h`, showarrow: false, font: { color: '#2e8b57', size: 10 } });
-    card.render(traces, {
-      barmode: 'overlay',
-      xaxis: { title: { text: 'cable speed Vc [km/h]' }, range: [0, top] },
-      yaxis: { autorange: 'reversed', automargin: true },
-      shapes,
-      annotations: ann,
-      margin: { l: 150, r: 16, t: 30, b: 48 },
-    }, {
+    const fig = speedMapFigure(rows, { vmax, vc: exc.vc, hz: modal.freqHz });
+    card.setHeight(fig.height);
+    card.render(fig.traces, fig.layout, {
       parameters: params,
       options: { lambda: exc.lambda, xi: exc.xi, lper: exc.lper, tolerance: t, tc },
       curves: rows.map((r) => ({ name: r.label, columns: { vcLow_kmh: [r.lo], vcHigh_kmh: [r.hi], vcCenter_kmh: [r.center] } })),
     });
-    summary.textContent = `Lper = ${fmt(exc.lper, 4)} m, tc = ${fmt(tc * 1e3, 4)} ms: 1 km/h ↔ ΔΩ = ${fmt(PAPER.maxOmega / vPaper, 4)}. The paper's largest cable speed (nondimensional 2.8e−2, Ω = 7.5) is ${fmt(vPaper, 4)} km/h here; the map covers the service range up to ${fmt(vmax, 3)} km/h (Excitation group). Rope-passing excitations: strand passing f = Vc / ${fmt(exc.pitch, 3)} m, rope lay f = Vc / ${fmt(exc.lay, 3)} m (Excitation group); a row “strand passing = f_s” is the speed Vc = f_s · pitch. Lift-off on the stable FRC of mode(s): ${liftoff.length ? liftoff.join(', ') : 'none'} (Roller loads group: static and allowable loads). Multistable bands found for mode(s): ${bands.length ? bands.join(', ') : 'none'} (primary resonance, Γ in the full basis, folds searched in ω/2 < Ω < 3ω/2).${single.length ? ` ${single.join('; ')}.` : ''}`;
+    const vPaper = kmhFromOmega(PAPER.maxOmega, exc.lper, tc);
+    summary.textContent = `Lper = ${fmt(exc.lper, 4)} m, tc = ${fmt(tc * 1e3, 4)} ms: 1 km/h ↔ ΔΩ = ${fmt(PAPER.maxOmega / vPaper, 4)}. The paper's largest cable speed (nondimensional 2.8e−2, Ω = 7.5) is ${fmt(vPaper, 4)} km/h here; the map covers the service range up to ${fmt(vmax, 3)} km/h (Excitation group). Rope-passing excitations: strand passing f = Vc / ${fmt(exc.pitch, 3)} m, rope lay f = Vc / ${fmt(exc.lay, 3)} m (Excitation group); in the row of mode s the strand-passing lane is the speed Vc = f_s · pitch (every range in the table below). Lift-off on the stable FRC of mode(s): ${liftoff.length ? liftoff.join(', ') : 'none'} (Roller loads group: static and allowable loads). Multistable bands found for mode(s): ${bands.length ? bands.join(', ') : 'none'} (primary resonance, Γ in the full basis, folds searched in ω/2 < Ω < 3ω/2).${single.length ? ` ${single.join('; ')}.` : ''}`;
     table.replaceChildren(
       el('caption', { text: 'Cable-speed ranges' }),
       el('thead', {}, [el('tr', {}, ['what', 'Vc from [km/h]', 'to [km/h]', 'centre [km/h]', 'details'].map((x) => el('th', { scope: 'col', text: x })))]),
@@ -85,12 +60,65 @@ export function createSpeedMapView(ctx) {
   return { id: 'speedmap', title: 'Cable-speed map', panel, update, cards: [card] };
 }
 
+/** What each kind of row means, its colour (one hue per kind, the orange of lift-off as on the
+ * FRCs, nothing else orange) and its lane within a mode's row. */
+export const SPEED_KINDS = [
+  ['mode', 'near the natural frequency', '#1f5fbf'],
+  ['pair', 'near a 2:1 pair (Ω ≈ this ω)', '#d6336c'],
+  ['multi', 'multistable band (two stable states)', '#8e44ad'],
+  ['liftoff', 'rope lifts off a roller', LIFTOFF_COLOR],
+  ['overload', 'roller overloaded', '#111111'],
+  ['strand', 'strand passing frequency = f_s', '#27ae60'],
+  ['lay', 'rope lay frequency = f_s', '#a0a0a0'],
+];
+
+/**
+ * The cable-speed map as a figure (the view's and the report's): one row per mode, every row
+ * labelled ("mode s · f Hz"), in it one lane per kind (SPEED_KINDS) with the speed ranges that
+ * excite that mode; the operating speed Vc and the service range drawn and labelled inside the
+ * axes. `rows` from speedRows. Returns { traces, layout, height } (height for ~18 px per mode).
+ */
+export function speedMapFigure(rows, { vmax, vc, hz = null }) {
+  const top = Math.max(vmax, vc) * 1.05;
+  const shown = rows.filter((r) => r.lo < top);
+  const modes = [...new Set(shown.map((r) => r.mode))].sort((a, b) => a - b);
+  const label = (m) => `mode ${m}${hz && hz[m - 1] ? ` · ${fmt(hz[m - 1], 3)} Hz` : ''}`;
+  const traces = SPEED_KINDS.filter(([k]) => shown.some((r) => r.kind === k)).map(([k, name, color]) => {
+    const rs = shown.filter((r) => r.kind === k);
+    return {
+      type: 'bar', orientation: 'h', name,
+      y: rs.map((r) => label(r.mode)), x: rs.map((r) => Math.max(r.hi - r.lo, top * 2e-3)), base: rs.map((r) => r.lo),
+      customdata: rs.map((r) => [r.lo, r.hi, r.label]), marker: { color },
+      hovertemplate: '%{customdata[2]}: %{customdata[0]:.3g}–%{customdata[1]:.3g} km/h<extra></extra>',
+    };
+  });
+  const order = modes.map(label);
+  const layout = {
+    barmode: 'group', bargap: 0.18, bargroupgap: 0,
+    xaxis: { title: { text: 'cable speed Vc [km/h]' }, range: [0, top] },
+    yaxis: { autorange: 'reversed', categoryorder: 'array', categoryarray: order, tickmode: 'array', tickvals: order, ticktext: order, tickfont: { size: 11 } },
+    shapes: [
+      { type: 'rect', xref: 'x', yref: 'paper', x0: 0, x1: vmax, y0: 0, y1: 1, fillcolor: 'rgba(46,139,87,0.06)', line: { width: 0 }, layer: 'below' },
+      { type: 'line', xref: 'x', yref: 'paper', x0: vmax, x1: vmax, y0: 0, y1: 1, line: { color: '#2e8b57', width: 1, dash: 'dash' } },
+      { type: 'line', xref: 'x', yref: 'paper', x0: vc, x1: vc, y0: 0, y1: 1, line: { color: '#1e6b41', width: 2 } },
+    ],
+    // both labels inside the axes, right-aligned to their line (never cut at the figure's edge)
+    annotations: [
+      { name: 'vc', x: vc, xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', xanchor: vc > 0.7 * top ? 'right' : 'left', text: `Vc = ${fmt(vc, 4)} km/h`, showarrow: false, font: { color: '#1e6b41', size: 11 } },
+      { name: 'service', x: vmax, xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', xanchor: 'right', xshift: -2, text: `service range to ${fmt(vmax, 3)} km/h`, showarrow: false, font: { color: '#1e6b41', size: 10 }, visible: Math.abs(vmax - vc) > 0.25 * top },
+    ],
+    margin: { l: 8, r: 12, t: 26, b: 44 },
+    legend: { orientation: 'h', y: -0.15, yanchor: 'top', font: { size: 10 } },
+  };
+  return { traces, layout, height: Math.max(360, 22 * modes.length + 150), modes: modes.length };
+}
+
 /**
  * The rows of the cable-speed map for tolerance t: near each mode, near each 2:1 pair, the
  * multistable band of each mode's primary resonance (folds at λ, ξ), the speeds where a roller
  * lifts off or is overloaded on the stable asymptotic FRC of each mode, and the speeds at which
  * the strand-passing (Vc / strand pitch) or rope-lay (Vc / lay length) frequency meets a natural
- * frequency f_s (Vc = f_s · length). Returns { rows: [{ label, lo, hi, kind, center, detail }],
+ * frequency f_s (Vc = f_s · length). Returns { rows: [{ label, mode, lo, hi, kind, center, detail }],
  * bands, single, liftoff, vmax }.
  */
 export function speedRows(lib, state, t) {
@@ -103,12 +131,12 @@ export function speedRows(lib, state, t) {
     const nm = Math.min(modal.omega.length, Math.max(NMODES, modal.omega.filter((w) => kmh(w * (1 - t)) <= vmax).length));
     for (let s = 0; s < nm; s++) {
       const w = modal.omega[s];
-      rows.push({ label: `mode ${s + 1}`, kind: 'mode', lo: kmh(w * (1 - t)), hi: kmh(w * (1 + t)), center: kmh(w), detail: `ω${s + 1} = ${fmt(w, 5)} (${fmt(modal.freqHz[s], 4)} Hz)` });
+      rows.push({ label: `mode ${s + 1}`, mode: s + 1, kind: 'mode', lo: kmh(w * (1 - t)), hi: kmh(w * (1 + t)), center: kmh(w), detail: `ω${s + 1} = ${fmt(w, 5)} (${fmt(modal.freqHz[s], 4)} Hz)` });
     }
     for (const p of modal.ratios.pairs.filter((q) => q.order === 2)) {
       for (const [s, role] of [[p.m, 'Ω ≈ ω_m'], [p.n, 'Ω ≈ ω_n']]) {
         const w = modal.omega[s - 1];
-        rows.push({ label: `2:1 (${p.m},${p.n}), ${role}`, kind: 'pair', lo: kmh(w * (1 - t)), hi: kmh(w * (1 + t)), center: kmh(w), detail: `ω${p.n}/ω${p.m} = ${fmt(p.ratio, 5)}, σ2 = ${fmt(p.detuning, 4)}; excites mode ${s}` });
+        rows.push({ label: `2:1 (${p.m},${p.n}), ${role}`, mode: s, kind: 'pair', lo: kmh(w * (1 - t)), hi: kmh(w * (1 + t)), center: kmh(w), detail: `ω${p.n}/ω${p.m} = ${fmt(p.ratio, 5)}, σ2 = ${fmt(p.detuning, 4)}; excites mode ${s}` });
       }
     }
     const bands = [];
@@ -128,7 +156,7 @@ export function speedRows(lib, state, t) {
       if (folds.length >= 2) {
         const lo = folds[0];
         const hi = folds[folds.length - 1];
-        rows.push({ label: `multistable, mode ${s + 1}`, kind: 'multi', lo: kmh(lo), hi: kmh(hi), center: kmh(0.5 * (lo + hi)), detail: `folds at Ω = ${fmt(lo, 5)} and ${fmt(hi, 5)} (λ = ${fmt(exc.lambda, 3)}, ξ = ${fmt(exc.xi, 3)})` });
+        rows.push({ label: `multistable, mode ${s + 1}`, mode: s + 1, kind: 'multi', lo: kmh(lo), hi: kmh(hi), center: kmh(0.5 * (lo + hi)), detail: `folds at Ω = ${fmt(lo, 5)} and ${fmt(hi, 5)} (λ = ${fmt(exc.lambda, 3)}, ξ = ${fmt(exc.xi, 3)})` });
         bands.push(s + 1);
       } else if (folds.length === 1) {
         single.push(`mode ${s + 1}: one fold at Ω = ${fmt(folds[0], 5)} (${fmt(kmh(folds[0]), 4)} km/h), the other outside ω/2 < Ω < 3ω/2`);
@@ -154,7 +182,7 @@ export function speedRows(lib, state, t) {
       if (!iv.length) continue;
       const lo = Math.min(...iv.map((v) => v[0]));
       const hi = Math.max(...iv.map((v) => v[1]));
-      rows.push({ label: `${what}, mode ${s + 1}`, kind, lo: kmh(lo), hi: kmh(hi), center: kmh(0.5 * (lo + hi)), detail: `stable asymptotic states with ${kind === 'liftoff' ? 'a roller force ≤ 0 (outside the model)' : 'a roller force above the allowable load'} for Ω in [${fmt(lo, 5)}, ${fmt(hi, 5)}] (λ = ${fmt(exc.lambda, 3)}, ξ = ${fmt(exc.xi, 3)})` });
+      rows.push({ label: `${what}, mode ${s + 1}`, mode: s + 1, kind, lo: kmh(lo), hi: kmh(hi), center: kmh(0.5 * (lo + hi)), detail: `stable asymptotic states with ${kind === 'liftoff' ? 'a roller force ≤ 0 (outside the model)' : 'a roller force above the allowable load'} for Ω in [${fmt(lo, 5)}, ${fmt(hi, 5)}] (λ = ${fmt(exc.lambda, 3)}, ξ = ${fmt(exc.xi, 3)})` });
       if (kind === 'liftoff') liftoff.push(s + 1);
     }
   }
@@ -164,7 +192,7 @@ export function speedRows(lib, state, t) {
     for (let s = 0; s < nm; s++) {
       const f = modal.freqHz[s];
       const v = f * len * 3.6;
-      rows.push({ label: `${what} = f${s + 1}`, kind, lo: v * (1 - t), hi: v * (1 + t), center: v, detail: `Vc / ${fmt(len, 3)} m = f${s + 1} = ${fmt(f, 4)} Hz at Vc = ${fmt(v, 4)} km/h` });
+      rows.push({ label: `${what} = f${s + 1}`, mode: s + 1, kind, lo: v * (1 - t), hi: v * (1 + t), center: v, detail: `Vc / ${fmt(len, 3)} m = f${s + 1} = ${fmt(f, 4)} Hz at Vc = ${fmt(v, 4)} km/h` });
     }
   }
   return { rows, bands, single, liftoff, vmax };
