@@ -129,7 +129,7 @@ test('print report: parameters, Table 1, Table 2, FRC, margins and speed map; pr
   });
   assert.ok(info.tables.some(([c, n]) => /Natural frequencies/.test(c) && n === 8), JSON.stringify(info.tables));
   assert.ok(info.tables.some(([c, n]) => /Nonlinearity coefficients/.test(c) && n === 4));
-  assert.ok(info.tables.some(([c, n]) => /Model parameters/.test(c) && n > 20));
+  assert.ok(info.tables.filter(([c]) => /Model parameters/.test(c)).reduce((s, [, n]) => s + n, 0) > 20, 'the parameters (in two tables side by side)');
   assert.ok(info.plots.every((n) => n > 0), JSON.stringify(info.plots));
   assert.match(info.text, /roller-battery \d+\.\d+\.\d+/);
   assert.match(info.text, /Folds at Ω = 0\.3/);

@@ -184,3 +184,62 @@ test('item 5: the speed map labels every row, one distinct colour per kind, labe
     await context.close();
   }
 });
+
+test('item 8: the report\'s page 1 holds the case, the verdict and the key numbers; the default report is at most 4 A4 pages', async () => {
+  const { page, context, errors } = await openPage(browser, '');
+  await page.evaluate(() => { window.print = () => {}; });
+  await page.click('#print-report');
+  await page.waitForFunction(() => window.__rb.report && window.__rb.report.ready, null, { timeout: 30000 });
+  assert.equal(await page.evaluate(() => window.__rb.report.error), undefined);
+  // A4 at 96 px/in with the 12 mm margins of @page: 703 × 1032 px of content per page
+  const A4 = { width: 703, height: 1032 };
+  await page.setViewportSize(A4);
+  await page.emulateMedia({ media: 'print' });
+  await page.waitForTimeout(300);
+  const r = await page.evaluate(() => {
+    const rep = document.getElementById('report');
+    const y0 = rep.getBoundingClientRect().top;
+    const bottom = (sel) => { const e = rep.querySelector(sel); return e ? e.getBoundingClientRect().bottom - y0 : null; };
+    const key = [...rep.querySelectorAll('table')].find((t) => /Key numbers/.test(t.caption?.textContent ?? ''));
+    return {
+      h1: rep.querySelector('h1')?.textContent, kase: rep.querySelector('.report-case')?.textContent,
+      verdict: rep.querySelector('.report-verdict')?.textContent, level: rep.querySelector('.report-verdict')?.dataset.level,
+      keyRows: key ? [...key.tBodies[0].rows].map((tr) => tr.cells[0].textContent) : [],
+      keyBottom: key ? key.getBoundingClientRect().bottom - y0 : null, verdictBottom: bottom('.report-verdict'), height: rep.scrollHeight,
+    };
+  });
+  assert.match(r.h1, /report/);
+  assert.match(r.kase, /^Case: Joint fit/);
+  assert.match(r.verdict, /^DANGER at the operating speed Vc = 1\.554 km\/h/);
+  assert.equal(r.level, 'danger');
+  for (const k of ['Excitation', 'Natural frequencies f1–f8', 'Folds / multistable band', 'Largest stable P8 displacement', 'Roller loads', 'Validity']) assert.ok(r.keyRows.includes(k), `${k} in ${r.keyRows}`);
+  assert.ok(r.keyBottom !== null && r.keyBottom <= A4.height, `the key numbers end on page 1 (${r.keyBottom} px of ${A4.height})`);
+  // the pages as images (slices of the print layout), and the real pagination of the PDF
+  const pagesShown = Math.ceil(r.height / A4.height);
+  for (let i = 0; i < pagesShown; i++) await page.screenshot({ path: join(DOWNLOADS, `report-page-${i + 1}.png`), fullPage: true, clip: { x: 0, y: i * A4.height, width: A4.width, height: A4.height } });
+  const pdf = await page.pdf({ format: 'A4', printBackground: true });
+  const pages = (pdf.toString('latin1').match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+  console.log(`report: ${pages} A4 pages, page-1 key numbers end at ${Math.round(r.keyBottom)} px of ${A4.height}`);
+  assert.ok(pages >= 2 && pages <= 4, `${pages} A4 pages`);
+  // with a pinned baseline and a modified case: the comparison on page 1, the modified name
+  await page.emulateMedia({ media: 'screen' });
+  await page.setViewportSize({ width: 1400, height: 900 });
+  await page.click('#report-close');
+  await page.click('#tab-cases');
+  await settled(page);
+  await page.click('#pin-baseline');
+  await settled(page);
+  await edit(page, '#in-cableTension', '500 kN');
+  await page.click('#print-report');
+  await page.waitForFunction(() => window.__rb.report && window.__rb.report.ready, null, { timeout: 30000 });
+  const cmp = await page.evaluate(() => {
+    const t = [...document.querySelectorAll('#report table')].find((x) => /pinned baseline/.test(x.caption?.textContent ?? ''));
+    return { kase: document.querySelector('#report .report-case').textContent, rows: t ? [...t.tBodies[0].rows].map((r) => [...r.cells].map((c) => c.textContent)) : null };
+  });
+  assert.match(cmp.kase, /\(modified\)$/);
+  assert.ok(cmp.rows && cmp.rows.length >= 8, JSON.stringify(cmp.rows));
+  assert.match(cmp.rows[0][3], /%$/);
+  assert.notEqual(cmp.rows[0][1], cmp.rows[0][2], 'f1 differs from the baseline');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

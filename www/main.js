@@ -233,7 +233,7 @@ async function main() {
     box.hidden = false;
     rb.report = { ready: false };
     try {
-      const figures = await buildReport(lib, state, $('report-body'));
+      const figures = await buildReport(lib, state, $('report-body'), { caseLabel: ctx.caseLabel(), baseline: ctx.baseline ?? null, extra: computedResults() });
       rb.report = { ready: true, figures };
       return figures;
     } catch (err) {
@@ -241,6 +241,21 @@ async function main() {
       $('report-body').textContent = `The report could not be built: ${errorMessage(err)}`;
       return null;
     }
+  }
+  // the results of the views computed for the current state (2:1, exact overlays, sweep), for
+  // the report's key numbers
+  function computedResults() {
+    const out = [];
+    const text = (id) => {
+      const e = $(id);
+      return e && !e.hidden && e.textContent.trim() ? cap(e.textContent.trim(), 600) : null;
+    };
+    const fresh = (id) => views.find((v) => v.id === id)?.version === state.version;
+    if (fresh('internal') && text('ir-summary')) out.push(['2:1 internal resonance', text('ir-summary')]);
+    for (const [id, label] of [['pr-exact-summary', 'Exact FRC (harmonic balance)'], ['ir-exact-summary', 'Exact 2:1 response (harmonic balance)']]) if (text(id)) out.push([label, text(id)]);
+    const sweep = text('sweep-status');
+    if (sweep && /^Done/.test(sweep)) out.push(['Time-integration sweep', sweep]);
+    return out;
   }
   $('print-report').addEventListener('click', async () => {
     if ((await openReport()) !== null) window.print();
