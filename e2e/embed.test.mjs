@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { BASE, launch, openPage, settled, figureOverlaps } from './helpers.mjs';
+import { BASE, launch, openPage, settled, figureOverlaps, lowContrastText } from './helpers.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const ART = join(ROOT, 'artifacts');
@@ -129,7 +129,7 @@ test('the embed example and the README snippet fit their iframes', async () => {
 });
 
 for (const width of [390, 768, 1400]) {
-  test(`figures at ${width} px: axis titles, legends and subplot panels do not overlap`, async () => {
+  test(`figures at ${width} px: axis titles, legends and subplot panels do not overlap; labels at AA contrast`, async () => {
     const { page, context, errors } = await openPage(browser, '', { viewport: { width, height: 900 } });
     const found = {};
     for (const v of VIEWS) {
@@ -147,6 +147,8 @@ for (const width of [390, 768, 1400]) {
         assert.equal(n, 2, 'up and down sweep points drawn');
       }
       const bad = await figureOverlaps(page, { root: `#view-${v}` });
+      // (item 7) every label drawn on a figure at WCAG AA contrast
+      bad.push(...(await lowContrastText(page, { root: `#view-${v}` })));
       found[v] = bad;
       if (bad.length) await page.screenshot({ path: join(SHOTS, `overlap-${width}-${v}.png`), fullPage: true });
     }

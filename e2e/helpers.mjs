@@ -92,3 +92,27 @@ export function figureOverlaps(frameOrPage, { root = 'body', tol = 1, inside = f
     return out;
   }, { root, tol, inside });
 }
+
+/**
+ * Annotation texts of the Plotly figures under `root` whose contrast against their background
+ * (the annotation's own box, else white) is below `min` (WCAG AA: 4.5). Returns [{ id, text, ratio }].
+ */
+export function lowContrastText(page, { root = 'body', min = 4.5 } = {}) {
+  return page.evaluate(({ root, min }) => {
+    const rgb = (c) => (c.match(/[\d.]+/g) ?? []).map(Number);
+    const lum = ([r, g, b]) => [r, g, b].map((v) => { const s = v / 255; return s <= 0.03928 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; }).reduce((a, v, i) => a + v * [0.2126, 0.7152, 0.0722][i], 0);
+    const out = [];
+    for (const t of document.querySelector(root).querySelectorAll('.js-plotly-plot .annotation-text, .js-plotly-plot .textpoint text')) {
+      if (!t.textContent.trim() || t.closest('[data-plot-id]')?.offsetParent === null) continue;
+      const fg = rgb(getComputedStyle(t).fill);
+      const bgRect = t.closest('.annotation')?.querySelector('.bg');
+      const bgc = bgRect ? rgb(getComputedStyle(bgRect).fill) : [];
+      const opaque = bgRect && Number(getComputedStyle(bgRect).fillOpacity) * (bgc[3] ?? 1) > 0.5;
+      const bg = opaque ? bgc : [255, 255, 255];
+      const [a, b] = [lum(fg) + 0.05, lum(bg) + 0.05];
+      const ratio = Math.max(a, b) / Math.min(a, b);
+      if (ratio < min) out.push({ id: t.closest('[data-plot-id]')?.dataset.plotId, text: t.textContent.slice(0, 40), ratio: +ratio.toFixed(2) });
+    }
+    return out;
+  }, { root, min });
+}

@@ -243,3 +243,47 @@ test('item 8: the report\'s page 1 holds the case, the verdict and the key numbe
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('item 4: where the closed form is off by > 5 %: sorted, merged ranges, in km/h in engineering units, the largest difference with its place', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=primary&pr.exactH=5&pr.exactWmin=0.34&pr.exactWmax=0.38&units=eng');
+  await page.check('#pr-exact');
+  await page.waitForFunction(() => (window.__rb.exact?.pr?.runs.length ?? 0) > 0, null, { timeout: 120000 });
+  await settled(page);
+  const text = await page.textContent('#pr-exact-summary');
+  const m = /largest difference ([\d.]+) % at Ω = ([\d.]+) \(([\d.]+) km\/h\); off by more than 5 % \(or no stable counterpart\) on Ω ∈ (.*?)\.( |$)/.exec(text);
+  assert.ok(m, text);
+  const ranges = m[4].split(/, (?=\d)/).map((r) => {
+    const q = /^([\d.]+)(?:–([\d.]+))? \(([\d.]+)(?:–([\d.]+))? km\/h\)$/.exec(r);
+    assert.ok(q, `range "${r}" with its speeds`);
+    return [Number(q[1]), Number(q[2] ?? q[1]), Number(q[3]), Number(q[4] ?? q[3])];
+  });
+  for (let i = 1; i < ranges.length; i++) assert.ok(ranges[i][0] > ranges[i - 1][1], `sorted and disjoint: ${m[4]}`);
+  for (const [a, , v] of ranges) assert.ok(Math.abs(v / a - Number(m[3]) / Number(m[2])) < 0.01 * (v / a), 'km/h per unit Ω as at the largest difference');
+  const at = Number(m[2]);
+  assert.ok(at >= 0.34 && at <= 0.38, `the largest difference inside the window (${at})`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('item 7: a decimal comma is read ("0,005"), an ambiguous one named; 500 km/h is said to be above the service range', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=primary');
+  await edit(page, '#x-lambda', '0,005');
+  assert.deepEqual(await visibleErrors(page), []);
+  assert.equal(await page.evaluate(() => window.__rb.lastRecompute.ok), true);
+  assert.match(await page.evaluate(() => location.hash), /x\.lambda=0\.005(&|$)/, 'the link carries a point');
+  assert.equal(await page.inputValue('#x-lambda'), '0,005', 'what was typed stays');
+  await edit(page, '#in-mP-3', '72,5');
+  assert.deepEqual(await visibleErrors(page), []);
+  assert.match(await page.evaluate(() => location.hash), /p\.mP=[^&]*,72\.5,/, 'an array value with a decimal comma keeps the list');
+  await edit(page, '#in-cableTension', '455,000 kN');
+  assert.match(await page.textContent('#err-cableTension'), /a decimal comma or a thousands separator\? Write 455\.000 or 455000/);
+  await edit(page, '#in-cableTension', '455 kN');
+  assert.equal(await page.isVisible('#x-vc-note'), false);
+  await edit(page, '#x-vc', '500 km/h');
+  assert.equal(await page.isVisible('#x-vc-note'), true);
+  assert.match(await page.textContent('#x-vc-note'), /^500 km\/h is above the service range \(up to 30 km\/h.*ropeways run at most about 12 m\/s = 43\.2 km\/h/);
+  await edit(page, '#x-vc', '20 km/h');
+  assert.equal(await page.isVisible('#x-vc-note'), false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -359,7 +359,31 @@ export function comparisonMarks(comparison, { showlegend = true } = {}) {
   }];
 }
 
-/** "0.3000–0.3361, 0.3491" for the summary line. */
-export function rangesText(exceeds, d = 4) {
-  return exceeds.map(([a, b]) => (a === b ? fmt(a, d) : `${fmt(a, d)}–${fmt(b, d)}`)).join(', ');
+/** The comparison's Ω ranges sorted and merged where they overlap or touch: [[a, b], …]. */
+export function mergedRanges(exceeds) {
+  const out = [];
+  for (const [a0, b0] of exceeds.map(([a, b]) => [Math.min(a, b), Math.max(a, b)]).sort((x, y) => x[0] - y[0])) {
+    const last = out[out.length - 1];
+    if (last && a0 <= last[1]) last[1] = Math.max(last[1], b0);
+    else out.push([a0, b0]);
+  }
+  return out;
+}
+
+/**
+ * "0.3000–0.3361, 0.3491" for the summary line: sorted, overlapping ranges merged; with `kmh`
+ * (Ω → cable speed, engineering units) each range also in km/h.
+ */
+export function rangesText(exceeds, d = 4, kmh = null) {
+  const one = (a, b, f, k) => (a === b ? fmt(f(a), k) : `${fmt(f(a), k)}–${fmt(f(b), k)}`);
+  return mergedRanges(exceeds).map(([a, b]) => `${one(a, b, (x) => x, d)}${kmh ? ` (${one(a, b, kmh, 4)} km/h)` : ''}`).join(', ');
+}
+
+/** Where the comparison's largest |relative difference| is: { value, bigOmega } or null. */
+export function largestDifference(comparison) {
+  let best = null;
+  comparison.relativeDifference.forEach((r, i) => {
+    if (r !== null && Number.isFinite(r) && (!best || Math.abs(r) > Math.abs(best.value))) best = { value: r, bigOmega: comparison.bigOmega[i] };
+  });
+  return best;
 }

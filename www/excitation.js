@@ -23,6 +23,8 @@ export const PAPER = {
  * (ISR 2012). Put the rope's own values.
  */
 export const ROPE = { strandPitch: '0.045', layLength: '0.27' };
+/** About the fastest ropeways (detachable gondolas, 12 m/s) [km/h]: beyond it a speed is said to be unusual. */
+export const MAX_ROPEWAY_KMH = 43.2;
 /** The page's names of the excitation fields (in messages). */
 export const LABELS = {
   mode: 'Excited mode m',
@@ -58,6 +60,9 @@ export class Excitation {
     this.lay = textField(fs, { id: 'x-lay', label: 'rope lay length (f = Vc / lay)', unit: 'm', value: ROPE.layLength, onInput: () => this.fromOmega(true) });
     this.speedNote = el('p', { class: 'hint', 'aria-live': 'polite' });
     // the speed conversion's Lper against the load model's params.lPer (issue 14)
+    // a cable speed above the service range (or any ropeway's) is said at the field
+    this.vcNote = el('p', { class: 'field-note', id: 'x-vc-note', role: 'status', hidden: true });
+    this.vc.wrap.appendChild(this.vcNote);
     this.lperNote = el('p', { class: 'hint', id: 'x-lper-note', hidden: true });
     this.lper.wrap.appendChild(this.lperNote);
     fs.appendChild(this.speedNote);
@@ -166,6 +171,9 @@ export class Excitation {
     this.vc.setError(vcErr);
     if (vcErr) ok = false;
     out.vc = ok ? kmhFromOmega(out.omega, out.lper, this.tc) : null;
+    const over = ok && out.vc > out.vmax;
+    this.vcNote.hidden = !over;
+    this.vcNote.textContent = over ? `${fmt(out.vc, 4)} km/h is above the service range (up to ${fmt(out.vmax, 3)} km/h, "Service speeds up to")${out.vc > MAX_ROPEWAY_KMH ? `; ropeways run at most about 12 m/s = ${MAX_ROPEWAY_KMH} km/h` : ''}.` : '';
     return ok ? { exc: out } : { errors: true };
   }
 

@@ -309,7 +309,7 @@ export function createInternalView(ctx) {
       const ann = [];
       if (rf.saturation) {
         shapes.push({ type: 'line', xref: 'x', yref: 'paper', x0: rf.saturation.lambdaStar, x1: rf.saturation.lambdaStar, y0: 0, y1: 1, line: { color: '#2e8b57', dash: 'dot', width: 1 } });
-        ann.push({ x: Math.log10(rf.saturation.lambdaStar), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ*', showarrow: false, font: { color: '#2e8b57', size: 10 } });
+        ann.push({ x: Math.log10(rf.saturation.lambdaStar), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ*', showarrow: false, font: { color: '#1e6b41', size: 10 } });
       }
       const yf = yAxis(rf);
       const ext = extended ? ` λ range extended from ${fmt(extended.from, 3)} (the paper's) down to ${fmt(extended.to, 3)}: this model's λ* = ${fmt(extended.lstar, 3)}; the paper's λ = 8.27e−3 and 0.21 are ${fmt(8.27e-3 / extended.lstar, 3)} and ${fmt(0.21 / extended.lstar, 3)} λ* here.` : '';

@@ -7,7 +7,7 @@ import { el, fmt } from './util.js';
 import { PlotCard, COLORS, branchTraces } from './plot.js';
 import { kmhFromOmega } from './units.js';
 import { EXACT_COLOR, exactTraces } from './exact.js';
-import { sweepPointLoads, summaryText, LIFTOFF_COLOR } from './rollers.js';
+import { sweepPointLoads, summaryText, LIFTOFF_COLOR, LIFTOFF_TEXT } from './rollers.js';
 
 const ROLLERS = ['P1', 'P2', 'P3', 'P4', 'P5', 'P6', 'P7', 'P8'];
 const kN = (v) => v / 1e3;
@@ -69,7 +69,7 @@ export function createLoadsView(ctx) {
       barmode: 'group', xaxis: { title: { text: 'roller' } }, yaxis: { title: { text: 'contact force N [kN]' }, zeroline: false },
       shapes: [hline(0, LIFTOFF_COLOR, 'solid'), hline(kN(law.allowableLoad), '#c0392b', 'dash')],
       annotations: [
-        { xref: 'paper', x: 1, y: 0, yref: 'y', xanchor: 'right', yanchor: 'top', text: 'N = 0: lift-off', showarrow: false, font: { color: LIFTOFF_COLOR, size: 11 } },
+        { xref: 'paper', x: 1, y: 0, yref: 'y', xanchor: 'right', yanchor: 'top', text: 'N = 0: lift-off', showarrow: false, font: { color: LIFTOFF_TEXT, size: 11 } },
         { xref: 'paper', x: 1, y: kN(law.allowableLoad), yref: 'y', xanchor: 'right', yanchor: 'bottom', text: `allowable ${fmt(kN(law.allowableLoad), 4)} kN`, showarrow: false, font: { color: '#c0392b', size: 11 } },
       ],
     }, { parameters: params, options: { ...opts, bigOmega: exc.omega, staticLoadsKN: statics, allowableKN: kN(law.allowableLoad) }, curves: cols });
@@ -112,7 +112,7 @@ export function createLoadsView(ctx) {
         { type: 'line', xref: 'paper', x0: 0, x1: 1, yref: 'y', y0: level, y1: level, line: { color: LIFTOFF_COLOR, width: 1.5 } },
         { type: 'line', xref: 'x', x0: exc.omega, x1: exc.omega, yref: 'paper', y0: 0, y1: 1, line: { color: '#2e8b57', width: 1.5, dash: 'dot' } },
       ],
-      annotations: [{ xref: 'paper', x: 0.01, y: level, yref: 'y', xanchor: 'left', yanchor: 'top', text: levelText, showarrow: false, font: { color: LIFTOFF_COLOR, size: 11 } }],
+      annotations: [{ xref: 'paper', x: 0.01, y: level, yref: 'y', xanchor: 'left', yanchor: 'top', text: levelText, showarrow: false, font: { color: LIFTOFF_TEXT, size: 11 } }],
     });
     const m = along('margin');
     margin.render(m.t, layoutOf('min N / N_static', 0, 'lift-off (outside the model below)', m.range), { parameters: params, options: { ...opts, lper: exc.lper, tc: modal.tc }, curves: m.c });

@@ -2,7 +2,7 @@
 // library's fields); the metadata below only gives groups, labels and units. Inputs are text
 // fields: what the user typed is never rewritten; invalid values are marked at the field with
 // the library's message.
-import { el, parseNumber, numText, inputText, plainMessage } from './util.js';
+import { el, parseNumber, numText, inputText, plainMessage, decimalPoint } from './util.js';
 import { parseQuantity } from './units.js';
 
 /** Field metadata: group, label (plain text), unit, element names for arrays. */
@@ -111,7 +111,9 @@ export function inputValue(input, parse = parseNumber) {
 
 /** The text of an input for the URL: its full value while unchanged, else what was typed. */
 function inputUrlText(input) {
-  const t = input.value.trim();
+  // (a decimal comma becomes a point: commas separate an array's values in the link)
+  const dp = decimalPoint(input.value.trim());
+  const t = typeof dp === 'string' ? dp : input.value.trim();
   if (input.__full && t === input.__full.shown) return numText(input.__full.value);
   return t;
 }

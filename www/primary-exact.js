@@ -7,7 +7,8 @@
 import { fmt } from './util.js';
 import { textField } from './controls.js';
 import { numberInput } from './url-state.js';
-import { ExactOverlay, exactTraces, exactSpecialTraces, exactCurves, comparisonBands, comparisonMarks, rangesText, intField, numField, EXACT_COLOR } from './exact.js';
+import { ExactOverlay, exactTraces, exactSpecialTraces, exactCurves, comparisonBands, comparisonMarks, rangesText, largestDifference, intField, numField, EXACT_COLOR } from './exact.js';
+import { engineering, kmhFromOmega } from './units.js';
 
 const LOAD_TEXT = { rollers: 'load at the rollers', mode: 'load on mode m only' };
 const pct = (v) => `${fmt(100 * v, 3)} %`;
@@ -55,12 +56,18 @@ export function createPrimaryExact(ctx, { last, load, redraw }) {
       const parts = [
         `Exact (harmonic balance, H = ${r.harmonics}, ${LOAD_TEXT[o.load] ?? o.load} (the sweep's load selector), Ω ∈ [${fmt(o.omega[0], 4)}, ${fmt(o.omega[1], 4)}]${v.fresh ? '' : ', for the previous inputs'}): ` +
           `${r.branches.map((b) => `${b.kind === 'periodic' ? 'Ω-periodic' : 'Ω/2'} branch ${b.bigOmega.length} points`).join(', ')}` +
-          (kinds.length ? `; ${kinds.map(([k, l]) => `${k} at Ω = ${l.map((s) => fmt(s.bigOmega, 4)).join(', ')}`).join('; ')}.` : '; no special point.'),
+          (kinds.length ? `; ${kinds.map(([k, l]) => `${k} at Ω = ${l.map((s) => s.bigOmega).sort((a, b) => a - b).map((w) => fmt(w, 4)).join(', ')}`).join('; ')}.` : '; no special point.'),
       ];
       if (c) {
+        // in engineering units the Ω values also as cable speeds; the largest difference with its place
+        const st = ctx.state?.();
+        const kmh = engineering() && st ? (w) => kmhFromOmega(w, st.exc.lper, st.modal.tc) : null;
+        const big = largestDifference(c);
+        const where = big ? ` at Ω = ${fmt(big.bigOmega, 5)}${kmh ? ` (${fmt(kmh(big.bigOmega), 4)} km/h)` : ''}` : '';
+        const largest = `largest difference ${pct(c.maxAbsDifference)}${where}`;
         parts.push(c.exceeds.length
-          ? `Asymptotic (eq. 33, full basis) against the exact stable branch: largest difference ${pct(c.maxAbsDifference)}; off by more than ${pct(c.tolerance)} (or no stable counterpart) on Ω ∈ ${rangesText(c.exceeds)}.`
-          : `Asymptotic (eq. 33, full basis) against the exact stable branch: within ${pct(c.tolerance)} everywhere (largest difference ${pct(c.maxAbsDifference)}).`);
+          ? `Asymptotic (eq. 33, full basis) against the exact stable branch: ${largest}; off by more than ${pct(c.tolerance)} (or no stable counterpart) on Ω ∈ ${rangesText(c.exceeds, 4, kmh)}.`
+          : `Asymptotic (eq. 33, full basis) against the exact stable branch: within ${pct(c.tolerance)} everywhere (${largest}).`);
       }
       if (cv) {
         parts.push(cv.relativeChange === null || cv.relativeChange === undefined

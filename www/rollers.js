@@ -5,6 +5,8 @@
 import { fmt } from './util.js';
 
 export const LIFTOFF_COLOR = '#e67e22';
+/** The same orange dark enough for text on white (5.2:1, WCAG AA; the marker orange is 2.8:1). */
+export const LIFTOFF_TEXT = '#a54b00';
 
 /** Min / max force per roller and the smallest margin of a sweep point, from the library's
  * static loads and stiffnesses (`rollerLoads.staticLoads`, `.stiffness` of any result). */

@@ -1,7 +1,7 @@
 // Physical units: the unit suffixes an input accepts ("455 kN", "28 km/h", "30 mm"; the
 // field's dimension only), and the unit toggle of the results (nondimensional model units or
 // engineering units: mm, m/s², kN, Hz, Ω also as cable speed in km/h).
-import { parseNumber, quote } from './util.js';
+import { parseNumber, quote, decimalPoint } from './util.js';
 
 /**
  * Dimensions: each a map unit → factor to the dimension's SI unit (the first entry), a number
@@ -49,10 +49,14 @@ const QTY_RE = /^\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)\s*([^\d\s+-.][^]
  * Parse a number with an optional unit suffix of the field's dimension, into the field's unit:
  * `parseQuantity("455 kN", "N")` → { value: 455000 }; `parseQuantity("30 kg", "m")` →
  * { error: '"30 kg": kg is not a unit of length (use m, mm, cm, km)' }. A bare number is in
- * the field's unit. Fields without a unit (nondimensional) take bare numbers only.
+ * the field's unit. Fields without a unit (nondimensional) take bare numbers only. A decimal
+ * comma is read as a point (util.js decimalPoint).
  */
 export function parseQuantity(text, fieldUnit) {
-  const t = String(text).trim();
+  // a decimal comma ("0,005") is read as a point; an ambiguous one ("1,000") is an error
+  const dp = decimalPoint(text);
+  if (typeof dp !== 'string') return dp;
+  const t = dp;
   const bare = parseNumber(t);
   if (bare !== null) return { value: bare };
   const m = QTY_RE.exec(t);

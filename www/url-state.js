@@ -4,6 +4,8 @@
 // value gives a message (and is not applied). Values only ever reach inputs' `.value` and
 // numbers; they are never inserted as HTML.
 
+import { decimalPoint } from './util.js';
+
 const KEY_RE = /^[a-z][A-Za-z0-9]*(\.[A-Za-z0-9]+)*$/;
 
 export class UrlState {
@@ -98,7 +100,13 @@ export function numberInput(input, { def, integer = false, count = 1, min, allow
     }
     return null;
   };
-  return { get: () => input.value.trim(), set: (v) => (input.value = v), def: typeof def === 'function' ? def : () => def, check };
+  // one number: a decimal comma goes into the link as a point ("0,005" → x.lambda=0.005)
+  const get = () => {
+    const t = input.value.trim();
+    const dp = count === 1 ? decimalPoint(t) : t;
+    return typeof dp === 'string' ? dp : t;
+  };
+  return { get, set: (v) => (input.value = v), def: typeof def === 'function' ? def : () => def, check };
 }
 
 /** A control for a <select>: the value must be one of its options. */

@@ -29,6 +29,19 @@ export function parseNumber(s) {
   return Number.isFinite(v) ? v : null;
 }
 
+/**
+ * A decimal comma read as a point ("0,005" → "0.005", "2,5 kN" → "2.5 kN"), or { error } when
+ * it is ambiguous: a non-zero integer part and exactly three digits after the comma ("1,000"
+ * could be a thousands separator). Text without a comma is returned as it is.
+ */
+export function decimalPoint(text) {
+  const t = String(text).trim();
+  const m = /^([+-]?)(\d+),(\d+)((?:[eE][+-]?\d+)?(?:\s*\S.*)?)$/.exec(t);
+  if (!m || t.indexOf(',') !== t.lastIndexOf(',')) return t;
+  if (!/^0+$/.test(m[2]) && m[3].length === 3) return { error: `${quote(t)}: a decimal comma or a thousands separator? Write ${m[1]}${m[2]}.${m[3]} or ${m[1]}${m[2]}${m[3]}` };
+  return `${m[1]}${m[2]}.${m[3]}${m[4]}`;
+}
+
 /** Comma-separated list of strict numbers, or null. */
 export function parseList(s) {
   const parts = String(s).split(',');
