@@ -621,7 +621,7 @@ test('exact (harmonic balance) overlay on the primary resonance: worker, progres
   const summary = await page.textContent('#pr-exact-summary');
   assert.match(summary, /^Exact \(harmonic balance, H = 5, load at the rollers \(the sweep.s load selector\), Ω ∈ \[0\.34, 0\.38\]\)/);
   assert.match(summary, /LP at Ω = 0\.349\d*, 0\.36\d+/);
-  assert.match(summary, /largest difference [\d.]+ %; off by more than 5 % .* on Ω ∈ 0\.3/);
+  assert.match(summary, /largest difference [\d.]+ % at Ω = 0\.3\d+; off by more than 5 % .* on Ω ∈ 0\.3/);
   assert.match(summary, /Truncation check H = 5 → 7 at a = [\d.]+: relative change /);
   // P8, A2, B1, C: the exact outputs on the four panels
   const outs = await traces(page, 'pr.outputs');

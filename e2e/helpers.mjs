@@ -53,8 +53,8 @@ export async function settled(page) {
 
 /**
  * The layout boxes of the Plotly figures under `root` (a selector; default the whole page) that
- * intersect where they must not: the subplot panels, the axis titles and the legend of each
- * figure, pairwise (by more than `tol` px each way). Returns [{ id, a, b, overlap }] (empty when
+ * intersect where they must not: the subplot panels, the axis titles, the legend and the
+ * validity label of each figure, pairwise (by more than `tol` px each way). Returns [{ id, a, b, overlap }] (empty when
  * the figures read), plus, with `inside`, the boxes that leave the viewport.
  */
 export function figureOverlaps(frameOrPage, { root = 'body', tol = 1, inside = false } = {}) {
@@ -75,6 +75,8 @@ export function figureOverlaps(frameOrPage, { root = 'body', tol = 1, inside = f
         const cls = e.getAttribute('class') ?? '';
         if (/^g-[xy]\d*title$/.test(cls) && e.textContent.trim()) items.push([cls.slice(2), box(e)]);
       });
+      // the validity label: above the axes, never over a curve (issue 22, item 3)
+      div.querySelectorAll('.annotation').forEach((a) => /outside the model's validity/.test(a.textContent) && items.push(['validity label', box(a)]));
       const lg = div.querySelector('.infolayer .legend');
       if (lg) items.push(['legend', box(lg.querySelector('.bg') ?? lg)]);
       const list = items.filter(([, b]) => b);

@@ -183,7 +183,11 @@ export class PlotCard {
     this.plotDiv.style.height = `${height}px`;
     this.baseHeight = height;
     this.note = el('p', { class: 'plot-note', hidden: true });
-    this.warning = el('p', { class: 'plot-warning', role: 'alert', hidden: true });
+    // the validity warnings: one line (the short forms), the details on request (the same
+    // warnings stand above several cards of a view; folded they do not push the figures down)
+    this.warningLine = el('summary');
+    this.warningText = el('p');
+    this.warning = el('details', { class: 'plot-warning', role: 'alert', hidden: true }, [this.warningLine, this.warningText]);
     this.warnings = [];
     this.tools = exportTools(this, title);
     this.card = el('figure', { class: `plot-card${wide ? ' wide' : ''}${span === 2 ? ' span2' : ''}`, 'data-plot-id': id }, [
@@ -232,10 +236,13 @@ export class PlotCard {
     } else if (this.narrow) this.applyHeight(this.baseHeight);
     if (this.units && engineering()) ({ traces, layout } = toEngineering(traces, layout, this.units));
     if (this.warnings.length) {
+      // above the axes, at the left, in a top margin grown for it: never over a curve or a fold
       const err = this.warnings.some((w) => w.level === 'error');
+      const m = layout.margin ?? BASE_LAYOUT.margin;
       layout = {
         ...layout,
-        annotations: [...(layout.annotations ?? []), { xref: 'paper', yref: 'paper', x: 0.5, y: 0.98, xanchor: 'center', yanchor: 'top', showarrow: false, text: `⚠ ${err ? 'far ' : ''}outside the model's validity`, font: { color: '#8a1c12', size: 13 }, bgcolor: 'rgba(253,236,234,0.9)', bordercolor: '#8a1c12', borderwidth: 1 }],
+        margin: { ...m, t: Math.max(m.t ?? 0, 16) + 22 },
+        annotations: [...(layout.annotations ?? []), { name: 'validity', xref: 'paper', yref: 'paper', x: 0, y: 1, xanchor: 'left', yanchor: 'bottom', yshift: 4, showarrow: false, text: `⚠ ${err ? 'far ' : ''}outside the model's validity`, font: { color: '#8a1c12', size: 12 }, bgcolor: 'rgba(253,236,234,0.95)', bordercolor: '#8a1c12', borderwidth: 1 }],
       };
     }
     this.pending = null;
@@ -267,7 +274,8 @@ export class PlotCard {
   /** Validity warnings of the figure's result ([{ level, text }], validity.js): shown above it and on it. */
   setWarnings(list) {
     this.warnings = list ?? [];
-    this.warning.textContent = this.warnings.map((w) => `⚠ ${w.text}`).join('\n');
+    this.warningLine.textContent = `⚠ Outside the model's validity: ${this.warnings.map((w) => w.short ?? w.text).join('; ')}`;
+    this.warningText.textContent = this.warnings.map((w) => w.text).join('\n');
     this.warning.hidden = this.warnings.length === 0;
     this.card.classList.toggle('warned', this.warnings.length > 0);
   }
