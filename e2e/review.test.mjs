@@ -287,3 +287,16 @@ test('item 7: a decimal comma is read ("0,005"), an ambiguous one named; 500 km/
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('item 11 and 7: a glossary of the symbols; every figure has a text alternative (axes, ranges, curves)', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=primary');
+  const terms = await page.$$eval('#glossary dt', (ds) => ds.map((d) => d.textContent));
+  for (const t of ['λ', 'ξ', 'Ω', 'σ, σ1, σ2', 'a, a_m, a_n', 'Γ', 'saturation, λ*']) assert.ok(terms.includes(t), `${t} in ${terms}`);
+  await page.click('#glossary > summary');
+  assert.equal(await page.isVisible('#glossary dd'), true);
+  const alts = await page.$$eval('#view-primary .plot[aria-describedby]', (ds) => ds.map((d) => [d.closest('[data-plot-id]').dataset.plotId, document.getElementById(d.getAttribute('aria-describedby'))?.textContent ?? '']));
+  assert.ok(alts.length >= 4, JSON.stringify(alts));
+  for (const [id, t] of alts) assert.match(t, /Axes: .*Ω from 0\.3\d* to 0\.[34]\d*.* \d+ curves?: /, `${id}: ${t}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

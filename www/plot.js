@@ -183,6 +183,9 @@ export class PlotCard {
     this.plotDiv.style.height = `${height}px`;
     this.baseHeight = height;
     this.note = el('p', { class: 'plot-note', hidden: true });
+    // a text alternative of the figure (screen readers; the image itself is role=img)
+    this.alt = el('p', { class: 'visually-hidden', id: `alt-${id.replace(/[^A-Za-z0-9]/g, '-')}` });
+    this.plotDiv.setAttribute('aria-describedby', this.alt.id);
     // the validity warnings: one line (the short forms), the details on request (the same
     // warnings stand above several cards of a view; folded they do not push the figures down)
     this.warningLine = el('summary');
@@ -194,6 +197,7 @@ export class PlotCard {
       el('figcaption', { text: title }),
       this.warning,
       this.plotDiv,
+      this.alt,
       this.note,
       this.tools,
     ]);
@@ -248,6 +252,7 @@ export class PlotCard {
     this.pending = null;
     this.rendered = true;
     const t0 = performance.now();
+    this.alt.textContent = describeFigure(this.title, traces, layout);
     let p = Plotly.react(this.plotDiv, traces, placeLegendAndAxes(layout), CONFIG);
     stats.draws += 1;
     stats.drawMs += performance.now() - t0;
@@ -373,6 +378,30 @@ export function branchTraces(x, y, stable, { name, color, legendgroup, showlegen
       hovertemplate: `${hover ?? name}<br>%{x:.5g}, %{y:.5g}<extra>${r.stable ? 'stable' : 'unstable'}</extra>`,
     };
   });
+}
+
+/**
+ * A text alternative of a figure: its axes (title and range of the data) and its named curves,
+ * e.g. "Modal amplitude a (FRC). x: Ω from 0.3126 to 0.4261; y: modal amplitude a from 0 to
+ * 0.4856. 7 curves: branch 1 (stable), …".
+ */
+export function describeFigure(title, traces, layout) {
+  const axes = {};
+  for (const t of traces) {
+    for (const xy of ['x', 'y']) {
+      const ref = t[`${xy}axis`] ?? xy;
+      const name = `${xy}axis${ref.slice(1)}`;
+      const vals = Array.from(t[xy] ?? []).filter((v) => typeof v === 'number' && Number.isFinite(v));
+      if (!vals.length) continue;
+      const a = (axes[name] ??= { lo: Infinity, hi: -Infinity });
+      for (const v of vals) { if (v < a.lo) a.lo = v; if (v > a.hi) a.hi = v; }
+    }
+  }
+  const titleOf = (n) => { const t = layout[n]?.title; return (typeof t === 'object' ? t?.text : t) || n.replace('axis', ''); };
+  const r = (v) => Number(v.toPrecision(4));
+  const ax = Object.entries(axes).map(([n, a]) => `${titleOf(n)} from ${r(a.lo)} to ${r(a.hi)}`);
+  const names = [...new Set(traces.filter((t) => t.name && t.showlegend !== false).map((t) => t.name))];
+  return `${title}. ${ax.length ? `Axes: ${ax.join('; ')}.` : 'No data.'} ${names.length} curve${names.length === 1 ? '' : 's'}${names.length ? `: ${names.slice(0, 12).join(', ')}${names.length > 12 ? ', …' : ''}` : ''}.`;
 }
 
 /** `text` broken into lines of at most `n` characters at spaces. */
