@@ -300,3 +300,28 @@ test('item 11 and 7: a glossary of the symbols; every figure has a text alternat
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('item 9: against a pinned baseline the Cases view lists what differs, the fold and lift-off speeds, and flags a Γ driven by a near-2:1 pair', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=cases');
+  await page.click('#pin-baseline');
+  await settled(page);
+  for (let i = 0; i < 8; i++) await edit(page, `#in-contactStiffness-${i}`, String(Number(await page.inputValue(`#in-contactStiffness-${i}`)) * 1.2));
+  await edit(page, '#in-cableTension', '500 kN');
+  const items = await page.$$eval('#baseline-diff li', (ls) => ls.map((l) => l.textContent));
+  assert.match(items[0], /^What differs from the baseline \(2\):/);
+  assert.ok(items.some((t) => /^K\b.*contact stiffness.*: every value ×1\.2$/.test(t)), JSON.stringify(items));
+  assert.ok(items.some((t) => /^N0 \(cable tension\): 455070 → 500000 \(9\.87\d* %\)$/.test(t)), JSON.stringify(items));
+  const rows = await page.$$eval('#compare-table tbody tr', (rs) => rs.map((r) => [...r.cells].map((c) => c.textContent)));
+  const row = (q) => rows.find((r) => r[0] === q);
+  for (const q of ['fold 1: Vc [km/h]', 'fold 2: Vc [km/h]', 'first lift-off: Vc [km/h]']) {
+    assert.ok(row(q), `${q} in ${rows.map((r) => r[0])}`);
+    assert.match(row(q)[4], /%$/);
+  }
+  const flag = await page.isVisible('#baseline-flags') ? await page.textContent('#baseline-flags') : '';
+  const g = rows.filter((r) => /^Γ\d full basis$/.test(r[0])).map((r) => [r[0], Number(r[4].replace(' %', ''))]);
+  const big = g.filter(([, p]) => Math.abs(p) > 50);
+  if (big.length) assert.match(flag, /near-2:1 pair/, `${JSON.stringify(big)} flagged: ${flag}`);
+  else assert.equal(flag, '');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -7,8 +7,8 @@ import { PlotCard, COLORS, branchTraces } from './plot.js';
 import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
 import { download } from './export.js';
-import { FIELD_META, fieldLabel, pageMessage } from './params.js';
-import { parseQuantity } from './units.js';
+import { FIELD_META, fieldLabel, pageMessage, flatFields } from './params.js';
+import { parseQuantity, kmhFromOmega } from './units.js';
 
 /** The case file format (save → load). */
 export const CASE_FORMAT = 'roller-battery-case';
@@ -71,6 +71,8 @@ export function createCasesView(ctx) {
   actions.append(pinBtn, clearBtn, saveBtn, loadLabel);
   const message = el('p', { class: 'error', id: 'case-message', role: 'alert', hidden: true });
   const status = el('p', { class: 'hint', id: 'baseline-status', 'aria-live': 'polite', text: 'No baseline pinned: pin the current case, change parameters, and this view shows what changed.' });
+  const diff = el('ul', { class: 'hint', id: 'baseline-diff', hidden: true });
+  const flags = el('p', { class: 'field-note', id: 'baseline-flags', hidden: true });
   const table = el('table', { id: 'compare-table' });
   const sens = el('div', { class: 'controls' });
   const sensField = selectField(sens, { id: 'sens-field', label: 'sensitivity of ω1..ω8 to', options: SENS_FIELDS.filter((k) => FIELD_META[k]).map((k) => [k, fieldLabel(k)]), value: 'cableTension', onChange: s });
@@ -78,7 +80,7 @@ export function createCasesView(ctx) {
   ctx.url.add('cs.field', selectInput(sensField.select, 'cableTension'));
   ctx.url.add('cs.range', numberInput(sensRange.input, { def: '50', min: 0 }));
   const grid = el('div', { class: 'grid' });
-  panel.append(el('h2', { text: 'Cases: baseline, save and load, sensitivity' }), actions, message, status, el('div', { class: 'table-wrap' }, [table]), sens, grid);
+  panel.append(el('h2', { text: 'Cases: baseline, save and load, sensitivity' }), actions, message, status, diff, el('div', { class: 'table-wrap' }, [table]), flags, sens, grid);
   const frcCard = new PlotCard(grid, { id: 'cs.frc', title: 'FRC of the excited mode: current (colour) and baseline (grey)', height: 330, units: { xaxis: 'omega' } });
   const sensCard = new PlotCard(grid, { id: 'cs.sensitivity', title: 'Natural frequencies against one parameter', height: 360, units: { yaxis: 'hz' } });
 
@@ -90,11 +92,11 @@ export function createCasesView(ctx) {
     const nl = lib.nonlinearity(params, { modes: GAMMA_MODES.filter((m) => m <= modal.omega.length) });
     let frc = null;
     try {
-      frc = lib.primaryResonance(params, { mode: exc.mode, lambda: exc.lambda, xi: exc.xi, sigma: state.sigma(exc.mode), outputs: false });
+      frc = lib.primaryResonance(params, { mode: exc.mode, lambda: exc.lambda, xi: exc.xi, sigma: state.sigma(exc.mode) }); // (with the outputs: the roller loads)
     } catch {
       frc = null; // no modal force on this mode: the table still compares
     }
-    return { params: structuredClone(params), exc: { ...exc }, omega: Array.from(modal.omega.slice(0, NMODES)), hz: Array.from(modal.freqHz.slice(0, NMODES)), gamma: nl.modes.map((m) => ({ mode: m.mode, one: m.gammaOneMode, full: m.gammaFull })), frc, label: ctx.caseLabel?.() ?? 'case' };
+    return { params: structuredClone(params), exc: { ...exc }, tc: modal.tc, pairs: modal.ratios.pairs.filter((q) => q.order === 2).map((q) => ({ m: q.m, n: q.n, ratio: q.ratio })), omega: Array.from(modal.omega.slice(0, NMODES)), hz: Array.from(modal.freqHz.slice(0, NMODES)), gamma: nl.modes.map((m) => ({ mode: m.mode, one: m.gammaOneMode, full: m.gammaFull })), frc, label: ctx.caseLabel?.() ?? 'case' };
   }
 
   pinBtn.addEventListener('click', () => {
@@ -164,6 +166,14 @@ export function createCasesView(ctx) {
     });
     const aMax = (r) => (r && r.aMax !== null && r.aMax !== undefined ? r.aMax : null);
     if (cur.frc || baseline?.frc) rows.push([`peak a of mode ${cur.exc.mode} (F/(ωC))`, aMax(baseline?.frc), aMax(cur.frc)]);
+    // where it matters on the line: the folds, the first lift-off and overload as cable speeds
+    const speed = (c, w) => (c && w !== null && w !== undefined ? kmhFromOmega(w, c.exc.lper, c.tc) : null);
+    const folds = (c) => (c?.frc ? c.frc.folds.map((f) => f.bigOmega).sort((a, b) => a - b) : []);
+    for (const i of [0, 1]) if (folds(cur)[i] !== undefined || folds(baseline)[i] !== undefined) rows.push([`fold ${i + 1}: Vc [km/h]`, speed(baseline, folds(baseline)[i]), speed(cur, folds(cur)[i])]);
+    const first = (c, k) => c?.frc?.rollerLoads?.[k]?.param ?? null;
+    for (const [k, what] of [['firstLiftOff', 'first lift-off'], ['firstOverload', 'first overload']]) {
+      if (first(cur, k) !== null || first(baseline, k) !== null) rows.push([`${what}: Vc [km/h]`, speed(baseline, first(baseline, k)), speed(cur, first(cur, k))]);
+    }
     table.replaceChildren(
       el('caption', { text: baseline ? `Current case against the baseline “${baseline.label}” pinned at ${baseline.at}` : 'Current case (pin a baseline to compare)' }),
       el('thead', {}, [el('tr', {}, head.map((h) => el('th', { scope: 'col', text: h })))]),
@@ -171,6 +181,42 @@ export function createCasesView(ctx) {
         ? [el('td', { text: q }), el('td', { class: 'num', text: fmt(b, 6) }), el('td', { class: 'num', text: fmt(c, 6) }), el('td', { class: 'num delta', text: b === undefined || b === null || c === null ? '—' : fmt(c - b, 4) }), el('td', { class: 'num delta-pct', text: b === undefined || b === null || c === null ? '—' : pct(c, b) })]
         : [el('td', { text: q }), el('td', { class: 'num', text: fmt(c, 6) })]))),
     );
+  }
+
+  /** What differs from the baseline (every parameter and excitation value), and a flag on a Γ
+   * that changes by more than half when a near-2:1 pair involves its mode (the near-resonant
+   * denominator ω_n − 2ω_m of the quadratic terms then drives Γ). */
+  function drawDiff(cur) {
+    diff.hidden = !baseline;
+    flags.hidden = true;
+    if (!baseline) return;
+    const b = new Map(flatFields(baseline.params));
+    const items = [];
+    for (const [path, v] of flatFields(cur.params)) {
+      const w = b.get(path);
+      const vs = [].concat(v);
+      const ws = [].concat(w);
+      const changed = vs.map((x, i) => (x !== ws[i] ? i : -1)).filter((i) => i >= 0);
+      if (!changed.length) continue;
+      const num = (x) => (typeof x === 'number' ? String(Number(x.toPrecision(6))) : String(x));
+      const one = (i) => `${num(ws[i])} → ${num(vs[i])}${typeof ws[i] === 'number' && ws[i] !== 0 && typeof vs[i] === 'number' ? ` (${pct(vs[i], ws[i])})` : ''}`;
+      // an array scaled as a whole (to the 6 digits the inputs show) is said once
+      items.push(Array.isArray(v) && changed.length === vs.length && vs.every((x, i) => typeof x === 'number' && ws[i] !== 0 && Math.abs(x / ws[i] / (vs[0] / ws[0]) - 1) < 1e-5)
+        ? `${fieldLabel(path)}: every value ×${fmt(vs[0] / ws[0], 5)}`
+        : `${Array.isArray(v) ? changed.map((i) => `${fieldLabel(path, i)}: ${one(i)}`).join('; ') : `${fieldLabel(path)}: ${one(0)}`}`);
+    }
+    for (const k of ['mode', 'lambda', 'xi', 'omega', 'lper']) if (cur.exc[k] !== baseline.exc[k]) items.push(`excitation ${k}: ${String(Number(baseline.exc[k].toPrecision(6)))} → ${String(Number(cur.exc[k].toPrecision(6)))}`);
+    diff.replaceChildren(el('li', { text: items.length ? `What differs from the baseline (${items.length}):` : 'Nothing differs from the baseline.' }), ...items.slice(0, 40).map((t) => el('li', { text: t })));
+    const big = cur.gamma.flatMap((g) => {
+      const x = baseline.gamma.find((y) => y.mode === g.mode);
+      return x ? [['full', 'full basis'], ['one', 'one-mode']].filter(([k]) => x[k] && Math.abs(g[k] / x[k] - 1) > 0.5).map(([k, basis]) => ({ mode: g.mode, basis, now: g[k], was: x[k] })) : [];
+    });
+    const why = big.map((g) => {
+      const pair = cur.pairs.find((q) => q.m === g.mode || q.n === g.mode);
+      return `Γ${g.mode} (${g.basis}) changes by ${pct(g.now, g.was)}${pair ? `: mode ${g.mode} is in the near-2:1 pair (${pair.m}, ${pair.n}) (ω${pair.n}/ω${pair.m} = ${fmt(pair.ratio, 4)}), likely what drives it: the pair's near-resonant denominator ω${pair.n} − 2ω${pair.m} in the quadratic terms turns a small change of the frequencies into a large one of Γ` : ''}`;
+    });
+    flags.textContent = why.length ? `⚑ ${why.join('. ')}.` : '';
+    flags.hidden = !why.length;
   }
 
   function drawFrc(cur) {
@@ -233,6 +279,7 @@ export function createCasesView(ctx) {
     last = cur;
     status.textContent = baseline ? `Baseline: ${baseline.label} (pinned at ${baseline.at}). Current: ${cur.label}.` : 'No baseline pinned: pin the current case, change parameters, and this view shows what changed.';
     drawTable(cur);
+    drawDiff(cur);
     drawFrc(cur);
     drawSensitivity(state);
   }
