@@ -305,7 +305,23 @@ test('item 9: against a pinned baseline the Cases view lists what differs, the f
   const { page, context, errors } = await openPage(browser, 'view=cases');
   await page.click('#pin-baseline');
   await settled(page);
-  for (let i = 0; i < 8; i++) await edit(page, `#in-contactStiffness-${i}`, String(Number(await page.inputValue(`#in-contactStiffness-${i}`)) * 1.2));
+  // a 20 % stiffer lining is one edit: "scale all by" 1,2 (a bad factor is named, nothing changes)
+  const k0 = await page.evaluate(() => window.__rb && document.getElementById('in-contactStiffness-0').value);
+  await page.fill('#scale-contactStiffness', 'x2');
+  await page.click('#scale-contactStiffness-apply');
+  assert.match(await page.textContent('#err-contactStiffness'), /scale factor "x2" must be a number > 0/);
+  assert.equal(await page.inputValue('#in-contactStiffness-0'), k0);
+  const n = await page.evaluate(() => window.__rb.recomputes.length);
+  await page.fill('#scale-contactStiffness', '1,2');
+  await page.click('#scale-contactStiffness-apply');
+  await page.waitForFunction((k) => window.__rb.recomputes.length > k, n);
+  await settled(page);
+  const ks = await page.evaluate(async () => {
+    const l = await import('./pkg/roller_battery.js');
+    return [l.defaultParams().contactStiffness, window.__rb.lastRecompute.ok];
+  });
+  assert.equal(ks[1], true);
+  for (let i = 0; i < 8; i++) assert.ok(Math.abs(Number(await page.inputValue(`#in-contactStiffness-${i}`)) / (1.2 * ks[0][i]) - 1) < 1e-5, `P${i + 1} ×1.2`);
   await edit(page, '#in-cableTension', '500 kN');
   const items = await page.$$eval('#baseline-diff li', (ls) => ls.map((l) => l.textContent));
   assert.match(items[0], /^What differs from the baseline \(2\):/);

@@ -195,7 +195,10 @@ export class ParamEditor {
       const head = array
         ? el('span', { class: 'label', id: labelId, text: `${meta.label} [${meta.unit}]` })
         : el('label', { class: 'label', id: labelId, for: inputs[0].id, text: `${meta.label} [${meta.unit}]` });
-      row.append(head, el('div', { class: 'inputs' }, inputs), msg);
+      row.append(head, el('div', { class: 'inputs' }, inputs));
+      // an array of numbers can be scaled as a whole ("20 % stiffer lining": × 1.2 on P1..P8)
+      if (array && !meta.choice && !meta.optionalArray && !meta.integer) row.append(this.scaleAll(path, meta, msg));
+      row.append(msg);
       fs.appendChild(row);
       this.fields.set(path, {
         array,
@@ -209,6 +212,32 @@ export class ParamEditor {
       });
     }
     for (const [g, fs] of groupBoxes) if (fs.children.length > 1) form.appendChild(collapsible(fs, GROUPS.find((x) => x[0] === g)[1]));
+  }
+
+  /** The "scale all" control of an array field: a factor (decimal comma accepted) applied to
+   * every element's full value; a bad factor is named at the field, nothing is changed. */
+  scaleAll(path, meta, msg) {
+    const sid = `scale-${safeId(path)}`;
+    const factor = el('input', { type: 'text', id: sid, inputmode: 'decimal', size: 5, placeholder: '× 1.2', 'aria-label': `factor on every value of ${meta.label}` });
+    const apply = () => {
+      const dp = decimalPoint(factor.value);
+      const k = typeof dp === 'string' ? parseNumber(dp) : null;
+      if (k === null || !(k > 0)) {
+        msg.textContent = `${meta.label}: scale factor ${JSON.stringify(factor.value.slice(0, 20))} must be a number > 0 (e.g. 1.2 for +20 %)`;
+        msg.hidden = false;
+        factor.setAttribute('aria-invalid', 'true');
+        return;
+      }
+      factor.removeAttribute('aria-invalid');
+      for (const input of this.fields.get(path).inputs) {
+        const v = inputValue(input, (t) => { const d = decimalPoint(t); return typeof d === 'string' ? parseQuantity(d, meta.unit).value ?? null : null; });
+        if (v !== null && v !== undefined) setNumber(input, v * k);
+      }
+      this.onChange();
+    };
+    factor.addEventListener('keydown', (e) => { if (e.key === 'Enter') { e.preventDefault(); apply(); } });
+    const btn = el('button', { type: 'button', class: 'small', id: `${sid}-apply`, text: 'Scale all', onclick: apply });
+    return el('div', { class: 'scale-all' }, [el('label', { for: sid, text: 'scale all by' }), factor, btn]);
   }
 
   /** Current text of a field, arrays as comma lists (for the URL). */
