@@ -96,7 +96,7 @@ test('embedding: every plot id from its view\'s link fills a 640×440 iframe alo
     metrics.embed[id] = { figure: r.fig, scroll: r.scroll };
     assert.deepEqual(r.shown, [id], `${id}: only the card is shown (${r.shown})`);
     assert.deepEqual(r.cards, [id]);
-    assert.ok(r.inCard.every((c) => /^(figcaption|a\.embed-open|div\.plot|svg\.drawing)$/.test(c)), `${id}: in the card only caption, link and figure: ${r.inCard}`);
+    assert.ok(r.inCard.every((c) => /^(figcaption|a\.embed-open|div\.plot|svg\.drawing|p\.visually-hidden)$/.test(c)), `${id}: in the card only caption, link and figure: ${r.inCard}`);
     assert.ok(r.drawn, `${id}: drawn`);
     const [sw, sh, cw, ch, bh] = r.scroll;
     assert.ok(sh <= ch && sw <= cw && bh <= ch, `${id}: no scroll (${r.scroll})`);
