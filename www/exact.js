@@ -271,10 +271,13 @@ const STATE = (s) => (s === true ? 'stable' : s === false ? 'unstable' : 'stabil
 
 /**
  * Traces of every branch of a result: `x(b)`, `y(b)` give the arrays (y null: branch skipped).
- * One legend entry per stability state.
+ * One legend entry per stability state shown (stable, or stability not computed).
  */
 export function exactTraces(result, { x, y, name, color = EXACT_COLOR, width = 1.8, legendgroup = 'exact', showlegend = true, hover, xa, ya }) {
-  const shown = new Set();
+  // one legend entry per stability state, the unstable one only when nothing is stable (the
+  // legend's title says solid stable, dashed unstable)
+  const anyStable = result.branches.some((b) => y(b) && Array.from(b.stable ?? []).some((v) => v === true));
+  const shown = new Set(anyStable ? ['unstable'] : []);
   const out = [];
   result.branches.forEach((b, bi) => {
     const ys = y(b);

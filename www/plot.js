@@ -253,6 +253,10 @@ export class PlotCard {
     this.rendered = true;
     const t0 = performance.now();
     this.alt.textContent = describeFigure(this.title, traces, layout);
+    // stable solid / unstable dashed said once, as the legend's title, for the one entry per branch
+    if (traces.some((t) => / \(unstable\)$/.test(t.name ?? '')) && !layout.legend?.title) {
+      layout = { ...layout, legend: { ...(layout.legend ?? BASE_LAYOUT.legend), title: { text: 'solid: stable, dashed: unstable', side: 'top', font: { size: 10, color: '#444' } } } };
+    }
     let p = Plotly.react(this.plotDiv, traces, placeLegendAndAxes(layout), CONFIG);
     stats.draws += 1;
     stats.drawMs += performance.now() - t0;
@@ -360,12 +364,12 @@ export function stabilityRuns(x, y, stable) {
 
 /** Traces of a branch with stability: solid stable, dashed unstable, one legend entry each. */
 export function branchTraces(x, y, stable, { name, color, legendgroup, showlegend = true, width = 2, hover }) {
-  let shownS = false;
-  let shownU = false;
-  return stabilityRuns(x, y, stable).map((r) => {
-    const first = r.stable ? !shownS : !shownU;
-    if (r.stable) shownS = true;
-    else shownU = true;
+  // one legend entry per branch (its stable part, else its first run): the dash says the
+  // stability, which the legend's title explains (plot.js flush), instead of two entries each
+  const runs = stabilityRuns(x, y, stable);
+  const lead = Math.max(0, runs.findIndex((r) => r.stable));
+  return runs.map((r, i) => {
+    const first = i === lead;
     return {
       type: 'scatter',
       mode: 'lines',
