@@ -341,3 +341,11 @@ test('item 9: against a pinned baseline the Cases view lists what differs, the f
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('item 7: the Γ table is not clipped at 1400 px', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=nonlinearity', { viewport: { width: 1400, height: 900 } });
+  const [sw, cw] = await page.evaluate(() => { const t = document.getElementById('gamma-table'); return [t.scrollWidth, t.parentElement.clientWidth]; });
+  assert.ok(sw <= cw, `Γ table ${sw} px in ${cw} px`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
