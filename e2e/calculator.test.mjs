@@ -590,7 +590,7 @@ test('exact (harmonic balance) overlay on the primary resonance: worker, progres
   const t0 = Date.now();
   await page.check('#pr-exact');
   await page.waitForFunction(() => /points, Ω = /.test(document.getElementById('pr-exact-status').textContent) || (window.__rb.exact?.pr?.runs.length ?? 0) > 0, null, { timeout: 60000 });
-  assert.ok(page.workers().some((w) => /periodic-worker\.js$/.test(w.url())), 'runs in the module worker');
+  assert.ok(page.workers().some((w) => /\/worker\.js$/.test(w.url())), 'runs in the module worker');
   await page.waitForFunction(() => window.__rb.exact.pr.runs.length > 0, null, { timeout: 120000 });
   const wall = Date.now() - t0;
   await settled(page);
@@ -620,8 +620,8 @@ test('exact (harmonic balance) overlay on the primary resonance: worker, progres
   assert.ok(bands >= 1);
   const summary = await page.textContent('#pr-exact-summary');
   assert.match(summary, /^Exact \(harmonic balance, H = 5, load at the rollers \(the sweep.s load selector\), Ω ∈ \[0\.34, 0\.38\]\)/);
-  assert.match(summary, /LP at Ω = 0\.36\d+, 0\.349\d*/);
-  assert.match(summary, /largest difference [\d.]+ %; off by more than 5 % .* on Ω ∈ 0\.3/);
+  assert.match(summary, /LP at Ω = 0\.349\d*, 0\.36\d+/);
+  assert.match(summary, /largest difference [\d.]+ % at Ω = 0\.3\d+; off by more than 5 % .* on Ω ∈ 0\.3/);
   assert.match(summary, /Truncation check H = 5 → 7 at a = [\d.]+: relative change /);
   // P8, A2, B1, C: the exact outputs on the four panels
   const outs = await traces(page, 'pr.outputs');

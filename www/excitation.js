@@ -2,7 +2,7 @@
 // cable speed V_c [km/h] with interwire distance L_per [m]: Ω = 2π V_c t_c / L_per (paper §2:
 // Ω = 2π V_c/L_per in the units of §2.3). Ω is the stored value; V_c follows it.
 import { el, parseNumber, fmt, plainMessage, quote } from './util.js';
-import { parseQuantity } from './units.js';
+import { parseQuantity, kmhFromOmega, omegaFromKmh } from './units.js';
 import { dangerBox, SERVICE_KMH } from './danger.js';
 import { collapsible } from './params.js';
 import { textField } from './controls.js';
@@ -23,6 +23,8 @@ export const PAPER = {
  * (ISR 2012). Put the rope's own values.
  */
 export const ROPE = { strandPitch: '0.045', layLength: '0.27' };
+/** About the fastest ropeways (detachable gondolas, 12 m/s) [km/h]: beyond it a speed is said to be unusual. */
+export const MAX_ROPEWAY_KMH = 43.2;
 /** The page's names of the excitation fields (in messages). */
 export const LABELS = {
   mode: 'Excited mode m',
@@ -36,8 +38,6 @@ export const LABELS = {
   lay: 'rope lay length',
 };
 
-export const kmhFromOmega = (omega, lper, tc) => ((omega * lper) / (2 * Math.PI * tc)) * 3.6;
-export const omegaFromKmh = (kmh, lper, tc) => (2 * Math.PI * (kmh / 3.6) * tc) / lper;
 
 export class Excitation {
   constructor(form, url, defaults, tc0, onChange) {
@@ -60,6 +60,9 @@ export class Excitation {
     this.lay = textField(fs, { id: 'x-lay', label: 'rope lay length (f = Vc / lay)', unit: 'm', value: ROPE.layLength, onInput: () => this.fromOmega(true) });
     this.speedNote = el('p', { class: 'hint', 'aria-live': 'polite' });
     // the speed conversion's Lper against the load model's params.lPer (issue 14)
+    // a cable speed above the service range (or any ropeway's) is said at the field
+    this.vcNote = el('p', { class: 'field-note', id: 'x-vc-note', role: 'status', hidden: true });
+    this.vc.wrap.appendChild(this.vcNote);
     this.lperNote = el('p', { class: 'hint', id: 'x-lper-note', hidden: true });
     this.lper.wrap.appendChild(this.lperNote);
     fs.appendChild(this.speedNote);
@@ -168,6 +171,9 @@ export class Excitation {
     this.vc.setError(vcErr);
     if (vcErr) ok = false;
     out.vc = ok ? kmhFromOmega(out.omega, out.lper, this.tc) : null;
+    const over = ok && out.vc > out.vmax;
+    this.vcNote.hidden = !over;
+    this.vcNote.textContent = over ? `${fmt(out.vc, 4)} km/h is above the service range (up to ${fmt(out.vmax, 3)} km/h, "Service speeds up to")${out.vc > MAX_ROPEWAY_KMH ? `; ropeways run at most about 12 m/s = ${MAX_ROPEWAY_KMH} km/h` : ''}.` : '';
     return ok ? { exc: out } : { errors: true };
   }
 

@@ -2,7 +2,7 @@
 // library's fields); the metadata below only gives groups, labels and units. Inputs are text
 // fields: what the user typed is never rewritten; invalid values are marked at the field with
 // the library's message.
-import { el, parseNumber, numText, inputText, plainMessage } from './util.js';
+import { el, parseNumber, numText, inputText, plainMessage, decimalPoint } from './util.js';
 import { parseQuantity } from './units.js';
 
 /** Field metadata: group, label (plain text), unit, element names for arrays. */
@@ -111,7 +111,9 @@ export function inputValue(input, parse = parseNumber) {
 
 /** The text of an input for the URL: its full value while unchanged, else what was typed. */
 function inputUrlText(input) {
-  const t = input.value.trim();
+  // (a decimal comma becomes a point: commas separate an array's values in the link)
+  const dp = decimalPoint(input.value.trim());
+  const t = typeof dp === 'string' ? dp : input.value.trim();
   if (input.__full && t === input.__full.shown) return numText(input.__full.value);
   return t;
 }
@@ -193,7 +195,10 @@ export class ParamEditor {
       const head = array
         ? el('span', { class: 'label', id: labelId, text: `${meta.label} [${meta.unit}]` })
         : el('label', { class: 'label', id: labelId, for: inputs[0].id, text: `${meta.label} [${meta.unit}]` });
-      row.append(head, el('div', { class: 'inputs' }, inputs), msg);
+      row.append(head, el('div', { class: 'inputs' }, inputs));
+      // an array of numbers can be scaled as a whole ("20 % stiffer lining": × 1.2 on P1..P8)
+      if (array && !meta.choice && !meta.optionalArray && !meta.integer) row.append(this.scaleAll(path, meta, msg));
+      row.append(msg);
       fs.appendChild(row);
       this.fields.set(path, {
         array,
@@ -207,6 +212,32 @@ export class ParamEditor {
       });
     }
     for (const [g, fs] of groupBoxes) if (fs.children.length > 1) form.appendChild(collapsible(fs, GROUPS.find((x) => x[0] === g)[1]));
+  }
+
+  /** The "scale all" control of an array field: a factor (decimal comma accepted) applied to
+   * every element's full value; a bad factor is named at the field, nothing is changed. */
+  scaleAll(path, meta, msg) {
+    const sid = `scale-${safeId(path)}`;
+    const factor = el('input', { type: 'text', id: sid, inputmode: 'decimal', size: 5, placeholder: '× 1.2', 'aria-label': `factor on every value of ${meta.label}` });
+    const apply = () => {
+      const dp = decimalPoint(factor.value);
+      const k = typeof dp === 'string' ? parseNumber(dp) : null;
+      if (k === null || !(k > 0)) {
+        msg.textContent = `${meta.label}: scale factor ${JSON.stringify(factor.value.slice(0, 20))} must be a number > 0 (e.g. 1.2 for +20 %)`;
+        msg.hidden = false;
+        factor.setAttribute('aria-invalid', 'true');
+        return;
+      }
+      factor.removeAttribute('aria-invalid');
+      for (const input of this.fields.get(path).inputs) {
+        const v = inputValue(input, (t) => { const d = decimalPoint(t); return typeof d === 'string' ? parseQuantity(d, meta.unit).value ?? null : null; });
+        if (v !== null && v !== undefined) setNumber(input, v * k);
+      }
+      this.onChange();
+    };
+    factor.addEventListener('keydown', (e) => { if (e.key === 'Enter') { e.preventDefault(); apply(); } });
+    const btn = el('button', { type: 'button', class: 'small', id: `${sid}-apply`, text: 'Scale all', onclick: apply });
+    return el('div', { class: 'scale-all' }, [el('label', { for: sid, text: 'scale all by' }), factor, btn]);
   }
 
   /** Current text of a field, arrays as comma lists (for the URL). */

@@ -146,23 +146,58 @@ export function toEngineering(traces, layout, units) {
   return { traces: out, layout: L };
 }
 
+/** Width [px] of a figure below which a card's `narrow` layout applies (phones). */
+export const NARROW_PX = 520;
+
+/**
+ * The layout as drawn: a horizontal legend below the axes goes to the bottom of the figure
+ * (`yref: 'container'`: Plotly reserves its height below the margins, so it never runs into the
+ * x-axis title however small the figure), and every axis grows the margins to hold its tick
+ * labels and title (`automargin`) instead of drawing them over the legend or a neighbouring panel.
+ */
+export function placeLegendAndAxes(layout) {
+  const L = { ...layout };
+  const lg = L.legend;
+  if (lg && lg.orientation === 'h' && lg.y < 0) L.legend = { ...lg, yref: 'container', y: 0, yanchor: 'bottom' };
+  for (const k of Object.keys(L)) if (/^[xy]axis\d*$/.test(k) && L[k].automargin === undefined) L[k] = { ...L[k], automargin: true };
+  if (!L.xaxis) L.xaxis = { automargin: true };
+  if (!L.yaxis) L.yaxis = { automargin: true };
+  return L;
+}
+
 export class PlotCard {
-  /** @param {HTMLElement} parent @param {{id: string, title: string, height?: number}} o */
-  constructor(parent, { id, title, height = 320, wide = false, units = null }) {
+  /**
+   * @param {HTMLElement} parent
+   * @param {{id: string, title: string, height?: number, narrow?: (layout: object) => { layout: object, height?: number }}} o
+   * `narrow`: the layout (and height) below NARROW_PX of width, e.g. stacked panels on a phone;
+   * `span: 2`: two grid columns on a wide screen.
+   */
+  constructor(parent, { id, title, height = 320, wide = false, span = 1, units = null, narrow = null }) {
     this.id = id;
     this.units = units;
+    this.narrow = narrow;
+    this.wasNarrow = null;
     this.title = title;
     this.data = null;
     this.plotDiv = el('div', { class: 'plot', role: 'img', 'aria-label': title, style: undefined });
     this.plotDiv.style.height = `${height}px`;
+    this.baseHeight = height;
     this.note = el('p', { class: 'plot-note', hidden: true });
-    this.warning = el('p', { class: 'plot-warning', role: 'alert', hidden: true });
+    // a text alternative of the figure (screen readers; the image itself is role=img)
+    this.alt = el('p', { class: 'visually-hidden', id: `alt-${id.replace(/[^A-Za-z0-9]/g, '-')}` });
+    this.plotDiv.setAttribute('aria-describedby', this.alt.id);
+    // the validity warnings: one line (the short forms), the details on request (the same
+    // warnings stand above several cards of a view; folded they do not push the figures down)
+    this.warningLine = el('summary');
+    this.warningText = el('p');
+    this.warning = el('details', { class: 'plot-warning', role: 'alert', hidden: true }, [this.warningLine, this.warningText]);
     this.warnings = [];
     this.tools = exportTools(this, title);
-    this.card = el('figure', { class: wide ? 'plot-card wide' : 'plot-card', 'data-plot-id': id }, [
+    this.card = el('figure', { class: `plot-card${wide ? ' wide' : ''}${span === 2 ? ' span2' : ''}`, 'data-plot-id': id }, [
       el('figcaption', { text: title }),
       this.warning,
       this.plotDiv,
+      this.alt,
       this.note,
       this.tools,
     ]);
@@ -187,21 +222,42 @@ export class PlotCard {
     return Promise.resolve();
   }
 
+  /** True when the figure is narrower than NARROW_PX (a phone). */
+  isNarrow() {
+    const w = this.plotDiv.clientWidth || this.card.clientWidth;
+    return w > 0 && w < NARROW_PX;
+  }
+
   flush() {
     if (!this.pending) return Promise.resolve();
+    this.lastRaw = this.pending;
     let { traces, layout } = this.pending;
+    this.wasNarrow = this.isNarrow();
+    if (this.narrow && this.wasNarrow) {
+      const n = this.narrow(layout);
+      layout = n.layout;
+      this.applyHeight(n.height ?? this.baseHeight);
+    } else if (this.narrow) this.applyHeight(this.baseHeight);
     if (this.units && engineering()) ({ traces, layout } = toEngineering(traces, layout, this.units));
     if (this.warnings.length) {
+      // above the axes, at the left, in a top margin grown for it: never over a curve or a fold
       const err = this.warnings.some((w) => w.level === 'error');
+      const m = layout.margin ?? BASE_LAYOUT.margin;
       layout = {
         ...layout,
-        annotations: [...(layout.annotations ?? []), { xref: 'paper', yref: 'paper', x: 0.5, y: 0.98, xanchor: 'center', yanchor: 'top', showarrow: false, text: `⚠ ${err ? 'far ' : ''}outside the model's validity`, font: { color: '#8a1c12', size: 13 }, bgcolor: 'rgba(253,236,234,0.9)', bordercolor: '#8a1c12', borderwidth: 1 }],
+        margin: { ...m, t: Math.max(m.t ?? 0, 16) + 22 },
+        annotations: [...(layout.annotations ?? []), { name: 'validity', xref: 'paper', yref: 'paper', x: 0, y: 1, xanchor: 'left', yanchor: 'bottom', yshift: 4, showarrow: false, text: `⚠ ${err ? 'far ' : ''}outside the model's validity`, font: { color: '#8a1c12', size: 12 }, bgcolor: 'rgba(253,236,234,0.95)', bordercolor: '#8a1c12', borderwidth: 1 }],
       };
     }
     this.pending = null;
     this.rendered = true;
     const t0 = performance.now();
-    let p = Plotly.react(this.plotDiv, traces, layout, CONFIG);
+    this.alt.textContent = describeFigure(this.title, traces, layout);
+    // stable solid / unstable dashed said once, as the legend's title, for the one entry per branch
+    if (traces.some((t) => / \(unstable\)$/.test(t.name ?? '')) && !layout.legend?.title) {
+      layout = { ...layout, legend: { ...(layout.legend ?? BASE_LAYOUT.legend), title: { text: 'solid: stable, dashed: unstable', side: 'top', font: { size: 10, color: '#444' } } } };
+    }
+    let p = Plotly.react(this.plotDiv, traces, placeLegendAndAxes(layout), CONFIG);
     stats.draws += 1;
     stats.drawMs += performance.now() - t0;
     if (this.resizeOnFlush) {
@@ -213,6 +269,11 @@ export class PlotCard {
 
   /** Set the figure's height (px); applied at its next draw (the embed mode's CSS overrides it). */
   setHeight(px) {
+    this.baseHeight = px;
+    this.applyHeight(px);
+  }
+
+  applyHeight(px) {
     const h = `${px}px`;
     if (this.plotDiv.style.height === h) return;
     this.plotDiv.style.height = h;
@@ -222,7 +283,8 @@ export class PlotCard {
   /** Validity warnings of the figure's result ([{ level, text }], validity.js): shown above it and on it. */
   setWarnings(list) {
     this.warnings = list ?? [];
-    this.warning.textContent = this.warnings.map((w) => `⚠ ${w.text}`).join('\n');
+    this.warningLine.textContent = `⚠ Outside the model's validity: ${this.warnings.map((w) => w.short ?? w.text).join('; ')}`;
+    this.warningText.textContent = this.warnings.map((w) => w.text).join('\n');
     this.warning.hidden = this.warnings.length === 0;
     this.card.classList.toggle('warned', this.warnings.length > 0);
   }
@@ -272,7 +334,14 @@ export class PlotCard {
   }
 
   resize() {
-    if (this.rendered && this.plotDiv.offsetParent !== null) Plotly.Plots.resize(this.plotDiv);
+    if (!this.rendered || this.plotDiv.offsetParent === null) return;
+    // across the phone width: the other layout (e.g. Fig. 6a–d stacked or 2×2)
+    if (this.narrow && this.lastRaw && this.isNarrow() !== this.wasNarrow) {
+      this.pending = this.lastRaw;
+      this.flush();
+      return;
+    }
+    Plotly.Plots.resize(this.plotDiv);
   }
 }
 
@@ -295,12 +364,12 @@ export function stabilityRuns(x, y, stable) {
 
 /** Traces of a branch with stability: solid stable, dashed unstable, one legend entry each. */
 export function branchTraces(x, y, stable, { name, color, legendgroup, showlegend = true, width = 2, hover }) {
-  let shownS = false;
-  let shownU = false;
-  return stabilityRuns(x, y, stable).map((r) => {
-    const first = r.stable ? !shownS : !shownU;
-    if (r.stable) shownS = true;
-    else shownU = true;
+  // one legend entry per branch (its stable part, else its first run): the dash says the
+  // stability, which the legend's title explains (plot.js flush), instead of two entries each
+  const runs = stabilityRuns(x, y, stable);
+  const lead = Math.max(0, runs.findIndex((r) => r.stable));
+  return runs.map((r, i) => {
+    const first = i === lead;
     return {
       type: 'scatter',
       mode: 'lines',
@@ -313,6 +382,30 @@ export function branchTraces(x, y, stable, { name, color, legendgroup, showlegen
       hovertemplate: `${hover ?? name}<br>%{x:.5g}, %{y:.5g}<extra>${r.stable ? 'stable' : 'unstable'}</extra>`,
     };
   });
+}
+
+/**
+ * A text alternative of a figure: its axes (title and range of the data) and its named curves,
+ * e.g. "Modal amplitude a (FRC). x: Ω from 0.3126 to 0.4261; y: modal amplitude a from 0 to
+ * 0.4856. 7 curves: branch 1 (stable), …".
+ */
+export function describeFigure(title, traces, layout) {
+  const axes = {};
+  for (const t of traces) {
+    for (const xy of ['x', 'y']) {
+      const ref = t[`${xy}axis`] ?? xy;
+      const name = `${xy}axis${ref.slice(1)}`;
+      const vals = Array.from(t[xy] ?? []).filter((v) => typeof v === 'number' && Number.isFinite(v));
+      if (!vals.length) continue;
+      const a = (axes[name] ??= { lo: Infinity, hi: -Infinity });
+      for (const v of vals) { if (v < a.lo) a.lo = v; if (v > a.hi) a.hi = v; }
+    }
+  }
+  const titleOf = (n) => { const t = layout[n]?.title; return (typeof t === 'object' ? t?.text : t) || n.replace('axis', ''); };
+  const r = (v) => Number(v.toPrecision(4));
+  const ax = Object.entries(axes).map(([n, a]) => `${titleOf(n)} from ${r(a.lo)} to ${r(a.hi)}`);
+  const names = [...new Set(traces.filter((t) => t.name && t.showlegend !== false).map((t) => t.name))];
+  return `${title}. ${ax.length ? `Axes: ${ax.join('; ')}.` : 'No data.'} ${names.length} curve${names.length === 1 ? '' : 's'}${names.length ? `: ${names.slice(0, 12).join(', ')}${names.length > 12 ? ', …' : ''}` : ''}.`;
 }
 
 /** `text` broken into lines of at most `n` characters at spaces. */
