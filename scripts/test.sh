@@ -25,9 +25,9 @@ run() {
 }
 
 # Import layers (scripts/check-imports.mjs): no circle of imports between the Rust files, no
-# import from the numerical core into the API or the wasm binding; the page's circles are
-# printed as warnings (`--www-strict` makes them fail).
-run layers node scripts/check-imports.mjs --www
+# import from the numerical core into the API or the wasm binding, no circle between the
+# page's modules (`--www-strict`).
+run layers node scripts/check-imports.mjs --www-strict
 run native cargo test --release --no-fail-fast
 # `-- --test web`: only tests/web.rs is run on wasm32 (the native integration tests and
 # examples use native-only dev-dependencies).

@@ -10,7 +10,7 @@ use crate::harmonic::model::{BatteryLoad, BatteryModel};
 use crate::harmonic::outputs::{frames, full_coefficients, solution_outputs};
 use crate::harmonic::problem::{solve_fixed, Free};
 use crate::harmonic::residual::Hb;
-use crate::harmonic::continuation::ArcStop;
+use crate::continuation::problem::ArcStop;
 use crate::harmonic::stability::MonodromyOptions;
 use crate::harmonic::switching::{follow_subharmonic, SwitchError};
 use crate::model::Params;

@@ -10,7 +10,7 @@
 //! The new branch then starts with [`super::arclength::ArcStart::Along`]: `F = 0`,
 //! `d·(ŷ − ŷ_bp) = h`.
 
-use super::arclength::{ArcMethod, ArcProblem, ArcSettings};
+use super::problem::{ArcMethod, ArcProblem, ArcSettings};
 use super::corrector::Scaled;
 use nalgebra::{DMatrix, DVector};
 

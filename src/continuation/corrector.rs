@@ -18,7 +18,7 @@
 //! - Newton at fixed `y[param] = value` (a start, the end on a range bound): the bordered row
 //!   is `e_paramᵀ`.
 
-use super::arclength::{ArcMethod, ArcPoint, ArcProblem, ArcSettings, BpTest};
+use super::problem::{ArcMethod, ArcPoint, ArcProblem, ArcSettings, BpTest};
 use nalgebra::{DMatrix, DVector};
 use std::cell::{Cell, RefCell};
 

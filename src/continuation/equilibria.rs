@@ -26,7 +26,8 @@
 //! ×0.5 after a failed corrector or a turn above `max_turn`, [`Stop::StepTooSmall`] below
 //! `h_min`, [`Stop::MaxSteps`] after `max_steps` steps; never hangs.
 
-use super::arclength::{trace_with, ArcCurve, ArcMethod, ArcPoint, ArcProblem, ArcSettings, ArcStart, ArcStop, Event, Observation, Observer, TEST_BP};
+use super::arclength::trace_with;
+use super::problem::{ArcCurve, ArcMethod, ArcPoint, ArcProblem, ArcSettings, ArcStart, ArcStop, Event, Observation, Observer, TEST_BP};
 use super::bifurcation::bp_direction;
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;

@@ -15,7 +15,7 @@
 //! [`super::arclength::ArcMethod::unrefined_at_end`]); tests with `refine = false` are
 //! reported at b.
 
-use super::arclength::{ArcPoint, ArcProblem, ArcSettings, Event, Observer, TEST_BP};
+use super::problem::{ArcPoint, ArcProblem, ArcSettings, Event, Observer, TEST_BP};
 use super::corrector::{Corrected, Scaled};
 use nalgebra::DVector;
 

@@ -20,5 +20,6 @@ pub mod corrector;
 pub mod equilibria;
 pub mod events;
 pub mod internal;
+pub mod problem;
 
 pub use equilibria::{branch_direction, continue_branch, continue_from_branch_point, Branch, ContinuationError, Point, Problem, Settings, SpecialKind, SpecialPoint, Stop};

@@ -32,7 +32,8 @@
 //!   point, every start stage and every monodromy level, so a caller hears from a long branch
 //!   at least once per monodromy; returning false cancels at the next of them.
 
-use crate::continuation::arclength::{trace, trace_from, ArcCurve, ArcSettings, ArcStop, Observation, TEST_BP};
+use crate::continuation::arclength::{trace, trace_from};
+use crate::continuation::problem::{ArcCurve, ArcSettings, ArcSpecial, ArcStop, Observation, TEST_BP};
 use super::model::HbModel;
 use super::problem::{solve_fixed, Free, HbArc};
 use super::residual::{Hb, HbEval, Want};
@@ -588,7 +589,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         })
         .collect();
     // NS crossings of the base level that the refined multipliers do not confirm (module doc)
-    let confirmed = |s: &&crate::harmonic::continuation::ArcSpecial<Payload>| {
+    let confirmed = |s: &&ArcSpecial<Payload>| {
         s.test != 2
             || s.point.obs.payload.floquet.as_ref().is_none_or(|f| f.multipliers.iter().any(|r| r.im > 0.0 && genuinely_complex(r) && (r.norm() - 1.0).abs() <= f.error.max(1e-6)))
     };

@@ -24,5 +24,3 @@ pub mod stability;
 pub mod switching;
 pub mod tongue;
 
-/// The continuation engine under the path the branch code names it by (`continuation::ArcPoint`).
-pub(crate) use crate::continuation::arclength as continuation;
