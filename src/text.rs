@@ -38,6 +38,26 @@ pub fn num(v: f64) -> String {
     }
 }
 
+/// `v` as [`num`] writes it, with more significant digits (up to 17) while it would read the
+/// same as one of `bounds` without being equal to it: a rejected 100.00001 against the bound 100
+/// prints as `100.00001`, not `100`.
+pub fn num_beside(v: f64, bounds: &[f64]) -> String {
+    let s = num(v);
+    if !v.is_finite() || !bounds.iter().any(|&b| b != v && num(b) == s) {
+        return s;
+    }
+    for digits in 7..=17 {
+        let t = format!("{v:.*e}", digits - 1);
+        let back: f64 = t.parse().unwrap_or(v);
+        if bounds.iter().all(|&b| b == v || format!("{b:.*e}", digits - 1) != t) || back == v {
+            // plain notation when it is short
+            let plain = format!("{back}");
+            return if plain.len() <= 24 { plain } else { t };
+        }
+    }
+    format!("{v:e}")
+}
+
 /// `[a, b]` with [`num`].
 pub fn pair(a: f64, b: f64) -> String {
     format!("[{}, {}]", num(a), num(b))
@@ -61,6 +81,15 @@ pub fn quoted(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_rejected_value_reads_unlike_its_bound() {
+        assert_eq!(num(100.00001), "100");
+        assert_eq!(num_beside(100.00001, &[0.001, 100.0]), "100.00001");
+        assert_eq!(num_beside(1.5, &[0.001, 100.0]), "1.5");
+        assert_eq!(num_beside(9.9999999e-7, &[1e-6, 100.0]), "9.9999999e-7");
+        assert_ne!(num_beside(1e-6 * (1.0 - 1e-15), &[1e-6]), num(1e-6));
+    }
 
     #[test]
     fn few_significant_digits() {

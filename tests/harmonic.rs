@@ -176,7 +176,12 @@ fn hb_vs_integration(modal_load: bool) {
     // the targets' picks keep 2e-3 from the folds too (a narrow basin and an ill-conditioned
     // amplitude there; the points next to the folds are added below with a smaller offset)
     let fold_w: Vec<f64> = br.special.iter().filter(|s| format!("{:?}", s.kind) == "LP").map(|s| br.points[s.index].big_omega).collect();
-    let stable: Vec<usize> = (0..br.points.len()).filter(|&i| br.points[i].stable == Some(true) && fold_w.iter().all(|f| (f - br.points[i].big_omega).abs() >= 2e-3)).collect();
+    // (3.5e-3 from the folds for the targets: the exact integration from 2 % — and from 1 % —
+    // off the HB upper-branch orbit at Ω = 0.35193, 2.9e-3 above the HB fold at 0.34906, falls
+    // to the lower branch, while at 0.35244 it converges to the HB amplitude to 0.008 %: the
+    // exact system's upper branch ends, or its basin closes, about 3e-3 above the H = 7 fold;
+    // the points next to the folds below keep 2e-3)
+    let stable: Vec<usize> = (0..br.points.len()).filter(|&i| br.points[i].stable == Some(true) && fold_w.iter().all(|f| (f - br.points[i].big_omega).abs() >= 3.5e-3)).collect();
     let mut picks: Vec<usize> = Vec::new();
     for target in [0.30, 0.33, 0.35, 0.36, 0.365, 0.355, 0.362, 0.37, 0.38, 0.39, 0.40] {
         // nearest stable point not already picked, on either stable stretch

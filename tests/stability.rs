@@ -170,8 +170,10 @@ fn verdicts_follow_the_reported_multipliers() {
 }
 
 /// The exact equations integrated (generalized-α, 256 steps per period) from the orbit's state
-/// at t = 0 with θC perturbed by 1e−4: a stable orbit keeps the perturbation small over 150
-/// periods, an unstable one loses it (the distance grows tenfold).
+/// at t = 0, once as it is and once with θC perturbed by 1e−4: the distance between the two
+/// (the perturbation's own motion, free of the integrator's O(h²) offset from the HB orbit)
+/// does not grow over 150 periods next to a stable orbit and grows tenfold next to an unstable
+/// one.
 #[test]
 fn verdicts_against_integration_next_to_the_orbit() {
     use roller_battery::integrator::generalized_alpha::{GenAlpha, GenAlphaOptions};
@@ -207,27 +209,30 @@ fn verdicts_against_integration_next_to_the_orbit() {
         let spp = 256;
         let per = 2.0 * PI / w;
         let go = GenAlphaOptions { rho_inf: 0.8, h: per / spp as f64, tol: 1e-10, atol: 1e-14, max_iter: 30, refresh_after: 5 };
+        let mut ref_ig = GenAlpha::new(sys, &lin, go, pt.lambda, w);
+        ref_ig.set_state(0.0, &x0, &v0).unwrap();
         let mut ig = GenAlpha::new(sys, &lin, go, pt.lambda, w);
         let mut x = x0.clone();
         x[6] += 1e-4;
         ig.set_state(0.0, &x, &v0).unwrap();
-        let dev = |ig: &GenAlpha| (0..sys.n).map(|i| (ig.x[i] - x0[i]).abs()).fold(0.0, f64::max);
+        let dev = |a: &GenAlpha, b: &GenAlpha| (0..sys.n).map(|i| (a.x[i] - b.x[i]).abs()).fold(0.0, f64::max);
         let (mut early, mut late) = (0.0, 0.0);
-        for k in 1..=150 {
+        'run: for k in 1..=150 {
             for _ in 0..spp {
-                if ig.step().is_err() {
-                    break;
+                if ig.step().is_err() || ref_ig.step().is_err() {
+                    late = f64::INFINITY;
+                    break 'run;
                 }
             }
             if k == 3 {
-                early = dev(&ig);
+                early = dev(&ig, &ref_ig);
             }
-            late = dev(&ig);
+            late = dev(&ig, &ref_ig);
         }
-        println!("Ω {w:.5} {v:?} (max|ρ| {mx:.5}): |x(3T) − x*| {early:.2e}, |x(150T) − x*| {late:.2e}");
+        println!("Ω {w:.5} {v:?} (max|ρ| {mx:.5}): perturbation after 3 periods {early:.2e}, after 150 {late:.2e}");
         match v {
             Verdict::Stable => {
-                assert!(late < early.max(1e-4), "a stable orbit keeps the perturbation");
+                assert!(late < early, "a stable orbit keeps the perturbation");
                 stays += 1;
             }
             _ => {

@@ -86,7 +86,7 @@ pub(super) fn check_load(lambda: f64, xi: f64) -> Result<(f64, f64), ApiError> {
         return Err(ApiError::option("options.lambda", format!("must be > 0 (got {})", num(lambda))));
     }
     if lambda < LAMBDA_RANGE.0 || lambda > LAMBDA_RANGE.1 {
-        return Err(ApiError::option("options.lambda", format!("must lie in {} (got {})", pair(LAMBDA_RANGE.0, LAMBDA_RANGE.1), num(lambda))));
+        return Err(ApiError::option("options.lambda", format!("must lie in {} (got {})", pair(LAMBDA_RANGE.0, LAMBDA_RANGE.1), crate::text::num_beside(lambda, &[LAMBDA_RANGE.0, LAMBDA_RANGE.1]))));
     }
     let xi = check_xi("options.xi", xi)?;
     Ok((lambda, xi))
@@ -99,7 +99,7 @@ pub(super) fn check_xi(field: &str, xi: f64) -> Result<f64, ApiError> {
         return Err(ApiError::option(field, format!("must be >= 0 (got {})", num(xi))));
     }
     if xi != 0.0 && (xi < XI_RANGE.0 || xi > XI_RANGE.1) {
-        return Err(ApiError::option(field, format!("must be 0 (undamped) or in {} (got {})", pair(XI_RANGE.0, XI_RANGE.1), num(xi))));
+        return Err(ApiError::option(field, format!("must be 0 (undamped) or in {} (got {})", pair(XI_RANGE.0, XI_RANGE.1), crate::text::num_beside(xi, &[XI_RANGE.0, XI_RANGE.1]))));
     }
     Ok(xi)
 }

@@ -42,11 +42,13 @@ pub struct PeriodicOptions {
     /// 1-based modes whose modal amplitudes are reported (default: `[mode]`), at most 30.
     #[serde(default)]
     pub modes: Option<Vec<usize>>,
-    /// Load amplitude λ per roller for `continuation: "omega"` (default 8.27e−3), > 0.
+    /// Load amplitude λ per roller for `continuation: "omega"` (default 8.27e−3), > 0; with
+    /// `compare` (the default) also within the asymptotic calls' [1e−300, 1000] (checked
+    /// before any computation).
     #[serde(default = "default_lambda")]
     pub lambda: f64,
-    /// Damping scale ξ ≥ 0 (every Rayleigh coefficient d_l → ξ d_l; C_m → ξ C_m as in Fig. 7);
-    /// default 1, at most 100.
+    /// Damping scale ξ: 0 or in [1e−6, 100] (every Rayleigh coefficient d_l → ξ d_l; C_m → ξ C_m
+    /// as in Fig. 7); default 1.
     #[serde(default = "one_f")]
     pub xi: f64,
     /// Ω window [min, max] for `continuation: "omega"` (default [0.30, 0.40]).
@@ -267,7 +269,7 @@ pub struct PeriodicBranch {
     /// Steps per base period of the finest monodromy level per point (0 without stability).
     pub stability_steps: Vec<usize>,
     /// How the first point was reached: "rest" (Newton from rest), "loadRamp", "loadPath"
-    /// (the force response at the first Ω), "harmonics" (from H = 1, 3, … up), "switch" (a
+    /// (the force response at the first Ω), "harmonics" (from H = 1, 3, … up), "window" (from inside the window back to its first Ω), "switch" (a
     /// branch from a period doubling).
     pub start: crate::harmonic::branch::StartKind,
     /// Multipliers per point as [re, im] pairs (with `multipliers`).
@@ -486,10 +488,13 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
     if !(l > 0.0) {
         return Err(ApiError::option("options.lambda", format!("must be > 0 (got {})", num(l))));
     }
-    let xi = finite_opt("options.xi", o.xi)?;
-    if !(0.0..=100.0).contains(&xi) {
-        return Err(ApiError::option("options.xi", format!("must lie in [0, 100] (got {})", num(xi))));
+    // ξ as for every call (0 or [1e−6, 100]: a smaller scale would reach the parameters'
+    // damping bounds, named as such); with the comparison, λ within the asymptotic calls'
+    // range too — both checked here, before any computation
+    if o.compare && o.continuation == Continuation::Omega {
+        super::checks::check_load(l, o.xi)?;
     }
+    let _ = super::checks::check_xi("options.xi", o.xi)?;
     let (w0, w1) = (finite_opt("options.omega[0]", o.omega[0])?, finite_opt("options.omega[1]", o.omega[1])?);
     if !(w0 > 0.0 && w1 > w0) {
         return Err(ApiError::option("options.omega", format!("must be [min, max] with 0 < min < max (got {})", pair(w0, w1))));
@@ -500,8 +505,11 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
     }
     if let Some(w) = o.big_omega {
         let w = finite_opt("options.bigOmega", w)?;
-        if !(w > 0.0) {
-            return Err(ApiError::option("options.bigOmega", format!("must be > 0 (got {})", num(w))));
+        if o.continuation != Continuation::Lambda {
+            return Err(ApiError::option("options.bigOmega", "is only used with continuation \"lambda\" (the frequency response takes options.omega)"));
+        }
+        if !(1e-4..=1000.0).contains(&w) {
+            return Err(ApiError::option("options.bigOmega", format!("must lie in [0.0001, 1000] (got {})", crate::text::num_beside(w, &[1e-4, 1000.0]))));
         }
     }
     if o.max_steps < 2 || o.max_steps > 5000 {
@@ -949,7 +957,7 @@ pub struct TongueOptions {
     /// Highest harmonic H of Ω, in [1, 25] (default 7).
     #[serde(default = "default_h")]
     pub harmonics: usize,
-    /// Damping scale ξ in [0, 100] (default 1).
+    /// Damping scale ξ: 0 or in [1e−6, 100] (default 1).
     #[serde(default = "one_f")]
     pub xi: f64,
     /// "rollers" (default) or "mode" (the generalized force on mode n only).
@@ -1045,10 +1053,7 @@ pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMu
     if o.max_steps < 2 || o.max_steps > 5000 {
         return Err(ApiError::option("options.maxSteps", format!("must be an integer in [2, 5000] (got {})", o.max_steps)));
     }
-    let xi = finite_opt("options.xi", o.xi)?;
-    if !(0.0..=100.0).contains(&xi) {
-        return Err(ApiError::option("options.xi", format!("must lie in [0, 100] (got {})", num(xi))));
-    }
+    let xi = super::checks::check_xi("options.xi", o.xi)?;
     let (l0, l1) = (finite_opt("options.lambdaRange[0]", o.lambda_range[0])?, finite_opt("options.lambdaRange[1]", o.lambda_range[1])?);
     if !(l0 > 0.0 && l1 > l0) {
         return Err(ApiError::option("options.lambdaRange", format!("must be [min, max] with 0 < min < max (got {})", pair(l0, l1))));

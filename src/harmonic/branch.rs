@@ -2,11 +2,13 @@
 //! multipliers of every point and its bifurcations (Seydel 2010, ch. 7; Kuznetsov, *Elements
 //! of Applied Bifurcation Theory*, 3rd ed., 2004, §4–5 for maps).
 //!
-//! - **Start**: Newton at the first parameter value from rest (one step gives the linear
-//!   response); if that fails, the load is raised from 1e−3 λ in ≤ 40 geometric stages, and
-//!   if that fails too (a frequency response), the force response at the first Ω is continued
-//!   from 1e−3 λ to λ through its folds.
-//! - **Continuation**: [`super::continuation::trace`] on `R(Q; p) = 0`, the harmonic
+//! - **Start** (which one worked is reported, [`StartKind`]), each tried when the one before
+//!   fails: Newton at the first parameter value from rest (one step gives the linear
+//!   response); the load raised from 1e−3 λ in ≤ 40 geometric stages; (a frequency response)
+//!   the force response at the first Ω continued from 1e−3 λ to λ through its folds; the
+//!   harmonic homotopy (the same with H = 1, padded to H = 3, 5, … as Newton's start); and
+//!   (a frequency response) a start inside the window continued back to its first Ω.
+//! - **Continuation**: [`crate::continuation::arclength::trace`] on `R(Q; p) = 0`, the harmonic
 //!   coefficients sharing one adaptive scale, the parameter scaled by its range.
 //! - **Stability** of each point: the multipliers ρ of the monodromy matrix at two or more
 //!   resolutions with their error e ([`super::stability::floquet`]): *stable* iff every
@@ -116,6 +118,8 @@ pub enum StartKind {
     Harmonics,
     /// Given coefficients (refined by Newton).
     Given,
+    /// From inside the window: a start at an interior Ω, continued back to the first Ω.
+    Window,
     /// A branch switch.
     Switch,
 }
@@ -389,6 +393,27 @@ fn reach_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f6
     Ok((z, StartKind::Harmonics))
 }
 
+/// A start at the first Ω of a frequency response reached from inside the window (module doc,
+/// "Start"): the first of Ω = Ω₀ + f (Ω₁ − Ω₀), f = 1/8, 1/4, 1/2, where [`reach_start`]
+/// succeeds, then the frequency response from there down to Ω₀ (no stability) if it gets there.
+fn window_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Option<Vec<f64>> {
+    let Free::Omega { lambda } = o.free else { return None };
+    let [w0, w1] = o.range;
+    for f in [0.125, 0.25, 0.5] {
+        let wf = if o.from_max { w1 - f * (w1 - w0) } else { w0 + f * (w1 - w0) };
+        let Ok((z, _)) = reach_start(hb, o, wf, lambda, true, progress) else { continue };
+        // back to the window's first Ω
+        let back = BranchOptions { range: if o.from_max { [wf, w1] } else { [w0, wf] }, from_max: !o.from_max, stability: StabilityMethod::Off, detect_pd: false, stop_at_pd: false, ..o.clone() };
+        let br = continue_branch(hb, &back, Start::At(z), &mut |pr| progress(&BranchProgress { stage: Stage::Start, ..*pr })).ok()?;
+        let last = br.points.last()?;
+        let target = if o.from_max { w1 } else { w0 };
+        if br.stop == ArcStop::RangeEnd && (last.big_omega - target).abs() <= 1e-12 * target.abs().max(1.0) {
+            return Some(last.z.clone());
+        }
+    }
+    None
+}
+
 /// Continue a branch (module doc). `progress` returning false cancels.
 pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start: Start, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Result<HbBranch, BranchError> {
     let m = hb.dim();
@@ -423,7 +448,11 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         Start::Rest => match reach_start(hb, o, w0, l0, true, &mut |pr| report(pr)) {
             Ok((z, k)) => (z, None, k),
             Err(_) if cancelled.get() => return Err(BranchError::Cancelled),
-            Err(load_path) => return Err(BranchError::NoStart { big_omega: w0, lambda: l0, load_path }),
+            Err(load_path) => match window_start(hb, o, &mut |pr| report(pr)) {
+                Some(z) => (z, None, StartKind::Window),
+                None if cancelled.get() => return Err(BranchError::Cancelled),
+                None => return Err(BranchError::NoStart { big_omega: w0, lambda: l0, load_path }),
+            },
         },
         Start::Switch { z, dir, .. } => (z.clone(), Some(dir.clone()), StartKind::Switch),
     };

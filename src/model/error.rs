@@ -51,7 +51,7 @@ impl fmt::Display for ParamError {
             ParamError::OutOfRange { field, value, min, max, unit, zero } => {
                 let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
                 let zero = if *zero { "0 or " } else { "" };
-                write!(f, "{field}: must be {zero}in [{}, {}]{unit} (got {})", num(*min), num(*max), num(*value))
+                write!(f, "{field}: must be {zero}in [{}, {}]{unit} (got {})", num(*min), num(*max), crate::text::num_beside(*value, &[*min, *max]))
             }
             ParamError::RollerOrder { field, detail }
             | ParamError::Mesh { field, detail }

@@ -122,7 +122,23 @@ export const EXPORTS = [
       outputs: (r) => r.chance(0.5), multipliers: (r) => r.chance(0.5), framesAt: (r) => r.real(0.3, 0.8), frameSamples: (r) => r.int(1, 12),
       compare: (r) => r.chance(0.5), tolerance: (r) => r.real(0.001, 0.5), maxAngle: (r) => r.real(0.1, 3), convergence: (r) => r.chance(0.3),
     },
-    check: (r) => (r.branches.length >= 1 && r.branches.every((b) => b.bigOmega.length === b.stable.length) ? null : 'branch arrays'),
+    check: (r) => {
+      if (!(r.branches.length >= 1 && r.branches.every((b) => b.bigOmega.length === b.stable.length))) return 'branch arrays';
+      // physical consistency (issue 20): the verdict is read off the reported multipliers
+      for (const b of r.branches) {
+        for (let i = 0; i < b.stable.length; i++) {
+          const [s, m, e, v] = [b.stable[i], b.maxMultiplier[i], b.multiplierError[i], b.verdict[i]];
+          if (v === null) {
+            if (s !== null || m !== null) return `point ${i}: a verdict without stability`;
+            continue;
+          }
+          if (v === 'stable' && !(s === true && m < 1 - e)) return `point ${i}: stable with max|ρ| ${m} ± ${e}`;
+          if (v === 'unstable' && !(s === false && m > 1 + e)) return `point ${i}: unstable with max|ρ| ${m} ± ${e}`;
+          if (v === 'undecided' && !(s === null && Math.abs(m - 1) <= e)) return `point ${i}: undecided with max|ρ| ${m} ± ${e}`;
+        }
+      }
+      return null;
+    },
   },
   {
     name: 'instabilityTongue',

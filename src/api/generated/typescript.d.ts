@@ -1108,13 +1108,35 @@ topShare: Float64Array,
  */
 rollers: RollerSeries, 
 /**
- * Stable per point (null without stability).
+ * Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
+ * when undecided (a multiplier within its error of the unit circle: a bifurcation point,
+ * or the step cap) or without stability.
  */
 stable: Array<boolean | null>, 
+/**
+ * Verdict per point: "stable", "unstable" or "undecided" (null without stability); the
+ * same as `stable` in words.
+ */
+verdict: Array<Verdict | null>, 
 /**
  * Largest |ρ| of the monodromy multipliers per point (null without stability).
  */
 maxMultiplier: Array<number | null>, 
+/**
+ * Estimated error of the multipliers near the unit circle (and of `maxMultiplier`) per
+ * point: the difference between two monodromy resolutions (null without stability).
+ */
+multiplierError: Array<number | null>, 
+/**
+ * Steps per base period of the finest monodromy level per point (0 without stability).
+ */
+stabilitySteps: Array<number>, 
+/**
+ * How the first point was reached: "rest" (Newton from rest), "loadRamp", "loadPath"
+ * (the force response at the first Ω), "harmonics" (from H = 1, 3, … up), "window" (from inside the window back to its first Ω), "switch" (a
+ * branch from a period doubling).
+ */
+start: StartKind, 
 /**
  * Multipliers per point as [re, im] pairs (with `multipliers`).
  */
@@ -1155,12 +1177,14 @@ mode: number,
  */
 modes: Array<number> | null, 
 /**
- * Load amplitude λ per roller for `continuation: "omega"` (default 8.27e−3), > 0.
+ * Load amplitude λ per roller for `continuation: "omega"` (default 8.27e−3), > 0; with
+ * `compare` (the default) also within the asymptotic calls' [1e−300, 1000] (checked
+ * before any computation).
  */
 lambda: number, 
 /**
- * Damping scale ξ ≥ 0 (every Rayleigh coefficient d_l → ξ d_l; C_m → ξ C_m as in Fig. 7);
- * default 1, at most 100.
+ * Damping scale ξ: 0 or in [1e−6, 100] (every Rayleigh coefficient d_l → ξ d_l; C_m → ξ C_m
+ * as in Fig. 7); default 1.
  */
 xi: number, 
 /**
@@ -1216,9 +1240,16 @@ maxStep: number,
  */
 stability: boolean, 
 /**
- * Time steps per period of Ω of the monodromy matrix, in [16, 4096] (default 64).
+ * Time steps per period of Ω of the coarser of the two monodromy levels, in [16, 4096]
+ * (default 128; the finer has twice as many; the error of the multipliers is three times
+ * their difference, `harmonic::stability`).
  */
 stabilitySteps: number, 
+/**
+ * Largest steps per period of Ω of the finest monodromy level while a multiplier lies
+ * within its error of the unit circle, in [2 stabilitySteps, 8192] (default 1024).
+ */
+stabilityMaxSteps: number, 
 /**
  * Peak e2 displacements of P8, A2, B1, C per point (default true).
  */
@@ -1279,7 +1310,21 @@ bigOmega: number,
 /**
  * Current λ.
  */
-lambda: number, };
+lambda: number, 
+/**
+ * What is being computed: "start" (reaching the first point: Newton, load ramp, load
+ * path, harmonic homotopy), "continuation" (a point was added) or "stability" (a monodromy
+ * level of the current point; `stabilitySteps` its steps per base period).
+ */
+stage: string, 
+/**
+ * Steps per base period of the monodromy level just computed (stage "stability"), else 0.
+ */
+stabilitySteps: number, 
+/**
+ * Harmonics H of the branch's basis.
+ */
+harmonics: number, };
 export type PeriodicResult = { 
 /**
  * H.
@@ -1786,6 +1831,7 @@ amTwoMode: Array<number>,
 anSingleMode: number, };
 export type Shares = "equal" | "pitch";
 export type SpecialKind = "LP" | "BP" | "HB";
+export type StartKind = "rest" | "loadRamp" | "loadPath" | "harmonics" | "given" | "window" | "switch";
 export type StaticLoads = { 
 /**
  * Total deflection angle β of the rope over the battery [rad], in [1e−4, 1.5].
@@ -2023,7 +2069,7 @@ lambdaRange: [number, number],
  */
 harmonics: number, 
 /**
- * Damping scale ξ in [0, 100] (default 1).
+ * Damping scale ξ: 0 or in [1e−6, 100] (default 1).
  */
 xi: number, 
 /**
@@ -2105,3 +2151,4 @@ lambda: number,
  * asymptotic one).
  */
 amplitudeN: number, };
+export type Verdict = "stable" | "unstable" | "undecided";
