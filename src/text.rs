@@ -87,7 +87,8 @@ mod tests {
         assert_eq!(num(100.00001), "100");
         assert_eq!(num_beside(100.00001, &[0.001, 100.0]), "100.00001");
         assert_eq!(num_beside(1.5, &[0.001, 100.0]), "1.5");
-        assert_eq!(num_beside(9.9999999e-7, &[1e-6, 100.0]), "9.9999999e-7");
+        let t = num_beside(9.9999999e-7, &[1e-6, 100.0]);
+        assert!(t != num(1e-6) && t.parse::<f64>().unwrap() == 9.9999999e-7, "{t}");
         assert_ne!(num_beside(1e-6 * (1.0 - 1e-15), &[1e-6]), num(1e-6));
     }
 

@@ -180,7 +180,7 @@ fn hb_vs_integration(modal_load: bool) {
     // off the HB upper-branch orbit at Ω = 0.35193, 2.9e-3 above the HB fold at 0.34906, falls
     // to the lower branch, while at 0.35244 it converges to the HB amplitude to 0.008 %: the
     // exact system's upper branch ends, or its basin closes, about 3e-3 above the H = 7 fold;
-    // the points next to the folds below keep 2e-3)
+    // the points next to the folds below keep 3.5e-3 too)
     let stable: Vec<usize> = (0..br.points.len()).filter(|&i| br.points[i].stable == Some(true) && fold_w.iter().all(|f| (f - br.points[i].big_omega).abs() >= 3.5e-3)).collect();
     let mut picks: Vec<usize> = Vec::new();
     for target in [0.30, 0.33, 0.35, 0.36, 0.365, 0.355, 0.362, 0.37, 0.38, 0.39, 0.40] {
@@ -190,7 +190,7 @@ fn hb_vs_integration(modal_load: bool) {
         }
     }
     // next to each fold: on the stable stretch that ends at it, the point nearest to it but at
-    // least 2e-3 from it in Ω (closer, da/dΩ → ∞ magnifies the integrator's O(h²) frequency
+    // least 3.5e-3 from it in Ω (see above) (closer, da/dΩ → ∞ magnifies the integrator's O(h²) frequency
     // error and the transient's decay rate → 0: critical slowing down)
     let mut near_fold: Vec<usize> = Vec::new();
     for s in br.special.iter().filter(|s| format!("{:?}", s.kind) == "LP") {
@@ -200,7 +200,7 @@ fn hb_vs_integration(modal_load: bool) {
             // skip the unstable side and the fold's own neighbourhood, inside the stretch
             while j >= 0 && (j as usize) < br.points.len() && br.points[j as usize].stable == Some(true) {
                 let q = &br.points[j as usize];
-                if (q.big_omega - wf).abs() >= 2e-3 {
+                if (q.big_omega - wf).abs() >= 3.5e-3 {
                     if !picks.contains(&(j as usize)) && !near_fold.contains(&(j as usize)) {
                         near_fold.push(j as usize);
                     }

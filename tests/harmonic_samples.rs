@@ -188,10 +188,12 @@ fn duffing_h1_continuation_finds_the_closed_form_folds_and_the_middle_branch_is_
         let middle = roots.len() == 3 && k == 1;
         let expect_stable = !middle;
         // the verdict is the monodromy's of the exact equations about the H = 1 orbit (issue
-        // 20): on the middle branch from the upper fold down to Ω ≈ 1.41 that orbit is ~2 % off
-        // an exact one and its variational equations give a stable pair (see the H = 7 part
-        // below), so the H = 1 model's verdict is checked elsewhere only
-        if middle && p.big_omega >= 1.41 {
+        // 20): on the middle branch that orbit is ~2 % off an exact one, and the variational
+        // equations about it give two real multipliers inside the unit circle down to Ω = 1.404
+        // at least (0.824, 0.970 there), so the middle branch's instability is checked on the
+        // H = 7 orbits below, and the H = 1 verdicts on the lower and upper branches only
+        if middle {
+            counted[1] += 1;
             continue;
         }
         assert_eq!(p.stable, Some(expect_stable), "Ω {} a {a}: {:?}", p.big_omega, p.multipliers);

@@ -560,6 +560,11 @@ fn damping_scaled(p: &Params, xi: f64) -> Params {
     ps
 }
 
+/// Ω of a branch's first point.
+fn raw_first_omega(b: &HbBranch) -> Option<f64> {
+    b.points.first().map(|p| p.big_omega)
+}
+
 fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
     let field = match (o.continuation, &e) {
         (_, BranchError::Cancelled) => "onProgress",
@@ -624,6 +629,11 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
     let mpsi: Vec<DVector<f64>> = ck.modes.iter().chain(std::iter::once(&m)).map(|&k| &lin.m * modal.shape(k)).collect();
     let mut raw: Vec<(HbBranch, Option<PeriodicParent>)> = vec![(b0, None)];
     let mut notes = Vec::new();
+    if let (Some(first), Continuation::Omega) = (raw_first_omega(&raw[0].0), o.continuation) {
+        if raw[0].0.start == crate::harmonic::branch::StartKind::Window && first > o.omega[0] {
+            notes.push(format!("no periodic solution was reached at Omega = {} (the first value of the window): the branch starts inside it, at Omega = {}", num(o.omega[0]), num(first)));
+        }
+    }
     // Ω/2 branches from the period doublings of branch 0
     let hb2 = Hb::new(&model, 2 * ck.h, 2 * ck.n, 2);
     if o.subharmonic == 2 && !cancelled {

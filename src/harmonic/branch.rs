@@ -25,9 +25,10 @@
 //!     `Π_{complex pairs, Im ρ > 0} (1 − |ρ|)` from the multipliers of one fixed monodromy
 //!     resolution (the second level of [`super::stability::floquet`], so the function is
 //!     continuous along the branch whatever the refinement of each point), refined like the
-//!     others (each trial one monodromy); a crossing is kept only if the refined multipliers of
-//!     the located point have a complex pair within their error of the unit circle (else the
-//!     crossing was the discretization's: the point stays on the branch, unlabelled).
+//!     others (each trial one monodromy); a crossing is kept only if the multipliers of the
+//!     located point, refined one level beyond the base (4 × steps), have a complex pair within
+//!     their error of the unit circle (else the crossing was the discretization's: the point
+//!     stays on the branch, unlabelled).
 //!   Every special point is a corrected point of the curve between its two neighbours (none
 //!   is a copy of a branch point).
 //! - **Progress**: the callback gets the stage (start, continuation, stability) after every
@@ -393,10 +394,12 @@ fn reach_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f6
     Ok((z, StartKind::Harmonics))
 }
 
-/// A start at the first Ω of a frequency response reached from inside the window (module doc,
-/// "Start"): the first of Ω = Ω₀ + f (Ω₁ − Ω₀), f = 1/8, 1/4, 1/2, where [`reach_start`]
-/// succeeds, then the frequency response from there down to Ω₀ (no stability) if it gets there.
-fn window_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Option<Vec<f64>> {
+/// A start of a frequency response reached from inside the window (module doc, "Start"): the
+/// first of Ω = Ω₀ + f (Ω₁ − Ω₀), f = 1/8, 1/4, 1/2, where [`reach_start`] succeeds, then the
+/// frequency response from there back to Ω₀ (no stability): its solution at Ω₀ if it gets
+/// there, else the interior start itself (the branch then begins inside the window, at the
+/// returned Ω).
+fn window_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Option<(Vec<f64>, f64)> {
     let Free::Omega { lambda } = o.free else { return None };
     let [w0, w1] = o.range;
     for f in [0.125, 0.25, 0.5] {
@@ -404,12 +407,15 @@ fn window_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, progress: &m
         let Ok((z, _)) = reach_start(hb, o, wf, lambda, true, progress) else { continue };
         // back to the window's first Ω
         let back = BranchOptions { range: if o.from_max { [wf, w1] } else { [w0, wf] }, from_max: !o.from_max, stability: StabilityMethod::Off, detect_pd: false, stop_at_pd: false, ..o.clone() };
-        let br = continue_branch(hb, &back, Start::At(z), &mut |pr| progress(&BranchProgress { stage: Stage::Start, ..*pr })).ok()?;
-        let last = br.points.last()?;
         let target = if o.from_max { w1 } else { w0 };
-        if br.stop == ArcStop::RangeEnd && (last.big_omega - target).abs() <= 1e-12 * target.abs().max(1.0) {
-            return Some(last.z.clone());
+        if let Ok(br) = continue_branch(hb, &back, Start::At(z.clone()), &mut |pr| progress(&BranchProgress { stage: Stage::Start, ..*pr })) {
+            if let Some(last) = br.points.last() {
+                if br.stop == ArcStop::RangeEnd && (last.big_omega - target).abs() <= 1e-12 * target.abs().max(1.0) {
+                    return Some((last.z.clone(), target));
+                }
+            }
         }
+        return Some((z, wf));
     }
     None
 }
@@ -417,7 +423,7 @@ fn window_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, progress: &m
 /// Continue a branch (module doc). `progress` returning false cancels.
 pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start: Start, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Result<HbBranch, BranchError> {
     let m = hb.dim();
-    let p0 = match &start {
+    let mut p0 = match &start {
         Start::Switch { p, .. } => *p,
         _ => {
             if o.from_max {
@@ -449,7 +455,10 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             Ok((z, k)) => (z, None, k),
             Err(_) if cancelled.get() => return Err(BranchError::Cancelled),
             Err(load_path) => match window_start(hb, o, &mut |pr| report(pr)) {
-                Some(z) => (z, None, StartKind::Window),
+                Some((z, wf)) => {
+                    p0 = wf;
+                    (z, None, StartKind::Window)
+                }
                 None if cancelled.get() => return Err(BranchError::Cancelled),
                 None => return Err(BranchError::NoStart { big_omega: w0, lambda: l0, load_path }),
             },
@@ -570,7 +579,8 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         Some(_) => trace_from(&prob, &y0, &dir, &st, &mut observe, &mut prog),
     }
     .map_err(|_| BranchError::Singular)?;
-    // NS points: their multipliers refined to the cap, to confirm the crossing (module doc)
+    // NS points: their multipliers refined one level beyond the base (4 × steps), to confirm
+    // the crossing (module doc)
     if let StabilityMethod::Monodromy(mo) = o.stability {
         for s in curve.special.iter_mut().filter(|s| s.test == 2) {
             if cancelled.get() {
@@ -581,7 +591,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             let Ok(e) = hb.eval(z, w, l, Want::default()) else { continue };
             let orb = OrbitView { h: hb.basis.h, q: z, u: &e.u, big_omega: w, lambda: l, nu: hb.nu };
             let pts = s.index;
-            if let Some(f) = floquet_to(hb.model, &orb, &mo, mo.max_steps, &mut || report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: 0 })) {
+            if let Some(f) = floquet_to(hb.model, &orb, &mo, 4 * mo.steps, &mut || report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: 0 })) {
                 let idx = s.index + 1;
                 if let Some(p) = curve.points.get_mut(idx) {
                     p.obs.payload.floquet = Some(f.clone());
