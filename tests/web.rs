@@ -542,8 +542,17 @@ fn periodic_response_from_js() {
     assert_eq!(folds.len(), 2, "folds {folds:?}");
     assert!(folds.iter().any(|&f| (0.365..0.37).contains(&f)) && folds.iter().any(|&f| (0.345..0.352).contains(&f)), "{folds:?}");
     let b0 = Array::from(&get(&r, "branches")).get(0);
-    let stable: Vec<bool> = Array::from(&get(&b0, "stable")).iter().map(|v| v.as_bool().expect("stability")).collect();
-    assert!(stable[0] && *stable.last().unwrap() && stable.iter().any(|s| !s));
+    // stable: true / false when decided, null when undecided (a multiplier within its error of
+    // 1, as at the folds themselves), with the verdict in words beside it
+    let stable: Vec<Option<bool>> = Array::from(&get(&b0, "stable")).iter().map(|v| v.as_bool()).collect();
+    let verdict: Vec<String> = Array::from(&get(&b0, "verdict")).iter().map(|v| v.as_string().expect("verdict")).collect();
+    for (s, v) in stable.iter().zip(&verdict) {
+        assert_eq!(v.as_str(), match s { Some(true) => "stable", Some(false) => "unstable", None => "undecided" });
+    }
+    assert!(stable[0] == Some(true) && *stable.last().unwrap() == Some(true) && stable.iter().any(|s| *s == Some(false)));
+    assert!(stable.iter().filter(|s| s.is_none()).count() <= 4, "undecided only next to the folds");
+    let err = f64s(&get(&b0, "multiplierError"));
+    assert!(err.iter().all(|e| *e >= 0.0 && e.is_finite()));
     assert_eq!(Array::from(&get(&b0, "amplitudes")).length(), 1);
     let p8 = f64s(&get(&get(&b0, "outputs"), "p8"));
     assert_eq!(p8.len(), stable.len());

@@ -7,7 +7,7 @@
 //! - a call's options, result or rules: its file — `modal.rs`, `nonlinearity.rs`,
 //!   `backbone.rs`, `primary.rs` (primaryResonance), `fold_loci.rs`, `sweep.rs` (timeSweep),
 //!   `configuration.rs` (configuration, primaryConfigurations), `internal.rs`
-//!   (internalResonance), `periodic.rs` (periodicResponse, instabilityTongue), `loads.rs`
+//!   (internalResonance), `periodic.rs` (periodicResponse), `tongue.rs` (instabilityTongue), `loads.rs`
 //!   (rollerLoads and the roller loads of every result), `load.rs` (modalForces), `claims/`
 //!   (paperClaims; `claims/evaluate.rs` the claims themselves), `cases.rs` (caseStudies);
 //! - a rule shared by several calls (mode numbers, λ, ξ, σ windows, finite numbers, states,
@@ -35,6 +35,7 @@ pub mod loads;
 mod modal;
 mod nonlinearity;
 mod periodic;
+mod tongue;
 mod primary;
 mod sweep;
 pub mod typescript;
@@ -50,7 +51,8 @@ pub use load::{modal_forces, ModalForcesOptions, ModalForcesResult, ModeForce};
 pub use loads::{roller_loads, RollerLoadOptions, RollerLoadResult, RollerSeries, RollerSummary};
 pub use modal::{modal, ModalResult};
 pub use nonlinearity::{nonlinearity, ModeNonlinearity, NonlinearityOptions, NonlinearityResult};
-pub use periodic::{instability_tongue, periodic_response, TongueOptions, TongueProgress, TongueResult, TongueTip, Comparison, Continuation, Convergence, PeriodicBranch, PeriodicOptions, PeriodicParent, PeriodicProgress, PeriodicResult, PeriodicSpecialPoint, PeriodicState};
+pub use tongue::{instability_tongue, TongueOptions, TongueProgress, TongueResult, TongueTip};
+pub use periodic::{periodic_response, Comparison, Continuation, Convergence, PeriodicBranch, PeriodicOptions, PeriodicParent, PeriodicProgress, PeriodicResult, PeriodicSpecialPoint, PeriodicState};
 pub use primary::{primary_resonance, FoldPoint, FrcBranch, PointOutputs, PrimaryOptions, PrimaryResult};
 pub use sweep::{time_sweep, SweepLoad, TimeSweepOptions, SWEEP_OMEGA_RANGE};
 

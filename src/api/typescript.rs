@@ -38,7 +38,7 @@ mod tests {
     }
 
     pub fn declarations() -> String {
-        use crate::api::{self, cases, configuration as cfg, internal, periodic};
+        use crate::api::{self, cases, configuration as cfg, internal, periodic, tongue};
         let mut c = Collect { decls: BTreeMap::new() };
         c.visit::<crate::model::Params>();
         c.visit::<api::ModalResult>();
@@ -69,9 +69,9 @@ mod tests {
         c.visit::<periodic::PeriodicOptions>();
         c.visit::<periodic::PeriodicResult>();
         c.visit::<periodic::PeriodicProgress>();
-        c.visit::<periodic::TongueOptions>();
-        c.visit::<periodic::TongueResult>();
-        c.visit::<periodic::TongueProgress>();
+        c.visit::<tongue::TongueOptions>();
+        c.visit::<tongue::TongueResult>();
+        c.visit::<tongue::TongueProgress>();
         c.visit::<cases::CaseStudy>();
         let mut out = String::from(
             "// Generated from the Rust structs by src/api/typescript.rs (ts-rs); do not edit.\n\
