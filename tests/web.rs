@@ -551,8 +551,8 @@ fn periodic_response_from_js() {
     }
     assert!(stable[0] == Some(true) && *stable.last().unwrap() == Some(true) && stable.iter().any(|s| *s == Some(false)));
     assert!(stable.iter().filter(|s| s.is_none()).count() <= 4, "undecided only next to the folds");
-    let err = f64s(&get(&b0, "multiplierError"));
-    assert!(err.iter().all(|e| *e >= 0.0 && e.is_finite()));
+    let err: Vec<f64> = Array::from(&get(&b0, "multiplierError")).iter().map(|v| v.as_f64().expect("multiplierError")).collect();
+    assert!(err.len() == stable.len() && err.iter().all(|e| *e >= 0.0 && e.is_finite()));
     assert_eq!(Array::from(&get(&b0, "amplitudes")).length(), 1);
     let p8 = f64s(&get(&get(&b0, "outputs"), "p8"));
     assert_eq!(p8.len(), stable.len());
