@@ -336,7 +336,10 @@ pub fn exact_agreement(p: &Params) -> Result<Claim, ApiError> {
 /// its neighbours, at most 0.002 each side (a step across an unstable stretch counts no more).
 fn agreement(p: &Params, load: crate::api::SweepLoad) -> Result<(f64, crate::api::Comparison), ApiError> {
     use crate::api::{periodic_response, PeriodicOptions};
-    let o = PeriodicOptions { subharmonic: 1, outputs: false, multipliers: false, convergence: false, compare: true, tolerance: 0.05, load, ..PeriodicOptions::default() };
+    // the stable stretches only (undecided points are left out of the comparison): the coarser
+    // monodromy levels 64/128 with refinement to 256 suffice and keep the check at the cost it
+    // had before the two-level verdicts (issue 20)
+    let o = PeriodicOptions { subharmonic: 1, outputs: false, multipliers: false, convergence: false, compare: true, tolerance: 0.05, load, stability_steps: 64, stability_max_steps: 256, ..PeriodicOptions::default() };
     let r = periodic_response(p, &o, &mut |_| true)?;
     let c = r.comparison.ok_or_else(|| ApiError::option("options", "no comparison"))?;
     let w = &c.big_omega;
