@@ -82,7 +82,7 @@ fn small_load_solution_is_the_exact_linear_response() {
 // time integration of the exact equations, and its stability against perturbed integrations.
 
 use roller_battery::harmonic::branch::{continue_branch, BranchOptions, HbBranch, StabilityMethod, Start};
-use roller_battery::harmonic::outputs::{full_coefficients, state_at};
+use roller_battery::harmonic::outputs::full_coefficients;
 use roller_battery::harmonic::problem::Free;
 use roller_battery::harmonic::stability::MonodromyOptions;
 use roller_battery::integrator::generalized_alpha::{GenAlpha, GenAlphaOptions};
@@ -141,15 +141,7 @@ fn integrate_state(sys: &System, lin: &Linear, load_modal: Option<&DVector<f64>>
 /// State and rate at t = 0 of a solution.
 fn initial_state(hb: &Hb<BatteryModel>, z: &[f64], w: f64, n: usize) -> (Vec<f64>, Vec<f64>) {
     let x = full_coefficients(hb, z, w, LAMBDA).unwrap();
-    let h = hb.basis.h;
-    let x0 = state_at(h, &x, n, 0.0);
-    let mut v0 = vec![0.0; n];
-    for k in 1..=h {
-        for i in 0..n {
-            v0[i] += k as f64 * w * x[2 * k * n + i];
-        }
-    }
-    (x0, v0)
+    roller_battery::harmonic::outputs::initial_state(hb.basis.h, &x, n, w)
 }
 
 fn modal_amplitude(hb: &Hb<BatteryModel>, z: &[f64], w: f64, mpsi: &DVector<f64>, n: usize) -> f64 {

@@ -176,6 +176,7 @@ fn verdicts_follow_the_reported_multipliers() {
 /// one.
 #[test]
 fn verdicts_against_integration_next_to_the_orbit() {
+    use roller_battery::harmonic::outputs::{full_coefficients, initial_state};
     use roller_battery::integrator::generalized_alpha::{GenAlpha, GenAlphaOptions};
     let case = Case::new();
     let sys = &case.sys;
@@ -184,8 +185,6 @@ fn verdicts_against_integration_next_to_the_orbit() {
     let (hb, _, brs) = branches(&model, [0.30, 0.40]);
     let b0 = &brs[0];
     let (mut stays, mut leaves) = (0, 0);
-    let nq = model.nq();
-    let ny = sys.n - nq;
     let h = hb.basis.h;
     for pt in b0.points.iter().step_by(5) {
         let Some(v) = pt.verdict.filter(|v| *v != Verdict::Undecided) else { continue };
@@ -195,17 +194,8 @@ fn verdicts_against_integration_next_to_the_orbit() {
             continue;
         }
         let w = pt.big_omega;
-        let e = hb.eval(&pt.z, w, pt.lambda, Want::default()).unwrap();
-        let y = hb.y_coefficients(&e, pt.lambda);
-        let (mut x0, mut v0) = (vec![0.0; sys.n], vec![0.0; sys.n]);
-        for d in 0..sys.n {
-            let (c, m, off) = if d < nq { (&pt.z, nq, d) } else { (&y, ny, d - nq) };
-            x0[d] = c[off];
-            for k in 1..=h {
-                x0[d] += c[(2 * k - 1) * m + off];
-                v0[d] += k as f64 * w * c[2 * k * m + off];
-            }
-        }
+        let x = full_coefficients(&hb, &pt.z, w, pt.lambda).unwrap();
+        let (x0, v0) = initial_state(h, &x, sys.n, w);
         let spp = 256;
         let per = 2.0 * PI / w;
         let go = GenAlphaOptions { rho_inf: 0.8, h: per / spp as f64, tol: 1e-10, atol: 1e-14, max_iter: 30, refresh_after: 5 };

@@ -53,6 +53,17 @@ pub fn full_coefficients<M: HbModel + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: 
     Ok(x)
 }
 
+/// The state and its rate at t = 0, `(x(0), ẋ(0))`, from full coefficients of base frequency
+/// ω_b (the start of an integration on the orbit).
+pub fn initial_state(h: usize, x: &[f64], n: usize, omega_b: f64) -> (Vec<f64>, Vec<f64>) {
+    let mut x0 = vec![0.0; n];
+    let mut v0 = vec![0.0; n];
+    super::basis::eval_coefficients(h, x, n, 0.0, 0, &mut x0);
+    super::basis::eval_coefficients(h, x, n, 0.0, 1, &mut v0);
+    v0.iter_mut().for_each(|v| *v *= omega_b);
+    (x0, v0)
+}
+
 /// The state x(τ) at phase τ of the base period from full coefficients.
 pub fn state_at(h: usize, x: &[f64], n: usize, tau: f64) -> Vec<f64> {
     let mut out = vec![0.0; n];
