@@ -40,7 +40,7 @@ use crate::continuation::problem::{ArcCurve, ArcSettings, ArcSpecial, ArcStop, O
 use super::model::HbModel;
 use super::problem::{solve_fixed, Free, HbArc};
 use super::residual::{Hb, HbEval, Want};
-use super::stability::{eigenvalues, floquet, floquet_to, monodromy, Floquet, MonodromyOptions, OrbitView, Verdict};
+use super::stability::{floquet, floquet_to, level_multipliers, Floquet, MonodromyOptions, OrbitView, Verdict};
 use nalgebra::{Complex, DVector};
 use std::cell::{Cell, RefCell};
 
@@ -251,10 +251,15 @@ pub fn normalized_det(a: nalgebra::DMatrix<f64>) -> f64 {
     sign * (logs / m as f64).exp()
 }
 
+/// The orbit Q = z at (Ω, λ) with its interface motion `u` in the basis of `hb`.
+fn orbit_view<'a, M: HbModel + ?Sized>(hb: &Hb<M>, z: &'a [f64], u: &'a [f64], big_omega: f64, lambda: f64) -> OrbitView<'a> {
+    OrbitView { h: hb.basis.h, q: z, u, big_omega, lambda, nu: hb.nu }
+}
+
 /// Multipliers of the orbit (Q = z at Ω, λ) with its interface motion `u` (from its
 /// evaluation) and their error ([`floquet`]); `tick` after each monodromy level.
 pub fn orbit_floquet<M: HbModel + ?Sized>(hb: &Hb<M>, z: &[f64], u: &[f64], big_omega: f64, lambda: f64, o: &MonodromyOptions, tick: &mut dyn FnMut(usize) -> bool) -> Option<Floquet> {
-    let orb = OrbitView { h: hb.basis.h, q: z, u, big_omega, lambda, nu: hb.nu };
+    let orb = orbit_view(hb, z, u, big_omega, lambda);
     let mut n = o.steps / 2;
     floquet(hb.model, &orb, o, &mut || {
         n *= 2;
@@ -528,8 +533,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
                     }
                 } else if which == Some(2) && !cancelled.get() {
                     // a trial of the NS refinement: the base level only
-                    let orb = OrbitView { h: hb.basis.h, q: z, u: &e.u, big_omega: w, lambda: l, nu: hb.nu };
-                    if let Some(mu) = monodromy(hb.model, &orb, &MonodromyOptions { steps: 2 * mo.steps, ..mo }).and_then(|p| eigenvalues(&p)) {
+                    if let Some(mu) = level_multipliers(hb.model, &orbit_view(hb, z, &e.u, w, l), &mo, 2 * mo.steps) {
                         ns = ns_test(&mu);
                     }
                     report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: 2 * mo.steps });
@@ -589,7 +593,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             let (w, l) = prob.params(&s.point.y);
             let z = &s.point.y.as_slice()[..m];
             let Ok(e) = hb.eval(z, w, l, Want::default()) else { continue };
-            let orb = OrbitView { h: hb.basis.h, q: z, u: &e.u, big_omega: w, lambda: l, nu: hb.nu };
+            let orb = orbit_view(hb, z, &e.u, w, l);
             let pts = s.index;
             if let Some(f) = floquet_to(hb.model, &orb, &mo, 4 * mo.steps, &mut || report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: 0 })) {
                 let idx = s.index + 1;

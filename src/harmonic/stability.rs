@@ -229,6 +229,11 @@ fn compare_levels(fine: &[Complex<f64>], coarse: &[Complex<f64>]) -> (f64, f64, 
     (f.first().copied().unwrap_or(0.0), delta, unresolved)
 }
 
+/// The multipliers of one monodromy level: `steps` per base period, the rest of `o`.
+pub fn level_multipliers<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions, steps: usize) -> Option<Vec<Complex<f64>>> {
+    eigenvalues(&monodromy(model, orb, &MonodromyOptions { steps, ..*o })?)
+}
+
 /// Multipliers of the orbit with their error (module doc, "Accuracy"): monodromies at
 /// `o.steps` and `2 o.steps` steps per base period, then, while a multiplier lies within the
 /// error e of the unit circle at a distance d, doubled again if the O(h²) error `e/4^k` falls
@@ -244,7 +249,7 @@ pub fn floquet<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOpt
 pub fn floquet_to<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions, min_steps: usize, tick: &mut dyn FnMut() -> bool) -> Option<Floquet> {
     let n0 = o.steps.max(4);
     let cap = o.max_steps.max(2 * n0);
-    let level = |n: usize| -> Option<Vec<Complex<f64>>> { eigenvalues(&monodromy(model, orb, &MonodromyOptions { steps: n, ..*o })?) };
+    let level = |n: usize| level_multipliers(model, orb, o, n);
     let mut coarse = level(n0)?;
     let mut go = tick();
     let mut n = 2 * n0;
