@@ -6,7 +6,7 @@
 //! [`super::tongue`].)
 
 use super::{check_mode, finite_opt, one, one_f, prepare, ApiError, SweepLoad};
-use crate::harmonic::branch::{continue_branch, BranchError, BranchOptions, HbBranch, SpecialKind, StabilityMethod, Start};
+use crate::harmonic::branch::{continue_branch, BranchError, BranchOptions, HbBranch, LoadPathEnd, SpecialKind, StabilityMethod, Start};
 use crate::harmonic::model::{BatteryLoad, BatteryModel};
 use crate::harmonic::outputs::{frames, full_coefficients, solution_outputs};
 use crate::harmonic::problem::{solve_fixed, Free};
@@ -570,14 +570,17 @@ fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
     let field = match (o.continuation, &e) {
         (_, BranchError::Cancelled) => "onProgress",
         // the force response at the first Ω left the model before reaching λ: the load's fault
-        (Continuation::Omega, BranchError::NoStart { load_path: Some((_, ArcStop::Runaway)), .. }) => "options.lambda",
+        (Continuation::Omega, BranchError::NoStart { load_path: Some(LoadPathEnd { stop: ArcStop::Runaway, .. } | LoadPathEnd { folds: 4.., .. }), .. }) => "options.lambda",
         (Continuation::Omega, _) => "options.omega",
         (Continuation::Lambda, _) => "options.lambdaRange",
     };
     let hint = match &e {
-        BranchError::NoStart { load_path: Some((_, ArcStop::Runaway)), .. } => " (try a smaller lambda, or a larger maxAngle if the angles may be larger)",
-        BranchError::NoStart { .. } => " (try another first value of the window, a smaller load or fewer harmonics)",
-        _ => "",
+        BranchError::NoStart { load_path: Some(LoadPathEnd { stop: ArcStop::Runaway, .. }), .. } => " (try a smaller lambda, or a larger maxAngle if the angles may be larger)".to_string(),
+        BranchError::NoStart { load_path: Some(LoadPathEnd { folds: 4.., first_fold, lambda_max, .. }), .. } => {
+            format!(" (try lambda below {}, or another first value of the window)", crate::text::num(first_fold.unwrap_or(*lambda_max)))
+        }
+        BranchError::NoStart { .. } => " (try another first value of the window, a smaller load or fewer harmonics)".to_string(),
+        _ => String::new(),
     };
     ApiError::option(field, format!("{e}{hint}"))
 }

@@ -41,7 +41,9 @@
 //!   through folds); `det [F_y S; tᵀ]` is the branch-point test ([`TEST_BP`]; sign change at a
 //!   simple bifurcation, not at a fold), raw or as `sign |det|^{1/(m+1)}` ([`BpTest`]).
 //! - **Step control**: ×1.5 after an easy corrector (≤ 3 Newton or ≤ 5 chord iterations), ×0.5
-//!   after a failed corrector or a tangent turn above `max_turn`. The run ends (never hangs)
+//!   after a failed corrector, a tangent turn above `max_turn` or a jump onto the other leg
+//!   of a hairpin fold (`leg_jump`: BP-test sign change with the corrector ending more than
+//!   h/4 from the predictor). The run ends (never hangs)
 //!   with one of the [`ArcStop`] reasons: the watched unknown `y[param]` leaves its range (the
 //!   last point then lies exactly on the bound), a step below `h_min`, `max_steps` accepted
 //!   steps or 8 × that many attempts, a runaway point, a closed loop, a stop asked by the
@@ -150,7 +152,7 @@ fn run<P: ArcProblem, O: Clone>(sc: &mut Scaled<P>, start: ArcPoint<O>, st: &Arc
         }
         let next = sc.correct(&cur.yh, &cur.t, h, st).and_then(|c| sc.tangent(&c.js, &cur.t).map(|td| (c, td)));
         let (c, (t, det_sign)) = match next {
-            Some(v) if (v.1).0.dot(&cur.t).clamp(-1.0, 1.0).acos() <= st.max_turn || h <= 2.0 * st.h_min => v,
+            Some(v) if ((v.1).0.dot(&cur.t).clamp(-1.0, 1.0).acos() <= st.max_turn && !leg_jump(&cur, &v.0.yh, (v.1).1, h)) || h <= 2.0 * st.h_min => v,
             _ => {
                 curve.rejected += 1;
                 h *= 0.5;
@@ -217,6 +219,22 @@ fn run<P: ArcProblem, O: Clone>(sc: &mut Scaled<P>, start: ArcPoint<O>, st: &Arc
     }
     curve.jacobians = sc.jacobians.get();
     curve
+}
+
+/// A corrector that converged onto the other leg of a hairpin fold instead of following the
+/// curve round it: the bordered determinant changes sign (the orientation kept from `t_k`
+/// points backward along the other leg) while the corrected point lies farther than `h/4`
+/// from the predictor `ŷ_k + h t_k` (following the curve, the corrector moves it by about
+/// `h·θ/2` for a tangent turn θ ≤ `max_turn`). The curve would then run back round the fold
+/// and retrace itself (measured: the `table1-exact` load path at Ω = 0.3 retraced 20 special
+/// points in reverse until `max_steps`). A simple branch point also changes the sign, but
+/// there the corrector lands next to the predictor.
+fn leg_jump<O>(cur: &ArcPoint<O>, yh: &DVector<f64>, det: f64, h: f64) -> bool {
+    if !(det * cur.det_sign < 0.0) {
+        return false;
+    }
+    let pred = &cur.yh + &cur.t * h;
+    (yh - pred).norm() > 0.25 * h
 }
 
 /// The special points between `a` and `b` (step length h from a), inside the range, edited by

@@ -197,13 +197,59 @@ pub struct HbBranch {
     pub start: StartKind,
 }
 
+/// Where the force response at the first Ω of a window (the load path of the start) ended
+/// when it did not reach λ: what a caller needs to choose another load.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoadPathEnd {
+    /// λ of its last point.
+    pub lambda: f64,
+    /// Largest λ it reached.
+    pub lambda_max: f64,
+    /// Folds (turns of λ) along it.
+    pub folds: usize,
+    /// λ of the first fold (below it the response at this Ω is unique), if any.
+    pub first_fold: Option<f64>,
+    /// Points it took.
+    pub points: usize,
+    /// Why it ended.
+    pub stop: ArcStop,
+}
+
+impl LoadPathEnd {
+    /// From the λ values of the path's points, in order.
+    pub fn of(lambdas: &[f64], stop: ArcStop) -> LoadPathEnd {
+        let mut folds = 0;
+        let mut first_fold = None;
+        let mut dir = 0.0;
+        for w in lambdas.windows(2) {
+            let d = w[1] - w[0];
+            if d == 0.0 {
+                continue;
+            }
+            if dir != 0.0 && d.signum() != dir {
+                folds += 1;
+                first_fold.get_or_insert(w[0]);
+            }
+            dir = d.signum();
+        }
+        LoadPathEnd {
+            lambda: lambdas.last().copied().unwrap_or(0.0),
+            lambda_max: lambdas.iter().copied().fold(0.0, f64::max),
+            folds,
+            first_fold,
+            points: lambdas.len(),
+            stop,
+        }
+    }
+}
+
 /// Failure before the first point.
 #[derive(Clone, Debug, PartialEq)]
 pub enum BranchError {
     /// No start converged at the first parameter value (rest, load ramp, load path, harmonic
     /// homotopy); `load_path`: where the force response at the first Ω ended and why, if it
     /// was tried and did not reach λ.
-    NoStart { big_omega: f64, lambda: f64, load_path: Option<(f64, ArcStop)> },
+    NoStart { big_omega: f64, lambda: f64, load_path: Option<LoadPathEnd> },
     /// The continuation could not start (singular Jacobian).
     Singular,
     /// Cancelled by the progress callback before the first point.
@@ -215,9 +261,20 @@ impl std::fmt::Display for BranchError {
         match self {
             BranchError::NoStart { big_omega, lambda, load_path } => {
                 write!(f, "no periodic solution converged at Omega = {}, lambda = {} (tried: Newton from rest, a load ramp from 1e-3 lambda, the force response at this Omega, and fewer harmonics first)", crate::text::num(*big_omega), crate::text::num(*lambda))?;
+                use crate::text::num;
                 match load_path {
-                    Some((l, ArcStop::Runaway)) => write!(f, "; the force response at this Omega leaves the model (a balancer angle beyond maxAngle) at lambda = {}", crate::text::num(*l)),
-                    Some((l, stop)) => write!(f, "; the force response at this Omega ended at lambda = {} ({stop:?})", crate::text::num(*l)),
+                    Some(e) if e.stop == ArcStop::Runaway => write!(f, "; the force response at this Omega leaves the model (a balancer angle beyond maxAngle) at lambda = {}", num(e.lambda)),
+                    Some(e) if e.folds >= 4 => write!(
+                        f,
+                        "; the force response at this Omega folds back {} times (the first fold at lambda = {}) and reaches at most lambda = {} in {} points ({:?}): no periodic response connected to rest reaches this load at this Omega (below lambda = {} the path has no fold)",
+                        e.folds,
+                        num(e.first_fold.unwrap_or(e.lambda_max)),
+                        num(e.lambda_max),
+                        e.points,
+                        e.stop,
+                        num(e.first_fold.unwrap_or(e.lambda_max))
+                    ),
+                    Some(e) => write!(f, "; the force response at this Omega ended at lambda = {} ({:?}, largest lambda reached {})", num(e.lambda), e.stop, num(e.lambda_max)),
                     None => Ok(()),
                 }
             }
@@ -339,20 +396,26 @@ pub enum Start {
     Switch { z: Vec<f64>, p: f64, dir: Vec<f64> },
 }
 
+/// Step cap of the load path of a start ([`load_path_start`]): measured, a path that has not
+/// reached λ after 400 points has folded back dozens of times and does not reach it after
+/// 4,000 either (`table1-exact` at Ω = 0.3: at most λ = 4.74e−3 of 8.27e−3 in 4,889 points).
+pub const LOAD_PATH_STEPS: usize = 400;
+
 /// A start at (Ω, λ) reached along the force response at fixed Ω from 1e−3 λ (pseudo-arclength
 /// through its folds): for windows whose first Ω has a strongly nonlinear response, where
 /// Newton and the load ramp of [`start_point`] fail. Frequency responses only.
-fn load_path_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f64, lambda: f64, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Result<Vec<f64>, Option<(f64, ArcStop)>> {
+fn load_path_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f64, lambda: f64, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Result<Vec<f64>, Option<LoadPathEnd>> {
     if !matches!(o.free, Free::Omega { .. }) {
         return Err(None);
     }
-    let lo = BranchOptions { free: Free::Lambda { big_omega }, range: [1e-3 * lambda, lambda], from_max: false, stability: StabilityMethod::Off, detect_pd: false, stop_at_pd: false, ..o.clone() };
+    // its own step cap: a caller's small maxSteps is for the branch, not for its start
+    let lo = BranchOptions { free: Free::Lambda { big_omega }, range: [1e-3 * lambda, lambda], from_max: false, stability: StabilityMethod::Off, detect_pd: false, stop_at_pd: false, max_steps: LOAD_PATH_STEPS, ..o.clone() };
     let br = continue_branch(hb, &lo, Start::Rest, &mut |pr| progress(&BranchProgress { stage: Stage::Start, ..*pr })).map_err(|_| None)?;
     let last = br.points.last().ok_or(None)?;
     if br.stop == ArcStop::RangeEnd && (last.lambda - lambda).abs() <= 1e-9 * lambda {
         Ok(last.z.clone())
     } else {
-        Err(Some((last.lambda, br.stop)))
+        Err(Some(LoadPathEnd::of(&br.points.iter().map(|p| p.lambda).collect::<Vec<_>>(), br.stop)))
     }
 }
 
@@ -360,7 +423,7 @@ fn load_path_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega
 /// ramp, the load path, and then the harmonic homotopy: the same start with H = 1, its
 /// solution padded with zeros as Newton's start for H = 3, 5, … up to H (each level with the
 /// samples per harmonic of `hb`). None if every start fails.
-fn reach_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f64, lambda: f64, homotopy: bool, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Result<(Vec<f64>, StartKind), Option<(f64, ArcStop)>> {
+fn reach_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f64, lambda: f64, homotopy: bool, progress: &mut dyn FnMut(&BranchProgress) -> bool) -> Result<(Vec<f64>, StartKind), Option<LoadPathEnd>> {
     let report = |progress: &mut dyn FnMut(&BranchProgress) -> bool| progress(&BranchProgress { points: 0, big_omega, lambda, stage: Stage::Start, stability_steps: 0 });
     if let Some(r) = start_point(hb, None, big_omega, lambda, o.tol) {
         return Ok(r);
@@ -374,7 +437,7 @@ fn reach_start<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, big_omega: f6
     };
     let h = hb.basis.h;
     // a load path that runs away does not come back with more harmonics
-    if !homotopy || h < 2 || matches!(path_end, Some((_, ArcStop::Runaway))) || !report(progress) {
+    if !homotopy || h < 2 || matches!(path_end, Some(LoadPathEnd { stop: ArcStop::Runaway, .. })) || !report(progress) {
         return Err(path_end);
     }
     let nq = hb.model.nq();

@@ -49,7 +49,7 @@ pub fn case_studies() -> Vec<CaseStudy> {
             id: "table1-exact",
             name: "Table 1 exact (earlier defaults)",
             reproduces: "Table 1: all eight ω within 1.3e−8 relative (worst ω7, 1.23e−8), σ2 = ω3 − 2ω1 = −0.0180 (symmetric family, contact stiffness ≥ 1e8 N/m)",
-            gives_up: "Table 2: the one-mode Γ is hardening (the paper's is softening), the full-basis Γ softening; the damping was set for ζ1 ≈ 0.3 %, not for Fig. 6 at the paper's λ",
+            gives_up: "Table 2: the one-mode Γ is hardening (the paper's is softening), the full-basis Γ softening; the damping was set for ζ1 ≈ 0.3 %, not for Fig. 6 at the paper's λ: at λ = 8.27e−3 the exact model has no periodic response connected to rest on the mode-1 window (the force response at Ω = 0.3 folds back 36 times below λ = 4.4e−3, and a time integration from rest runs away within two periods), so its exact responses need λ below 2.5e−3 (the first fold at Ω = 0.3)",
             params: table1_exact(),
         },
         CaseStudy {
