@@ -15,6 +15,7 @@ pub mod calibration;
 /// as the claims are judged on the API's results), also here for the tools and tests.
 pub use api::claims::evaluate as claims;
 pub mod harmonic;
+pub mod heartbeat;
 pub mod continuation;
 pub mod integrator;
 pub mod loads;

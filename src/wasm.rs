@@ -54,6 +54,8 @@ use crate::text::{truncate, MAX_MESSAGE_CHARS};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
 use std::sync::Once;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -373,7 +375,9 @@ pub fn periodic_response(#[wasm_bindgen(unchecked_param_type = "Params")] params
     let p = params_in(&params)?;
     let o: api::PeriodicOptions = options_in(&options)?;
     let mut cb = ProgressCallback::new(&on_progress)?;
+    let beat = cb.heartbeat(&api::PeriodicProgress::starting(&o));
     let r = api::periodic_response(&p, &o, &mut |pr| cb.call(pr));
+    drop(beat);
     cb.finish()?;
     let mut r = r.map_err(api_error)?;
     check_finite(&r, "options")?;
@@ -437,7 +441,9 @@ pub fn instability_tongue(#[wasm_bindgen(unchecked_param_type = "Params")] param
     let p = params_in(&params)?;
     let o: api::TongueOptions = options_in(&options)?;
     let mut cb = ProgressCallback::new(&on_progress)?;
+    let beat = cb.heartbeat(&api::TongueProgress { done: 0, total: o.points + o.refine });
     let r = api::instability_tongue(&p, &o, &mut |done, total| cb.call(&api::TongueProgress { done, total }));
+    drop(beat);
     cb.finish()?;
     out(&r.map_err(api_error)?, "options")
 }
@@ -493,10 +499,40 @@ pub fn options_in<T: DeserializeOwned>(v: &JsValue) -> Result<T, JsError> {
 /// A progress callback (`onProgress`): `undefined` or `null` for none, else a function, called
 /// through `Function::call1` (which catches) at most every [`PROGRESS_INTERVAL_MS`] for
 /// partial reports and always for finished points; only a returned `false` cancels.
+///
+/// Its [`ProgressCallback::heartbeat`] also serves [`crate::heartbeat`]: while installed, the
+/// numerical loops' beats call the function again with the last report (or a first one)
+/// whenever [`PROGRESS_INTERVAL_MS`] have passed, so a caller hears from a long point (H = 25,
+/// a refined monodromy, a force response of the tongue) and can cancel inside it.
 pub struct ProgressCallback {
+    inner: Rc<CallbackState>,
+}
+
+struct CallbackState {
     f: Option<js_sys::Function>,
-    last: f64,
-    threw: Option<String>,
+    last: Cell<f64>,
+    last_arg: RefCell<Option<JsValue>>,
+    threw: RefCell<Option<String>>,
+    cancelled: Cell<bool>,
+}
+
+impl CallbackState {
+    /// Call f with `arg`; false to cancel (and remember it).
+    fn send(&self, f: &js_sys::Function, arg: &JsValue) -> bool {
+        match f.call1(&JsValue::NULL, arg) {
+            Ok(v) => {
+                let go = v.as_bool() != Some(false);
+                if !go {
+                    self.cancelled.set(true);
+                }
+                go
+            }
+            Err(e) => {
+                *self.threw.borrow_mut() = Some(thrown(&e));
+                false
+            }
+        }
+    }
 }
 
 impl ProgressCallback {
@@ -515,33 +551,52 @@ impl ProgressCallback {
             };
             return Err(error(&format!("onProgress: must be a function or undefined (got {got})")));
         };
-        Ok(ProgressCallback { f, last: f64::NEG_INFINITY, threw: None })
+        let inner = CallbackState { f, last: Cell::new(f64::NEG_INFINITY), last_arg: RefCell::new(None), threw: RefCell::new(None), cancelled: Cell::new(false) };
+        Ok(ProgressCallback { inner: Rc::new(inner) })
     }
 
-    /// Report `pr`; false to cancel (the callback returned `false` or threw).
+    /// Report `pr`; false to cancel (the callback returned `false` or threw, now or before).
     pub fn call<T: Serialize + HasPoint>(&mut self, pr: &T) -> bool {
-        let Some(f) = &self.f else { return true };
-        if self.threw.is_some() {
+        let st = &self.inner;
+        let Some(f) = &st.f else { return true };
+        if st.threw.borrow().is_some() || st.cancelled.get() {
             return false;
         }
         let now = js_sys::Date::now();
-        if !pr.has_point() && now - self.last < PROGRESS_INTERVAL_MS {
+        if !pr.has_point() && now - st.last.get() < PROGRESS_INTERVAL_MS {
             return true;
         }
-        self.last = now;
+        st.last.set(now);
         let Ok(arg) = to_js(pr) else { return true };
-        match f.call1(&JsValue::NULL, &arg) {
-            Ok(v) => v.as_bool() != Some(false),
-            Err(e) => {
-                self.threw = Some(thrown(&e));
-                false
+        let go = st.send(f, &arg);
+        *st.last_arg.borrow_mut() = Some(arg);
+        go
+    }
+
+    /// Install the heartbeat ([`crate::heartbeat`]) for the computation about to run; `first`:
+    /// the report sent by a beat before any other (e.g. "start, 0 points"). Keep the returned
+    /// scope alive while the computation runs.
+    pub fn heartbeat<T: Serialize>(&self, first: &T) -> crate::heartbeat::Scope {
+        let st = self.inner.clone();
+        let first = to_js(first).unwrap_or(JsValue::NULL);
+        crate::heartbeat::Scope::install(Box::new(move || {
+            let Some(f) = &st.f else { return true };
+            if st.threw.borrow().is_some() || st.cancelled.get() {
+                return false;
             }
-        }
+            let now = js_sys::Date::now();
+            if now - st.last.get() < PROGRESS_INTERVAL_MS {
+                return true;
+            }
+            st.last.set(now);
+            let arg = st.last_arg.borrow().clone().unwrap_or_else(|| first.clone());
+            st.send(f, &arg)
+        }))
     }
 
     /// The error to throw if the callback threw.
     pub fn finish(self) -> Result<(), JsError> {
-        match self.threw {
+        match self.inner.threw.borrow_mut().take() {
             Some(m) => Err(error(&format!("onProgress: {m}"))),
             None => Ok(()),
         }

@@ -11,7 +11,7 @@ fn loads_of(p: &Params, o: RollerLoadOptions) -> api::RollerLoadResult {
 }
 
 fn opts(x: Option<Vec<f64>>, xs: Vec<Vec<f64>>) -> RollerLoadOptions {
-    RollerLoadOptions { x, xs, states: vec![] }
+    RollerLoadOptions { x, xs: Some(xs).filter(|v| !v.is_empty()), states: None }
 }
 
 #[test]
@@ -196,4 +196,16 @@ fn bad_static_loads_are_named() {
         assert_eq!(e.field, field, "{}", e.message);
         assert!(e.message.starts_with(field), "{}", e.message);
     }
+}
+
+/// Issue 20 item 4: an empty list names the field the caller gave, not `options.x`.
+#[test]
+fn an_empty_list_names_its_own_field() {
+    let p = Params::default();
+    let e = api::roller_loads(&p, &RollerLoadOptions { x: None, xs: Some(vec![]), states: None }).unwrap_err();
+    assert_eq!(e.field, "options.xs", "{}", e.message);
+    let e = api::roller_loads(&p, &RollerLoadOptions { x: None, xs: None, states: Some(vec![]) }).unwrap_err();
+    assert_eq!(e.field, "options.states", "{}", e.message);
+    let e = api::roller_loads(&p, &RollerLoadOptions { x: None, xs: None, states: None }).unwrap_err();
+    assert_eq!(e.field, "options.x", "{}", e.message);
 }

@@ -798,6 +798,56 @@ fn defect8_progress_and_cancellation_from_js() {
     }
 }
 
+/// Issue 20 item 5 (from JS): the heartbeat ([`roller_battery::heartbeat`]) calls back before
+/// the first point and inside long points — `periodicResponse` at H = 25 and the tongue, whose
+/// points (a Jacobian at H = 25, a whole force response) take far longer than the 100 ms the
+/// issue allows between calls — and a `false` from such a call stops the computation within
+/// 50 ms.
+#[wasm_bindgen_test]
+fn heartbeat_progress_and_cancel_inside_long_points() {
+    type Stamps = std::rc::Rc<std::cell::RefCell<Vec<(f64, JsValue)>>>;
+    let run = |what: &str, f: &dyn Fn(JsValue) -> Result<JsValue, JsError>| -> (Vec<f64>, f64, f64, JsValue) {
+        let stamps: Stamps = Default::default();
+        let requested = std::rc::Rc::new(std::cell::Cell::new(f64::NAN));
+        let (s2, r2) = (stamps.clone(), requested.clone());
+        let t0 = js_sys::Date::now();
+        let cb = Closure::<dyn FnMut(JsValue) -> JsValue>::new(move |p: JsValue| {
+            let now = js_sys::Date::now();
+            s2.borrow_mut().push((now, p));
+            if now - t0 >= 1200.0 {
+                if r2.get().is_nan() {
+                    r2.set(now);
+                }
+                return JsValue::FALSE;
+            }
+            JsValue::UNDEFINED
+        });
+        let r = f(cb.as_ref().clone()).unwrap_or_else(|e| panic!("{what}: {:?}", JsValue::from(e)));
+        let latency = js_sys::Date::now() - requested.get();
+        let s = stamps.borrow();
+        let first = s.first().map_or(f64::INFINITY, |x| x.0 - t0);
+        let mut gaps: Vec<f64> = s.windows(2).map(|w| w[1].0 - w[0].0).collect();
+        gaps.sort_by(f64::total_cmp);
+        let firstp = s.first().map(|x| x.1.clone()).unwrap_or(JsValue::NULL);
+        drop(r);
+        (gaps, first, latency, firstp)
+    };
+    let o = js("return { harmonics: 25, omega: [0.30, 0.34] }");
+    let (gaps, first, latency, firstp) = run("periodicResponse H = 25", &|cb| periodic_response(defaults(), o.clone(), cb));
+    assert!(first <= 100.0, "first call after {first} ms");
+    assert_eq!(get(&firstp, "stage").as_string().as_deref(), Some("start"), "{firstp:?}");
+    let p99 = gaps[gaps.len() * 99 / 100];
+    assert!(gaps.len() >= 10 && p99 <= 100.0, "{} calls, {p99} ms apart (99th percentile)", gaps.len());
+    assert!(latency <= 50.0, "the cancel took {latency} ms");
+    let o = js("return { harmonics: 5, points: 8, refine: 4 }");
+    let (gaps, first, latency, firstp) = run("instabilityTongue", &|cb| instability_tongue(defaults(), o.clone(), cb));
+    assert!(first <= 100.0, "first call after {first} ms");
+    assert_eq!(get(&firstp, "done").as_f64(), Some(0.0), "{firstp:?}");
+    let p99 = gaps[gaps.len() * 99 / 100];
+    assert!(gaps.len() >= 10 && p99 <= 100.0, "{} calls, {p99} ms apart (99th percentile)", gaps.len());
+    assert!(latency <= 50.0, "the cancel took {latency} ms");
+}
+
 /// `rollerLoads` from JS: the static state carries the static loads, a state that pulls a cable
 /// node off its roller is flagged, the FRC and the configurations carry roller loads, and a
 /// bad static load names its field.

@@ -168,11 +168,11 @@ pub struct RollerLoadOptions {
     /// e.g. the frames of a period).
     #[serde(default)]
     #[cfg_attr(test, ts(type = "ArrayLike<number>[]"))]
-    pub xs: Vec<Vec<f64>>,
+    pub xs: Option<Vec<Vec<f64>>>,
     /// Several motions, each a list of states: the stats of each.
     #[serde(default)]
     #[cfg_attr(test, ts(type = "ArrayLike<number>[][]"))]
-    pub states: Vec<Vec<Vec<f64>>>,
+    pub states: Option<Vec<Vec<Vec<f64>>>>,
 }
 
 /// Result of [`roller_loads`].
@@ -205,18 +205,28 @@ pub struct RollerLoadResult {
 pub fn roller_loads(p: &Params, o: &RollerLoadOptions) -> Result<RollerLoadResult, ApiError> {
     let sys = System::new(p)?;
     let n = sys.n;
-    if o.x.is_none() && o.xs.is_empty() && o.states.is_empty() {
+    if o.x.is_none() && o.xs.is_none() && o.states.is_none() {
         return Err(ApiError::option("options.x", "give x (one state), xs (states) or states (motions, each a list of states)"));
     }
+    // the field the caller gave, when it holds nothing
+    for (field, empty) in [("options.xs", o.xs.as_ref().is_some_and(|v| v.is_empty())), ("options.states", o.states.as_ref().is_some_and(|v| v.is_empty()))] {
+        if empty {
+            return Err(ApiError::option(field, "must hold at least one state (got an empty list)"));
+        }
+    }
+    let no_xs = Vec::new();
+    let no_states = Vec::new();
+    let xs = o.xs.as_ref().unwrap_or(&no_xs);
+    let states = o.states.as_ref().unwrap_or(&no_states);
     if let Some(x) = &o.x {
         check_state("options.x", x, n)?;
     }
-    check_states("options.xs", &o.xs, n)?;
-    let total: usize = o.states.iter().map(|m| m.len()).sum();
-    if o.states.len() > MAX_STATES || total > 20 * MAX_STATES {
-        return Err(ApiError::option("options.states", format!("must hold at most {MAX_STATES} motions and {} states in all (got {} and {})", 20 * MAX_STATES, num(o.states.len() as f64), num(total as f64))));
+    check_states("options.xs", xs, n)?;
+    let total: usize = states.iter().map(|m| m.len()).sum();
+    if states.len() > MAX_STATES || total > 20 * MAX_STATES {
+        return Err(ApiError::option("options.states", format!("must hold at most {MAX_STATES} motions and {} states in all (got {} and {})", 20 * MAX_STATES, num(states.len() as f64), num(total as f64))));
     }
-    for (m, xs) in o.states.iter().enumerate() {
+    for (m, xs) in states.iter().enumerate() {
         if xs.is_empty() {
             return Err(ApiError::option(&format!("options.states[{m}]"), "must hold at least one state"));
         }
@@ -224,7 +234,7 @@ pub fn roller_loads(p: &Params, o: &RollerLoadOptions) -> Result<RollerLoadResul
     }
     let law = ContactLaw::new(p, &sys);
     let deflections = o.x.as_ref().map(|x| sys.contact_deflections(x));
-    let stats = (!o.xs.is_empty()).then(|| law.stats(&DeflectionRange::of_states(&sys, o.xs.iter().map(|x| x.as_slice()))));
+    let stats = (!xs.is_empty()).then(|| law.stats(&DeflectionRange::of_states(&sys, xs.iter().map(|x| x.as_slice()))));
     Ok(RollerLoadResult {
         static_loads: law.statics,
         allowable_load: law.allowable,
@@ -232,9 +242,9 @@ pub fn roller_loads(p: &Params, o: &RollerLoadOptions) -> Result<RollerLoadResul
         contact_dofs: sys.contact_dof,
         forces: deflections.map(|d| law.forces(&d)),
         deflections,
-        forces_xs: o.xs.iter().map(|x| law.forces(&sys.contact_deflections(x))).collect(),
+        forces_xs: xs.iter().map(|x| law.forces(&sys.contact_deflections(x))).collect(),
         stats,
-        motions: o.states.iter().map(|xs| law.stats(&DeflectionRange::of_states(&sys, xs.iter().map(|x| x.as_slice())))).collect(),
+        motions: states.iter().map(|xs| law.stats(&DeflectionRange::of_states(&sys, xs.iter().map(|x| x.as_slice())))).collect(),
     })
 }
 

@@ -453,6 +453,16 @@ impl PeriodicProgress {
         }
     }
 
+    /// The report before anything is computed (stage "start", no point), for a heartbeat
+    /// that beats before the first point ([`crate::heartbeat`]).
+    pub fn starting(o: &PeriodicOptions) -> Self {
+        let (big_omega, lambda) = match o.continuation {
+            Continuation::Omega => (o.omega[0], o.lambda),
+            Continuation::Lambda => (o.big_omega.unwrap_or(o.omega[0]), o.lambda_range[0]),
+        };
+        PeriodicProgress { branch: 0, points: 0, big_omega, lambda, stage: "start", stability_steps: 0, harmonics: o.harmonics }
+    }
+
     /// Whether it reports an added point (always forwarded; the others may be throttled).
     pub fn is_point(&self) -> bool {
         self.stage == "continuation"
@@ -640,6 +650,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
     }
     // Ω/2 branches from the period doublings of branch 0
     let hb2 = Hb::new(&model, 2 * ck.h, 2 * ck.n, 2);
+    cancelled |= crate::heartbeat::cancelled();
     if o.subharmonic == 2 && !cancelled {
         let pds: Vec<usize> = raw[0].0.special.iter().filter(|s| s.kind == SpecialKind::PD).map(|s| s.index).collect();
         for (bi, &idx) in pds.iter().enumerate().take(4) {
@@ -663,7 +674,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
                 Ok(b) => raw.push((b, Some(PeriodicParent { branch: 0, index: idx }))),
                 Err(SwitchError(msg)) => notes.push(format!("period doubling at point {idx}: {msg}")),
             }
-            if cancelled {
+            if cancelled || crate::heartbeat::cancelled() {
                 break;
             }
         }
@@ -708,6 +719,9 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
         };
         let mut stats = Vec::with_capacity(br.points.len());
         for pt in &br.points {
+            // a heartbeat per point's outputs (progress only: the outputs of the points
+            // computed are returned also after a cancel)
+            crate::heartbeat::beat();
             let x = full_coefficients(h_b, &pt.z, pt.big_omega, pt.lambda).map_err(|e| ApiError::option("options.omega", format!("the cable–beam subsystem is singular at harmonic {} (frequency {})", e.k, num(e.frequency))))?;
             let so = solution_outputs(sys, hh, &x, &mpsi, 64 * nu);
             out.big_omega.push(pt.big_omega);
@@ -759,7 +773,9 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
     // Newton at fixed parameters is singular at a fold, and next to one the H + 2 solution may
     // lie beyond it; so points within 2 % of the range (in the free parameter) of a special
     // point are skipped, and up to five candidates are tried, largest amplitude first
-    let convergence = if o.convergence && !branches[0].amplitude.is_empty() {
+    // a cancelled call returns its points as they are: no check, no comparison
+    let cancelled = cancelled || crate::heartbeat::cancelled();
+    let convergence = if o.convergence && !cancelled && !branches[0].amplitude.is_empty() {
         let b = &branches[0];
         let par = |i: usize| match o.continuation {
             Continuation::Omega => b.big_omega[i],
@@ -804,7 +820,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
     } else {
         None
     };
-    let comparison = if o.compare && o.continuation == Continuation::Omega {
+    let comparison = if o.compare && !cancelled && o.continuation == Continuation::Omega {
         Some(compare(p, o, &branches[0])?)
     } else {
         None

@@ -150,6 +150,10 @@ fn run<P: ArcProblem, O: Clone>(sc: &mut Scaled<P>, start: ArcPoint<O>, st: &Arc
             curve.stop = ArcStop::StepTooSmall;
             break;
         }
+        if sc.problem().cancelled() {
+            curve.stop = ArcStop::Cancelled;
+            break;
+        }
         let next = sc.correct(&cur.yh, &cur.t, h, st).and_then(|c| sc.tangent(&c.js, &cur.t).map(|td| (c, td)));
         let (c, (t, det_sign)) = match next {
             Some(v) if ((v.1).0.dot(&cur.t).clamp(-1.0, 1.0).acos() <= st.max_turn && !leg_jump(&cur, &v.0.yh, (v.1).1, h)) || h <= 2.0 * st.h_min => v,

@@ -86,6 +86,10 @@ fn lu_sign_log(lu: &nalgebra::linalg::LU<f64, nalgebra::Dyn, nalgebra::Dyn>) -> 
 }
 
 impl<'a, P: ArcProblem> Scaled<'a, P> {
+    /// The problem itself.
+    pub fn problem(&self) -> &P {
+        self.p
+    }
     /// The problem with the settings' scale and the method's origin.
     pub fn new(p: &'a P, st: &ArcSettings, me: &ArcMethod) -> Self {
         let n = st.scale.len();
@@ -145,6 +149,9 @@ impl<'a, P: ArcProblem> Scaled<'a, P> {
         let mut a = bordered(js, t_prev);
         let mut e = DVector::zeros(m + 1);
         e[m] = 1.0;
+        if !self.p.beat() {
+            return None;
+        }
         let lu = a.clone().lu();
         let t = lu.solve(&e)?;
         let nt = t.norm();
@@ -176,6 +183,9 @@ impl<'a, P: ArcProblem> Scaled<'a, P> {
         let mut y = yk + tk * h;
         for it in 1..=st.max_newton {
             let (f, js) = self.eval(&y)?;
+            if !self.p.beat() {
+                return None;
+            }
             let dy = bordered(&js, tk).lu().solve(&arc_rhs(&f, tk, &y, yk, h))?;
             y += &dy;
             if self.converged(dy.amax(), &y, st.tol) {
@@ -191,7 +201,7 @@ impl<'a, P: ArcProblem> Scaled<'a, P> {
         let mut prev = f64::INFINITY;
         let mut lu = None;
         if let Some((yc, jc)) = self.chord_j.borrow().as_ref() {
-            if yc == yk {
+            if yc == yk && self.p.beat() {
                 lu = Some(bordered(jc, tk).lu());
             }
         }
@@ -205,6 +215,9 @@ impl<'a, P: ArcProblem> Scaled<'a, P> {
                 f
             } else {
                 let (f, js) = self.eval(&y)?;
+                if !self.p.beat() {
+                    return None;
+                }
                 lu = Some(bordered(&js, tk).lu());
                 rebuilds += 1;
                 f

@@ -13,6 +13,17 @@ pub trait ArcProblem {
     fn dim(&self) -> usize;
     /// `F(y)` and, with `jac`, `∂F/∂y` (m × (m+1)); None if the evaluation failed.
     fn eval(&self, y: &DVector<f64>, jac: bool) -> Option<(DVector<f64>, Option<DMatrix<f64>>)>;
+    /// True once the computation is cancelled from outside (a heartbeat, [`crate::heartbeat`]):
+    /// the curve then ends at once with [`ArcStop::Cancelled`] instead of halving its step
+    /// down to `h_min` on evaluations that fail. Default: never.
+    fn cancelled(&self) -> bool {
+        false
+    }
+    /// A unit of work is about to run (a factorization of the bordered Jacobian): the
+    /// problem's heartbeat ([`crate::heartbeat`]); false once cancelled. Default: nothing.
+    fn beat(&self) -> bool {
+        true
+    }
 }
 
 /// Settings.

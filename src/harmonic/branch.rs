@@ -243,6 +243,19 @@ impl LoadPathEnd {
     }
 }
 
+/// The cancel state of a branch computation: its progress callback returned false, or the
+/// heartbeat's did ([`crate::heartbeat`]).
+struct Cancelled<'a>(&'a Cell<bool>);
+
+impl Cancelled<'_> {
+    fn get(&self) -> bool {
+        self.0.get() || crate::heartbeat::cancelled()
+    }
+    fn set(&self, v: bool) {
+        self.0.set(v)
+    }
+}
+
 /// Failure before the first point.
 #[derive(Clone, Debug, PartialEq)]
 pub enum BranchError {
@@ -332,9 +345,12 @@ pub fn ns_test(mult: &[Complex<f64>]) -> f64 {
 /// The period-doubling test at a point of an Ω-periodic branch, from its evaluation with the
 /// Jacobian.
 pub fn pd_test<M: HbModel + ?Sized>(hb: &Hb<M>, e: &HbEval, big_omega: f64) -> f64 {
+    if !crate::heartbeat::beat() {
+        return f64::NAN;
+    }
     match hb.odd_jacobian(e, big_omega) {
-        Some(j) => normalized_det(j),
-        None => f64::NAN,
+        Some(j) if crate::heartbeat::beat() => normalized_det(j),
+        _ => f64::NAN,
     }
 }
 
@@ -505,7 +521,9 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         Free::Omega { lambda } => (p0, lambda),
         Free::Lambda { big_omega } => (big_omega, p0),
     };
-    let cancelled = Cell::new(false);
+    // cancelled by the progress callback, or through the heartbeat (crate::heartbeat)
+    let cancelled_flag = Cell::new(false);
+    let cancelled = Cancelled(&cancelled_flag);
     let progress = RefCell::new(progress);
     let report = |pr: &BranchProgress| -> bool {
         if cancelled.get() {
@@ -580,6 +598,11 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
     let points_seen = Cell::new(0usize);
     let scale_ref = st.scale.clone();
     let mut observe = |y: &DVector<f64>, t: &DVector<f64>, which: Option<usize>| -> Observation<Payload> {
+        // cancelled: no tests (their LU factorizations are the longest uninterrupted work of
+        // a point), and the curve ends here
+        if cancelled.get() {
+            return Observation { tests: vec![f64::NAN; 3], payload: Payload { floquet: None }, runaway: false, stop: true };
+        }
         let z = &y.as_slice()[..m];
         let (w, l) = prob.params(y);
         let lp = t[m];
@@ -609,7 +632,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             let want_pd = o.detect_pd && hb.nu == 1 && (which.is_none() || which == Some(1));
             let near_minus_one = fl.as_ref().is_none_or(|f| f.multipliers.iter().any(|r| (r + 1.0).norm() < 0.3 + f.error));
             let pd = match (e, want_pd) {
-                (Some(e), true) if which.is_some() || near_minus_one || last_pd.get().is_nan() => {
+                (Some(e), true) if !cancelled.get() && (which.is_some() || near_minus_one || last_pd.get().is_nan()) => {
                     let v = pd_test(hb, e, w);
                     if which.is_none() {
                         last_pd.set(v);
@@ -645,7 +668,10 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         None => trace(&prob, &y0, &dir, &st, &mut observe, &mut prog),
         Some(_) => trace_from(&prob, &y0, &dir, &st, &mut observe, &mut prog),
     }
-    .map_err(|_| BranchError::Singular)?;
+    .map_err(|_| if cancelled.get() { BranchError::Cancelled } else { BranchError::Singular })?;
+    if cancelled.get() {
+        curve.stop = ArcStop::Cancelled;
+    }
     // NS points: their multipliers refined one level beyond the base (4 × steps), to confirm
     // the crossing (module doc)
     if let StabilityMethod::Monodromy(mo) = o.stability {

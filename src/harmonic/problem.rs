@@ -68,15 +68,28 @@ impl<M: HbModel + ?Sized> ArcProblem for HbArc<'_, '_, M> {
         self.hb.dim()
     }
 
+    fn cancelled(&self) -> bool {
+        crate::heartbeat::cancelled()
+    }
+
+    fn beat(&self) -> bool {
+        crate::heartbeat::beat()
+    }
+
     fn eval(&self, y: &DVector<f64>, jac: bool) -> Option<(DVector<f64>, Option<DMatrix<f64>>)> {
         let m = self.hb.dim();
         let (w, l) = self.params(y);
-        if !(w > 0.0 && w.is_finite() && l.is_finite()) {
+        // a cancelled computation fails every evaluation (crate::heartbeat)
+        if !(w > 0.0 && w.is_finite() && l.is_finite()) || !crate::heartbeat::beat() {
             return None;
         }
         let z = &y.as_slice()[..m];
         let want = Want { jac, d_omega: jac && matches!(self.free, Free::Omega { .. }), d_lambda: jac && matches!(self.free, Free::Lambda { .. }) };
         let e = self.hb.eval(z, w, l, want).ok()?;
+        // and one after it: an evaluation with the Jacobian is one of the longest pieces
+        if jac && !crate::heartbeat::beat() {
+            return None;
+        }
         if !jac {
             return Some((e.r, None));
         }
@@ -110,7 +123,13 @@ pub fn solve_fixed<M: HbModel + ?Sized>(hb: &Hb<M>, z0: &[f64], big_omega: f64, 
     let mut z = DVector::from_column_slice(z0);
     let mut prev = f64::INFINITY;
     for it in 1..=max_iter {
+        if !crate::heartbeat::beat() {
+            return None;
+        }
         let e = hb.eval(z.as_slice(), big_omega, lambda, Want { jac: true, ..Default::default() }).ok()?;
+        if !crate::heartbeat::beat() {
+            return None;
+        }
         let d = e.jac?.lu().solve(&e.r)?;
         let dn = d.amax();
         if !dn.is_finite() {

@@ -349,6 +349,10 @@ pub fn monodromy<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyO
     let mut cbig = DMatrix::zeros(ni, 2 * nq);
     let mut pw = DMatrix::zeros(2 * ni, nc);
     for n in 0..steps {
+        // a heartbeat every 8 steps (crate::heartbeat): a cancelled computation has no monodromy
+        if n % 8 == 0 && !crate::heartbeat::beat() {
+            return None;
+        }
         let t1 = (n + 1) as f64 * h;
         local_at(model, orb, t1, &mut out);
         // predictors at δẍ_{n+1} = 0 (one fused pass):

@@ -31,7 +31,7 @@ pub fn first_pd<M: HbModel + ?Sized>(hb: &Hb<M>, big_omega: f64, lambda_range: [
         tol: 1e-6,
         stop_at_pd: true,
     };
-    let br = continue_branch(hb, &o, Start::Rest, &mut |_| true).ok()?;
+    let br = continue_branch(hb, &o, Start::Rest, &mut |_| crate::heartbeat::beat()).ok()?;
     br.special.iter().find(|s| s.kind == SpecialKind::PD).map(|s| {
         let p = &br.points[s.index];
         (p.lambda, p.z.clone())
