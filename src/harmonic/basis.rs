@@ -11,10 +11,13 @@
 //! AFT (Cameron & Griffin, J. Appl. Mech. 56 (1989) 149; Krack & Gross §3.3): the nonlinear
 //! forces are evaluated at the N samples and projected back by the discrete Fourier sums
 //! `c₀ = (1/N) Σ f_s`, `a_k = (2/N) Σ f_s cos kτ_s`, `b_k = (2/N) Σ f_s sin kτ_s`, exact for
-//! trigonometric polynomials of degree < N − k. A dense transform is used: at the sizes of this
-//! model (H ≤ 20, N ≤ 128, 7–16 signals) it costs N(2H+1) multiply-adds per signal from
-//! precomputed tables (≈ 500 for H = 7, N = 32), less than one evaluation of the residual
-//! kernel per sample, and needs no FFT crate or power-of-two N.
+//! trigonometric polynomials of degree < N − k. Two paths compute the same sums
+//! ([`Transform`]): the dense one costs N(2H+1) multiply-adds per signal from precomputed
+//! tables (≈ 500 for H = 7, N = 32), less than one evaluation of the residual kernel per
+//! sample; the real FFT of [`super::fft`] costs O(N log N) per signal and serves the large N of
+//! contact forces (N = 2⁹–2¹⁰, H = 20–35; SPEC §10). [`Transform::Auto`] takes the FFT from
+//! [`FFT_MIN_SAMPLES`] samples on (measured by `examples/hb_bench_parts.rs --aft`), so the
+//! default sizes (N = 4H + 4 ≤ 64 for H ≤ 15) keep the dense path bit for bit.
 //!
 //! **Harmonic Jacobian.** For a sampled matrix function A(τ) (r × c), the linear map
 //! `x ↦ D[A(τ) x(τ)]` from the coefficients of x (c signals) to those of the product (r
@@ -37,8 +40,23 @@
 //! `T_b/ν` (sampled over it): its sums at an index m in units of ω_b are those at m/ν of its own
 //! period when ν divides m, and zero otherwise.
 
+use super::fft::RealFft;
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
+
+/// How the transforms of a [`Basis`] are computed (module doc).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Transform {
+    /// The FFT from [`FFT_MIN_SAMPLES`] samples on (when H < N/2), the dense sums below.
+    Auto,
+    /// Dense sums from the tables.
+    Plain,
+    /// Real FFT (when H < N/2; else the dense sums).
+    Fft,
+}
+
+/// Fewest samples for which [`Transform::Auto`] takes the FFT (module doc; measured).
+pub const FFT_MIN_SAMPLES: usize = 96;
 
 /// Kind of a coefficient slot.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -76,6 +94,7 @@ pub struct Basis {
     pub kmax: usize,
     cos: Vec<f64>,
     sin: Vec<f64>,
+    fft: Option<RealFft>,
 }
 
 /// Discrete Fourier sums `S_c(m)`, `S_s(m)`, m = 0..=mmax, of a sampled array of `len` values
@@ -164,6 +183,12 @@ impl Basis {
     /// Basis 0..=h on n samples, tables up to index `kmax` (≥ 2h; 2h + 1 also serves the
     /// odd-harmonic blocks of the period-doubling test).
     pub fn new(h: usize, n: usize, kmax: usize) -> Basis {
+        Self::with_transform(h, n, kmax, Transform::Auto)
+    }
+
+    /// [`Self::new`] with the transforms computed as `t` says.
+    pub fn with_transform(h: usize, n: usize, kmax: usize, t: Transform) -> Basis {
+        let n = n.max(1);
         let kmax = kmax.max(h);
         let mut cos = vec![0.0; (kmax + 1) * n];
         let mut sin = vec![0.0; (kmax + 1) * n];
@@ -175,7 +200,23 @@ impl Basis {
                 sin[k * n + s] = ph.sin();
             }
         }
-        Basis { h, n, kmax, cos, sin }
+        let fast = 2 * h < n
+            && match t {
+                Transform::Auto => n >= FFT_MIN_SAMPLES,
+                Transform::Plain => false,
+                Transform::Fft => true,
+            };
+        let fft = if fast { Some(RealFft::new(n)) } else { None };
+        Basis { h, n, kmax, cos, sin, fft }
+    }
+
+    /// The path the transforms take ([`Transform::Fft`] or [`Transform::Plain`]).
+    pub fn transform(&self) -> Transform {
+        if self.fft.is_some() {
+            Transform::Fft
+        } else {
+            Transform::Plain
+        }
     }
 
     /// Number of coefficient slots 2H + 1.
@@ -205,6 +246,9 @@ impl Basis {
     /// Samples of the `d`-th τ-derivative (d ≤ 2) of m signals with coefficients `coef`
     /// (`nh × m`), into `out` (`N × m`).
     pub fn synth(&self, coef: &[f64], m: usize, d: usize, out: &mut [f64]) {
+        if let Some(f) = &self.fft {
+            return f.synth(self.h, coef, m, d, out);
+        }
         let n = self.n;
         out[..n * m].iter_mut().for_each(|v| *v = 0.0);
         if d == 0 {
@@ -235,6 +279,9 @@ impl Basis {
 
     /// Fourier coefficients (`nh × m`) of m sampled signals (`N × m`) by the discrete sums.
     pub fn analyze(&self, val: &[f64], m: usize, out: &mut [f64]) {
+        if let Some(f) = &self.fft {
+            return f.analyze(self.h, val, m, out);
+        }
         let n = self.n;
         let inv = 1.0 / n as f64;
         out[..self.nh() * m].iter_mut().for_each(|v| *v = 0.0);
@@ -265,6 +312,10 @@ impl Basis {
     pub fn sums(&self, val: &[f64], len: usize, mmax: usize) -> Sums {
         let n = self.n;
         let mmax = mmax.min(self.kmax);
+        if let Some(f) = &self.fft {
+            let (c, s) = f.sums(val, len, mmax);
+            return Sums { len, mmax, c, s };
+        }
         let vals = nalgebra::DMatrixView::from_slice(&val[..n * len], len, n);
         let inv = 1.0 / n as f64;
         let ct = nalgebra::DMatrixView::from_slice(&self.cos[..n * (mmax + 1)], n, mmax + 1);
@@ -435,5 +486,32 @@ mod tests {
         assemble(&sl, &sl, 1, 1, 0.5, [Some(&sums_t), None, None], 2, 1.0, &mut j1, 0, 0);
         assemble(&sl, &sl, 1, 1, 0.5, [Some(&sums_2t), None, None], 1, 1.0, &mut j2, 0, 0);
         assert!((&j1 - &j2).amax() < 1e-13);
+    }
+
+    #[test]
+    fn fft_path_equals_the_dense_sums() {
+        // even and odd N, sums beyond N/2 (folded) and beyond N (reduced)
+        for &(h, n, kmax) in &[(7usize, 40usize, 60usize), (7, 41, 17), (3, 8, 9), (10, 128, 23)] {
+            let p = Basis::with_transform(h, n, kmax, Transform::Plain);
+            let f = Basis::with_transform(h, n, kmax, Transform::Fft);
+            assert_eq!((p.transform(), f.transform()), (Transform::Plain, Transform::Fft));
+            let m = 3;
+            let coef: Vec<f64> = (0..p.nh() * m).map(|i| (i as f64 * 0.61).cos() / (1.0 + i as f64 / 9.0)).collect();
+            for d in 0..3 {
+                let (mut a, mut b) = (vec![0.0; n * m], vec![0.0; n * m]);
+                p.synth(&coef, m, d, &mut a);
+                f.synth(&coef, m, d, &mut b);
+                let scale = a.iter().fold(1.0f64, |x, v| x.max(v.abs()));
+                assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= 1e-13 * scale), "synth d {d}, (H, N) ({h}, {n})");
+            }
+            let val: Vec<f64> = (0..n * m).map(|i| ((i * i) as f64 * 0.013).sin().max(-0.2)).collect();
+            let (mut a, mut b) = (vec![0.0; p.nh() * m], vec![0.0; p.nh() * m]);
+            p.analyze(&val, m, &mut a);
+            f.analyze(&val, m, &mut b);
+            assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= 1e-14), "analyze (H, N) ({h}, {n})");
+            let (sp, sf) = (p.sums(&val, m, kmax), f.sums(&val, m, kmax));
+            assert_eq!((sp.mmax, sf.mmax), (kmax, kmax));
+            assert!(sp.c.iter().zip(&sf.c).chain(sp.s.iter().zip(&sf.s)).all(|(x, y)| (x - y).abs() <= 1e-14), "sums (H, N) ({h}, {n})");
+        }
     }
 }

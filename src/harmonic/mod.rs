@@ -16,6 +16,7 @@
 pub mod basis;
 pub mod branch;
 pub mod condensation;
+pub mod fft;
 pub mod model;
 pub mod outputs;
 pub mod problem;
