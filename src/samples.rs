@@ -753,3 +753,276 @@ mod tests {
         assert_eq!([p.damping_m, p.damping_n], s.damping());
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// One-sided (clipped) springs: harmonic balance of nonsmooth contact (SPEC §10).
+// ---------------------------------------------------------------------------------------------
+
+use crate::harmonic::piecewise_rk::Piecewise;
+use crate::harmonic::unilateral::{clipped, Contacts};
+
+/// A preloaded one-sided spring oscillator (a mass pressed onto a compliant lining):
+/// `ẍ + c ẋ + k₁ x + max(0, N₀ + k_c x) − N₀ = λ cos Ωt` (as an [`HbModel`]:
+/// `r = ẍ + c ẋ + k₁ x + N(x) − N₀ − λ cos Ωt`). x = 0 is the static equilibrium in contact
+/// (N = N₀); the contact opens at `x_s = −N₀/k_c`.
+///
+/// **Free period in closed form** (c = λ = 0): two linear oscillators joined at x_s. In contact
+/// (x > x_s) the motion is `x = A cos ω_c t` about 0, `ω_c = √(k₁ + k_c)`, A the largest
+/// displacement (on the contact side); off contact (x < x_s) it is `x = x_e + B cos ω_f t`
+/// about `x_e = N₀/k₁`, `ω_f = √k₁`, joined at x_s with the speed `v_s² = ω_c²(A² − x_s²)`,
+/// so `B² = (x_s − x_e)² + v_s²/ω_f²`. The time spent on each side of x_s gives
+/// `T(A) = 2 arccos(x_s/A)/ω_c + 2 arccos((x_e − x_s)/B)/ω_f` for A > |x_s| (lift-off), and
+/// `T = 2π/ω_c` for A ≤ |x_s|; for k₁ = 0 the flight is the parabola `ẍ = N₀`, of duration
+/// `2|v_s|/N₀` ([`Self::free_period`]; the classical piecewise-linear oscillator,
+/// e.g. Shaw & Holmes, J. Sound Vib. 90 (1983) 129, for the bilinear spring).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PreloadedContact {
+    /// Stiffness k₁ of the structure (≥ 0).
+    pub k1: f64,
+    /// Contact stiffness k_c (> 0).
+    pub kc: f64,
+    /// Preload N₀ (> 0).
+    pub n0: f64,
+    /// Damping c.
+    pub c: f64,
+}
+
+impl PreloadedContact {
+    /// The clipped contact force N(x) and its slope.
+    pub fn force(&self, x: f64) -> (f64, f64) {
+        clipped(self.n0, self.kc, x)
+    }
+
+    /// The lift-off level x_s = −N₀/k_c.
+    pub fn lift_off_level(&self) -> f64 {
+        -self.n0 / self.kc
+    }
+
+    /// The free period T(A) of the undamped oscillation of largest displacement A > 0
+    /// (type doc); NaN for invalid parameters.
+    pub fn free_period(&self, a: f64) -> f64 {
+        let wc = (self.k1 + self.kc).sqrt();
+        let xs = self.lift_off_level();
+        if !(a > 0.0 && wc > 0.0 && self.n0 > 0.0 && self.k1 >= 0.0) {
+            return f64::NAN;
+        }
+        if a <= -xs {
+            return 2.0 * std::f64::consts::PI / wc;
+        }
+        let contact = 2.0 * (xs / a).acos() / wc;
+        let vs = wc * (a * a - xs * xs).sqrt();
+        if self.k1 == 0.0 {
+            return contact + 2.0 * vs / self.n0;
+        }
+        let wf = self.k1.sqrt();
+        let xe = self.n0 / self.k1;
+        let b = ((xs - xe).powi(2) + (vs / wf).powi(2)).sqrt();
+        contact + 2.0 * ((xe - xs) / b).acos() / wf
+    }
+
+    /// The acceleration at (t, x, v) under λ cos Ωt.
+    pub fn accel(&self, t: f64, x: f64, v: f64, lambda: f64, big_omega: f64) -> f64 {
+        lambda * (big_omega * t).cos() - self.c * v - self.k1 * x - self.force(x).0 + self.n0
+    }
+}
+
+impl HbModel for PreloadedContact {
+    fn nq(&self) -> usize {
+        1
+    }
+
+    fn linear(&self) -> &LinearSub {
+        no_subsystem()
+    }
+
+    fn interface_forces(&self, _s: &LocalIn, _n: &mut [f64], _dn_dl: &mut [f64]) {}
+
+    fn local(&self, s: &LocalIn, out: &mut LocalOut, jac: bool) {
+        let (x, v, a) = (s.q[0], s.qd[0], s.qdd[0]);
+        let (nf, slope) = self.force(x);
+        out.r[0] = a + self.c * v + self.k1 * x + nf - self.n0 - s.lambda * s.cos;
+        if jac {
+            out.dr_dq[0][0] = self.k1 + slope;
+            out.dr_dq[1][0] = self.c;
+            out.dr_dq[2][0] = 1.0;
+            out.dr_dl[0] = -s.cos;
+        }
+    }
+}
+
+impl Contacts for PreloadedContact {
+    fn n_contacts(&self) -> usize {
+        1
+    }
+
+    fn contact_arguments(&self, s: &LocalIn, out: &mut [f64]) {
+        out[0] = self.n0 + self.kc * s.q[0];
+    }
+}
+
+/// The two-DOF chain of NLvib's example 03 (`EXAMPLES/03_twoDOFoscillator_unilateralSpring`,
+/// Krack & Gross 2019): masses m, springs k = (k₀, k₁, k₂) to ground–m₁–m₂–ground, dampers
+/// d = 0.03 k, a unilateral spring `k_n max(0, q₁ − gap)` on DOF 1 and the load
+/// `λ f cos Ωt`: `M q̈ + D q̇ + K q + e₁ k_n max(0, q₁ − gap) = λ f cos Ωt`, with
+/// `K = [[k₀ + k₁, −k₁], [−k₁, k₁ + k₂]]` (D alike). NLvib's case ([`Self::nlvib`]):
+/// m = (1, 1), k = (0, 1, 1), k_n = 100, gap = 1, f = (0, 0.1), λ = 1, H = 21, N = 2¹⁰,
+/// Ω from 0.8 down to 0.5, amplitude = that of the first harmonic of q₂. As an [`HbModel`]
+/// (n_q = 2, no subsystem): `r = M q̈ + D q̇ + K q + e₁ N − λ f cos Ωt`, N = max(0, N₀ + k_n q₁),
+/// N₀ = −k_n·gap (a clearance).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UnilateralTwoDof {
+    /// Masses.
+    pub m: [f64; 2],
+    /// Springs ground–1, 1–2, 2–ground.
+    pub k: [f64; 3],
+    /// Dampers, likewise.
+    pub d: [f64; 3],
+    /// Unilateral stiffness k_n.
+    pub kn: f64,
+    /// Gap.
+    pub gap: f64,
+    /// Load per unit λ (in phase with cos Ωt).
+    pub f: [f64; 2],
+}
+
+impl UnilateralTwoDof {
+    /// NLvib's example 03 (type doc).
+    pub fn nlvib() -> Self {
+        let k = [0.0, 1.0, 1.0];
+        UnilateralTwoDof { m: [1.0, 1.0], k, d: k.map(|v| 0.03 * v), kn: 100.0, gap: 1.0, f: [0.0, 0.1] }
+    }
+
+    fn chain(v: &[f64; 3]) -> [[f64; 2]; 2] {
+        [[v[0] + v[1], -v[1]], [-v[1], v[1] + v[2]]]
+    }
+
+    /// The contact force and its slope at q₁.
+    pub fn force(&self, q1: f64) -> (f64, f64) {
+        clipped(-self.kn * self.gap, self.kn, q1)
+    }
+
+    /// Accelerations at (t, q, q̇) under λ f cos Ωt.
+    pub fn accel(&self, t: f64, q: &[f64], v: &[f64], lambda: f64, big_omega: f64) -> [f64; 2] {
+        let (kk, dd) = (Self::chain(&self.k), Self::chain(&self.d));
+        let c = (big_omega * t).cos();
+        let nf = self.force(q[0]).0;
+        core::array::from_fn(|i| (lambda * self.f[i] * c - kk[i][0] * q[0] - kk[i][1] * q[1] - dd[i][0] * v[0] - dd[i][1] * v[1] - if i == 0 { nf } else { 0.0 }) / self.m[i])
+    }
+}
+
+impl HbModel for UnilateralTwoDof {
+    fn nq(&self) -> usize {
+        2
+    }
+
+    fn linear(&self) -> &LinearSub {
+        no_subsystem()
+    }
+
+    fn interface_forces(&self, _s: &LocalIn, _n: &mut [f64], _dn_dl: &mut [f64]) {}
+
+    fn local(&self, s: &LocalIn, out: &mut LocalOut, jac: bool) {
+        let (kk, dd) = (Self::chain(&self.k), Self::chain(&self.d));
+        let (nf, slope) = self.force(s.q[0]);
+        for i in 0..2 {
+            out.r[i] = self.m[i] * s.qdd[i] + dd[i][0] * s.qd[0] + dd[i][1] * s.qd[1] + kk[i][0] * s.q[0] + kk[i][1] * s.q[1] - s.lambda * self.f[i] * s.cos;
+        }
+        out.r[0] += nf;
+        if jac {
+            for i in 0..2 {
+                for j in 0..2 {
+                    out.dr_dq[0][i * 2 + j] = kk[i][j];
+                    out.dr_dq[1][i * 2 + j] = dd[i][j];
+                    out.dr_dq[2][i * 2 + j] = if i == j { self.m[i] } else { 0.0 };
+                }
+                out.dr_dl[i] = -self.f[i] * s.cos;
+            }
+            out.dr_dq[0][0] += slope;
+        }
+    }
+}
+
+impl Contacts for UnilateralTwoDof {
+    fn n_contacts(&self) -> usize {
+        1
+    }
+
+    fn contact_arguments(&self, s: &LocalIn, out: &mut [f64]) {
+        out[0] = self.kn * (s.q[0] - self.gap);
+    }
+}
+
+/// A one-sided-spring sample under `λ cos Ωt` as a first-order piecewise-smooth system
+/// (state (q, q̇); the contact is on while its unclipped force is > 0), for the event-located
+/// time-domain reference ([`crate::harmonic::piecewise_rk`], [`crate::harmonic::shooting`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Driven<'a, S> {
+    /// The sample.
+    pub sample: &'a S,
+    /// λ.
+    pub lambda: f64,
+    /// Ω.
+    pub big_omega: f64,
+}
+
+impl Piecewise for Driven<'_, PreloadedContact> {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn switches(&self) -> usize {
+        1
+    }
+    fn switch_fn(&self, _t: f64, x: &[f64], g: &mut [f64]) {
+        g[0] = self.sample.n0 + self.sample.kc * x[0];
+    }
+    fn rhs(&self, t: f64, x: &[f64], mode: &[bool], dx: &mut [f64]) {
+        let p = self.sample;
+        let nf = if mode[0] { p.n0 + p.kc * x[0] } else { 0.0 };
+        dx[0] = x[1];
+        dx[1] = self.lambda * (self.big_omega * t).cos() - p.c * x[1] - p.k1 * x[0] - nf + p.n0;
+    }
+    fn jac(&self, _t: f64, _x: &[f64], mode: &[bool], j: &mut [f64]) {
+        let p = self.sample;
+        j.copy_from_slice(&[0.0, 1.0, -p.k1 - if mode[0] { p.kc } else { 0.0 }, -p.c]);
+    }
+}
+
+impl Piecewise for Driven<'_, UnilateralTwoDof> {
+    fn dim(&self) -> usize {
+        4
+    }
+    fn switches(&self) -> usize {
+        1
+    }
+    fn switch_fn(&self, _t: f64, x: &[f64], g: &mut [f64]) {
+        g[0] = self.sample.kn * (x[0] - self.sample.gap);
+    }
+    fn rhs(&self, t: f64, x: &[f64], mode: &[bool], dx: &mut [f64]) {
+        let p = self.sample;
+        let (kk, dd) = (UnilateralTwoDof::chain(&p.k), UnilateralTwoDof::chain(&p.d));
+        let c = (self.big_omega * t).cos();
+        let nf = if mode[0] { p.kn * (x[0] - p.gap) } else { 0.0 };
+        for i in 0..2 {
+            dx[i] = x[2 + i];
+            let mut f = self.lambda * p.f[i] * c - kk[i][0] * x[0] - kk[i][1] * x[1] - dd[i][0] * x[2] - dd[i][1] * x[3];
+            if i == 0 {
+                f -= nf;
+            }
+            dx[2 + i] = f / p.m[i];
+        }
+    }
+    fn jac(&self, _t: f64, _x: &[f64], mode: &[bool], j: &mut [f64]) {
+        let p = self.sample;
+        let (kk, dd) = (UnilateralTwoDof::chain(&p.k), UnilateralTwoDof::chain(&p.d));
+        j.iter_mut().for_each(|v| *v = 0.0);
+        j[2] = 1.0;
+        j[4 + 3] = 1.0;
+        for i in 0..2 {
+            for c in 0..2 {
+                let kn = if i == 0 && c == 0 && mode[0] { p.kn } else { 0.0 };
+                j[(2 + i) * 4 + c] = -(kk[i][c] + kn) / p.m[i];
+                j[(2 + i) * 4 + 2 + c] = -dd[i][c] / p.m[i];
+            }
+        }
+    }
+}

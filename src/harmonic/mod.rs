@@ -11,17 +11,26 @@
 //! - [`branch`]: a branch in Ω or λ on that engine, with Floquet stability and LP/BP/PD/NS;
 //!   [`switching`]: the switch to the Ω/2 branch at a period doubling; [`tongue`]: the
 //!   period-doubling threshold over Ω;
+//! - [`options`]: H and the number of AFT samples N (its own option), checked;
+//!   [`fft`]: the AFT transforms by the real FFT for large N;
+//! - [`unilateral`]: one-sided (clipped) springs in the AFT samples, the lift-off test
+//!   function; [`convergence`]: the (H + ΔH, N) and (H, 2N) check of a solution; [`piecewise_rk`] and [`shooting`]: the event-located time-domain reference;
 //! - [`stability`]: Floquet multipliers by the monodromy matrix and by Hill's method.
 
 pub mod basis;
 pub mod branch;
 pub mod condensation;
+pub mod convergence;
 pub mod fft;
 pub mod model;
+pub mod options;
 pub mod outputs;
 pub mod problem;
+pub mod piecewise_rk;
 pub mod residual;
+pub mod shooting;
 pub mod stability;
 pub mod switching;
 pub mod tongue;
+pub mod unilateral;
 

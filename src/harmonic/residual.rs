@@ -164,7 +164,12 @@ pub struct Hb<'m, M: HbModel + ?Sized> {
 impl<'m, M: HbModel + ?Sized> Hb<'m, M> {
     /// Harmonics 0..=h of Ω/ν on n samples.
     pub fn new(model: &'m M, h: usize, n: usize, nu: usize) -> Self {
-        let basis = Basis::new(h, n, 2 * h + 1 + nu);
+        Self::with_transform(model, h, n, nu, super::basis::Transform::Auto)
+    }
+
+    /// [`Self::new`] with the AFT transforms computed as `t` says (benchmarks, checks).
+    pub fn with_transform(model: &'m M, h: usize, n: usize, nu: usize, t: super::basis::Transform) -> Self {
+        let basis = Basis::with_transform(h, n, 2 * h + 1 + nu, t);
         let slots = slots(&(0..=h).collect::<Vec<_>>());
         Hb { model, basis, nu, slots, last_recs: std::cell::RefCell::new(None) }
     }

@@ -1,0 +1,171 @@
+//! One-sided (clipped) springs in the AFT samples, and the lift-off (grazing) test function of
+//! a branch.
+//!
+//! **Clipped force** (SPEC §10; NLvib's `unilateralSpring` in `SRC/HB_residual.m`, pyHarm's
+//! preloaded `PenaltyUnilateralGap`): `N = max(0, N₀ + k·g)` for a gap coordinate g (N₀ the
+//! static preload, N₀ < 0 a clearance), evaluated at every AFT sample. It is continuous and
+//! piecewise linear, so its exact AFT derivative per sample is `∂N/∂g = k` where
+//! `N₀ + k g > 0` and 0 elsewhere ([`clipped`]; at the kink itself, a set of measure zero, the
+//! one-sided value of the contact side is taken, as NLvib's `>= 0`). A model supplies it through
+//! [`crate::harmonic::model::HbModel::local`] (value into r or n, slope into the blocks), and
+//! its unclipped argument `N₀ + k g` through [`Contacts`].
+//!
+//! **Lift-off test function** ([`lift_off_margin`]): `φ = min_t min_i (N₀,i + k_i g_i(t))`,
+//! the smallest unclipped contact force over the period (N of the contact that comes closest to
+//! lifting off). φ > 0: permanent contact (the clipped model is linear there); φ = 0: grazing,
+//! the onset of lift-off, a special point of the branch; φ < 0: a contact opens over part of
+//! the period. φ is continuous along a branch. On the AFT grid the minimum is refined by the
+//! parabola through the smallest sample and its two neighbours (error O(Δτ³) for a smooth
+//! g instead of O(Δτ²)). [`locate_lift_off`] finds φ = 0 between two solved points by the
+//! Illinois secant in the free parameter with a Newton solve at each iterate (the way an event
+//! of the continuation is refined).
+
+use super::model::{HbModel, LocalIn};
+use super::problem::solve_fixed;
+use super::residual::Hb;
+
+/// `(max(0, n0 + k g), slope)` with slope k on the contact side (`n0 + k g ≥ 0`), 0 off it.
+#[inline]
+pub fn clipped(n0: f64, k: f64, g: f64) -> (f64, f64) {
+    let arg = n0 + k * g;
+    if arg >= 0.0 {
+        (arg, k)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
+/// A model with one-sided contacts: the unclipped argument `N₀ + k g` of each at a sample.
+pub trait Contacts: HbModel {
+    /// Number of contacts.
+    fn n_contacts(&self) -> usize;
+    /// The unclipped contact forces at the sample (n_contacts).
+    fn contact_arguments(&self, s: &LocalIn, out: &mut [f64]);
+}
+
+/// The unclipped contact forces at the AFT samples of the solution z at (Ω, λ) (`N × n_c`,
+/// sample-major); None if the subsystem is singular at a harmonic.
+pub fn contact_samples<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f64, lambda: f64) -> Option<Vec<f64>> {
+    let model = hb.model;
+    let (nq, ni, n, nc) = (model.nq(), model.nu(), hb.basis.n, model.n_contacts());
+    let w = big_omega / hb.nu as f64;
+    let e = hb.eval(z, big_omega, lambda, Default::default()).ok()?;
+    let [qs, qd, qdd] = hb.q_samples(z, w);
+    let mut us = [vec![0.0; n * ni], vec![0.0; n * ni], vec![0.0; n * ni]];
+    for d in 0..3 {
+        hb.basis.synth(&e.u, ni, d, &mut us[d]);
+        let f = w.powi(d as i32);
+        us[d].iter_mut().for_each(|v| *v *= f);
+    }
+    let mut out = vec![0.0; n * nc];
+    for s in 0..n {
+        let inp = LocalIn {
+            q: &qs[s * nq..(s + 1) * nq],
+            qd: &qd[s * nq..(s + 1) * nq],
+            qdd: &qdd[s * nq..(s + 1) * nq],
+            u: &us[0][s * ni..(s + 1) * ni],
+            ud: &us[1][s * ni..(s + 1) * ni],
+            udd: &us[2][s * ni..(s + 1) * ni],
+            cos: hb.basis.cos(hb.nu, s),
+            sin: hb.basis.sin(hb.nu, s),
+            lambda,
+        };
+        model.contact_arguments(&inp, &mut out[s * nc..(s + 1) * nc]);
+    }
+    Some(out)
+}
+
+/// The lift-off test function φ (module doc) of the solution z at (Ω, λ), with the contact
+/// and phase τ ∈ [0, 2π) of its minimum; None if the subsystem is singular or there is no
+/// contact.
+pub fn lift_off_margin<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f64, lambda: f64) -> Option<(f64, usize, f64)> {
+    let nc = hb.model.n_contacts();
+    let n = hb.basis.n;
+    if nc == 0 || n < 3 {
+        return None;
+    }
+    let v = contact_samples(hb, z, big_omega, lambda)?;
+    let mut best: Option<(f64, usize, f64)> = None;
+    for i in 0..nc {
+        let (mut sm, mut vm) = (0, f64::INFINITY);
+        for s in 0..n {
+            if v[s * nc + i] < vm {
+                vm = v[s * nc + i];
+                sm = s;
+            }
+        }
+        // parabola through the minimum sample and its neighbours (periodic)
+        let (f0, f1, f2) = (v[((sm + n - 1) % n) * nc + i], vm, v[((sm + 1) % n) * nc + i]);
+        let den = f0 - 2.0 * f1 + f2;
+        let (val, off) = if den > 0.0 {
+            let off = 0.5 * (f0 - f2) / den;
+            (f1 - 0.25 * (f0 - f2) * off, off.clamp(-1.0, 1.0))
+        } else {
+            (f1, 0.0)
+        };
+        let tau = (2.0 * std::f64::consts::PI * (sm as f64 + off) / n as f64).rem_euclid(2.0 * std::f64::consts::PI);
+        if best.is_none_or(|b| val < b.0) {
+            best = Some((val, i, tau));
+        }
+    }
+    best
+}
+
+/// A located lift-off point: Ω, the solution and φ there.
+#[derive(Clone, Debug)]
+pub struct LiftOff {
+    /// Ω of φ = 0.
+    pub big_omega: f64,
+    /// The solution there.
+    pub z: Vec<f64>,
+    /// φ at the returned point (≈ 0).
+    pub margin: f64,
+    /// Secant iterations.
+    pub iterations: usize,
+}
+
+/// φ = 0 in Ω at fixed λ between two solved points (Ω_a, z_a), (Ω_b, z_b) of a branch with φ
+/// of opposite signs: Illinois secant on Ω, each iterate solved by Newton from the linear
+/// interpolation of the bracketing solutions (at most `max_iter`
+/// iterations; converged when successive iterates differ by ≤ `tol`). None without a sign change or if a solve fails.
+pub fn locate_lift_off<M: Contacts + ?Sized>(hb: &Hb<M>, a: (f64, &[f64]), b: (f64, &[f64]), lambda: f64, tol: f64, max_iter: usize) -> Option<LiftOff> {
+    let phi = |w: f64, z: &[f64]| lift_off_margin(hb, z, w, lambda).map(|m| m.0);
+    let (mut wa, mut za) = (a.0, a.1.to_vec());
+    let (mut wb, mut zb) = (b.0, b.1.to_vec());
+    let (mut fa, mut fb) = (phi(wa, &za)?, phi(wb, &zb)?);
+    if (fa > 0.0) == (fb > 0.0) {
+        return None;
+    }
+    let zscale = za.iter().chain(&zb).fold(0.0f64, |m, v| m.max(v.abs())).max(1e-12);
+    let mut side = 0;
+    let mut prev = f64::NAN;
+    for it in 1..=max_iter.max(1) {
+        let w = (wa * fb - wb * fa) / (fb - fa);
+        let t = (w - wa) / (wb - wa);
+        let z0: Vec<f64> = za.iter().zip(&zb).map(|(x, y)| x + t * (y - x)).collect();
+        let s = solve_fixed(hb, &z0, w, lambda, 1e-12, zscale, 40)?;
+        let f = phi(w, &s.z)?;
+        if (wb - wa).abs() <= tol || f == 0.0 || (w - prev).abs() <= tol {
+            return Some(LiftOff { big_omega: w, z: s.z, margin: f, iterations: it });
+        }
+        if (f > 0.0) == (fb > 0.0) {
+            wb = w;
+            zb = s.z;
+            fb = f;
+            if side == -1 {
+                fa *= 0.5;
+            }
+            side = -1;
+        } else {
+            wa = w;
+            za = s.z;
+            fa = f;
+            if side == 1 {
+                fb *= 0.5;
+            }
+            side = 1;
+        }
+        prev = w;
+    }
+    None
+}
