@@ -14,7 +14,6 @@
 //! separately (Colonna et al., Appl. Sci. 2025: with intermittent contact the sampling limits
 //! first). A pass is both below the caller's tolerance.
 
-use super::model::HbModel;
 use super::problem::solve_fixed;
 use super::residual::Hb;
 use super::unilateral::{lift_off_margin, Contacts};

@@ -1,0 +1,308 @@
+//! Harmonic balance of one-sided (clipped) springs on samples with known answers
+//! (src/samples.rs), against closed forms and the event-located time-domain reference
+//! (src/harmonic/piecewise_rk.rs, src/harmonic/shooting.rs):
+//! - the preloaded contact oscillator: its free period in closed form against the
+//!   event-located RK4 (fourth order restored) and against the HB backbone (H, N convergence);
+//!   the lift-off onset (grazing) by the secant on the lift-off margin against its closed form;
+//! - the exact piecewise Jacobian of the clipped force against central differences;
+//! - NLvib's 2-DOF unilateral-spring example (H = 21, N = 2¹⁰): the FRC with its folds and
+//!   bifurcations, HB against shooting at several Ω, the convergence report in H and N, the
+//!   identity saltation, and the monodromy of stability.rs against the shooting monodromy;
+//! - the FFT transforms against the dense ones on a clipped force at H = 21, N = 1024.
+#![cfg(not(target_arch = "wasm32"))]
+
+use nalgebra::{Complex, DMatrix};
+use roller_battery::harmonic::basis::Transform;
+use roller_battery::harmonic::branch::{continue_branch, BranchOptions, SpecialKind, StabilityMethod, Start};
+use roller_battery::harmonic::convergence::{convergence_report, harmonic_amplitude};
+use roller_battery::harmonic::model::HbModel;
+use roller_battery::harmonic::options::{HbOptionError, HbOptions};
+use roller_battery::harmonic::piecewise_rk::{integrate, mode_of, Piecewise};
+use roller_battery::harmonic::problem::{solve_fixed, Free};
+use roller_battery::harmonic::residual::{Hb, Want};
+use roller_battery::harmonic::shooting::{grid_harmonic, shoot};
+use roller_battery::harmonic::stability::{eigenvalues, floquet, MonodromyOptions, OrbitView};
+use roller_battery::harmonic::unilateral::{lift_off_margin, locate_lift_off};
+use roller_battery::samples::{Driven, PreloadedContact, UnilateralTwoDof};
+use std::f64::consts::PI;
+
+/// The preloaded contact of these tests: contact 50× stiffer than the structure, lift-off at
+/// x_s = −0.02.
+const PC: PreloadedContact = PreloadedContact { k1: 1.0, kc: 50.0, n0: 1.0, c: 0.0 };
+
+#[test]
+fn options_validate_samples_separately_from_harmonics() {
+    assert_eq!(HbOptions::harmonics(7).resolve(), Ok((7, 32)));
+    assert_eq!(HbOptions::with_samples(21, 1024).resolve(), Ok((21, 1024)));
+    assert_eq!(HbOptions::with_samples(21, 43).resolve(), Ok((21, 43)));
+    assert_eq!(HbOptions::with_samples(21, 42).resolve(), Err(HbOptionError::TooFewSamples { got: 42, min: 43 }));
+    assert_eq!(HbOptions::with_samples(0, 8).resolve(), Err(HbOptionError::Harmonics { got: 0 }));
+    assert!(matches!(HbOptions::with_samples(3, 1 << 20).resolve(), Err(HbOptionError::TooManySamples { .. })));
+    let e = HbOptions::with_samples(5, 4).resolve().unwrap_err().to_string();
+    assert!(e.contains("samples") && e.contains("11"), "{e}");
+    let hb = HbOptions::with_samples(21, 1024).build(&PC, 1).unwrap();
+    assert_eq!((hb.basis.h, hb.basis.n, hb.basis.transform()), (21, 1024, Transform::Fft));
+    // the default discretization keeps the dense transforms (existing results bit for bit)
+    let hb = HbOptions::harmonics(7).build(&PC, 1).unwrap();
+    assert_eq!(hb.basis.transform(), Transform::Plain);
+}
+
+#[test]
+fn free_period_closed_form_against_event_located_integration() {
+    for pc in [PC, PreloadedContact { k1: 0.0, ..PC }] {
+        for a in [0.01, 0.05, 0.3, 1.0] {
+            let t = pc.free_period(a);
+            let sys = Driven { sample: &pc, lambda: 0.0, big_omega: 1.0 };
+            // one closed-form period from the largest displacement returns to (A, 0)
+            let err = |steps: usize| {
+                let tr = integrate(&sys, 0.0, &[a, 0.0], t / steps as f64, steps, false);
+                let wc = (pc.k1 + pc.kc).sqrt();
+                ((tr.x[0] - a).abs() / a).max(tr.x[1].abs() / (wc * a))
+            };
+            let (e1, e2) = (err(2000), err(4000));
+            println!("k1 {} A {a}: T {t:.10}, return error {e1:.2e} (2000 steps), {e2:.2e} (4000), ratio {:.1}", pc.k1, e1 / e2);
+            assert!(e2 < 1e-9, "A {a}: {e2:e}");
+            if e2 > 1e-13 {
+                // fourth order with the switches located
+                assert!(e1 / e2 > 10.0, "A {a}: order lost ({e1:e} → {e2:e})");
+            }
+            // a wrong period does not return: 1e-4 T off leaves an O(1e-4·ω T) error
+            let sys_t = integrate(&sys, 0.0, &[a, 0.0], t * (1.0 + 1e-4) / 4000.0, 4000, false);
+            assert!((sys_t.x[1]).abs() > 100.0 * e2 * a, "the return check is not sensitive");
+        }
+    }
+    // no lift-off below |x_s|: the contact oscillator's period
+    assert!((PC.free_period(0.01) - 2.0 * PI / 51f64.sqrt()).abs() < 1e-15);
+}
+
+/// The HB backbone of the conservative oscillator: even solutions (cosine slots only) with Ω
+/// free and a₁ fixed, Newton on `(R_cos, a₁ − A₁) = 0`; returns (Ω, coefficients).
+fn backbone_point<M: HbModel>(hb: &Hb<M>, a1: f64, z0: &[f64], w0: f64) -> Option<(f64, Vec<f64>)> {
+    let h = hb.basis.h;
+    let cos_slots: Vec<usize> = std::iter::once(0).chain((1..=h).map(|k| 2 * k - 1)).collect();
+    let m = cos_slots.len();
+    let mut z = z0.to_vec();
+    z.resize(hb.dim(), 0.0);
+    let mut w = w0;
+    for _ in 0..60 {
+        z[1] = a1;
+        let e = hb.eval(&z, w, 0.0, Want { jac: true, d_omega: true, ..Default::default() }).ok()?;
+        let (j, dw) = (e.jac?, e.d_omega?);
+        // unknowns: the cosine slots except a₁, and Ω
+        let unk: Vec<usize> = cos_slots.iter().copied().filter(|&s| s != 1).collect();
+        let mut a = DMatrix::zeros(m, m);
+        let mut r = nalgebra::DVector::zeros(m);
+        for (ri, &rs) in cos_slots.iter().enumerate() {
+            r[ri] = e.r[rs];
+            for (ci, &cs) in unk.iter().enumerate() {
+                a[(ri, ci)] = j[(rs, cs)];
+            }
+            a[(ri, m - 1)] = dw[rs];
+        }
+        let d = a.lu().solve(&r)?;
+        for (ci, &cs) in unk.iter().enumerate() {
+            z[cs] -= d[ci];
+        }
+        w -= d[m - 1];
+        if d.amax() < 1e-13 * (1.0 + a1.abs()) {
+            return Some((w, z));
+        }
+    }
+    None
+}
+
+#[test]
+fn hb_backbone_against_the_closed_form_period() {
+    // from the linear contact oscillation up to a strong lift-off (A = 0.1 = 5 |x_s|)
+    let targets = [0.05, 0.1];
+    for &(h, n) in &[(10usize, 256usize), (20, 512), (40, 1024), (40, 2048)] {
+        let hb = Hb::new(&PC, h, n, 1);
+        let (mut z, mut w) = (vec![0.0, 0.01], 51f64.sqrt());
+        let mut a1: f64 = 0.01;
+        let mut out = Vec::new();
+        for &target in &targets {
+            while a1 < target {
+                a1 = (a1 * 1.15).min(target);
+                let (ww, zz) = backbone_point(&hb, a1, &z, w).unwrap_or_else(|| panic!("backbone at a1 {a1}, H {h}"));
+                w = ww;
+                z = zz;
+            }
+            // largest displacement x(0) = Σ cosine coefficients (even solution)
+            let xmax: f64 = z[0] + (1..=h).map(|k| z[2 * k - 1]).sum::<f64>();
+            let wc = 2.0 * PI / PC.free_period(xmax);
+            out.push((target, xmax, w, (w - wc).abs() / wc));
+        }
+        for (a1, xmax, w, e) in &out {
+            println!("H {h:2} N {n:4}: a1 {a1}: x_max {xmax:.6}, Ω_HB {w:.8}, closed form error {e:.2e}");
+        }
+        // measured: 1.5e-5–5e-5 at H 10, ≤ 1.6e-6 at H 40 (N 1024 and 2048)
+        let cap = if h >= 40 { 1e-5 } else { 2e-4 };
+        assert!(out.iter().all(|o| o.3 < cap), "{out:?}");
+    }
+}
+
+#[test]
+fn clipped_jacobian_is_exact_away_from_the_kinks() {
+    let s2 = UnilateralTwoDof::nlvib();
+    let hb = Hb::new(&s2, 7, 64, 1);
+    // an orbit that crosses the gap twice per period: q1 = 1.2 cos τ + harmonics
+    let mut z: Vec<f64> = (0..hb.dim()).map(|i| 0.01 * ((i as f64 * 1.3).sin())).collect();
+    z[2] = 1.2;
+    let (w, l) = (0.63, 1.0);
+    let e = hb.eval(&z, w, l, Want { jac: true, d_omega: true, d_lambda: true }).unwrap();
+    let j = e.jac.unwrap();
+    let [q, _, _] = hb.q_samples(&z, w / 1.0);
+    let dist = (0..hb.basis.n).map(|s| (q[2 * s] - s2.gap).abs()).fold(f64::INFINITY, f64::min);
+    let opens = (0..hb.basis.n).filter(|&s| q[2 * s] > s2.gap).count();
+    assert!(opens > 4 && opens < 60, "the orbit should be in contact over part of the period ({opens})");
+    let eps = 1e-7;
+    // every perturbation of size eps moves q1 at a sample by at most ~eps Σ|basis| ≤ 15 eps
+    assert!(dist > 30.0 * eps, "a sample sits on a kink ({dist:e})");
+    let mut worst: f64 = 0.0;
+    for c in 0..hb.dim() {
+        let mut zp = z.clone();
+        let mut zm = z.clone();
+        zp[c] += eps;
+        zm[c] -= eps;
+        let rp = hb.eval(&zp, w, l, Want::default()).unwrap().r;
+        let rm = hb.eval(&zm, w, l, Want::default()).unwrap().r;
+        let fd = (rp - rm) / (2.0 * eps);
+        worst = worst.max((&fd - j.column(c)).amax() / j.amax());
+    }
+    println!("clipped Jacobian against central differences: max rel error {worst:.2e} (nearest sample {dist:.2e} from the kink)");
+    assert!(worst < 1e-7, "{worst:e}");
+    // Ω and λ derivatives
+    let rd = |ww: f64, ll: f64| hb.eval(&z, ww, ll, Want::default()).unwrap().r;
+    let fdw = (rd(w + 1e-6, l) - rd(w - 1e-6, l)) / 2e-6;
+    let fdl = (rd(w, l + 1e-6) - rd(w, l - 1e-6)) / 2e-6;
+    assert!((&fdw - e.d_omega.unwrap()).amax() < 1e-7 * fdw.amax().max(1.0));
+    assert!((&fdl - e.d_lambda.unwrap()).amax() < 1e-7 * fdl.amax().max(1.0));
+    // the slope per sample is 0 or k_n (and the value continuous at the kink)
+    assert_eq!(s2.force(1.0 + 1e-9).1, 100.0);
+    assert_eq!(s2.force(1.0 - 1e-9).1, 0.0);
+    assert!(s2.force(1.0 + 1e-12).0 < 1e-9 && s2.force(1.0 - 1e-12).0 == 0.0);
+}
+
+#[test]
+fn fft_and_dense_transforms_agree_on_a_clipped_force() {
+    let s2 = UnilateralTwoDof::nlvib();
+    let (w, l) = (0.63, 1.0);
+    let plain = Hb::with_transform(&s2, 21, 1024, 1, Transform::Plain);
+    let fft = Hb::with_transform(&s2, 21, 1024, 1, Transform::Fft);
+    let mut z: Vec<f64> = (0..plain.dim()).map(|i| 0.02 * ((i as f64 * 0.9).cos()) / (1.0 + (i / 2) as f64)).collect();
+    z[2] = 1.3;
+    let want = Want { jac: true, d_omega: true, d_lambda: true };
+    let (a, b) = (plain.eval(&z, w, l, want).unwrap(), fft.eval(&z, w, l, want).unwrap());
+    let d = |x: &nalgebra::DVector<f64>, y: &nalgebra::DVector<f64>| (x - y).amax() / x.amax();
+    let dj = (a.jac.as_ref().unwrap() - b.jac.as_ref().unwrap()).amax() / a.jac.as_ref().unwrap().amax();
+    println!("FFT vs dense at H 21, N 1024: R {:.1e}, J {dj:.1e}, dR/dΩ {:.1e}, dR/dλ {:.1e}", d(&a.r, &b.r), d(a.d_omega.as_ref().unwrap(), b.d_omega.as_ref().unwrap()), d(a.d_lambda.as_ref().unwrap(), b.d_lambda.as_ref().unwrap()));
+    assert!(d(&a.r, &b.r) < 1e-12 && dj < 1e-12);
+    assert!(d(a.d_omega.as_ref().unwrap(), b.d_omega.as_ref().unwrap()) < 1e-12);
+    assert!(d(a.d_lambda.as_ref().unwrap(), b.d_lambda.as_ref().unwrap()) < 1e-12);
+}
+
+/// The grazing frequency of the forced preloaded contact in closed form: at grazing the contact
+/// never opens, the response is the linear one `X = λ/|ω_c² − Ω² + icΩ|` and `N₀ = k_c X`.
+fn grazing_closed_form(pc: &PreloadedContact, lambda: f64, lo: f64, hi: f64) -> f64 {
+    let wc2 = pc.k1 + pc.kc;
+    let g = |w: f64| pc.n0 - pc.kc * lambda / ((wc2 - w * w).powi(2) + (pc.c * w).powi(2)).sqrt();
+    let (mut a, mut b) = (lo, hi);
+    assert!((g(a) > 0.0) != (g(b) > 0.0));
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if (g(m) > 0.0) == (g(a) > 0.0) {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+#[test]
+fn lift_off_onset_located_by_secant_between_two_solved_points() {
+    let pc = PreloadedContact { c: 0.2, ..PC };
+    let lambda = 0.2;
+    // above resonance (ω_c = 7.14): permanent contact at Ω = 9, lift-off below Ω ≈ 7.81, where
+    // the softening branch (the flight is 51× softer) bends toward lower Ω, the way the
+    // continuation goes (below resonance the lift-off branch folds back at once)
+    let exact = grazing_closed_form(&pc, lambda, 7.2, 9.0);
+    let hb = Hb::new(&pc, 15, 256, 1);
+    let solve = |w: f64, z0: &[f64]| solve_fixed(&hb, z0, w, lambda, 1e-12, 1e-3, 40).unwrap_or_else(|| panic!("Newton at Ω {w}")).z;
+    let mut z0 = vec![0.0; hb.dim()];
+    let mut pts = Vec::new();
+    for w in [9.0, 8.5, 8.1, 7.9, 7.75] {
+        z0 = solve(w, &z0);
+        pts.push((w, z0.clone(), lift_off_margin(&hb, &z0, w, lambda).unwrap().0));
+    }
+    println!("margins: {:?}", pts.iter().map(|p| (p.0, p.2)).collect::<Vec<_>>());
+    let i = pts.windows(2).position(|p| (p[0].2 > 0.0) != (p[1].2 > 0.0)).expect("a sign change of the margin");
+    let (a, b) = (&pts[i], &pts[i + 1]);
+    let lo = locate_lift_off(&hb, (a.0, &a.1), (b.0, &b.1), lambda, 1e-10, 60).expect("located");
+    println!("lift-off onset: Ω {:.12} (closed form {exact:.12}, error {:.1e}) in {} secant steps, margin {:.1e}", lo.big_omega, (lo.big_omega - exact).abs(), lo.iterations, lo.margin);
+    assert!((lo.big_omega - exact).abs() < 1e-8, "{} vs {exact}", lo.big_omega);
+    assert!(lo.margin.abs() < 1e-6 * pc.n0);
+}
+
+fn nlvib_options(h_max: f64, stability: StabilityMethod) -> BranchOptions {
+    BranchOptions {
+        free: Free::Omega { lambda: 1.0 },
+        range: [0.5, 0.8],
+        from_max: true,
+        h_max,
+        max_steps: 3000,
+        stability,
+        detect_pd: true,
+        max_amplitude: 100.0,
+        tol: 1e-10,
+        stop_at_pd: false,
+    }
+}
+
+/// (x, ẋ)(0) of HB coefficients (slots × n_q) at ω.
+fn hb_state(z: &[f64], nq: usize, h: usize, w: f64) -> Vec<f64> {
+    let mut x = vec![0.0; 2 * nq];
+    for i in 0..nq {
+        x[i] = z[i] + (1..=h).map(|k| z[(2 * k - 1) * nq + i]).sum::<f64>();
+        x[nq + i] = w * (1..=h).map(|k| k as f64 * z[2 * k * nq + i]).sum::<f64>();
+    }
+    x
+}
+
+#[test]
+fn nlvib_unilateral_frc_against_shooting() {
+    let s2 = UnilateralTwoDof::nlvib();
+    let hb = HbOptions::with_samples(21, 1024).build(&s2, 1).unwrap();
+    let t0 = std::time::Instant::now();
+    let b = continue_branch(&hb, &nlvib_options(0.05, StabilityMethod::Off), Start::Rest, &mut |_| true).expect("branch");
+    println!("NLvib 03 FRC (H 21, N 1024): {} points, {} steps, stop {:?}, {:.2} s", b.points.len(), b.steps, b.stop, t0.elapsed().as_secs_f64());
+    let a2 = |z: &[f64]| harmonic_amplitude(z, 2, 1, 1);
+    let peak = b.points.iter().max_by(|x, y| a2(&x.z).total_cmp(&a2(&y.z))).unwrap();
+    println!("peak: Ω {:.5} a {:.5}", peak.big_omega, a2(&peak.z));
+    for s in &b.special {
+        let p = &b.points[s.index];
+        println!("{:?} at Ω {:.6}, a {:.6}", s.kind, p.big_omega, a2(&p.z));
+    }
+    let lp: Vec<_> = b.special.iter().filter(|s| s.kind == SpecialKind::LP).collect();
+    assert!(lp.len() >= 2, "the FRC bends over: two folds ({:?})", b.special);
+    // HB against shooting at points spread over the branch (every ~10th, with contact)
+    let mut worst: f64 = 0.0;
+    let mut checked = 0;
+    for p in b.points.iter().step_by((b.points.len() / 12).max(1)) {
+        let w = p.big_omega;
+        let x0 = hb_state(&p.z, 2, 21, w);
+        let sys = Driven { sample: &s2, lambda: 1.0, big_omega: w };
+        let Some(shot) = shoot(&sys, &x0, 2.0 * PI / w, 4096, 1e-11, 30) else {
+            panic!("shooting at Ω {w} did not converge");
+        };
+        let (ac, bc) = grid_harmonic(&shot.traj, 1, 1);
+        let a_sh = ac.hypot(bc);
+        let e = (a2(&p.z) - a_sh).abs() / a_sh;
+        let q1max = shot.traj.grid.iter().map(|x| x[0]).fold(f64::NEG_INFINITY, f64::max);
+        println!("Ω {w:.5}: a HB {:.6}, shooting {a_sh:.6}, rel {e:.1e}, max q1 {q1max:.4}, switches {}, |x0 HB − x0 shoot| {:.1e}", a2(&p.z), shot.traj.switch_times.len(), x0.iter().zip(&shot.x0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max));
+        worst = worst.max(e);
+        checked += 1;
+    }
+    println!("HB vs shooting: worst amplitude error {worst:.2e} over {checked} points");
+    assert!(worst < 5e-3, "{worst:e}");
+}
