@@ -17,12 +17,12 @@ use roller_battery::harmonic::branch::{continue_branch, BranchOptions, SpecialKi
 use roller_battery::harmonic::convergence::{convergence_report, harmonic_amplitude};
 use roller_battery::harmonic::model::HbModel;
 use roller_battery::harmonic::options::{HbOptionError, HbOptions};
-use roller_battery::harmonic::piecewise_rk::{integrate, mode_of, Piecewise};
+use roller_battery::harmonic::piecewise_rk::{integrate, Piecewise};
 use roller_battery::harmonic::problem::{solve_fixed, Free};
 use roller_battery::harmonic::residual::{Hb, Want};
 use roller_battery::harmonic::shooting::{grid_harmonic, shoot};
-use roller_battery::harmonic::stability::{eigenvalues, floquet, MonodromyOptions, OrbitView};
-use roller_battery::harmonic::unilateral::{lift_off_margin, locate_lift_off};
+use roller_battery::harmonic::stability::{eigenvalues, level_multipliers, monodromy_with_breaks, MonodromyOptions, OrbitView, Verdict};
+use roller_battery::harmonic::unilateral::{floquet_located, lift_off_margin, locate_lift_off, switching_instants};
 use roller_battery::samples::{Driven, PreloadedContact, UnilateralTwoDof};
 use std::f64::consts::PI;
 
@@ -305,4 +305,162 @@ fn nlvib_unilateral_frc_against_shooting() {
     }
     println!("HB vs shooting: worst amplitude error {worst:.2e} over {checked} points");
     assert!(worst < 5e-3, "{worst:e}");
+}
+
+/// Largest modulus of a set of multipliers.
+fn max_abs(m: &[Complex<f64>]) -> f64 {
+    m.iter().map(|r| r.norm()).fold(0.0, f64::max)
+}
+
+#[test]
+fn nlvib_stability_convergence_and_saltation() {
+    let s2 = UnilateralTwoDof::nlvib();
+    let hb = HbOptions::with_samples(21, 1024).build(&s2, 1).unwrap();
+    let b = continue_branch(&hb, &nlvib_options(0.05, StabilityMethod::Monodromy(MonodromyOptions::default())), Start::Rest, &mut |_| true).expect("branch");
+    let a2 = |z: &[f64]| harmonic_amplitude(z, 2, 1, 1);
+    let (mut disagree, mut compared, mut disagree_located, mut compared_located) = (0, 0, 0, 0);
+    let (mut worst_plain, mut worst_located) = (0.0f64, 0.0f64);
+    for p in b.points.iter().step_by((b.points.len() / 16).max(1)) {
+        let w = p.big_omega;
+        let sys = Driven { sample: &s2, lambda: 1.0, big_omega: w };
+        let shot = shoot(&sys, &hb_state(&p.z, 2, 21, w), 2.0 * PI / w, 4096, 1e-11, 30).expect("shooting");
+        let rho_sh = max_abs(&eigenvalues(&shot.monodromy).unwrap());
+        let rho_hb = max_abs(&p.multipliers);
+        let err = p.multiplier_error.unwrap_or(f64::NAN);
+        let contact = !shot.traj.switch_times.is_empty();
+        // the monodromy of stability.rs at one level, finer and finer (no switch location)
+        let orb = OrbitView { h: 21, q: &p.z, u: &[], big_omega: w, lambda: 1.0, nu: 1 };
+        let breaks = switching_instants(&s2, &orb, 4096);
+        let lv: Vec<f64> = [128, 512, 2048].iter().map(|&n| max_abs(&level_multipliers(&s2, &orb, &MonodromyOptions::default(), n).unwrap())).collect();
+        let lb: Vec<f64> = [128, 512, 2048].iter().map(|&n| max_abs(&eigenvalues(&monodromy_with_breaks(&s2, &orb, &MonodromyOptions { steps: n, ..Default::default() }, &breaks).unwrap()).unwrap())).collect();
+        let fl = floquet_located(&s2, &orb, &MonodromyOptions::default(), &mut || true).unwrap();
+        println!(
+            "Ω {w:.5} a {:.4} switches {}: max|ρ| shooting {rho_sh:.6} | floquet {rho_hb:.6} ± {err:.1e} ({:?}, {} steps), one level 128/512/2048: {:.5} {:.5} {:.5} | located: floquet {:.6} ± {:.1e} ({:?}, {} steps), one level {:.5} {:.5} {:.5}",
+            a2(&p.z), breaks.len(), p.verdict, p.stability_steps, lv[0], lv[1], lv[2], fl.max_abs, fl.error, fl.verdict(), fl.steps, lb[0], lb[1], lb[2]
+        );
+        assert_eq!(contact, !breaks.is_empty());
+        // decided verdicts against shooting's where shooting is clear of 1
+        if (rho_sh - 1.0).abs() > 1e-3 {
+            if let Some(st) = p.stable {
+                compared += 1;
+                disagree += (st != (rho_sh < 1.0)) as usize;
+            }
+            if fl.verdict() != Verdict::Undecided {
+                compared_located += 1;
+                disagree_located += ((fl.verdict() == Verdict::Stable) != (rho_sh < 1.0)) as usize;
+            }
+        }
+        if contact {
+            // the same monodromies on the true orbit: the shooting trajectory's first 120
+            // harmonics (the H = 21 orbit's contact time is off by up to 4 %, and the
+            // multipliers of the stiff contact are very sensitive to it)
+            let h = 120;
+            let mut zt = vec![0.0; 2 * (2 * h + 1)];
+            for k in 0..=h {
+                for i in 0..2 {
+                    let (ca, cb) = grid_harmonic(&shot.traj, i, k);
+                    if k == 0 {
+                        zt[i] = ca;
+                    } else {
+                        zt[(2 * k - 1) * 2 + i] = ca;
+                        zt[2 * k * 2 + i] = cb;
+                    }
+                }
+            }
+            let orb_t = OrbitView { h, q: &zt, u: &[], big_omega: w, lambda: 1.0, nu: 1 };
+            let br_t = switching_instants(&s2, &orb_t, 8192);
+            let mo = MonodromyOptions { steps: 4096, ..Default::default() };
+            let located = max_abs(&eigenvalues(&monodromy_with_breaks(&s2, &orb_t, &mo, &br_t).unwrap()).unwrap());
+            let plain = max_abs(&level_multipliers(&s2, &orb_t, &mo, 4096).unwrap());
+            let (el, ep) = ((located - rho_sh).abs() / rho_sh, (plain - rho_sh).abs() / rho_sh);
+            println!("    on the shooting orbit (H 120), 4096 steps: located {located:.5} (rel {el:.1e}), plain {ep:.1e}");
+            worst_located = worst_located.max(el);
+            worst_plain = worst_plain.max(ep);
+        }
+    }
+    println!("verdicts of the H = 21 orbits against shooting: floquet {disagree} of {compared} decided disagree, located {disagree_located} of {compared_located}");
+    println!("max|ρ| on the true orbits with contact, 4096 steps: located off by up to {worst_located:.1e}, plain {worst_plain:.1e} (relative)");
+    assert!(compared_located >= 8);
+    assert!(worst_located < 1e-2, "{worst_located:e}");
+    assert!(worst_located < 0.5 * worst_plain, "{worst_located:e} vs {worst_plain:e}");
+
+    // the saltation matrix is the identity: at a located switch of an orbit with contact the two
+    // modes' fields coincide (the force is continuous), and the transition across the switch is
+    // I + O(ε)
+    let p = b.points.iter().find(|p| (p.big_omega - 0.70).abs() < 0.01 && a2(&p.z) > 0.6).expect("a point with contact near Ω 0.70");
+    let w = p.big_omega;
+    let sys = Driven { sample: &s2, lambda: 1.0, big_omega: w };
+    let shot = shoot(&sys, &hb_state(&p.z, 2, 21, w), 2.0 * PI / w, 4096, 1e-12, 30).unwrap();
+    let (ts, _) = shot.traj.switch_times[0];
+    let hstep = 2.0 * PI / w / 4096.0;
+    let to_switch = integrate(&sys, 0.0, &shot.x0, ts / 4096.0, 4096, false).x;
+    let (mut fm, mut fp) = (vec![0.0; 4], vec![0.0; 4]);
+    sys.rhs(ts, &to_switch, &[false], &mut fm);
+    sys.rhs(ts, &to_switch, &[true], &mut fp);
+    let jump = fm.iter().zip(&fp).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    println!("at the switch t = {ts:.6}: q1 − gap = {:.1e}, |f₊ − f₋| = {jump:.1e} (saltation I + (f₊ − f₋)∇gᵀ/∇gᵀf₋ = I)", to_switch[0] - s2.gap);
+    assert!(jump < 1e-8, "{jump:e}");
+    let mut prev = f64::NAN;
+    for eps in [1e-2, 1e-3, 1e-4] {
+        // finite-difference transition of the event-located flow over [t_s − ε, t_s + ε]
+        let start = integrate(&sys, 0.0, &shot.x0, (ts - eps) / 2048.0, 2048, false).x;
+        let flow = |x: &[f64]| integrate(&sys, ts - eps, x, eps / 64.0, 128, false).x;
+        let mut dev: f64 = 0.0;
+        for c in 0..4 {
+            let d = 1e-7;
+            let (mut xp, mut xm) = (start.clone(), start.clone());
+            xp[c] += d;
+            xm[c] -= d;
+            let (yp, ym) = (flow(&xp), flow(&xm));
+            for r in 0..4 {
+                let phi = (yp[r] - ym[r]) / (2.0 * d);
+                dev = dev.max((phi - if r == c { 1.0 } else { 0.0 }).abs());
+            }
+        }
+        println!("‖Φ(t_s + ε, t_s − ε) − I‖max = {dev:.2e} at ε = {eps:.0e}");
+        if prev.is_finite() {
+            // O(ε): no jump survives ε → 0
+            assert!(dev < 0.2 * prev, "{dev:e} after {prev:e}");
+        }
+        prev = dev;
+    }
+    // the variational monodromy (identity saltation) against central differences of the flow
+    let flow = |x: &[f64]| integrate(&sys, 0.0, x, hstep, 4096, false).x;
+    let mut dev: f64 = 0.0;
+    for c in 0..4 {
+        let d = 1e-6;
+        let (mut xp, mut xm) = (shot.x0.clone(), shot.x0.clone());
+        xp[c] += d;
+        xm[c] -= d;
+        let (yp, ym) = (flow(&xp), flow(&xm));
+        for r in 0..4 {
+            dev = dev.max(((yp[r] - ym[r]) / (2.0 * d) - shot.monodromy[(r, c)]).abs());
+        }
+    }
+    println!("monodromy with identity saltation vs finite differences of the flow: {dev:.1e} (‖Φ‖ {:.2})", shot.monodromy.amax());
+    assert!(dev < 1e-6 * shot.monodromy.amax().max(1.0), "{dev:e}");
+
+    // convergence in H and N at three points with contact, against the shooting error
+    for target in [0.66, 0.70, 0.74] {
+        let Some(p) = b.points.iter().filter(|p| (p.big_omega - target).abs() < 0.01 && a2(&p.z) > 0.55).min_by(|x, y| (x.big_omega - target).abs().total_cmp(&(y.big_omega - target).abs())) else {
+            continue;
+        };
+        let w = p.big_omega;
+        let rep = convergence_report(&hb, &p.z, w, 1.0, 14, 1, 1).expect("report");
+        let sys = Driven { sample: &s2, lambda: 1.0, big_omega: w };
+        let shot = shoot(&sys, &hb_state(&p.z, 2, 21, w), 2.0 * PI / w, 4096, 1e-11, 30).unwrap();
+        let (ac, bc) = grid_harmonic(&shot.traj, 1, 1);
+        let a_sh = ac.hypot(bc);
+        let e = |a: f64| (a - a_sh).abs() / a_sh;
+        println!(
+            "Ω {w:.4}: a(21, 1024) {:.6} (vs shooting {:.1e}), a(35, 1024) {:.6} ({:.1e}), a(21, 2048) {:.6} ({:.1e}); δa_H {:.1e}, δa_N {:.1e}; φ {:.4} δφ_H {:.1e} δφ_N {:.1e}",
+            rep.runs[0].amplitude, e(rep.runs[0].amplitude), rep.runs[1].amplitude, e(rep.runs[1].amplitude), rep.runs[2].amplitude, e(rep.runs[2].amplitude),
+            rep.amplitude_h, rep.amplitude_n, rep.runs[0].margin, rep.margin_h, rep.margin_n
+        );
+        // more harmonics move HB toward shooting, and the H change bounds the error's order
+        assert!(e(rep.runs[1].amplitude) < e(rep.runs[0].amplitude), "H + 14 should be closer to shooting");
+        assert!(rep.amplitude_h > 0.3 * e(rep.runs[0].amplitude) && rep.amplitude_h < 3.0 * e(rep.runs[0].amplitude));
+        // N = 1024 is converged against H = 21's truncation
+        assert!(rep.amplitude_n < 0.1 * rep.amplitude_h);
+    }
 }

@@ -247,9 +247,16 @@ pub fn floquet<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOpt
 /// [`floquet`], refined at least until the finest level has `min_steps` steps (within the cap):
 /// to confirm a crossing of the unit circle found at the base level.
 pub fn floquet_to<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions, min_steps: usize, tick: &mut dyn FnMut() -> bool) -> Option<Floquet> {
+    floquet_with_breaks(model, orb, o, min_steps, &[], tick)
+}
+
+/// [`floquet_to`] with every level's step grid cut at the instants `breaks`
+/// ([`monodromy_with_breaks`]: the switching instants of a one-sided contact,
+/// [`super::unilateral::switching_instants`]); `breaks` empty: [`floquet_to`] itself.
+pub fn floquet_with_breaks<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions, min_steps: usize, breaks: &[f64], tick: &mut dyn FnMut() -> bool) -> Option<Floquet> {
     let n0 = o.steps.max(4);
     let cap = o.max_steps.max(2 * n0);
-    let level = |n: usize| level_multipliers(model, orb, o, n);
+    let level = |n: usize| eigenvalues(&monodromy_with_breaks(model, orb, &MonodromyOptions { steps: n, ..*o }, breaks)?);
     let mut coarse = level(n0)?;
     let mut go = tick();
     let mut n = 2 * n0;
@@ -287,6 +294,33 @@ pub fn floquet_to<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &Monodromy
 /// interface, `Σ = A_S − B_S Z C_S` (n_q × n_q) and
 /// `Y = D⁻¹ r₂`, `δ₁ = Σ⁻¹ (r₁ − B_S Pᵀ Y)`, `δ₂ = Y − D⁻¹P (C_S δ₁)` (matrix products).
 pub fn monodromy<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions) -> Option<DMatrix<f64>> {
+    monodromy_with_breaks(model, orb, o, &[])
+}
+
+/// The step constants of generalized-α for a step h, and the subsystem products that depend
+/// on it ([`monodromy`]).
+struct StepConsts {
+    h: f64,
+    bp: f64,
+    gp: f64,
+    c: [f64; 6],
+    g: DMatrix<f64>,
+    dinv_p: DMatrix<f64>,
+    ptg: DMatrix<f64>,
+    zs: DMatrix<f64>,
+}
+
+/// [`monodromy`] on a step grid cut at the instants `breaks` ∈ (0, T_b) (at most 64 are used):
+/// the uniform steps that contain a break are split there, the step ending at a break takes
+/// the blocks' left limit (at `t − 1e−9 h`), and the scheme restarts after it from the
+/// consistent acceleration of the right limit, `M₊ δẍ = −(C₊ δẋ + K₊ δx)`, as at t = 0. For
+/// blocks that jump at the breaks (the slope of a clipped force at lift-off and landing) no
+/// step then integrates across a jump: the O(h) error of a step across it (the jump of K
+/// times the fraction of the step on the wrong side) becomes the O(h²) of the scheme. The
+/// state (δx, δẋ) is carried through unchanged: the saltation matrix is the identity for a
+/// force continuous at the switch ([`super::piecewise_rk`]). With no breaks it is
+/// [`monodromy`] operation for operation.
+pub fn monodromy_with_breaks<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions, breaks: &[f64]) -> Option<DMatrix<f64>> {
     let lin = model.linear();
     let (nq, ny, ni) = (model.nq(), lin.ny(), model.nu());
     let nf = nq + ny;
@@ -301,23 +335,56 @@ pub fn monodromy<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyO
     let gamma = 0.5 + af - am;
     let beta = 0.25 * (gamma + 0.5) * (gamma + 0.5);
     let cf = (1.0 - af) / (1.0 - am);
-    let (bp, gp) = (h * h * beta * cf, h * gamma * cf);
     // constant subsystem block D and the products the steps need (module doc):
     // G = D⁻¹[K_y, C_y], D⁻¹P, PᵀG, Z = PᵀD⁻¹P
-    let (g, dinv_p, ptg, zs) = if ny > 0 {
-        let d = &lin.m + &lin.c * gp + &lin.k * bp;
-        let dinv = d.lu().try_inverse()?;
-        let mut kc = DMatrix::zeros(ny, 2 * ny);
-        kc.columns_mut(0, ny).copy_from(&lin.k);
-        kc.columns_mut(ny, ny).copy_from(&lin.c);
-        let g = &dinv * kc;
-        let dinv_p = &dinv * &lin.p;
-        let ptg = lin.p.transpose() * &g;
-        let zs = lin.p.transpose() * &dinv_p;
-        (g, dinv_p, ptg, zs)
-    } else {
-        (DMatrix::zeros(0, 0), DMatrix::zeros(0, ni), DMatrix::zeros(ni, 0), DMatrix::zeros(ni, ni))
+    let consts = |h: f64| -> Option<StepConsts> {
+        let (bp, gp) = (h * h * beta * cf, h * gamma * cf);
+        let (g, dinv_p, ptg, zs) = if ny > 0 {
+            let d = &lin.m + &lin.c * gp + &lin.k * bp;
+            let dinv = d.lu().try_inverse()?;
+            let mut kc = DMatrix::zeros(ny, 2 * ny);
+            kc.columns_mut(0, ny).copy_from(&lin.k);
+            kc.columns_mut(ny, ny).copy_from(&lin.c);
+            let g = &dinv * kc;
+            let dinv_p = &dinv * &lin.p;
+            let ptg = lin.p.transpose() * &g;
+            let zs = lin.p.transpose() * &dinv_p;
+            (g, dinv_p, ptg, zs)
+        } else {
+            (DMatrix::zeros(0, 0), DMatrix::zeros(0, ni), DMatrix::zeros(ni, 0), DMatrix::zeros(ni, ni))
+        };
+        let (c_aux_x, c_acc_x) = (h * h * (0.5 - beta) - h * h * beta * am / (1.0 - am), h * h * beta * af / (1.0 - am));
+        let (c_aux_v, c_acc_v) = (h * (1.0 - gamma) - h * gamma * am / (1.0 - am), h * gamma * af / (1.0 - am));
+        let (c_aux_a, c_acc_a) = (-am / (1.0 - am), af / (1.0 - am));
+        Some(StepConsts { h, bp, gp, c: [c_aux_x, c_acc_x, c_aux_v, c_acc_v, c_aux_a, c_acc_a], g, dinv_p, ptg, zs })
     };
+    let uniform = consts(h)?;
+    // the step grid: (t_{n+1}, step length, ends at a break)
+    let mut cuts: Vec<f64> = breaks.iter().copied().filter(|t| *t > 0.0 && *t < period && t.is_finite()).take(64).collect();
+    cuts.sort_by(|a, b| a.total_cmp(b));
+    let mut grid: Vec<(f64, Option<f64>, bool)> = Vec::with_capacity(steps + 2 * cuts.len());
+    let eps = 1e-9 * h;
+    let mut ci = 0;
+    for n in 0..steps {
+        let (ta, tb) = (n as f64 * h, (n + 1) as f64 * h);
+        let mut t = ta;
+        // breaks inside the step split it; one within eps of the last grid point marks it
+        while ci < cuts.len() && cuts[ci] <= tb - eps {
+            let c = cuts[ci];
+            ci += 1;
+            if c > t + eps {
+                grid.push((c, Some(c - t), true));
+                t = c;
+            } else if let Some(last) = grid.last_mut() {
+                last.2 = true;
+            }
+        }
+        let at_end = ci < cuts.len() && cuts[ci] < tb + eps;
+        if at_end {
+            ci += 1;
+        }
+        grid.push((tb, if t == ta { None } else { Some(tb - t) }, at_end));
+    }
     let mut out = LocalOut::new(nq, ni);
     let mut x = DMatrix::zeros(nf, nc);
     let mut v = DMatrix::zeros(nf, nc);
@@ -330,9 +397,6 @@ pub fn monodromy<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyO
     let rhs0 = -(&l0.c * &v + &l0.k * &x);
     let mut acc = l0.m.lu().solve(&rhs0)?;
     let mut aux = acc.clone();
-    let (c_aux_x, c_acc_x) = (h * h * (0.5 - beta) - h * h * beta * am / (1.0 - am), h * h * beta * af / (1.0 - am));
-    let (c_aux_v, c_acc_v) = (h * (1.0 - gamma) - h * gamma * am / (1.0 - am), h * gamma * af / (1.0 - am));
-    let (c_aux_a, c_acc_a) = (-am / (1.0 - am), af / (1.0 - am));
     let mut ab = DMatrix::zeros(nf, nc);
     let mut xh = DMatrix::zeros(nf, nc);
     let mut vh = DMatrix::zeros(nf, nc);
@@ -348,9 +412,20 @@ pub fn monodromy<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyO
     let mut bbig = DMatrix::zeros(nq, 2 * ni);
     let mut cbig = DMatrix::zeros(ni, 2 * nq);
     let mut pw = DMatrix::zeros(2 * ni, nc);
-    for n in 0..steps {
-        let t1 = (n + 1) as f64 * h;
-        local_at(model, orb, t1, &mut out);
+    for &(t1, len, at_break) in &grid {
+        let cut;
+        let k = match len {
+            None => &uniform,
+            Some(hs) => {
+                cut = consts(hs)?;
+                &cut
+            }
+        };
+        let (h, bp, gp) = (k.h, k.bp, k.gp);
+        let [c_aux_x, c_acc_x, c_aux_v, c_acc_v, c_aux_a, c_acc_a] = k.c;
+        let (g, dinv_p, ptg, zs) = (&k.g, &k.dinv_p, &k.ptg, &k.zs);
+        // the left limit of the blocks at a break
+        local_at(model, orb, if at_break { t1 - 1e-9 * uniform.h } else { t1 }, &mut out);
         // predictors at δẍ_{n+1} = 0 (one fused pass):
         // â = (α_f δẍ − α_m a)/(1 − α_m), x̂ = x + h v + h²(½ − β) a + h²β â, v̂ = v + h(1 − γ) a + hγ â
         for (((((abv, xv), vv), xs), vs), (ac, au)) in ab
@@ -404,20 +479,20 @@ pub fn monodromy<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyO
             r1.gemm(-1.0, &bbig, &pw, 1.0);
             // r_y = −([K_y, C_y] ŵ_y + P c_q), c_q = C_x x̂_q + C_v v̂_q; Y = D⁻¹ r_y = −G ŵ_y − D⁻¹P c_q
             cq.gemm(1.0, &cbig, &wst.rows(0, 2 * nq), 0.0);
-            yv.gemm(-1.0, &g, &wy, 0.0);
-            yv.gemm(-1.0, &dinv_p, &cq, 1.0);
+            yv.gemm(-1.0, g, &wy, 0.0);
+            yv.gemm(-1.0, dinv_p, &cq, 1.0);
             // PᵀY = −PᵀG ŵ_y − Z c_q
-            pty.gemm(-1.0, &ptg, &wy, 0.0);
-            pty.gemm(-1.0, &zs, &cq, 1.0);
+            pty.gemm(-1.0, ptg, &wy, 0.0);
+            pty.gemm(-1.0, zs, &cq, 1.0);
             // δ₁ = Σ⁻¹ (r_q − B_S PᵀY), Σ = A_S − B_S Z C_S; δ₂ = Y − D⁻¹P (C_S δ₁)
-            let sigma = &a_s - &b_s * (&zs * &c_s);
+            let sigma = &a_s - &b_s * (zs * &c_s);
             r1.gemm(-1.0, &b_s, &pty, 1.0);
             let d1 = sigma.lu().solve(&r1)?;
             cd.gemm(1.0, &c_s, &d1, 0.0);
             acc1.rows_mut(0, nq).copy_from(&d1);
             let mut d2 = acc1.rows_mut(nq, ny);
             d2.copy_from(&yv);
-            d2.gemm(-1.0, &dinv_p, &cd, 1.0);
+            d2.gemm(-1.0, dinv_p, &cd, 1.0);
         }
         // a_{n+1} = c δẍ_{n+1} + â, x = x̂ + β' δẍ, v = v̂ + γ' δẍ
         for ((((au, abv), xv), vv), (xs, (vs, a1))) in aux
@@ -433,6 +508,13 @@ pub fn monodromy<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyO
             *vv = vs + gp * a1;
         }
         std::mem::swap(&mut acc, &mut acc1);
+        if at_break {
+            // restart from the right limit's consistent acceleration
+            let l = linearized(model, orb, t1 + 1e-9 * uniform.h, &mut out);
+            let rhs = -(&l.c * &v + &l.k * &x);
+            acc = l.m.lu().solve(&rhs)?;
+            aux.copy_from(&acc);
+        }
     }
     let mut phi = DMatrix::zeros(nc, nc);
     phi.view_mut((0, 0), (nf, nc)).copy_from(&x);

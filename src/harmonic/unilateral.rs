@@ -19,10 +19,19 @@
 //! g instead of O(Δτ²)). [`locate_lift_off`] finds φ = 0 between two solved points by the
 //! Illinois secant in the free parameter with a Newton solve at each iterate (the way an event
 //! of the continuation is refined).
+//!
+//! **Stability of the nonsmooth orbit** ([`floquet_located`]): the monodromy of
+//! [`super::stability`] with its step grid cut at the switching instants
+//! ([`switching_instants`]: the sign changes of the unclipped forces along the orbit, sampled
+//! at `4·steps` points and refined by the Illinois secant to round-off), so that no
+//! generalized-α step integrates across the jump of the contact stiffness (which costs O(h)
+//! instead of O(h²); measured on NLvib's example in `tests/unilateral_samples.rs`).
 
+use super::basis::eval_coefficients;
 use super::model::{HbModel, LocalIn};
 use super::problem::solve_fixed;
 use super::residual::Hb;
+use super::stability::{floquet_with_breaks, Floquet, MonodromyOptions, OrbitView};
 
 /// `(max(0, n0 + k g), slope)` with slope k on the contact side (`n0 + k g ≥ 0`), 0 off it.
 #[inline]
@@ -168,4 +177,95 @@ pub fn locate_lift_off<M: Contacts + ?Sized>(hb: &Hb<M>, a: (f64, &[f64]), b: (f
         prev = w;
     }
     None
+}
+
+/// The unclipped contact forces at time t of an orbit (n_c).
+fn arguments_at<M: Contacts + ?Sized>(model: &M, orb: &OrbitView, t: f64, out: &mut [f64]) {
+    let (nq, ni) = (model.nq(), model.nu());
+    let w = orb.big_omega / orb.nu as f64;
+    let mut q = [vec![0.0; nq], vec![0.0; nq], vec![0.0; nq]];
+    let mut u = [vec![0.0; ni], vec![0.0; ni], vec![0.0; ni]];
+    for d in 0..3 {
+        eval_coefficients(orb.h, orb.q, nq, w * t, d, &mut q[d]);
+        if ni > 0 {
+            eval_coefficients(orb.h, orb.u, ni, w * t, d, &mut u[d]);
+        }
+        let f = w.powi(d as i32);
+        q[d].iter_mut().for_each(|v| *v *= f);
+        u[d].iter_mut().for_each(|v| *v *= f);
+    }
+    let ph = orb.big_omega * t;
+    let inp = LocalIn { q: &q[0], qd: &q[1], qdd: &q[2], u: &u[0], ud: &u[1], udd: &u[2], cos: ph.cos(), sin: ph.sin(), lambda: orb.lambda };
+    model.contact_arguments(&inp, out);
+}
+
+/// The instants in [0, T_b) where an unclipped contact force of the orbit changes sign (lift-off
+/// and landing), sorted: sign changes between `samples` uniform instants, each refined by the
+/// Illinois secant (at most 100 iterations) to round-off in t.
+pub fn switching_instants<M: Contacts + ?Sized>(model: &M, orb: &OrbitView, samples: usize) -> Vec<f64> {
+    let nc = model.n_contacts();
+    let period = 2.0 * std::f64::consts::PI * orb.nu as f64 / orb.big_omega;
+    let n = samples.max(8);
+    let dt = period / n as f64;
+    if nc == 0 || !(period.is_finite() && period > 0.0) {
+        return Vec::new();
+    }
+    let mut vals = vec![0.0; n * nc];
+    for s in 0..n {
+        arguments_at(model, orb, s as f64 * dt, &mut vals[s * nc..(s + 1) * nc]);
+    }
+    let mut buf = vec![0.0; nc];
+    let mut out = Vec::new();
+    for i in 0..nc {
+        for s in 0..n {
+            let (fa0, fb0) = (vals[s * nc + i], vals[((s + 1) % n) * nc + i]);
+            if (fa0 > 0.0) == (fb0 > 0.0) {
+                continue;
+            }
+            let mut g = |t: f64| {
+                arguments_at(model, orb, t, &mut buf);
+                buf[i]
+            };
+            let (mut a, mut b, mut fa, mut fb) = (s as f64 * dt, (s + 1) as f64 * dt, fa0, fb0);
+            let mut side = 0;
+            let mut last = 0.5 * (a + b);
+            for _ in 0..100 {
+                let c = (a * fb - b * fa) / (fb - fa);
+                let c = if c > a && c < b { c } else { 0.5 * (a + b) };
+                let fc = g(c);
+                last = c;
+                if fc == 0.0 || b - a <= 4.0 * f64::EPSILON * period {
+                    break;
+                }
+                if (fc > 0.0) == (fb > 0.0) {
+                    b = c;
+                    fb = fc;
+                    if side == -1 {
+                        fa *= 0.5;
+                    }
+                    side = -1;
+                } else {
+                    a = c;
+                    fa = fc;
+                    if side == 1 {
+                        fb *= 0.5;
+                    }
+                    side = 1;
+                }
+                if (b - a) <= 1e-15 * period {
+                    break;
+                }
+            }
+            out.push(last.rem_euclid(period));
+        }
+    }
+    out.sort_by(|a, b| a.total_cmp(b));
+    out
+}
+
+/// Floquet multipliers of a nonsmooth orbit with the switching instants resolved (module
+/// doc): [`super::stability::floquet`] on step grids cut at [`switching_instants`].
+pub fn floquet_located<M: Contacts + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions, tick: &mut dyn FnMut() -> bool) -> Option<Floquet> {
+    let breaks = switching_instants(model, orb, 4 * o.max_steps.max(o.steps).max(64));
+    floquet_with_breaks(model, orb, o, 0, &breaks, tick)
 }
