@@ -1,8 +1,11 @@
 //! The AFT transforms and the Jacobian's Fourier sums, dense (plain) against FFT, per part, on
 //! the roller battery (n_q = 7, n_u = 9) and on the NLvib 2-DOF unilateral-spring sample, at
 //! (H, N) = (7, 4H + 4), (21, 1024), (35, 1024) and a few more.
+//! Also the whole NLvib FRC (H = 21 and 35, N = 1024) with either transform.
 //! `cargo run --release --example hb_bench_aft [reps=20]`
 use roller_battery::harmonic::basis::Transform;
+use roller_battery::harmonic::branch::{continue_branch, BranchOptions, StabilityMethod, Start};
+use roller_battery::harmonic::problem::Free;
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel, HbModel};
 use roller_battery::harmonic::residual::{Hb, Want};
 use roller_battery::model::{Linear, Params, System};
@@ -46,8 +49,24 @@ fn table<M: HbModel>(name: &str, model: &M, cases: &[(usize, usize)], reps: usiz
     }
 }
 
+/// The whole FRC of NLvib's example 03 (Ω from 0.8 down to 0.5, λ = 1, no stability): time and
+/// points.
+fn frc(h: usize, n: usize, t: Transform) -> (f64, usize) {
+    let s2 = UnilateralTwoDof::nlvib();
+    let hb = Hb::with_transform(&s2, h, n, 1, t);
+    let o = BranchOptions { free: Free::Omega { lambda: 1.0 }, range: [0.5, 0.8], from_max: true, h_max: 0.05, max_steps: 3000, stability: StabilityMethod::Off, detect_pd: false, max_amplitude: 100.0, tol: 1e-10, stop_at_pd: false };
+    let t0 = Instant::now();
+    let b = continue_branch(&hb, &o, Start::Rest, &mut |_| true).expect("branch");
+    (t0.elapsed().as_secs_f64(), b.points.len())
+}
+
 fn main() {
     let reps: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(20);
+    for (h, n) in [(21, 1024), (35, 1024)] {
+        let (tp, np) = frc(h, n, Transform::Plain);
+        let (tf, nf) = frc(h, n, Transform::Fft);
+        println!("NLvib 03 FRC, H {h}, N {n} (Ω 0.8 → 0.5, no stability): plain {tp:.3} s ({np} points), FFT {tf:.3} s ({nf} points), speed-up {:.1}", tp / tf);
+    }
     let p = Params::default();
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);

@@ -19,3 +19,6 @@ node bench/periodic.mjs "$reps" | tee "$out"
 wasm=$(awk 'NR==1' "$out" | sed -E 's/.*min ([0-9.]+) s.*/\1/')
 rm -f "$out"
 python3 -c "print(f'exact FRC: native {$native} s, wasm {$wasm} s, wasm/native {$wasm / $native:.2f} (targets: wasm <= 1 s, ratio <= 1.6)')"
+# The AFT transforms of harmonic balance, dense against FFT, per part at (H, N) = (7, 4H + 4),
+# (21, 1024), (35, 1024), and the whole NLvib unilateral-spring FRC (examples/hb_bench_aft.rs).
+cargo run --release --example hb_bench_aft -- 10
