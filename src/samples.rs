@@ -14,6 +14,11 @@
 //!   has a closed form (amplitudes and folds, [`ForcedDuffing::single_harmonic_amplitudes`],
 //!   [`ForcedDuffing::single_harmonic_folds`]).
 //!
+//! - One-sided (clipped) springs (SPEC §10), at the end of the file: [`PreloadedContact`]
+//!   (1 DOF, free period in closed form, lift-off onset in closed form), [`UnilateralTwoDof`]
+//!   (NLvib's example 03) and [`UnilateralTwoDofCondensed`] (the same with DOF 2 condensed),
+//!   with [`Driven`] for the event-located time-domain reference (`tests/unilateral_samples.rs`).
+//!
 //! [`ForcedDuffing`], [`OneDof`] and [`TwoToOneSample`] are also [`HbModel`]s (nonlinear
 //! coordinates only, no linear subsystem: n_u = n_y = 0), with exact derivatives, for the
 //! harmonic-balance tests (`tests/harmonic_samples.rs`).
@@ -1024,5 +1029,74 @@ impl Piecewise for Driven<'_, UnilateralTwoDof> {
                 j[(2 + i) * 4 + 2 + c] = -dd[i][c] / p.m[i];
             }
         }
+    }
+}
+
+/// [`UnilateralTwoDof`] with DOF 2 condensed (the wiring of a clipped contact with a linear
+/// subsystem, as the roller battery needs): the nonlinear coordinate is the DOF that carries
+/// the one-sided spring, q = q₁; the linear subsystem y = q₂ (`m₂ ÿ + D₂₂ ẏ + K₂₂ y + n = λ f₂
+/// cos Ωt`, P = 1, so u = y) sees q only through `n = K₂₁ q₁ + D₂₁ q̇₁`; the nonlinear row is
+/// `r = m₁ q̈₁ + D₁₁ q̇₁ + K₁₁ q₁ + D₁₂ u̇ + K₁₂ u + max(0, k_n (q₁ − gap)) − λ f₁ cos Ωt`.
+/// The clipped force sits in r (a function of q and u), never in n: the condensation needs
+/// the subsystem's rows linear in y and n independent of u.
+#[derive(Clone, Debug)]
+pub struct UnilateralTwoDofCondensed {
+    /// The full sample.
+    pub full: UnilateralTwoDof,
+    sub: LinearSub,
+}
+
+impl UnilateralTwoDofCondensed {
+    /// The condensed form of `full`.
+    pub fn new(full: UnilateralTwoDof) -> Self {
+        let (kk, dd) = (UnilateralTwoDof::chain(&full.k), UnilateralTwoDof::chain(&full.d));
+        let one = |v: f64| DMatrix::from_element(1, 1, v);
+        let sub = LinearSub { m: one(full.m[1]), c: one(dd[1][1]), k: one(kk[1][1]), p: one(1.0), g: DVector::from_element(1, full.f[1]) };
+        UnilateralTwoDofCondensed { full, sub }
+    }
+}
+
+impl HbModel for UnilateralTwoDofCondensed {
+    fn nq(&self) -> usize {
+        1
+    }
+
+    fn linear(&self) -> &LinearSub {
+        &self.sub
+    }
+
+    fn interface_forces(&self, s: &LocalIn, n: &mut [f64], dn_dl: &mut [f64]) {
+        let (kk, dd) = (UnilateralTwoDof::chain(&self.full.k), UnilateralTwoDof::chain(&self.full.d));
+        n[0] = kk[1][0] * s.q[0] + dd[1][0] * s.qd[0];
+        dn_dl[0] = 0.0;
+    }
+
+    fn local(&self, s: &LocalIn, out: &mut LocalOut, jac: bool) {
+        let p = &self.full;
+        let (kk, dd) = (UnilateralTwoDof::chain(&p.k), UnilateralTwoDof::chain(&p.d));
+        let (nf, slope) = p.force(s.q[0]);
+        out.r[0] = p.m[0] * s.qdd[0] + dd[0][0] * s.qd[0] + kk[0][0] * s.q[0] + dd[0][1] * s.ud[0] + kk[0][1] * s.u[0] + nf - s.lambda * p.f[0] * s.cos;
+        if jac {
+            out.dr_dq[0][0] = kk[0][0] + slope;
+            out.dr_dq[1][0] = dd[0][0];
+            out.dr_dq[2][0] = p.m[0];
+            out.dr_du[0][0] = kk[0][1];
+            out.dr_du[1][0] = dd[0][1];
+            out.dr_du[2][0] = 0.0;
+            out.dn_dq[0][0] = kk[1][0];
+            out.dn_dq[1][0] = dd[1][0];
+            out.dn_dq[2][0] = 0.0;
+            out.dr_dl[0] = -p.f[0] * s.cos;
+        }
+    }
+}
+
+impl Contacts for UnilateralTwoDofCondensed {
+    fn n_contacts(&self) -> usize {
+        1
+    }
+
+    fn contact_arguments(&self, s: &LocalIn, out: &mut [f64]) {
+        out[0] = self.full.kn * (s.q[0] - self.full.gap);
     }
 }

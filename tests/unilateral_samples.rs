@@ -8,6 +8,7 @@
 //! - NLvib's 2-DOF unilateral-spring example (H = 21, N = 2¹⁰): the FRC with its folds and
 //!   bifurcations, HB against shooting at several Ω, the convergence report in H and N, the
 //!   identity saltation, and the monodromy of stability.rs against the shooting monodromy;
+//!   its condensed form (DOF 2 as the linear subsystem) against the full one;
 //! - the FFT transforms against the dense ones on a clipped force at H = 21, N = 1024.
 #![cfg(not(target_arch = "wasm32"))]
 
@@ -463,4 +464,41 @@ fn nlvib_stability_convergence_and_saltation() {
         // N = 1024 is converged against H = 21's truncation
         assert!(rep.amplitude_n < 0.1 * rep.amplitude_h);
     }
+}
+
+#[test]
+fn condensed_clipped_model_equals_the_full_one() {
+    use roller_battery::samples::UnilateralTwoDofCondensed;
+    let full = UnilateralTwoDof::nlvib();
+    let cond = UnilateralTwoDofCondensed::new(full);
+    let (h, n) = (21, 1024);
+    let hf = Hb::new(&full, h, n, 1);
+    let hc = Hb::new(&cond, h, n, 1);
+    // points of the full FRC, with and without contact; the condensed solution from the q1 part
+    let b = continue_branch(&hf, &nlvib_options(0.05, StabilityMethod::Off), Start::Rest, &mut |_| true).expect("branch");
+    let mut worst: f64 = 0.0;
+    let mut with_contact = 0;
+    for p in b.points.iter().step_by(b.points.len() / 9) {
+        let (w, zf) = (p.big_omega, &p.z);
+        let zc0: Vec<f64> = zf.iter().step_by(2).copied().collect();
+        let sc = solve_fixed(&hc, &zc0, w, 1.0, 1e-12, 1.0, 60).expect("condensed");
+        let e = hc.eval(&sc.z, w, 1.0, Want::default()).unwrap();
+        let y = hc.y_coefficients(&e, 1.0);
+        let d = (0..hc.basis.nh()).map(|s| (sc.z[s] - zf[2 * s]).abs().max((y[s] - zf[2 * s + 1]).abs())).fold(0.0, f64::max);
+        // largest unclipped contact force over the period (> 0: in contact over part of it)
+        let [qs, _, _] = hf.q_samples(zf, w);
+        let contact = (0..n).map(|i| full.kn * (qs[2 * i] - full.gap)).fold(f64::NEG_INFINITY, f64::max);
+        with_contact += (contact > 0.0) as usize;
+        // the stability of both forms (the same variational equations, one condensed)
+        let of = OrbitView { h, q: zf, u: &[], big_omega: w, lambda: 1.0, nu: 1 };
+        let oc = OrbitView { h, q: &sc.z, u: &e.u, big_omega: w, lambda: 1.0, nu: 1 };
+        let mo = MonodromyOptions { steps: 512, ..Default::default() };
+        let rf = max_abs(&eigenvalues(&monodromy_with_breaks(&full, &of, &mo, &switching_instants(&full, &of, 4096)).unwrap()).unwrap());
+        let rc = max_abs(&eigenvalues(&monodromy_with_breaks(&cond, &oc, &mo, &switching_instants(&cond, &oc, 4096)).unwrap()).unwrap());
+        println!("Ω {w}: condensed vs full coefficients {d:.1e} (max k_n (q1 − gap) over the period {contact:.2}), max|ρ| {rc:.8} vs {rf:.8}");
+        worst = worst.max(d);
+        assert!((rf - rc).abs() < 1e-8 * rf, "{rf} vs {rc}");
+    }
+    assert!(with_contact >= 4, "{with_contact}");
+    assert!(worst < 1e-10, "{worst:e}");
 }
