@@ -4,6 +4,7 @@
 //! - the preloaded contact oscillator: its free period in closed form against the
 //!   event-located RK4 (fourth order restored) and against the HB backbone (H, N convergence);
 //!   the lift-off onset (grazing) by the secant on the lift-off margin against its closed form;
+//!   the forced response with lift-off against shooting, with the convergence report;
 //! - the exact piecewise Jacobian of the clipped force against central differences;
 //! - NLvib's 2-DOF unilateral-spring example (H = 21, N = 2¹⁰): the FRC with its folds and
 //!   bifurcations, HB against shooting at several Ω, the convergence report in H and N, the
@@ -501,4 +502,41 @@ fn condensed_clipped_model_equals_the_full_one() {
     }
     assert!(with_contact >= 4, "{with_contact}");
     assert!(worst < 1e-10, "{worst:e}");
+}
+
+#[test]
+fn preloaded_contact_forced_lift_off_against_shooting_and_convergence() {
+    let pc = PreloadedContact { c: 0.2, ..PC };
+    let lambda = 0.2;
+    let hb = HbOptions::with_samples(21, 1024).build(&pc, 1).unwrap();
+    // from permanent contact at Ω = 9 down into lift-off (the softening side)
+    let mut z = vec![0.0; hb.dim()];
+    let mut w = 9.0;
+    let mut worst: f64 = 0.0;
+    while w > 7.35 {
+        w -= 0.05;
+        z = solve_fixed(&hb, &z, w, lambda, 1e-12, 1e-3, 40).unwrap_or_else(|| panic!("Newton at Ω {w}")).z;
+        let m = lift_off_margin(&hb, &z, w, lambda).unwrap().0;
+        if m > 0.0 || ((w - 7.4) * 20.0).round() as i64 % 4 != 0 {
+            continue;
+        }
+        let x0 = hb_state(&z, 1, 21, w);
+        let sys = Driven { sample: &pc, lambda, big_omega: w };
+        let shot = shoot(&sys, &x0, 2.0 * PI / w, 4096, 1e-12, 30).expect("shooting");
+        let (ac, bc) = grid_harmonic(&shot.traj, 0, 1);
+        let a_sh = ac.hypot(bc);
+        let a_hb = harmonic_amplitude(&z, 1, 1, 0);
+        let rep = convergence_report(&hb, &z, w, lambda, 14, 1, 0).expect("report");
+        let e = (a_hb - a_sh).abs() / a_sh;
+        println!(
+            "Ω {w:.2}: margin {m:.4} (lift-off over part of the period), a HB {a_hb:.6}, shooting {a_sh:.6}, rel {e:.1e}; δa_H {:.1e} δa_N {:.1e}, δφ_H {:.1e} δφ_N {:.1e}; a(35) vs shooting {:.1e}",
+            rep.amplitude_h, rep.amplitude_n, rep.margin_h, rep.margin_n, (rep.runs[1].amplitude - a_sh).abs() / a_sh
+        );
+        assert!(e < 5e-3, "{e:e}");
+        // the larger of the two changes (H or N) is the error's order
+        let est = rep.amplitude_h.max(rep.amplitude_n);
+        assert!(est > 0.3 * e && est < 3.0 * e, "{est:e} vs {e:e}");
+        worst = worst.max(e);
+    }
+    assert!(worst > 0.0, "no point with lift-off was checked");
 }
