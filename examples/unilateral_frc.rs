@@ -35,5 +35,31 @@ fn main() {
             let p = &b.points[s.index];
             println!("  {:?} Ω {:.6} a {:.6}", s.kind, p.big_omega, a2(&p.z));
         }
+        // every crossing of the branch with Ω* = 0.7554 (inside the fold cascade), each shot
+        // by the event-located shooting from the interpolated HB state: distinct orbits at one
+        // Ω mean the folds are those of the true FRC
+        let ws = 0.7554;
+        for (i, pair) in b.points.windows(2).enumerate() {
+            let (p0, p1) = (&pair[0], &pair[1]);
+            if (p0.big_omega - ws) * (p1.big_omega - ws) > 0.0 {
+                continue;
+            }
+            let t = (ws - p0.big_omega) / (p1.big_omega - p0.big_omega);
+            let z0: Vec<f64> = p0.z.iter().zip(&p1.z).map(|(a, b)| a + t * (b - a)).collect();
+            let Some(s) = roller_battery::harmonic::problem::solve_fixed(&hb, &z0, ws, 1.0, 1e-12, 1.0, 40) else { continue };
+            let mut x0 = [0.0; 4];
+            for c in 0..2 {
+                x0[c] = s.z[c] + (1..=h).map(|k| s.z[(2 * k - 1) * 2 + c]).sum::<f64>();
+                x0[2 + c] = ws * (1..=h).map(|k| k as f64 * s.z[2 * k * 2 + c]).sum::<f64>();
+            }
+            let sys = roller_battery::samples::Driven { sample: &s2, lambda: 1.0, big_omega: ws };
+            match roller_battery::harmonic::shooting::shoot(&sys, &x0, 2.0 * std::f64::consts::PI / ws, 4096, 1e-11, 30) {
+                Some(sh) => {
+                    let (ac, bc) = roller_battery::harmonic::shooting::grid_harmonic(&sh.traj, 1, 1);
+                    println!("  Ω* {ws}: branch segment {i}: a HB {:.6}, shooting {:.6}", a2(&s.z), ac.hypot(bc));
+                }
+                None => println!("  Ω* {ws}: branch segment {i}: a HB {:.6}, shooting did not converge", a2(&s.z)),
+            }
+        }
     }
 }
