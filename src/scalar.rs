@@ -22,6 +22,9 @@ pub trait Scalar:
     fn scale(self, k: f64) -> Self;
     /// Sine and cosine together.
     fn sin_cos(self) -> (Self, Self);
+    /// The value (the constant term of a jet): selects the branch of a piecewise law
+    /// (unilateral contact, end stops), whose pieces are each smooth.
+    fn value(self) -> f64;
 }
 
 impl Scalar for f64 {
@@ -36,6 +39,10 @@ impl Scalar for f64 {
     #[inline]
     fn sin_cos(self) -> (Self, Self) {
         f64::sin_cos(self)
+    }
+    #[inline]
+    fn value(self) -> f64 {
+        self
     }
 }
 
@@ -111,6 +118,10 @@ impl Scalar for Jet {
     #[inline]
     fn scale(self, k: f64) -> Self {
         Jet { c: [self.c[0] * k, self.c[1] * k, self.c[2] * k, self.c[3] * k] }
+    }
+    #[inline]
+    fn value(self) -> f64 {
+        self.c[0]
     }
     fn sin_cos(self) -> (Self, Self) {
         let (s, c) = self.c[0].sin_cos();

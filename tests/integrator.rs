@@ -105,7 +105,7 @@ fn divergence_is_an_error_not_nan() {
         assert!(ig.x.iter().all(|v| v.is_finite()));
     }
     let e = err.expect("the run must stop with an error");
-    assert!(matches!(e, IntegrationError::Diverged { .. } | IntegrationError::NewtonFailed { .. }));
+    assert!(matches!(e, IntegrationError::Diverged { .. } | IntegrationError::NewtonFailed { .. } | IntegrationError::Runaway { .. }));
     assert!(e.to_string().contains("t = "), "{e}");
 }
 

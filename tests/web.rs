@@ -937,3 +937,27 @@ fn paper_claims_and_modal_forces_from_js() {
     let m = error_message(paper_claims(bad, obj(&[])));
     assert!(m.starts_with("params.lPer: must be 0 or in [0.001, 100] m"), "{m}");
 }
+
+/// Unilateral contact from JS (issues 23, 26): without stops a sweep above the lift-off load
+/// runs away and throws the named verdict (params.stops), with the stops it returns a point
+/// with its per-roller contact report.
+#[wasm_bindgen_test]
+fn time_sweep_unilateral_runaway_and_stops_from_js() {
+    let params = |stops: bool| {
+        let p = defaults();
+        set(&p, "contact", "unilateral".into());
+        let s = get(&p, "stops");
+        set(&s, "enabled", stops.into());
+        p
+    };
+    let o = || obj(&[("n", 1.into()), ("periods", 20.into()), ("omega", Array::of2(&0.35.into(), &0.35.into()).into()), ("direction", "up".into()), ("lambda", 0.010067.into())]);
+    let msg = error_message(time_sweep(params(false), o(), JsValue::UNDEFINED));
+    assert!(msg.starts_with("params.stops") && msg.contains("ran away") && msg.contains("released"), "{msg}");
+    let r = time_sweep(params(true), o(), JsValue::UNDEFINED).expect("timeSweep with stops");
+    let p = Array::from(&get(&r, "up")).get(0);
+    let ev = get(&p, "events");
+    let frac = numbers(&get(&ev, "contactFraction"));
+    assert_eq!(frac.len(), 8);
+    assert!(frac.iter().all(|f| (0.0..=1.0).contains(f)) && frac.iter().any(|&f| f < 1.0), "{frac:?}");
+    assert_eq!(numbers(&get(&ev, "stopImpactsPerPeriod")).len(), 7);
+}

@@ -195,6 +195,13 @@ pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Pr
     };
     let r = sweep::time_sweep(&pr.sys, &pr.lin, &pr.modal.shape(m), &so, progress).map_err(|e| match e {
         SweepError::Cancelled { done } => ApiError::option("onProgress", format!("returned false: the time sweep was cancelled after {done} of {total} frequencies")),
+        SweepError::Integration { big_omega, error: error @ crate::integrator::IntegrationError::Runaway { .. } } => ApiError::option(
+            "params.stops",
+            format!(
+                "the battery ran away at Ω = {}: {error}; with unilateral contact a released balancer is held only by its end stops (params.stops.enabled), so switch them on or lower lambda",
+                num(big_omega)
+            ),
+        ),
         SweepError::Integration { big_omega, error } => ApiError::option(
             "options.stepsPerPeriod",
             format!("the time integration failed at Ω = {}: {error}; raise stepsPerPeriod, lower lambda or change omega", num(big_omega)),

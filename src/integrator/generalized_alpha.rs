@@ -49,9 +49,37 @@
 //! each Newton correction `S δ = r` is
 //! `y = D⁻¹ r₂`, `δ₁ = Σ⁻¹ (r₁ − B̂ Pᵀ y)`, `δ₂ = y − (D⁻¹ P)(Ĉ δ₁)` (r₁, δ₁: angle rows).
 //! No allocation per step or iteration.
+//!
+//! Piecewise laws (unilateral contact, end stops; [`crate::model::system`]):
+//! - a lifted-off roller's contact force is constant, so the true cable–beam block is
+//!   `D + P E Pᵀ` with `E = −β' Σ_lifted K_i u_i u_iᵀ` (9×9, `u_i = e_i − ĝ₂ e_tip`). D stays the
+//!   constant, factorized block; the correction is exact by Woodbury in the 9 interface
+//!   coordinates: with `q = (I + Z E)⁻¹ Pᵀ D⁻¹ r₂` and `Z_E = (I + Z E)⁻¹ Z`,
+//!   `δ₁ = (A − B̂ Z_E Ĉ)⁻¹ (r₁ − B̂ q)`, `μ = q − Z_E Ĉ δ₁`, `δ₂ = D⁻¹ r₂ − Y (Ĉ δ₁ + E μ)`
+//!   (one 9×9 inverse per rebuild with a lifted roller; nothing changes without one). This was
+//!   chosen over refactoring the 23×23 block D at each switch (a Cholesky inverse and Y, Z per
+//!   switch, and per Newton rebuild when the set changes within a step) and over moving the 8
+//!   contact nodes into the nonlinear part (a 15×15 Schur complement at every rebuild, also
+//!   when nothing is lifted): it costs nothing in contact and keeps the bilateral path
+//!   bit-identical.
+//! - event-driven steps: the branches of the piecewise laws ([`Branches`]: lifted rollers,
+//!   engaged stops) are held fixed within a step, so that Newton solves a smooth law (choosing
+//!   them from each iterate makes Newton cycle across the kinks). After each converged step the
+//!   switching functions ([`System::switching_functions`]: `K_i Δ_i + n_i` per roller,
+//!   `θ_s − |θ_k|` per stop) are checked against the held branches; the earliest disagreeing
+//!   one is located on the cubic Hermite interpolant of (x, ẋ) over the step by the Illinois
+//!   variant of regula falsi, the step is discarded and retaken up to that instant, and the
+//!   rest is taken on the switched branch (each piece checked again, at most [`MAX_SPLITS`]
+//!   pieces per step; the last is accepted with the branches of its end state), so that no
+//!   step straddles a switch. The force is continuous at every switch (the saltation matrix is
+//!   the identity, SPEC §10), so no state jump is applied. Event location in time stepping:
+//!   Hairer, Nørsett & Wanner, Solving ODEs I, §II.6 (dense output and discontinuities);
+//!   the Illinois method: Dowell & Jarratt, BIT 11 (1971).
+//! - runaway: a balancer angle beyond [`RUNAWAY_ANGLE`] ends the integration with
+//!   [`IntegrationError::Runaway`], naming the hinge, the time and the released rollers.
 
 use crate::model::{Linear, System};
-use crate::model::system::{AngleTangent, N_ANGLES as NA, N_INTERFACE as NI};
+use crate::model::system::{AngleTangent, Branches, N_ANGLES as NA, N_INTERFACE as NI};
 use nalgebra::DMatrix;
 
 /// Options of the integrator.
@@ -77,6 +105,17 @@ impl Default for GenAlphaOptions {
     }
 }
 
+/// Largest balancer angle |θ_k| [rad] of an integration that has not run away: beyond it the
+/// battery has lost the rope (issue 26; SPEC §11 measured escapes to |θ| ≥ 3 rad within ~37
+/// periods without stops) and the integration stops with [`IntegrationError::Runaway`].
+pub const RUNAWAY_ANGLE: f64 = 3.0;
+
+/// Most pieces one step is split into at switching instants (the rest is taken whole).
+pub const MAX_SPLITS: usize = 8;
+
+/// Names of the hinges of the angle DOFs.
+pub const HINGE_NAMES: [&str; NA] = ["A1", "A2", "A3", "A4", "B1", "B2", "C"];
+
 /// Failure of a step.
 #[derive(Clone, Debug, PartialEq)]
 pub enum IntegrationError {
@@ -84,6 +123,17 @@ pub enum IntegrationError {
     NewtonFailed { t: f64, iterations: usize, residual: f64 },
     /// A state component became NaN or infinite, or exceeded the divergence bound.
     Diverged { t: f64, norm: f64 },
+    /// A balancer angle passed [`RUNAWAY_ANGLE`]: the battery ran away (issue 26).
+    Runaway {
+        /// Time of the first step beyond the limit.
+        t: f64,
+        /// Angle DOF (0..7: A1..A4, B1, B2, C).
+        hinge: usize,
+        /// Its angle [rad].
+        angle: f64,
+        /// Rollers P1..P8 without contact at that instant (unilateral contact).
+        released: [bool; 8],
+    },
 }
 
 impl IntegrationError {
@@ -103,8 +153,107 @@ impl std::fmt::Display for IntegrationError {
                 write!(f, "Newton iteration failed at t = {} after {iterations} iterations (residual {})", crate::text::num(*t), crate::text::num(*residual))
             }
             IntegrationError::Diverged { t, norm } => write!(f, "the response diverged at t = {} (|x| = {})", crate::text::num(*t), crate::text::num(*norm)),
+            IntegrationError::Runaway { t, hinge, angle, released } => {
+                let rollers: Vec<String> = (0..8).filter(|&i| released[i]).map(|i| format!("P{}", i + 1)).collect();
+                let head = match rollers.len() {
+                    0 => "the battery ran away".to_string(),
+                    1 => format!("roller {} released", rollers[0]),
+                    k => format!("rollers {} and {} released", rollers[..k - 1].join(", "), rollers[k - 1]),
+                };
+                write!(
+                    f,
+                    "{head}; balancer {} reached {} rad at t = {} (limit {} rad)",
+                    HINGE_NAMES[*hinge],
+                    crate::text::num(*angle),
+                    crate::text::num(*t),
+                    crate::text::num(RUNAWAY_ANGLE)
+                )
+            }
         }
     }
+}
+
+/// Contact and stop events over a stretch of an integration (a sweep's measurement window),
+/// counted at the ends of the accepted steps and of the pieces of the steps split at located
+/// switching instants ([`GenAlpha::events`]). Nondimensional (forces by f_c, moments by
+/// f_c L_hb, lengths by L_hb).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct EventStats {
+    /// Time covered.
+    pub time: f64,
+    /// Time each roller is in contact, `K_i Δ_i + n_i ≥ 0` (a piece whose ends disagree counts
+    /// half).
+    pub contact_time: [f64; 8],
+    /// Lift-offs (contact margin from ≥ 0 to < 0) per roller.
+    pub liftoffs: [usize; 8],
+    /// Landings (from < 0 to ≥ 0) per roller.
+    pub landings: [usize; 8],
+    /// Largest separation gap per roller, `max(0, −(n_i/K_i + Δ_i))` (the roller's distance from
+    /// the rope beyond the unloaded lining).
+    pub max_gap: [f64; 8],
+    /// Largest contact force `K_i Δ_i + n_i` per roller during the contact phases that began
+    /// with a landing inside the stretch (0: none).
+    pub landing_peak: [f64; 8],
+    /// Engagements of each end stop (|θ_k| from ≤ θ_s to > θ_s).
+    pub stop_hits: [usize; NA],
+    /// Largest stop moment `k_s (|θ_k| − θ_s) + c_s θ̇_k sgn θ_k` per hinge.
+    pub stop_peak: [f64; NA],
+    landed: [bool; 8],
+    prev: Option<([f64; 8], [f64; NA])>,
+}
+
+impl EventStats {
+    /// Adds the piece of duration `dt` ending at (x, ẋ).
+    fn add(&mut self, sys: &System, dt: f64, x: &[f64], v: &[f64]) {
+        let m1 = sys.contact_margins(x);
+        let th: [f64; NA] = core::array::from_fn(|k| x[k]);
+        let (m0, th0) = self.prev.unwrap_or((m1, th));
+        self.time += dt;
+        for i in 0..8 {
+            let (a, b) = (m0[i] >= 0.0, m1[i] >= 0.0);
+            self.contact_time[i] += dt * match (a, b) {
+                (true, true) => 1.0,
+                (false, false) => 0.0,
+                _ => 0.5,
+            };
+            if a && !b {
+                self.liftoffs[i] += 1;
+                self.landed[i] = false;
+            }
+            if !a && b {
+                self.landings[i] += 1;
+                self.landed[i] = true;
+            }
+            if b && self.landed[i] {
+                self.landing_peak[i] = self.landing_peak[i].max(m1[i]);
+            }
+            self.max_gap[i] = self.max_gap[i].max(-m1[i] / sys.contact_k[i]);
+        }
+        if sys.stops_on {
+            for k in 0..NA {
+                let s = sys.stop_angle[k];
+                let (g0, g1) = (th0[k].abs() - s, th[k].abs() - s);
+                if g0 <= 0.0 && g1 > 0.0 {
+                    self.stop_hits[k] += 1;
+                }
+                if g1 > 0.0 {
+                    let m = sys.stop_k[k] * g1 + sys.stop_c[k] * v[k] * th[k].signum();
+                    self.stop_peak[k] = self.stop_peak[k].max(m);
+                }
+            }
+        }
+        self.prev = Some((m1, th));
+    }
+}
+
+/// A state to go back to (a step retaken up to a switching instant).
+struct Snapshot {
+    t: f64,
+    x: Vec<f64>,
+    v: Vec<f64>,
+    acc: Vec<f64>,
+    aux: Vec<f64>,
+    stats: StepStats,
 }
 
 /// Counters.
@@ -118,6 +267,8 @@ pub struct StepStats {
     pub refreshes: usize,
     /// Half steps taken after Newton failures.
     pub substeps: usize,
+    /// Steps split at a located switching instant (contact or stop).
+    pub switches: usize,
 }
 
 /// Constant part of the iteration matrix for one step size: the cable–beam block
@@ -270,6 +421,23 @@ pub struct GenAlpha<'a> {
     pub extra_load: Vec<f64>,
     /// Counters.
     pub stats: StepStats,
+    /// Contact and stop events, tracked while Some (e.g. over a measurement window; set to
+    /// `Some(EventStats::default())` to start a stretch).
+    pub events: Option<EventStats>,
+    /// Locate the switching instants of the piecewise laws inside the steps (default true;
+    /// false: steps straddle them, for comparison).
+    pub locate_events: bool,
+    /// Woodbury correction of the lifted rollers ([`Self::factor`]): active, E, (I + Z E)⁻¹,
+    /// Z_E = (I + Z E)⁻¹ Z.
+    corr: bool,
+    corr_e: [[f64; NI]; NI],
+    corr_inv: [[f64; NI]; NI],
+    corr_ze: [[f64; NI]; NI],
+    /// The state before the current step (event location).
+    snap: Snapshot,
+    /// The branches of the piecewise laws held over the current step (event path; None: the
+    /// kernels choose them from the state).
+    branch: Option<Branches>,
     /// Linear stiffness K and mass M (for the constant block D of the iteration matrix).
     k_lin: DMatrix<f64>,
     m_lin: DMatrix<f64>,
@@ -375,6 +543,14 @@ impl<'a> GenAlpha<'a> {
             extrapolate: true,
             extra_load: Vec::new(),
             stats: StepStats::default(),
+            locate_events: true,
+            events: None,
+            corr: false,
+            corr_e: [[0.0; NI]; NI],
+            corr_inv: [[0.0; NI]; NI],
+            corr_ze: [[0.0; NI]; NI],
+            branch: None,
+            snap: Snapshot { t: 0.0, x: vec![0.0; n], v: vec![0.0; n], acc: vec![0.0; n], aux: vec![0.0; n], stats: StepStats::default() },
             lin_block: LinearBlock::new(sys, &lin.m, &lin.k, bp, gp),
             k_lin: lin.k.clone(),
             m_lin: lin.m.clone(),
@@ -408,6 +584,7 @@ impl<'a> GenAlpha<'a> {
         self.t = t;
         self.x.copy_from_slice(x);
         self.v.copy_from_slice(v);
+        self.branch = None;
         let zero = vec![0.0; n];
         let (xs, vs) = (self.x.clone(), self.v.clone());
         self.residual_at(&xs, &vs, &zero, t);
@@ -457,6 +634,22 @@ impl<'a> GenAlpha<'a> {
             match self.sys.interface_dof(k) {
                 Some(c) => put(c, 1.0),
                 None => (0..self.sys.nb).for_each(|b| put(b0 + b, self.sys.tip[b])),
+            }
+        }
+        // lifted rollers: D − β' K_i (P u_i)(P u_i)ᵀ, P u_i = e_c(i) − ĝ₂ φ(1) on the beam
+        for i in 0..NI - 1 {
+            if tan.lifted[i] {
+                let mut pu = vec![0.0; n];
+                pu[self.sys.contact_dof[i]] = 1.0;
+                for b in 0..self.sys.nb {
+                    pu[b0 + b] = -self.sys.g[1] * self.sys.tip[b];
+                }
+                let k = self.bp * self.sys.contact_k[i];
+                for r in NA..n {
+                    for c in NA..n {
+                        s[(r, c)] -= k * pu[r] * pu[c];
+                    }
+                }
             }
         }
         s
@@ -522,8 +715,12 @@ impl<'a> GenAlpha<'a> {
     /// The contact rows of Ĉ and columns of B̂ are sparse (contact i couples only the three
     /// angles of its chain θC, θB, θA); the skipped terms are exact zeros.
     fn factor(&mut self) -> bool {
+        self.corr = self.tan.lifted.iter().any(|&l| l);
+        if self.corr && !self.correction() {
+            return false;
+        }
         let t = &self.tan;
-        let z = &self.lin_block.z;
+        let z = if self.corr { &self.corr_ze } else { &self.lin_block.z };
         let tip = NI - 1;
         // W = Z Ĉ (9×7)
         let mut w = [[0.0; NA]; NI];
@@ -556,6 +753,35 @@ impl<'a> GenAlpha<'a> {
             }
         }
         lu_small(&mut self.sigma, &mut self.perm)
+    }
+
+    /// The Woodbury data of the lifted rollers (module doc): E, (I + Z E)⁻¹ and Z_E; false if
+    /// I + Z E is singular.
+    fn correction(&mut self) -> bool {
+        use nalgebra::SMatrix;
+        let tip = NI - 1;
+        let g1 = self.sys.g[1];
+        let mut e = [[0.0; NI]; NI];
+        for i in 0..tip {
+            if self.tan.lifted[i] {
+                let k = self.bp * self.sys.contact_k[i];
+                e[i][i] -= k;
+                e[i][tip] += k * g1;
+                e[tip][i] += k * g1;
+                e[tip][tip] -= k * g1 * g1;
+            }
+        }
+        let z = SMatrix::<f64, NI, NI>::from_fn(|i, j| self.lin_block.z[i][j]);
+        let em = SMatrix::<f64, NI, NI>::from_fn(|i, j| e[i][j]);
+        let Some(inv) = (SMatrix::<f64, NI, NI>::identity() + z * em).try_inverse() else { return false };
+        let ze = inv * z;
+        if !ze.iter().all(|v| v.is_finite()) {
+            return false;
+        }
+        self.corr_e = e;
+        self.corr_inv = core::array::from_fn(|i| core::array::from_fn(|j| inv[(i, j)]));
+        self.corr_ze = core::array::from_fn(|i| core::array::from_fn(|j| ze[(i, j)]));
+        true
     }
 
     /// Newton correction `δ = S⁻¹ r` (r = `self.res`, δ → `self.delta`) by the Schur
@@ -601,6 +827,33 @@ impl<'a> GenAlpha<'a> {
             }
             py[NI - 1] = (0..self.sys.nb).map(|b| tip[b] * y[bo + b]).sum();
         }
+        if self.corr {
+            // lifted rollers (module doc): q = (I + Z E)⁻¹ Pᵀ y, δ₁ = Σ⁻¹ (r₁ − B̂ q),
+            // μ = q − Z_E Ĉ δ₁, δ₂ = y − Y (Ĉ δ₁ + E μ)
+            let q: [f64; NI] = core::array::from_fn(|i| (0..NI).map(|j| self.corr_inv[i][j] * py[j]).sum());
+            let mut u: [f64; NA] = core::array::from_fn(|i| r1[i] - (0..NI).map(|k| self.tan.b[i][k] * q[k]).sum::<f64>());
+            lu_small_solve(&self.sigma, &self.perm, &mut u);
+            d1.copy_from_slice(&u);
+            let cd: [f64; NI] = core::array::from_fn(|k| (0..NA).map(|j| self.tan.c[k][j] * u[j]).sum());
+            let mu: [f64; NI] = core::array::from_fn(|i| q[i] - (0..NI).map(|j| self.corr_ze[i][j] * cd[j]).sum::<f64>());
+            let w: [f64; NI] = core::array::from_fn(|k| cd[k] + (0..NI).map(|j| self.corr_e[k][j] * mu[j]).sum::<f64>());
+            if interface {
+                y.iter_mut().for_each(|v| *v = 0.0);
+                for (k, col) in lb.y.chunks_exact(nd).enumerate() {
+                    let ck = rho[k] - w[k];
+                    for (yi, ci) in y.iter_mut().zip(col) {
+                        *yi += ci * ck;
+                    }
+                }
+            } else {
+                for (k, col) in lb.y.chunks_exact(nd).enumerate() {
+                    for (yi, ci) in y.iter_mut().zip(col) {
+                        *yi -= ci * w[k];
+                    }
+                }
+            }
+            return;
+        }
         // δ₁ = Σ⁻¹ (r₁ − B̂ Pᵀ y)
         let mut u: [f64; NA] = core::array::from_fn(|i| r1[i] - (0..NI).map(|k| self.tan.b[i][k] * py[k]).sum::<f64>());
         lu_small_solve(&self.sigma, &self.perm, &mut u);
@@ -630,7 +883,240 @@ impl<'a> GenAlpha<'a> {
     /// down to h/8); the error is returned only if that fails too. A failed attempt leaves the
     /// state unchanged.
     pub fn step(&mut self) -> Result<(), IntegrationError> {
-        self.step_depth(0)
+        if !(self.locate_events && (self.sys.unilateral || self.sys.stops_on)) {
+            let t0 = self.t;
+            self.step_depth(0)?;
+            self.record(self.t - t0);
+            return self.runaway_check();
+        }
+        let h = self.opt.h;
+        let target = self.t + h;
+        if self.branch.is_none() {
+            self.branch = Some(self.sys.branches(&self.x));
+        }
+        let mut main: Option<LinearBlock> = None;
+        let mut result = Ok(());
+        for piece in 0..MAX_SPLITS {
+            let hr = target - self.t;
+            if !(hr > 1e-9 * h) {
+                break;
+            }
+            // the first piece is the whole step (bit-identical to the plain path when nothing
+            // switches); after a split, the rest up to t_n + h
+            if piece > 0 {
+                self.use_h(hr, &mut main);
+            }
+            self.snapshot();
+            let s0 = self.sys.switching_functions(&self.x);
+            if let Err(e) = self.step_depth(0) {
+                result = Err(e);
+                break;
+            }
+            let s1 = self.sys.switching_functions(&self.x);
+            let br = self.branch.unwrap_or_default();
+            let bad: Vec<usize> = (0..8 + NA).filter(|&j| !self.consistent(&br, j, s1[j])).collect();
+            if bad.is_empty() {
+                self.record(self.t - self.snap.t);
+                continue;
+            }
+            if piece + 1 == MAX_SPLITS {
+                // cap: accept the piece and take the branches of its end
+                self.branch = Some(self.sys.branches(&self.x));
+                self.record(self.t - self.snap.t);
+                break;
+            }
+            let (tau, j) = self.locate(&bad, &s0, &s1);
+            if tau * hr < 1e-6 * h {
+                // inconsistent from the start (a grazing switch, or one at the piece's start):
+                // take the end's branch and retake the piece
+                self.restore();
+                for &j in &bad {
+                    self.flip(j, s1[j]);
+                }
+                continue;
+            }
+            if tau > 1.0 - 1e-6 {
+                self.branch = Some(self.sys.branches(&self.x));
+                self.record(self.t - self.snap.t);
+                continue;
+            }
+            // retake the piece up to the switch, then continue on the other branch of j
+            self.restore();
+            self.use_h(tau * hr, &mut main);
+            if let Err(e) = self.step_depth(0) {
+                result = Err(e);
+                break;
+            }
+            self.stats.switches += 1;
+            // the macro step counts once
+            self.stats.steps -= 1;
+            self.record(self.t - self.snap.t);
+            self.flip(j, -s0[j]);
+        }
+        if let Some(b) = main.take() {
+            self.lin_block = b;
+            self.set_coefficients(h);
+            self.stale = true;
+            self.nhist = 0;
+        }
+        result?;
+        if (self.t - target).abs() <= 1e-9 * h {
+            self.t = target;
+        }
+        self.runaway_check()
+    }
+
+    /// Whether switching function j with value s agrees with the held branch.
+    fn consistent(&self, br: &Branches, j: usize, s: f64) -> bool {
+        if j < 8 {
+            br.lifted[j] == (self.sys.unilateral && s < 0.0)
+        } else {
+            let k = j - 8;
+            (br.stop[k] != 0) == (self.sys.stops_on && s < 0.0)
+        }
+    }
+
+    /// Switches the held branch of switching function j to the side where it has the sign of
+    /// `towards` (a stop engages on the side of its angle's sign at the current state).
+    fn flip(&mut self, j: usize, towards: f64) {
+        let x0 = if j >= 8 { self.x[j - 8] } else { 0.0 };
+        if let Some(b) = self.branch.as_mut() {
+            if j < 8 {
+                b.lifted[j] = towards < 0.0;
+            } else if towards < 0.0 {
+                b.stop[j - 8] = if x0 > 0.0 { 1 } else { -1 };
+            } else {
+                b.stop[j - 8] = 0;
+            }
+        }
+    }
+
+    /// Adds the piece just taken to [`Self::events`].
+    fn record(&mut self, dt: f64) {
+        if let Some(mut e) = self.events.take() {
+            e.add(self.sys, dt, &self.x, &self.v);
+            self.events = Some(e);
+        }
+    }
+
+    /// The runaway verdict (module doc) on the current state.
+    fn runaway_check(&self) -> Result<(), IntegrationError> {
+        for k in 0..NA {
+            let a = self.x[k];
+            if !(a.abs() <= RUNAWAY_ANGLE) {
+                let s = self.sys.switching_functions(&self.x);
+                let released = core::array::from_fn(|i| self.sys.unilateral && s[i] < 0.0);
+                return Err(IntegrationError::Runaway { t: self.t, hinge: k, angle: a, released });
+            }
+        }
+        Ok(())
+    }
+
+    /// β', γ' of the step size h.
+    fn set_coefficients(&mut self, h: f64) {
+        self.opt.h = h;
+        let c = (1.0 - self.af) / (1.0 - self.am);
+        self.bp = h * h * self.beta * c;
+        self.gp = h * self.gamma * c;
+    }
+
+    /// Switch to the step size h for a piece of a split step, keeping the block of the main
+    /// step size in `main` (restored by [`Self::step`]).
+    fn use_h(&mut self, h: f64, main: &mut Option<LinearBlock>) {
+        self.set_coefficients(h);
+        let b = LinearBlock::new(self.sys, &self.m_lin, &self.k_lin, self.bp, self.gp);
+        let old = std::mem::replace(&mut self.lin_block, b);
+        if main.is_none() {
+            *main = Some(old);
+        }
+        self.stale = true;
+        self.nhist = 0;
+    }
+
+    /// Saves the state in [`Self::snap`] (no allocation).
+    fn snapshot(&mut self) {
+        let s = &mut self.snap;
+        s.t = self.t;
+        s.x.copy_from_slice(&self.x);
+        s.v.copy_from_slice(&self.v);
+        s.acc.copy_from_slice(&self.acc);
+        s.aux.copy_from_slice(&self.aux);
+        s.stats = self.stats;
+    }
+
+    /// Goes back to the state of [`Self::snapshot`].
+    fn restore(&mut self) {
+        let s = &self.snap;
+        self.t = s.t;
+        self.x.copy_from_slice(&s.x);
+        self.v.copy_from_slice(&s.v);
+        self.acc.copy_from_slice(&s.acc);
+        self.aux.copy_from_slice(&s.aux);
+        // keep the work counters, not the step count of the discarded step
+        self.stats.steps = s.stats.steps;
+        self.nhist = 0;
+        self.stale = true;
+    }
+
+    /// The earliest switching instant inside the last step (from the snapshot to the current
+    /// state) among the switching functions `js` whose end values disagree with the held
+    /// branches, as a fraction τ ∈ [0, 1] of the step with its function: each by Illinois on
+    /// the cubic Hermite interpolant of x (module doc); a function without a sign change over
+    /// the step disagrees from the start (τ = 0).
+    fn locate(&self, js: &[usize], s0: &[f64], s1: &[f64]) -> (f64, usize) {
+        let s = &self.snap;
+        let h = self.t - s.t;
+        let n = self.sys.n;
+        let mut xi = vec![0.0; n];
+        let mut at = |tau: f64, j: usize| -> f64 {
+            let (t2, t3) = (tau * tau, tau * tau * tau);
+            let (h00, h10, h01, h11) = (2.0 * t3 - 3.0 * t2 + 1.0, t3 - 2.0 * t2 + tau, -2.0 * t3 + 3.0 * t2, t3 - t2);
+            for i in 0..n {
+                xi[i] = h00 * s.x[i] + h10 * h * s.v[i] + h01 * self.x[i] + h11 * h * self.v[i];
+            }
+            self.sys.switching_functions(&xi)[j]
+        };
+        let mut best = (f64::INFINITY, js[0]);
+        for &j in js {
+            if (s0[j] >= 0.0) == (s1[j] >= 0.0) {
+                return (0.0, j);
+            }
+            let (mut a, mut b, mut fa, mut fb) = (0.0, 1.0, s0[j], s1[j]);
+            let mut side = 0i32;
+            let mut c = 0.5;
+            for _ in 0..60 {
+                c = (a * fb - b * fa) / (fb - fa);
+                if !c.is_finite() {
+                    c = 0.5 * (a + b);
+                }
+                let fc = at(c, j);
+                if fc == 0.0 {
+                    break;
+                }
+                if (fc >= 0.0) == (fa >= 0.0) {
+                    a = c;
+                    fa = fc;
+                    if side == -1 {
+                        fb *= 0.5;
+                    }
+                    side = -1;
+                } else {
+                    b = c;
+                    fb = fc;
+                    if side == 1 {
+                        fa *= 0.5;
+                    }
+                    side = 1;
+                }
+                if (b - a) < 1e-12 {
+                    break;
+                }
+            }
+            if c < best.0 {
+                best = (c, j);
+            }
+        }
+        best
     }
 
     fn set_h(&mut self, h: f64) {
@@ -718,9 +1204,10 @@ impl<'a> GenAlpha<'a> {
         let result = loop {
             if it < self.newton_tangents || self.stale {
                 // residual and the exact iteration matrix at this iterate, one kernel pass
-                match &fr {
-                    Some(fr) => self.sys.residual_tangent_loads_into(&xn, &vn, &acc1, fr, self.bp, self.gp, &mut self.res, &mut self.tan),
-                    None => self.sys.residual_tangent_into(&xn, &vn, &acc1, f, self.bp, self.gp, &mut self.res, &mut self.tan),
+                match (&self.branch, &fr) {
+                    (Some(b), _) => self.sys.residual_tangent_branches_into(&xn, &vn, &acc1, &fr.unwrap_or([f; 8]), self.bp, self.gp, b, &mut self.res, &mut self.tan),
+                    (None, Some(fr)) => self.sys.residual_tangent_loads_into(&xn, &vn, &acc1, fr, self.bp, self.gp, &mut self.res, &mut self.tan),
+                    (None, None) => self.sys.residual_tangent_into(&xn, &vn, &acc1, f, self.bp, self.gp, &mut self.res, &mut self.tan),
                 }
                 self.stats.refreshes += 1;
                 prev = f64::INFINITY;
@@ -729,9 +1216,10 @@ impl<'a> GenAlpha<'a> {
                     break Err(IntegrationError::NewtonFailed { t: t1, iterations: it, residual: f64::NAN });
                 }
             } else {
-                match &fr {
-                    Some(fr) => self.sys.residual_loads_into(&xn, &vn, &acc1, fr, &mut self.res),
-                    None => self.sys.residual_into(&xn, &vn, &acc1, f, &mut self.res),
+                match (&self.branch, &fr) {
+                    (Some(b), _) => self.sys.residual_branches_into(&xn, &vn, &acc1, &fr.unwrap_or([f; 8]), b, &mut self.res),
+                    (None, Some(fr)) => self.sys.residual_loads_into(&xn, &vn, &acc1, fr, &mut self.res),
+                    (None, None) => self.sys.residual_into(&xn, &vn, &acc1, f, &mut self.res),
                 }
             }
             self.subtract_extra_load(t1);

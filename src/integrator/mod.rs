@@ -3,4 +3,4 @@
 pub mod generalized_alpha;
 pub mod sweep;
 
-pub use generalized_alpha::{GenAlpha, GenAlphaOptions, IntegrationError, StepStats};
+pub use generalized_alpha::{EventStats, GenAlpha, GenAlphaOptions, IntegrationError, StepStats};

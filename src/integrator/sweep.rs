@@ -11,6 +11,14 @@
 //! - modal amplitude a_m: first-harmonic amplitude of `q_m = ψ_mᵀ M0 x` (the paper's a_m),
 //! - P8, A2, B1, C: peak |u·e2| (nondimensional) of the exact positions.
 //!
+//! - per roller and per hinge over the same window ([`ContactReport`], from the integrator's
+//!   [`super::generalized_alpha::EventStats`]): contact fraction, largest separation gap,
+//!   largest landing force, lift-offs, end-stop impacts and peak stop moment.
+//!
+//! A runaway (a balancer beyond [`super::generalized_alpha::RUNAWAY_ANGLE`], issue 26) ends the
+//! sweep with [`SweepError::Integration`] carrying [`IntegrationError::Runaway`]: the verdict,
+//! never a drawn point.
+//!
 //! Optional early stop: after each block of `measure_periods` periods the block's a_m is
 //! compared with the previous block's; the run at that Ω stops when the relative change is
 //! below `early_stop` (e.g. 1e-4) — with `None` the paper protocol (all periods) is used.
@@ -109,6 +117,50 @@ pub struct SweepPoint {
     pub contact_min: [f64; 8],
     /// Largest Δ_i over the window.
     pub contact_max: [f64; 8],
+    /// Contact and end-stop events over the window, in physical units ([`ContactReport`]).
+    pub events: ContactReport,
+}
+
+/// Per roller and per hinge events over a sweep point's measurement window (the last
+/// `measure_periods` periods), counted at the step ends and at the located switching instants
+/// ([`super::generalized_alpha::EventStats`]). With the bilateral law the same quantities are
+/// those of the unclipped force `N_i = N_i,static + K_i f_c Δ_i` (the gap and the lift-offs
+/// are then the states the bilateral springs cannot represent).
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ContactReport {
+    /// Fraction of the window each roller P1..P8 is in contact (N_i ≥ 0), in [0, 1].
+    pub contact_fraction: [f64; 8],
+    /// Largest separation gap of each roller from the rope beyond the unloaded lining [mm]:
+    /// the negative part of `N_i,static/k_i + L Δ_i` (`k_i` = contactStiffness), i.e. of the
+    /// lining's total compression; 0 while in contact.
+    pub max_gap_mm: [f64; 8],
+    /// Largest contact force N_i [kN] in the contact phases that began with a landing inside
+    /// the window (0: no landing).
+    pub landing_force_kn: [f64; 8],
+    /// Lift-offs per period of each roller.
+    pub liftoffs_per_period: [f64; 8],
+    /// End-stop impacts per period of each hinge A1..A4, B1, B2, C.
+    pub stop_impacts_per_period: [f64; 7],
+    /// Largest end-stop moment of each hinge [kN m] (0: never engaged).
+    pub stop_peak_moment_knm: [f64; 7],
+}
+
+impl ContactReport {
+    /// The report of `e` over `periods` periods on `sys` (physical units).
+    pub fn of(sys: &System, e: &super::generalized_alpha::EventStats, periods: usize) -> Self {
+        let (l, f) = (sys.scales.length, sys.scales.force);
+        let per = periods.max(1) as f64;
+        ContactReport {
+            contact_fraction: core::array::from_fn(|i| if e.time > 0.0 { (e.contact_time[i] / e.time).clamp(0.0, 1.0) } else { 1.0 }),
+            max_gap_mm: e.max_gap.map(|g| g.max(0.0) * l * 1e3),
+            landing_force_kn: e.landing_peak.map(|n| n * f * 1e-3),
+            liftoffs_per_period: e.liftoffs.map(|c| c as f64 / per),
+            stop_impacts_per_period: e.stop_hits.map(|c| c as f64 / per),
+            stop_peak_moment_knm: e.stop_peak.map(|m| m * f * l * 1e-3),
+        }
+    }
 }
 
 /// Progress report.
@@ -226,6 +278,7 @@ pub fn time_sweep(
         let mut periods_done = 0;
         let mut last = (0.0, [0.0f64; 4]);
         let mut last_contact = crate::loads::DeflectionRange { min: [0.0; 8], max: [0.0; 8] };
+        let mut last_events = ContactReport::default();
         let mut steps_here = 0usize;
         // Ring of the states of the last period, at the recorded frequency only.
         let record = frames_w == Some(w) && o.frame_samples > 0;
@@ -236,6 +289,7 @@ pub fn time_sweep(
             let (mut sc, mut ss) = (0.0, 0.0);
             let mut peak = [0.0f64; 4];
             let mut contact = crate::loads::contact::ExtremeTracker::default();
+            ig.events = if measuring { Some(Default::default()) } else { None };
             for _ in 0..block * spp {
                 ig.step().map_err(|e| SweepError::Integration { big_omega: w, error: e })?;
                 steps_here += 1;
@@ -268,6 +322,7 @@ pub fn time_sweep(
                 let amp = 2.0 * (sc * sc + ss * ss).sqrt() / (block * spp) as f64;
                 last = (amp, peak);
                 last_contact = contact.range;
+                last_events = ContactReport::of(sys, &ig.events.unwrap_or_default(), block);
                 if let (Some(tol), Some(p)) = (o.early_stop, prev_block) {
                     if (amp - p).abs() <= tol * amp.max(1e-300) {
                         break;
@@ -296,6 +351,7 @@ pub fn time_sweep(
             },
             contact_min: last_contact.min,
             contact_max: last_contact.max,
+            events: last_events,
         };
         res.steps += ig.stats.steps;
         res.newton_iterations += ig.stats.iterations;

@@ -31,6 +31,9 @@ pub struct ContactLaw {
     pub stiffness: [f64; 8],
     /// Allowable roller load [N].
     pub allowable: f64,
+    /// Unilateral contact ([`crate::model::params::ContactLaw`]): the forces are clipped at 0,
+    /// `N_i = max(0, N_i,static + K_i f_c Δ_i)` (the margin of a lifted roller is then 0).
+    pub unilateral: bool,
 }
 
 /// Range of the contact deflections of each roller over a response (nondimensional Δ).
@@ -162,12 +165,19 @@ impl ContactLaw {
     pub fn new(p: &Params, sys: &System) -> Self {
         let statics = p.static_loads.per_roller_loads(p.cable_tension, &p.contact_abscissae());
         let stiffness = sys.contact_k.map(|k| k * sys.scales.force);
-        ContactLaw { statics, stiffness, allowable: p.static_loads.allowable_load }
+        ContactLaw { statics, stiffness, allowable: p.static_loads.allowable_load, unilateral: sys.unilateral }
     }
 
     /// N_i [N] for contact deflections Δ.
     pub fn forces(&self, d: &[f64; 8]) -> [f64; 8] {
-        std::array::from_fn(|i| self.statics[i] + self.stiffness[i] * d[i])
+        std::array::from_fn(|i| {
+            let n = self.statics[i] + self.stiffness[i] * d[i];
+            if self.unilateral {
+                n.max(0.0)
+            } else {
+                n
+            }
+        })
     }
 
     /// The contact forces over a response whose deflections span `r`.

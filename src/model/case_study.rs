@@ -91,6 +91,8 @@ pub fn table1_exact() -> Params {
         nb: 4,
         static_loads: crate::loads::StaticLoads::default(),
         l_per: 0.0,
+        contact: super::params::ContactLaw::Bilateral,
+        stops: super::params::Stops::default(),
     }
 }
 
@@ -133,6 +135,8 @@ pub fn case_study_joint_fit() -> Params {
         nb: 4,
         static_loads: crate::loads::StaticLoads::default(),
         l_per: 0.0,
+        contact: super::params::ContactLaw::Bilateral,
+        stops: super::params::Stops::default(),
     }
 }
 

@@ -37,6 +37,11 @@
 //! | `nb` | – | [1, 10] | cantilever modes |
 //! | `staticLoads.*` | rad, N | see [`crate::loads::static_loads`] | static roller loads, allowable load |
 //! | `lPer` | m | 0 or [0.001, 100] | interwire distance L_per of the travelling-wave roller load ([`crate::model::load`]); 0: the paper's equal, in-phase loads |
+//! | `contact` | – | `"bilateral"` or `"unilateral"` | contact law of the rollers ([`ContactLaw`]); default `"bilateral"` (the paper's springs) |
+//! | `stops.enabled` | – | bool | balancer end stops on (default false for now, see [`Stops`]; they act only beyond `stops.angle`) |
+//! | `stops.angle` | rad | [0.001, 1.5] | travel of each hinge A1..A4, B1, B2, C before its buffer touches (default 5° = 0.0873) |
+//! | `stops.stiffness` | N m/rad | [1, 1e12] | buffer stiffness per hinge (default 5e6 for A, 5e7 for B, 5e8 for C) |
+//! | `stops.damping` | N m s/rad | 0 or [1e−9, 1e9] | buffer damping per hinge, acting only while engaged (default 0) |
 
 pub use super::error::ParamError;
 use serde::{Deserialize, Serialize};
@@ -63,6 +68,107 @@ impl Damping {
     /// No damping at all (undamped free oscillations, energy checks).
     pub fn zero() -> Self {
         Damping { theta_a: [0.0; 4], theta_b: [0.0; 2], theta_c: 0.0, cable: 0.0, beam: 0.0 }
+    }
+}
+
+/// Contact law of the rollers on the rope (SPEC §10, issue 23).
+///
+/// - `bilateral` (the paper's eqs. 1–2): the contact spring of roller i pushes and pulls,
+///   `N_i = N_i,static + K_i f_c Δ_i` may become negative (then the state is outside a real
+///   battery's, see [`crate::loads::contact`]).
+/// - `unilateral`: the lining can only push, `N_i = max(0, N_i,static + K_i f_c Δ_i)`: in the
+///   nondimensional equations the spring force `K_i Δ_i` becomes `max(K_i Δ_i, −n_i)` with the
+///   static preload `n_i = N_i,static / f_c` of `staticLoads`. Below lift-off both laws give
+///   bit-identical equations.
+///
+/// The default stays `bilateral` for now: the time integrator handles both laws, the harmonic
+/// balance only the angle rows of the unilateral one (its condensed cable block is linear).
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum ContactLaw {
+    /// Linear springs that push and pull (paper eqs. 1–2).
+    #[default]
+    Bilateral,
+    /// Springs that only push: `N_i = max(0, N_i,static + K_i f_c Δ_i)`.
+    Unilateral,
+}
+
+/// Balancer end stops (rubber buffers, issue 26): a one-sided spring, with an optional damper
+/// active only while engaged, on each balancer angle θ_k (k = A1..A4, B1, B2, C, the DOF order
+/// of SPEC §2) beyond ±`angle[k]`:
+/// `M_k = k_s (θ_k − θ_s) + c_s θ̇_k` for θ_k > θ_s, `k_s (θ_k + θ_s) + c_s θ̇_k` for
+/// θ_k < −θ_s (restoring moment, clipped so that the buffer never pulls), 0 in between. So
+/// inside the stops nothing changes (bit-identical to a model without them).
+///
+/// Defaults (stated assumptions, no data of a real battery): a travel of 5° (0.0873 rad) about
+/// the static position; stiffnesses 5e6 N m/rad at the A hinges, 5e7 at B, 5e8
+/// at C, which with the case study's inertia about each hinge (about 20, 300 and 5000 kg m²)
+/// put the stop frequencies √(k_s/J) near 70–80 Hz, well above the battery's eight modes
+/// (≤ 28 Hz) and next to the roller-on-lining modes; no damping (the integrator's numerical
+/// dissipation damps the buffer's own oscillation, ρ∞ < 1). While engaged the buffer is a
+/// Kelvin–Voigt element (its damper may briefly pull as the balancer leaves the stop).
+///
+/// `enabled` defaults to false for now: with the default bilateral contact (the paper's model)
+/// the balancers of the paper's sweep at λ = 8.27e−3 already reach 0.075 rad at Ω = 0.36
+/// (`cargo run --release --example contact_probe -- 0.36 8.27e-3 300 0 0`), so stops with a
+/// few degrees of travel would change the paper's results. Turn them on with the unilateral
+/// law, where a released balancer is otherwise free (SPEC §11); the lead decides the page's
+/// default together with the contact default.
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct Stops {
+    /// Stops on (default false, see above); false: the balancers rotate freely beyond any
+    /// angle.
+    #[serde(default)]
+    pub enabled: bool,
+    /// Travel θ_s of the hinges A1..A4, B1, B2, C before the buffer touches [rad], each in
+    /// [0.001, 1.5].
+    #[serde(default = "default_stop_angle")]
+    pub angle: [f64; 7],
+    /// Buffer stiffness k_s per hinge [N·m/rad], each in [1, 1e12].
+    #[serde(default = "default_stop_stiffness")]
+    pub stiffness: [f64; 7],
+    /// Buffer damping c_s per hinge, active only while engaged [N·m·s/rad], each 0 or in
+    /// [1e−9, 1e9] (default 0).
+    #[serde(default)]
+    pub damping: [f64; 7],
+}
+
+/// Default travel of every hinge before its stop: 5° [rad].
+pub const DEFAULT_STOP_ANGLE: f64 = 5.0 * std::f64::consts::PI / 180.0;
+fn default_stop_angle() -> [f64; 7] {
+    [DEFAULT_STOP_ANGLE; 7]
+}
+fn default_stop_stiffness() -> [f64; 7] {
+    [5e6, 5e6, 5e6, 5e6, 5e7, 5e7, 5e8]
+}
+
+impl Default for Stops {
+    fn default() -> Self {
+        Stops { enabled: false, angle: default_stop_angle(), stiffness: default_stop_stiffness(), damping: [0.0; 7] }
+    }
+}
+
+impl Stops {
+    /// No stops (the balancers rotate freely): the default.
+    pub fn off() -> Self {
+        Stops::default()
+    }
+
+    /// The default stops, switched on.
+    pub fn on() -> Self {
+        Stops { enabled: true, ..Stops::default() }
+    }
+
+    fn validate(&self) -> Result<(), ParamError> {
+        for k in 0..7 {
+            range(&format!("stops.angle[{k}]"), self.angle[k], ranges::STOP_ANGLE)?;
+            positive(&format!("stops.stiffness[{k}]"), self.stiffness[k], ranges::STOP_STIFFNESS)?;
+            zero_or(&format!("stops.damping[{k}]"), self.damping[k], ranges::ROTATIONAL_DAMPING)?;
+        }
+        Ok(())
     }
 }
 
@@ -132,6 +238,13 @@ pub struct Params {
     /// L_per = 2π·0.028/7.5 L_hb = 0.02346 L_hb ([`crate::model::load::paper_l_per`]).
     #[serde(default)]
     pub l_per: f64,
+    /// Contact law of the rollers, `"bilateral"` (default, the paper's) or `"unilateral"`
+    /// ([`ContactLaw`]; SPEC §10, issue 23).
+    #[serde(default)]
+    pub contact: ContactLaw,
+    /// Balancer end stops ([`Stops`]; issue 26); absent: the defaults (5° travel).
+    #[serde(default)]
+    pub stops: Stops,
 }
 
 fn finite(field: &str, v: f64) -> Result<(), ParamError> {
@@ -216,6 +329,10 @@ pub mod ranges {
     pub const DAMPING: Range = (1e-9, 1e9, "N s/m");
     /// lPer (or 0: in-phase loads) [m]: from 1 mm (a wire) to 100 m.
     pub const L_PER: Range = (1e-3, 100.0, "m");
+    /// stops.angle [rad]: from 0.06° to 86°.
+    pub const STOP_ANGLE: Range = (1e-3, 1.5, "rad");
+    /// stops.stiffness [N m/rad].
+    pub const STOP_STIFFNESS: Range = (1.0, 1e12, "N m/rad");
 }
 
 impl Params {
@@ -237,6 +354,7 @@ impl Params {
     /// returned with the field's JSON name.
     pub fn validate(&self) -> Result<(), ParamError> {
         self.validate_model()?;
+        self.stops.validate()?;
         self.static_loads.validate()
     }
 

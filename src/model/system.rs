@@ -19,6 +19,18 @@
 //! - `G = Σ K_i Δ_i ∂Δ_i/∂x + K_c p + diag(β_b⁴) q` with `Δ_i = u_Pi·e2 − w_i` (eqs. 1, 2),
 //! - `B = Σ_i J_Pi(x)ᵀ e2`: generalized force of unit loads e2 at the rollers (§2.2).
 //!
+//! Two piecewise-smooth laws beyond the paper (both off or inactive by default, and then
+//! bit-identical to the equations above):
+//! - unilateral contact (SPEC §10, issue 23, [`crate::model::params::ContactLaw`]): the spring
+//!   force `K_i Δ_i` becomes `F_i = max(K_i Δ_i, −n_i)`, n_i = N_i,static / f_c the static
+//!   preload, i.e. the physical `N_i = max(0, N_i,static + K_i f_c Δ_i)`; its potential is
+//!   `½ K_i Δ_i²` above lift-off and `−n_i Δ_i − n_i²/(2K_i)` below;
+//! - balancer end stops (issue 26, [`crate::model::params::Stops`]): on each angle θ_k a
+//!   moment `k_s (θ_k ∓ θ_s) + c_s θ̇_k` while |θ_k| > θ_s (potential `½ k_s (|θ_k| − θ_s)²`).
+//!
+//! The residual and tangent kernels use the exact piecewise derivatives (the branch is chosen
+//! by the state; at the switch the force is continuous, its slope jumps).
+//!
 //! All four are generic over [`Scalar`], so the same code is the exact model (f64) and its
 //! Taylor expansion (jets, [`crate::scalar::Jet`]).
 
@@ -96,14 +108,33 @@ pub struct AngleTangent {
     /// Ĉ[i][j]: interface row i, angle column j (S(p_c(i), θ_j) for i < 8; the tip row:
     /// S(q_b, θ_j) = φ_b(1) Ĉ[8][j]).
     pub c: [[f64; N_ANGLES]; N_INTERFACE],
+    /// Rollers lifted off (unilateral contact, `K_i Δ_i < −n_i`): their contact force is the
+    /// constant −n_i, so the constant block D (built with every contact spring) is too stiff
+    /// by `β' K_i u_i u_iᵀ` in the interface coordinates, `u_i = e_c(i) − ĝ₂ e_tip`
+    /// (`∂Δ_i/∂(p_c, v) = (−1, ĝ₂)`): the integrator corrects D on the interface.
+    pub lifted: [bool; 8],
 }
 
 impl AngleTangent {
     fn clear(&mut self) {
+        self.lifted = [false; 8];
         self.a = [[0.0; N_ANGLES]; N_ANGLES];
         self.b = [[0.0; N_INTERFACE]; N_ANGLES];
         self.c = [[0.0; N_ANGLES]; N_INTERFACE];
     }
+}
+
+/// The branches of the piecewise laws (unilateral contact, end stops), given to the kernels
+/// to hold them fixed over a time step: the event-driven integrator keeps each law smooth
+/// within a step and switches only at located instants. Without them the kernels choose the
+/// branch from the state.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Branches {
+    /// Roller i lifted off (force −n_i) rather than in contact (force K_i Δ_i); always false
+    /// with bilateral contact.
+    pub lifted: [bool; 8],
+    /// End stop of angle k: 0 free, +1 engaged at +θ_s, −1 engaged at −θ_s (0 without stops).
+    pub stop: [i8; N_ANGLES],
 }
 
 /// The assembled nondimensional system.
@@ -143,6 +174,18 @@ pub struct System {
     pub damping: Vec<f64>,
     /// Cable mesh (dimensional abscissae in m).
     pub mesh: CableMesh,
+    /// Unilateral contact ([`crate::model::params::ContactLaw::Unilateral`]).
+    pub unilateral: bool,
+    /// Nondimensional static preloads n_i = N_i,static / f_c of the rollers (staticLoads).
+    pub preload: [f64; 8],
+    /// End stops on.
+    pub stops_on: bool,
+    /// Stop travel θ_s per angle DOF [rad].
+    pub stop_angle: [f64; N_ANGLES],
+    /// Nondimensional stop stiffness k_s / (f_c L_hb) per angle DOF.
+    pub stop_k: [f64; N_ANGLES],
+    /// Nondimensional stop damping c_s / (t_c f_c L_hb) per angle DOF.
+    pub stop_c: [f64; N_ANGLES],
     /// Phases φ_i = 2π s_i / L_per of the travelling-wave roller loads `λ cos(Ωt − φ_i)` at
     /// P1..P8 ([`crate::model::load`]); `None`: the paper's in-phase loads `λ cos Ωt`.
     pub phases: Option<[f64; 8]>,
@@ -246,6 +289,12 @@ impl System {
             damping,
             mesh,
             phases: roller_phases(p),
+            unilateral: p.contact == super::params::ContactLaw::Unilateral,
+            preload: p.static_loads.per_roller_loads(p.cable_tension, &xp).map(|n| n / fc),
+            stops_on: p.stops.enabled,
+            stop_angle: p.stops.angle,
+            stop_k: p.stops.stiffness.map(|k| k / e0),
+            stop_c: p.stops.damping.map(|c| c / (tc * e0)),
         };
         Ok(sys)
     }
@@ -364,7 +413,10 @@ impl System {
                 delta += s.scale(d[0]) + c.scale(d[1]) - T::cst(d[1]);
                 e2[l] = c.scale(d[0]) - s.scale(d[1]);
             }
-            let f = delta.scale(self.contact_k[i]);
+            let mut f = delta.scale(self.contact_k[i]);
+            if self.unilateral && f.value() < -self.preload[i] {
+                f = T::cst(-self.preload[i]);
+            }
             for (l, &(k, _)) in ch.links[..3].iter().enumerate() {
                 out[k] += f * e2[l];
             }
@@ -389,6 +441,79 @@ impl System {
         for bb in 0..self.nb {
             out[b0 + bb] += x[b0 + bb].scale(self.beta4[bb]);
         }
+        if self.stops_on {
+            for k in 0..N_ANGLES {
+                let (th, s) = (x[k].value(), self.stop_angle[k]);
+                if th > s {
+                    out[k] += (x[k] - T::cst(s)).scale(self.stop_k[k]);
+                } else if th < -s {
+                    out[k] += (x[k] + T::cst(s)).scale(self.stop_k[k]);
+                }
+            }
+        }
+    }
+
+    /// Adds the dampers of the engaged end stops, `c_s θ̇_k` while |θ_k| > θ_s (the
+    /// non-conservative part of the stop law; its springs are in [`Self::add_stiffness`]).
+    pub fn add_stop_damping<T: Scalar>(&self, x: &[T], xd: &[T], out: &mut [T]) {
+        if !self.stops_on {
+            return;
+        }
+        for k in 0..N_ANGLES {
+            if self.stop_c[k] != 0.0 && x[k].value().abs() > self.stop_angle[k] {
+                out[k] += xd[k].scale(self.stop_c[k]);
+            }
+        }
+    }
+
+    /// Nondimensional total contact forces `K_i Δ_i + n_i` of the rollers (N_i / f_c before
+    /// the unilateral clipping; < 0: the rope has left roller i), whatever the contact law.
+    pub fn contact_margins(&self, x: &[f64]) -> [f64; 8] {
+        let d = self.contact_deflections(x);
+        core::array::from_fn(|i| self.contact_k[i] * d[i] + self.preload[i])
+    }
+
+    /// The branches of the piecewise laws at the state x (those the kernels choose without
+    /// [`Branches`]).
+    pub fn branches(&self, x: &[f64]) -> Branches {
+        let s = self.switching_functions(x);
+        Branches {
+            lifted: core::array::from_fn(|i| self.unilateral && s[i] < 0.0),
+            stop: core::array::from_fn(|k| if self.stops_on && s[8 + k] < 0.0 { if x[k] > 0.0 { 1 } else { -1 } } else { 0 }),
+        }
+    }
+
+    /// [`Self::residual_loads_into`] on fixed branches of the piecewise laws.
+    pub fn residual_branches_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: &[f64; 8], br: &Branches, out: &mut [f64]) {
+        self.residual_kernel(x, xd, xdd, f, out, None, Some(br));
+    }
+
+    /// [`Self::residual_tangent_loads_into`] on fixed branches of the piecewise laws.
+    #[allow(clippy::too_many_arguments)]
+    pub fn residual_tangent_branches_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: &[f64; 8], bp: f64, gp: f64, br: &Branches, out: &mut [f64], tan: &mut AngleTangent) {
+        tan.bp = bp;
+        tan.gp = gp;
+        self.residual_kernel(x, xd, xdd, f, out, Some(tan), Some(br));
+    }
+
+    /// Signed switching functions of the piecewise laws at the state x (positive: the first
+    /// branch): per roller `K_i Δ_i + n_i` (≥ 0 in contact; only with unilateral contact, else
+    /// +1), per angle `θ_s − |θ_k|` (≥ 0 inside the stops; +1 without stops). Used to locate the
+    /// switching instants inside a time step.
+    pub fn switching_functions(&self, x: &[f64]) -> [f64; 8 + N_ANGLES] {
+        let mut s = [1.0; 8 + N_ANGLES];
+        if self.unilateral {
+            let d = self.contact_deflections(x);
+            for i in 0..8 {
+                s[i] = self.contact_k[i] * d[i] + self.preload[i];
+            }
+        }
+        if self.stops_on {
+            for k in 0..N_ANGLES {
+                s[8 + k] = self.stop_angle[k] - x[k].abs();
+            }
+        }
+        s
     }
 
     /// Adds `B(x) = Σ_i J_Pi(x)ᵀ e2`, the generalized force of unit loads `e2` at P1..P8.
@@ -530,7 +655,17 @@ impl System {
                 let (s, c) = x[k].sin_cos();
                 delta += s * d[0] + c * d[1] - d[1];
             }
-            u += 0.5 * self.contact_k[i] * delta * delta;
+            let k = self.contact_k[i];
+            let n = self.preload[i];
+            u += if self.unilateral && k * delta < -n { -n * delta - 0.5 * n * n / k } else { 0.5 * k * delta * delta };
+        }
+        if self.stops_on {
+            for k in 0..N_ANGLES {
+                let g = x[k].abs() - self.stop_angle[k];
+                if g > 0.0 {
+                    u += 0.5 * self.stop_k[k] * g * g;
+                }
+            }
         }
         for &(a, b, le) in &self.cable_elements {
             let pa = a.map(|i| x[i]).unwrap_or(0.0);
@@ -548,14 +683,14 @@ impl System {
     /// no allocation; sin and cos of each angle evaluated once): the time integrator's kernel.
     /// Same equations as the generic `add_*` functions (checked against them in tests).
     pub fn residual_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: f64, out: &mut [f64]) {
-        self.residual_kernel(x, xd, xdd, &[f; 8], out, None);
+        self.residual_kernel(x, xd, xdd, &[f; 8], out, None, None);
     }
 
     /// [`Self::residual_into`] with a load of its own at every roller: `f[i]` e2 at P_{i+1}
     /// (the exact generalized force `Σ_i f_i J_Piᵀ e2`), e.g. the phased roller loads of a
     /// travelling wave or the harmonic balance's samples.
     pub fn residual_loads_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: &[f64; 8], out: &mut [f64]) {
-        self.residual_kernel(x, xd, xdd, f, out, None);
+        self.residual_kernel(x, xd, xdd, f, out, None, None);
     }
 
     /// The residual of [`Self::residual_into`] and, in the same pass over the 15 points (one
@@ -572,7 +707,7 @@ impl System {
     pub fn residual_tangent_loads_into(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: &[f64; 8], bp: f64, gp: f64, out: &mut [f64], tan: &mut AngleTangent) {
         tan.bp = bp;
         tan.gp = gp;
-        self.residual_kernel(x, xd, xdd, f, out, Some(tan));
+        self.residual_kernel(x, xd, xdd, f, out, Some(tan), None);
     }
 
     /// The angle components of `J_Piᵀ e2` for each roller i (column i): the generalized force
@@ -600,7 +735,8 @@ impl System {
     }
 
     #[inline(always)]
-    fn residual_kernel(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: &[f64; 8], out: &mut [f64], mut tan: Option<&mut AngleTangent>) {
+    #[allow(clippy::too_many_arguments)]
+    fn residual_kernel(&self, x: &[f64], xd: &[f64], xdd: &[f64], f: &[f64; 8], out: &mut [f64], mut tan: Option<&mut AngleTangent>, br: Option<&Branches>) {
         let n = self.n;
         let b0 = self.beam_dof();
         let mut sc = [(0.0f64, 1.0f64); 7];
@@ -645,17 +781,28 @@ impl System {
             }
             let contact = pi < 8;
             let mut fk = 0.0;
+            let mut lifted = false;
             if contact {
                 // contact spring i and load at P_i
                 let mut delta = v * g[1] - x[self.contact_dof[pi]];
                 for l in 0..3 {
                     delta += rds[l][1] - ch.links[l].1[1];
                 }
-                fk = self.contact_k[pi] * delta - f[pi];
+                let mut fs = self.contact_k[pi] * delta;
+                if self.unilateral {
+                    lifted = match br {
+                        Some(b) => b.lifted[pi],
+                        None => fs < -self.preload[pi],
+                    };
+                    if lifted {
+                        fs = -self.preload[pi];
+                    }
+                }
+                fk = fs - f[pi];
                 for l in 0..3 {
                     out[ch.links[l].0] += fk * e[l][1];
                 }
-                out[self.contact_dof[pi]] -= self.contact_k[pi] * delta;
+                out[self.contact_dof[pi]] -= fs;
                 gsum += fk * g[1];
             }
             let Some(t) = tan.as_deref_mut() else { continue };
@@ -693,7 +840,9 @@ impl System {
                 // Δ_i = v ĝ₂ − p_c + Σ (R d_l)₂ − d_l₂: ∂Δ/∂θ_l = (e_l)₂, ∂Δ/∂p_c = −1,
                 // ∂Δ/∂v = ĝ₂; rows f_k (e_l)₂ with ∂(e_l)₂/∂θ_l = −(R d_l)₂, row p_c −K Δ,
                 // tip row f_k ĝ₂ (all through x, factor β').
-                let kb = bp * self.contact_k[pi];
+                // lifted off: the force is the constant −n_i, slope 0 (only f_k's rows remain)
+                t.lifted[pi] = lifted;
+                let kb = if lifted { 0.0 } else { bp * self.contact_k[pi] };
                 for l in 0..3 {
                     let kl = ch.links[l].0;
                     for l2 in 0..3 {
@@ -722,6 +871,25 @@ impl System {
         for bb in 0..self.nb {
             out[b0 + bb] += xdd[b0 + bb] + self.m_tb * self.tip[bb] * vdd + self.beta4[bb] * x[b0 + bb] + self.tip[bb] * gsum;
         }
+        if self.stops_on {
+            // engaged end stops: k_s (θ ∓ θ_s) + c_s θ̇, slope β' k_s + γ' c_s on the diagonal
+            for k in 0..N_ANGLES {
+                let (th, s) = (x[k], self.stop_angle[k]);
+                let side = match br {
+                    Some(b) => b.stop[k],
+                    None => (th > s) as i8 - (th < -s) as i8,
+                };
+                let gap = match side {
+                    1 => th - s,
+                    -1 => th + s,
+                    _ => continue,
+                };
+                out[k] += self.stop_k[k] * gap + self.stop_c[k] * xd[k];
+                if let Some(t) = tan.as_deref_mut() {
+                    t.a[k][k] += t.bp * self.stop_k[k] + t.gp * self.stop_c[k];
+                }
+            }
+        }
     }
 
     /// Full exact residual `I + V + D ẋ + G − λ cos(Ωt) B` (for tests and the integrator).
@@ -733,6 +901,7 @@ impl System {
         for i in 0..self.n {
             r[i] += self.damping[i] * xd[i];
         }
+        self.add_stop_damping(x, xd, &mut r);
         if load != 0.0 {
             let mut b = vec![0.0; self.n];
             self.add_load(x, &mut b);

@@ -168,6 +168,35 @@ vertical: [number, number],
  * Length scale L_hb [m] (x is nondimensional: lengths in L_hb, angles in rad).
  */
 lengthScale: number, };
+export type ContactLaw = "bilateral" | "unilateral";
+export type ContactReport = { 
+/**
+ * Fraction of the window each roller P1..P8 is in contact (N_i ≥ 0), in [0, 1].
+ */
+contactFraction: [number, number, number, number, number, number, number, number], 
+/**
+ * Largest separation gap of each roller from the rope beyond the unloaded lining [mm]:
+ * the negative part of `N_i,static/k_i + L Δ_i` (`k_i` = contactStiffness), i.e. of the
+ * lining's total compression; 0 while in contact.
+ */
+maxGapMm: [number, number, number, number, number, number, number, number], 
+/**
+ * Largest contact force N_i [kN] in the contact phases that began with a landing inside
+ * the window (0: no landing).
+ */
+landingForceKn: [number, number, number, number, number, number, number, number], 
+/**
+ * Lift-offs per period of each roller.
+ */
+liftoffsPerPeriod: [number, number, number, number, number, number, number, number], 
+/**
+ * End-stop impacts per period of each hinge A1..A4, B1, B2, C.
+ */
+stopImpactsPerPeriod: [number, number, number, number, number, number, number], 
+/**
+ * Largest end-stop moment of each hinge [kN m] (0: never engaged).
+ */
+stopPeakMomentKnm: [number, number, number, number, number, number, number], };
 export type Continuation = "omega" | "lambda";
 export type Convergence = { 
 /**
@@ -1043,7 +1072,16 @@ staticLoads: StaticLoads,
  * `F cos Ωt e2` at every roller in phase (L_per → ∞). The paper's data give
  * L_per = 2π·0.028/7.5 L_hb = 0.02346 L_hb ([`crate::model::load::paper_l_per`]).
  */
-lPer: number, };
+lPer: number, 
+/**
+ * Contact law of the rollers, `"bilateral"` (default, the paper's) or `"unilateral"`
+ * ([`ContactLaw`]; SPEC §10, issue 23).
+ */
+contact: ContactLaw, 
+/**
+ * Balancer end stops ([`Stops`]; issue 26); absent: the defaults (5° travel).
+ */
+stops: Stops, };
 export type ParentRef = { 
 /**
  * Parent branch index.
@@ -1880,6 +1918,26 @@ maxDisplacement: number,
  */
 rollers: RollerStats, };
 export type Stop = "rangeEnd" | "branchPoint" | "loop" | "runaway" | "maxSteps" | "stepTooSmall";
+export type Stops = { 
+/**
+ * Stops on (default false, see above); false: the balancers rotate freely beyond any
+ * angle.
+ */
+enabled: boolean, 
+/**
+ * Travel θ_s of the hinges A1..A4, B1, B2, C before the buffer touches [rad], each in
+ * [0.001, 1.5].
+ */
+angle: [number, number, number, number, number, number, number], 
+/**
+ * Buffer stiffness k_s per hinge [N·m/rad], each in [1, 1e12].
+ */
+stiffness: [number, number, number, number, number, number, number], 
+/**
+ * Buffer damping c_s per hinge, active only while engaged [N·m·s/rad], each 0 or in
+ * [1e−9, 1e9] (default 0).
+ */
+damping: [number, number, number, number, number, number, number], };
 export type SweepLoad = "rollers" | "inPhase" | "travelling" | "mode";
 export type SweepPoint = { 
 /**
@@ -1939,7 +1997,11 @@ contactMin: [number, number, number, number, number, number, number, number],
 /**
  * Largest Δ_i over the window.
  */
-contactMax: [number, number, number, number, number, number, number, number], };
+contactMax: [number, number, number, number, number, number, number, number], 
+/**
+ * Contact and end-stop events over the window, in physical units ([`ContactReport`]).
+ */
+events: ContactReport, };
 export type SweepRollerLoads = { 
 /**
  * Per up point.
