@@ -368,8 +368,12 @@ pub fn time_sweep(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsVal
 /// `outputs` are Float64Array, `amplitudes`, `subAmplitudes`, `harmonicContent` Arrays of
 /// Float64Array, `multipliers` an Array (per point) of Float64Array [re0, im0, re1, im1, …],
 /// `stable` and `maxMultiplier` Arrays (null without stability). `onProgress(progress)`
-/// (optional) is called after every point with `{ branch, points, bigOmega, lambda }`;
-/// returning exactly `false` stops the continuation (the branch ends with stop "cancelled").
+/// (optional) is called after every point with `{ branch, points, bigOmega, lambda, stage,
+/// stabilitySteps, harmonics }` and, in between (before the first point, inside a point's
+/// Newton iterations and monodromy), about every 10 ms of work with the last report
+/// ([`crate::heartbeat`]); returning exactly `false` from any call stops the computation
+/// within one factorization (the branch ends with stop "cancelled"; measured natively at
+/// H = 25: 3–4 ms after the `false`).
 #[wasm_bindgen(js_name = periodicResponse, unchecked_return_type = "PeriodicResult")]
 pub fn periodic_response(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<PeriodicOptions>")] options: JsValue, #[wasm_bindgen(unchecked_param_type = "((progress: PeriodicProgress) => unknown) | undefined")] on_progress: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;
@@ -434,8 +438,9 @@ pub fn periodic_response(#[wasm_bindgen(unchecked_param_type = "Params")] params
 /// `instabilityTongue(params, options, onProgress)`: the exact period-doubling threshold of the
 /// Ω-periodic response near Ω ≈ 2ω_m ≈ ω_n (first PD of the force response at each Ω of a
 /// grid, the tip refined in Ω) against the asymptotic λ*(Ω). `onProgress({ done, total })`
-/// after each force response; returning exactly `false` stops the scan (the result holds what
-/// was done).
+/// after each force response and, inside one, about every 10 ms of work (the last report
+/// again, `{ done: 0, total }` before the first); returning exactly `false` stops the scan
+/// (the result holds what was done).
 #[wasm_bindgen(js_name = instabilityTongue, unchecked_return_type = "TongueResult")]
 pub fn instability_tongue(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "Partial<TongueOptions>")] options: JsValue, #[wasm_bindgen(unchecked_param_type = "((progress: TongueProgress) => unknown) | undefined")] on_progress: JsValue) -> Result<JsValue, JsError> {
     let p = params_in(&params)?;

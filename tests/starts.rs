@@ -57,3 +57,21 @@ fn a_load_no_periodic_response_reaches_is_named_with_what_to_try() {
     let o2 = PeriodicOptions { lambda: 0.9 * below, max_steps: 3, ..o };
     periodic_response(&c.params, &o2, &mut |_| true).expect("below the first fold");
 }
+
+/// Until the unilateral harmonic balance is wired (issue 23), an exact periodic call under
+/// `params.contact: "unilateral"` is refused before any computation, naming the field.
+#[test]
+fn harmonic_balance_under_the_unilateral_law_is_refused_by_name() {
+    let mut p = roller_battery::model::Params::default();
+    p.contact = roller_battery::model::params::ContactLaw::Unilateral;
+    let mut calls = 0;
+    let e = periodic_response(&p, &PeriodicOptions::default(), &mut |_| {
+        calls += 1;
+        true
+    })
+    .unwrap_err();
+    assert_eq!(e.field, "params.contact", "{}", e.message);
+    assert!(e.message.contains("timeSweep"), "{}", e.message);
+    // before any computation: not even the start reported progress
+    assert_eq!(calls, 0);
+}

@@ -600,6 +600,7 @@ fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
 /// the rest.
 pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnMut(&PeriodicProgress) -> bool) -> Result<PeriodicResult, ApiError> {
     let p = &o.load.params(p);
+    super::checks::check_bilateral(p)?;
     let c0 = prepare(p)?;
     let nmodes = c0.sys.n;
     let ck = check(o, nmodes)?;

@@ -126,6 +126,7 @@ pub struct TongueResult {
 /// Ω-periodic response near Ω ≈ 2ω_m ≈ ω_n against the asymptotic λ* ([`crate::harmonic::tongue`]).
 pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMut(usize, usize) -> bool) -> Result<TongueResult, ApiError> {
     let p = &o.load.params(p);
+    super::checks::check_bilateral(p)?;
     let c0 = prepare(p)?;
     let nm = c0.sys.n;
     let m = check_mode("options.m", o.m, nm)?;

@@ -31,6 +31,15 @@ export function buildCase(api, seed, i, { huge = true } = {}) {
     params.nb = 10;
     what.push('ne 400 nb 10');
   }
+  // the contact law and the end stops (issues 23, 26): both laws, stops on and off
+  if (r.chance(0.15)) {
+    params.contact = 'unilateral';
+    what.push('contact unilateral');
+  }
+  if (params.stops && r.chance(0.1)) {
+    params.stops.enabled = true;
+    what.push('stops on');
+  }
   const dofs = 7 + params.ne - 1 + params.nb;
   const quiet = entry.name === 'timeSweep' && r.chance(0.1); // sweep without a cancelling callback
   if (!quiet) {
