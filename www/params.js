@@ -9,6 +9,7 @@ import { parseQuantity } from './units.js';
 const P8 = ['P1', 'P2', 'P3', 'P4', 'P5', 'P6', 'P7', 'P8'];
 const A4 = ['A1', 'A2', 'A3', 'A4'];
 const B2 = ['B1', 'B2'];
+const HINGES = ['A1', 'A2', 'A3', 'A4', 'B1', 'B2', 'C'];
 export const FIELD_META = {
   dB: { group: 'geometry', label: 'dB: half distance B1–B2', unit: 'm', items: B2 },
   hB: { group: 'geometry', label: 'hB: drop of B below C', unit: 'm', items: B2 },
@@ -41,6 +42,16 @@ export const FIELD_META = {
   'staticLoads.perRoller': { group: 'rollers', label: 'N static: static loads per roller (all blank: from β)', unit: 'N', items: P8, optionalArray: 8 },
   'staticLoads.allowableLoad': { group: 'rollers', label: 'N allow: allowable roller load', unit: 'N' },
   lPer: { group: 'other', label: 'Lper: interwire distance of the roller loads (0: in phase)', unit: 'm' },
+  contact: {
+    group: 'contacts',
+    label: 'contact law of the linings',
+    unit: '–',
+    choice: [['bilateral', 'bilateral: the paper\'s springs, push and pull'], ['unilateral', 'unilateral: the rope lifts off (time sweeps only)']],
+  },
+  'stops.enabled': { group: 'stops', label: 'end stops of the balancers', unit: '–', choice: [['false', 'off (the paper)'], ['true', 'on']], boolean: true },
+  'stops.angle': { group: 'stops', label: 'θs: travel to the stop', unit: 'rad', items: HINGES },
+  'stops.stiffness': { group: 'stops', label: 'ks: stop stiffness', unit: 'N·m/rad', items: HINGES },
+  'stops.damping': { group: 'stops', label: 'cs: stop damping', unit: 'N·m·s/rad', items: HINGES },
 };
 
 export const GROUPS = [
@@ -51,6 +62,7 @@ export const GROUPS = [
   ['contacts', 'Contacts'],
   ['damping', 'Damping'],
   ['rollers', 'Roller loads (static, allowable)'],
+  ['stops', 'Balancer end stops'],
   ['other', 'Other'],
 ];
 
@@ -302,7 +314,8 @@ export class ParamEditor {
     const errors = [];
     for (const [path, f] of this.fields) {
       if (f.choice) {
-        setPath(params, path, f.inputs[0].value);
+        const v = f.inputs[0].value;
+        setPath(params, path, (FIELD_META[path] ?? {}).boolean ? v === 'true' : v);
         continue;
       }
       if (f.optional && f.inputs.every((inp) => inp.value.trim() === '')) {
