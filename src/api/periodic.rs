@@ -485,15 +485,15 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
         check_mode(&format!("options.modes[{i}]"), m, nmodes)?;
     }
     if o.harmonics < 1 || o.harmonics > 25 {
-        return Err(ApiError::option("options.harmonics", format!("must be an integer in [1, 25] (got {})", o.harmonics)));
+        return Err(ApiError::option("options.harmonics", format!("must be an integer in [1, 25] (got {})", num(o.harmonics as f64))));
     }
     let h = o.harmonics;
     let n = o.samples.unwrap_or(4 * h + 4);
     if n < 2 * h + 2 || n > 512 {
-        return Err(ApiError::option("options.samples", format!("must lie in [2H + 2, 512] = [{}, 512] (got {n})", 2 * h + 2)));
+        return Err(ApiError::option("options.samples", format!("must lie in [2H + 2, 512] = [{}, 512] (got {})", 2 * h + 2, num(n as f64))));
     }
     if o.subharmonic != 1 && o.subharmonic != 2 {
-        return Err(ApiError::option("options.subharmonic", format!("must be 1 or 2 (got {})", o.subharmonic)));
+        return Err(ApiError::option("options.subharmonic", format!("must be 1 or 2 (got {})", num(o.subharmonic as f64))));
     }
     let l = finite_opt("options.lambda", o.lambda)?;
     if !(l > 0.0) {
@@ -524,17 +524,17 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
         }
     }
     if o.max_steps < 2 || o.max_steps > 5000 {
-        return Err(ApiError::option("options.maxSteps", format!("must be an integer in [2, 5000] (got {})", o.max_steps)));
+        return Err(ApiError::option("options.maxSteps", format!("must be an integer in [2, 5000] (got {})", num(o.max_steps as f64))));
     }
     let ms = finite_opt("options.maxStep", o.max_step)?;
     if !(ms > 0.0 && ms <= 1.0) {
         return Err(ApiError::option("options.maxStep", format!("must lie in (0, 1] (got {})", num(ms))));
     }
     if o.stability_steps < 16 || o.stability_steps > 4096 {
-        return Err(ApiError::option("options.stabilitySteps", format!("must be an integer in [16, 4096] (got {})", o.stability_steps)));
+        return Err(ApiError::option("options.stabilitySteps", format!("must be an integer in [16, 4096] (got {})", num(o.stability_steps as f64))));
     }
     if o.stability_max_steps < 2 * o.stability_steps || o.stability_max_steps > 8192 {
-        return Err(ApiError::option("options.stabilityMaxSteps", format!("must be an integer in [2 stabilitySteps, 8192] = [{}, 8192] (got {})", 2 * o.stability_steps, o.stability_max_steps)));
+        return Err(ApiError::option("options.stabilityMaxSteps", format!("must be an integer in [2 stabilitySteps, 8192] = [{}, 8192] (got {})", num(2.0 * o.stability_steps as f64), num(o.stability_max_steps as f64))));
     }
     if let Some(wa) = o.frames_at {
         let wa = finite_opt("options.framesAt", wa)?;
@@ -546,7 +546,7 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
         }
     }
     if o.frame_samples < 1 || o.frame_samples > 1000 {
-        return Err(ApiError::option("options.frameSamples", format!("must be an integer in [1, 1000] (got {})", o.frame_samples)));
+        return Err(ApiError::option("options.frameSamples", format!("must be an integer in [1, 1000] (got {})", num(o.frame_samples as f64))));
     }
     let t = finite_opt("options.tolerance", o.tolerance)?;
     if !(t > 0.0 && t < 1.0) {

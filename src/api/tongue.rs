@@ -9,7 +9,7 @@ use crate::harmonic::outputs::full_coefficients;
 use crate::harmonic::model::{BatteryLoad, BatteryModel};
 use crate::harmonic::residual::Hb;
 use crate::model::Params;
-use crate::text::pair;
+use crate::text::{num, pair};
 use serde::{Deserialize, Serialize};
 
 /// Progress of [`instability_tongue`]: force responses done of the total.
@@ -135,16 +135,16 @@ pub fn instability_tongue(p: &Params, o: &TongueOptions, progress: &mut dyn FnMu
         return Err(ApiError::option("options.n", format!("must be above m (got m = {}, n = {})", o.m, o.n)));
     }
     if o.points < 2 || o.points > 200 {
-        return Err(ApiError::option("options.points", format!("must be an integer in [2, 200] (got {})", o.points)));
+        return Err(ApiError::option("options.points", format!("must be an integer in [2, 200] (got {})", num(o.points as f64))));
     }
     if o.refine > 40 {
-        return Err(ApiError::option("options.refine", format!("must be an integer in [0, 40] (got {})", o.refine)));
+        return Err(ApiError::option("options.refine", format!("must be an integer in [0, 40] (got {})", num(o.refine as f64))));
     }
     if o.harmonics < 1 || o.harmonics > 25 {
-        return Err(ApiError::option("options.harmonics", format!("must be an integer in [1, 25] (got {})", o.harmonics)));
+        return Err(ApiError::option("options.harmonics", format!("must be an integer in [1, 25] (got {})", num(o.harmonics as f64))));
     }
     if o.max_steps < 2 || o.max_steps > 5000 {
-        return Err(ApiError::option("options.maxSteps", format!("must be an integer in [2, 5000] (got {})", o.max_steps)));
+        return Err(ApiError::option("options.maxSteps", format!("must be an integer in [2, 5000] (got {})", num(o.max_steps as f64))));
     }
     let xi = super::checks::check_xi("options.xi", o.xi)?;
     let (l0, l1) = (finite_opt("options.lambdaRange[0]", o.lambda_range[0])?, finite_opt("options.lambdaRange[1]", o.lambda_range[1])?);
