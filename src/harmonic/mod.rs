@@ -18,6 +18,7 @@
 //! - [`stability`]: Floquet multipliers by the monodromy matrix and by Hill's method.
 
 pub mod basis;
+pub mod battery_unilateral;
 pub mod branch;
 pub mod condensation;
 pub mod convergence;
