@@ -119,3 +119,61 @@ fn sample_derivatives_equal_central_differences_with_lift_off_and_stops() {
     println!("checked {checked} samples, {lifted_seen} lifted rollers, {stops_seen} engaged stops");
     assert!(checked >= 10 && lifted_seen >= 10 && stops_seen >= 10, "{checked} {lifted_seen} {stops_seen}");
 }
+
+/// The largest |difference| of the full coefficients (DOF order) of the two condensations'
+/// solutions (the new model under `contact`, BatteryModel under bilateral contact), relative to the largest coefficient, with the new model's lift-off margin.
+fn compare_with_battery_model(contact: ContactLaw, h: usize, n: usize, lambda: f64, omegas: &[f64]) -> Vec<(f64, f64, f64)> {
+    // BatteryModel is exact for bilateral contact only (its interface forces are evaluated at
+    // y = 0, where a unilateral kernel would clip): the reference is always the bilateral one
+    let (sys_b, lin_b) = system(ContactLaw::Bilateral, false);
+    let (sys, lin) = system(contact, false);
+    let old = BatteryModel::new(&sys_b, &lin_b, BatteryLoad::rollers_in_phase());
+    let new = UnilateralBatteryModel::new(&sys, &lin, BatteryLoad::rollers_in_phase());
+    let (hb_old, hb_new) = (Hb::new(&old, h, n, 1), Hb::new(&new, h, n, 1));
+    // each followed independently from rest at 0.30 in steps of 0.01 (the lower branch)
+    let (mut zo, mut zn) = (vec![0.0; hb_old.dim()], vec![0.0; hb_new.dim()]);
+    let mut out = Vec::new();
+    let mut w = 0.30;
+    let last = omegas.iter().fold(0.0f64, |m, v| m.max(*v));
+    for _ in 0..=20 {
+        if w > last + 1e-9 {
+            break;
+        }
+        zo = solve_fixed(&hb_old, &zo, w, lambda, 1e-12, 1e-12, 40).expect("BatteryModel converges").z;
+        zn = solve_fixed(&hb_new, &zn, w, lambda, 1e-12, 1e-12, 40).expect("UnilateralBatteryModel converges").z;
+        if omegas.iter().any(|o| (o - w).abs() < 1e-9) {
+            let xo = full_coefficients(&hb_old, &zo, w, lambda).unwrap();
+            let xn = new.full_coefficients(&hb_new, &zn, w, lambda).unwrap();
+            let scale = xo.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let diff = xo.iter().zip(&xn).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            let margin = lift_off_margin(&hb_new, &zn, w, lambda).unwrap().0;
+            println!("{contact:?} H {h} N {n} λ {lambda} Ω {w:.2}: max |x| {scale:.3e}, difference {:.2e} relative, lift-off margin {margin:.3e}", diff / scale);
+            out.push((w, diff / scale, margin));
+        }
+        w = (w * 100.0 + 1.0).round() / 100.0;
+    }
+    assert_eq!(out.len(), omegas.len());
+    out
+}
+
+#[test]
+fn bilateral_contact_gives_the_battery_model_solution() {
+    for (h, n) in [(7, 32), (15, 128)] {
+        for (lambda, omegas) in [(1e-3, &[0.30, 0.34, 0.36, 0.40][..]), (8.27e-3, &[0.30, 0.34][..])] {
+            for (w, d, _) in compare_with_battery_model(ContactLaw::Bilateral, h, n, lambda, omegas) {
+                assert!(d < 1e-9, "H {h} λ {lambda} Ω {w}: {d:e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn unilateral_contact_below_lift_off_gives_the_battery_model_solution() {
+    for (lambda, omegas) in [(1e-3, &[0.30, 0.34, 0.36, 0.40][..]), (8.27e-3, &[0.30, 0.34][..])] {
+        for (w, d, margin) in compare_with_battery_model(ContactLaw::Unilateral, 15, 128, lambda, omegas) {
+            // every roller stays in contact there (else the solutions may differ)
+            assert!(margin > 0.0, "λ {lambda} Ω {w}: a roller lifts off ({margin:e})");
+            assert!(d < 1e-9, "λ {lambda} Ω {w}: {d:e}");
+        }
+    }
+}
