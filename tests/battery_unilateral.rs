@@ -177,3 +177,156 @@ fn unilateral_contact_below_lift_off_gives_the_battery_model_solution() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Beyond lift-off at the paper's load.
+
+use roller_battery::harmonic::convergence::{convergence_report, harmonic_amplitude};
+use roller_battery::harmonic::damped_newton::solve_damped;
+use roller_battery::harmonic::outputs::{initial_state, state_at};
+use roller_battery::integrator::{GenAlpha, GenAlphaOptions};
+
+const LAMBDA: f64 = 8.27e-3;
+
+/// The unilateral solution at each of `targets` (ascending), followed by damped Newton from rest at
+/// 0.30 in steps of at most 0.005 (the lower branch), with the bilateral model's solution at
+/// the same Ω (same H, N) for the lift-off margin of the bilateral orbit.
+fn lower_branch<'a>(hb: &Hb<'a, UnilateralBatteryModel<'a>>, hb_bil: &Hb<'a, UnilateralBatteryModel<'a>>, targets: &[f64]) -> Vec<(f64, Vec<f64>, Vec<f64>)> {
+    let (mut z, mut zb) = (vec![0.0; hb.dim()], vec![0.0; hb.dim()]);
+    let mut w = 0.30;
+    let mut out = Vec::new();
+    for &t in targets {
+        for _ in 0..200 {
+            let next = if t - w > 0.005 { w + 0.005 } else { t };
+            z = solve_damped(hb, &z, next, LAMBDA, 1e-11, 1e-10, 1e-12, 100).unwrap_or_else(|| panic!("unilateral Newton at Ω {next}")).z;
+            zb = solve_fixed(hb_bil, &zb, next, LAMBDA, 1e-12, 1e-12, 60).unwrap_or_else(|| panic!("bilateral Newton at Ω {next}")).z;
+            w = next;
+            if w == t {
+                break;
+            }
+        }
+        out.push((w, z.clone(), zb.clone()));
+    }
+    out
+}
+
+/// Integration of the exact unilateral equations (event-located generalized-α) from the HB
+/// state at t = 0 for `periods` periods at T/spp: the first-harmonic amplitude of angle `k`
+/// over the last `last` periods, the largest |x(t) − x_HB(t)| over the last period relative to
+/// max |x_HB|, and the smallest unclipped contact force over the last period.
+fn integrate_from(sys: &System, lin: &Linear, x_hb: &[f64], h: usize, w: f64, periods: usize, spp: usize, last: usize, k: usize) -> (f64, f64, f64) {
+    let n = sys.n;
+    let (x0, v0) = initial_state(h, x_hb, n, w);
+    let per = 2.0 * std::f64::consts::PI / w;
+    let go = GenAlphaOptions { rho_inf: 0.8, h: per / spp as f64, tol: 1e-10, atol: 1e-14, max_iter: 30, refresh_after: 5 };
+    let mut ig = GenAlpha::new(sys, lin, go, LAMBDA, w);
+    ig.set_state(0.0, &x0, &v0).unwrap();
+    let (mut sc, mut ss) = (0.0, 0.0);
+    let (mut dev, mut xmax, mut nmin) = (0.0f64, 0.0f64, f64::INFINITY);
+    for step in 0..periods * spp {
+        ig.step().unwrap_or_else(|e| panic!("integration at Ω {w}: {e}"));
+        if step >= (periods - last) * spp {
+            let ph = w * ig.t;
+            sc += ig.x[k] * ph.cos();
+            ss += ig.x[k] * ph.sin();
+        }
+        if step >= (periods - 1) * spp {
+            let xr = state_at(h, x_hb, n, (w * ig.t).rem_euclid(2.0 * std::f64::consts::PI));
+            for i in 0..n {
+                dev = dev.max((ig.x[i] - xr[i]).abs());
+                xmax = xmax.max(xr[i].abs());
+            }
+            nmin = sys.contact_margins(&ig.x).iter().fold(nmin, |m, v| m.min(*v));
+        }
+    }
+    (2.0 * sc.hypot(ss) / (last * spp) as f64, dev / xmax, nmin)
+}
+
+#[test]
+fn lift_off_solution_is_clipped_and_equals_the_integration() {
+    let (sys, lin) = system(ContactLaw::Unilateral, false);
+    let (sys_b, lin_b) = system(ContactLaw::Bilateral, false);
+    let model = UnilateralBatteryModel::new(&sys, &lin, BatteryLoad::rollers_in_phase());
+    let model_b = UnilateralBatteryModel::new(&sys_b, &lin_b, BatteryLoad::rollers_in_phase());
+    let (h, n) = (21, 512);
+    let (hb, hb_b) = (Hb::new(&model, h, n, 1), Hb::new(&model_b, h, n, 1));
+    let nq = model.nq();
+    // the lift-off stretches of the lower branch (the bilateral orbit's margin < 0 there)
+    let targets = [0.3336, 0.3568];
+    for (w, z, zb) in lower_branch(&hb, &hb_b, &targets) {
+        let mb = lift_off_margin(&hb_b, &zb, w, LAMBDA).unwrap();
+        let mu = lift_off_margin(&hb, &z, w, LAMBDA).unwrap();
+        assert!(mb.0 < 0.0, "Ω {w}: the bilateral orbit does not lift off ({:e})", mb.0);
+        assert!(mu.0 < 0.0, "Ω {w}: the unilateral orbit does not lift off ({:e})", mu.0);
+        // the contact forces the model applies are the clipped ones: ≥ 0 at every sample
+        // (N_i/f_c = max(0, n_i + K_i Δ_i)), zero exactly where the argument is negative
+        let x = model.full_coefficients(&hb, &z, w, LAMBDA).unwrap();
+        let mut worst_clip: f64 = 0.0;
+        let mut open = 0;
+        for s in 0..n {
+            let xs = state_at(h, &x, sys.n, 2.0 * std::f64::consts::PI * s as f64 / n as f64);
+            // the kernel's force on p_c(i) is −F_i, F_i = max(K_i Δ_i, −n_i): N_i = F_i + n_i
+            let mut r = vec![0.0; sys.n];
+            let zero = vec![0.0; sys.n];
+            sys.residual_loads_into(&xs, &zero, &zero, &[0.0; 8], &mut r);
+            let margins = sys.contact_margins(&xs);
+            for i in 0..8 {
+                let cable = {
+                    let mut rc = vec![0.0; sys.n];
+                    sys_b.residual_loads_into(&xs, &zero, &zero, &[0.0; 8], &mut rc);
+                    // bilateral row: cable − K_iΔ_i; unilateral row: cable − F_i
+                    rc[sys.contact_dof[i]] + sys.contact_k[i] * sys.contact_deflections(&xs)[i]
+                };
+                let f = cable - r[sys.contact_dof[i]];
+                let nforce = f + sys.preload[i];
+                assert!(nforce >= -1e-15, "Ω {w}: N_{i} = {nforce:e} < 0");
+                worst_clip = worst_clip.max((nforce - margins[i].max(0.0)).abs());
+                open += (margins[i] < 0.0) as usize;
+            }
+        }
+        assert!(worst_clip < 1e-12 * sys.preload[0], "Ω {w}: clipping {worst_clip:e}");
+        let a_hb = harmonic_amplitude(&z, nq, 1, 6);
+        let a_bil = harmonic_amplitude(&zb, nq, 1, 6);
+        println!("Ω {w}: φ bilateral {:.3e}, unilateral {:.3e} (roller {}), open samples {open}/{}; a1(θC) unilateral HB {a_hb:.6e}, bilateral HB {a_bil:.6e} (rel {:.2e})", mb.0, mu.0, mu.1, 8 * n, (a_bil - a_hb).abs() / a_hb);
+        if w > 0.35 {
+            // next to the fold that ends the lower branch at ≈ 0.3569: the integration from this
+            // orbit leaves it (without stops a released balancer runs away after ≈ 420 periods;
+            // measured, see docs/VALIDATION.md): no comparison here
+            continue;
+        }
+        // the integration from the HB state stays on it (600 periods at T/1024)
+        let t0 = std::time::Instant::now();
+        let (a_int, dev, nmin) = integrate_from(&sys, &lin, &x, h, w, 600, 1024, 20, 6);
+        println!("Ω {w}: integration a1(θC) {a_int:.6e} (rel to HB {:.2e}), orbit deviation {dev:.2e}, integrated min margin {nmin:.3e}; {:.1} s", (a_int - a_hb).abs() / a_hb, t0.elapsed().as_secs_f64());
+        assert!((a_int - a_hb).abs() < 1e-2 * a_hb, "Ω {w}: amplitude {a_int:e} vs HB {a_hb:e}");
+        assert!(dev < 1e-2, "Ω {w}: orbit deviation {dev:e}");
+        assert!(nmin < 0.0, "Ω {w}: the integrated orbit does not lift off");
+    }
+}
+
+#[test]
+fn convergence_in_harmonics_and_samples_at_a_lift_off_point() {
+    let (sys, lin) = system(ContactLaw::Unilateral, false);
+    let (sys_b, lin_b) = system(ContactLaw::Bilateral, false);
+    let model = UnilateralBatteryModel::new(&sys, &lin, BatteryLoad::rollers_in_phase());
+    let model_b = UnilateralBatteryModel::new(&sys_b, &lin_b, BatteryLoad::rollers_in_phase());
+    let w = 0.3336;
+    let mut rows = Vec::new();
+    for (h, n) in [(15, 256), (21, 512), (35, 1024)] {
+        let (hb, hb_b) = (Hb::new(&model, h, n, 1), Hb::new(&model_b, h, n, 1));
+        let (_, z, _) = lower_branch(&hb, &hb_b, &[w]).pop().unwrap();
+        let t0 = std::time::Instant::now();
+        let r = convergence_report(&hb, &z, w, LAMBDA, 10, 1, 6).expect("re-solves converge");
+        println!(
+            "H {h} N {n}: a1(θC) {:.8e} φ {:.5e}; H+10: δa {:.2e} δφ {:.2e}; 2N: δa {:.2e} δφ {:.2e} ({:.1} s)",
+            r.runs[0].amplitude, r.runs[0].margin, r.amplitude_h, r.margin_h, r.amplitude_n, r.margin_n, t0.elapsed().as_secs_f64()
+        );
+        rows.push(r);
+    }
+    // the amplitude has converged to 1e-4 at (21, 512) and beyond; the changes fall as the
+    // discretization grows
+    for r in &rows[1..] {
+        assert!(r.amplitude_h < 1e-4 && r.amplitude_n < 1e-4, "{r:?}");
+    }
+    assert!(rows[2].amplitude_h <= rows[0].amplitude_h && rows[2].amplitude_n <= rows[0].amplitude_n, "{rows:?}");
+}

@@ -22,6 +22,7 @@ pub mod battery_unilateral;
 pub mod branch;
 pub mod condensation;
 pub mod convergence;
+pub mod damped_newton;
 pub mod fft;
 pub mod model;
 pub mod options;
