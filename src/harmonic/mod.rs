@@ -13,6 +13,8 @@
 //!   period-doubling threshold over Ω;
 //! - [`options`]: H and the number of AFT samples N (its own option), checked;
 //!   [`fft`]: the AFT transforms by the real FFT for large N;
+//! - [`battery_unilateral`]: the roller battery with the clipped contacts in the nonlinear rows
+//!   (unilateral contact law); [`damped_newton`]: Newton with a line search for stiff contacts;
 //! - [`unilateral`]: one-sided (clipped) springs in the AFT samples, the lift-off test
 //!   function; [`convergence`]: the (H + ΔH, N) and (H, 2N) check of a solution; [`piecewise_rk`] and [`shooting`]: the event-located time-domain reference;
 //! - [`stability`]: Floquet multipliers by the monodromy matrix and by Hill's method.
