@@ -330,3 +330,35 @@ fn convergence_in_harmonics_and_samples_at_a_lift_off_point() {
     }
     assert!(rows[2].amplitude_h <= rows[0].amplitude_h && rows[2].amplitude_n <= rows[0].amplitude_n, "{rows:?}");
 }
+
+#[test]
+fn harmonic_balance_jacobian_equals_central_differences_with_lift_off() {
+    use roller_battery::harmonic::residual::Want;
+    let (sys, lin) = system(ContactLaw::Unilateral, true);
+    let model = UnilateralBatteryModel::new(&sys, &lin, BatteryLoad::rollers_in_phase());
+    let hb = Hb::new(&model, 5, 64, 1);
+    let nq = model.nq();
+    let nh = hb.basis.nh();
+    // a state whose contacts open over part of the period (margin < 0) with stops engaged
+    let z: Vec<f64> = (0..nq * nh).map(|i| 0.004 * ((i as f64 * 0.731).sin() + 0.3) / (1.0 + (i / nq) as f64) * if i % nq < 7 { 20.0 } else { 1.0 }).collect();
+    let (w, l) = (0.3336, LAMBDA);
+    let m = lift_off_margin(&hb, &z, w, l).unwrap();
+    assert!(m.0 < 0.0, "no lift-off in the test state ({:e})", m.0);
+    let e = hb.eval(&z, w, l, Want { jac: true, d_omega: true, d_lambda: true }).unwrap();
+    let j = e.jac.clone().unwrap();
+    let scale = j.amax();
+    let eps = 1e-7;
+    let mut worst: f64 = 0.0;
+    for c in 0..z.len() {
+        let (mut zp, mut zm) = (z.clone(), z.clone());
+        zp[c] += eps;
+        zm[c] -= eps;
+        let fd = (hb.eval(&zp, w, l, Want::default()).unwrap().r - hb.eval(&zm, w, l, Want::default()).unwrap().r) / (2.0 * eps);
+        worst = worst.max((fd - j.column(c)).amax());
+    }
+    let dl = e.d_lambda.unwrap();
+    let fd_l = (hb.eval(&z, w, l + 1e-6, Want::default()).unwrap().r - hb.eval(&z, w, l - 1e-6, Want::default()).unwrap().r) / 2e-6;
+    println!("margin {:.3e}: Jacobian vs FD {worst:.2e} of {scale:.2e}; dR/dλ {:.2e} of {:.2e}", m.0, (&fd_l - &dl).amax(), dl.amax());
+    assert!(worst < 1e-6 * scale, "Jacobian vs FD: {worst:e} (scale {scale:e})");
+    assert!((&fd_l - &dl).amax() < 1e-6 * dl.amax());
+}
