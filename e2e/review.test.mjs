@@ -29,7 +29,7 @@ async function edit(page, sel, value) {
 const visibleErrors = (page) => page.$$eval('.field-error', (es) => es.filter((e) => !e.hidden).map((e) => `${e.id}: ${e.textContent}`));
 const frcOmega = (page) => page.evaluate(() => {
   const d = document.querySelector('[data-plot-id="pr.frc"] .plot');
-  const xs = d.data.filter((t) => /^branch/.test(t.name ?? '')).flatMap((t) => Array.from(t.x));
+  const xs = d.data.filter((t) => /^asymptotic \(eq\. 33\)/.test(t.name ?? '')).flatMap((t) => Array.from(t.x));
   return [Math.min(...xs), Math.max(...xs)];
 });
 

@@ -356,7 +356,7 @@ export function comparisonMarks(comparison, { showlegend = true } = {}) {
   const y = comparison.asymptotic.map((a, i) => (bad[i] && a !== null ? a : null));
   if (!y.some((v) => v !== null)) return [];
   return [{
-    type: 'scatter', mode: 'lines', name: `asymptotic off the exact stable branch by > ${fmt(100 * tol, 3)} % (shaded: Ω ranges)`, legendgroup: 'exact-cmp', showlegend,
+    type: 'scatter', mode: 'lines', name: `asymptotic off the exact stable branch by > ${fmt(100 * tol, 3)} %`, legendgroup: 'exact-cmp', showlegend,
     x: Array.from(comparison.bigOmega), y, connectgaps: false,
     line: { color: MARK, width: 9 }, hoverinfo: 'skip',
   }];

@@ -295,7 +295,7 @@ export function createInternalView(ctx) {
     const wf = rf ? validityWarnings({ kind: 'internal', result: rf, state }) : [];
     const wq = rq ? validityWarnings({ kind: 'internal', result: rq, state, lambda: qo.lambda }) : [];
     force.setWarnings(wf);
-    ratio.setWarnings(wf);
+    ratio.setWarnings(wf, { box: false }); // the force response's, said above it once
     freq.setWarnings(wq);
     ctx.rb.validity = { ...(ctx.rb.validity ?? {}), internalForce: wf, internalFrequency: wq };
     for (const [w, what] of [[wf, 'Force response'], [wq, 'Frequency response']]) if (w.length) summary.appendChild(el('span', { class: 'summary-warning', text: `⚠ ${what} ${validitySummary(w)}` }));

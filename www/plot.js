@@ -159,6 +159,9 @@ export function placeLegendAndAxes(layout) {
   const L = { ...layout };
   const lg = L.legend;
   if (lg && lg.orientation === 'h' && lg.y < 0) L.legend = { ...lg, yref: 'container', y: 0, yanchor: 'bottom' };
+  // no 10 px gap after every legend group (one entry each here): a legend of a few entries
+  // took half the figure's height from the axes
+  if (L.legend && L.legend.tracegroupgap === undefined) L.legend = { ...L.legend, tracegroupgap: 0 };
   for (const k of Object.keys(L)) if (/^[xy]axis\d*$/.test(k) && L[k].automargin === undefined) L[k] = { ...L[k], automargin: true };
   if (!L.xaxis) L.xaxis = { automargin: true };
   if (!L.yaxis) L.yaxis = { automargin: true };
@@ -239,6 +242,7 @@ export class PlotCard {
       this.applyHeight(n.height ?? this.baseHeight);
     } else if (this.narrow) this.applyHeight(this.baseHeight);
     if (this.units && engineering()) ({ traces, layout } = toEngineering(traces, layout, this.units));
+    layout = roomForLabels(traces, layout);
     if (this.warnings.length) {
       // above the axes, at the left, in a top margin grown for it: never over a curve or a fold
       const err = this.warnings.some((w) => w.level === 'error');
@@ -280,12 +284,16 @@ export class PlotCard {
     this.resizeOnFlush = true;
   }
 
-  /** Validity warnings of the figure's result ([{ level, text }], validity.js): shown above it and on it. */
-  setWarnings(list) {
+  /**
+   * Validity warnings of the figure's result ([{ level, text }], validity.js): shown above it
+   * and on it. `box: false`: on the figure only (the same warnings stand above another card of
+   * the view, said once per view).
+   */
+  setWarnings(list, { box = true } = {}) {
     this.warnings = list ?? [];
     this.warningLine.textContent = `⚠ Outside the model's validity: ${this.warnings.map((w) => w.short ?? w.text).join('; ')}`;
     this.warningText.textContent = this.warnings.map((w) => w.text).join('\n');
-    this.warning.hidden = this.warnings.length === 0;
+    this.warning.hidden = this.warnings.length === 0 || !box;
     this.card.classList.toggle('warned', this.warnings.length > 0);
   }
 
@@ -343,6 +351,60 @@ export class PlotCard {
     }
     Plotly.Plots.resize(this.plotDiv);
   }
+}
+
+/**
+ * Room for the labels of labelled points (traces drawn with `mode: '…text'`) inside the plot
+ * area: on each linear axis of such a trace with no range of its own, a range that fits every
+ * curve of that axis (so the curves fill the plot) with a margin above the highest point for a
+ * label drawn on top, and at the left / right where a label stands near the edge. Plotly's
+ * autorange pads for markers, not for text: a label at the top of the data was drawn over the
+ * axes' frame, cut off or under the validity label.
+ */
+export function roomForLabels(traces, layout) {
+  const axesOf = (t) => [`xaxis${(t.xaxis ?? 'x').slice(1)}`, `yaxis${(t.yaxis ?? 'y').slice(1)}`];
+  const labelled = traces.filter((t) => t.visible !== false && /text/.test(t.mode ?? '') && Array.isArray(t.text) && t.text.some((s) => s));
+  if (!labelled.length) return layout;
+  const L = { ...layout };
+  const free = (a) => { const o = L[a] ?? {}; return !Array.isArray(o.range) && o.autorange === undefined && (o.type ?? 'linear') === 'linear'; };
+  const extent = (a, xy, list) => {
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (const t of list) {
+      if (axesOf(t)[xy === 'x' ? 0 : 1] !== a) continue;
+      for (const v of t[xy] ?? []) if (typeof v === 'number' && Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
+    }
+    return hi >= lo ? [lo, hi] : null;
+  };
+  const done = new Set();
+  for (const t of labelled) {
+    const [xa, ya] = axesOf(t);
+    const curves = traces.filter((q) => q.visible !== false);
+    if (free(ya) && !done.has(ya)) {
+      const e = extent(ya, 'y', curves);
+      if (e) {
+        const span = e[1] - e[0] || Math.abs(e[1]) || 1;
+        const tozero = (L[ya]?.rangemode ?? '') === 'tozero';
+        // a label beside a point at the bottom needs room below it too (half its height)
+        const p = extent(ya, 'y', labelled);
+        const low = p && p[0] < e[0] + 0.08 * span ? 0.1 : 0.04;
+        const lo = tozero && !(low > 0.04) ? Math.min(0, e[0]) : Math.min(tozero ? 0 : e[0], e[0]) - low * span;
+        L[ya] = { ...(L[ya] ?? {}), range: [lo, e[1] + 0.22 * span] };
+      }
+      done.add(ya);
+    }
+    if (free(xa) && !done.has(xa)) {
+      const e = extent(xa, 'x', curves);
+      const p = extent(xa, 'x', labelled);
+      if (e && p) {
+        const span = e[1] - e[0] || Math.abs(e[1]) || 1;
+        const near = 0.1 * span;
+        L[xa] = { ...(L[xa] ?? {}), range: [e[0] - (p[0] < e[0] + near ? 0.07 : 0.02) * span, e[1] + (p[1] > e[1] - near ? 0.07 : 0.02) * span] };
+      }
+      done.add(xa);
+    }
+  }
+  return L;
 }
 
 /**

@@ -130,10 +130,14 @@ export function createPrimaryView(ctx) {
     const tr = [];
     const curves = [];
     const ax = (t) => ({ ...t, xaxis: xa, yaxis: ya });
-    r.branches.forEach((b, i) => {
+    // one legend entry for the asymptotic curve (its branches in one colour, the branch in the
+    // hover): one entry per kind of curve, not per branch
+    let asymShown = false;
+    r.branches.forEach((b) => {
       const y = key === 'a' ? b.a : b.outputs ? b.outputs[key] : null;
       if (!y) return;
-      tr.push(...branchTraces(b.bigOmega, y, b.stable, { name: `branch ${b.index + 1}`, color: COLORS[i % 2 === 0 ? 0 : 1], showlegend }).map(ax));
+      tr.push(...branchTraces(b.bigOmega, y, b.stable, { name: 'asymptotic (eq. 33)', hover: `asymptotic (eq. 33), branch ${b.index + 1}`, legendgroup: 'asymptotic', color: COLORS[0], showlegend: showlegend && !asymShown }).map(ax));
+      asymShown = true;
       curves.push({ name: `${key} branch ${b.index + 1}`, columns: { bigOmega: b.bigOmega, sigma: b.sigma, [key]: y, stable: b.stable, ...(b.rollers ? { liftOffMargin: b.rollers.margin, withinModel: b.rollers.valid } : {}) } });
     });
     // points where a roller's force reaches zero: outside the model, marked
@@ -171,7 +175,7 @@ export function createPrimaryView(ctx) {
       fy.push(y);
     }
     if (fx.length) {
-      tr.push(ax({ type: 'scatter', mode: 'markers+text', name: 'folds', showlegend, x: fx, y: fy, text: fx.map((_, i) => `F${i + 1}`), textposition: 'middle right', marker: { symbol: 'x', size: 10, color: '#000' }, hovertemplate: 'fold Ω=%{x:.5g}, %{y:.4g}<extra></extra>' }));
+      tr.push(ax({ type: 'scatter', mode: 'markers+text', name: 'asymptotic folds', showlegend, x: fx, y: fy, text: fx.map((_, i) => `F${i + 1}`), textposition: 'middle right', marker: { symbol: 'x', size: 10, color: '#000' }, hovertemplate: 'fold Ω=%{x:.5g}, %{y:.4g}<extra></extra>' }));
       curves.push({ name: `${key} folds`, columns: { bigOmega: fx, [key]: fy } });
     }
     const ex = exact.traces(key, xa, ya, showlegend);
@@ -305,7 +309,8 @@ export function createPrimaryView(ctx) {
     exact.overlay.sync(state);
     const warns = validityWarnings({ kind: 'primary', result: r, state, lambda: exc.lambda });
     frc.setWarnings(warns);
-    outputs.setWarnings(warns);
+    // said once per view (above the FRC); on the P8/A2/B1/C figure only its on-figure label
+    outputs.setWarnings(warns, { box: false });
     ctx.rb && (ctx.rb.validity = { ...(ctx.rb.validity ?? {}), primary: warns });
     drawFrcs();
     // summary + configurations at Ω
