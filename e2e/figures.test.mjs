@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launch, openPage, settled, figureOverlaps } from './helpers.mjs';
+import { launch, openPage, settled, figureOverlaps, lowContrastText } from './helpers.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const SHOTS = join(ROOT, 'artifacts', 'screenshots');
@@ -99,9 +99,141 @@ test('item 3: the exact overlay on the Primary view: curves fill the plot, one l
   }
   assert.deepEqual(problems, []);
   assert.deepEqual(await figureOverlaps(page, { root: '#view-primary' }), []);
+  // the exact overlay's labels (LP, PD, …) at WCAG AA contrast too
+  assert.deepEqual(await lowContrastText(page, { root: '#view-primary' }), []);
   // the validity box above the figures once per view (each figure keeps its label)
   const boxes = await page.$$eval('#view-primary .plot-warning', (ws) => ws.filter((w) => !w.hidden && w.offsetParent !== null).length);
   assert.equal(boxes, 1, 'one validity box in the Primary view');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/** Tick values (data units) and label texts of every axis of figure `id` whose title matches `title`. */
+const ticks = (page, id, title) => page.evaluate(({ id, title }) => {
+  const gd = document.querySelector(`[data-plot-id="${id}"] .plot`);
+  const fl = gd._fullLayout;
+  const out = [];
+  for (const a of Object.keys(fl).filter((k) => /^[xy]axis\d*$/.test(k))) {
+    const ax = fl[a];
+    if (!new RegExp(title).test(ax.title?.text ?? '')) continue;
+    const sel = `.${ax._id}tick text`;
+    const labels = [...gd.querySelectorAll(sel)].map((t) => t.textContent).filter((t) => t.trim());
+    out.push({ axis: a, title: ax.title.text, log: ax.type === 'log', values: (ax._vals ?? []).map((v) => (ax.type === 'log' ? 10 ** v.x : v.x)), labels });
+  }
+  return out;
+}, { id, title });
+
+const SUPERS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+/** "2×10⁻³" → 0.002, "10²" → 100, "1" → 1; NaN for any other form (0.01, 5e-3). */
+function readPower(t) {
+  const m = /^(?:([1-9])×)?10([⁻]?[⁰¹²³⁴⁵⁶⁷⁸⁹]*)$/.exec(t.replace('−', '⁻'));
+  if (t === '1') return 1;
+  if (!m) return NaN;
+  const e = m[2] === '' ? 1 : Number(m[2].replace('⁻', '-').replace(/[⁰¹²³⁴⁵⁶⁷⁸⁹]/g, (c) => SUPERS.indexOf(c)));
+  return Number(m[1] ?? 1) * 10 ** e;
+}
+const mantissa = (v) => Number((v / 10 ** Math.floor(Math.log10(v) + 1e-9)).toPrecision(6));
+
+test('item 7: log axes tick at 1, 2, 5 × 10ⁿ labelled 10ⁿ (Fig. 9b, the 2:1 force response), never 0.01 / 5e-3 mixtures', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=internal', { viewport: { width: 1400, height: 900 } });
+  const all = [...(await ticks(page, 'ir.ratio', '.')), ...(await ticks(page, 'ir.force', 'λ'))].filter((a) => a.log);
+  assert.ok(all.length >= 3, JSON.stringify(all));
+  for (const a of all) {
+    assert.ok(a.labels.length >= 2, `${a.axis} ${a.title}: ${a.labels}`);
+    assert.equal(a.labels.length, a.values.length);
+    a.labels.forEach((t, i) => {
+      const v = readPower(t);
+      assert.ok(Math.abs(v / a.values[i] - 1) < 1e-9, `${a.title}: label ${t} at ${a.values[i]}`);
+      assert.ok([1, 2, 5].includes(mantissa(a.values[i])), `${a.title}: tick at ${a.values[i]}`);
+    });
+    // one form per axis: all at powers of ten when the axis spans two of them
+    const m = a.values.map(mantissa);
+    if (m.filter((x) => x === 1).length >= 2) assert.ok(m.every((x) => x === 1), `${a.title}: ${a.labels}`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('item 7: in engineering units every km/h axis has round ticks (a step of 1, 2 or 5 × 10ⁿ)', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=primary', { viewport: { width: 1400, height: 900 } });
+  const n = await page.evaluate(() => window.__rb.recomputes.length);
+  await page.selectOption('#units', 'eng');
+  await page.waitForFunction((k) => window.__rb.recomputes.length > k, n, { timeout: 60000 }).catch(() => {});
+  await settled(page);
+  let seen = 0;
+  for (const v of ['primary', 'internal', 'loads', 'speedmap']) {
+    await page.click(`#tab-${v}`);
+    await settled(page);
+    const ids = await page.$$eval(`#view-${v} [data-plot-id] .js-plotly-plot`, (ds) => ds.filter((d) => d.offsetParent !== null).map((d) => d.closest('[data-plot-id]').dataset.plotId));
+    for (const id of ids) {
+      for (const a of await ticks(page, id, 'km/h')) {
+        if (a.log || a.values.length < 2) continue;
+        seen += 1;
+        const step = a.values[1] - a.values[0];
+        assert.ok([1, 2, 5].includes(mantissa(step)), `${id} ${a.title}: step ${step} (${a.labels})`);
+        for (const x of a.values) assert.ok(Math.abs(x / step - Math.round(x / step)) < 1e-6, `${id} ${a.title}: tick ${x} not a multiple of ${step}`);
+      }
+    }
+  }
+  assert.ok(seen >= 3, `${seen} km/h axes`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+for (const width of [390, 1400]) {
+  test(`item 7: at ${width} px the battery drawings' labels are at least 11 px on screen`, async () => {
+    const { page, context, errors } = await openPage(browser, 'view=modes', { viewport: { width, height: 900 } });
+    const sizes = [];
+    for (const v of ['modes', 'primary']) {
+      await page.click(`#tab-${v}`);
+      await settled(page);
+      await page.waitForTimeout(50);
+      sizes.push(...(await page.$$eval(`#view-${v} svg.drawing text`, (ts) => ts.filter((t) => t.textContent.trim() && t.closest('svg').clientWidth > 0).map((t) => {
+        const k = t.getScreenCTM().a;
+        return [t.closest('[data-plot-id]').dataset.plotId, t.textContent.slice(0, 20), +(Number(t.getAttribute('font-size')) * k).toFixed(1), t.getBoundingClientRect().height];
+      }))));
+    }
+    assert.ok(sizes.length >= 8, JSON.stringify(sizes));
+    const small = sizes.filter(([, , px, h]) => !(px >= 11) || !(h >= 11));
+    assert.deepEqual(small, []);
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
+}
+
+test('item 7: Fig. 7b — one legend entry per ξ, each in its own colour and dash, apart under colour-blindness, ≥ 3:1 against white', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=primary&pr.xisloci=1,0.7,0.5,0.3,0.2', { viewport: { width: 1400, height: 900 } });
+  const lines = await page.evaluate(() => {
+    const gd = document.querySelector('[data-plot-id="pr.fig7b"] .plot');
+    const legend = [...gd.querySelectorAll('.legend .traces')].map((t) => t.textContent);
+    return { legend, shown: gd.data.filter((t) => t.showlegend !== false).map((t) => ({ name: t.name, color: gd._fullData[gd.data.indexOf(t)].line.color, dash: t.line.dash })) };
+  });
+  assert.equal(lines.legend.length, 5, JSON.stringify(lines));
+  assert.equal(lines.shown.length, 5);
+  assert.equal(new Set(lines.shown.map((l) => l.dash)).size, 5, JSON.stringify(lines.shown));
+  const rgb = (c) => (/^#[0-9a-f]{6}$/i.test(c) ? c.slice(1).match(/../g).map((h) => parseInt(h, 16)) : (c.match(/[\d.]+/g) ?? []).slice(0, 3).map(Number));
+  const lin = (v) => { const s = v / 255; return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; };
+  const gam = (v) => 255 * (v <= 0.0031308 ? 12.92 * v : 1.055 * v ** (1 / 2.4) - 0.055);
+  // Machado et al. (2009), severity 1
+  const CVD = {
+    normal: [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+    deuteranopia: [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413], [-0.01182, 0.04294, 0.968881]],
+    protanopia: [[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216], [-0.003882, -0.048116, 1.051998]],
+    tritanopia: [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602], [0.004733, 0.691367, 0.3039]],
+  };
+  const sim = (c, m) => { const l = c.map(lin); return m.map((r) => gam(Math.min(1, Math.max(0, r[0] * l[0] + r[1] * l[1] + r[2] * l[2])))); };
+  const cs = lines.shown.map((l) => rgb(l.color));
+  assert.ok(cs.every((c) => c.length === 3), JSON.stringify(lines.shown));
+  const close = [];
+  for (const [k, m] of Object.entries(CVD)) {
+    for (let i = 0; i < cs.length; i++) for (let j = i + 1; j < cs.length; j++) {
+      const d = Math.hypot(...sim(cs[i], m).map((v, q) => v - sim(cs[j], m)[q]));
+      if (d < 40) close.push(`${k}: ${lines.shown[i].name} / ${lines.shown[j].name} ${d.toFixed(0)}`);
+    }
+  }
+  assert.deepEqual(close, []);
+  const lum = (c) => c.map(lin).reduce((a, v, i) => a + v * [0.2126, 0.7152, 0.0722][i], 0);
+  for (const [i, c] of cs.entries()) assert.ok(1.05 / (lum(c) + 0.05) >= 3, `${lines.shown[i].name}: ${1.05 / (lum(c) + 0.05)}:1`);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -37,6 +37,11 @@ export class DrawingCard {
     parent.appendChild(this.card);
     registry.set(id, this);
     this.layers = [];
+    // the labels keep their size on screen when the drawing is resized or first shown
+    new ResizeObserver(() => {
+      const px = this.svg.clientWidth > 0 && this.bounds ? Math.min(this.svg.clientWidth / (this.bounds.x1 - this.bounds.x0), this.svg.clientHeight / (this.bounds.y1 - this.bounds.y0)) : 0;
+      if (px > 0 && Math.abs(px - (this.labelScale ?? 0)) > 1e-9 * px) this.drawLabels();
+    }).observe(this.svg);
   }
 
   setTitle(t) {
@@ -85,22 +90,43 @@ export class DrawingCard {
       this.svg.appendChild(g);
       return nodes;
     });
-    // legend / info (plain text nodes)
-    const fs = h / 14;
+    this.labels = { layers: layers.filter((l) => l.label).map((l) => ({ label: l.label, color: l.color, dash: l.dash })), info, b, stroke };
+    this.labelGroup = null;
+    this.drawLabels();
+    return Promise.resolve();
+  }
+
+  /**
+   * The legend and the info lines, at no less than 12 px (legend) and 11 px (info) on screen:
+   * their size in the drawing's units follows its scale (viewBox to pixels), redrawn when the
+   * drawing is resized (a small card scaled a font of a fixed share of the height to ~6 px).
+   */
+  drawLabels() {
+    if (!this.labels) return;
+    const { layers, info, b, stroke } = this.labels;
+    const { x0, x1, y1 } = b;
+    const h = b.y1 - b.y0;
+    const w = x1 - x0;
+    const px = this.svg.clientWidth > 0 && this.svg.clientHeight > 0 ? Math.min(this.svg.clientWidth / w, this.svg.clientHeight / h) : 0;
+    this.labelScale = px;
+    const fs = Math.max(h / 14, px > 0 ? 15 / px : 0);
+    this.labelGroup?.remove();
+    const g = (this.labelGroup = svgEl('g', { class: 'drawing-labels' }));
+    const dashOf = (d) => (d === 'dot' ? `${stroke * 1.5} ${stroke * 2}` : d === 'dash' ? `${stroke * 6} ${stroke * 4}` : null);
     let y = -y1 + fs * 1.1;
-    layers.filter((l) => l.label).forEach((l) => {
-      this.svg.appendChild(svgEl('line', { x1: x0 + fs * 0.3, x2: x0 + fs * 1.6, y1: y - fs * 0.3, y2: y - fs * 0.3, stroke: l.color, 'stroke-width': stroke * 1.8, 'stroke-dasharray': l.dash === 'dot' ? `${stroke * 1.5} ${stroke * 2}` : l.dash === 'dash' ? `${stroke * 6} ${stroke * 4}` : null }));
+    for (const l of layers) {
+      g.appendChild(svgEl('line', { x1: x0 + fs * 0.3, x2: x0 + fs * 1.6, y1: y - fs * 0.3, y2: y - fs * 0.3, stroke: l.color, 'stroke-width': stroke * 1.8, 'stroke-dasharray': dashOf(l.dash) }));
       const t = svgEl('text', { x: x0 + fs * 1.9, y, 'font-size': fs * 0.8, fill: '#333', 'font-family': 'sans-serif' });
       t.textContent = l.label;
-      this.svg.appendChild(t);
+      g.appendChild(t);
       y += fs;
-    });
+    }
     info.forEach((line, i) => {
       const t = svgEl('text', { x: x1 - fs * 0.3, y: y1 * -1 + h - fs * (0.4 + (info.length - 1 - i)), 'font-size': fs * 0.75, fill: '#555', 'text-anchor': 'end', 'font-family': 'sans-serif' });
       t.textContent = line;
-      this.svg.appendChild(t);
+      g.appendChild(t);
     });
-    return Promise.resolve();
+    this.svg.appendChild(g);
   }
 
   /** Move the nodes of layer `i` to new positions (animation), without rebuilding. */

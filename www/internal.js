@@ -340,7 +340,7 @@ export function createInternalView(ctx) {
       ratio.render(rt, {
         xaxis: { type: 'log', title: { text: 'λ' }, exponentformat: 'e' }, yaxis: { type: 'log', title: { text: 'a_m / a_n' }, exponentformat: 'e' },
         shapes: [{ type: 'line', xref: 'x', yref: 'paper', x0: PAPER.lambda, x1: PAPER.lambda, y0: 0, y1: 1, line: { color: '#555', dash: 'dash', width: 1 } }],
-        annotations: [{ x: Math.log10(PAPER.lambda), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ = 8.27e−3 (§5.1)', showarrow: false, font: { size: 10 } }],
+        annotations: [{ x: Math.log10(PAPER.lambda), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ = 8.27×10⁻³ (§5.1)', showarrow: false, font: { size: 10 } }],
       }, { parameters: params, options: fo, curves: rc });
     }
     if (rq) {

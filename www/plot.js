@@ -163,6 +163,9 @@ export function placeLegendAndAxes(layout) {
   // took half the figure's height from the axes
   if (L.legend && L.legend.tracegroupgap === undefined) L.legend = { ...L.legend, tracegroupgap: 0 };
   for (const k of Object.keys(L)) if (/^[xy]axis\d*$/.test(k) && L[k].automargin === undefined) L[k] = { ...L[k], automargin: true };
+  // an axis drawn over another (km/h over Ω) gets its own round ticks, not the other's ticks
+  // relabelled (Plotly's 'sync': 1.373, 1.459, … km/h)
+  for (const k of Object.keys(L)) if (/^[xy]axis\d*$/.test(k) && L[k].overlaying && L[k].tickmode === undefined) L[k] = { ...L[k], tickmode: 'auto' };
   if (!L.xaxis) L.xaxis = { automargin: true };
   if (!L.yaxis) L.yaxis = { automargin: true };
   return L;
@@ -242,7 +245,7 @@ export class PlotCard {
       this.applyHeight(n.height ?? this.baseHeight);
     } else if (this.narrow) this.applyHeight(this.baseHeight);
     if (this.units && engineering()) ({ traces, layout } = toEngineering(traces, layout, this.units));
-    layout = roomForLabels(traces, layout);
+    layout = logTicks(traces, roomForLabels(traces, layout));
     if (this.warnings.length) {
       // above the axes, at the left, in a top margin grown for it: never over a curve or a fold
       const err = this.warnings.some((w) => w.level === 'error');
@@ -351,6 +354,52 @@ export class PlotCard {
     }
     Plotly.Plots.resize(this.plotDiv);
   }
+}
+
+const SUP = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+/** 10ⁿ as text: 1, 10, 10², 10⁻³. */
+export const powerOfTen = (n) => (n === 0 ? '1' : n === 1 ? '10' : `10${String(n).replace(/./g, (c) => SUP[c])}`);
+
+/**
+ * Ticks of every log axis with none of its own: at the powers of ten (1, 10, 100 … labelled 1,
+ * 10, 10², 10⁻³) when the axis spans two of them, else at 1, 2, 5 × 10ⁿ (labelled 2×10⁻³):
+ * never Plotly's mixture of 0.01, 0.02 and 5e-3 on one axis.
+ */
+export function logTicks(traces, layout) {
+  let L = layout;
+  for (const a of Object.keys(layout)) {
+    const o = layout[a];
+    if (!/^[xy]axis\d*$/.test(a) || o?.type !== 'log' || o.tickvals || o.dtick !== undefined) continue;
+    const xy = a[0];
+    let lo = Infinity;
+    let hi = -Infinity;
+    if (Array.isArray(o.range)) [lo, hi] = [Math.min(...o.range), Math.max(...o.range)];
+    else {
+      for (const t of traces) {
+        if (t.visible === false || `${xy}axis${(t[`${xy}axis`] ?? xy).slice(1)}` !== a) continue;
+        for (const v of t[xy] ?? []) if (typeof v === 'number' && v > 0 && Number.isFinite(v)) { const l = Math.log10(v); if (l < lo) lo = l; if (l > hi) hi = l; }
+      }
+    }
+    if (!(hi >= lo)) continue;
+    const vals = [];
+    const text = [];
+    const decades = Math.floor(hi + 1e-9) - Math.ceil(lo - 1e-9) >= 1;
+    // at most about 7 labels (every second or third power of ten on a long axis)
+    const step = decades ? Math.max(1, Math.ceil((Math.floor(hi + 1e-9) - Math.ceil(lo - 1e-9) + 1) / 7)) : 1;
+    for (let n = Math.floor(lo) - 1; n <= Math.ceil(hi) + 1; n++) {
+      if (n % step !== 0) continue;
+      for (const m of decades ? [1] : [1, 2, 5]) {
+        const v = m * 10 ** n;
+        const l = Math.log10(v);
+        if (l < lo - 0.02 * (hi - lo || 1) || l > hi + 0.02 * (hi - lo || 1)) continue;
+        vals.push(v);
+        text.push(m === 1 ? powerOfTen(n) : `${m}×${powerOfTen(n)}`);
+      }
+    }
+    if (vals.length < 2) continue;
+    L = { ...L, [a]: { ...o, tickmode: 'array', tickvals: vals, ticktext: text } };
+  }
+  return L;
 }
 
 /**

@@ -6,8 +6,6 @@ import { el, fmt, parseNumber, parseList, plainMessage } from './util.js';
 import { PlotCard, COLORS, branchTraces } from './plot.js';
 import { engineering } from './units.js';
 import { validityWarnings, validitySummary } from './validity.js';
-
-const XI_COLORS = ['#1f5fbf', '#c0392b', '#2e8b57', '#d68910', '#8e44ad', '#17a2b8', '#6d4c41', '#222222'];
 import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
 import { batteryGeometry, configuration, maxDisplacement, span } from './geometry.js';
@@ -17,6 +15,10 @@ import { PAPER } from './excitation.js';
 import { createPrimaryExact } from './primary-exact.js';
 import { EXACT_COLOR } from './exact.js';
 import { liftOffTrace, sweepPointLoads } from './rollers.js';
+
+// colour-blind safe (Okabe–Ito and Tol colours, in the order that keeps them apart under deuteranopia,
+// protanopia and tritanopia), each ≥ 3:1 against white; each ξ also has its own dash (xiStyle)
+const XI_COLORS = ['#0072B2', '#D55E00', '#000000', '#882255', '#332288', '#999933', '#CC79A7', '#009E73'];
 
 const OUTPUTS = [['p8', 'P8', 'a'], ['a2', 'A2', 'b'], ['b1', 'B1', 'c'], ['c', 'C', 'd']];
 
