@@ -38,9 +38,13 @@ export class DrawingCard {
     registry.set(id, this);
     this.layers = [];
     // the labels keep their size on screen when the drawing is resized or first shown
-    new ResizeObserver(() => {
-      const px = this.svg.clientWidth > 0 && this.bounds ? Math.min(this.svg.clientWidth / (this.bounds.x1 - this.bounds.x0), this.svg.clientHeight / (this.bounds.y1 - this.bounds.y0)) : 0;
-      if (px > 0 && Math.abs(px - (this.labelScale ?? 0)) > 1e-9 * px) this.drawLabels();
+    // (the size comes from the observer: a render reads no layout, which would force a reflow
+    // at every redraw of the configuration cards during a sweep)
+    this.box = { w: 0, h: 0 };
+    new ResizeObserver((entries) => {
+      const r = entries[entries.length - 1].contentRect;
+      this.box = { w: r.width, h: r.height };
+      if (this.labels && Math.abs(this.pxScale() - (this.labelScale ?? 0)) > 1e-9 * this.pxScale()) this.drawLabels();
     }).observe(this.svg);
   }
 
@@ -101,13 +105,18 @@ export class DrawingCard {
    * their size in the drawing's units follows its scale (viewBox to pixels), redrawn when the
    * drawing is resized (a small card scaled a font of a fixed share of the height to ~6 px).
    */
+  /** Pixels per drawing unit on screen (0 while hidden). */
+  pxScale() {
+    const b = this.bounds;
+    return b && this.box.w > 0 && this.box.h > 0 ? Math.min(this.box.w / (b.x1 - b.x0), this.box.h / (b.y1 - b.y0)) : 0;
+  }
+
   drawLabels() {
     if (!this.labels) return;
     const { layers, info, b, stroke } = this.labels;
     const { x0, x1, y1 } = b;
     const h = b.y1 - b.y0;
-    const w = x1 - x0;
-    const px = this.svg.clientWidth > 0 && this.svg.clientHeight > 0 ? Math.min(this.svg.clientWidth / w, this.svg.clientHeight / h) : 0;
+    const px = this.pxScale();
     this.labelScale = px;
     const fs = Math.max(h / 14, px > 0 ? 15 / px : 0);
     this.labelGroup?.remove();
