@@ -58,12 +58,12 @@ const measure = (page, id, fill) => page.evaluate(({ id, fill }) => {
 const inside = (b, p, tol = 1) => b.x0 >= p.x0 - tol && b.y0 >= p.y0 - tol && b.x1 <= p.x1 + tol && b.y1 <= p.y1 + tol;
 const meets = (a, b) => Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0) > 0 && Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0) > 0;
 
-test('item 3: the exact overlay on the Primary view: curves fill the plot, one legend entry per kind, labels inside and clear, the validity box once', async () => {
-  const { page, context, errors } = await openPage(browser, 'view=primary&pr.exact=1&pr.exactH=5');
+for (const width of [390, 1400]) test(`item 3 at ${width} px: the exact overlay on the Primary view: curves fill the plot, one legend entry per kind, labels inside and clear, the validity box once`, async () => {
+  const { page, context, errors } = await openPage(browser, 'view=primary&pr.exact=1&pr.exactH=5', { viewport: { width, height: 900 } });
   await page.waitForFunction(() => (window.__rb.exact?.pr?.runs.length ?? 0) > 0, null, { timeout: 300000 });
   await settled(page);
-  await page.locator('[data-plot-id="pr.frc"]').screenshot({ path: join(SHOTS, 'item3-frc.png') });
-  await page.locator('[data-plot-id="pr.outputs"]').screenshot({ path: join(SHOTS, 'item3-outputs.png') });
+  await page.locator('[data-plot-id="pr.frc"]').screenshot({ path: join(SHOTS, `item3-frc-${width}.png`) });
+  await page.locator('[data-plot-id="pr.outputs"]').screenshot({ path: join(SHOTS, `item3-outputs-${width}.png`) });
   const problems = [];
   for (const id of ['pr.frc', 'pr.outputs']) {
     const m = await measure(page, id, '^(exact, H|asymptotic \\(eq)');
