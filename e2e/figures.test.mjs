@@ -237,3 +237,37 @@ test('item 7: Fig. 7b — one legend entry per ξ, each in its own colour and da
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('item 3 (every figure): at 390 px every point label lies inside its plot area', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=modes', { viewport: { width: 390, height: 844 } });
+  const bad = [];
+  let n = 0;
+  for (const v of ['modes', 'nonlinearity', 'primary', 'internal', 'loads', 'speedmap', 'cases']) {
+    await page.click(`#tab-${v}`);
+    await settled(page);
+    const r = await page.evaluate((v) => {
+      const out = [];
+      let count = 0;
+      for (const gd of document.querySelectorAll(`#view-${v} .js-plotly-plot`)) {
+        if (gd.offsetParent === null) continue;
+        const id = gd.closest('[data-plot-id]').dataset.plotId;
+        const panels = {};
+        gd.querySelectorAll('.draglayer .nsewdrag').forEach((e) => (panels[e.dataset.subplot] = e.getBoundingClientRect()));
+        for (const t of gd.querySelectorAll('.textpoint text')) {
+          if (!t.textContent.trim()) continue;
+          count += 1;
+          const p = panels[t.closest('.subplot')?.getAttribute('class').split(' ')[1]];
+          const b = t.getBoundingClientRect();
+          if (!p || b.left < p.left - 1 || b.right > p.right + 1 || b.top < p.top - 1 || b.bottom > p.bottom + 1) out.push(`${id}: ${t.textContent}`);
+        }
+      }
+      return { out, count };
+    }, v);
+    bad.push(...r.out);
+    n += r.count;
+  }
+  assert.ok(n >= 4, `${n} point labels`);
+  assert.deepEqual(bad, []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
