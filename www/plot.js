@@ -498,7 +498,7 @@ export function branchTraces(x, y, stable, { name, color, legendgroup, showlegen
 /**
  * A text alternative of a figure: its axes (title and range of the data) and its named curves,
  * e.g. "Modal amplitude a (FRC). x: Ω from 0.3126 to 0.4261; y: modal amplitude a from 0 to
- * 0.4856. 7 curves: branch 1 (stable), …".
+ * 0.4856. 7 curves: asymptotic (eq. 33) (stable), …".
  */
 export function describeFigure(title, traces, layout) {
   const axes = {};
