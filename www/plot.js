@@ -159,7 +159,13 @@ export function placeLegendAndAxes(layout) {
   const L = { ...layout };
   const lg = L.legend;
   if (lg && lg.orientation === 'h' && lg.y < 0) L.legend = { ...lg, yref: 'container', y: 0, yanchor: 'bottom' };
+  // no 10 px gap after every legend group (one entry each here): a legend of a few entries
+  // took half the figure's height from the axes
+  if (L.legend && L.legend.tracegroupgap === undefined) L.legend = { ...L.legend, tracegroupgap: 0 };
   for (const k of Object.keys(L)) if (/^[xy]axis\d*$/.test(k) && L[k].automargin === undefined) L[k] = { ...L[k], automargin: true };
+  // an axis drawn over another (km/h over Ω) gets its own round ticks, not the other's ticks
+  // relabelled (Plotly's 'sync': 1.373, 1.459, … km/h)
+  for (const k of Object.keys(L)) if (/^[xy]axis\d*$/.test(k) && L[k].overlaying && L[k].tickmode === undefined) L[k] = { ...L[k], tickmode: 'auto' };
   if (!L.xaxis) L.xaxis = { automargin: true };
   if (!L.yaxis) L.yaxis = { automargin: true };
   return L;
@@ -239,6 +245,7 @@ export class PlotCard {
       this.applyHeight(n.height ?? this.baseHeight);
     } else if (this.narrow) this.applyHeight(this.baseHeight);
     if (this.units && engineering()) ({ traces, layout } = toEngineering(traces, layout, this.units));
+    layout = logTicks(traces, roomForLabels(traces, layout));
     if (this.warnings.length) {
       // above the axes, at the left, in a top margin grown for it: never over a curve or a fold
       const err = this.warnings.some((w) => w.level === 'error');
@@ -280,12 +287,16 @@ export class PlotCard {
     this.resizeOnFlush = true;
   }
 
-  /** Validity warnings of the figure's result ([{ level, text }], validity.js): shown above it and on it. */
-  setWarnings(list) {
+  /**
+   * Validity warnings of the figure's result ([{ level, text }], validity.js): shown above it
+   * and on it. `box: false`: on the figure only (the same warnings stand above another card of
+   * the view, said once per view).
+   */
+  setWarnings(list, { box = true } = {}) {
     this.warnings = list ?? [];
     this.warningLine.textContent = `⚠ Outside the model's validity: ${this.warnings.map((w) => w.short ?? w.text).join('; ')}`;
     this.warningText.textContent = this.warnings.map((w) => w.text).join('\n');
-    this.warning.hidden = this.warnings.length === 0;
+    this.warning.hidden = this.warnings.length === 0 || !box;
     this.card.classList.toggle('warned', this.warnings.length > 0);
   }
 
@@ -345,6 +356,106 @@ export class PlotCard {
   }
 }
 
+const SUP = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+/** 10ⁿ as text: 1, 10, 10², 10⁻³. */
+export const powerOfTen = (n) => (n === 0 ? '1' : n === 1 ? '10' : `10${String(n).replace(/./g, (c) => SUP[c])}`);
+
+/**
+ * Ticks of every log axis with none of its own: at the powers of ten (1, 10, 100 … labelled 1,
+ * 10, 10², 10⁻³) when the axis spans two of them, else at 1, 2, 5 × 10ⁿ (labelled 2×10⁻³):
+ * never Plotly's mixture of 0.01, 0.02 and 5e-3 on one axis.
+ */
+export function logTicks(traces, layout) {
+  let L = layout;
+  for (const a of Object.keys(layout)) {
+    const o = layout[a];
+    if (!/^[xy]axis\d*$/.test(a) || o?.type !== 'log' || o.tickvals || o.dtick !== undefined) continue;
+    const xy = a[0];
+    let lo = Infinity;
+    let hi = -Infinity;
+    if (Array.isArray(o.range)) [lo, hi] = [Math.min(...o.range), Math.max(...o.range)];
+    else {
+      for (const t of traces) {
+        if (t.visible === false || `${xy}axis${(t[`${xy}axis`] ?? xy).slice(1)}` !== a) continue;
+        for (const v of t[xy] ?? []) if (typeof v === 'number' && v > 0 && Number.isFinite(v)) { const l = Math.log10(v); if (l < lo) lo = l; if (l > hi) hi = l; }
+      }
+    }
+    if (!(hi >= lo)) continue;
+    const vals = [];
+    const text = [];
+    const decades = Math.floor(hi + 1e-9) - Math.ceil(lo - 1e-9) >= 1;
+    // at most about 7 labels (every second or third power of ten on a long axis)
+    const step = decades ? Math.max(1, Math.ceil((Math.floor(hi + 1e-9) - Math.ceil(lo - 1e-9) + 1) / 7)) : 1;
+    for (let n = Math.floor(lo) - 1; n <= Math.ceil(hi) + 1; n++) {
+      if (n % step !== 0) continue;
+      for (const m of decades ? [1] : [1, 2, 5]) {
+        const v = m * 10 ** n;
+        const l = Math.log10(v);
+        if (l < lo - 0.02 * (hi - lo || 1) || l > hi + 0.02 * (hi - lo || 1)) continue;
+        vals.push(v);
+        text.push(m === 1 ? powerOfTen(n) : `${m}×${powerOfTen(n)}`);
+      }
+    }
+    if (vals.length < 2) continue;
+    L = { ...L, [a]: { ...o, tickmode: 'array', tickvals: vals, ticktext: text } };
+  }
+  return L;
+}
+
+/**
+ * Room for the labels of labelled points (traces drawn with `mode: '…text'`) inside the plot
+ * area: on each linear axis of such a trace with no range of its own, a range that fits every
+ * curve of that axis (so the curves fill the plot) with a margin above the highest point for a
+ * label drawn on top, and at the left / right where a label stands near the edge. Plotly's
+ * autorange pads for markers, not for text: a label at the top of the data was drawn over the
+ * axes' frame, cut off or under the validity label.
+ */
+export function roomForLabels(traces, layout) {
+  const axesOf = (t) => [`xaxis${(t.xaxis ?? 'x').slice(1)}`, `yaxis${(t.yaxis ?? 'y').slice(1)}`];
+  const labelled = traces.filter((t) => t.visible !== false && /text/.test(t.mode ?? '') && Array.isArray(t.text) && t.text.some((s) => s));
+  if (!labelled.length) return layout;
+  const L = { ...layout };
+  const free = (a) => { const o = L[a] ?? {}; return !Array.isArray(o.range) && o.autorange === undefined && (o.type ?? 'linear') === 'linear'; };
+  const extent = (a, xy, list) => {
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (const t of list) {
+      if (axesOf(t)[xy === 'x' ? 0 : 1] !== a) continue;
+      for (const v of t[xy] ?? []) if (typeof v === 'number' && Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
+    }
+    return hi >= lo ? [lo, hi] : null;
+  };
+  const done = new Set();
+  for (const t of labelled) {
+    const [xa, ya] = axesOf(t);
+    const curves = traces.filter((q) => q.visible !== false);
+    if (free(ya) && !done.has(ya)) {
+      const e = extent(ya, 'y', curves);
+      if (e) {
+        const span = e[1] - e[0] || Math.abs(e[1]) || 1;
+        const tozero = (L[ya]?.rangemode ?? '') === 'tozero';
+        // a label beside a point at the bottom needs room below it too (half its height)
+        const p = extent(ya, 'y', labelled);
+        const low = p && p[0] < e[0] + 0.08 * span ? 0.1 : 0.04;
+        const lo = tozero && !(low > 0.04) ? Math.min(0, e[0]) : Math.min(tozero ? 0 : e[0], e[0]) - low * span;
+        L[ya] = { ...(L[ya] ?? {}), range: [lo, e[1] + 0.22 * span] };
+      }
+      done.add(ya);
+    }
+    if (free(xa) && !done.has(xa)) {
+      const e = extent(xa, 'x', curves);
+      const p = extent(xa, 'x', labelled);
+      if (e && p) {
+        const span = e[1] - e[0] || Math.abs(e[1]) || 1;
+        const near = 0.1 * span;
+        L[xa] = { ...(L[xa] ?? {}), range: [e[0] - (p[0] < e[0] + near ? 0.07 : 0.02) * span, e[1] + (p[1] > e[1] - near ? 0.07 : 0.02) * span] };
+      }
+      done.add(xa);
+    }
+  }
+  return L;
+}
+
 /**
  * Split a branch into runs of equal stability, for solid (stable) / dashed (unstable) lines.
  * Consecutive runs share their boundary point so the curve stays connected.
@@ -387,7 +498,7 @@ export function branchTraces(x, y, stable, { name, color, legendgroup, showlegen
 /**
  * A text alternative of a figure: its axes (title and range of the data) and its named curves,
  * e.g. "Modal amplitude a (FRC). x: Ω from 0.3126 to 0.4261; y: modal amplitude a from 0 to
- * 0.4856. 7 curves: branch 1 (stable), …".
+ * 0.4856. 7 curves: asymptotic (eq. 33) (stable), …".
  */
 export function describeFigure(title, traces, layout) {
   const axes = {};
