@@ -23,6 +23,7 @@ pub mod modal;
 pub mod model;
 pub mod operators;
 pub mod perturbation;
+pub mod roots;
 pub mod samples;
 pub mod scalar;
 pub mod text;

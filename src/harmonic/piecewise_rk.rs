@@ -172,38 +172,15 @@ fn locate<P: Piecewise + ?Sized>(p: &P, t: f64, h: f64, x: &[f64], mode: &[bool]
         p.switch_fn(t + th, &xt, &mut g);
         g[j]
     };
-    let (mut a, mut b) = (0.0, h);
-    let (mut fa, mut fb) = (gat(a), gat(b));
+    let (fa, fb) = (gat(0.0), gat(h));
     if fa == 0.0 {
         return 0.0;
     }
-    let mut side = 0;
-    for _ in 0..100 {
-        if fa == fb {
-            break;
-        }
-        let c = (a * fb - b * fa) / (fb - fa);
-        let c = if c > a.min(b) && c < a.max(b) { c } else { 0.5 * (a + b) };
-        let fc = gat(c);
-        if fc == 0.0 || (b - a).abs() <= 4.0 * f64::EPSILON * (t.abs() + h) {
-            return c;
-        }
-        if (fc > 0.0) == (fb > 0.0) {
-            b = c;
-            fb = fc;
-            if side == -1 {
-                fa *= 0.5;
-            }
-            side = -1;
-        } else {
-            a = c;
-            fa = fc;
-            if side == 1 {
-                fb *= 0.5;
-            }
-            side = 1;
-        }
+    let br = crate::roots::illinois(&mut gat, 0.0, h, fa, fb, 4.0 * f64::EPSILON * (t.abs() + h), 100);
+    if br.converged {
+        return br.last;
     }
+    let (a, fa, b) = (br.a, br.fa, br.b);
     // the side past the switch, so that the mode flip is consistent
     if (fa > 0.0) != mode[j] {
         a

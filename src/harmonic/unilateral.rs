@@ -226,36 +226,9 @@ pub fn switching_instants<M: Contacts + ?Sized>(model: &M, orb: &OrbitView, samp
                 arguments_at(model, orb, t, &mut buf);
                 buf[i]
             };
-            let (mut a, mut b, mut fa, mut fb) = (s as f64 * dt, (s + 1) as f64 * dt, fa0, fb0);
-            let mut side = 0;
-            let mut last = 0.5 * (a + b);
-            for _ in 0..100 {
-                let c = (a * fb - b * fa) / (fb - fa);
-                let c = if c > a && c < b { c } else { 0.5 * (a + b) };
-                let fc = g(c);
-                last = c;
-                if fc == 0.0 || b - a <= 4.0 * f64::EPSILON * period {
-                    break;
-                }
-                if (fc > 0.0) == (fb > 0.0) {
-                    b = c;
-                    fb = fc;
-                    if side == -1 {
-                        fa *= 0.5;
-                    }
-                    side = -1;
-                } else {
-                    a = c;
-                    fa = fc;
-                    if side == 1 {
-                        fb *= 0.5;
-                    }
-                    side = 1;
-                }
-                if (b - a) <= 1e-15 * period {
-                    break;
-                }
-            }
+            // the bracket to 4 ε of the period (at most 1e−15 of it)
+            let tol = (4.0 * f64::EPSILON).max(1e-15) * period;
+            let last = crate::roots::illinois(&mut g, s as f64 * dt, (s + 1) as f64 * dt, fa0, fb0, tol, 100).last;
             out.push(last.rem_euclid(period));
         }
     }

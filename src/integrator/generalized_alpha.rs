@@ -1081,37 +1081,7 @@ impl<'a> GenAlpha<'a> {
             if (s0[j] >= 0.0) == (s1[j] >= 0.0) {
                 return (0.0, j);
             }
-            let (mut a, mut b, mut fa, mut fb) = (0.0, 1.0, s0[j], s1[j]);
-            let mut side = 0i32;
-            let mut c = 0.5;
-            for _ in 0..60 {
-                c = (a * fb - b * fa) / (fb - fa);
-                if !c.is_finite() {
-                    c = 0.5 * (a + b);
-                }
-                let fc = at(c, j);
-                if fc == 0.0 {
-                    break;
-                }
-                if (fc >= 0.0) == (fa >= 0.0) {
-                    a = c;
-                    fa = fc;
-                    if side == -1 {
-                        fb *= 0.5;
-                    }
-                    side = -1;
-                } else {
-                    b = c;
-                    fb = fc;
-                    if side == 1 {
-                        fa *= 0.5;
-                    }
-                    side = 1;
-                }
-                if (b - a) < 1e-12 {
-                    break;
-                }
-            }
+            let c = crate::roots::illinois(|tau| at(tau, j), 0.0, 1.0, s0[j], s1[j], 1e-12, 60).last;
             if c < best.0 {
                 best = (c, j);
             }
