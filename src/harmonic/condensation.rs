@@ -135,21 +135,6 @@ fn solve_bordered(lin: &LinearSub, n1: usize, w: f64, rhs: &DMatrix<C64>) -> Opt
             b[i] = v / d[i];
         }
     };
-    if nb == 0 {
-        // all tridiagonal (e.g. cable segments between condensed-out contact nodes): no border
-        let mut out = DMatrix::<C64>::zeros(ny, nr);
-        let mut y1 = vec![C64::new(0.0, 0.0); n1];
-        for c in 0..nr {
-            for i in 0..n1 {
-                y1[i] = rhs[(i, c)];
-            }
-            tri_solve(&mut y1);
-            for i in 0..n1 {
-                out[(i, c)] = y1[i];
-            }
-        }
-        return if out.iter().all(|v| v.re.is_finite() && v.im.is_finite()) { Some(out) } else { None };
-    }
     // the border's coupling B (n1 × nb, sparse: the contact rows) and X = A⁻¹ B
     let bmat = DMatrix::<C64>::from_fn(n1, nb, |i, j| zentry(lin, w, i, n1 + j));
     let brows: Vec<usize> = (0..n1).filter(|&i| (0..nb).any(|j| bmat[(i, j)] != C64::new(0.0, 0.0))).collect();
@@ -171,7 +156,9 @@ fn solve_bordered(lin: &LinearSub, n1: usize, w: f64, rhs: &DMatrix<C64>) -> Opt
             }
         }
     }
-    let slu = s.lu();
+    // no border (all tridiagonal, e.g. cable segments between condensed-out contact nodes):
+    // the tridiagonal solve alone
+    let slu = (nb > 0).then(|| s.lu());
     let mut out = DMatrix::<C64>::zeros(ny, nr);
     let mut y1 = vec![C64::new(0.0, 0.0); n1];
     for c in 0..nr {
@@ -185,7 +172,10 @@ fn solve_bordered(lin: &LinearSub, n1: usize, w: f64, rhs: &DMatrix<C64>) -> Opt
                 r2[i] -= bmat[(k, i)] * y1[k];
             }
         }
-        let x2 = slu.solve(&r2)?;
+        let x2 = match &slu {
+            Some(lu) => lu.solve(&r2)?,
+            None => DVector::zeros(0),
+        };
         for i in 0..n1 {
             let mut v = y1[i];
             for j in 0..nb {
