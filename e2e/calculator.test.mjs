@@ -574,7 +574,7 @@ const exactRuns = (page, prefix) => page.evaluate((p) => window.__rb.exact?.[p]?
 
 test('exact (harmonic balance) overlay on the primary resonance: worker, progress, folds, comparison, states, URL, exports', async () => {
   // H = 5 on a window around the folds keeps the run short (the default is H = 7 on the FRC window)
-  const { page, context, errors } = await open('view=primary&pr.exactH=5&pr.exactWmin=0.34&pr.exactWmax=0.38');
+  const { page, context, errors } = await open('view=primary&pr.exact=0&pr.exactH=5&pr.exactWmin=0.34&pr.exactWmax=0.38');
   assert.equal(await page.isChecked('#pr-exact'), false);
   assert.equal(await page.textContent('#pr-exact-status'), 'Exact overlay off.');
   // the main thread's longest frame gap while the worker computes
@@ -722,7 +722,7 @@ test('exact overlay on the 2:1 force response: a long run is cancelled, a short 
   const tr = await traces(page, 'ir.force');
   assert.ok(tr.some((t) => /^a_n exact, H = 3 \(stable\)/.test(t.name) && t.dash === 'solid' && t.x.length > 3));
   assert.ok(tr.some((t) => /^a_m exact, H = 3 \(unstable\)/.test(t.name) && t.dash === 'dash' && t.y.some((v) => v > 0)), 'a_m on the Ω/2 branch');
-  const sp = tr.find((t) => t.name === 'exact: special points (a_m)');
+  const sp = tr.find((t) => t.name === 'exact: special points' && t.showlegend !== false);
   assert.ok(sp && sp.text.includes('PD'), JSON.stringify(sp?.text));
   assert.match(await page.textContent('#ir-exact-summary'), /First period doubling of the Ω-periodic branch at λ = 0\.009\d*/);
   await page.locator('#ir-exact-controls').scrollIntoViewIfNeeded();

@@ -118,3 +118,70 @@ export function lowContrastText(page, { root = 'body', min = 4.5 } = {}) {
     return out;
   }, { root, min });
 }
+
+/**
+ * The point labels (fold F1, LP, PD, NS, BP …) of the Plotly figures under `root` that clash
+ * (issue 22): two labels' boxes intersecting, a label crossed by a drawn curve (the SVG line
+ * paths as drawn, grown by half their width), a label over a marker or an annotation (the
+ * validity label), a label outside its plot area. Returns [{ id, label, what }] and the count
+ * of labels looked at.
+ */
+export function labelClashes(page, { root = 'body', tol = 0.5 } = {}) {
+  return page.evaluate(({ root, tol }) => {
+    const out = [];
+    let count = 0;
+    const box = (e) => { const r = e.getBoundingClientRect(); return { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom }; };
+    const meets = (a, b, d = tol) => Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0) > d && Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0) > d;
+    // a segment against a box: sample it finely (independent of the page's own clipping code)
+    const crosses = (b, [x0, y0, x1, y1]) => {
+      if (Math.max(x0, x1) < b.x0 || Math.min(x0, x1) > b.x1 || Math.max(y0, y1) < b.y0 || Math.min(y0, y1) > b.y1) return false;
+      const n = Math.max(2, Math.ceil(Math.hypot(x1 - x0, y1 - y0) / 0.5));
+      for (let k = 0; k <= n; k++) {
+        const x = x0 + ((x1 - x0) * k) / n;
+        const y = y0 + ((y1 - y0) * k) / n;
+        if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) return true;
+      }
+      return false;
+    };
+    for (const gd of document.querySelector(root).querySelectorAll('.js-plotly-plot')) {
+      if (gd.offsetParent === null) continue;
+      const id = gd.closest('[data-plot-id]')?.dataset.plotId ?? '?';
+      const panels = {};
+      gd.querySelectorAll('.draglayer .nsewdrag').forEach((e) => (panels[e.dataset.subplot] = box(e)));
+      const bySub = {};
+      for (const sp of gd.querySelectorAll('.cartesianlayer .subplot')) {
+        const name = sp.getAttribute('class').split(' ')[1];
+        const segs = [];
+        for (const path of sp.querySelectorAll('.scatterlayer .js-line')) {
+          const m = path.getScreenCTM();
+          const w = parseFloat(getComputedStyle(path).strokeWidth) || 1;
+          const pts = (path.getAttribute('d') ?? '').match(/[ML][^ML]*/g) ?? [];
+          let prev = null;
+          for (const c of pts) {
+            const [x, y] = c.slice(1).split(',').map(Number);
+            const p = [m.a * x + m.c * y + m.e, m.b * x + m.d * y + m.f];
+            if (c[0] === 'L' && prev) segs.push([...prev, ...p, w / 2]);
+            prev = p;
+          }
+        }
+        const marks = [...sp.querySelectorAll('.scatterlayer .point')].map(box).map((b) => ({ x0: b.x0 + 1, y0: b.y0 + 1, x1: b.x1 - 1, y1: b.y1 - 1 }));
+        const labels = [...sp.querySelectorAll('.textpoint text')].filter((t) => t.textContent.trim()).map((t) => ({ text: t.textContent, box: box(t) }));
+        bySub[name] = { segs, marks, labels };
+      }
+      const notes = [...gd.querySelectorAll('.infolayer .annotation')].map((a) => ({ text: a.textContent, box: box(a) }));
+      const all = Object.entries(bySub).flatMap(([s, v]) => v.labels.map((l) => ({ ...l, sub: s })));
+      count += all.length;
+      all.forEach((l, i) => {
+        const { segs, marks } = bySub[l.sub];
+        const p = panels[l.sub];
+        if (!p || l.box.x0 < p.x0 - 1 || l.box.x1 > p.x1 + 1 || l.box.y0 < p.y0 - 1 || l.box.y1 > p.y1 + 1) out.push({ id, label: l.text, what: 'outside its plot area' });
+        for (const o of all.slice(i + 1)) if (meets(l.box, o.box)) out.push({ id, label: l.text, what: `over the label ${o.text}` });
+        for (const n of notes) if (meets(l.box, n.box)) out.push({ id, label: l.text, what: `under the annotation "${n.text.slice(0, 30)}"` });
+        const s = segs.find(([x0, y0, x1, y1, hw]) => crosses({ x0: l.box.x0 - hw + tol, y0: l.box.y0 - hw + tol, x1: l.box.x1 + hw - tol, y1: l.box.y1 + hw - tol }, [x0, y0, x1, y1]));
+        if (s) out.push({ id, label: l.text, what: 'crossed by a curve' });
+        if (marks.some((m) => meets(l.box, m))) out.push({ id, label: l.text, what: 'over a marker' });
+      });
+    }
+    return { clashes: out, count };
+  }, { root, tol });
+}

@@ -10,6 +10,13 @@ import { numberInput, checkboxInput } from './url-state.js';
 import { PeriodicRunner } from './periodic.js';
 
 export const EXACT_COLOR = '#8e44ad';
+/** Legend ranks: the exact curves first (the headline), the asymptotic ones (Plotly's default
+ * rank 1000) after them as the comparison. */
+export const EXACT_RANK = 100;
+/** The overlay's toggle when the URL does not set it (`pr.exact`, `ir.exact`). */
+export const EXACT_DEFAULT_ON = true;
+/** Line width of an asymptotic curve drawn as the comparison of an exact overlay. */
+export const COMPARISON_WIDTH = 1.3;
 export const EXACT_COLOR_2 = '#d68910';
 const BAND = 'rgba(214, 137, 16, 0.11)';
 const MARK = 'rgba(214, 137, 16, 0.45)';
@@ -64,17 +71,20 @@ export class ExactOverlay {
     this.stats = stats[prefix] = { runs: [], cancels: [], errors: [], progress: 0 };
     const s = () => ctx.schedule();
     const box = el('div', { class: 'controls exact-controls', id: `${prefix}-exact-controls`, role: 'group', 'aria-label': title });
-    this.toggle = checkbox(box, { id: `${prefix}-exact`, label: 'exact (harmonic balance)', onChange: s });
+    // on by default (issue 24): the exact curves are the answer, the asymptotic ones the comparison
+    this.toggle = checkbox(box, { id: `${prefix}-exact`, label: 'exact (harmonic balance)', checked: EXACT_DEFAULT_ON, onChange: s });
     this.h = textField(box, { id: `${prefix}-exact-h`, label: 'harmonics H', value: String(defaultH), size: 4, onInput: s, hint: 'highest harmonic of Ω, 1 to 25 (7: converged to 0.1 % on the case study)' });
     this.fields = fields ? fields(box, s) : {};
     this.runBtn = el('button', { type: 'button', id: `${prefix}-exact-run`, text: 'Recompute', title: 'Run the harmonic balance again for the current inputs' });
     this.cancelBtn = el('button', { type: 'button', id: `${prefix}-exact-cancel`, text: 'Cancel', disabled: true });
     this.progress = el('progress', { id: `${prefix}-exact-progress`, max: '1', value: '0', 'aria-label': `${title}: progress` });
-    this.status = el('span', { class: 'sweep-status', id: `${prefix}-exact-status`, role: 'status', text: 'Exact overlay off.' });
+    this.status = el('span', { class: 'sweep-status', id: `${prefix}-exact-status`, role: 'status', text: EXACT_DEFAULT_ON ? 'Waiting for the inputs…' : 'Exact overlay off.' });
     box.append(this.runBtn, this.cancelBtn, this.progress, this.status);
     this.summary = el('p', { class: 'hint exact-summary', id: `${prefix}-exact-summary`, 'aria-live': 'polite', hidden: true });
     this.element = el('div', { class: 'exact-overlay' }, [box, this.summary]);
-    ctx.url.add(`${prefix}.exact`, checkboxInput(this.toggle.box, false));
+    // a link without the flag (also one written before the overlay was on by default) shows
+    // the overlay; `…exact=0` turns it off
+    ctx.url.add(`${prefix}.exact`, checkboxInput(this.toggle.box, EXACT_DEFAULT_ON));
     ctx.url.add(`${prefix}.exactH`, numberInput(this.h.input, { def: String(defaultH), integer: true, min: 1 }));
     this.runner = new PeriodicRunner((ev) => this.onEvent(ev), { name: `harmonic-balance-${prefix}` });
     this.runBtn.addEventListener('click', () => {
@@ -273,7 +283,7 @@ const STATE = (s) => (s === true ? 'stable' : s === false ? 'unstable' : 'stabil
  * Traces of every branch of a result: `x(b)`, `y(b)` give the arrays (y null: branch skipped).
  * One legend entry per stability state shown (stable, or stability not computed).
  */
-export function exactTraces(result, { x, y, name, color = EXACT_COLOR, width = 1.8, legendgroup = 'exact', showlegend = true, hover, xa, ya }) {
+export function exactTraces(result, { x, y, name, color = EXACT_COLOR, width = 2.2, legendgroup = 'exact', showlegend = true, hover, xa, ya }) {
   // one legend entry per stability state, the unstable one only when nothing is stable (the
   // legend's title says solid stable, dashed unstable)
   const anyStable = result.branches.some((b) => y(b) && Array.from(b.stable ?? []).some((v) => v === true));
@@ -286,7 +296,7 @@ export function exactTraces(result, { x, y, name, color = EXACT_COLOR, width = 1
       const st = STATE(r.stable);
       const t = {
         type: 'scatter', mode: 'lines', x: r.x, y: r.y,
-        name: `${name} (${st})`, legendgroup, showlegend: showlegend && !shown.has(st),
+        name: `${name} (${st})`, legendgroup, showlegend: showlegend && !shown.has(st), legendrank: EXACT_RANK,
         line: { color, width, dash: r.stable === true ? 'solid' : r.stable === false ? 'dash' : 'dot' },
         hovertemplate: `${hover ?? name}, ${b.kind === 'subharmonic' ? `Ω/2 branch ${bi}` : 'Ω-periodic branch'}<br>%{x:.5g}, %{y:.5g}<extra>${st}</extra>`,
       };
@@ -309,7 +319,7 @@ export function exactSpecialTraces(result, { x, y, name = 'exact: special points
   if (!pts.length) return [];
   const manyNs = pts.filter((p) => p.s.kind === 'NS').length > 4;
   const t = {
-    type: 'scatter', mode: 'markers+text', name, legendgroup, showlegend,
+    type: 'scatter', mode: 'markers+text', name, legendgroup, showlegend, legendrank: EXACT_RANK + 1,
     x: pts.map((p) => p.x), y: pts.map((p) => p.y), text: pts.map((p) => (manyNs && p.s.kind === 'NS' ? '' : p.s.kind)), customdata: pts.map((p) => p.s.kind),
     textposition, textfont: { size: 10, color }, cliponaxis: false,
     marker: { symbol: pts.map((p) => SYMBOL[p.s.kind] ?? 'circle'), size: pts.map((p) => (p.s.kind === 'NS' ? 7 : 9)), color, line: { width: 1, color: '#fff' } },

@@ -111,7 +111,8 @@ export function createInternalExact(ctx, { redraw }) {
       const tr = [
         ...exactTraces(r, { x, y: fm, name: `a_m ${tag}`, color: EXACT_COLOR, legendgroup: 'exact-am' }),
         ...exactTraces(r, { x, y: fn, name: `a_n ${tag}`, color: EXACT_COLOR_2, legendgroup: 'exact-an' }),
-        ...exactSpecialTraces(r, { x: (b, i) => x(b)[i], y: (b, i) => fm(b)[i], name: 'exact: special points (a_m)', legendgroup: 'exact-sp' }),
+        // one legend entry for the special points of a_m and a_n (as the Primary view's)
+        ...exactSpecialTraces(r, { x: (b, i) => x(b)[i], y: (b, i) => fm(b)[i], name: 'exact: special points', legendgroup: 'exact-sp' }),
         ...exactSpecialTraces(r, { x: (b, i) => x(b)[i], y: (b, i) => fn(b)[i], name: 'exact: special points', color: EXACT_COLOR_2, legendgroup: 'exact-sp', showlegend: false }),
       ];
       const xname = curve === 'force' ? 'lambda' : 'sigma1';

@@ -9,6 +9,7 @@ import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
 import { PAPER } from './excitation.js';
 import { createInternalExact } from './internal-exact.js';
+import { COMPARISON_WIDTH } from './exact.js';
 import { validityWarnings, validitySummary } from './validity.js';
 
 const BLACK = '#111';
@@ -60,7 +61,7 @@ export function createInternalView(ctx) {
     smax: textField(controls, { id: 'ir-smax', label: 'σ1 max', placeholder: 'default', size: 7, onInput: s }),
   };
   const excited = selectField(controls, { id: 'ir-excited', label: 'excited mode', options: [['n', 'Ω ≈ ω_n (n excited)'], ['m', 'Ω ≈ ω_m (m excited)']], value: 'n', onChange: s });
-  const yScale = selectField(controls, { id: 'ir-yscale', label: 'amplitude axis', options: [['auto', 'auto (log when the stable amplitudes span 3 decades)'], ['linear', 'linear, scaled to the stable branches'], ['log', 'log']], value: 'auto', onChange: s });
+  const yScale = selectField(controls, { id: 'ir-yscale', label: 'amplitude axis', options: [['auto', 'auto (log when the stable amplitudes span 3 decades or the exact overlay is drawn)'], ['linear', 'linear, scaled to the stable branches'], ['log', 'log']], value: 'auto', onChange: s });
   const presetSel = selectField(controls, { id: 'ir-preset', label: 'paper case', options: [['', '—'], ...presets.map((p) => [p.id, p.title])], value: '' });
   for (const [k, fld] of Object.entries(f)) ctx.url.add(`ir.${k}`, numberInput(fld.input, { def: '', allowEmpty: true, integer: k === 'm' || k === 'n' }));
   ctx.url.add('ir.excited', selectInput(excited.select, 'n'));
@@ -139,14 +140,16 @@ export function createInternalView(ctx) {
     return !!fld;
   }
 
-  function curveTraces(r, xKey) {
+  /** `compared`: the exact overlay is drawn on this figure (the asymptotic curves thinner, as its comparison). */
+  function curveTraces(r, xKey, compared = false) {
     const tr = [];
     const curves = [];
+    const width = compared ? COMPARISON_WIDTH : 2;
     r.branches.forEach((b, i) => {
       const x = xKey === 'param' ? b.param : b.bigOmega;
       const kind = plain(b.kind);
-      tr.push(...branchTraces(x, b.am, b.stable, { name: 'a_m', hover: `a_m, ${kind} branch ${b.index}`, color: BLACK, legendgroup: 'am', showlegend: i === 0 }));
-      tr.push(...branchTraces(x, b.an, b.stable, { name: 'a_n', hover: `a_n, ${kind} branch ${b.index}`, color: GREY, legendgroup: 'an', showlegend: i === 0 }));
+      tr.push(...branchTraces(x, b.am, b.stable, { name: 'a_m', hover: `a_m, ${kind} branch ${b.index}`, color: BLACK, legendgroup: 'am', showlegend: i === 0, width }));
+      tr.push(...branchTraces(x, b.an, b.stable, { name: 'a_n', hover: `a_n, ${kind} branch ${b.index}`, color: GREY, legendgroup: 'an', showlegend: i === 0, width }));
       curves.push({ name: `branch ${b.index} (${b.kind})`, columns: { [r.parameter]: b.param, bigOmega: b.bigOmega, am: b.am, an: b.an, stable: b.stable, ...(b.rollers ? { liftOffMargin: b.rollers.margin, withinModel: b.rollers.valid } : {}) } });
     });
     // points where a roller's force reaches zero (first-order states): outside the model
@@ -190,7 +193,7 @@ export function createInternalView(ctx) {
    * saturation plateau, the growth of a_m and the special points onto the axis); what lies
    * above is clipped, and the figure's note says so.
    */
-  const yAxis = (r) => {
+  const yAxis = (r, exactShown = false) => {
     let top = 0;
     let all = 0;
     let low = Infinity;
@@ -204,7 +207,9 @@ export function createInternalView(ctx) {
         }
       }
     }
-    const mode = yScale.select.value === 'auto' ? (top > 0 && top / low > 1e3 ? 'log' : 'linear') : yScale.select.value;
+    // with the exact overlay (at most λ = 1e−2, amplitudes ≤ ~1) a linear axis scaled to the
+    // asymptotic branches up to λ = 10 pressed the exact curves and their labels onto the axis
+    const mode = yScale.select.value === 'auto' ? ((top > 0 && top / low > 1e3) || exactShown ? 'log' : 'linear') : yScale.select.value;
     if (mode === 'log') return { axis: { type: 'log', title: { text: 'modal amplitude (log)' }, exponentformat: 'e' }, clipped: false };
     for (const p of r.specialPoints ?? []) top = Math.max(top, p.am, p.an);
     if (!(top > 0) || all <= 1.3 * top) return { axis: { title: { text: 'modal amplitude' }, rangemode: 'tozero' }, clipped: false };
@@ -301,8 +306,8 @@ export function createInternalView(ctx) {
     for (const [w, what] of [[wf, 'Force response'], [wq, 'Frequency response']]) if (w.length) summary.appendChild(el('span', { class: 'summary-warning', text: `⚠ ${what} ${validitySummary(w)}` }));
     exact.overlay.sync(state, { fo, rf, qo, rq });
     if (rf) {
-      const { tr, curves } = curveTraces(rf, 'param');
       const ex = exact.traces('force');
+      const { tr, curves } = curveTraces(rf, 'param', ex.tr.length > 0);
       tr.push(...ex.tr);
       curves.push(...ex.curves);
       const shapes = [];
@@ -311,7 +316,7 @@ export function createInternalView(ctx) {
         shapes.push({ type: 'line', xref: 'x', yref: 'paper', x0: rf.saturation.lambdaStar, x1: rf.saturation.lambdaStar, y0: 0, y1: 1, line: { color: '#2e8b57', dash: 'dot', width: 1 } });
         ann.push({ x: Math.log10(rf.saturation.lambdaStar), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ*', showarrow: false, font: { color: '#1e6b41', size: 10 } });
       }
-      const yf = yAxis(rf);
+      const yf = yAxis(rf, ex.tr.length > 0);
       const ext = extended ? ` λ range extended from ${fmt(extended.from, 3)} (the paper's) down to ${fmt(extended.to, 3)}: this model's λ* = ${fmt(extended.lstar, 3)}; the paper's λ = 8.27e−3 and 0.21 are ${fmt(8.27e-3 / extended.lstar, 3)} and ${fmt(0.21 / extended.lstar, 3)} λ* here.` : '';
       force.setNote(`σ1 = ${fmt(rf.fixed, 4)}, excited: ${rf.excited}.${ext}${clipNote(yf)} ${exact.note('force')}`.trim());
       ctx.rb.internalExtended = extended;
@@ -344,11 +349,11 @@ export function createInternalView(ctx) {
       }, { parameters: params, options: fo, curves: rc });
     }
     if (rq) {
-      const { tr, curves } = curveTraces(rq, 'param');
       const ex = exact.traces('frequency');
+      const { tr, curves } = curveTraces(rq, 'param', ex.tr.length > 0);
       tr.push(...ex.tr);
       curves.push(...ex.curves);
-      const yq = yAxis(rq);
+      const yq = yAxis(rq, ex.tr.length > 0);
       const rel = lstarF > 0 ? ` = ${fmt(rq.fixed / lstarF, 4)} λ* (this model's λ* = ${fmt(lstarF, 3)}; enter λ/λ* for an equivalent load)` : '';
       freq.setNote(`λ = ${fmt(rq.fixed, 4)}${rel}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1.${clipNote(yq)} ${exact.note('frequency')}`.trim());
       freq.setHeight(ex.tr.length ? 440 : 340); // room for the exact legend

@@ -5,6 +5,7 @@ import Plotly from './vendor/plotly.mjs';
 import { el } from './util.js';
 import { engineering } from './units.js';
 import { download, exportTools, toCSV, toJSON, exportInfo, exportName, dataUrlBlob } from './export.js';
+import { placeLabels } from './labels.js';
 
 export { Plotly };
 
@@ -27,7 +28,9 @@ const CONFIG = {
 /** Drawing statistics (read by the tests). */
 export const stats = { draws: 0, drawMs: 0, lastVisibleDrawn: null };
 /** Number of figures waiting to be drawn, and those of them on screen. */
-export const pendingCount = () => ({ all: queue.size, visible: [...queue].filter((c) => c.visible).length });
+export const pendingCount = () => ({ all: queue.size + inflight.size, visible: [...queue].filter((c) => c.visible).length });
+/** Cards whose resize (Plotly's, deferred) and label placement has not finished. */
+const inflight = new Set();
 
 const observer = new IntersectionObserver(
   (entries) => {
@@ -250,10 +253,14 @@ export class PlotCard {
       // above the axes, at the left, in a top margin grown for it: never over a curve or a fold
       const err = this.warnings.some((w) => w.level === 'error');
       const m = layout.margin ?? BASE_LAYOUT.margin;
+      // a label of the figure's own standing on top of the axes (λ = 8.27×10⁻³ (§5.1), λ*):
+      // the validity label goes a line above it, not over it
+      const onTop = (layout.annotations ?? []).some((a) => a.yanchor === 'bottom' && (a.yref === 'paper' || /domain$/.test(a.yref ?? '')) && a.y >= 1);
+      const lift = onTop ? 16 : 0;
       layout = {
         ...layout,
-        margin: { ...m, t: Math.max(m.t ?? 0, 16) + 22 },
-        annotations: [...(layout.annotations ?? []), { name: 'validity', xref: 'paper', yref: 'paper', x: 0, y: 1, xanchor: 'left', yanchor: 'bottom', yshift: 4, showarrow: false, text: `⚠ ${err ? 'far ' : ''}outside the model's validity`, font: { color: '#8a1c12', size: 12 }, bgcolor: 'rgba(253,236,234,0.95)', bordercolor: '#8a1c12', borderwidth: 1 }],
+        margin: { ...m, t: Math.max(m.t ?? 0, 16) + 22 + lift },
+        annotations: [...(layout.annotations ?? []), { name: 'validity', xref: 'paper', yref: 'paper', x: 0, y: 1, xanchor: 'left', yanchor: 'bottom', yshift: 4 + lift, showarrow: false, text: `⚠ ${err ? 'far ' : ''}outside the model's validity`, font: { color: '#8a1c12', size: 12 }, bgcolor: 'rgba(253,236,234,0.95)', bordercolor: '#8a1c12', borderwidth: 1 }],
       };
     }
     this.pending = null;
@@ -270,7 +277,16 @@ export class PlotCard {
     if (this.resizeOnFlush) {
       this.resizeOnFlush = false;
       p = Promise.resolve(p).then(() => this.resize());
-    }
+    } else p = Promise.resolve(p).then(() => this.placeLabels());
+    return p;
+  }
+
+  /** Point labels moved off each other, the curves and the annotations (labels.js). */
+  placeLabels() {
+    const t0 = performance.now();
+    const p = placeLabels(this.plotDiv, Plotly);
+    if (p) stats.labelMoves = (stats.labelMoves ?? 0) + 1;
+    stats.labelMs = (stats.labelMs ?? 0) + performance.now() - t0;
     return p;
   }
 
@@ -352,7 +368,8 @@ export class PlotCard {
       this.flush();
       return;
     }
-    Plotly.Plots.resize(this.plotDiv);
+    inflight.add(this);
+    return Promise.resolve(Plotly.Plots.resize(this.plotDiv)).then(() => this.placeLabels()).finally(() => inflight.delete(this));
   }
 }
 
@@ -360,8 +377,12 @@ const SUP = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵
 /** 10ⁿ as text: 1, 10, 10², 10⁻³. */
 export const powerOfTen = (n) => (n === 0 ? '1' : n === 1 ? '10' : `10${String(n).replace(/./g, (c) => SUP[c])}`);
 
+/** Room above and below the data on a log axis, as a share of its span in decades. */
+export const LOG_HEADROOM = 0.06;
+
 /**
- * Ticks of every log axis with none of its own: at the powers of ten (1, 10, 100 … labelled 1,
+ * Range and ticks of every log axis with none of its own: the data's extent with
+ * LOG_HEADROOM above and below (curves clear of the frame), ticks at the powers of ten (1, 10, 100 … labelled 1,
  * 10, 10², 10⁻³) when the axis spans two of them, else at 1, 2, 5 × 10ⁿ (labelled 2×10⁻³):
  * never Plotly's mixture of 0.01, 0.02 and 5e-3 on one axis.
  */
@@ -381,6 +402,14 @@ export function logTicks(traces, layout) {
       }
     }
     if (!(hi >= lo)) continue;
+    // headroom: a curve never touches the top or bottom of a log axis (Plotly pads a log axis
+    // of lines by nothing: Fig. 9b's ratio ran from corner to corner)
+    let range = null;
+    if (!Array.isArray(o.range) && o.autorange === undefined) {
+      const pad = LOG_HEADROOM * Math.max(hi - lo, 0.5);
+      range = [lo - pad, hi + pad];
+      [lo, hi] = range;
+    }
     const vals = [];
     const text = [];
     const decades = Math.floor(hi + 1e-9) - Math.ceil(lo - 1e-9) >= 1;
@@ -396,8 +425,11 @@ export function logTicks(traces, layout) {
         text.push(m === 1 ? powerOfTen(n) : `${m}×${powerOfTen(n)}`);
       }
     }
-    if (vals.length < 2) continue;
-    L = { ...L, [a]: { ...o, tickmode: 'array', tickvals: vals, ticktext: text } };
+    if (vals.length < 2) {
+      if (range) L = { ...L, [a]: { ...o, range } };
+      continue;
+    }
+    L = { ...L, [a]: { ...o, tickmode: 'array', tickvals: vals, ticktext: text, ...(range ? { range } : {}) } };
   }
   return L;
 }

@@ -13,7 +13,7 @@ import { DrawingCard } from './drawing.js';
 import { SweepRunner } from './sweep.js';
 import { PAPER } from './excitation.js';
 import { createPrimaryExact } from './primary-exact.js';
-import { EXACT_COLOR } from './exact.js';
+import { EXACT_COLOR, COMPARISON_WIDTH } from './exact.js';
 import { liftOffTrace, sweepPointLoads } from './rollers.js';
 
 // colour-blind safe (Okabe–Ito and Tol colours, in the order that keeps them apart under deuteranopia,
@@ -138,7 +138,8 @@ export function createPrimaryView(ctx) {
     r.branches.forEach((b) => {
       const y = key === 'a' ? b.a : b.outputs ? b.outputs[key] : null;
       if (!y) return;
-      tr.push(...branchTraces(b.bigOmega, y, b.stable, { name: 'asymptotic (eq. 33)', hover: `asymptotic (eq. 33), branch ${b.index + 1}`, legendgroup: 'asymptotic', color: COLORS[0], showlegend: showlegend && !asymShown }).map(ax));
+      // the comparison of the exact overlay when it is drawn: thinner, listed after it
+      tr.push(...branchTraces(b.bigOmega, y, b.stable, { name: 'asymptotic (eq. 33)', hover: `asymptotic (eq. 33), branch ${b.index + 1}`, legendgroup: 'asymptotic', color: COLORS[0], showlegend: showlegend && !asymShown, width: exact.overlay.visible() ? COMPARISON_WIDTH : 2 }).map(ax));
       asymShown = true;
       curves.push({ name: `${key} branch ${b.index + 1}`, columns: { bigOmega: b.bigOmega, sigma: b.sigma, [key]: y, stable: b.stable, ...(b.rollers ? { liftOffMargin: b.rollers.margin, withinModel: b.rollers.valid } : {}) } });
     });
