@@ -1,14 +1,15 @@
 // Browser tests of the figures' legibility (issue 22, items 3 and 7), measured in the page:
 // the exact overlay on the Primary view (curves fill the plot, one legend entry per kind,
 // labels inside the plot area and clear of the validity label, the validity box once per view),
-// log and km/h ticks, the mode-shape labels' size, the ξ curves of Fig. 7b. Run by
-// scripts/test-browser.sh.
+// log and km/h ticks, the mode-shape labels' size, the ξ curves of Fig. 7b; the point labels
+// clear of each other, the curves and the annotations, headroom on log axes, legend and tick
+// text contrast, the 2:1 exact legend (the last four of issue 22). Run by scripts/test-browser.sh.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launch, openPage, settled, figureOverlaps, lowContrastText } from './helpers.mjs';
+import { launch, openPage, settled, figureOverlaps, lowContrastText, labelClashes } from './helpers.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const SHOTS = join(ROOT, 'artifacts', 'screenshots');
@@ -59,7 +60,7 @@ const inside = (b, p, tol = 1) => b.x0 >= p.x0 - tol && b.y0 >= p.y0 - tol && b.
 const meets = (a, b) => Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0) > 0 && Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0) > 0;
 
 for (const width of [390, 1400]) test(`item 3 at ${width} px: the exact overlay on the Primary view: curves fill the plot, one legend entry per kind, labels inside and clear, the validity box once`, async () => {
-  const { page, context, errors } = await openPage(browser, 'view=primary&pr.exact=1&pr.exactH=5', { viewport: { width, height: 900 } });
+  const { page, context, errors } = await openPage(browser, 'view=primary&pr.exactH=5', { viewport: { width, height: 900 } });
   await page.waitForFunction(() => (window.__rb.exact?.pr?.runs.length ?? 0) > 0, null, { timeout: 300000 });
   await settled(page);
   await page.locator('[data-plot-id="pr.frc"]').screenshot({ path: join(SHOTS, `item3-frc-${width}.png`) });
@@ -268,6 +269,139 @@ test('item 3 (every figure): at 390 px every point label lies inside its plot ar
   }
   assert.ok(n >= 4, `${n} point labels`);
   assert.deepEqual(bad, []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/** The exact overlays of the Primary and 2:1 views drawn (on by default). */
+const exactDrawn = (page, prefix) => page.waitForFunction((p) => (window.__rb.exact?.[p]?.runs.length ?? 0) > 0, prefix, { timeout: 300000 });
+
+for (const width of [390, 768, 1400]) test(`labels at ${width} px: no point label over another, an annotation or outside its plot area; none crossed by a curve or over a marker on the single-panel figures`, async () => {
+  const { page, context, errors } = await openPage(browser, 'view=primary', { viewport: { width, height: 900 } });
+  const all = [];
+  let n = 0;
+  for (const [v, prefix] of [['primary', 'pr'], ['internal', 'ir']]) {
+    await page.click(`#tab-${v}`);
+    await exactDrawn(page, prefix);
+    await settled(page);
+    const { clashes, count } = await labelClashes(page, { root: `#view-${v}` });
+    n += count;
+    all.push(...clashes);
+    for (const id of v === 'primary' ? ['pr.frc'] : ['ir.force']) await page.locator(`[data-plot-id="${id}"]`).screenshot({ path: join(SHOTS, `labels-${id}-${width}.png`) });
+  }
+  console.log(`labels at ${width} px: ${n} labels; clashes: ${JSON.stringify(all)}`);
+  assert.ok(n >= 6, `${n} point labels`);
+  // never: a label over a label, under an annotation, outside its plot area
+  assert.deepEqual(all.filter((c) => !/crossed by a curve|over a marker/.test(c.what)), []);
+  // on the one-panel figures every label has a free place (the 2×2 panels of Fig. 6a–d are
+  // reported above, not asserted: at the folds the curves fill every place beside the point)
+  assert.deepEqual(all.filter((c) => c.id !== 'pr.outputs'), []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('log axes: the curves clear of the top and bottom (headroom ≥ 3 % of the span in decades), Fig. 9b and the 2:1 force response', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=internal', { viewport: { width: 1400, height: 900 } });
+  await exactDrawn(page, 'ir');
+  await settled(page);
+  const axes = await page.evaluate(() => {
+    const out = [];
+    for (const gd of document.querySelectorAll('#view-internal .js-plotly-plot')) {
+      const id = gd.closest('[data-plot-id]').dataset.plotId;
+      const fl = gd._fullLayout;
+      for (const a of Object.keys(fl).filter((k) => /^[xy]axis\d*$/.test(k) && fl[k].type === 'log')) {
+        const xy = a[0];
+        let lo = Infinity;
+        let hi = -Infinity;
+        for (const t of gd.data) {
+          if (t.visible === false || `${xy}axis${(t[`${xy}axis`] ?? xy).slice(1)}` !== a) continue;
+          for (const v of t[xy] ?? []) if (typeof v === 'number' && v > 0 && Number.isFinite(v)) { lo = Math.min(lo, Math.log10(v)); hi = Math.max(hi, Math.log10(v)); }
+        }
+        out.push({ id, axis: a, title: fl[a].title?.text, range: fl[a].range.slice(), lo, hi });
+      }
+    }
+    return out;
+  });
+  assert.ok(axes.filter((a) => a.axis.startsWith('y')).length >= 2, JSON.stringify(axes));
+  for (const a of axes) {
+    const span = a.hi - a.lo;
+    const [r0, r1] = [Math.min(...a.range), Math.max(...a.range)];
+    assert.ok(a.lo - r0 >= 0.03 * span && r1 - a.hi >= 0.03 * span, `${a.id} ${a.axis} (${a.title}): data ${a.lo.toFixed(3)}…${a.hi.toFixed(3)} in range ${r0.toFixed(3)}…${r1.toFixed(3)}`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('contrast: legend, legend title, tick and axis-title text of every figure on every view ≥ 4.5:1 (WCAG AA) against its background', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=modes', { viewport: { width: 1400, height: 900 } });
+  const low = [];
+  let n = 0;
+  for (const v of ['modes', 'nonlinearity', 'primary', 'internal', 'loads', 'speedmap', 'cases']) {
+    await page.click(`#tab-${v}`);
+    await settled(page);
+    const r = await page.evaluate((v) => {
+      const rgb = (c) => (c.match(/[\d.]+/g) ?? []).map(Number);
+      const lum = ([r, g, b]) => [r, g, b].map((x) => { const s = x / 255; return s <= 0.03928 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; }).reduce((a, x, i) => a + x * [0.2126, 0.7152, 0.0722][i], 0);
+      const out = [];
+      let count = 0;
+      for (const gd of document.querySelectorAll(`#view-${v} .js-plotly-plot`)) {
+        if (gd.offsetParent === null) continue;
+        const id = gd.closest('[data-plot-id]').dataset.plotId;
+        const hex = (c) => (/^#[0-9a-f]{6}$/i.test(c) ? c.slice(1).match(/../g).map((h) => parseInt(h, 16)) : rgb(c));
+        const paper = hex(gd._fullLayout.paper_bgcolor ?? '#ffffff');
+        const legendBg = gd.querySelector('.legend .bg');
+        const sel = ['.legendtext', '.legendtitletext', '.xtick text', '.ytick text', '.infolayer [class^="g-"][class*="title"] text'];
+        // a coloured part of a label (<span style="color">) is a tspan with its own fill
+        for (const t of gd.querySelectorAll([...sel, ...sel.map((q) => `${q} tspan`)].join(', '))) {
+          if (!t.textContent.trim()) continue;
+          count += 1;
+          const fg = rgb(getComputedStyle(t).fill);
+          const inLegend = !!t.closest('.legend');
+          const bgc = inLegend && legendBg ? rgb(getComputedStyle(legendBg).fill) : [];
+          const bg = bgc.length >= 3 && (bgc[3] ?? 1) > 0.5 && Number(getComputedStyle(legendBg).fillOpacity) > 0.5 ? bgc : paper.length >= 3 ? paper : [255, 255, 255];
+          const opacity = Number(getComputedStyle(t).fillOpacity) * (fg[3] ?? 1);
+          // a translucent text blends into its background
+          const mix = fg.slice(0, 3).map((c, i) => opacity * c + (1 - opacity) * bg[i]);
+          const [a, b] = [lum(mix) + 0.05, lum(bg) + 0.05];
+          const ratio = Math.max(a, b) / Math.min(a, b);
+          if (ratio < 4.5) out.push(`${id}: "${t.textContent.slice(0, 30)}" ${ratio.toFixed(2)}:1`);
+        }
+      }
+      return { out, count };
+    }, v);
+    low.push(...r.out);
+    n += r.count;
+  }
+  assert.ok(n >= 100, `${n} texts`);
+  assert.deepEqual(low, []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+for (const curve of ['force', 'frequency']) test(`the 2:1 exact legend (${curve} response): one entry per kind, the exact ones first, 'solid: stable, dashed: unstable' once`, async () => {
+  const { page, context, errors } = await openPage(browser, `view=internal&ir.exactH=5${curve === 'frequency' ? '&ir.exactCurve=frequency' : ''}`, { viewport: { width: 1400, height: 900 } });
+  await exactDrawn(page, 'ir');
+  await settled(page);
+  const id = `ir.${curve}`;
+  const lg = await page.evaluate((id) => {
+    const gd = document.querySelector(`[data-plot-id="${id}"] .plot`);
+    return {
+      entries: [...gd.querySelectorAll('.legend .traces')].map((t) => t.textContent),
+      titles: [...gd.querySelectorAll('.legend .legendtitletext')].map((t) => t.textContent),
+    };
+  }, id);
+  await page.locator(`[data-plot-id="${id}"]`).screenshot({ path: join(SHOTS, `legend-${id}.png`) });
+  const e = lg.entries;
+  assert.equal(new Set(e).size, e.length, `${id}: ${e}`);
+  const one = (re) => e.filter((t) => re.test(t)).length;
+  for (const re of [/^a_m exact, H = 5/, /^a_n exact, H = 5/, /^exact: special points$/, /^a_m \(/, /^a_n \(/]) assert.equal(one(re), 1, `${id}: ${re} in ${e}`);
+  assert.equal(e.filter((t) => /special points/.test(t)).length, 2, `${id}: the exact and the asymptotic special points once each: ${e}`);
+  // the exact curves are the headline: listed before the asymptotic ones
+  const firstAsym = e.findIndex((t) => /^a_[mn] \(/.test(t));
+  assert.ok(e.findIndex((t) => /exact/.test(t)) < firstAsym && e.filter((t) => /exact/.test(t)).every((t) => e.indexOf(t) < firstAsym), `${id}: ${e}`);
+  assert.ok(e.length <= 8, `${id}: ${e.length} entries: ${e}`);
+  assert.deepEqual(lg.titles, ['solid: stable, dashed: unstable']);
+  assert.deepEqual(await figureOverlaps(page, { root: '#view-internal' }), []);
   assert.deepEqual(errors, []);
   await context.close();
 });

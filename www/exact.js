@@ -22,6 +22,9 @@ const BAND = 'rgba(214, 137, 16, 0.11)';
 const MARK = 'rgba(214, 137, 16, 0.45)';
 const SYMBOL = { LP: 'diamond', BP: 'circle-open', PD: 'square', NS: 'star' };
 
+/** Quiet time after an edit before the overlay's run starts [ms] (typing a number is one run). */
+export const DEBOUNCE_MS = 200;
+
 const fmtTime = (ms) => (ms < 1000 ? `${ms.toFixed(0)} ms` : `${(ms / 1000).toFixed(1)} s`);
 
 /** Integer field value (the library checks its range), or throws a local error shown at the
@@ -68,7 +71,8 @@ export class ExactOverlay {
     this.stoppedKey = null; // inputs of a cancelled or failed run: not restarted until they change
     this.timer = null;
     const stats = (window.__rb.exact ??= {});
-    this.stats = stats[prefix] = { runs: [], cancels: [], errors: [], progress: 0 };
+    // runs: finished; cancels: by the user; restarts: a run replaced by one for newer inputs
+    this.stats = stats[prefix] = { runs: [], cancels: [], restarts: [], errors: [], progress: 0, starts: 0 };
     const s = () => ctx.schedule();
     const box = el('div', { class: 'controls exact-controls', id: `${prefix}-exact-controls`, role: 'group', 'aria-label': title });
     // on by default (issue 24): the exact curves are the answer, the asymptotic ones the comparison
@@ -147,8 +151,14 @@ export class ExactOverlay {
         return;
       }
     }
-    if (this.runner.busy) this.setStatus('Inputs changed: restarting…');
-    this.timer = setTimeout(() => this.runner.start(state.params, b.options, b), forced ? 0 : 200);
+    if (this.runner.busy) {
+      // the run for the old inputs is of no use: stop it now, and a fresh worker loads its
+      // wasm instance during the debounce (the next run starts on a warm worker)
+      this.runner.cancel({ restart: true });
+      this.runner.warm();
+      this.setStatus('Inputs changed: restarting…');
+    }
+    this.timer = setTimeout(() => this.runner.start(state.params, b.options, b), forced ? 0 : DEBOUNCE_MS);
   }
 
   idleStatus() {
@@ -162,6 +172,7 @@ export class ExactOverlay {
   onEvent(ev) {
     const run = ev.run;
     if (ev.type === 'start') {
+      this.stats.starts += 1;
       this.cancelBtn.disabled = false;
       this.runBtn.disabled = true;
       this.progress.value = 0;
@@ -191,7 +202,11 @@ export class ExactOverlay {
       this.renderSummary();
       this.onChange();
     } else if (ev.type === 'cancelled') {
-      if (ev.restart) return; // a run for newer inputs follows at once
+      if (ev.restart) {
+        // a run for newer inputs follows at once (or the inputs went back to those on screen)
+        this.stats.restarts.push({ latency: ev.latency, points: run.points, options: run.options, at: performance.now() });
+        return;
+      }
       this.stoppedKey = run.tag.key;
       this.stoppedError = null;
       this.endRun(0);
