@@ -75,7 +75,7 @@ function obstacles(gd) {
         const x = s.X(p.x);
         const y = s.Y(p.y);
         const ok = Number.isFinite(x) && Number.isFinite(y);
-        if (ok && prev) s.segs.push([prev[0], prev[1], x, y, hw]);
+        if (ok && prev) s.segs.push([prev[0], prev[1], x, y, hw, t.index]);
         prev = ok ? [x, y] : null;
       }
     }
@@ -136,13 +136,17 @@ export function placeLabels(gd, Plotly) {
         const p = s.panel;
         let cost = pos === cur ? 0 : 0.5;
         if (box.x0 < p.x0 - 1 || box.x1 > p.x1 + 1 || box.y0 < p.y0 - 1 || box.y1 > p.y1 + 1) cost += 1000;
-        for (const o of placed) cost += (100 * area(g2, o)) / (w * h);
-        for (const o of notes) if (area(g2, o) > 0) cost += 50;
+        // over another label or an annotation: never while a place is free; a curve (counted
+        // once however many of its segments cross) or a marker: avoided where possible
+        for (const o of placed) { const a = area(g2, o); if (a > 0) cost += 400 + (100 * a) / (w * h); }
+        for (const o of notes) if (area(g2, o) > 0) cost += 200;
         for (const m of marks) if (area(box, m) > 0) cost += 3;
-        for (const [x0, y0, x1, y1, hw] of segs) {
-          if (Math.max(x0, x1) < g2.x0 - hw || Math.min(x0, x1) > g2.x1 + hw || Math.max(y0, y1) < g2.y0 - hw || Math.min(y0, y1) > g2.y1 + hw) continue;
-          if (segmentHits(grow(g2, hw), x0, y0, x1, y1)) cost += 5;
+        const crossed = new Set();
+        for (const [x0, y0, x1, y1, hw, ti] of segs) {
+          if (crossed.has(ti) || Math.max(x0, x1) < g2.x0 - hw || Math.min(x0, x1) > g2.x1 + hw || Math.max(y0, y1) < g2.y0 - hw || Math.min(y0, y1) > g2.y1 + hw) continue;
+          if (segmentHits(grow(g2, hw), x0, y0, x1, y1)) crossed.add(ti);
         }
+        cost += 10 * crossed.size;
         if (!best || cost < best.cost) best = { pos, box, cost };
         if (cost === 0) break;
       }
