@@ -66,6 +66,11 @@ for (const [vpName, viewport] of Object.entries(VIEWPORTS)) {
       await page.click(`#tab-${v}`);
       await page.waitForFunction((v) => window.__rb.lastRecompute && window.__rb.lastRecompute.view === v, v);
       await settled(page);
+      // the exact overlay (on by default, issue 24) drawn before the screenshot
+      if (v === 'primary' || v === 'internal') {
+        await page.waitForFunction((p) => (window.__rb.exact?.[p]?.runs.length ?? 0) > 0, v === 'primary' ? 'pr' : 'ir', { timeout: 300000 });
+        await settled(page);
+      }
       widths[v] = await overflow(page);
       assert.ok(widths[v] <= 0, `${v}: the page is ${widths[v]} px wider than the ${viewport.width} px viewport`);
       await page.screenshot({ path: join(SHOTS, `${vpName}-${v}.png`), fullPage: true });
