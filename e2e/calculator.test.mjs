@@ -662,7 +662,8 @@ test('exact (harmonic balance) overlay on the primary resonance: worker, progres
   // the URL holds the overlay and its options; a reopened link computes the same curves
   await page.waitForTimeout(100);
   const url = page.url();
-  assert.match(url, /pr\.exact=1/);
+  // on is the default (issue 24): not written
+  assert.doesNotMatch(url, /pr\.exact=/);
   assert.match(url, /pr\.exactH=5/);
   assert.match(url, /pr\.exactWmin=0\.34&pr\.exactWmax=0\.38/);
   const b = await open(url.slice(url.indexOf('#') + 1));
@@ -679,7 +680,7 @@ test('exact (harmonic balance) overlay on the primary resonance: worker, progres
   assert.match(msg, /pr\.exact="2": must be 1 or 0/);
   assert.match(msg, /pr\.exactH="5\.5": "5\.5" is not an integer/);
   assert.match(msg, /pr\.exactWmin="x": "x" is not a number/);
-  assert.equal(await c.page.isChecked('#pr-exact'), false);
+  assert.equal(await c.page.isChecked('#pr-exact'), true, 'a refused value leaves the default (on)');
   // toggled off: the overlay leaves the figures
   await page.uncheck('#pr-exact');
   await page.waitForFunction(() => window.__rb.lastRecompute.view === 'primary' && !document.querySelector('[data-plot-id="pr.frc"] .plot').data.some((t) => /^exact/.test(t.name)), null, { timeout: 30000 });
@@ -732,7 +733,8 @@ test('exact overlay on the 2:1 force response: a long run is cancelled, a short 
   assert.equal(json.options.exact.options.continuation, 'lambda');
   assert.deepEqual(json.options.exact.options.modes, [1, 3]);
   assert.ok(json.curves.some((c) => c.name === 'force exact branch 1 (subharmonic)' && c.columns.am.length > 3));
-  assert.match(page.url(), /ir\.exact=1.*ir\.exactH=3.*ir\.exactLmax=0\.01/);
+  assert.match(page.url(), /ir\.exactH=3.*ir\.exactLmax=0\.01/);
+  assert.doesNotMatch(page.url(), /ir\.exact=/, 'on is the default (issue 24): not written');
   // the exact frequency response at the curve's λ = 8.27e−3: Newton from rest does not
   // converge at the window's first Ω, so the library enters it along the force response there;
   // it draws on the frequency-response figure
