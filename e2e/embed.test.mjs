@@ -17,6 +17,8 @@ const SHOTS = join(ART, 'screenshots', 'embed');
 mkdirSync(SHOTS, { recursive: true });
 const VIEWS = ['modes', 'nonlinearity', 'primary', 'internal', 'loads', 'speedmap', 'cases'];
 const metrics = { embed: {}, overlaps: {} };
+/** Plot id → the exact overlay drawn on it by default (its prefix in window.__rb.exact). */
+const EXACT_FIGURES = { 'pr.frc': 'pr', 'pr.outputs': 'pr', 'ir.force': 'ir' };
 
 let browser;
 before(async () => {
@@ -73,6 +75,12 @@ test('embedding: every plot id from its view\'s link fills a 640×440 iframe alo
     const frame = await handle.contentFrame();
     await frame.waitForFunction(() => window.__rb && window.__rb.ready, null, { timeout: 60000 });
     await settled(frame);
+    // the figures that carry the exact overlay (on by default, issue 24): measured with it drawn
+    const ex = EXACT_FIGURES[id];
+    if (ex) {
+      await frame.waitForFunction((p) => (window.__rb.exact?.[p]?.runs.length ?? 0) > 0, ex, { timeout: 300000 });
+      await settled(frame);
+    }
     const r = await frame.evaluate((id) => {
       const vis = (e) => {
         const s = getComputedStyle(e);
@@ -135,6 +143,11 @@ for (const width of [390, 768, 1400]) {
     for (const v of VIEWS) {
       await page.click(`#tab-${v}`);
       await settled(page);
+      // the exact overlay (on by default, issue 24) drawn: its legend entries and labels too
+      if (v === 'primary' || v === 'internal') {
+        await page.waitForFunction((p) => (window.__rb.exact?.[p]?.runs.length ?? 0) > 0, v === 'primary' ? 'pr' : 'ir', { timeout: 300000 });
+        await settled(page);
+      }
       if (v === 'primary' && width === 1400) {
         // with sweep points drawn (their legend entries wrap the legend to more rows)
         for (const [sel, val] of [['#sw-n', '5'], ['#sw-periods', '60'], ['#sw-lambda', '0.001']]) await page.fill(sel, val);
