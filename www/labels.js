@@ -4,8 +4,10 @@
 // not another label, not a curve, not a marker, not an annotation (the validity label), and
 // stays inside its plot area. Greedy, in the order of the traces and points; the boxes are
 // measured in the drawn SVG (screen pixels), the candidates' boxes predicted from Plotly's rule
-// (the text stands r = marker radius / 0.8 + 1 px from the marker centre). One restyle of the
-// figure when a label moves, none otherwise.
+// (the text stands r = marker radius / 0.8 + 1 px from the marker centre). A moved label is
+// translated in the SVG (`transform`, `data-moved` = its position): no second draw of the
+// figure (a restyle redrew the four Fig. 6a–d panels, 0.5 s on the main thread); called again
+// after every draw (plotly_afterplot: zoom, resize, new data).
 
 /** Plotly's text positions, the drawn one tried first. */
 export const CANDIDATES = ['top left', 'top right', 'bottom left', 'bottom right', 'middle right', 'middle left', 'top center', 'bottom center'];
@@ -93,30 +95,31 @@ function obstacles(gd) {
 }
 
 /**
- * Move the labels of figure `gd` (a drawn Plotly div) to free positions; returns the restyle's
- * promise, or null when nothing moved (or the figure is not on screen).
+ * Move the labels of figure `gd` (a drawn Plotly div) to free positions; returns how many moved
+ * (0 also when the figure is not on screen).
  */
-export function placeLabels(gd, Plotly) {
-  if (!gd || gd.offsetParent === null || !gd._fullLayout || !gd.calcdata) return null;
+export function placeLabels(gd) {
+  if (!gd || gd.offsetParent === null || !gd._fullLayout || !gd.calcdata) return 0;
   const layers = [...gd.querySelectorAll('.scatterlayer .trace')].filter((e) => e.querySelector('.textpoint text'));
-  if (!layers.length) return null;
+  if (!layers.length) return 0;
   const { sub, notes } = obstacles(gd);
   const placed = [];
-  const changes = new Map(); // trace index → textposition array
+  let moved = 0;
   for (const layer of layers) {
     const t = layer.__data__?.[0]?.trace;
     if (!t || t.visible !== true) continue;
     const s = sub(t);
     if (!s) continue;
-    const n = t.x?.length ?? 0;
-    const user = gd.data[t.index];
-    const given = Array.isArray(user?.textposition) ? user.textposition : Array(n).fill(user?.textposition ?? t.textposition ?? 'top center');
-    const out = given.slice();
-    let moved = false;
+    const given = t.textposition;
     for (const tp of layer.querySelectorAll('.textpoint')) {
       const d = tp.__data__;
       const text = tp.querySelector('text');
       if (!d || !text || !text.textContent.trim()) continue;
+      // measured where Plotly put it
+      if (text.dataset.moved) {
+        text.removeAttribute('transform');
+        delete text.dataset.moved;
+      }
       const b = rect(text);
       const w = b.x1 - b.x0;
       const h = b.y1 - b.y0;
@@ -124,7 +127,7 @@ export function placeLabels(gd, Plotly) {
       const my = s.Y(d.y);
       if (!(w > 0) || !Number.isFinite(mx) || !Number.isFinite(my)) continue;
       const r = (d.mrc ?? 0) / 0.8 + 1;
-      const cur = out[d.i] ?? 'top center';
+      const cur = (Array.isArray(given) ? given[d.i] : given) ?? 'top center';
       // the curves and markers near the point (every candidate lies within this box)
       const near = { x0: mx - r - w - 2 * PAD, x1: mx + r + w + 2 * PAD, y0: my - r - h - 2 * PAD, y1: my + r + h + 2 * PAD };
       const segs = s.segs.filter(([x0, y0, x1, y1, hw]) => !(Math.max(x0, x1) < near.x0 - hw || Math.min(x0, x1) > near.x1 + hw || Math.max(y0, y1) < near.y0 - hw || Math.min(y0, y1) > near.y1 + hw));
@@ -152,12 +155,11 @@ export function placeLabels(gd, Plotly) {
       }
       placed.push(best.box);
       if (best.pos !== cur) {
-        out[d.i] = best.pos;
-        moved = true;
+        text.setAttribute('transform', `translate(${(best.box.x0 - b.x0).toFixed(1)} ${(best.box.y0 - b.y0).toFixed(1)})`);
+        text.dataset.moved = best.pos;
+        moved += 1;
       }
     }
-    if (moved) changes.set(t.index, out);
   }
-  if (!changes.size) return null;
-  return Plotly.restyle(gd, { textposition: [...changes.values()] }, [...changes.keys()]);
+  return moved;
 }

@@ -277,17 +277,23 @@ export class PlotCard {
     if (this.resizeOnFlush) {
       this.resizeOnFlush = false;
       p = Promise.resolve(p).then(() => this.resize());
-    } else p = Promise.resolve(p).then(() => this.placeLabels());
+    }
+    // the point labels placed after every draw of this figure (zoom and resize included)
+    if (!this.labelHook && this.plotDiv.on) {
+      this.labelHook = true;
+      this.plotDiv.on('plotly_afterplot', () => this.placeLabels());
+      this.placeLabels();
+    }
     return p;
   }
 
   /** Point labels moved off each other, the curves and the annotations (labels.js). */
   placeLabels() {
     const t0 = performance.now();
-    const p = placeLabels(this.plotDiv, Plotly);
-    if (p) stats.labelMoves = (stats.labelMoves ?? 0) + 1;
+    const n = placeLabels(this.plotDiv);
+    stats.labelMoves = (stats.labelMoves ?? 0) + n;
     stats.labelMs = (stats.labelMs ?? 0) + performance.now() - t0;
-    return p;
+    return n;
   }
 
   /** Set the figure's height (px); applied at its next draw (the embed mode's CSS overrides it). */
@@ -368,6 +374,7 @@ export class PlotCard {
       this.flush();
       return;
     }
+    // the labels placed again (a figure drawn while its tab was hidden had no boxes to measure)
     inflight.add(this);
     return Promise.resolve(Plotly.Plots.resize(this.plotDiv)).then(() => this.placeLabels()).finally(() => inflight.delete(this));
   }
