@@ -163,3 +163,22 @@ export function placeLabels(gd) {
   }
   return moved;
 }
+
+/**
+ * The labels' positions as placed on screen, as Plotly text positions: trace index → array
+ * (for the PNG / SVG export, which Plotly draws afresh from the data).
+ */
+export function placedPositions(gd) {
+  const out = new Map();
+  for (const layer of gd?.querySelectorAll?.('.scatterlayer .trace') ?? []) {
+    const t = layer.__data__?.[0]?.trace;
+    if (!t) continue;
+    const moved = [...layer.querySelectorAll('.textpoint')].filter((tp) => tp.querySelector('text')?.dataset.moved);
+    if (!moved.length) continue;
+    const n = t.x?.length ?? 0;
+    const arr = Array.isArray(t.textposition) ? t.textposition.slice() : Array(n).fill(t.textposition ?? 'top center');
+    for (const tp of moved) arr[tp.__data__.i] = tp.querySelector('text').dataset.moved;
+    out.set(t.index, arr);
+  }
+  return out;
+}

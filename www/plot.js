@@ -5,7 +5,7 @@ import Plotly from './vendor/plotly.mjs';
 import { el } from './util.js';
 import { engineering } from './units.js';
 import { download, exportTools, toCSV, toJSON, exportInfo, exportName, dataUrlBlob } from './export.js';
-import { placeLabels } from './labels.js';
+import { placeLabels, placedPositions } from './labels.js';
 
 export { Plotly };
 
@@ -350,7 +350,10 @@ export class PlotCard {
         { xref: 'paper', yref: 'paper', x: 0, y: 0, xanchor: 'left', yanchor: 'top', yshift: -52, align: 'left', showarrow: false, font: { size: 10, color: '#333' }, text: lines.map(plain).join('<br>') },
       ],
     };
-    return { data: this.plotDiv.data, layout, height: 560 + captionPx };
+    // the labels where they were placed on screen (Plotly draws the image afresh from the data)
+    const pos = placedPositions(this.plotDiv);
+    const data = (this.plotDiv.data ?? []).map((t, i) => (pos.has(i) ? { ...t, textposition: pos.get(i) } : t));
+    return { data, layout, height: 560 + captionPx };
   }
 
   async exportImage(format) {
