@@ -141,7 +141,7 @@ export function createInternalView(ctx) {
   }
 
   /** `compared`: the exact overlay is drawn on this figure (the asymptotic curves thinner, as its comparison). */
-  function curveTraces(r, xKey, compared = false) {
+  function curveTraces(r, xKey, compared = false, logY = false) {
     const tr = [];
     const curves = [];
     const width = compared ? COMPARISON_WIDTH : 2;
@@ -173,13 +173,16 @@ export function createInternalView(ctx) {
       // one label per point (on a_m; the a_n marker has the same name in its hover), placed
       // around the point in turn so that labels of neighbouring points do not overlap
       const positions = labelPositions(sp.map((p) => (xKey === 'param' ? p.param : p.bigOmega)), sp.map((p) => p.am), xKey === 'param' && r.parameter === 'lambda');
+      // on a log axis a point with a_m = 0 (the single-mode branch) has no a_m marker: its
+      // label goes on the a_n marker
+      const on = sp.map((p) => (logY && !(p.am > 0) ? 'an' : 'am'));
       for (const [key, color] of [['am', BLACK], ['an', GREY]]) {
         tr.push({
-          type: 'scatter', mode: key === 'am' ? 'markers+text' : 'markers', name: key === 'am' ? 'special points' : 'special points (a_n)', showlegend: key === 'am',
+          type: 'scatter', mode: key === 'am' || on.includes('an') ? 'markers+text' : 'markers', name: key === 'am' ? 'special points' : 'special points (a_n)', showlegend: key === 'am',
           x: sp.map((p) => (xKey === 'param' ? p.param : p.bigOmega)), y: sp.map((p) => p[key]),
-          text: sp.map(label), textposition: positions, textfont: { size: 10, color: '#c0392b' }, cliponaxis: false,
+          text: sp.map((p, i) => (on[i] === key ? label(p) : '')), customdata: sp.map(label), textposition: positions, textfont: { size: 10, color: '#c0392b' }, cliponaxis: false,
           marker: { symbol: sp.map((p) => (p.kind === 'LP' ? 'x' : p.kind === 'HB' ? 'star' : 'diamond')), size: 9, color: '#c0392b', line: { width: 1, color } },
-          hovertemplate: '%{text}: %{x:.5g}, %{y:.4g}<extra></extra>',
+          hovertemplate: '%{customdata}: %{x:.5g}, %{y:.4g}<extra></extra>',
         });
       }
       curves.push({ name: 'special points', columns: { kind: sp.map((p) => p.kind), label: sp.map((p) => p.label), paperLabel: sp.map((p) => p.paperLabel ?? ''), [r.parameter]: sp.map((p) => p.param), bigOmega: sp.map((p) => p.bigOmega), am: sp.map((p) => p.am), an: sp.map((p) => p.an) } });
@@ -307,7 +310,8 @@ export function createInternalView(ctx) {
     exact.overlay.sync(state, { fo, rf, qo, rq });
     if (rf) {
       const ex = exact.traces('force');
-      const { tr, curves } = curveTraces(rf, 'param', ex.tr.length > 0);
+      const yf = yAxis(rf, ex.tr.length > 0);
+      const { tr, curves } = curveTraces(rf, 'param', ex.tr.length > 0, yf.axis.type === 'log');
       tr.push(...ex.tr);
       curves.push(...ex.curves);
       const shapes = [];
@@ -316,7 +320,6 @@ export function createInternalView(ctx) {
         shapes.push({ type: 'line', xref: 'x', yref: 'paper', x0: rf.saturation.lambdaStar, x1: rf.saturation.lambdaStar, y0: 0, y1: 1, line: { color: '#2e8b57', dash: 'dot', width: 1 } });
         ann.push({ x: Math.log10(rf.saturation.lambdaStar), xref: 'x', yref: 'paper', y: 1, yanchor: 'bottom', text: 'λ*', showarrow: false, font: { color: '#1e6b41', size: 10 } });
       }
-      const yf = yAxis(rf, ex.tr.length > 0);
       const ext = extended ? ` λ range extended from ${fmt(extended.from, 3)} (the paper's) down to ${fmt(extended.to, 3)}: this model's λ* = ${fmt(extended.lstar, 3)}; the paper's λ = 8.27e−3 and 0.21 are ${fmt(8.27e-3 / extended.lstar, 3)} and ${fmt(0.21 / extended.lstar, 3)} λ* here.` : '';
       force.setNote(`σ1 = ${fmt(rf.fixed, 4)}, excited: ${rf.excited}.${ext}${clipNote(yf)} ${exact.note('force')}`.trim());
       ctx.rb.internalExtended = extended;
@@ -350,10 +353,10 @@ export function createInternalView(ctx) {
     }
     if (rq) {
       const ex = exact.traces('frequency');
-      const { tr, curves } = curveTraces(rq, 'param', ex.tr.length > 0);
+      const yq = yAxis(rq, ex.tr.length > 0);
+      const { tr, curves } = curveTraces(rq, 'param', ex.tr.length > 0, yq.axis.type === 'log');
       tr.push(...ex.tr);
       curves.push(...ex.curves);
-      const yq = yAxis(rq, ex.tr.length > 0);
       const rel = lstarF > 0 ? ` = ${fmt(rq.fixed / lstarF, 4)} λ* (this model's λ* = ${fmt(lstarF, 3)}; enter λ/λ* for an equivalent load)` : '';
       freq.setNote(`λ = ${fmt(rq.fixed, 4)}${rel}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1.${clipNote(yq)} ${exact.note('frequency')}`.trim());
       freq.setHeight(ex.tr.length ? 440 : 340); // room for the exact legend
