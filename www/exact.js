@@ -18,6 +18,9 @@ export const EXACT_DEFAULT_ON = true;
 /** Line width of an asymptotic curve drawn as the comparison of an exact overlay. */
 export const COMPARISON_WIDTH = 1.3;
 export const EXACT_COLOR_2 = '#d68910';
+/** The labels of the a_n special points: EXACT_COLOR_2 darkened to 4.9:1 on white (WCAG AA;
+ * the line's orange is 2.8:1). */
+export const EXACT_TEXT_2 = '#a65f00';
 const BAND = 'rgba(214, 137, 16, 0.11)';
 const MARK = 'rgba(214, 137, 16, 0.45)';
 const SYMBOL = { LP: 'diamond', BP: 'circle-open', PD: 'square', NS: 'star' };
@@ -326,7 +329,7 @@ export function exactTraces(result, { x, y, name, color = EXACT_COLOR, width = 2
 
 /** Labelled markers of the special points: `x(b, i)`, `y(b, i)` of point i of branch b. NS
  * points (often many along a quasi-periodic stretch) are labelled only when there are few. */
-export function exactSpecialTraces(result, { x, y, name = 'exact: special points', color = EXACT_COLOR, showlegend = true, legendgroup = 'exact-sp', xa, ya, textposition = 'top left' }) {
+export function exactSpecialTraces(result, { x, y, name = 'exact: special points', color = EXACT_COLOR, textColor = color, showlegend = true, legendgroup = 'exact-sp', xa, ya, textposition = 'top left' }) {
   const pts = result.specialPoints.map((s) => {
     const b = result.branches[s.branch];
     return { s, x: x(b, s.index), y: y(b, s.index) };
@@ -336,7 +339,7 @@ export function exactSpecialTraces(result, { x, y, name = 'exact: special points
   const t = {
     type: 'scatter', mode: 'markers+text', name, legendgroup, showlegend, legendrank: EXACT_RANK + 1,
     x: pts.map((p) => p.x), y: pts.map((p) => p.y), text: pts.map((p) => (manyNs && p.s.kind === 'NS' ? '' : p.s.kind)), customdata: pts.map((p) => p.s.kind),
-    textposition, textfont: { size: 10, color }, cliponaxis: false,
+    textposition, textfont: { size: 10, color: textColor }, cliponaxis: false,
     marker: { symbol: pts.map((p) => SYMBOL[p.s.kind] ?? 'circle'), size: pts.map((p) => (p.s.kind === 'NS' ? 7 : 9)), color, line: { width: 1, color: '#fff' } },
     hovertemplate: `exact %{customdata}: %{x:.5g}, %{y:.4g}<extra></extra>`,
   };

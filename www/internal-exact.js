@@ -11,7 +11,7 @@
 import { fmt } from './util.js';
 import { textField, selectField } from './controls.js';
 import { numberInput, selectInput } from './url-state.js';
-import { ExactOverlay, exactTraces, exactSpecialTraces, exactCurves, intField, numField, EXACT_COLOR, EXACT_COLOR_2 } from './exact.js';
+import { ExactOverlay, exactTraces, exactSpecialTraces, exactCurves, intField, numField, EXACT_COLOR, EXACT_COLOR_2, EXACT_TEXT_2 } from './exact.js';
 
 /** λ max of the exact force response when the field is empty: beyond about 1e−2 the exact
  * branch at Ω ≈ ω3 of the case study folds many times and runs away near λ = 2e−2 (tens of
@@ -113,7 +113,7 @@ export function createInternalExact(ctx, { redraw }) {
         ...exactTraces(r, { x, y: fn, name: `a_n ${tag}`, color: EXACT_COLOR_2, legendgroup: 'exact-an' }),
         // one legend entry for the special points of a_m and a_n (as the Primary view's)
         ...exactSpecialTraces(r, { x: (b, i) => x(b)[i], y: (b, i) => fm(b)[i], name: 'exact: special points', legendgroup: 'exact-sp' }),
-        ...exactSpecialTraces(r, { x: (b, i) => x(b)[i], y: (b, i) => fn(b)[i], name: 'exact: special points', color: EXACT_COLOR_2, legendgroup: 'exact-sp', showlegend: false }),
+        ...exactSpecialTraces(r, { x: (b, i) => x(b)[i], y: (b, i) => fn(b)[i], name: 'exact: special points', color: EXACT_COLOR_2, textColor: EXACT_TEXT_2, legendgroup: 'exact-sp', showlegend: false }),
       ];
       const xname = curve === 'force' ? 'lambda' : 'sigma1';
       const curves = exactCurves(r, curve, (b) => ({ [xname]: x(b), bigOmega: b.bigOmega, lambda: b.lambda, am: fm(b), an: fn(b) }),
