@@ -126,3 +126,36 @@ test('exact overlay live: on by default and the headline; an edit redraws it; a 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the 2:1 exact force and frequency responses in two workers at once ("both"): both drawn, each its own worker; the wall time against the two runs one after the other (printed)', async () => {
+  const { page, context, errors } = await openPage(browser, 'view=internal&ir.exactCurve=both&ir.exactH=5', { viewport: { width: 1400, height: 900 } });
+  let workers = 0;
+  const poll = setInterval(() => (workers = Math.max(workers, page.workers().filter((w) => /\/worker\.js$/.test(w.url())).length)), 100);
+  const t0 = Date.now();
+  await page.waitForFunction(() => (window.__rb.exact?.ir?.runs.length ?? 0) > 0, null, { timeout: 300000 });
+  const bothWall = Date.now() - t0;
+  clearInterval(poll);
+  await settled(page);
+  assert.ok(workers >= 2, `${workers} module workers at once`);
+  const both = await page.evaluate(() => window.__rb.exact.ir.runs[0]);
+  assert.equal(both.parts.length, 2);
+  assert.deepEqual(both.options.map((o) => o.continuation), ['lambda', 'omega']);
+  for (const id of ['ir.force', 'ir.frequency']) {
+    const n = await page.evaluate((id) => document.querySelector(`[data-plot-id="${id}"] .plot`).data.filter((t) => /^a_[mn] exact, H = 5/.test(t.name ?? '')).length, id);
+    assert.ok(n >= 2, `${id}: exact a_m and a_n drawn (${n} traces)`);
+  }
+  assert.match(await page.textContent('#ir-exact-status'), /2 runs in parallel workers/);
+  // the same two runs one after the other, on the same page
+  const one = [];
+  for (const curve of ['force', 'frequency']) {
+    const k = await page.evaluate(() => window.__rb.exact.ir.runs.length);
+    await page.selectOption('#ir-exact-curve', curve);
+    await page.waitForFunction((k) => window.__rb.exact.ir.runs.length > k, k, { timeout: 300000 });
+    one.push(await page.evaluate(() => window.__rb.exact.ir.runs.at(-1).ms));
+  }
+  const m = { bothWallMs: bothWall, bothWorkerMs: Math.round(both.ms), bothParts: both.parts.map(Math.round), sequentialMs: one.map(Math.round), sequentialSumMs: Math.round(one[0] + one[1]), loadavg: (await import('node:os')).loadavg().map((x) => +x.toFixed(2)) };
+  writeFileSync(join(ART, 'exact-parallel.json'), JSON.stringify(m, null, 2));
+  console.log('exact-parallel:', JSON.stringify(m));
+  assert.deepEqual(errors, []);
+  await context.close();
+});

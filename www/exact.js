@@ -7,7 +7,7 @@
 import { el, fmt, parseNumber } from './util.js';
 import { textField, checkbox } from './controls.js';
 import { numberInput, checkboxInput } from './url-state.js';
-import { PeriodicRunner } from './periodic.js';
+import { PeriodicPool } from './periodic.js';
 
 export const EXACT_COLOR = '#8e44ad';
 /** Legend ranks: the exact curves first (the headline), the asymptotic ones (Plotly's default
@@ -62,7 +62,7 @@ export function numField(f, name, { positive = false } = {}) {
  * `markError(message)` shows a library message at one of them (returns true if it did).
  */
 export class ExactOverlay {
-  constructor(ctx, { prefix, title, defaultH = 7, fields, build, onChange, markError, describe }) {
+  constructor(ctx, { prefix, title, defaultH = 7, fields, build, onChange, markError, describe, parallel = 1 }) {
     this.ctx = ctx;
     this.prefix = prefix;
     this.build = build;
@@ -93,7 +93,8 @@ export class ExactOverlay {
     // the overlay; `…exact=0` turns it off
     ctx.url.add(`${prefix}.exact`, checkboxInput(this.toggle.box, EXACT_DEFAULT_ON));
     ctx.url.add(`${prefix}.exactH`, numberInput(this.h.input, { def: String(defaultH), integer: true, min: 1 }));
-    this.runner = new PeriodicRunner((ev) => this.onEvent(ev), { name: `harmonic-balance-${prefix}` });
+    // `parallel` workers: a build whose options are a list runs them at once (PeriodicPool)
+    this.runner = new PeriodicPool((ev) => this.onEvent(ev), { name: `harmonic-balance-${prefix}`, size: parallel });
     this.runBtn.addEventListener('click', () => {
       this.stoppedKey = null;
       this.forced = true;
@@ -127,7 +128,6 @@ export class ExactOverlay {
       this.setStatus('Exact overlay off.');
       return;
     }
-    this.runner.warm();
     let b;
     try {
       b = this.build(state, extra);
@@ -137,6 +137,8 @@ export class ExactOverlay {
       this.setStatus(e.message, true);
       return;
     }
+    const parts = Array.isArray(b.options) ? b.options.length : 1;
+    this.runner.warm(parts);
     this.want = b;
     this.renderSummary();
     const forced = this.forced;
@@ -158,7 +160,7 @@ export class ExactOverlay {
       // the run for the old inputs is of no use: stop it now, and a fresh worker loads its
       // wasm instance during the debounce (the next run starts on a warm worker)
       this.runner.cancel({ restart: true });
-      this.runner.warm();
+      this.runner.warm(parts);
       this.setStatus('Inputs changed: restarting…');
     }
     this.timer = setTimeout(() => this.runner.start(state.params, b.options, b), forced ? 0 : DEBOUNCE_MS);
@@ -169,7 +171,16 @@ export class ExactOverlay {
   }
 
   doneText(sh) {
-    return `Done: ${sh.points} points on ${sh.result.branches.length} branch${sh.result.branches.length === 1 ? '' : 'es'}, ${sh.result.specialPoints.length} special points, in ${fmtTime(sh.elapsed)} (worker).`;
+    const rs = [sh.result].flat();
+    const nb = rs.reduce((n, r) => n + r.branches.length, 0);
+    const ns = rs.reduce((n, r) => n + r.specialPoints.length, 0);
+    const par = rs.length > 1 ? ` (${rs.length} runs in parallel workers: ${sh.parts.map(fmtTime).join(', ')})` : '';
+    return `Done: ${sh.points} points on ${nb} branch${nb === 1 ? '' : 'es'}, ${ns} special points, in ${fmtTime(sh.elapsed)} (worker)${par}.`;
+  }
+
+  /** The result of run `part` of a list of runs (the result itself for one run). */
+  static part(v, i) {
+    return Array.isArray(v.result) ? { ...v, result: v.result[i], options: v.options[i], meta: v.meta.parts?.[i] ?? v.meta } : v;
   }
 
   onEvent(ev) {
@@ -184,7 +195,7 @@ export class ExactOverlay {
       for (const f of [this.h, ...Object.values(this.fields)]) f.setError?.(null);
     } else if (ev.type === 'progress') {
       const p = ev.progress;
-      const o = run.options;
+      const o = ev.options ?? run.options;
       const byLambda = o.continuation === 'lambda';
       if (p.branch === 0) {
         const r = byLambda ? (o.lambdaRange ?? [1e-4, 1e-1]) : (o.omega ?? [0.3, 0.4]);
@@ -197,11 +208,12 @@ export class ExactOverlay {
       this.stats.progress += 1;
       this.stats.lastProgress = { ...p, points: run.points, elapsed: ev.elapsed };
     } else if (ev.type === 'done') {
-      this.shown = { result: ev.result, options: run.options, meta: run.tag.meta, key: run.tag.key, elapsed: ev.elapsed, points: run.points };
+      this.shown = { result: ev.result, options: run.options, meta: run.tag.meta, key: run.tag.key, elapsed: ev.elapsed, points: run.points, parts: ev.parts ?? [ev.elapsed] };
       this.stoppedKey = null;
       this.endRun(1);
-      this.setStatus(this.doneText(this.shown) + (ev.result.notes.length ? ` Notes: ${ev.result.notes.join('; ')}` : ''));
-      this.stats.runs.push({ ms: ev.elapsed, points: run.points, branches: ev.result.branches.length, options: run.options });
+      const notes = [ev.result].flat().flatMap((r) => r.notes);
+      this.setStatus(this.doneText(this.shown) + (notes.length ? ` Notes: ${notes.join('; ')}` : ''));
+      this.stats.runs.push({ ms: ev.elapsed, points: run.points, branches: [ev.result].flat().reduce((n, r) => n + r.branches.length, 0), options: run.options, parts: this.shown.parts });
       this.renderSummary();
       this.onChange();
     } else if (ev.type === 'cancelled') {
@@ -250,15 +262,16 @@ export class ExactOverlay {
   }
 
   /** For the figures' CSV/JSON exports: the options and the result's scalar parts. */
-  exportInfo() {
-    const v = this.visible();
-    if (!v) return null;
+  exportInfo(part = 0) {
+    const v0 = this.visible();
+    if (!v0) return null;
+    const v = ExactOverlay.part(v0, part);
     const r = v.result;
     return {
       method: 'periodicResponse (harmonic balance of the exact equations)',
       forCurrentInputs: v.fresh,
       options: v.options,
-      elapsedMs: Math.round(v.elapsed),
+      elapsedMs: Math.round(v0.parts?.[part] ?? v.elapsed),
       harmonics: r.harmonics, samples: r.samples, mode: r.mode, modes: r.modes, omegaMode: r.omegaMode,
       convergence: r.convergence ?? null,
       comparison: r.comparison ? { tolerance: r.comparison.tolerance, maxAbsDifference: r.comparison.maxAbsDifference, exceeds: r.comparison.exceeds } : null,

@@ -325,7 +325,7 @@ export function createInternalView(ctx) {
       ctx.rb.internalExtended = extended;
       force.setHeight(ex.tr.length ? 440 : 340); // room for the exact legend
       force.render(tr, { xaxis: { type: 'log', title: { text: 'λ' }, exponentformat: 'e' }, yaxis: yf.axis, shapes, annotations: ann, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
-        { parameters: params, options: { ...fo, exact: exact.exportInfo() }, curves });
+        { parameters: params, options: { ...fo, exact: exact.exportInfo('force') }, curves });
       // Fig. 9b
       const rt = [];
       const rc = [];
@@ -361,7 +361,7 @@ export function createInternalView(ctx) {
       freq.setNote(`λ = ${fmt(rq.fixed, 4)}${rel}, excited: ${rq.excited}; Ω = ω_${rq.excited} + σ1.${clipNote(yq)} ${exact.note('frequency')}`.trim());
       freq.setHeight(ex.tr.length ? 440 : 340); // room for the exact legend
       freq.render(tr, { xaxis: { title: { text: 'σ1 = Ω − ω_excited' } }, yaxis: yq.axis, legend: { orientation: 'h', y: -0.3, yanchor: 'top', font: { size: 10 } } },
-        { parameters: params, options: { ...qo, exact: exact.exportInfo() }, curves });
+        { parameters: params, options: { ...qo, exact: exact.exportInfo('frequency') }, curves });
     }
   }
 

@@ -2,8 +2,9 @@ import { spawnWorker } from './jobs.js';
 
 // Main-thread side of the harmonic-balance worker (worker.js, job periodicResponse): start, progress,
 // cancel (terminates the worker: immediate; a fresh worker is started for the next run), and
-// a broken worker (its wasm instance trapped or never loaded) is replaced. One run at a time:
-// starting a run while one is going cancels it.
+// a broken worker (its wasm instance trapped or never loaded) is replaced. One run at a time
+// per runner: starting a run while one is going cancels it; PeriodicPool (below) runs a list
+// of independent runs on several runners at once.
 //
 // Events (onEvent): { type: 'start', run }, { type: 'progress', run, progress, elapsed },
 // { type: 'done', run, result, elapsed }, { type: 'cancelled', run, latency, restart },
@@ -90,6 +91,78 @@ export class PeriodicRunner {
       this.onEvent({ type: 'done', run, result: m.result, elapsed: m.elapsed });
     } else if (m.type === 'error') {
       this.fail(m.message, m.elapsed);
+    }
+  }
+}
+
+/**
+ * Independent runs in parallel (issue 24): the same interface as PeriodicRunner, but `start`
+ * takes a list of options and runs each on a PeriodicRunner of its own (its own module worker
+ * and wasm instance; no SharedArrayBuffer, so no special headers). One 'start' event; the
+ * sub-runs' 'progress' events (with `options` of the sub-run and `part` its index); one 'done'
+ * when all are done, `result` the list of results in the order of the options, `elapsed` the
+ * longest; the first error cancels the others and is reported once; a cancel stops all.
+ * With a single options object it is one PeriodicRunner.
+ */
+export class PeriodicPool {
+  constructor(onEvent, { name = 'harmonic-balance', size = 2 } = {}) {
+    this.onEvent = onEvent;
+    this.runners = Array.from({ length: size }, (_, i) => new PeriodicRunner((ev) => this.handle(i, ev), { name: `${name}-${i + 1}` }));
+    this.running = null;
+    this.id = 0;
+  }
+
+  get busy() {
+    return this.running !== null;
+  }
+
+  /** Start the workers a list of runs needs (one for a single run). */
+  warm(n = 1) {
+    this.runners.slice(0, Math.max(1, n)).forEach((r) => r.warm());
+  }
+
+  start(params, options, tag = null) {
+    if (this.running) this.cancel({ restart: true });
+    const list = Array.isArray(options) ? options : [options];
+    if (list.length > this.runners.length) throw new Error(`PeriodicPool: ${list.length} runs for ${this.runners.length} workers`);
+    const run = { id: ++this.id, params, options, tag, t0: performance.now(), points: 0, parts: list.map(() => ({ points: 0, result: null, elapsed: 0 })), multi: Array.isArray(options) };
+    this.running = run;
+    this.onEvent({ type: 'start', run });
+    list.forEach((o, i) => this.runners[i].start(params, o, { part: i, id: run.id }));
+    return run.id;
+  }
+
+  cancel({ restart = false } = {}) {
+    const run = this.running;
+    if (!run) return 0;
+    this.running = null; // the sub-runs' 'cancelled' events are not passed on
+    const t0 = performance.now();
+    for (const r of this.runners) if (r.busy) r.cancel({ restart: true });
+    const latency = performance.now() - t0;
+    this.onEvent({ type: 'cancelled', run, latency, restart });
+    return latency;
+  }
+
+  handle(i, ev) {
+    const run = this.running;
+    if (!run || ev.run?.tag?.id !== run.id) return;
+    const part = run.parts[i];
+    if (ev.type === 'progress') {
+      part.points = ev.run.points;
+      run.points = run.parts.reduce((s, p) => s + p.points, 0);
+      this.onEvent({ type: 'progress', run, progress: ev.progress, elapsed: ev.elapsed, options: ev.run.options, part: i });
+    } else if (ev.type === 'done') {
+      Object.assign(part, { points: ev.run.points, result: ev.result, elapsed: ev.elapsed });
+      run.points = run.parts.reduce((s, p) => s + p.points, 0);
+      if (run.parts.every((p) => p.result)) {
+        this.running = null;
+        const elapsed = Math.max(...run.parts.map((p) => p.elapsed));
+        this.onEvent({ type: 'done', run, result: run.multi ? run.parts.map((p) => p.result) : part.result, elapsed, parts: run.parts.map((p) => p.elapsed) });
+      }
+    } else if (ev.type === 'error') {
+      this.running = null;
+      for (const r of this.runners) if (r.busy) r.cancel({ restart: true });
+      this.onEvent({ type: 'error', run, message: ev.message, elapsed: ev.elapsed, part: i });
     }
   }
 }
