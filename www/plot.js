@@ -287,13 +287,23 @@ export class PlotCard {
     return p;
   }
 
-  /** Point labels moved off each other, the curves and the annotations (labels.js). */
+  /**
+   * Point labels moved off each other, the curves and the annotations (labels.js), in a task of
+   * their own after the draw (the draw's long task is not made longer; several draws of one
+   * figure in a row are placed once).
+   */
   placeLabels() {
-    const t0 = performance.now();
-    const n = placeLabels(this.plotDiv);
-    stats.labelMoves = (stats.labelMoves ?? 0) + n;
-    stats.labelMs = (stats.labelMs ?? 0) + performance.now() - t0;
-    return n;
+    if (this.labelTimer) return;
+    inflight.add(this);
+    this.labelTimer = setTimeout(() => {
+      this.labelTimer = null;
+      const t0 = performance.now();
+      const n = placeLabels(this.plotDiv);
+      stats.labelMoves = (stats.labelMoves ?? 0) + n;
+      stats.labelMs = (stats.labelMs ?? 0) + performance.now() - t0;
+      stats.labelRuns = (stats.labelRuns ?? 0) + 1;
+      inflight.delete(this);
+    }, 0);
   }
 
   /** Set the figure's height (px); applied at its next draw (the embed mode's CSS overrides it). */
@@ -379,7 +389,10 @@ export class PlotCard {
     }
     // the labels placed again (a figure drawn while its tab was hidden had no boxes to measure)
     inflight.add(this);
-    return Promise.resolve(Plotly.Plots.resize(this.plotDiv)).then(() => this.placeLabels()).finally(() => inflight.delete(this));
+    return Promise.resolve(Plotly.Plots.resize(this.plotDiv)).finally(() => {
+      inflight.delete(this);
+      this.placeLabels();
+    });
   }
 }
 
