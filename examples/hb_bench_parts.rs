@@ -1,4 +1,7 @@
-//! Timing of the harmonic-balance building blocks (development probe).
+//! Timing of the harmonic-balance building blocks per point (scripts/bench-periodic.sh prints
+//! it as the per-part breakdown): Jacobian, LU, PD test, one monodromy at each default level
+//! (128 and 256 steps per period), the 60×60 eigenvalues. `cargo run --release --example
+//! hb_bench_parts -- [H=7]`
 use roller_battery::harmonic::branch::pd_test;
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel};
 use roller_battery::harmonic::residual::{Hb, Want};
@@ -32,8 +35,9 @@ fn main() {
     time("lu solve", 100, || { j.clone().lu().solve(&e.r).unwrap(); });
     time("pd test", 50, || { pd_test(&hb, &e, w); });
     let orb = OrbitView { h, q: &z, u: &e.u, big_omega: w, lambda: l, nu: 1 };
-    for steps in [32, 64] {
-        time(&format!("monodromy {steps}"), 10, || { monodromy(&model, &orb, &MonodromyOptions { steps, rho_inf: 0.8, ..Default::default() }).unwrap(); });
+    // the two default levels of the stability of a point (floquet: 128 and 256 steps)
+    for steps in [128, 256] {
+        time(&format!("monodromy {steps}"), 5, || { monodromy(&model, &orb, &MonodromyOptions { steps, rho_inf: 0.8, ..Default::default() }).unwrap(); });
     }
     let phi = monodromy(&model, &orb, &MonodromyOptions { steps: 32, rho_inf: 0.8, ..Default::default() }).unwrap();
     time("eigenvalues 60", 20, || { eigenvalues(&phi).unwrap(); });

@@ -102,6 +102,13 @@ pub struct PeriodicOptions {
     /// within its error of the unit circle, in [2 stabilitySteps, 8192] (default 1024).
     #[serde(default = "default_stab_max_steps")]
     pub stability_max_steps: usize,
+    /// Most consecutive points of an Ω-periodic branch whose monodromy is skipped where the
+    /// verdict cannot change (`harmonic::schedule`: no fold or period doubling since the last
+    /// computed point, a decided verdict there, the complex pairs drifting too slowly to reach
+    /// the unit circle); such a point carries that verdict, with `maxMultiplier` null and
+    /// `stabilitySteps` 0. In [0, 64] (default 6; 0: the monodromy at every point).
+    #[serde(default = "default_stab_skip")]
+    pub stability_skip: usize,
     /// Peak e2 displacements of P8, A2, B1, C per point (default true).
     #[serde(default = "yes")]
     pub outputs: bool,
@@ -161,6 +168,9 @@ fn default_stab_steps() -> usize {
 fn default_stab_max_steps() -> usize {
     1024
 }
+fn default_stab_skip() -> usize {
+    6
+}
 fn default_frame_samples() -> usize {
     24
 }
@@ -192,6 +202,7 @@ impl Default for PeriodicOptions {
         stability: true,
         stability_steps: default_stab_steps(),
         stability_max_steps: default_stab_max_steps(),
+        stability_skip: default_stab_skip(),
         outputs: true,
         multipliers: true,
         frames_at: None,
@@ -257,17 +268,20 @@ pub struct PeriodicBranch {
     pub rollers: super::loads::RollerSeries,
     /// Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
     /// when undecided (a multiplier within its error of the unit circle: a bifurcation point,
-    /// or the step cap) or without stability.
+    /// or the step cap) or without stability. At a point whose monodromy was skipped
+    /// (`stabilitySteps` 0 there, see `stabilitySkip`), the last computed point's.
     pub stable: Vec<Option<bool>>,
     /// Verdict per point: "stable", "unstable" or "undecided" (null without stability); the
     /// same as `stable` in words.
     pub verdict: Vec<Option<crate::harmonic::stability::Verdict>>,
-    /// Largest |ρ| of the monodromy multipliers per point (null without stability).
+    /// Largest |ρ| of the monodromy multipliers per point (null without stability, and where
+    /// the monodromy was skipped: `stabilitySkip`).
     pub max_multiplier: Vec<Option<f64>>,
     /// Estimated error of the multipliers near the unit circle (and of `maxMultiplier`) per
     /// point: the difference between two monodromy resolutions (null without stability).
     pub multiplier_error: Vec<Option<f64>>,
-    /// Steps per base period of the finest monodromy level per point (0 without stability).
+    /// Steps per base period of the finest monodromy level per point (0 without stability, and
+    /// where the monodromy was skipped: `stabilitySkip`).
     pub stability_steps: Vec<usize>,
     /// How the first point was reached: "rest" (Newton from rest), "loadRamp", "loadPath"
     /// (the force response at the first Ω), "harmonics" (from H = 1, 3, … up), "window" (from inside the window back to its first Ω), "switch" (a
@@ -536,6 +550,9 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
     if o.stability_max_steps < 2 * o.stability_steps || o.stability_max_steps > 8192 {
         return Err(ApiError::option("options.stabilityMaxSteps", format!("must be an integer in [2 stabilitySteps, 8192] = [{}, 8192] (got {})", num(2.0 * o.stability_steps as f64), num(o.stability_max_steps as f64))));
     }
+    if o.stability_skip > 64 {
+        return Err(ApiError::option("options.stabilitySkip", format!("must be an integer in [0, 64] (got {})", num(o.stability_skip as f64))));
+    }
     if let Some(wa) = o.frames_at {
         let wa = finite_opt("options.framesAt", wa)?;
         if o.continuation != Continuation::Omega {
@@ -624,7 +641,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
         from_max: false,
         h_max: o.max_step,
         max_steps: o.max_steps,
-        stability: if o.stability { StabilityMethod::Monodromy(MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8, max_steps: o.stability_max_steps }) } else { StabilityMethod::Off },
+        stability: if o.stability { StabilityMethod::Monodromy(MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8, max_steps: o.stability_max_steps, skip: o.stability_skip }) } else { StabilityMethod::Off },
         detect_pd: true,
         max_amplitude: o.max_angle,
         tol: 1e-6,

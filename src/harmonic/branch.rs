@@ -40,6 +40,7 @@ use crate::continuation::problem::{ArcCurve, ArcSettings, ArcSpecial, ArcStop, O
 use super::model::HbModel;
 use super::problem::{solve_fixed, Free, HbArc};
 use super::residual::{Hb, HbEval, Want};
+use super::schedule::Schedule;
 use super::stability::{floquet, floquet_to, level_multipliers, Floquet, MonodromyOptions, OrbitView, Verdict};
 use nalgebra::{Complex, DVector};
 use std::cell::{Cell, RefCell};
@@ -357,8 +358,11 @@ pub fn pd_test<M: HbModel + ?Sized>(hb: &Hb<M>, e: &HbEval, big_omega: f64) -> f
 /// What the observer keeps of a point.
 #[derive(Clone, Debug)]
 struct Payload {
-    /// Multipliers with their error (None without stability).
+    /// Multipliers with their error (None without stability, or skipped).
     floquet: Option<Floquet>,
+    /// The verdict carried from the last computed point where the monodromy was skipped
+    /// ([`super::schedule`]).
+    carried: Option<Verdict>,
 }
 
 /// Angle below which a complex pair counts as a real pair split by the time discretization
@@ -596,26 +600,37 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
     let max_odd = Cell::new(0.0f64);
     let last_pd = Cell::new(f64::NAN);
     let points_seen = Cell::new(0usize);
+    // the monodromy only where the verdict can change (super::schedule): Ω-periodic branches
+    // with the PD test
+    let sched = RefCell::new(Schedule::new(match o.stability {
+        StabilityMethod::Monodromy(mo) if o.detect_pd && hb.nu == 1 => mo.skip,
+        _ => 0,
+    }));
     let scale_ref = st.scale.clone();
     let mut observe = |y: &DVector<f64>, t: &DVector<f64>, which: Option<usize>| -> Observation<Payload> {
         // cancelled: no tests (their LU factorizations are the longest uninterrupted work of
         // a point), and the curve ends here
         if cancelled.get() {
-            return Observation { tests: vec![f64::NAN; 3], payload: Payload { floquet: None }, runaway: false, stop: true };
+            return Observation { tests: vec![f64::NAN; 3], payload: Payload { floquet: None, carried: None }, runaway: false, stop: true };
         }
         let z = &y.as_slice()[..m];
         let (w, l) = prob.params(y);
         let lp = t[m];
         // the corrector's last evaluation (within 1e3 tol of y in the starting scale)
-        let (fl, ns, pd) = prob.with_eval_at(y, &scale_ref, 1e3 * o.tol, |e| {
+        let (fl, carried, ns, pd) = prob.with_eval_at(y, &scale_ref, 1e3 * o.tol, |e| {
             let mut fl = None;
             let mut ns = 1.0;
+            let mut skip = false;
+            let pts = points_seen.get();
+            let point_floquet = |e: &HbEval, mo: &MonodromyOptions| orbit_floquet(hb, z, &e.u, w, l, mo, &mut |n| report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: n }));
             if let (StabilityMethod::Monodromy(mo), Some(e)) = (o.stability, e) {
-                let pts = points_seen.get();
                 if which.is_none() && !cancelled.get() {
-                    fl = orbit_floquet(hb, z, &e.u, w, l, &mo, &mut |n| report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: n }));
-                    if let Some(f) = &fl {
-                        ns = ns_test(&f.base);
+                    skip = sched.borrow().may_skip(lp);
+                    if !skip {
+                        fl = point_floquet(e, &mo);
+                        if let Some(f) = &fl {
+                            ns = ns_test(&f.base);
+                        }
                     }
                 } else if which == Some(2) && !cancelled.get() {
                     // a trial of the NS refinement: the base level only
@@ -630,7 +645,8 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             // multipliers move continuously, so elsewhere its last value is carried (always
             // computed at refinement trials, at the first point and without stability).
             let want_pd = o.detect_pd && hb.nu == 1 && (which.is_none() || which == Some(1));
-            let near_minus_one = fl.as_ref().is_none_or(|f| f.multipliers.iter().any(|r| (r + 1.0).norm() < 0.3 + f.error));
+            let sc = sched.borrow();
+            let near_minus_one = fl.as_ref().or(if skip { sc.last() } else { None }).is_none_or(|f| f.multipliers.iter().any(|r| (r + 1.0).norm() < 0.3 + f.error));
             let pd = match (e, want_pd) {
                 (Some(e), true) if !cancelled.get() && (which.is_some() || near_minus_one || last_pd.get().is_nan()) => {
                     let v = pd_test(hb, e, w);
@@ -643,7 +659,25 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
                 (None, true) => f64::NAN,
                 _ => 1.0,
             };
-            (fl, ns, pd)
+            drop(sc);
+            let mut carried = None;
+            if let (StabilityMethod::Monodromy(mo), Some(e), true) = (o.stability, e, which.is_none()) {
+                // a PD test that changed sign: the monodromy after all (schedule rule 2)
+                if skip && sched.borrow().pd_changed(pd) && !cancelled.get() {
+                    skip = false;
+                    fl = point_floquet(e, &mo);
+                    ns = fl.as_ref().map_or(1.0, |f| ns_test(&f.base));
+                }
+                let mut sc = sched.borrow_mut();
+                if let Some(f) = &fl {
+                    sc.computed(f, [lp, pd, ns], &genuinely_complex);
+                } else if skip {
+                    let (v, n) = sc.skipped();
+                    carried = Some(v);
+                    ns = n;
+                }
+            }
+            (fl, carried, ns, pd)
         });
         let runaway = {
             let qs = hb.q_samples(z, w / hb.nu as f64);
@@ -658,7 +692,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             max_odd.set(max_odd.get().max(on));
             stop = points_seen.get() > 4 && on < 1e-3 * max_odd.get();
         }
-        Observation { tests: vec![lp, pd, ns], payload: Payload { floquet: fl }, runaway, stop }
+        Observation { tests: vec![lp, pd, ns], payload: Payload { floquet: fl, carried }, runaway, stop }
     };
     let mut prog = |steps: usize, y: &DVector<f64>| {
         let (w, l) = prob.params(y);
@@ -700,7 +734,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         .map(|p| {
             let (w, l) = prob.params(&p.y);
             let fl = p.obs.payload.floquet.as_ref().filter(|_| with_stability);
-            let verdict = fl.map(|f| f.verdict());
+            let verdict = fl.map(|f| f.verdict()).or(p.obs.payload.carried.filter(|_| with_stability));
             HbPoint {
                 big_omega: w,
                 lambda: l,

@@ -32,6 +32,7 @@ pub mod outputs;
 pub mod problem;
 pub mod piecewise_rk;
 pub mod residual;
+pub mod schedule;
 pub mod shooting;
 pub mod stability;
 pub mod switching;

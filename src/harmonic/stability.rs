@@ -158,11 +158,15 @@ pub struct MonodromyOptions {
     /// [`floquet`]: largest steps per base period of the finest level while a multiplier is
     /// within its error of the unit circle (at least 2 `steps`).
     pub max_steps: usize,
+    /// Along a branch ([`super::branch::continue_branch`]): the most consecutive accepted
+    /// points whose monodromy may be skipped where the verdict cannot change
+    /// ([`super::schedule`]); 0 (default): every point computed.
+    pub skip: usize,
 }
 
 impl Default for MonodromyOptions {
     fn default() -> Self {
-        MonodromyOptions { steps: 128, rho_inf: 0.8, max_steps: 1024 }
+        MonodromyOptions { steps: 128, rho_inf: 0.8, max_steps: 1024, skip: 0 }
     }
 }
 
