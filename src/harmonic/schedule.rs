@@ -9,15 +9,26 @@
 //! steps per period by default) are 85 % of a point's cost, so on an Ω-periodic branch with the
 //! PD test on they are computed at a point unless all of these hold:
 //! 1. at least two points have been computed, and the last computed one's verdict is decided
-//!    (stable or unstable);
+//!    at the first two levels (stable or unstable without a refinement: max|ρ| farther from 1
+//!    than its error 3|Δ| at 128 and 256 steps);
 //! 2. the LP test has the sign it had at the last computed point, and so has the PD test
 //!    (checked after the PD test of the point: a change computes the monodromy after all);
+//!    and the LP test is more than twice its linear extrapolation from the last two computed
+//!    points away from zero (as in rule 4: a fold is not approached between computed points);
 //! 3. fewer than `max_skip` points in a row have been skipped;
-//! 4. the genuinely complex pairs are as many at the last two computed points, and their
+//! 4. the genuinely complex pairs within 0.05 of the unit circle are as many at the last two
+//!    computed points (the partly resolved contact modes further in split and merge from one
+//!    point to the next, measured: 20–24 pairs of modulus ≥ 1/2 on the default FRC), and their
 //!    distance to the unit circle `d = min |1 − |ρ||` at the last computed point is more than
 //!    twice its linear extrapolation to this point: `d > 2 (j + 1) |d − d'| / g`, with `d'` at
 //!    the computed point before, `g` the points between the two and `j` the points skipped
 //!    since (a pair would have to move twice as fast as it did to reach the circle).
+//!
+//! Why rules 1 and 2 look ahead of the folds: the multipliers are those of the time-continuous
+//! linearization about the harmonic-balance orbit, whose fold lies a little off the harmonic
+//! balance's own (the LP test): measured on the default FRC, the two points before the lower
+//! fold (LP at Ω = 0.34906) already have max|ρ| = 0.9926 (0.9987 at 4096 steps) while the
+//! point before them has 1.0247, so their verdict comes from their own monodromy.
 //!
 //! A skipped point carries the verdict of the last computed point and has no multipliers
 //! (`stability_steps` 0); the NS test keeps its last value there. What the rules do not see:
@@ -39,6 +50,8 @@ pub struct Schedule {
     tests: [f64; 3],
     /// (pairs, d) of the last two computed points, latest first.
     pairs: [(usize, f64); 2],
+    /// LP test of the computed point before the last.
+    lp_before: f64,
     /// Points from the computed point before the last to the last.
     gap: usize,
     /// Points skipped since the last computed one.
@@ -47,6 +60,9 @@ pub struct Schedule {
     computed: usize,
 }
 
+/// Band about the unit circle of the complex pairs rule 4 follows (module doc).
+const NEAR: f64 = 0.05;
+
 fn same_sign(a: f64, b: f64) -> bool {
     a.is_finite() && b.is_finite() && a != 0.0 && b != 0.0 && (a > 0.0) == (b > 0.0)
 }
@@ -54,14 +70,19 @@ fn same_sign(a: f64, b: f64) -> bool {
 impl Schedule {
     /// A schedule skipping at most `max_skip` consecutive points (0: none).
     pub fn new(max_skip: usize) -> Self {
-        Schedule { max_skip, last: None, tests: [f64::NAN; 3], pairs: [(0, f64::INFINITY); 2], gap: 1, skipped: 0, computed: 0 }
+        Schedule { max_skip, last: None, tests: [f64::NAN; 3], pairs: [(0, f64::INFINITY); 2], lp_before: f64::NAN, gap: 1, skipped: 0, computed: 0 }
     }
 
     /// Whether the monodromy of the next accepted point may be skipped, from its LP test
     /// (rules 1, 3, 4 and the LP half of 2).
     pub fn may_skip(&self, lp: f64) -> bool {
         let Some(last) = &self.last else { return false };
-        if self.max_skip == 0 || self.computed < 2 || self.skipped >= self.max_skip || last.verdict() == Verdict::Undecided || !same_sign(lp, self.tests[0]) {
+        if self.max_skip == 0 || self.computed < 2 || self.skipped >= self.max_skip || last.verdict() == Verdict::Undecided || last.levels > 2 || !same_sign(lp, self.tests[0]) {
+            return false;
+        }
+        // rules 2 and 4: twice the drift per point since the last computed one must not reach 0
+        let ahead = 2.0 * (self.skipped + 1) as f64 / self.gap as f64;
+        if !(self.tests[0].abs() > ahead * (self.tests[0] - self.lp_before).abs()) {
             return false;
         }
         let [(n1, d1), (n0, d0)] = self.pairs;
@@ -71,8 +92,7 @@ impl Schedule {
         if n1 == 0 {
             return true;
         }
-        let rate = (d1 - d0).abs() / self.gap as f64;
-        d1.is_finite() && d1 > 2.0 * (self.skipped + 1) as f64 * rate
+        d1.is_finite() && d1 > ahead * (d1 - d0).abs()
     }
 
     /// Whether the PD test of a point that may be skipped changed sign since the last computed
@@ -89,12 +109,13 @@ impl Schedule {
     /// Record a computed point: its multipliers, its LP, PD and NS tests, and which
     /// multipliers are genuinely complex pairs (`complex`, applied to those with Im ρ > 0).
     pub fn computed(&mut self, f: &Floquet, tests: [f64; 3], complex: &dyn Fn(&Complex<f64>) -> bool) {
-        let pairs: Vec<f64> = f.base.iter().filter(|r| r.im > 0.0 && complex(r)).map(|r| (1.0 - r.norm()).abs()).collect();
+        let pairs: Vec<f64> = f.base.iter().filter(|r| r.im > 0.0 && complex(r)).map(|r| (1.0 - r.norm()).abs()).filter(|d| *d < NEAR).collect();
         let d = pairs.iter().copied().fold(f64::INFINITY, f64::min);
         self.pairs = [(pairs.len(), d), self.pairs[0]];
         self.gap = self.skipped + 1;
         self.skipped = 0;
         self.computed += 1;
+        self.lp_before = self.tests[0];
         self.tests = tests;
         self.last = Some(f.clone());
     }
