@@ -551,8 +551,12 @@ fn periodic_response_from_js() {
     }
     assert!(stable[0] == Some(true) && *stable.last().unwrap() == Some(true) && stable.iter().any(|s| *s == Some(false)));
     assert!(stable.iter().filter(|s| s.is_none()).count() <= 4, "undecided only next to the folds");
-    let err: Vec<f64> = Array::from(&get(&b0, "multiplierError")).iter().map(|v| v.as_f64().expect("multiplierError")).collect();
-    assert!(err.len() == stable.len() && err.iter().all(|e| *e >= 0.0 && e.is_finite()));
+    // the error where the monodromy was computed (stabilitySteps > 0), null where the schedule
+    // skipped it (the point carries the last computed verdict: stabilitySkip)
+    let steps: Vec<f64> = Array::from(&get(&b0, "stabilitySteps")).iter().map(|v| v.as_f64().expect("stabilitySteps")).collect();
+    let err: Vec<Option<f64>> = Array::from(&get(&b0, "multiplierError")).iter().map(|v| v.as_f64()).collect();
+    assert!(err.len() == stable.len() && steps.len() == stable.len() && steps[0] > 0.0);
+    assert!(err.iter().zip(&steps).all(|(e, n)| if *n > 0.0 { e.is_some_and(|e| e >= 0.0 && e.is_finite()) } else { e.is_none() }), "{err:?} {steps:?}");
     assert_eq!(Array::from(&get(&b0, "amplitudes")).length(), 1);
     let p8 = f64s(&get(&get(&b0, "outputs"), "p8"));
     assert_eq!(p8.len(), stable.len());
