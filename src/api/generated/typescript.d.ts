@@ -1148,7 +1148,8 @@ rollers: RollerSeries,
 /**
  * Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
  * when undecided (a multiplier within its error of the unit circle: a bifurcation point,
- * or the step cap) or without stability.
+ * or the step cap) or without stability. At a point whose monodromy was skipped
+ * (`stabilitySteps` 0 there, see `stabilitySkip`), the last computed point's.
  */
 stable: Array<boolean | null>, 
 /**
@@ -1157,7 +1158,8 @@ stable: Array<boolean | null>,
  */
 verdict: Array<Verdict | null>, 
 /**
- * Largest |ρ| of the monodromy multipliers per point (null without stability).
+ * Largest |ρ| of the monodromy multipliers per point (null without stability, and where
+ * the monodromy was skipped: `stabilitySkip`).
  */
 maxMultiplier: Array<number | null>, 
 /**
@@ -1166,7 +1168,8 @@ maxMultiplier: Array<number | null>,
  */
 multiplierError: Array<number | null>, 
 /**
- * Steps per base period of the finest monodromy level per point (0 without stability).
+ * Steps per base period of the finest monodromy level per point (0 without stability, and
+ * where the monodromy was skipped: `stabilitySkip`).
  */
 stabilitySteps: Array<number>, 
 /**
@@ -1288,6 +1291,14 @@ stabilitySteps: number,
  * within its error of the unit circle, in [2 stabilitySteps, 8192] (default 1024).
  */
 stabilityMaxSteps: number, 
+/**
+ * Most consecutive points of an Ω-periodic branch whose monodromy is skipped where the
+ * verdict cannot change (`harmonic::schedule`: no fold or period doubling since the last
+ * computed point, a decided verdict there, the complex pairs drifting too slowly to reach
+ * the unit circle); such a point carries that verdict, with `maxMultiplier` null and
+ * `stabilitySteps` 0. In [0, 64] (default 6; 0: the monodromy at every point).
+ */
+stabilitySkip: number, 
 /**
  * Peak e2 displacements of P8, A2, B1, C per point (default true).
  */
