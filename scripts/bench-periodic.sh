@@ -6,6 +6,8 @@
 # (examples/hb_bench_parts.rs). "old" is a worktree of OLD_REV (default 5fcd30c, main before
 # issue 24) at $OLD_DIR (created if absent; its target dir seeded from ours), with this
 # worktree's benchmark files copied in. Takes ~5-8 min on 2 busy cores (old build included).
+# The converged time sweep of equal accuracy (issue 16) is examples/bench_periodic.rs and
+# bench/periodic.mjs (minutes; not run here).
 # Usage: bash scripts/bench-periodic.sh [repeats=3]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -52,3 +54,9 @@ for side in old new; do
   echo "== per part, $side (native, one point at H = 7)"
   "$dir/target/release/examples/hb_bench_parts"
 done
+# The AFT transforms of harmonic balance, dense against FFT, per part at (H, N) = (7, 4H + 4),
+# (21, 1024), (35, 1024), and the whole NLvib unilateral-spring FRC (examples/hb_bench_aft.rs);
+# BENCH_AFT=0 skips it.
+if [ "${BENCH_AFT:-1}" != 0 ]; then
+  cargo run --release --example hb_bench_aft -- 10
+fi
