@@ -28,7 +28,8 @@
 //! linearization about the harmonic-balance orbit, whose fold lies a little off the harmonic
 //! balance's own (the LP test): measured on the default FRC, the two points before the lower
 //! fold (LP at Ω = 0.34906) already have max|ρ| = 0.9926 (0.9987 at 4096 steps) while the
-//! point before them has 1.0247, so their verdict comes from their own monodromy.
+//! point before them has 1.0247 (`examples/fold_verdict_probe.rs`), so their verdict comes
+//! from their own monodromy.
 //!
 //! A skipped point carries the verdict of the last computed point and has no multipliers
 //! (`stability_steps` 0); the NS test keeps its last value there. What the rules do not see:
