@@ -764,7 +764,7 @@ mod tests {
 // ---------------------------------------------------------------------------------------------
 
 use crate::harmonic::piecewise_rk::Piecewise;
-use crate::harmonic::unilateral::{clipped, Contacts};
+use crate::harmonic::unilateral::clipped;
 
 /// A preloaded one-sided spring oscillator (a mass pressed onto a compliant lining):
 /// `ẍ + c ẋ + k₁ x + max(0, N₀ + k_c x) − N₀ = λ cos Ωt` (as an [`HbModel`]:
@@ -853,9 +853,7 @@ impl HbModel for PreloadedContact {
             out.dr_dl[0] = -s.cos;
         }
     }
-}
 
-impl Contacts for PreloadedContact {
     fn n_contacts(&self) -> usize {
         1
     }
@@ -945,9 +943,7 @@ impl HbModel for UnilateralTwoDof {
             out.dr_dq[0][0] += slope;
         }
     }
-}
 
-impl Contacts for UnilateralTwoDof {
     fn n_contacts(&self) -> usize {
         1
     }
@@ -1089,9 +1085,7 @@ impl HbModel for UnilateralTwoDofCondensed {
             out.dr_dl[0] = -p.f[0] * s.cos;
         }
     }
-}
 
-impl Contacts for UnilateralTwoDofCondensed {
     fn n_contacts(&self) -> usize {
         1
     }

@@ -24,7 +24,8 @@ use roller_battery::harmonic::problem::{solve_fixed, Free};
 use roller_battery::harmonic::residual::{Hb, Want};
 use roller_battery::harmonic::shooting::{grid_harmonic, shoot};
 use roller_battery::harmonic::stability::{eigenvalues, level_multipliers, monodromy_with_breaks, MonodromyOptions, OrbitView, Verdict};
-use roller_battery::harmonic::unilateral::{floquet_located, lift_off_margin, locate_lift_off, switching_instants};
+use roller_battery::harmonic::unilateral::{contact_extremes, floquet_located, lift_off_margin, locate_lift_off, switching_instants};
+use roller_battery::continuation::problem::ArcStop;
 use roller_battery::samples::{Driven, PreloadedContact, UnilateralTwoDof};
 use std::f64::consts::PI;
 
@@ -539,4 +540,108 @@ fn preloaded_contact_forced_lift_off_against_shooting_and_convergence() {
         worst = worst.max(e);
     }
     assert!(worst > 0.0, "no point with lift-off was checked");
+}
+
+/// The contact's special point of `b` of the given kind (exactly one), with its point.
+fn grazing_points(b: &roller_battery::harmonic::branch::HbBranch, kind: SpecialKind) -> Vec<(usize, Option<usize>)> {
+    b.special.iter().filter(|s| s.kind == kind).map(|s| (s.index, s.contact)).collect()
+}
+
+#[test]
+fn branch_passes_lift_off_and_landing_of_the_preloaded_contact() {
+    // the forced preloaded contact of the test above: permanent contact at Ω = 9, lift-off below
+    // the closed-form grazing Ω ≈ 7.81; the branch in both directions through it
+    let pc = PreloadedContact { c: 0.2, ..PC };
+    let lambda = 0.2;
+    let exact = grazing_closed_form(&pc, lambda, 7.2, 9.0);
+    let hb = HbOptions::with_samples(21, 1024).build(&pc, 1).unwrap();
+    for from_max in [true, false] {
+        let o = BranchOptions {
+            free: Free::Omega { lambda },
+            range: [7.4, 9.0],
+            from_max,
+            h_max: 0.05,
+            max_steps: 2000,
+            stability: StabilityMethod::Monodromy(MonodromyOptions::default()),
+            detect_pd: true,
+            max_amplitude: 100.0,
+            tol: 1e-10,
+            stop_at_pd: false,
+        };
+        let t0 = std::time::Instant::now();
+        let b = continue_branch(&hb, &o, Start::Rest, &mut |_| true).expect("branch");
+        let (want, other) = if from_max { (SpecialKind::LiftOff, SpecialKind::Landing) } else { (SpecialKind::Landing, SpecialKind::LiftOff) };
+        let found = grazing_points(&b, want);
+        println!("from_max {from_max}: {} points, {} steps ({} rejected), stop {:?}, {:.2} s, specials {:?}", b.points.len(), b.steps, b.rejected, b.stop, t0.elapsed().as_secs_f64(), b.special.iter().map(|s| (s.kind, b.points[s.index].big_omega)).collect::<Vec<_>>());
+        assert_eq!(b.stop, ArcStop::RangeEnd, "the branch ends on its range bound, through the grazing");
+        assert_eq!(found.len(), 1, "one {want:?} point: {:?}", b.special);
+        assert!(grazing_points(&b, other).is_empty());
+        let (i, contact) = found[0];
+        let p = &b.points[i];
+        let phi = lift_off_margin(&hb, &p.z, p.big_omega, lambda).unwrap().0;
+        println!("  {want:?} at Ω {:.12} (closed form {exact:.12}, error {:.1e}), φ {phi:.1e}, contact {contact:?}", p.big_omega, (p.big_omega - exact).abs());
+        assert_eq!(contact, Some(0));
+        assert!((p.big_omega - exact).abs() < 1e-8, "{} vs {exact}", p.big_omega);
+        assert!(phi.abs() < 1e-6 * pc.n0, "{phi:e}");
+        // the margin has one sign on each side of it
+        let before = lift_off_margin(&hb, &b.points[i - 1].z, b.points[i - 1].big_omega, lambda).unwrap().0;
+        let after = lift_off_margin(&hb, &b.points[i + 1].z, b.points[i + 1].big_omega, lambda).unwrap().0;
+        assert!((before > 0.0) == from_max && (after > 0.0) != from_max, "{before:e} {after:e}");
+        if from_max {
+            // the located multipliers of the branch against the event-located shooting monodromy,
+            // at points with and without lift-off
+            let (mut compared, mut lifted, mut worst) = (0, 0, 0.0f64);
+            for p in &b.points {
+                let w = p.big_omega;
+                let sys = Driven { sample: &pc, lambda, big_omega: w };
+                let shot = shoot(&sys, &hb_state(&p.z, 1, 21, w), 2.0 * PI / w, 4096, 1e-12, 30).expect("shooting");
+                let rho_sh = max_abs(&eigenvalues(&shot.monodromy).unwrap());
+                let rho = max_abs(&p.multipliers);
+                let e = (rho - rho_sh).abs() / rho_sh;
+                println!("  Ω {w:.4}: max|ρ| branch {rho:.6} ± {:.1e} ({:?}), shooting {rho_sh:.6}, rel {e:.1e}, switches {}", p.multiplier_error.unwrap(), p.verdict, shot.traj.switch_times.len());
+                if p.verdict != Some(Verdict::Undecided) && (rho_sh - 1.0).abs() > 1e-3 {
+                    assert_eq!(p.stable, Some(rho_sh < 1.0), "Ω {w}: verdict against shooting");
+                    compared += 1;
+                }
+                lifted += !shot.traj.switch_times.is_empty() as usize;
+                worst = worst.max(e);
+            }
+            println!("  verdicts compared {compared}, with lift-off {lifted}, worst max|ρ| {worst:.1e}");
+            assert!(compared >= 6 && lifted >= 3, "{compared} {lifted}");
+        }
+    }
+}
+
+#[test]
+fn nlvib_branch_reports_touch_and_release_where_shooting_grazes() {
+    // NLvib's clearance contact: open at Ω = 0.8; the FRC touches the gap on the way to its peak
+    // and releases it below
+    let s2 = UnilateralTwoDof::nlvib();
+    let hb = HbOptions::with_samples(21, 1024).build(&s2, 1).unwrap();
+    let t0 = std::time::Instant::now();
+    let b = continue_branch(&hb, &nlvib_options(0.05, StabilityMethod::Off), Start::Rest, &mut |_| true).expect("branch");
+    println!("{} points, {} steps ({} rejected), stop {:?}, {:.2} s", b.points.len(), b.steps, b.rejected, b.stop, t0.elapsed().as_secs_f64());
+    assert_eq!(b.stop, ArcStop::RangeEnd);
+    let touch = grazing_points(&b, SpecialKind::Touch);
+    let release = grazing_points(&b, SpecialKind::Release);
+    println!("touch at {:?}, release at {:?}", touch.iter().map(|t| b.points[t.0].big_omega).collect::<Vec<_>>(), release.iter().map(|t| b.points[t.0].big_omega).collect::<Vec<_>>());
+    assert!(!touch.is_empty() && !release.is_empty());
+    // every sign change of the largest contact force between two points is one of them
+    let phi_max: Vec<f64> = b.points.iter().map(|p| contact_extremes(&hb, &p.z, &[], p.big_omega, 1.0).unwrap().max.0).collect();
+    let changes = phi_max.windows(2).filter(|w| (w[0] > 0.0) != (w[1] > 0.0) && w[0] != 0.0 && w[1] != 0.0).count();
+    // each special point sits between the two points that bracket it (φ ≈ 0 counts once)
+    assert!(changes <= touch.len() + release.len() && touch.len() + release.len() <= 2 * changes.max(1), "{changes} sign changes, {} points", touch.len() + release.len());
+    // a clearance never closes for the whole period: no lift-off onset or landing
+    assert!(grazing_points(&b, SpecialKind::LiftOff).is_empty() && grazing_points(&b, SpecialKind::Landing).is_empty());
+    for &(i, contact) in touch.iter().chain(&release) {
+        let p = &b.points[i];
+        let w = p.big_omega;
+        assert_eq!(contact, Some(0));
+        // the shooting orbit from the HB state just reaches the gap
+        let sys = Driven { sample: &s2, lambda: 1.0, big_omega: w };
+        let shot = shoot(&sys, &hb_state(&p.z, 2, 21, w), 2.0 * PI / w, 4096, 1e-12, 30).expect("shooting");
+        let q1max = shot.traj.grid.iter().map(|x| x[0]).fold(f64::NEG_INFINITY, f64::max);
+        println!("Ω {w:.8}: max q1 of the shooting orbit − gap = {:.1e}", q1max - s2.gap);
+        assert!((q1max - s2.gap).abs() < 1e-6, "{q1max}");
+    }
 }

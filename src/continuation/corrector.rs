@@ -15,6 +15,9 @@
 //!   the iterate when the contraction is slower than 0.3, a failure when the correction stops
 //!   contracting (> 0.5) after a rebuild; at convergence the Jacobian at the point is evaluated
 //!   once and one Newton update with it brings the chord's error of order tol to order tol².
+//! - Damped fallback ([`ArcSettings::damped`]): after a failed corrector, Newton with an
+//!   Armijo line search on `½‖(F, t_k·(ŷ − ŷ_k) − h)‖²`, the Jacobian at every iterate (for
+//!   piecewise-smooth F, whose full steps cycle across a kink).
 //! - Newton at fixed `y[param] = value` (a start, the end on a range bound): the bordered row
 //!   is `e_paramᵀ`.
 
@@ -173,11 +176,61 @@ impl<'a, P: ArcProblem> Scaled<'a, P> {
     }
     /// The corrector from `ŷ_k + h t_k` (module doc).
     pub fn correct(&self, yk: &DVector<f64>, tk: &DVector<f64>, h: f64, st: &ArcSettings) -> Option<Corrected> {
-        if st.chord {
-            self.correct_chord(yk, tk, h, st)
-        } else {
-            self.correct_newton(yk, tk, h, st)
+        let plain = if st.chord { self.correct_chord(yk, tk, h, st) } else { self.correct_newton(yk, tk, h, st) };
+        if plain.is_some() || !st.damped || self.p.cancelled() {
+            return plain;
         }
+        self.correct_damped(yk, tk, h, st)
+    }
+    /// The damped fallback ([`ArcSettings::damped`], module doc): Newton on
+    /// `G(ŷ) = (F, t_k·(ŷ − ŷ_k) − h) = 0` with the step `ŷ ← ŷ + s δ`, s the largest `2^−j`
+    /// (j < 30) with `‖G(ŷ + s δ)‖² ≤ (1 − 2·10⁻⁴ s) ‖G(ŷ)‖²` (Armijo; δ is a descent direction
+    /// of ½‖G‖² wherever G is differentiable: ∇(½‖G‖²)·δ = −‖G‖²; Nocedal & Wright 2006,
+    /// Algorithm 3.1, on the semismooth Newton step of Qi & Sun 1993), converged as the others
+    /// when the full step is below tol; at most `4 max_newton` iterations.
+    fn correct_damped(&self, yk: &DVector<f64>, tk: &DVector<f64>, h: f64, st: &ArcSettings) -> Option<Corrected> {
+        let mut y = yk + tk * h;
+        let merit = |y: &DVector<f64>| -> Option<f64> {
+            let (f, _) = self.p.eval(&self.unscale(y), false)?;
+            if !f.iter().all(|v| v.is_finite()) {
+                return None;
+            }
+            let g = tk.dot(&(y - yk)) - h;
+            Some(f.norm_squared() + g * g)
+        };
+        for it in 1..=4 * st.max_newton {
+            let (f, js) = self.eval(&y)?;
+            if !self.p.beat() {
+                return None;
+            }
+            let rhs = arc_rhs(&f, tk, &y, yk, h);
+            let d = bordered(&js, tk).lu().solve(&rhs)?;
+            let dn = d.amax();
+            if !dn.is_finite() {
+                return None;
+            }
+            if self.converged(dn, &y, st.tol) {
+                y += &d;
+                let (f1, js1) = self.eval(&y)?;
+                return Some(Corrected { yh: y, js: js1, iterations: it, residual: f1.amax(), fixed: None });
+            }
+            let g0 = rhs.norm_squared();
+            let mut s = 1.0;
+            let mut accepted = false;
+            for _ in 0..30 {
+                let yt = &y + &d * s;
+                if merit(&yt)? <= (1.0 - 2e-4 * s) * g0 {
+                    y = yt;
+                    accepted = true;
+                    break;
+                }
+                s *= 0.5;
+            }
+            if !accepted {
+                return None;
+            }
+        }
+        None
     }
     fn correct_newton(&self, yk: &DVector<f64>, tk: &DVector<f64>, h: f64, st: &ArcSettings) -> Option<Corrected> {
         let mut y = yk + tk * h;

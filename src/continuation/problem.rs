@@ -67,12 +67,18 @@ pub struct ArcSettings {
     /// of magnitude through a resonance: a traverse of the amplitude range then costs a scaled
     /// arclength of order 1; the tangent is rescaled with it). Empty: fixed scales.
     pub adapt: Vec<usize>,
+    /// Damped fallback of the corrector ([`super::corrector`]): when the Newton or chord
+    /// corrector fails, the same bordered system is solved again by Newton with an Armijo
+    /// backtracking line search (Jacobian at every iterate, up to `4 max_newton` iterations)
+    /// before the step is halved; for piecewise-smooth problems (clipped contacts) whose
+    /// undamped corrector cycles near a kink. False: the undamped correctors only.
+    pub damped: bool,
 }
 
 impl Default for ArcSettings {
     /// Unit scales, h0 = 0.01 in [1e−9, 0.05], 5000 steps, 12 Newton iterations to 1e−13,
     /// turns ≤ 0.15 rad, y[0] unbounded, 30 Illinois trials, Newton corrector, every test
-    /// refined, no stop test, fixed scales.
+    /// refined, no stop test, fixed scales, no damped fallback.
     fn default() -> Self {
         ArcSettings {
             scale: DVector::zeros(0),
@@ -90,6 +96,7 @@ impl Default for ArcSettings {
             refine: Vec::new(),
             stop_on_test: None,
             adapt: Vec::new(),
+            damped: false,
         }
     }
 }

@@ -33,7 +33,7 @@
 //!   D ([`AngleTangent::lifted`]).
 //!
 //! At a kink (`n_i + K_i Δ_i = 0`) the contact side's slope is taken (as
-//! [`super::unilateral::clipped`]). [`Contacts`] gives the unclipped `n_i + K_i Δ_i`
+//! [`super::unilateral::clipped`]). [`HbModel::contact_arguments`] gives the unclipped `n_i + K_i Δ_i`
 //! ([`System::contact_margins`]) for the lift-off margin, the switching instants and the
 //! located monodromy. With bilateral contact, or unilateral without lift-off, the model is the
 //! same system as [`super::model::BatteryModel`] condensed differently: both harmonic
@@ -41,7 +41,6 @@
 
 use super::model::{BatteryLoad, HbModel, LinearSub, LocalIn, LocalOut};
 use super::residual::{Hb, SingularSubsystem, Want};
-use super::unilateral::Contacts;
 use crate::model::system::{AngleTangent, N_ANGLES};
 use crate::model::{Linear, System};
 use nalgebra::{DMatrix, DVector};
@@ -308,9 +307,7 @@ impl HbModel for UnilateralBatteryModel<'_> {
         }
         x
     }
-}
 
-impl Contacts for UnilateralBatteryModel<'_> {
     fn n_contacts(&self) -> usize {
         8
     }

@@ -40,7 +40,8 @@ use crate::continuation::problem::{ArcCurve, ArcSettings, ArcSpecial, ArcStop, O
 use super::model::HbModel;
 use super::problem::{solve_fixed, Free, HbArc};
 use super::residual::{Hb, HbEval, Want};
-use super::stability::{floquet, floquet_to, level_multipliers, Floquet, MonodromyOptions, OrbitView, Verdict};
+use super::stability::{eigenvalues, floquet, floquet_to, level_multipliers, monodromy_with_breaks, Floquet, MonodromyOptions, OrbitView, Verdict};
+use super::unilateral::{contact_extremes, floquet_located, floquet_located_to, located_breaks, ContactExtremes};
 use nalgebra::{Complex, DVector};
 use std::cell::{Cell, RefCell};
 
@@ -138,6 +139,17 @@ pub enum SpecialKind {
     PD,
     /// Neimark–Sacker.
     NS,
+    /// Lift-off onset (a contact model): the smallest contact force over the period reaches 0,
+    /// from permanent contact (φ > 0) before the point to contact lost over part of the
+    /// period after it, in the continuation's direction; with its contact.
+    LiftOff,
+    /// Landing: the reverse crossing of φ (contact lost before, permanent after).
+    Landing,
+    /// Touch: the largest unclipped contact force over the period reaches 0 from below, a
+    /// contact open over the whole period before it touches after it (a clearance closing).
+    Touch,
+    /// Release: the reverse of Touch, every sample of the contact open after the point.
+    Release,
 }
 
 /// One periodic solution.
@@ -174,6 +186,9 @@ pub struct HbSpecial {
     pub kind: SpecialKind,
     /// Index of the point on the branch.
     pub index: usize,
+    /// The contact of a grazing point (LiftOff, Landing: the one whose force reaches 0 first;
+    /// Touch, Release: the one that comes closest to closing); None for the others.
+    pub contact: Option<usize>,
 }
 
 /// A branch.
@@ -327,14 +342,32 @@ fn orbit_view<'a, M: HbModel + ?Sized>(hb: &Hb<M>, z: &'a [f64], u: &'a [f64], b
 }
 
 /// Multipliers of the orbit (Q = z at Ω, λ) with its interface motion `u` (from its
-/// evaluation) and their error ([`floquet`]); `tick` after each monodromy level.
+/// evaluation) and their error ([`floquet`]; for a model with contacts
+/// [`super::unilateral::floquet_located`], the step grids cut at the switching instants);
+/// `tick` after each monodromy level.
 pub fn orbit_floquet<M: HbModel + ?Sized>(hb: &Hb<M>, z: &[f64], u: &[f64], big_omega: f64, lambda: f64, o: &MonodromyOptions, tick: &mut dyn FnMut(usize) -> bool) -> Option<Floquet> {
     let orb = orbit_view(hb, z, u, big_omega, lambda);
     let mut n = o.steps / 2;
-    floquet(hb.model, &orb, o, &mut || {
+    let mut t = || {
         n *= 2;
         tick(n)
-    })
+    };
+    if hb.model.n_contacts() > 0 {
+        floquet_located(hb.model, &orb, o, &mut t)
+    } else {
+        floquet(hb.model, &orb, o, &mut t)
+    }
+}
+
+/// The multipliers of one monodromy level of `steps` per base period (the NS test's base
+/// level): [`level_multipliers`], for a model with contacts on the grid cut at the switching
+/// instants.
+fn base_multipliers<M: HbModel + ?Sized>(hb: &Hb<M>, orb: &OrbitView, o: &MonodromyOptions, steps: usize) -> Option<Vec<Complex<f64>>> {
+    if hb.model.n_contacts() > 0 {
+        eigenvalues(&monodromy_with_breaks(hb.model, orb, &MonodromyOptions { steps, ..*o }, &located_breaks(hb.model, orb, o))?)
+    } else {
+        level_multipliers(hb.model, orb, o, steps)
+    }
 }
 
 /// Neimark–Sacker test of a set of multipliers (genuinely complex pairs only).
@@ -359,6 +392,8 @@ pub fn pd_test<M: HbModel + ?Sized>(hb: &Hb<M>, e: &HbEval, big_omega: f64) -> f
 struct Payload {
     /// Multipliers with their error (None without stability).
     floquet: Option<Floquet>,
+    /// The grazing test functions of a model with contacts.
+    extremes: Option<ContactExtremes>,
 }
 
 /// Angle below which a complex pair counts as a real pair split by the time discretization
@@ -552,6 +587,9 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         Start::Switch { z, dir, .. } => (z.clone(), Some(dir.clone()), StartKind::Switch),
     };
     let prob = HbArc::new(hb, o.free);
+    // a model with contacts: the grazing tests (module doc)
+    let contacts = hb.model.n_contacts() > 0;
+    let n_tests = if contacts { 5 } else { 3 };
     let mut y0 = DVector::zeros(m + 1);
     y0.rows_mut(0, m).copy_from_slice(&z0);
     y0[m] = p0;
@@ -583,9 +621,12 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         refine_iterations: 30,
         chord: true,
         // LP, PD and NS refined to the crossing (NS: each trial a monodromy)
-        refine: vec![true, true, true],
+        // with contacts, the grazing tests too (φ_min, φ_max: one evaluation per trial)
+        refine: vec![true; n_tests],
         stop_on_test: if o.stop_at_pd { Some(1) } else { None },
         adapt: (0..m).collect(),
+        // the damped fallback of the corrector across the kinks of a clipped force
+        damped: contacts,
     };
     // subharmonic branches (ν = 2) end when they return to the Ω-periodic one: the odd
     // harmonics of Ω/2 vanish again
@@ -601,13 +642,13 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         // cancelled: no tests (their LU factorizations are the longest uninterrupted work of
         // a point), and the curve ends here
         if cancelled.get() {
-            return Observation { tests: vec![f64::NAN; 3], payload: Payload { floquet: None }, runaway: false, stop: true };
+            return Observation { tests: vec![f64::NAN; n_tests], payload: Payload { floquet: None, extremes: None }, runaway: false, stop: true };
         }
         let z = &y.as_slice()[..m];
         let (w, l) = prob.params(y);
         let lp = t[m];
         // the corrector's last evaluation (within 1e3 tol of y in the starting scale)
-        let (fl, ns, pd) = prob.with_eval_at(y, &scale_ref, 1e3 * o.tol, |e| {
+        let (fl, ns, pd, ex) = prob.with_eval_at(y, &scale_ref, 1e3 * o.tol, |e| {
             let mut fl = None;
             let mut ns = 1.0;
             if let (StabilityMethod::Monodromy(mo), Some(e)) = (o.stability, e) {
@@ -619,7 +660,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
                     }
                 } else if which == Some(2) && !cancelled.get() {
                     // a trial of the NS refinement: the base level only
-                    if let Some(mu) = level_multipliers(hb.model, &orbit_view(hb, z, &e.u, w, l), &mo, 2 * mo.steps) {
+                    if let Some(mu) = base_multipliers(hb, &orbit_view(hb, z, &e.u, w, l), &mo, 2 * mo.steps) {
                         ns = ns_test(&mu);
                     }
                     report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: 2 * mo.steps });
@@ -643,7 +684,16 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
                 (None, true) => f64::NAN,
                 _ => 1.0,
             };
-            (fl, ns, pd)
+            // the grazing tests, from the same evaluation (or one of their own)
+            let ex = if !contacts || cancelled.get() {
+                None
+            } else {
+                match e {
+                    Some(e) => contact_extremes(hb, z, &e.u, w, l),
+                    None => hb.eval(z, w, l, Want::default()).ok().and_then(|e| contact_extremes(hb, z, &e.u, w, l)),
+                }
+            };
+            (fl, ns, pd, ex)
         });
         let runaway = {
             let qs = hb.q_samples(z, w / hb.nu as f64);
@@ -658,7 +708,12 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             max_odd.set(max_odd.get().max(on));
             stop = points_seen.get() > 4 && on < 1e-3 * max_odd.get();
         }
-        Observation { tests: vec![lp, pd, ns], payload: Payload { floquet: fl }, runaway, stop }
+        let mut tests = vec![lp, pd, ns];
+        if contacts {
+            tests.push(ex.map_or(f64::NAN, |x| x.min.0));
+            tests.push(ex.map_or(f64::NAN, |x| x.max.0));
+        }
+        Observation { tests, payload: Payload { floquet: fl, extremes: ex }, runaway, stop }
     };
     let mut prog = |steps: usize, y: &DVector<f64>| {
         let (w, l) = prob.params(y);
@@ -684,7 +739,9 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             let Ok(e) = hb.eval(z, w, l, Want::default()) else { continue };
             let orb = orbit_view(hb, z, &e.u, w, l);
             let pts = s.index;
-            if let Some(f) = floquet_to(hb.model, &orb, &mo, 4 * mo.steps, &mut || report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: 0 })) {
+            let mut tick = || report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: 0 });
+            let refined = if contacts { floquet_located_to(hb.model, &orb, &mo, 4 * mo.steps, &mut tick) } else { floquet_to(hb.model, &orb, &mo, 4 * mo.steps, &mut tick) };
+            if let Some(f) = refined {
                 let idx = s.index + 1;
                 if let Some(p) = curve.points.get_mut(idx) {
                     p.obs.payload.floquet = Some(f.clone());
@@ -729,14 +786,19 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
         .special
         .iter()
         .filter(confirmed)
-        .map(|s| HbSpecial {
-            kind: match s.test {
-                TEST_BP => SpecialKind::BP,
-                0 => SpecialKind::LP,
-                1 => SpecialKind::PD,
-                _ => SpecialKind::NS,
-            },
-            index: s.index + 1,
+        .map(|s| {
+            // a grazing test's direction: its sign at the point before (curve order)
+            let before = curve.points.get(s.index).and_then(|p| p.obs.tests.get(s.test).copied()).unwrap_or(f64::NAN);
+            let ex = s.point.obs.payload.extremes;
+            let (kind, contact) = match s.test {
+                TEST_BP => (SpecialKind::BP, None),
+                0 => (SpecialKind::LP, None),
+                1 => (SpecialKind::PD, None),
+                2 => (SpecialKind::NS, None),
+                3 => (if before > 0.0 { SpecialKind::LiftOff } else { SpecialKind::Landing }, ex.map(|x| x.min.1)),
+                _ => (if before < 0.0 { SpecialKind::Touch } else { SpecialKind::Release }, ex.map(|x| x.max.1)),
+            };
+            HbSpecial { kind, index: s.index + 1, contact }
         })
         .collect();
     Ok(HbBranch { nu: hb.nu, points, special, stop: curve.stop, steps: curve.steps, rejected: curve.rejected, jacobians: curve.jacobians, start: start_kind })

@@ -113,6 +113,16 @@ pub trait HbModel {
     fn full_state(&self, q: &[f64], y: &[f64]) -> Vec<f64> {
         q.iter().chain(y).copied().collect()
     }
+    /// Number of one-sided (clipped) contacts of the model ([`super::unilateral`]); 0 (the
+    /// default) for a smooth model. With contacts a branch ([`super::branch`]) resolves their
+    /// switching instants in the monodromy, reports the grazing points (lift-off, landing,
+    /// touch, release) as special points and corrects with the damped fallback.
+    fn n_contacts(&self) -> usize {
+        0
+    }
+    /// The unclipped contact forces `N₀ + k g` at the sample (n_contacts; the contact is
+    /// closed where > 0); nothing without contacts.
+    fn contact_arguments(&self, _s: &LocalIn, _out: &mut [f64]) {}
 }
 
 /// The load of the roller battery for harmonic balance.

@@ -44,25 +44,30 @@ pub fn clipped(n0: f64, k: f64, g: f64) -> (f64, f64) {
     }
 }
 
-/// A model with one-sided contacts: the unclipped argument `N₀ + k g` of each at a sample.
-pub trait Contacts: HbModel {
-    /// Number of contacts.
-    fn n_contacts(&self) -> usize;
-    /// The unclipped contact forces at the sample (n_contacts).
-    fn contact_arguments(&self, s: &LocalIn, out: &mut [f64]);
-}
+/// A model read for its one-sided contacts: the unclipped argument `N₀ + k g` of each at a
+/// sample, [`HbModel::n_contacts`] and [`HbModel::contact_arguments`] (every [`HbModel`] is
+/// one; a smooth model has none, so the functions below see no contact and no switch).
+pub trait Contacts: HbModel {}
+
+impl<T: HbModel + ?Sized> Contacts for T {}
 
 /// The unclipped contact forces at the AFT samples of the solution z at (Ω, λ) (`N × n_c`,
 /// sample-major); None if the subsystem is singular at a harmonic.
 pub fn contact_samples<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f64, lambda: f64) -> Option<Vec<f64>> {
+    let e = hb.eval(z, big_omega, lambda, Default::default()).ok()?;
+    Some(contact_samples_with(hb, z, &e.u, big_omega, lambda))
+}
+
+/// [`contact_samples`] with the interface coefficients `u` of the solution's evaluation (no
+/// evaluation of its own).
+pub fn contact_samples_with<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], u: &[f64], big_omega: f64, lambda: f64) -> Vec<f64> {
     let model = hb.model;
     let (nq, ni, n, nc) = (model.nq(), model.nu(), hb.basis.n, model.n_contacts());
     let w = big_omega / hb.nu as f64;
-    let e = hb.eval(z, big_omega, lambda, Default::default()).ok()?;
     let [qs, qd, qdd] = hb.q_samples(z, w);
     let mut us = [vec![0.0; n * ni], vec![0.0; n * ni], vec![0.0; n * ni]];
     for d in 0..3 {
-        hb.basis.synth(&e.u, ni, d, &mut us[d]);
+        hb.basis.synth(u, ni, d, &mut us[d]);
         let f = w.powi(d as i32);
         us[d].iter_mut().for_each(|v| *v *= f);
     }
@@ -81,30 +86,28 @@ pub fn contact_samples<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f
         };
         model.contact_arguments(&inp, &mut out[s * nc..(s + 1) * nc]);
     }
-    Some(out)
+    out
 }
 
-/// The lift-off test function φ (module doc) of the solution z at (Ω, λ), with the contact
-/// and phase τ ∈ [0, 2π) of its minimum; None if the subsystem is singular or there is no
-/// contact.
-pub fn lift_off_margin<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f64, lambda: f64) -> Option<(f64, usize, f64)> {
-    let nc = hb.model.n_contacts();
-    let n = hb.basis.n;
+/// The smallest value over the period of `sign ·` each contact's samples (sign = ±1), refined
+/// by the parabola through the extreme sample and its neighbours (module doc), as
+/// `(sign · value, contact, phase τ)` of the contact that reaches it; None without contacts.
+fn extreme_of_samples(v: &[f64], n: usize, nc: usize, sign: f64) -> Option<(f64, usize, f64)> {
     if nc == 0 || n < 3 {
         return None;
     }
-    let v = contact_samples(hb, z, big_omega, lambda)?;
     let mut best: Option<(f64, usize, f64)> = None;
     for i in 0..nc {
+        let at = |s: usize| sign * v[s * nc + i];
         let (mut sm, mut vm) = (0, f64::INFINITY);
         for s in 0..n {
-            if v[s * nc + i] < vm {
-                vm = v[s * nc + i];
+            if at(s) < vm {
+                vm = at(s);
                 sm = s;
             }
         }
         // parabola through the minimum sample and its neighbours (periodic)
-        let (f0, f1, f2) = (v[((sm + n - 1) % n) * nc + i], vm, v[((sm + 1) % n) * nc + i]);
+        let (f0, f1, f2) = (at((sm + n - 1) % n), vm, at((sm + 1) % n));
         let den = f0 - 2.0 * f1 + f2;
         let (val, off) = if den > 0.0 {
             let off = 0.5 * (f0 - f2) / den;
@@ -117,7 +120,41 @@ pub fn lift_off_margin<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f
             best = Some((val, i, tau));
         }
     }
-    best
+    best.map(|(val, i, tau)| (sign * val, i, tau))
+}
+
+/// The lift-off test function φ (module doc) of the solution z at (Ω, λ), with the contact
+/// and phase τ ∈ [0, 2π) of its minimum; None if the subsystem is singular or there is no
+/// contact.
+pub fn lift_off_margin<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f64, lambda: f64) -> Option<(f64, usize, f64)> {
+    if hb.model.n_contacts() == 0 || hb.basis.n < 3 {
+        return None;
+    }
+    let v = contact_samples(hb, z, big_omega, lambda)?;
+    extreme_of_samples(&v, hb.basis.n, hb.model.n_contacts(), 1.0)
+}
+
+/// The two grazing test functions of a solution (module doc): the smallest unclipped contact
+/// force over the period (φ = 0: lift-off onset of a closed contact) and the largest (= 0: the
+/// first touch of an open one, a clearance; < 0: every contact open all period), each with its
+/// contact and phase.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactExtremes {
+    /// (min_t min_i, contact, τ): the lift-off margin φ.
+    pub min: (f64, usize, f64),
+    /// (max_t of the contact with the largest, contact, τ).
+    pub max: (f64, usize, f64),
+}
+
+/// [`ContactExtremes`] of the solution z with interface coefficients u at (Ω, λ); None
+/// without contacts.
+pub fn contact_extremes<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], u: &[f64], big_omega: f64, lambda: f64) -> Option<ContactExtremes> {
+    let (n, nc) = (hb.basis.n, hb.model.n_contacts());
+    if nc == 0 || n < 3 {
+        return None;
+    }
+    let v = contact_samples_with(hb, z, u, big_omega, lambda);
+    Some(ContactExtremes { min: extreme_of_samples(&v, n, nc, 1.0)?, max: extreme_of_samples(&v, n, nc, -1.0)? })
 }
 
 /// A located lift-off point: Ω, the solution and φ there.
@@ -239,6 +276,17 @@ pub fn switching_instants<M: Contacts + ?Sized>(model: &M, orb: &OrbitView, samp
 /// Floquet multipliers of a nonsmooth orbit with the switching instants resolved (module
 /// doc): [`super::stability::floquet`] on step grids cut at [`switching_instants`].
 pub fn floquet_located<M: Contacts + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions, tick: &mut dyn FnMut() -> bool) -> Option<Floquet> {
-    let breaks = switching_instants(model, orb, 4 * o.max_steps.max(o.steps).max(64));
-    floquet_with_breaks(model, orb, o, 0, &breaks, tick)
+    floquet_located_to(model, orb, o, 0, tick)
+}
+
+/// [`floquet_located`] refined at least to `min_steps` (as [`super::stability::floquet_to`]).
+pub fn floquet_located_to<M: Contacts + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions, min_steps: usize, tick: &mut dyn FnMut() -> bool) -> Option<Floquet> {
+    let breaks = located_breaks(model, orb, o);
+    floquet_with_breaks(model, orb, o, min_steps, &breaks, tick)
+}
+
+/// The switching instants [`floquet_located`] cuts its grids at: sign changes among
+/// `4 · max(max_steps, steps, 64)` uniform instants, refined.
+pub fn located_breaks<M: Contacts + ?Sized>(model: &M, orb: &OrbitView, o: &MonodromyOptions) -> Vec<f64> {
+    switching_instants(model, orb, 4 * o.max_steps.max(o.steps).max(64))
 }
