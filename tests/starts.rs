@@ -58,20 +58,22 @@ fn a_load_no_periodic_response_reaches_is_named_with_what_to_try() {
     periodic_response(&c.params, &o2, &mut |_| true).expect("below the first fold");
 }
 
-/// Until the unilateral harmonic balance is wired (issue 23), an exact periodic call under
-/// `params.contact: "unilateral"` is refused before any computation, naming the field.
+/// The instability tongue (bilateral harmonic balance only) refuses `params.contact:
+/// "unilateral"` before any computation, naming the field and the exports that take it
+/// (periodicResponse solves it since issue 23, tests/unilateral_api.rs).
 #[test]
-fn harmonic_balance_under_the_unilateral_law_is_refused_by_name() {
+fn tongue_under_the_unilateral_law_is_refused_by_name() {
     let mut p = roller_battery::model::Params::default();
     p.contact = roller_battery::model::params::ContactLaw::Unilateral;
     let mut calls = 0;
-    let e = periodic_response(&p, &PeriodicOptions::default(), &mut |_| {
+    let o: roller_battery::api::TongueOptions = serde_json::from_str("{}").unwrap();
+    let e = roller_battery::api::instability_tongue(&p, &o, &mut |_, _| {
         calls += 1;
         true
     })
     .unwrap_err();
     assert_eq!(e.field, "params.contact", "{}", e.message);
-    assert!(e.message.contains("timeSweep"), "{}", e.message);
+    assert!(e.message.contains("timeSweep") && e.message.contains("periodicResponse"), "{}", e.message);
     // before any computation: not even the start reported progress
     assert_eq!(calls, 0);
 }

@@ -210,16 +210,16 @@ pub(super) fn check_states(field: &str, xs: &[Vec<f64>], n: usize) -> Result<(),
     Ok(())
 }
 
-/// The harmonic-balance exports solve the bilateral contact law (the paper's equations) only:
-/// under `params.contact: "unilateral"` their condensed cable block would keep pulling the
-/// rope back onto a roller it has left while the balancer rows release it, an inconsistent
-/// model. Until the unilateral harmonic balance is wired (issue 23), such a call is refused
-/// before any computation, naming the field and what answers instead (`timeSweep`).
+/// The instability tongue solves the bilateral contact law (the paper's equations) only: its
+/// harmonic balance runs on the bilateral [`crate::harmonic::model::BatteryModel`], whose
+/// condensed cable block would keep pulling the rope back onto a roller it has left. Under
+/// `params.contact: "unilateral"` such a call is refused before any computation, naming the
+/// field and what answers instead (`periodicResponse` and `timeSweep` take the unilateral law).
 pub fn check_bilateral(p: &Params) -> Result<(), ApiError> {
     if p.contact == crate::model::params::ContactLaw::Unilateral {
         return Err(ApiError::option(
             "params.contact",
-            "the harmonic balance solves the bilateral law (the paper's equations) only so far: \"unilateral\" is integrated in time by timeSweep (set contact to \"bilateral\" here)",
+            "the instability tongue solves the bilateral law (the paper's equations) only so far: \"unilateral\" is solved by periodicResponse and integrated in time by timeSweep (set contact to \"bilateral\" here)",
         ));
     }
     Ok(())

@@ -7,7 +7,9 @@
 
 use super::{check_mode, finite_opt, one, one_f, prepare, ApiError, SweepLoad};
 use crate::harmonic::branch::{continue_branch, BranchError, BranchOptions, HbBranch, LoadPathEnd, SpecialKind, StabilityMethod, Start};
-use crate::harmonic::model::{BatteryLoad, BatteryModel};
+use crate::harmonic::battery_unilateral::UnilateralBatteryModel;
+use crate::harmonic::model::{BatteryLoad, BatteryModel, HbModel};
+use crate::harmonic::unilateral::contact_samples;
 use crate::harmonic::outputs::{frames, full_coefficients, solution_outputs};
 use crate::harmonic::problem::{solve_fixed, Free};
 use crate::harmonic::residual::Hb;
@@ -297,7 +299,11 @@ pub struct PeriodicBranch {
 #[derive(Clone, Debug, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PeriodicSpecialPoint {
-    /// "LP" (fold), "BP" (branch point), "PD" (period doubling), "NS" (Neimark–Sacker).
+    /// "LP" (fold), "BP" (branch point), "PD" (period doubling), "NS" (Neimark–Sacker);
+    /// under the unilateral law also "LiftOff" (the smallest contact force of `roller` over
+    /// the period reaches 0: contact lost over part of the period beyond it, in the
+    /// continuation's direction), "Landing" (the reverse), "Touch"/"Release" (its largest
+    /// force reaches 0: the roller released over the whole period on the side where it is < 0).
     pub kind: SpecialKind,
     /// Branch index.
     pub branch: usize,
@@ -311,6 +317,11 @@ pub struct PeriodicSpecialPoint {
     pub amplitude: f64,
     /// Amplitude at Ω/2 of `mode`.
     pub sub_amplitude: f64,
+    /// The roller (1–8, P1–P8) of a grazing point ("LiftOff", "Landing", "Touch",
+    /// "Release"; under `params.contact: "unilateral"`); absent for the others.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(test, ts(optional))]
+    pub roller: Option<usize>,
 }
 
 /// The truncation check.
@@ -600,10 +611,14 @@ fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
 /// the rest.
 pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnMut(&PeriodicProgress) -> bool) -> Result<PeriodicResult, ApiError> {
     let p = &o.load.params(p);
-    super::checks::check_bilateral(p)?;
     let c0 = prepare(p)?;
     let nmodes = c0.sys.n;
-    let ck = check(o, nmodes)?;
+    let mut ck = check(o, nmodes)?;
+    let unilateral = p.contact == crate::model::params::ContactLaw::Unilateral;
+    if unilateral && o.samples.is_none() {
+        // the clipped force's kinks: N = 512 (2⁹) time samples unless given (module doc)
+        ck.n = UNILATERAL_SAMPLES.max(4 * ck.h + 4);
+    }
     let pr = if o.xi == 1.0 { c0 } else { prepare(&damping_scaled(p, o.xi))? };
     let (sys, lin, modal) = (&pr.sys, &pr.lin, &pr.modal);
     let m = o.mode - 1;
@@ -612,8 +627,23 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
         SweepLoad::Rollers | SweepLoad::InPhase | SweepLoad::Travelling => BatteryLoad::rollers(sys),
         SweepLoad::Mode => BatteryLoad::single_mode(lin, &psi),
     };
-    let model = BatteryModel::new(sys, lin, load);
-    let hb = Hb::new(&model, ck.h, ck.n, 1);
+    if unilateral {
+        respond(p, o, &ck, &pr, &UnilateralBatteryModel::new(sys, lin, load), progress)
+    } else {
+        respond(p, o, &ck, &pr, &BatteryModel::new(sys, lin, load), progress)
+    }
+}
+
+/// AFT samples per period under `params.contact: "unilateral"` when `options.samples` is not
+/// given (the kinks of the clipped force need N ≫ 4H + 4; issue 23: ≥ 2⁹ with contact loss).
+pub const UNILATERAL_SAMPLES: usize = 512;
+
+/// [`periodic_response`] on the harmonic-balance model `model` (the bilateral
+/// [`BatteryModel`], or [`UnilateralBatteryModel`] under the unilateral law).
+fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super::checks::Prepared, model: &M, progress: &mut dyn FnMut(&PeriodicProgress) -> bool) -> Result<PeriodicResult, ApiError> {
+    let (sys, lin, modal) = (&pr.sys, &pr.lin, &pr.modal);
+    let m = o.mode - 1;
+    let hb = Hb::new(model, ck.h, ck.n, 1);
     let (free, range) = match o.continuation {
         Continuation::Omega => (Free::Omega { lambda: o.lambda }, o.omega),
         Continuation::Lambda => (Free::Lambda { big_omega: o.big_omega.unwrap_or(modal.omega[m]) }, o.lambda_range),
@@ -650,7 +680,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
         }
     }
     // Ω/2 branches from the period doublings of branch 0
-    let hb2 = Hb::new(&model, 2 * ck.h, 2 * ck.n, 2);
+    let hb2 = Hb::new(model, 2 * ck.h, 2 * ck.n, 2);
     cancelled |= crate::heartbeat::cancelled();
     if o.subharmonic == 2 && !cancelled {
         let pds: Vec<usize> = raw[0].0.special.iter().filter(|s| s.kind == SpecialKind::PD).map(|s| s.index).collect();
@@ -766,7 +796,11 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
                 lambda: out.lambda[s.index],
                 amplitude: out.amplitude[s.index],
                 sub_amplitude: if nu == 2 { out.harmonic_content[s.index].get(1).copied().unwrap_or(0.0) } else { 0.0 },
+                roller: s.contact.map(|c| c + 1),
             });
+        }
+        if let Some(why) = lost_rope(h_b, br) {
+            notes.push(format!("branch {bi}: {why}"));
         }
         branches.push(out);
     }
@@ -787,7 +821,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
         let mut cands: Vec<usize> = (0..b.amplitude.len()).filter(|&i| specials.iter().all(|&q| (par(i) - q).abs() > 0.02 * width)).collect();
         cands.sort_by(|&i, &j| b.amplitude[j].total_cmp(&b.amplitude[i]));
         let h2 = ck.h + 2;
-        let hbc = Hb::new(&model, h2, 4 * h2 + 4, 1);
+        let hbc = Hb::new(model, h2, if model.n_contacts() > 0 { ck.n } else { 4 * h2 + 4 }, 1);
         let mut found = None;
         for &idx in cands.iter().take(5) {
             let pt = &raw[0].0.points[idx];
@@ -921,7 +955,7 @@ fn compare(p: &Params, o: &PeriodicOptions, b: &PeriodicBranch) -> Result<Compar
 /// Every solution at Ω = wa: on each branch, each crossing of wa between consecutive points
 /// is solved by Newton at fixed Ω from the interpolated coefficients.
 #[allow(clippy::too_many_arguments)]
-fn states_at(sys: &crate::model::System, law: &crate::loads::ContactLaw, hb: &Hb<BatteryModel>, hb2: &Hb<BatteryModel>, raw: &[(HbBranch, Option<PeriodicParent>)], wa: f64, count: usize, mpsi: &DVector<f64>) -> Vec<PeriodicState> {
+fn states_at<M: HbModel>(sys: &crate::model::System, law: &crate::loads::ContactLaw, hb: &Hb<M>, hb2: &Hb<M>, raw: &[(HbBranch, Option<PeriodicParent>)], wa: f64, count: usize, mpsi: &DVector<f64>) -> Vec<PeriodicState> {
     let n = sys.n;
     let mut out = Vec::new();
     for (bi, (br, _)) in raw.iter().enumerate() {
@@ -949,4 +983,44 @@ fn states_at(sys: &crate::model::System, law: &crate::loads::ContactLaw, hb: &Hb
         }
     }
     out
+}
+
+/// Why a branch of a model with contacts ended before its range (a named reason, issue 26):
+/// at its last point, the rollers released over the whole period (largest unclipped contact
+/// force < 0) and those lifted over part of it, with the stop reason; None for a branch that
+/// reached its range or of a model without contacts.
+fn lost_rope<M: HbModel>(hb: &Hb<M>, br: &HbBranch) -> Option<String> {
+    let nc = hb.model.n_contacts();
+    if nc == 0 || matches!(br.stop, ArcStop::RangeEnd | ArcStop::Cancelled) {
+        return None;
+    }
+    let last = br.points.last()?;
+    let v = contact_samples(hb, &last.z, last.big_omega, last.lambda)?;
+    let n = hb.basis.n;
+    let (mut released, mut lifted) = (Vec::new(), Vec::new());
+    for i in 0..nc {
+        let (lo, hi) = (0..n).map(|s| v[s * nc + i]).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+        if hi < 0.0 {
+            released.push(format!("P{}", i + 1));
+        } else if lo < 0.0 {
+            lifted.push(format!("P{}", i + 1));
+        }
+    }
+    let join = |v: &[String]| match v.len() {
+        0 => String::new(),
+        1 => v[0].clone(),
+        k => format!("{} and {}", v[..k - 1].join(", "), v[k - 1]),
+    };
+    let what = match (released.is_empty(), lifted.is_empty()) {
+        (true, true) => return None,
+        (false, true) => format!("roller {} released over the whole period", join(&released)),
+        (true, false) => format!("roller {} lifted off over part of the period", join(&lifted)),
+        (false, false) => format!("roller {} released over the whole period, {} lifted off over part of it", join(&released), join(&lifted)),
+    };
+    Some(format!(
+        "the continuation ended ({:?}) at Omega = {}, lambda = {} with {what}: the battery loses the rope here (no periodic response held by the rollers was found beyond this point; with params.stops off a balancer whose rollers are released is a free mechanism)",
+        br.stop,
+        num(last.big_omega),
+        num(last.lambda)
+    ))
 }

@@ -37,7 +37,8 @@ pub struct SolutionOutputs {
     pub contact: crate::loads::DeflectionRange,
 }
 
-/// Coefficients of the full state (slots × n, DOF order of the system) of a solution.
+/// Coefficients of the full state (slots × n, DOF order of the system, [`HbModel::full_state`]
+/// per slot) of a solution.
 pub fn full_coefficients<M: HbModel + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f64, lambda: f64) -> Result<Vec<f64>, SingularSubsystem> {
     let e = hb.eval(z, big_omega, lambda, Want::default())?;
     let y = hb.y_coefficients(&e, lambda);
@@ -46,9 +47,9 @@ pub fn full_coefficients<M: HbModel + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: 
     let nh = hb.basis.nh();
     let n = nq + ny;
     let mut x = vec![0.0; nh * n];
+    // per slot the model's own DOF order ([`HbModel::full_state`]; q then y by default)
     for s in 0..nh {
-        x[s * n..s * n + nq].copy_from_slice(&z[s * nq..(s + 1) * nq]);
-        x[s * n + nq..(s + 1) * n].copy_from_slice(&y[s * ny..(s + 1) * ny]);
+        x[s * n..(s + 1) * n].copy_from_slice(&hb.model.full_state(&z[s * nq..(s + 1) * nq], &y[s * ny..(s + 1) * ny]));
     }
     Ok(x)
 }

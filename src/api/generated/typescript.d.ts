@@ -1412,10 +1412,14 @@ notes: Array<string>,
  * Roller loads along the branches (parameter Ω or λ, that of the continuation).
  */
 rollerLoads: RollerSummary, };
-export type PeriodicSpecialKind = "LP" | "BP" | "PD" | "NS";
+export type PeriodicSpecialKind = "LP" | "BP" | "PD" | "NS" | "LiftOff" | "Landing" | "Touch" | "Release";
 export type PeriodicSpecialPoint = { 
 /**
- * "LP" (fold), "BP" (branch point), "PD" (period doubling), "NS" (Neimark–Sacker).
+ * "LP" (fold), "BP" (branch point), "PD" (period doubling), "NS" (Neimark–Sacker);
+ * under the unilateral law also "LiftOff" (the smallest contact force of `roller` over
+ * the period reaches 0: contact lost over part of the period beyond it, in the
+ * continuation's direction), "Landing" (the reverse), "Touch"/"Release" (its largest
+ * force reaches 0: the roller released over the whole period on the side where it is < 0).
  */
 kind: PeriodicSpecialKind, 
 /**
@@ -1441,7 +1445,12 @@ amplitude: number,
 /**
  * Amplitude at Ω/2 of `mode`.
  */
-subAmplitude: number, };
+subAmplitude: number, 
+/**
+ * The roller (1–8, P1–P8) of a grazing point ("LiftOff", "Landing", "Touch",
+ * "Release"; under `params.contact: "unilateral"`); absent for the others.
+ */
+roller?: number, };
 export type PeriodicState = { 
 /**
  * Branch it lies on.
