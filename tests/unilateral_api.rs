@@ -44,3 +44,26 @@ fn unilateral_below_lift_off_equals_bilateral() {
     assert!(un.special_points.iter().all(|s| s.roller.is_none()));
     assert_eq!(bi.special_points.len(), un.special_points.len());
 }
+
+#[test]
+fn lift_off_and_landing_points_carry_their_roller() {
+    // the paper's load on the lower branch: the contact force of roller P7 dips below zero over
+    // Ω ∈ (0.333239, 0.333704) (docs/VALIDATION.md, the bilateral orbit's margin located by
+    // locate_lift_off at H = 7 and H = 21 alike)
+    let o = PeriodicOptions { harmonics: 7, samples: Some(64), omega: [0.330, 0.337], subharmonic: 1, convergence: false, compare: false, ..PeriodicOptions::default() };
+    let mut p = Params::default();
+    p.contact = ContactLaw::Unilateral;
+    let t = std::time::Instant::now();
+    let r = periodic_response(&p, &o, &mut |_| true).expect("periodic response");
+    let b = &r.branches[0];
+    println!("{} points, stop {:?}, {:.2} s; special {:?}; notes {:?}", b.big_omega.len(), b.stop, t.elapsed().as_secs_f64(), r.special_points.iter().map(|s| (s.kind, s.big_omega, s.roller)).collect::<Vec<_>>(), r.notes);
+    assert_eq!(b.stop, roller_battery::continuation::problem::ArcStop::RangeEnd);
+    let of = |k: &str| r.special_points.iter().filter(|s| format!("{:?}", s.kind) == k).map(|s| (s.big_omega, s.roller)).collect::<Vec<_>>();
+    let (lift, land) = (of("LiftOff"), of("Landing"));
+    assert_eq!(lift.len(), 1, "{lift:?}");
+    assert_eq!(land.len(), 1, "{land:?}");
+    assert_eq!((lift[0].1, land[0].1), (Some(7), Some(7)));
+    assert!((lift[0].0 - 0.333239).abs() < 2e-6 && (land[0].0 - 0.333704).abs() < 2e-6, "{lift:?} {land:?}");
+    // the verdicts there: decided points on both sides
+    assert!(b.stable.iter().filter(|s| s.is_some()).count() >= 3);
+}
