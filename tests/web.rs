@@ -961,3 +961,24 @@ fn time_sweep_unilateral_runaway_and_stops_from_js() {
     assert!(frac.iter().all(|f| (0.0..=1.0).contains(f)) && frac.iter().any(|&f| f < 1.0), "{frac:?}");
     assert_eq!(numbers(&get(&ev, "stopImpactsPerPeriod")).len(), 7);
 }
+
+/// `periodicResponse` under `params.contact: "unilateral"` from JS (issue 23): at the paper's
+/// load the rope leaves roller P7 over a narrow dip of the lower branch; the branch passes it
+/// with a LiftOff and a Landing point carrying `roller: 7`.
+#[wasm_bindgen_test]
+fn periodic_response_unilateral_lift_off_from_js() {
+    let p = defaults();
+    set(&p, "contact", "unilateral".into());
+    let o = obj(&[("harmonics", 5.into()), ("samples", 64.into()), ("stability", false.into()), ("omega", Array::of2(&0.331.into(), &0.3355.into()).into()), ("compare", false.into()), ("convergence", false.into()), ("subharmonic", 1.into())]);
+    let r = periodic_response(p, o, JsValue::UNDEFINED).expect("periodicResponse unilateral");
+    let b0 = Array::from(&get(&r, "branches")).get(0);
+    assert_eq!(get(&b0, "stop").as_string().as_deref(), Some("rangeEnd"));
+    let sp = Array::from(&get(&r, "specialPoints"));
+    let of = |k: &str| sp.iter().filter(|s| get(s, "kind").as_string().as_deref() == Some(k)).map(|s| (get(&s, "bigOmega").as_f64().unwrap(), get(&s, "roller").as_f64())).collect::<Vec<_>>();
+    let (lift, land) = (of("LiftOff"), of("Landing"));
+    assert_eq!((lift.len(), land.len()), (1, 1), "{lift:?} {land:?}");
+    assert_eq!((lift[0].1, land[0].1), (Some(7.0), Some(7.0)));
+    assert!((lift[0].0 - 0.333239).abs() < 1e-5 && (land[0].0 - 0.333704).abs() < 1e-5, "{lift:?} {land:?}");
+    // the other special points carry no roller
+    assert!(sp.iter().filter(|s| get(s, "kind").as_string().as_deref() == Some("LP")).all(|s| get(&s, "roller").is_undefined()));
+}
