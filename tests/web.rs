@@ -969,7 +969,9 @@ fn time_sweep_unilateral_runaway_and_stops_from_js() {
 fn periodic_response_unilateral_lift_off_from_js() {
     let p = defaults();
     set(&p, "contact", "unilateral".into());
-    let o = obj(&[("harmonics", 5.into()), ("samples", 64.into()), ("stability", false.into()), ("omega", Array::of2(&0.331.into(), &0.3355.into()).into()), ("compare", false.into()), ("convergence", false.into()), ("subharmonic", 1.into())]);
+    // H = 7, N = 64 as natively (tests/unilateral_api.rs); at H = 5 the two points lie at
+    // 0.333222 and 0.333732 (measured), 2–3e−5 off: the truncation
+    let o = obj(&[("harmonics", 7.into()), ("samples", 64.into()), ("stability", false.into()), ("omega", Array::of2(&0.331.into(), &0.3355.into()).into()), ("compare", false.into()), ("convergence", false.into()), ("subharmonic", 1.into())]);
     let r = periodic_response(p, o, JsValue::UNDEFINED).expect("periodicResponse unilateral");
     let b0 = Array::from(&get(&r, "branches")).get(0);
     assert_eq!(get(&b0, "stop").as_string().as_deref(), Some("rangeEnd"));
@@ -978,7 +980,7 @@ fn periodic_response_unilateral_lift_off_from_js() {
     let (lift, land) = (of("LiftOff"), of("Landing"));
     assert_eq!((lift.len(), land.len()), (1, 1), "{lift:?} {land:?}");
     assert_eq!((lift[0].1, land[0].1), (Some(7.0), Some(7.0)));
-    assert!((lift[0].0 - 0.333239).abs() < 1e-5 && (land[0].0 - 0.333704).abs() < 1e-5, "{lift:?} {land:?}");
+    assert!((lift[0].0 - 0.333239).abs() < 2e-6 && (land[0].0 - 0.333704).abs() < 2e-6, "{lift:?} {land:?}");
     // the other special points carry no roller
     assert!(sp.iter().filter(|s| get(s, "kind").as_string().as_deref() == Some("LP")).all(|s| get(&s, "roller").is_undefined()));
 }
