@@ -799,7 +799,7 @@ fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super
                 roller: s.contact.map(|c| c + 1),
             });
         }
-        if let Some(why) = lost_rope(h_b, br) {
+        if let Some(why) = lost_rope(h_b, br, p.stops.enabled) {
             notes.push(format!("branch {bi}: {why}"));
         }
         branches.push(out);
@@ -989,7 +989,7 @@ fn states_at<M: HbModel>(sys: &crate::model::System, law: &crate::loads::Contact
 /// at its last point, the rollers released over the whole period (largest unclipped contact
 /// force < 0) and those lifted over part of it, with the stop reason; None for a branch that
 /// reached its range or of a model without contacts.
-fn lost_rope<M: HbModel>(hb: &Hb<M>, br: &HbBranch) -> Option<String> {
+fn lost_rope<M: HbModel>(hb: &Hb<M>, br: &HbBranch, stops: bool) -> Option<String> {
     let nc = hb.model.n_contacts();
     if nc == 0 || matches!(br.stop, ArcStop::RangeEnd | ArcStop::Cancelled) {
         return None;
@@ -1011,14 +1011,20 @@ fn lost_rope<M: HbModel>(hb: &Hb<M>, br: &HbBranch) -> Option<String> {
         1 => v[0].clone(),
         k => format!("{} and {}", v[..k - 1].join(", "), v[k - 1]),
     };
+    let rollers = |v: &[String]| format!("{} {}", if v.len() == 1 { "roller" } else { "rollers" }, join(v));
     let what = match (released.is_empty(), lifted.is_empty()) {
         (true, true) => return None,
-        (false, true) => format!("roller {} released over the whole period", join(&released)),
-        (true, false) => format!("roller {} lifted off over part of the period", join(&lifted)),
-        (false, false) => format!("roller {} released over the whole period, {} lifted off over part of it", join(&released), join(&lifted)),
+        (false, true) => format!("{} released over the whole period", rollers(&released)),
+        (true, false) => format!("{} lifted off over part of the period", rollers(&lifted)),
+        (false, false) => format!("{} released over the whole period, {} lifted off over part of it", rollers(&released), join(&lifted)),
+    };
+    let held = if stops {
+        "the end stops hold the balancers, but the motion beyond need not be periodic: timeSweep integrates it"
+    } else {
+        "with params.stops off a balancer whose rollers are released is a free mechanism"
     };
     Some(format!(
-        "the continuation ended ({:?}) at Omega = {}, lambda = {} with {what}: the battery loses the rope here (no periodic response held by the rollers was found beyond this point; with params.stops off a balancer whose rollers are released is a free mechanism)",
+        "the continuation ended ({:?}) at Omega = {}, lambda = {} with {what}: the battery loses the rope here (no periodic response was found beyond this point; {held})",
         br.stop,
         num(last.big_omega),
         num(last.lambda)
