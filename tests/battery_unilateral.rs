@@ -14,7 +14,7 @@ use roller_battery::harmonic::model::{BatteryLoad, BatteryModel, HbModel, LocalI
 use roller_battery::harmonic::outputs::full_coefficients;
 use roller_battery::harmonic::problem::solve_fixed;
 use roller_battery::harmonic::residual::Hb;
-use roller_battery::harmonic::unilateral::{lift_off_margin, Contacts};
+use roller_battery::harmonic::unilateral::lift_off_margin;
 use roller_battery::model::params::{ContactLaw, Stops};
 use roller_battery::model::{Linear, Params, System};
 
