@@ -724,7 +724,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
             // computed are returned also after a cancel)
             crate::heartbeat::beat();
             let x = full_coefficients(h_b, &pt.z, pt.big_omega, pt.lambda).map_err(|e| ApiError::option("options.omega", format!("the cable–beam subsystem is singular at harmonic {} (frequency {})", e.k, num(e.frequency))))?;
-            let so = solution_outputs(sys, hh, &x, &mpsi, 64 * nu);
+            let so = crate::harmonic::outputs::solution_outputs_excited(sys, hh, &x, &mpsi, 64 * nu, pt.lambda, nu);
             out.big_omega.push(pt.big_omega);
             out.lambda.push(pt.lambda);
             let at = |v: &Vec<f64>, k: usize| v.get(k).copied().unwrap_or(0.0);
@@ -944,7 +944,7 @@ fn states_at(sys: &crate::model::System, law: &crate::loads::ContactLaw, hb: &Hb
                 proj(2 * br.nu - 1).hypot(proj(2 * br.nu))
             };
             let stable = if th < 0.5 { a.stable } else { b.stable };
-            let rollers = law.stats(&crate::loads::DeflectionRange::of_periodic(sys, 64 * br.nu, |tau| crate::harmonic::outputs::state_at(hh, &x, n, tau)));
+            let rollers = law.stats(&crate::loads::DeflectionRange::of_periodic_excited(sys, 64 * br.nu, |tau| crate::harmonic::outputs::state_at(hh, &x, n, tau), a.lambda, br.nu));
             out.push(PeriodicState { branch: bi, big_omega: wa, lambda: a.lambda, amplitude: amp, stable, frames: frames(hh, &x, n, count), rollers });
         }
     }

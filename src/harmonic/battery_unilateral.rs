@@ -278,14 +278,23 @@ impl HbModel for UnilateralBatteryModel<'_> {
             // ∂r/∂λ: −Σ_i f̂_i J_Piᵀ e2 (angles: the configuration's columns; beam: ĝ₂ φ(1);
             // cable: none) − cos Ωt g
             let fhat: [f64; 8] = core::array::from_fn(|i| self.load.rollers[i][0] * s.cos + self.load.rollers[i][1] * s.sin);
+            // under the profile excitation (issue 25) the offsets K_i δ̂_i add to the spring
+            // forces of the rollers in contact (+ on angles and beam, − on the rope's node) and
+            // vanish with the clipped force of a lifted roller
             let cols = sys.roller_load_columns(&w.x[0]);
             out.dr_dl.iter_mut().for_each(|v| *v = 0.0);
+            let (sign, active): (f64, [f64; 8]) = if sys.profile { (1.0, core::array::from_fn(|i| if t0.lifted[i] { 0.0 } else { 1.0 })) } else { (-1.0, [1.0; 8]) };
             for k in 0..na {
-                out.dr_dl[k] = -(0..8).map(|i| fhat[i] * cols[k][i]).sum::<f64>();
+                out.dr_dl[k] = sign * (0..8).map(|i| active[i] * fhat[i] * cols[k][i]).sum::<f64>();
             }
-            let fs: f64 = fhat.iter().sum();
+            if sys.profile {
+                for i in 0..8 {
+                    out.dr_dl[na + i] = -active[i] * fhat[i];
+                }
+            }
+            let fs: f64 = (0..8).map(|i| active[i] * fhat[i]).sum();
             for b in 0..nb {
-                out.dr_dl[na + 8 + b] = -g2 * sys.tip[b] * fs;
+                out.dr_dl[na + 8 + b] = sign * g2 * sys.tip[b] * fs;
             }
             if has_gen {
                 for (k, &dof) in self.q_dof.iter().enumerate() {
@@ -316,7 +325,7 @@ impl Contacts for UnilateralBatteryModel<'_> {
     }
 
     fn contact_arguments(&self, s: &LocalIn, out: &mut [f64]) {
-        let m = self.sys.contact_margins(&self.state_of_q(s.q));
+        let m = self.sys.contact_margins_at(&self.state_of_q(s.q), &self.roller_loads(s));
         out[..8].copy_from_slice(&m);
     }
 }

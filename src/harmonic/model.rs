@@ -133,11 +133,10 @@ impl BatteryLoad {
     }
     /// The roller loads of `sys`: in phase, or the travelling wave `λ cos(Ωt − φ_i)` =
     /// `λ (cos φ_i cos Ωt + sin φ_i sin Ωt)` at P_{i+1} ([`crate::model::load`]).
+    /// Under the rope-profile excitation ([`System::profile`]) the weights carry K_i and the
+    /// kernel takes the values as the contact springs' offsets `K_i δ̂_i(t)`.
     pub fn rollers(sys: &System) -> Self {
-        match &sys.phases {
-            None => Self::rollers_in_phase(),
-            Some(ph) => BatteryLoad { rollers: core::array::from_fn(|i| [ph[i].cos(), ph[i].sin()]), generalized: Vec::new() },
-        }
+        BatteryLoad { rollers: sys.roller_load_weights(), generalized: Vec::new() }
     }
     /// The generalized force `λ cos Ωt M0 ψ (ψᵀ B(0))`: the roller loads' component on mode ψ
     /// at rest, and nothing on the other modes (ΨᵀM0Ψ = I). Under the travelling-wave load
@@ -242,15 +241,18 @@ impl HbModel for BatteryModel<'_> {
         let loads = self.roller_loads(s);
         self.sys.residual_loads_into(&w.x, &w.xd, &w.xdd, &loads, &mut w.res);
         let b0 = self.sys.beam_dof();
+        // under the profile excitation the offsets K_i δ̂_i(t) act on the rope's nodes (−) and,
+        // through the rollers, on the beam (+); external roller loads only on the beam (−)
+        let profile = self.sys.profile;
         for i in 0..8 {
             n[i] = w.res[self.sys.contact_dof[i]];
-            dn_dl[i] = 0.0;
+            dn_dl[i] = if profile { -(self.load.rollers[i][0] * s.cos + self.load.rollers[i][1] * s.sin) } else { 0.0 };
         }
         // beam rows at y = 0: φ_b(1) n_9
         n[8] = (0..self.sys.nb).map(|b| self.sys.tip[b] * w.res[b0 + b]).sum::<f64>() / self.tip2;
-        // ∂n_9/∂λ = −ĝ₂ Σ_i f̂_i (the load part of the beam rows)
+        // ∂n_9/∂λ = ∓ĝ₂ Σ_i f̂_i (the load part of the beam rows)
         let fhat: f64 = (0..8).map(|i| self.load.rollers[i][0] * s.cos + self.load.rollers[i][1] * s.sin).sum();
-        dn_dl[8] = -self.sys.g[1] * fhat;
+        dn_dl[8] = if profile { 1.0 } else { -1.0 } * self.sys.g[1] * fhat;
     }
 
     fn local(&self, s: &LocalIn, out: &mut LocalOut, jac: bool) {
@@ -288,12 +290,14 @@ impl HbModel for BatteryModel<'_> {
                     out.dn_dq[1][i * na + j] = t2.c[i][j] - t0.c[i][j];
                 }
             }
-            // ∂r/∂λ = −Σ_i f̂_i (J_Piᵀ e2)_θ − cos Ωt g_θ
+            // ∂r/∂λ = −Σ_i f̂_i (J_Piᵀ e2)_θ − cos Ωt g_θ (+Σ under the profile excitation:
+            // the offsets add to the spring forces; bilateral, so always in contact)
             let cols = self.sys.roller_load_columns(&w.x);
+            let sign = if self.sys.profile { 1.0 } else { -1.0 };
             for k in 0..na {
                 let mut v = 0.0;
                 for i in 0..8 {
-                    v -= (self.load.rollers[i][0] * s.cos + self.load.rollers[i][1] * s.sin) * cols[k][i];
+                    v += sign * (self.load.rollers[i][0] * s.cos + self.load.rollers[i][1] * s.sin) * cols[k][i];
                 }
                 if gen.len() == self.sys.n {
                     v -= s.cos * gen[k];

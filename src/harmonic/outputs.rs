@@ -78,6 +78,13 @@ pub fn frames(h: usize, x: &[f64], n: usize, count: usize) -> Vec<Vec<f64>> {
 
 /// Outputs of a solution with full coefficients `x` (module doc); `mpsi[m] = M0 ψ_m`.
 pub fn solution_outputs(sys: &System, h: usize, x: &[f64], mpsi: &[DVector<f64>], samples: usize) -> SolutionOutputs {
+    solution_outputs_excited(sys, h, x, mpsi, samples, 0.0, 1)
+}
+
+/// [`solution_outputs`] of a solution at load factor `lambda` with base frequency Ω/`nu`: under
+/// the rope-profile excitation ([`System::profile`]) the contact deflections include the
+/// profile offset δ̂ cos(Ωt − φ_i) at Ωt = ν τ ([`System::contact_deflections_at`]).
+pub fn solution_outputs_excited(sys: &System, h: usize, x: &[f64], mpsi: &[DVector<f64>], samples: usize, lambda: f64, nu: usize) -> SolutionOutputs {
     let n = sys.n;
     let modal_harmonics = mpsi
         .iter()
@@ -101,8 +108,9 @@ pub fn solution_outputs(sys: &System, h: usize, x: &[f64], mpsi: &[DVector<f64>]
     let mut max_angle: f64 = 0.0;
     let mut delta = [vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k]];
     for s in 0..k {
-        let st = state_at(h, x, n, 2.0 * std::f64::consts::PI * s as f64 / k as f64);
-        for (i, d) in sys.contact_deflections(&st).iter().enumerate() {
+        let tau = 2.0 * std::f64::consts::PI * s as f64 / k as f64;
+        let st = state_at(h, x, n, tau);
+        for (i, d) in sys.contact_deflections_at(&st, lambda, nu as f64 * tau).iter().enumerate() {
             delta[i][s] = *d;
         }
         for a in &st[..7] {

@@ -204,8 +204,8 @@ pub struct EventStats {
 
 impl EventStats {
     /// Adds the piece of duration `dt` ending at (x, ẋ).
-    fn add(&mut self, sys: &System, dt: f64, x: &[f64], v: &[f64]) {
-        let m1 = sys.contact_margins(x);
+    fn add(&mut self, sys: &System, dt: f64, x: &[f64], v: &[f64], f: &[f64; 8]) {
+        let m1 = sys.contact_margins_at(x, f);
         let th: [f64; NA] = core::array::from_fn(|k| x[k]);
         let (m0, th0) = self.prev.unwrap_or((m1, th));
         self.time += dt;
@@ -690,8 +690,18 @@ impl<'a> GenAlpha<'a> {
         (self.res.clone(), x1, v1)
     }
 
+    /// The profile offsets `K_i δ̂_i(t)` at time t for the switching functions (issue 25);
+    /// zeros under the load excitation (external loads do not enter the contact force).
+    fn offsets(&self, t: f64) -> [f64; 8] {
+        if self.sys.profile && self.lambda != 0.0 {
+            self.sys.roller_loads(self.lambda, self.big_omega, t)
+        } else {
+            [0.0; 8]
+        }
+    }
+
     fn residual_at(&mut self, x: &[f64], v: &[f64], a: &[f64], t: f64) {
-        if self.sys.phases.is_some() && self.lambda != 0.0 {
+        if (self.sys.phases.is_some() || self.sys.profile) && self.lambda != 0.0 {
             let f = self.sys.roller_loads(self.lambda, self.big_omega, t);
             self.sys.residual_loads_into(x, v, a, &f, &mut self.res);
         } else {
@@ -892,7 +902,7 @@ impl<'a> GenAlpha<'a> {
         let h = self.opt.h;
         let target = self.t + h;
         if self.branch.is_none() {
-            self.branch = Some(self.sys.branches(&self.x));
+            self.branch = Some(self.sys.branches_at(&self.x, &self.offsets(self.t)));
         }
         let mut main: Option<LinearBlock> = None;
         let mut result = Ok(());
@@ -907,12 +917,12 @@ impl<'a> GenAlpha<'a> {
                 self.use_h(hr, &mut main);
             }
             self.snapshot();
-            let s0 = self.sys.switching_functions(&self.x);
+            let s0 = self.sys.switching_functions_at(&self.x, &self.offsets(self.t));
             if let Err(e) = self.step_depth(0) {
                 result = Err(e);
                 break;
             }
-            let s1 = self.sys.switching_functions(&self.x);
+            let s1 = self.sys.switching_functions_at(&self.x, &self.offsets(self.t));
             let br = self.branch.unwrap_or_default();
             let bad: Vec<usize> = (0..8 + NA).filter(|&j| !self.consistent(&br, j, s1[j])).collect();
             if bad.is_empty() {
@@ -921,7 +931,7 @@ impl<'a> GenAlpha<'a> {
             }
             if piece + 1 == MAX_SPLITS {
                 // cap: accept the piece and take the branches of its end
-                self.branch = Some(self.sys.branches(&self.x));
+                self.branch = Some(self.sys.branches_at(&self.x, &self.offsets(self.t)));
                 self.record(self.t - self.snap.t);
                 break;
             }
@@ -936,7 +946,7 @@ impl<'a> GenAlpha<'a> {
                 continue;
             }
             if tau > 1.0 - 1e-6 {
-                self.branch = Some(self.sys.branches(&self.x));
+                self.branch = Some(self.sys.branches_at(&self.x, &self.offsets(self.t)));
                 self.record(self.t - self.snap.t);
                 continue;
             }
@@ -994,7 +1004,7 @@ impl<'a> GenAlpha<'a> {
     /// Adds the piece just taken to [`Self::events`].
     fn record(&mut self, dt: f64) {
         if let Some(mut e) = self.events.take() {
-            e.add(self.sys, dt, &self.x, &self.v);
+            e.add(self.sys, dt, &self.x, &self.v, &self.offsets(self.t));
             self.events = Some(e);
         }
     }
@@ -1004,7 +1014,7 @@ impl<'a> GenAlpha<'a> {
         for k in 0..NA {
             let a = self.x[k];
             if !(a.abs() <= RUNAWAY_ANGLE) {
-                let s = self.sys.switching_functions(&self.x);
+                let s = self.sys.switching_functions_at(&self.x, &self.offsets(self.t));
                 let released = core::array::from_fn(|i| self.sys.unilateral && s[i] < 0.0);
                 return Err(IntegrationError::Runaway { t: self.t, hinge: k, angle: a, released });
             }
@@ -1074,7 +1084,7 @@ impl<'a> GenAlpha<'a> {
             for i in 0..n {
                 xi[i] = h00 * s.x[i] + h10 * h * s.v[i] + h01 * self.x[i] + h11 * h * self.v[i];
             }
-            self.sys.switching_functions(&xi)[j]
+            self.sys.switching_functions_at(&xi, &self.offsets(s.t + tau * h))[j]
         };
         let mut best = (f64::INFINITY, js[0]);
         for &j in js {
@@ -1131,7 +1141,7 @@ impl<'a> GenAlpha<'a> {
         let t1 = self.t + h;
         let f = if self.lambda != 0.0 { self.lambda * (self.big_omega * t1).cos() } else { 0.0 };
         // per-roller loads λ cos(Ωt − φ_i) of the travelling wave (None: all f)
-        let fr = if self.sys.phases.is_some() && self.lambda != 0.0 { Some(self.sys.roller_loads(self.lambda, self.big_omega, t1)) } else { None };
+        let fr = if (self.sys.phases.is_some() || self.sys.profile) && self.lambda != 0.0 { Some(self.sys.roller_loads(self.lambda, self.big_omega, t1)) } else { None };
         // The step in the unknown ẍ_{n+1}: a_{n+1} = c ẍ_{n+1} + a_b,
         // x_{n+1} = x_b + h² β a_{n+1}, ẋ_{n+1} = v_b + h γ a_{n+1} (scheme equations above).
         let c = (1.0 - af) / (1.0 - am);

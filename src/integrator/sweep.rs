@@ -314,7 +314,7 @@ pub fn time_sweep(
                     for (j, &i) in [7usize, 9, 12, 14].iter().enumerate() {
                         peak[j] = peak[j].max((r[i][1] - refp[i][1]).abs());
                     }
-                    contact.push(&sys.contact_deflections(&ig.x));
+                    contact.push(&sys.contact_deflections_at(&ig.x, o.lambda, ph));
                 }
             }
             periods_done += block;

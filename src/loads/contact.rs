@@ -100,11 +100,19 @@ impl DeflectionRange {
 
     /// The range over one period of a periodic motion given by `state(τ)`, τ ∈ [0, 2π),
     /// sampled at `samples` ≥ 8 instants, each extreme refined by a parabola (module doc).
-    pub fn of_periodic(sys: &System, samples: usize, mut state: impl FnMut(f64) -> Vec<f64>) -> Self {
+    pub fn of_periodic(sys: &System, samples: usize, state: impl FnMut(f64) -> Vec<f64>) -> Self {
+        Self::of_periodic_excited(sys, samples, state, 0.0, 1)
+    }
+
+    /// [`Self::of_periodic`] of a motion at load factor `lambda` whose τ is the phase of the base
+    /// period Ω/`nu`: under the rope-profile excitation the deflections include the profile
+    /// offset at Ωt = ν τ ([`System::contact_deflections_at`]).
+    pub fn of_periodic_excited(sys: &System, samples: usize, mut state: impl FnMut(f64) -> Vec<f64>, lambda: f64, nu: usize) -> Self {
         let k = samples.max(8);
         let mut d = vec![[0.0f64; 8]; k];
         for (s, ds) in d.iter_mut().enumerate() {
-            *ds = sys.contact_deflections(&state(2.0 * std::f64::consts::PI * s as f64 / k as f64));
+            let tau = 2.0 * std::f64::consts::PI * s as f64 / k as f64;
+            *ds = sys.contact_deflections_at(&state(tau), lambda, nu as f64 * tau);
         }
         let mut r = DeflectionRange::default();
         let mut col = vec![0.0; k];

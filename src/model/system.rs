@@ -28,6 +28,11 @@
 //! - balancer end stops (issue 26, [`crate::model::params::Stops`]): on each angle θ_k a
 //!   moment `k_s (θ_k ∓ θ_s) + c_s θ̇_k` while |θ_k| > θ_s (potential `½ k_s (|θ_k| − θ_s)²`).
 //!
+//! - rope-profile excitation (issue 25, SPEC §11, [`System::set_profile_excitation`]): the roller
+//!   values of the kernels are the offsets `K_i δ̂_i(t)` of the spring forces,
+//!   `F_i = K_i (Δ_i + δ̂_i(t))` (then clipped as a whole, `max(F_i, −n_i)`), acting on roller
+//!   and rope node as the spring itself does, instead of external loads `f_i e2` at P_i.
+//!
 //! The residual and tangent kernels use the exact piecewise derivatives (the branch is chosen
 //! by the state; at the switch the force is continuous, its slope jumps).
 //!
@@ -189,6 +194,11 @@ pub struct System {
     /// Phases φ_i = 2π s_i / L_per of the travelling-wave roller loads `λ cos(Ωt − φ_i)` at
     /// P1..P8 ([`crate::model::load`]); `None`: the paper's in-phase loads `λ cos Ωt`.
     pub phases: Option<[f64; 8]>,
+    /// Rope-profile excitation (issue 25, [`Self::set_profile_excitation`]): the roller
+    /// values `f_i` of the kernels are then the offsets `K_i δ̂_i(t)` of the contact springs,
+    /// `F_i = K_i (Δ_i + δ̂_i(t))` (clipped as a whole under the unilateral law), not external
+    /// loads at P_i. false (the default): external loads `f_i e2` at P_i (the paper's).
+    pub profile: bool,
 }
 
 /// DOF names in SPEC order.
@@ -289,6 +299,7 @@ impl System {
             damping,
             mesh,
             phases: roller_phases(p),
+            profile: false,
             unilateral: p.contact == super::params::ContactLaw::Unilateral,
             preload: p.static_loads.per_roller_loads(p.cable_tension, &xp).map(|n| n / fc),
             stops_on: p.stops.enabled,
@@ -469,14 +480,26 @@ impl System {
     /// Nondimensional total contact forces `K_i Δ_i + n_i` of the rollers (N_i / f_c before
     /// the unilateral clipping; < 0: the rope has left roller i), whatever the contact law.
     pub fn contact_margins(&self, x: &[f64]) -> [f64; 8] {
+        self.contact_margins_at(x, &[0.0; 8])
+    }
+
+    /// [`Self::contact_margins`] with the roller values `f` of the kernels at that instant
+    /// ([`Self::roller_loads`]): under the profile excitation `K_i (Δ_i + δ̂_i) + n_i`; `f` is
+    /// ignored otherwise (external loads do not enter the contact force).
+    pub fn contact_margins_at(&self, x: &[f64], f: &[f64; 8]) -> [f64; 8] {
         let d = self.contact_deflections(x);
-        core::array::from_fn(|i| self.contact_k[i] * d[i] + self.preload[i])
+        core::array::from_fn(|i| self.contact_k[i] * d[i] + self.preload[i] + if self.profile { f[i] } else { 0.0 })
     }
 
     /// The branches of the piecewise laws at the state x (those the kernels choose without
     /// [`Branches`]).
     pub fn branches(&self, x: &[f64]) -> Branches {
-        let s = self.switching_functions(x);
+        self.branches_at(x, &[0.0; 8])
+    }
+
+    /// [`Self::branches`] with the kernels' roller values `f` (the profile offsets).
+    pub fn branches_at(&self, x: &[f64], f: &[f64; 8]) -> Branches {
+        let s = self.switching_functions_at(x, f);
         Branches {
             lifted: core::array::from_fn(|i| self.unilateral && s[i] < 0.0),
             stop: core::array::from_fn(|k| if self.stops_on && s[8 + k] < 0.0 { if x[k] > 0.0 { 1 } else { -1 } } else { 0 }),
@@ -501,12 +524,16 @@ impl System {
     /// +1), per angle `θ_s − |θ_k|` (≥ 0 inside the stops; +1 without stops). Used to locate the
     /// switching instants inside a time step.
     pub fn switching_functions(&self, x: &[f64]) -> [f64; 8 + N_ANGLES] {
+        self.switching_functions_at(x, &[0.0; 8])
+    }
+
+    /// [`Self::switching_functions`] with the kernels' roller values `f` at that instant: under
+    /// the profile excitation the roller functions are `K_i (Δ_i + δ̂_i) + n_i`.
+    pub fn switching_functions_at(&self, x: &[f64], f: &[f64; 8]) -> [f64; 8 + N_ANGLES] {
         let mut s = [1.0; 8 + N_ANGLES];
         if self.unilateral {
-            let d = self.contact_deflections(x);
-            for i in 0..8 {
-                s[i] = self.contact_k[i] * d[i] + self.preload[i];
-            }
+            let m = self.contact_margins_at(x, f);
+            s[..8].copy_from_slice(&m);
         }
         if self.stops_on {
             for k in 0..N_ANGLES {
@@ -571,13 +598,53 @@ impl System {
     }
 
     /// The roller loads `f_i = λ cos(Ωt − φ_i)` at time t (all `λ cos Ωt` without
-    /// [`Self::phases`]).
+    /// [`Self::phases`]); under the profile excitation ([`Self::profile`], λ = δ̂ = δ/L_hb) the
+    /// spring offsets `K_i λ cos(Ωt − φ_i)`.
     #[inline]
     pub fn roller_loads(&self, lambda: f64, big_omega: f64, t: f64) -> [f64; 8] {
+        let w = |i: usize| if self.profile { self.contact_k[i] } else { 1.0 };
         match &self.phases {
-            None => [lambda * (big_omega * t).cos(); 8],
-            Some(ph) => core::array::from_fn(|i| lambda * (big_omega * t - ph[i]).cos()),
+            None => core::array::from_fn(|i| w(i) * lambda * (big_omega * t).cos()),
+            Some(ph) => core::array::from_fn(|i| w(i) * lambda * (big_omega * t - ph[i]).cos()),
         }
+    }
+
+    /// The roller values per unit λ as `[α_i, β_i]`, `f_i(t) = λ (α_i cos Ωt + β_i sin Ωt)`:
+    /// `[1, 0]` in phase, `[cos φ_i, sin φ_i]` for the travelling wave, times K_i under the
+    /// profile excitation (as [`Self::roller_loads`]).
+    pub fn roller_load_weights(&self) -> [[f64; 2]; 8] {
+        core::array::from_fn(|i| {
+            let w = if self.profile { self.contact_k[i] } else { 1.0 };
+            match &self.phases {
+                None => [w, 0.0],
+                Some(ph) => [w * ph[i].cos(), w * ph[i].sin()],
+            }
+        })
+    }
+
+    /// Switch the roller excitation to the rope profile (issue 25, SPEC §11): an amplitude
+    /// δ_i(t) = δ cos(Ωt − φ_i) of the rope's surface imposed through each roller's lining,
+    /// `N_i = N_i,static + K_i f_c (Δ_i + δ_i(t))` (inside the max of the unilateral law). λ then
+    /// stands for δ̂ = δ / L_hb, and the kernels' roller values are `f_i = K_i δ̂_i(t)`
+    /// ([`Self::roller_loads`]). Under the bilateral law this is exactly a pair of harmonic
+    /// forces `K_i f_c δ` between rope and roller (−e2 on the roller's side, +e2 on the rope's
+    /// node), so stiffer linings take larger forces.
+    pub fn set_profile_excitation(&mut self) {
+        self.profile = true;
+    }
+
+    /// The nondimensional deflections whose multiple `K_i f_c (·)` is the dynamic contact
+    /// force: Δ_i of `x`, plus the profile offset δ̂_i(t) = λ cos(Ωt − φ_i) under the profile
+    /// excitation (`theta` = Ωt); Δ_i alone otherwise.
+    pub fn contact_deflections_at(&self, x: &[f64], lambda: f64, theta: f64) -> [f64; 8] {
+        let mut d = self.contact_deflections(x);
+        if self.profile {
+            for (i, di) in d.iter_mut().enumerate() {
+                let ph = self.phases.map_or(0.0, |p| p[i]);
+                *di += lambda * (theta - ph).cos();
+            }
+        }
+        d
     }
 
     /// Exact positions (nondimensional, battery frame, relative to the reference position of
@@ -788,7 +855,8 @@ impl System {
                 for l in 0..3 {
                     delta += rds[l][1] - ch.links[l].1[1];
                 }
-                let mut fs = self.contact_k[pi] * delta;
+                // the profile offset K_i δ̂_i(t) sits inside the clip (issue 25)
+                let mut fs = self.contact_k[pi] * delta + if self.profile { f[pi] } else { 0.0 };
                 if self.unilateral {
                     lifted = match br {
                         Some(b) => b.lifted[pi],
@@ -798,7 +866,7 @@ impl System {
                         fs = -self.preload[pi];
                     }
                 }
-                fk = fs - f[pi];
+                fk = if self.profile { fs } else { fs - f[pi] };
                 for l in 0..3 {
                     out[ch.links[l].0] += fk * e[l][1];
                 }
