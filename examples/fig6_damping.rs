@@ -26,7 +26,7 @@ fn main() {
         d.cable *= s;
         d.beam *= s;
         let m = modal(&q).unwrap();
-        let o = PrimaryOptions { mode: 1, lambda: 8.27e-3, xi: 1.0, sigma: [-0.1, 0.05], n: 2000, basis: Basis::Full, outputs: false };
+        let o = PrimaryOptions { mode: 1, lambda: 8.27e-3, force_kn: None, profile_mm: None, xi: 1.0, sigma: [-0.1, 0.05], n: 2000, basis: Basis::Full, outputs: false };
         let r = primary_resonance(&q, &o).unwrap();
         let folds: Vec<f64> = r.folds.iter().map(|f| f.big_omega).collect();
         let inside = folds.len() == 2 && folds[0].min(folds[1]) < 0.3623 && 0.3623 < folds[0].max(folds[1]);

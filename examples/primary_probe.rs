@@ -7,7 +7,7 @@ fn main() {
     let m = modal(&p).unwrap();
     println!("zeta1..4 = {:?}", &m.damping_ratio[..4]);
     for basis in [Basis::Full, Basis::OneMode] {
-        let o = PrimaryOptions { mode: 1, lambda: 8.27e-3, xi: 1.0, sigma: [-0.1, 0.05], n: 2000, basis, outputs: false };
+        let o = PrimaryOptions { mode: 1, lambda: 8.27e-3, force_kn: None, profile_mm: None, xi: 1.0, sigma: [-0.1, 0.05], n: 2000, basis, outputs: false };
         let r = primary_resonance(&p, &o).unwrap();
         println!("{:?}: {:?}, aMax {:?}", basis, r.modulation, r.a_max);
         for f in &r.folds {

@@ -52,7 +52,7 @@ fn main() {
         println!("  points outside the model: {} ({} stable); crossings {}", s.invalid_points, s.invalid_stable_points, s.failures.len());
     };
     let t = std::time::Instant::now();
-    let po = PrimaryOptions { mode: 1, lambda, xi: 1.0, sigma: [-0.06, 0.06], n: 400, basis: roller_battery::api::Basis::Full, outputs: true };
+    let po = PrimaryOptions { mode: 1, lambda, force_kn: None, profile_mm: None, xi: 1.0, sigma: [-0.06, 0.06], n: 400, basis: roller_battery::api::Basis::Full, outputs: true };
     let r = primary_resonance(&p, &po).unwrap();
     report("asymptotic FRC (eq. 33, x1 + x2), mode 1", r.roller_loads.as_ref().unwrap(), t.elapsed().as_secs_f64());
     let t = std::time::Instant::now();

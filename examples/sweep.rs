@@ -74,7 +74,7 @@ fn main() {
     if let Ok(f) = std::env::var("SWEEP_OUT") {
         std::fs::write(&f, serde_json::to_string(&r).unwrap()).expect("SWEEP_OUT: write");
     }
-    let frc = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda: lam, xi: 1.0, sigma: [-0.08, 0.03], n: 4000, basis: Basis::Full, outputs: false }).unwrap();
+    let frc = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda: lam, force_kn: None, profile_mm: None, xi: 1.0, sigma: [-0.08, 0.03], n: 4000, basis: Basis::Full, outputs: false }).unwrap();
     // closed-form stable amplitudes at Ω
     let stable_at = |w: f64| -> Vec<f64> {
         let mut v = vec![];

@@ -35,7 +35,7 @@ fn claims_of_the_joint_fit_are_the_library_s_numbers() {
     assert_eq!(p, case_study(), "the default is the joint fit");
     let c = paper_claims(&p, false).unwrap();
     // Fig. 6: the folds of primaryResonance bracket 0.3623
-    let pr = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda: LAMBDA_PAPER, xi: 1.0, sigma: [-0.1, 0.1], n: 400, basis: Basis::Full, outputs: false }).unwrap();
+    let pr = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda: LAMBDA_PAPER, force_kn: None, profile_mm: None, xi: 1.0, sigma: [-0.1, 0.1], n: 400, basis: Basis::Full, outputs: false }).unwrap();
     let f: Vec<f64> = pr.folds.iter().map(|f| f.big_omega).collect();
     let inside = f.len() == 2 && f[0].min(f[1]) < OMEGA_MULTISTABLE && OMEGA_MULTISTABLE < f[0].max(f[1]);
     assert_eq!(get(&c, "fig6").holds, inside);

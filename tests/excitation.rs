@@ -233,3 +233,60 @@ fn load_derivatives_under_the_profile_equal_central_differences() {
         }
     }
 }
+
+/// The API: forceKn is λ in kN (the same solution), profileMm runs the profile excitation
+/// (linear in δ at small δ, its contact forces include the profile term), and the calls whose
+/// theory takes external roller loads refuse profileMm by name.
+#[test]
+fn api_takes_force_in_kn_and_the_profile_in_mm() {
+    use roller_battery::api::{excitation::force_kn, periodic_response, primary_resonance, time_sweep, PeriodicOptions, PrimaryOptions, TimeSweepOptions};
+    let mut p = Params::default();
+    p.l_per = paper_l_per(p.beam_length);
+    let base = PeriodicOptions { omega: [0.30, 0.31], subharmonic: 1, stability: false, outputs: false, multipliers: false, convergence: false, compare: false, max_steps: 20, ..PeriodicOptions::default() };
+    let run = |o: &PeriodicOptions| periodic_response(&p, o, &mut |_| true).unwrap();
+    let a = run(&base);
+    let f = run(&PeriodicOptions { force_kn: Some(force_kn(&p, base.lambda)), ..base.clone() });
+    assert_eq!(a.branches[0].big_omega.len(), f.branches[0].big_omega.len());
+    for (x, y) in a.branches[0].amplitude.iter().zip(&f.branches[0].amplitude) {
+        assert!((x - y).abs() <= 1e-9 * x.abs(), "{x} vs {y}");
+    }
+    // the profile: δ = 1 µm and 2 µm, amplitudes in ratio 2 (linear range), and the dynamic
+    // range of every roller's force equals 2 K_i f_c |Δ̂_i + δ̂ e^{−iφ_i}| of the linear response
+    let d1 = run(&PeriodicOptions { profile_mm: Some(1e-3), ..base.clone() });
+    let d2 = run(&PeriodicOptions { profile_mm: Some(2e-3), ..base.clone() });
+    let (b1, b2) = (&d1.branches[0], &d2.branches[0]);
+    assert!((b2.amplitude[0] / b1.amplitude[0] - 2.0).abs() < 1e-4, "{} {}", b1.amplitude[0], b2.amplitude[0]);
+    assert!(d1.comparison.is_none());
+    let (sys, lin) = system(ContactLaw::Bilateral, true);
+    let delta = 1e-6 / p.beam_length;
+    let w = b1.big_omega[0];
+    let (xc, xs) = linear_pair_response(&sys, &lin, delta, w);
+    let (dc, ds) = (sys.contact_deflections(xc.as_slice()), sys.contact_deflections(xs.as_slice()));
+    let ph = sys.phases.unwrap();
+    for i in 0..8 {
+        let amp = (dc[i] + delta * ph[i].cos()).hypot(ds[i] + delta * ph[i].sin());
+        let expect = 2.0 * sys.contact_k[i] * sys.scales.force * amp;
+        let got = b1.rollers.max[0][i] - b1.rollers.min[0][i];
+        assert!((got - expect).abs() < 1e-3 * expect, "roller {}: range {got} N, linear {expect} N", i + 1);
+        // the profile term itself is most of it (a quasi-rigid lining on a stiff battery)
+        let without = 2.0 * sys.contact_k[i] * sys.scales.force * dc[i].hypot(ds[i]);
+        assert!((without - expect).abs() > 1e-3 * expect, "roller {}: the profile term is missing", i + 1);
+    }
+    // refusals by name
+    let e = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda: 8.27e-3, force_kn: None, profile_mm: Some(0.1), xi: 1.0, sigma: [-0.05, 0.05], n: 50, basis: roller_battery::api::Basis::Full, outputs: false }).unwrap_err().to_string();
+    assert!(e.starts_with("options.profileMm: is not available here"), "{e}");
+    let e = periodic_response(&p, &PeriodicOptions { profile_mm: Some(0.1), force_kn: Some(1.0), ..base.clone() }, &mut |_| true).unwrap_err().to_string();
+    assert!(e.contains("options.profileMm: give at most one"), "{e}");
+    let e = periodic_response(&p, &PeriodicOptions { force_kn: Some(1.0), continuation: roller_battery::api::Continuation::Lambda, ..base.clone() }, &mut |_| true).unwrap_err().to_string();
+    assert!(e.starts_with("options.forceKn"), "{e}");
+    let e = time_sweep(&p, &TimeSweepOptions { profile_mm: Some(0.1), load: roller_battery::api::SweepLoad::Mode, ..serde_json::from_str("{}").unwrap() }, &mut |_| true).unwrap_err().to_string();
+    assert!(e.starts_with("options.profileMm"), "{e}");
+    // a profile time sweep runs (one frequency, a few periods) and reports the profile's forces
+    let o: TimeSweepOptions = serde_json::from_str(r#"{"omega":[0.3,0.3],"n":1,"direction":"up","periods":6,"measurePeriods":2,"profileMm":0.001}"#).unwrap();
+    let r = time_sweep(&p, &o, &mut |_| true).unwrap();
+    let s = &r.roller_loads.up;
+    for i in 0..8 {
+        let got = s.max[0][i] - s.min[0][i];
+        assert!(got > 0.5 * 2.0 * sys.contact_k[i] * sys.scales.force * delta, "roller {}: range {got} N", i + 1);
+    }
+}

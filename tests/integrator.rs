@@ -269,7 +269,7 @@ fn small_load_sweep_equals_the_linear_modal_response() {
     let lin = Linear::new(&sys);
     let md = modal_analysis(&sys, &lin).unwrap();
     let lambda = 1e-4;
-    let m = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda, xi: 1.0, sigma: [-0.01, 0.01], n: 50, basis: Basis::Full, outputs: false }).unwrap().modulation;
+    let m = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda, force_kn: None, profile_mm: None, xi: 1.0, sigma: [-0.01, 0.01], n: 50, basis: Basis::Full, outputs: false }).unwrap().modulation;
     for w in [0.30, 0.34, 0.39] {
         let o = sweep_options([w, w], 1, Direction::Up, 1200, 160, lambda);
         let a = time_sweep(&sys, &lin, &md.shape(0), &o, &mut |_| true).unwrap().up[0].modal_amplitude;

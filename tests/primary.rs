@@ -7,7 +7,7 @@ use roller_battery::model::Params;
 use roller_battery::perturbation::primary::Modulation;
 
 fn paper_case() -> PrimaryOptions {
-    PrimaryOptions { mode: 1, lambda: 8.27e-3, xi: 1.0, sigma: [-0.1, 0.05], n: 1500, basis: Basis::Full, outputs: true }
+    PrimaryOptions { mode: 1, lambda: 8.27e-3, force_kn: None, profile_mm: None, xi: 1.0, sigma: [-0.1, 0.05], n: 1500, basis: Basis::Full, outputs: true }
 }
 
 #[test]
@@ -162,13 +162,13 @@ fn output_peaks_match_the_exact_positions_sampled_finely() {
 fn steady_states_at_the_multistable_frequency_and_their_configurations() {
     use roller_battery::api::{configuration, primary_configurations, ConfigurationOptions, PrimaryConfigurationOptions};
     let p = Params::default();
-    let o = PrimaryConfigurationOptions { mode: 1, lambda: 8.27e-3, xi: 1.0, big_omega: 0.3623, samples: 24, basis: roller_battery::api::Basis::Full };
+    let o = PrimaryConfigurationOptions { mode: 1, lambda: 8.27e-3, force_kn: None, profile_mm: None, xi: 1.0, big_omega: 0.3623, samples: 24, basis: roller_battery::api::Basis::Full };
     let r = primary_configurations(&p, &o).unwrap();
     assert_eq!(r.states.len(), 3, "{:?}", r.states.iter().map(|s| s.a).collect::<Vec<_>>());
     let stab: Vec<bool> = r.states.iter().map(|s| s.stable).collect();
     assert_eq!(stab, vec![true, false, true]);
     // The amplitudes are roots of eq. (33) and are the crossings of the sampled FRC at Ω.
-    let frc = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda: 8.27e-3, xi: 1.0, sigma: [-0.1, 0.05], n: 20000, basis: Basis::Full, outputs: false }).unwrap();
+    let frc = primary_resonance(&p, &PrimaryOptions { mode: 1, lambda: 8.27e-3, force_kn: None, profile_mm: None, xi: 1.0, sigma: [-0.1, 0.05], n: 20000, basis: Basis::Full, outputs: false }).unwrap();
     let md = frc.modulation;
     let mut crossings = vec![];
     for b in &frc.branches {

@@ -137,6 +137,15 @@ pub struct PrimaryConfigurationOptions {
     /// Load λ (default 8.27e−3).
     #[serde(default = "default_lambda")]
     pub lambda: f64,
+    /// Force amplitude per roller F [kN] instead of `lambda` (issue 25: λ = F/f_c with
+    /// f_c = EI_hb/L_hb², `src/api/excitation.rs`), in [1e−6, 1e5]; absent: `lambda`.
+    #[serde(default)]
+    pub force_kn: Option<f64>,
+    /// Rope-profile amplitude δ [mm]: refused by this call (the asymptotic theory takes the
+    /// roller loads as external forces; `src/api/excitation.rs`); use periodicResponse or
+    /// timeSweep.
+    #[serde(default)]
+    pub profile_mm: Option<f64>,
     /// Damping scale ξ (default 1).
     #[serde(default = "one_f")]
     pub xi: f64,
@@ -203,6 +212,8 @@ pub struct PrimaryConfigurationResult {
 /// steady state of the primary resonance at Ω (roots of eq. 33) with its stability and the
 /// battery's configuration over one period from x1 + x2.
 pub fn primary_configurations(p: &Params, o: &PrimaryConfigurationOptions) -> Result<PrimaryConfigurationResult, ApiError> {
+    let ex = super::excitation::resolve(p, o.lambda, o.force_kn, o.profile_mm, Some("the asymptotic theory takes the roller loads as external forces"))?;
+    let o = &PrimaryConfigurationOptions { lambda: ex.lambda, force_kn: None, profile_mm: None, ..o.clone() };
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     let (lambda, xi) = check_load(o.lambda, o.xi)?;

@@ -46,6 +46,15 @@ pub struct InternalOptions {
     /// Fixed load λ > 0: frequency-response curve in σ1.
     #[serde(default)]
     pub lambda: Option<f64>,
+    /// Force amplitude per roller F [kN] instead of `lambda` (issue 25: λ = F/f_c with
+    /// f_c = EI_hb/L_hb², `src/api/excitation.rs`), in [1e−6, 1e5]; a frequency response as with `lambda`; absent: `lambda`.
+    #[serde(default)]
+    pub force_kn: Option<f64>,
+    /// Rope-profile amplitude δ [mm]: refused by this call (the asymptotic theory takes the
+    /// roller loads as external forces; `src/api/excitation.rs`); use periodicResponse or
+    /// timeSweep.
+    #[serde(default)]
+    pub profile_mm: Option<f64>,
     /// Fixed external detuning σ1 = Ω − ω_excited: force-response curve in λ (the default, σ1 = 0).
     #[serde(default)]
     pub sigma1: Option<f64>,
@@ -85,6 +94,8 @@ impl Default for InternalOptions {
             sigma2: None,
             xi: 1.0,
             lambda: None,
+            force_kn: None,
+            profile_mm: None,
             sigma1: Some(0.0),
             lambda_range: lambda_range_default(),
             sigma1_range: sigma1_range_default(),
@@ -289,6 +300,12 @@ fn ir_error(e: IrError, o: &InternalOptions) -> ApiError {
 /// §5.2) — branches of fixed points of the modulation equations with stability per point and
 /// labelled special points (folds, branch points, Hopf points), and the closed-form saturation.
 pub fn internal_resonance(p: &crate::model::Params, o: &InternalOptions) -> Result<InternalResult, ApiError> {
+    // forceKn: the fixed load of a frequency response, as options.lambda
+    let ex = super::excitation::resolve(p, 0.0, o.force_kn, o.profile_mm, Some("the asymptotic theory takes the roller loads as external forces"))?;
+    if o.force_kn.is_some() && o.lambda.is_some() {
+        return Err(ApiError::option("options.forceKn", "give at most one of options.lambda and options.forceKn"));
+    }
+    let o = &InternalOptions { lambda: if o.force_kn.is_some() { Some(ex.lambda) } else { o.lambda }, force_kn: None, profile_mm: None, ..o.clone() };
     let pr = prepare(p)?;
     let m = check_mode("options.m", o.m, pr.sys.n)?;
     let n = check_mode("options.n", o.n, pr.sys.n)?;

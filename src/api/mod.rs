@@ -38,6 +38,7 @@ mod periodic;
 mod tongue;
 mod primary;
 mod sweep;
+pub mod excitation;
 pub mod typescript;
 
 pub use backbone::{backbone, BackboneOptions, BackboneResult, NonlinearShape};

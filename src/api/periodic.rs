@@ -48,6 +48,15 @@ pub struct PeriodicOptions {
     /// before any computation).
     #[serde(default = "default_lambda")]
     pub lambda: f64,
+    /// Force amplitude per roller F [kN] instead of `lambda` (issue 25: λ = F/f_c with
+    /// f_c = EI_hb/L_hb², `src/api/excitation.rs`), in [1e−6, 1e5]; absent: `lambda`.
+    #[serde(default)]
+    pub force_kn: Option<f64>,
+    /// Rope-profile amplitude δ [mm] instead of `lambda` (issue 25, `src/api/excitation.rs`):
+    /// `N_i = N_i,static + K_i f_c (Δ_i + δ cos(Ωt − φ_i))` inside the unilateral clip, in
+    /// [1e−6, 100] (plausible 0.01–0.5); λ then stands for δ/L_hb. Absent: `lambda`.
+    #[serde(default)]
+    pub profile_mm: Option<f64>,
     /// Damping scale ξ: 0 or in [1e−6, 100] (every Rayleigh coefficient d_l → ξ d_l; C_m → ξ C_m
     /// as in Fig. 7); default 1.
     #[serde(default = "one_f")]
@@ -178,6 +187,8 @@ impl Default for PeriodicOptions {
         mode: 1,
         modes: None,
         lambda: default_lambda(),
+        force_kn: None,
+        profile_mm: None,
         xi: 1.0,
         omega: default_omega(),
         harmonics: default_h(),
@@ -599,12 +610,23 @@ fn branch_error(e: BranchError, o: &PeriodicOptions) -> ApiError {
 /// every point; returning false stops the branch being continued (stop "cancelled") and skips
 /// the rest.
 pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnMut(&PeriodicProgress) -> bool) -> Result<PeriodicResult, ApiError> {
+    // forceKn, profileMm (issue 25): the fixed amplitude of continuation "omega"; under the
+    // profile no asymptotic comparison (its theory takes external roller loads)
+    let ex = super::excitation::resolve(p, o.lambda, o.force_kn, o.profile_mm, (o.load == SweepLoad::Mode).then_some("load \"mode\" is a generalized force on one mode, not an excitation through the linings"))?;
+    if (o.force_kn.is_some() || o.profile_mm.is_some()) && o.continuation == Continuation::Lambda {
+        let f = if o.force_kn.is_some() { "options.forceKn" } else { "options.profileMm" };
+        return Err(ApiError::option(f, "sets the fixed amplitude of continuation \"omega\"; continuation \"lambda\" takes options.lambdaRange (in λ)"));
+    }
+    let o = &PeriodicOptions { lambda: ex.lambda, force_kn: None, profile_mm: None, compare: o.compare && !ex.profile, ..o.clone() };
     let p = &o.load.params(p);
     super::checks::check_bilateral(p)?;
     let c0 = prepare(p)?;
     let nmodes = c0.sys.n;
     let ck = check(o, nmodes)?;
-    let pr = if o.xi == 1.0 { c0 } else { prepare(&damping_scaled(p, o.xi))? };
+    let mut pr = if o.xi == 1.0 { c0 } else { prepare(&damping_scaled(p, o.xi))? };
+    if ex.profile {
+        pr.sys.set_profile_excitation();
+    }
     let (sys, lin, modal) = (&pr.sys, &pr.lin, &pr.modal);
     let m = o.mode - 1;
     let psi = modal.shape(m);
@@ -865,7 +887,7 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
 /// stretch of the branch (in continuation order), so the lower and upper branches' ranges stay
 /// apart; a missing counterpart counts as exceeding.
 fn compare(p: &Params, o: &PeriodicOptions, b: &PeriodicBranch) -> Result<Comparison, ApiError> {
-    let po = super::PrimaryOptions { mode: o.mode, lambda: o.lambda, xi: o.xi, sigma: [-0.06, 0.06], n: 8, basis: super::Basis::Full, outputs: false };
+    let po = super::PrimaryOptions { mode: o.mode, lambda: o.lambda, force_kn: None, profile_mm: None, xi: o.xi, sigma: [-0.06, 0.06], n: 8, basis: super::Basis::Full, outputs: false };
     let pr = super::primary_resonance(p, &po)?;
     let md = pr.modulation;
     let mut c = Comparison { tolerance: o.tolerance, big_omega: vec![], exact: vec![], asymptotic: vec![], relative_difference: vec![], exceeds: vec![], max_abs_difference: 0.0 };

@@ -20,6 +20,15 @@ pub struct PrimaryOptions {
     /// Nondimensional load amplitude λ = F/f_c per roller (default 8.27e−3, paper §5.1).
     #[serde(default = "default_lambda")]
     pub lambda: f64,
+    /// Force amplitude per roller F [kN] instead of `lambda` (issue 25: λ = F/f_c with
+    /// f_c = EI_hb/L_hb², `src/api/excitation.rs`), in [1e−6, 1e5]; absent: `lambda`.
+    #[serde(default)]
+    pub force_kn: Option<f64>,
+    /// Rope-profile amplitude δ [mm]: refused by this call (the asymptotic theory takes the
+    /// roller loads as external forces; `src/api/excitation.rs`); use periodicResponse or
+    /// timeSweep.
+    #[serde(default)]
+    pub profile_mm: Option<f64>,
     /// Damping scale ξ ≥ 0 (C_m → ξ C_m, Fig. 7; default 1).
     #[serde(default = "one_f")]
     pub xi: f64,
@@ -173,6 +182,8 @@ fn output_peaks(sys: &System, psi: &nalgebra::DVector<f64>, fb: &crate::perturba
 
 /// `primaryResonance(params, { mode, lambda, xi, sigma, n, basis, outputs })`.
 pub fn primary_resonance(p: &Params, o: &PrimaryOptions) -> Result<PrimaryResult, ApiError> {
+    let ex = super::excitation::resolve(p, o.lambda, o.force_kn, o.profile_mm, Some("the asymptotic theory takes the roller loads as external forces"))?;
+    let o = &PrimaryOptions { lambda: ex.lambda, force_kn: None, profile_mm: None, ..o.clone() };
     let pr = prepare(p)?;
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     let (lambda, xi) = check_load(o.lambda, o.xi)?;

@@ -32,6 +32,15 @@ pub struct TimeSweepOptions {
     /// Load amplitude λ (default 8.27e−3).
     #[serde(default = "default_lambda")]
     pub lambda: f64,
+    /// Force amplitude per roller F [kN] instead of `lambda` (issue 25: λ = F/f_c with
+    /// f_c = EI_hb/L_hb², `src/api/excitation.rs`), in [1e−6, 1e5]; absent: `lambda`.
+    #[serde(default)]
+    pub force_kn: Option<f64>,
+    /// Rope-profile amplitude δ [mm] instead of `lambda` (issue 25, `src/api/excitation.rs`):
+    /// `N_i = N_i,static + K_i f_c (Δ_i + δ cos(Ωt − φ_i))` inside the unilateral clip, in
+    /// [1e−6, 100] (plausible 0.01–0.5); λ then stands for δ/L_hb. Absent: `lambda`.
+    #[serde(default)]
+    pub profile_mm: Option<f64>,
     /// ρ∞ of generalized-α, in [0, 1] (default 0.8).
     #[serde(default = "default_rho")]
     pub rho_inf: f64,
@@ -129,8 +138,16 @@ pub const SWEEP_OMEGA_RANGE: (f64, f64) = (1e-4, 1e3);
 /// last call. An integration failure names `options.stepsPerPeriod`; a cancel names
 /// `onProgress`.
 pub fn time_sweep(p: &Params, o: &TimeSweepOptions, progress: &mut dyn FnMut(&Progress) -> bool) -> Result<loads::TimeSweepResult, ApiError> {
+    let ex = super::excitation::resolve(p, o.lambda, o.force_kn, o.profile_mm, None)?;
+    if ex.profile && o.load == SweepLoad::Mode {
+        return Err(ApiError::option("options.profileMm", "cannot be combined with load \"mode\" (a generalized force on one mode, not an excitation through the linings); use load \"rollers\""));
+    }
+    let o = &TimeSweepOptions { lambda: ex.lambda, force_kn: None, profile_mm: None, ..o.clone() };
     let p = &o.load.params(p);
-    let pr = prepare(p)?;
+    let mut pr = prepare(p)?;
+    if ex.profile {
+        pr.sys.set_profile_excitation();
+    }
     let m = check_mode("options.mode", o.mode, pr.sys.n)?;
     let (w0, w1) = (finite_opt("options.omega[0]", o.omega[0])?, finite_opt("options.omega[1]", o.omega[1])?);
     let (wlo, whi) = SWEEP_OMEGA_RANGE;

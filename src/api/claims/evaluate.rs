@@ -142,7 +142,7 @@ pub fn paper_claims(p: &Params, exact: bool) -> Result<Vec<Claim>, ApiError> {
     let w1 = t1.omega[0];
     let (sw6, sw7) = (0.1f64.min(0.9 * w1), 0.06f64.min(0.9 * w1));
     const P6: &str = "mode 1 at λ = 8.27e−3, ξ = 1: softening, multistable at Ω = 0.3623";
-    let pr = primary_resonance(p, &PrimaryOptions { mode: 1, lambda: LAMBDA_PAPER, xi: 1.0, sigma: [-sw6, sw6], n: 400, basis: Basis::Full, outputs: false });
+    let pr = primary_resonance(p, &PrimaryOptions { mode: 1, lambda: LAMBDA_PAPER, force_kn: None, profile_mm: None, xi: 1.0, sigma: [-sw6, sw6], n: 400, basis: Basis::Full, outputs: false });
     let pr = match pr {
         Ok(pr) => pr,
         Err(e) => {
