@@ -59,8 +59,10 @@ fn main() {
         rhs.rows_mut(0, n).copy_from(&gr);
         rhs.rows_mut(n, n).copy_from(&gi);
         let Some(s) = a.lu().solve(&rhs) else { continue };
-        let (xc, xsn): (Vec<f64>, Vec<f64>) = ((0..n).map(|i| s[i]).collect(), (0..n).map(|i| -s[n + i]).collect());
-        let (dc, ds) = (sys.contact_deflections(&xc), sys.contact_deflections(&xsn));
+        // Δ_i is linear only for small states: evaluate it at 1e−9 of the unit-δ̂ response
+        let e = 1e-9;
+        let (xc, xsn): (Vec<f64>, Vec<f64>) = ((0..n).map(|i| e * s[i]).collect(), (0..n).map(|i| -e * s[n + i]).collect());
+        let (dc, ds) = (sys.contact_deflections(&xc).map(|d| d / e), sys.contact_deflections(&xsn).map(|d| d / e));
         let (mut worst, mut lift, mut roller) = (0.0f64, f64::INFINITY, 0);
         for i in 0..8 {
             // dynamic force per unit δ̂ [N]; per mm: × 1e−3 / L_hb

@@ -568,6 +568,17 @@ xi: number,
  */
 lambda: number | null, 
 /**
+ * Force amplitude per roller F [kN] instead of `lambda` (issue 25: λ = F/f_c with
+ * f_c = EI_hb/L_hb², `src/api/excitation.rs`), in [1e−6, 1e5]; a frequency response as with `lambda`; absent: `lambda`.
+ */
+forceKn: number | null, 
+/**
+ * Rope-profile amplitude δ [mm]: refused by this call (the asymptotic theory takes the
+ * roller loads as external forces; `src/api/excitation.rs`); use periodicResponse or
+ * timeSweep.
+ */
+profileMm: number | null, 
+/**
  * Fixed external detuning σ1 = Ω − ω_excited: force-response curve in λ (the default, σ1 = 0).
  */
 sigma1: number | null, 
@@ -1221,6 +1232,17 @@ modes: Array<number> | null,
  */
 lambda: number, 
 /**
+ * Force amplitude per roller F [kN] instead of `lambda` (issue 25: λ = F/f_c with
+ * f_c = EI_hb/L_hb², `src/api/excitation.rs`), in [1e−6, 1e5]; absent: `lambda`.
+ */
+forceKn: number | null, 
+/**
+ * Rope-profile amplitude δ [mm] instead of `lambda` (issue 25, `src/api/excitation.rs`):
+ * `N_i = N_i,static + K_i f_c (Δ_i + δ cos(Ωt − φ_i))` inside the unilateral clip, in
+ * [1e−6, 100] (plausible 0.01–0.5); λ then stands for δ/L_hb. Absent: `lambda`.
+ */
+profileMm: number | null, 
+/**
  * Damping scale ξ: 0 or in [1e−6, 100] (every Rayleigh coefficient d_l → ξ d_l; C_m → ξ C_m
  * as in Fig. 7); default 1.
  */
@@ -1498,6 +1520,17 @@ mode: number,
  */
 lambda: number, 
 /**
+ * Force amplitude per roller F [kN] instead of `lambda` (issue 25: λ = F/f_c with
+ * f_c = EI_hb/L_hb², `src/api/excitation.rs`), in [1e−6, 1e5]; absent: `lambda`.
+ */
+forceKn: number | null, 
+/**
+ * Rope-profile amplitude δ [mm]: refused by this call (the asymptotic theory takes the
+ * roller loads as external forces; `src/api/excitation.rs`); use periodicResponse or
+ * timeSweep.
+ */
+profileMm: number | null, 
+/**
  * Damping scale ξ (default 1).
  */
 xi: number, 
@@ -1547,6 +1580,17 @@ mode: number,
  * Nondimensional load amplitude λ = F/f_c per roller (default 8.27e−3, paper §5.1).
  */
 lambda: number, 
+/**
+ * Force amplitude per roller F [kN] instead of `lambda` (issue 25: λ = F/f_c with
+ * f_c = EI_hb/L_hb², `src/api/excitation.rs`), in [1e−6, 1e5]; absent: `lambda`.
+ */
+forceKn: number | null, 
+/**
+ * Rope-profile amplitude δ [mm]: refused by this call (the asymptotic theory takes the
+ * roller loads as external forces; `src/api/excitation.rs`); use periodicResponse or
+ * timeSweep.
+ */
+profileMm: number | null, 
 /**
  * Damping scale ξ ≥ 0 (C_m → ξ C_m, Fig. 7; default 1).
  */
@@ -2040,6 +2084,17 @@ stepsPerPeriod: number,
  * Load amplitude λ (default 8.27e−3).
  */
 lambda: number, 
+/**
+ * Force amplitude per roller F [kN] instead of `lambda` (issue 25: λ = F/f_c with
+ * f_c = EI_hb/L_hb², `src/api/excitation.rs`), in [1e−6, 1e5]; absent: `lambda`.
+ */
+forceKn: number | null, 
+/**
+ * Rope-profile amplitude δ [mm] instead of `lambda` (issue 25, `src/api/excitation.rs`):
+ * `N_i = N_i,static + K_i f_c (Δ_i + δ cos(Ωt − φ_i))` inside the unilateral clip, in
+ * [1e−6, 100] (plausible 0.01–0.5); λ then stands for δ/L_hb. Absent: `lambda`.
+ */
+profileMm: number | null, 
 /**
  * ρ∞ of generalized-α, in [0, 1] (default 0.8).
  */
