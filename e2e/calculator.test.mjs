@@ -234,6 +234,11 @@ test('an invalid value shows the library message at its field; results stay, mar
 
 test('the time sweep runs in the worker: progress, frame rate, cancel', async () => {
   const { page, context, errors } = await open('view=primary&sw.n=6&sw.periods=150&sw.lambda=0.001&sw.dir=up');
+  // the realistic sequence: the page opens, the default-on exact overlay computes in its worker
+  // and is drawn, then the user starts a sweep (a sweep started during the overlay's run shares
+  // the two cores with it: that is measured in exact-live.test.mjs, not here)
+  await page.waitForFunction(() => (window.__rb.exact?.pr?.runs.length ?? 0) > 0 && /^Done/.test(document.getElementById('pr-exact-status').textContent), null, { timeout: 120000 });
+  await settled(page);
   // frame rate without a sweep, for reference
   const fps = () => page.evaluate(() => new Promise((res) => {
     let n = 0;

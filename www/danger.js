@@ -15,7 +15,7 @@ export const SERVICE_KMH = 30;
  * `state` = { params, modal, exc }; `lib` is the wasm API (primaryResonance for the folds); the
  * service range runs up to `vmax` [km/h] (default: `exc.vmax`, else 30).
  */
-export function dangerSummary(lib, state, vmax = state.exc.vmax ?? SERVICE_KMH) {
+export function dangerSummary(lib, state, vmax = state.exc.vmax ?? SERVICE_KMH, { lostRope = [] } = {}) {
   const { params, modal, exc } = state;
   const kmh = (w) => kmhFromOmega(w, exc.lper, modal.tc);
   const W = exc.omega;
@@ -58,8 +58,10 @@ export function dangerSummary(lib, state, vmax = state.exc.vmax ?? SERVICE_KMH) 
   const dk = (v) => `${v >= 0 ? '+' : '−'}${fmt(Math.abs(v), 3)} km/h`;
   const lines = [];
   const band = bands.find((b) => b.inside);
-  const level = band || (near[0] && Math.abs(near[0].detuning) <= 0.02) ? 'danger' : near.length || pairs.length ? 'warn' : 'ok';
+  const level = lostRope.length || band || (near[0] && Math.abs(near[0].detuning) <= 0.02) ? 'danger' : near.length || pairs.length ? 'warn' : 'ok';
   lines.push(`Vc = ${fmt(vc, 4)} km/h (Ω = ${fmt(W, 5)}, excitation ${fmt(W / (2 * Math.PI * modal.tc), 4)} Hz).`);
+  // the exact response under unilateral contact ended because the rollers release the rope
+  for (const l of lostRope) lines.push(`The battery loses the rope here: the exact response (unilateral contact) ends at Ω = ${fmt(l.bigOmega, 5)} (${fmt(kmh(l.bigOmega), 4)} km/h), ${l.rollers}.`);
   lines.push(near.length
     ? `Near modes (|Ω/ω − 1| ≤ ${100 * NEAR} %): ${near.slice(0, 5).map((x) => `mode ${x.mode} (${fmt(x.hz, 4)} Hz): Ω ${pct(x.detuning)}, ${dk(x.dkmh)}`).join('; ')}.`
     : `No mode within ${100 * NEAR} % of Ω.`);
@@ -72,7 +74,7 @@ export function dangerSummary(lib, state, vmax = state.exc.vmax ?? SERVICE_KMH) 
   lines.push(`Service range 0–${fmt(vmax, 3)} km/h crosses ${crossed.length} natural frequenc${crossed.length === 1 ? 'y' : 'ies'}${crossed.length ? `: ${crossed.slice(0, 10).map((c) => `mode ${c.mode} at ${fmt(c.kmh, 3)} km/h`).join(', ')}${crossed.length > 10 ? `, … (${crossed.length - 10} more)` : ''}` : ''}` +
     (pairsCrossed.length ? `; 2:1 pairs ${[...new Set(pairsCrossed.map((p) => `(${p.m}, ${p.n})`))].join(', ')} at ${pairsCrossed.map((p) => `${fmt(p.kmh, 3)}`).join(', ')} km/h` : '') +
     `${vc > vmax ? `; Vc = ${fmt(vc, 3)} km/h is above the range` : ''}.`);
-  return { level, near, pairs, bands, band: band ?? null, crossed, pairsCrossed, vc, lines };
+  return { level, near, pairs, bands, band: band ?? null, crossed, pairsCrossed, vc, lines, lostRope };
 }
 
 /** The danger box of the Excitation group. */

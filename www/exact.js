@@ -23,7 +23,13 @@ export const EXACT_COLOR_2 = '#d68910';
 export const EXACT_TEXT_2 = '#a65f00';
 const BAND = 'rgba(214, 137, 16, 0.11)';
 const MARK = 'rgba(214, 137, 16, 0.45)';
-const SYMBOL = { LP: 'diamond', BP: 'circle-open', PD: 'square', NS: 'star' };
+const SYMBOL = { LP: 'diamond', BP: 'circle-open', PD: 'square', NS: 'star', LiftOff: 'triangle-up-open', Landing: 'triangle-down-open', Touch: 'triangle-down', Release: 'triangle-up' };
+/** Label words of the grazing points of the unilateral law (issue 23), followed by the roller. */
+const GRAZING = { LiftOff: 'lift-off', Landing: 'landing', Touch: 'touch', Release: 'release' };
+/** The label of a special point: its kind, or for a grazing point "lift-off P7" etc. */
+export const specialLabel = (s) => (GRAZING[s.kind] ? `${GRAZING[s.kind]}${s.roller ? ` P${s.roller}` : ''}` : s.kind);
+/** The note of `periodicResponse` when a branch ends because the rollers release the rope. */
+export const LOST_ROPE = /the battery loses the rope here/;
 
 /** Quiet time after an edit before the overlay's run starts [ms] (typing a number is one run). */
 export const DEBOUNCE_MS = 200;
@@ -163,7 +169,8 @@ export class ExactOverlay {
       this.runner.warm(parts);
       this.setStatus('Inputs changed: restarting…');
     }
-    this.timer = setTimeout(() => this.runner.start(state.params, b.options, b), forced ? 0 : DEBOUNCE_MS);
+    // `b.params`: per-run parameters of a list of runs (e.g. the bilateral comparison)
+    this.timer = setTimeout(() => this.runner.start(b.params ?? state.params, b.options, b), forced ? 0 : DEBOUNCE_MS);
   }
 
   idleStatus() {
@@ -351,7 +358,7 @@ export function exactSpecialTraces(result, { x, y, name = 'exact: special points
   const manyNs = pts.filter((p) => p.s.kind === 'NS').length > 4;
   const t = {
     type: 'scatter', mode: 'markers+text', name, legendgroup, showlegend, legendrank: EXACT_RANK + 1,
-    x: pts.map((p) => p.x), y: pts.map((p) => p.y), text: pts.map((p) => (manyNs && p.s.kind === 'NS' ? '' : p.s.kind)), customdata: pts.map((p) => p.s.kind),
+    x: pts.map((p) => p.x), y: pts.map((p) => p.y), text: pts.map((p) => (manyNs && p.s.kind === 'NS' ? '' : specialLabel(p.s))), customdata: pts.map((p) => specialLabel(p.s)),
     textposition, textfont: { size: 10, color: textColor }, cliponaxis: false,
     marker: { symbol: pts.map((p) => SYMBOL[p.s.kind] ?? 'circle'), size: pts.map((p) => (p.s.kind === 'NS' ? 7 : 9)), color, line: { width: 1, color: '#fff' } },
     hovertemplate: `exact %{customdata}: %{x:.5g}, %{y:.4g}<extra></extra>`,

@@ -332,15 +332,17 @@ async function main() {
     const { modal: m, exc: x } = st;
     exc.engNote.textContent = `Excitation ${fmt(x.omega / (2 * Math.PI * m.tc), 4)} Hz; load per roller F = λ fc = ${fmt((x.lambda * m.forceScale) / 1e3, 4)} kN (fc = ${fmt(m.forceScale / 1e3, 4)} kN); length unit Lhb = ${fmt(m.lengthScale, 4)} m.`;
     try {
-      const d = dangerSummary(lib, st, x.vmax);
+      // the exact overlay's "loses the rope" verdicts (unilateral contact) for the current inputs
+      const ex = ctx.primary?.exact?.();
+      const d = dangerSummary(lib, st, x.vmax, { lostRope: ex && ex.fresh ? ctx.primary.lostRope(ex.result) : [] });
       exc.danger.show(d);
       // the same verdict in one line above the views (on a phone the Excitation group is below them)
       const top = $('danger-top');
       top.dataset.level = d.level;
-      top.textContent = `${{ danger: 'Danger', warn: 'Caution', ok: 'Clear' }[d.level]} at Vc = ${fmt(d.vc, 4)} km/h: ${d.near.length ? d.near.slice(0, 2).map((n) => `mode ${n.mode} ${n.detuning >= 0 ? '+' : '−'}${fmt(Math.abs(100 * n.detuning), 2)} % (${n.dkmh >= 0 ? '+' : '−'}${fmt(Math.abs(n.dkmh), 3)} km/h)`).join(', ') : 'no mode within 10 %'}${d.band ? `; inside the multistable band of mode ${d.band.mode}` : ''}; ${d.crossed.length} resonance(s) crossed up to ${fmt(x.vmax, 3)} km/h (Excitation group).`;
+      top.textContent = `${{ danger: 'Danger', warn: 'Caution', ok: 'Clear' }[d.level]} at Vc = ${fmt(d.vc, 4)} km/h: ${d.lostRope.length ? 'the battery loses the rope (exact response, unilateral contact); ' : ''}${d.near.length ? d.near.slice(0, 2).map((n) => `mode ${n.mode} ${n.detuning >= 0 ? '+' : '−'}${fmt(Math.abs(100 * n.detuning), 2)} % (${n.dkmh >= 0 ? '+' : '−'}${fmt(Math.abs(n.dkmh), 3)} km/h)`).join(', ') : 'no mode within 10 %'}${d.band ? `; inside the multistable band of mode ${d.band.mode}` : ''}; ${d.crossed.length} resonance(s) crossed up to ${fmt(x.vmax, 3)} km/h (Excitation group).`;
       top.append(' ', el('a', { class: 'jump-field', href: '#x-vc', text: 'Edit the cable speed' }));
       top.hidden = false;
-      rb.danger = { level: d.level, lines: d.lines, near: d.near.map((n) => n.mode), band: d.band?.mode ?? null, crossed: d.crossed.length };
+      rb.danger = { level: d.level, lines: d.lines, near: d.near.map((n) => n.mode), band: d.band?.mode ?? null, crossed: d.crossed.length, lostRope: d.lostRope.length };
     } catch (err) {
       exc.danger.clear(`Danger summary unavailable: ${errorMessage(err)}`);
     }
@@ -454,6 +456,8 @@ async function main() {
     },
   });
   ctx.schedule = schedule;
+  // a finished exact overlay may carry a verdict (the battery loses the rope): the danger box again
+  ctx.exactChanged = () => state && updateExcitationInfo(state);
   ctx.writeUrl = writeUrl;
   const problems = applyFragment(location.hash);
   if (embedId) enterEmbed(embedId);

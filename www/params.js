@@ -46,7 +46,7 @@ export const FIELD_META = {
     group: 'contacts',
     label: 'contact law of the linings',
     unit: '–',
-    choice: [['bilateral', 'bilateral: the paper\'s springs, push and pull'], ['unilateral', 'unilateral: the rope lifts off (time sweeps only)']],
+    choice: [['bilateral', 'bilateral: the paper\'s springs, push and pull'], ['unilateral', 'unilateral: the rope can lift off (time sweeps, exact responses)']],
   },
   'stops.enabled': { group: 'stops', label: 'end stops of the balancers', unit: '–', choice: [['false', 'off (the paper)'], ['true', 'on']], boolean: true },
   'stops.angle': { group: 'stops', label: 'θs: travel to the stop', unit: 'rad', items: HINGES },

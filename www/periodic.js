@@ -102,7 +102,8 @@ export class PeriodicRunner {
  * sub-runs' 'progress' events (with `options` of the sub-run and `part` its index); one 'done'
  * when all are done, `result` the list of results in the order of the options, `elapsed` the
  * longest; the first error cancels the others and is reported once; a cancel stops all.
- * With a single options object it is one PeriodicRunner.
+ * With a single options object it is one PeriodicRunner. `params` is one object for every run,
+ * or a list of the same length as the options (each run its own parameters).
  */
 export class PeriodicPool {
   constructor(onEvent, { name = 'harmonic-balance', size = 2 } = {}) {
@@ -128,7 +129,8 @@ export class PeriodicPool {
     const run = { id: ++this.id, params, options, tag, t0: performance.now(), points: 0, parts: list.map(() => ({ points: 0, result: null, elapsed: 0 })), multi: Array.isArray(options) };
     this.running = run;
     this.onEvent({ type: 'start', run });
-    list.forEach((o, i) => this.runners[i].start(params, o, { part: i, id: run.id }));
+    // `params` may be a list too (one per run: the same inputs under another contact law)
+    list.forEach((o, i) => this.runners[i].start(Array.isArray(params) ? params[i] : params, o, { part: i, id: run.id }));
     return run.id;
   }
 

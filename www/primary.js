@@ -12,7 +12,7 @@ import { batteryGeometry, configuration, maxDisplacement, span } from './geometr
 import { DrawingCard } from './drawing.js';
 import { SweepRunner } from './sweep.js';
 import { PAPER } from './excitation.js';
-import { createPrimaryExact } from './primary-exact.js';
+import { createPrimaryExact, lostRope } from './primary-exact.js';
 import { EXACT_COLOR, COMPARISON_WIDTH } from './exact.js';
 import { liftOffTrace, sweepPointLoads } from './rollers.js';
 
@@ -81,7 +81,7 @@ export function createPrimaryView(ctx) {
   const progress = el('progress', { id: 'sweep-progress', max: '1', value: '0', 'aria-label': 'sweep progress' });
   const sweepStatus = el('span', { class: 'sweep-status', id: 'sweep-status', role: 'status', text: 'No sweep run yet.' });
   // exact periodic responses (harmonic balance) in a worker, drawn over the FRCs
-  const exact = createPrimaryExact(ctx, { last: () => last, load: load.select, redraw: () => { drawFrcs(); redrawConfigurations(); ctx.invalidate?.('loads'); } });
+  const exact = createPrimaryExact(ctx, { last: () => last, load: load.select, redraw: () => { drawFrcs(); redrawConfigurations(); ctx.invalidate?.('loads'); ctx.exactChanged?.(); } });
 
   const g1 = el('div', { class: 'grid' });
   const g2 = el('div', { class: 'grid' });
@@ -149,8 +149,10 @@ export function createPrimaryView(ctx) {
       const y = key === 'a' ? b.a : b.outputs ? b.outputs[key] : null;
       if (y && b.rollers) lo.push([b.bigOmega, y, b.rollers.valid]);
     });
-    const ex0 = exact.overlay.visible();
-    if (ex0 && ex0.fresh) {
+    const ex0 = exact.visible();
+    // under unilateral contact the exact curve is the model where a roller lifts off: no mark
+    // on it (the asymptotic and bilateral curves keep theirs)
+    if (ex0 && ex0.fresh && ex0.meta.contact !== 'unilateral') {
       for (const b of ex0.result.branches) {
         const y = key === 'a' ? b.amplitude : b.outputs ? b.outputs[key] : null;
         if (y && b.rollers) lo.push([b.bigOmega, y, b.rollers.valid]);
@@ -185,6 +187,7 @@ export function createPrimaryView(ctx) {
     tr.unshift(...ex.under);
     tr.push(...ex.tr);
     curves.push(...ex.curves);
+    const annotations = ex.annotations ?? [];
     for (const [d, sym, color] of [['up', 'triangle-up', '#666'], ['down', 'triangle-down', '#111']]) {
       const pts = sweep.points.filter((p) => p.direction === d);
       if (!pts.length) continue;
@@ -192,7 +195,7 @@ export function createPrimaryView(ctx) {
       tr.push(ax({ type: 'scatter', mode: 'markers', name: `time integration, ${d}${modeLoadTag(sweep.load)}`, showlegend, x: pts.map((p) => p.bigOmega), y: ys, marker: { symbol: sym, size: 7, color, opacity: 0.8 }, hovertemplate: `sweep ${d}: Ω=%{x:.5g}, %{y:.4g}<extra></extra>` }));
       curves.push({ name: `${key} time integration ${d}${modeLoadTag(sweep.load, false)}`, columns: { bigOmega: pts.map((p) => p.bigOmega), [key]: ys } });
     }
-    return { tr, curves };
+    return { tr, curves, annotations };
   }
 
   function drawFrcs() {
@@ -222,7 +225,7 @@ export function createPrimaryView(ctx) {
     frc.render(a.tr, {
       ...(exact.overlay.visible() ? { legend: { orientation: 'h', y: -0.2, yanchor: 'top', font: { size: 10 } } } : {}),
       xaxis: { title: { text: 'Ω' } }, yaxis: { title: { text: 'modal amplitude a' }, rangemode: 'tozero' },
-      shapes: [...exact.shapes('x', 'paper'), ...lines('x')], margin: { l: 60, r: 10, t: 16, b: 44 },
+      shapes: [...exact.shapes('x', 'paper'), ...lines('x')], annotations: a.annotations, margin: { l: 60, r: 10, t: 16, b: 44 },
     }, { parameters: state.params, options: { ...opts, exact: exact.exportInfo() }, curves: a.curves });
     // Fig. 6a–d: one figure, four panels
     const tr = [];
@@ -233,6 +236,7 @@ export function createPrimaryView(ctx) {
       const t = frcTraces(r, k, `x${sfx}`, `y${sfx}`, i === 0);
       tr.push(...t.tr);
       curves.push(...t.curves);
+      layout.annotations.push(...t.annotations);
       // the Ω title under the bottom row only: in the gap above a panel it would run into it
       layout[`xaxis${sfx}`] = i >= 2 ? { title: { text: 'Ω', standoff: 2 } } : {};
       layout[`yaxis${sfx}`] = { title: { text: `${name}: |u·e2| [Lhb]`, standoff: 2 }, rangemode: 'tozero', exponentformat: 'e' };
@@ -634,7 +638,8 @@ export function createPrimaryView(ctx) {
 
   // for the Roller loads view: the exact overlay's result and the sweep points of a key
   ctx.primary = {
-    exact: () => exact.overlay.visible(),
+    exact: () => exact.visible(),
+    lostRope,
     sweep: (key) => (sweep.key === key && sweep.points.length ? { points: sweep.points, lambda: sweep.lambda } : null),
   };
 
