@@ -152,8 +152,8 @@ export function createPrimaryView(ctx) {
     const ex0 = exact.visible();
     // under unilateral contact the exact curve is the model where a roller lifts off: no mark
     // on it (the asymptotic and bilateral curves keep theirs)
-    if (ex0 && ex0.fresh && ex0.meta.contact !== 'unilateral') {
-      for (const b of ex0.result.branches) {
+    if (ex0 && ex0.fresh) {
+      for (const b of [...(ex0.meta.contact !== 'unilateral' ? ex0.result.branches : []), ...(ex0.bilateral?.branches ?? [])]) {
         const y = key === 'a' ? b.amplitude : b.outputs ? b.outputs[key] : null;
         if (y && b.rollers) lo.push([b.bigOmega, y, b.rollers.valid]);
       }

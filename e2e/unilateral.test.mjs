@@ -1,0 +1,80 @@
+// Browser test of the exact overlay under unilateral contact (issues 23, 26): with
+// `params.contact = "unilateral"` the Primary view's exact curve is the clipped law's response,
+// its grazing points labelled with their roller ("lift-off P7", "landing P7"), no "outside the
+// model" marks on it, the bilateral (paper) exact curve beside it on request; a branch that ends
+// because the rollers release the rope is annotated at its end and named in the danger summary.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync } from 'node:fs';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launch, openPage, settled } from './helpers.mjs';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
+const SHOTS = join(ROOT, 'artifacts', 'screenshots');
+mkdirSync(SHOTS, { recursive: true });
+
+let browser;
+before(async () => {
+  browser = await launch();
+});
+after(async () => browser?.close());
+
+const traces = (page, id) => page.evaluate((id) => {
+  const d = document.querySelector(`[data-plot-id="${id}"] .plot`);
+  return d.data.map((t) => ({ name: t.name, x: Array.from(t.x ?? []), y: Array.from(t.y ?? []), text: t.text ? Array.from(t.text) : null }));
+}, id);
+
+const exactDone = (page) => page.waitForFunction(() => (window.__rb.exact?.pr?.runs.length ?? 0) > 0 && /^Done/.test(document.getElementById('pr-exact-status').textContent), null, { timeout: 240000 });
+
+test('unilateral contact: the exact curve with lift-off / landing of roller P7 labelled, no outside-the-model marks on it, the bilateral curve beside it', async () => {
+  // the narrow dip of the lower branch where the rope leaves P7 at the paper's load (tests/web.rs)
+  const { page, context, errors } = await openPage(browser, 'view=primary&p.contact=unilateral&pr.exactWmin=0.331&pr.exactWmax=0.3355&pr.exactBilateral=1');
+  await exactDone(page);
+  await settled(page);
+  const run = await page.evaluate(() => window.__rb.exact.pr.runs.at(-1));
+  console.log('unilateral + bilateral exact runs (ms):', JSON.stringify(run.parts));
+  assert.equal(run.parts.length, 2, 'two runs: unilateral and bilateral');
+  const tr = await traces(page, 'pr.frc');
+  const names = tr.map((t) => t.name);
+  assert.ok(names.some((n) => /^exact unilateral, H = 7/.test(n)), JSON.stringify(names));
+  assert.ok(names.some((n) => /^exact bilateral \(paper\)/.test(n)), JSON.stringify(names));
+  const sp = tr.find((t) => t.name === 'exact: special points');
+  assert.ok(sp, JSON.stringify(names));
+  const lift = sp.text.indexOf('lift-off P7');
+  const land = sp.text.indexOf('landing P7');
+  assert.ok(lift >= 0 && land >= 0, JSON.stringify(sp.text));
+  assert.ok(Math.abs(sp.x[lift] - 0.333239) < 1e-4 && Math.abs(sp.x[land] - 0.333704) < 1e-4, JSON.stringify(sp.x));
+  // the labels are drawn (and placed by labels.js) in the figure's SVG
+  const drawn = await page.evaluate(() => Array.from(document.querySelectorAll('[data-plot-id="pr.frc"] svg text')).map((t) => t.textContent));
+  assert.ok(drawn.includes('lift-off P7') && drawn.includes('landing P7'), JSON.stringify(drawn.filter((t) => /P\d/.test(t))));
+  // the unilateral exact points between lift-off and landing carry no "outside the model" mark
+  const uni = tr.filter((t) => /^exact unilateral/.test(t.name));
+  const marks = tr.find((t) => /outside the model/.test(t.name));
+  const inside = uni.flatMap((t) => t.x.map((x, i) => [x, t.y[i]])).filter(([x]) => x > sp.x[lift] + 1e-6 && x < sp.x[land] - 1e-6);
+  assert.ok(inside.length >= 1, 'unilateral points between lift-off and landing');
+  const marked = marks ? inside.filter(([x, y]) => marks.x.some((mx, i) => mx === x && marks.y[i] === y)) : [];
+  assert.deepEqual(marked, [], 'no outside-the-model mark on the unilateral exact curve');
+  // the summary and the figure note say what the curves are
+  assert.match(await page.textContent('#pr-exact-summary'), /Unilateral contact .*lift-off P7 at Ω = 0\.3332.*landing P7 at Ω = 0\.3337/);
+  assert.match(await page.textContent('[data-plot-id="pr.frc"] .plot-note'), /Unilateral contact: the purple curve is the exact response/);
+  await page.screenshot({ path: join(SHOTS, 'primary-unilateral.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('unilateral contact: the branch-end verdict "the battery loses the rope here" on the figure and in the danger summary', async () => {
+  // the verdict drawn from a result of periodicResponse (a synthetic note as the library words it,
+  // src/api/periodic.rs lost_rope): the annotation sits at the last point of the branch that ends
+  const { page, context, errors } = await openPage(browser, 'view=primary');
+  const got = await page.evaluate(async () => {
+    const { lostRope } = await import('./primary-exact.js');
+    const note = 'the continuation ended (StepTooSmall) at Omega = 0.352, lambda = 0.0105 with roller P7 and P8 released over the whole period: the battery loses the rope here (no periodic response …)';
+    const r = { notes: ['other note', note], branches: [{ bigOmega: [0.3, 0.4], stop: 'rangeEnd' }, { bigOmega: [0.34, 0.351, 0.352], stop: 'stepTooSmall' }] };
+    return lostRope(r);
+  });
+  assert.equal(got.length, 1);
+  assert.deepEqual([got[0].branch, got[0].index, got[0].bigOmega, got[0].rollers], [1, 2, 0.352, 'roller P7 and P8 released over the whole period']);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
