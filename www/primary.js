@@ -440,9 +440,10 @@ export function createPrimaryView(ctx) {
       confState.anim[i] = anim;
       card.animBtn.disabled = !anim.some((x) => x.frames.length > 1);
       const otherLambda = i === 0 && sweep.frames && sweep.key === last?.key && sweep.frames.some((s) => s.lambda !== exc.lambda);
-      const swNote = mine.length
+      // the exact states (drawn) and a sweep at another λ (not drawn) are both said
+      const swNote = (mine.length
         ? ` Dashed: the ${mine.map((s) => (s.exact ? `exact periodic state (harmonic balance, H = ${s.harmonics})` : `${s.direction} sweep's state at Ω = ${fmt(s.bigOmega, 5)}, last period`)).join('; ')}.`
-        : otherLambda ? ` The last sweep ran at λ = ${fmt(sweep.frames[0].lambda, 4)}, not the excitation's: its states are not drawn.` : '';
+        : '') + (otherLambda ? ` The last sweep ran at λ = ${fmt(sweep.frames[0].lambda, 4)}, not the excitation's: its states are not drawn.` : '');
       card.setNote(
         (sols.length >= 2
           ? `Stable response at Ω = ${fmt(exc.omega, 5)}, a = ${fmt(sh.a, 4)}, drawn at its largest displacement (x1 + x2)${others.length && i === 1 ? `; unstable: a = ${others.join(', ')}` : ''}.`
