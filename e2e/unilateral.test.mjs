@@ -78,3 +78,20 @@ test('unilateral contact: the branch-end verdict "the battery loses the rope her
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('unilateral contact: the Roller loads view gives the separation gap and landing force per roller from a time sweep', async () => {
+  // beyond lift-off at Ω = 0.35 with the end stops (tests/web.rs time_sweep_unilateral_runaway_and_stops_from_js)
+  const { page, context, errors } = await openPage(browser, 'view=primary&p.contact=unilateral&p.stops.enabled=true&pr.exact=0&sw.n=1&sw.periods=20&sw.lambda=0.010067&sw.wmin=0.35&sw.wmax=0.35&sw.dir=up');
+  await page.click('#sweep-run');
+  await page.waitForFunction(() => /^Done/.test(document.getElementById('sweep-status').textContent), null, { timeout: 240000 });
+  await page.click('#tab-loads');
+  await settled(page);
+  const text = await page.textContent('#rl-summary');
+  const m = /Unilateral contact, time sweep \(λ = 0\.0101, 1 point\): largest separation gap per roller P1…P8 ([^m]+) mm; largest landing force ([^k]+) kN/.exec(text);
+  assert.ok(m, text.slice(0, 2000));
+  const gaps = m[1].split(', ').map(Number);
+  assert.equal(gaps.length, 8);
+  assert.ok(gaps.every((g) => g >= 0) && gaps.some((g) => g > 0), m[1]);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -125,6 +125,15 @@ export function createLoadsView(ctx) {
       summaryText(law, { what: `Asymptotic FRC of mode ${exc.mode} (x1 + x2)`, kmh }),
       exact ? summaryText(exact.rollerLoads, { what: `Exact periodic responses (harmonic balance, ${ex.options.load === 'mode' ? 'load on mode m only' : 'load at the rollers'})`, kmh }) : 'Exact periodic responses: not computed (Primary view, “Compute exact”).',
     ];
+    if (params.contact === 'unilateral') {
+      // separation gap and landing force per roller (issue 23): the time sweep's events carry
+      // them; periodicResponse returns the contact forces only (min / max over the period)
+      const ev = (sw?.points ?? []).map((p) => p.events).filter((e) => e && e.maxGapMm && e.landingForceKn);
+      const per = (k) => Array.from({ length: 8 }, (_, i) => Math.max(...ev.map((e) => e[k][i])));
+      lines.push(ev.length
+        ? `Unilateral contact, time sweep (λ = ${fmt(sw.lambda, 3)}, ${ev.length} point${ev.length === 1 ? '' : 's'}): largest separation gap per roller P1…P8 ${per('maxGapMm').map((v) => fmt(v, 3)).join(', ')} mm; largest landing force ${per('landingForceKn').map((v) => fmt(v, 3)).join(', ')} kN.`
+        : 'Unilateral contact: separation gap and landing force per roller come from a time sweep (Primary view); the exact periodic responses give the contact forces only.');
+    }
     if (sw && sw.points.length) {
       const loads = sw.points.map((p) => sweepPointLoads(law, p)).filter(Boolean);
       const worst = loads.reduce((b, l, i) => (b === null || l.margin < loads[b].margin ? i : b), null);
