@@ -457,7 +457,12 @@ async function main() {
   });
   ctx.schedule = schedule;
   // a finished exact overlay may carry a verdict (the battery loses the rope): the danger box again
-  ctx.exactChanged = () => state && updateExcitationInfo(state);
+  // (only when the verdict changed: the summary's primaryResonance calls are not free)
+  ctx.exactChanged = () => {
+    const ex = ctx.primary?.exact?.();
+    const n = ex && ex.fresh ? ctx.primary.lostRope(ex.result).length : 0;
+    if (state && n !== (rb.danger?.lostRope ?? 0)) updateExcitationInfo(state);
+  };
   ctx.writeUrl = writeUrl;
   const problems = applyFragment(location.hash);
   if (embedId) enterEmbed(embedId);
