@@ -63,9 +63,10 @@ test('unilateral contact: the exact curve with lift-off / landing of roller P7 l
   await context.close();
 });
 
-test('unilateral contact: the branch-end verdict "the battery loses the rope here" on the figure and in the danger summary', async () => {
-  // the verdict drawn from a result of periodicResponse (a synthetic note as the library words it,
-  // src/api/periodic.rs lost_rope): the annotation sits at the last point of the branch that ends
+test('unilateral contact: the lost-rope verdict of the library note found at its branch end with its rollers (a synthetic result)', async () => {
+  // where the figure's annotation and the danger line go (a note as the library words it,
+  // src/api/periodic.rs lost_rope; no cheap real case found for a browser run): the last point
+  // of the branch that ends there, not a branch that reached its range
   const { page, context, errors } = await openPage(browser, 'view=primary');
   const got = await page.evaluate(async () => {
     const { lostRope } = await import('./primary-exact.js');
