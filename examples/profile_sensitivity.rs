@@ -11,7 +11,7 @@
 //!
 //! `cargo run --release --example profile_sensitivity [vmax_kmh] [points]`
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use roller_battery::model::load::paper_l_per;
 use roller_battery::model::{Linear, Params, System};
 
@@ -48,20 +48,10 @@ fn main() {
         let v_kmh = vmax * k as f64 / points as f64;
         let v = v_kmh / 3.6 / v_scale;
         let w = 2.0 * std::f64::consts::PI * v / l_per_nd;
-        let d = &lin.k - &lin.m * (w * w);
-        let c = &lin.c * w;
-        let mut a = DMatrix::zeros(2 * n, 2 * n);
-        a.view_mut((0, 0), (n, n)).copy_from(&d);
-        a.view_mut((n, n), (n, n)).copy_from(&d);
-        a.view_mut((0, n), (n, n)).copy_from(&(-&c));
-        a.view_mut((n, 0), (n, n)).copy_from(&c);
-        let mut rhs = DVector::zeros(2 * n);
-        rhs.rows_mut(0, n).copy_from(&gr);
-        rhs.rows_mut(n, n).copy_from(&gi);
-        let Some(s) = a.lu().solve(&rhs) else { continue };
+        let Some((xc0, xs0)) = lin.harmonic_response(w, &gr, &gi) else { continue };
         // Δ_i is linear only for small states: evaluate it at 1e−9 of the unit-δ̂ response
         let e = 1e-9;
-        let (xc, xsn): (Vec<f64>, Vec<f64>) = ((0..n).map(|i| e * s[i]).collect(), (0..n).map(|i| -e * s[n + i]).collect());
+        let (xc, xsn): (Vec<f64>, Vec<f64>) = (xc0.iter().map(|v| e * v).collect(), xs0.iter().map(|v| e * v).collect());
         let (dc, ds) = (sys.contact_deflections(&xc).map(|d| d / e), sys.contact_deflections(&xsn).map(|d| d / e));
         let (mut worst, mut lift, mut roller) = (0.0f64, f64::INFINITY, 0);
         for i in 0..8 {

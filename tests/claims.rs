@@ -96,3 +96,19 @@ fn modal_forces_api_ranges_and_errors() {
     assert_eq!(inphase.load, "inPhase");
     assert!((inphase.modes[0].re - -1.2168e-2).abs() < 1e-5 && inphase.modes[0].im == 0.0);
 }
+
+/// The exact-FRC claim is about the paper's (bilateral) equations: under `contact:
+/// "unilateral"` it is the bilateral one (fuzz case 4071 of seed 20251215 ran the unilateral
+/// harmonic balance here for 197 s before).
+#[test]
+fn exact_claim_is_evaluated_under_the_bilateral_law() {
+    let p = roller_battery::model::Params::default();
+    let q = roller_battery::model::Params { contact: roller_battery::model::params::ContactLaw::Unilateral, ..p.clone() };
+    let t = std::time::Instant::now();
+    let (a, b) = (paper_claims(&p, true).unwrap(), paper_claims(&q, true).unwrap());
+    let (ca, cb) = (get(&a, "fig6Exact"), get(&b, "fig6Exact"));
+    assert!(ca.value.is_some(), "{}", ca.ours);
+    assert_eq!(ca.ours, cb.ours);
+    assert_eq!(ca.value, cb.value);
+    eprintln!("both exact claims in {:.1} s", t.elapsed().as_secs_f64());
+}

@@ -9,9 +9,8 @@
 //! - the time integrator, started on the harmonic-balance orbit, stays on it.
 #![cfg(not(target_arch = "wasm32"))]
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use roller_battery::harmonic::battery_unilateral::UnilateralBatteryModel;
-use roller_battery::harmonic::unilateral::Contacts;
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel};
 use roller_battery::harmonic::outputs::{full_coefficients, initial_state, state_at};
 use roller_battery::harmonic::problem::solve_fixed;
@@ -99,19 +98,7 @@ fn linear_pair_response(sys: &System, lin: &Linear, delta: f64, w: f64) -> (DVec
         gr += &v * (a * ph[i].cos());
         gi -= &v * (a * ph[i].sin());
     }
-    let d = &lin.k - &lin.m * (w * w);
-    let c = &lin.c * w;
-    let mut a = DMatrix::zeros(2 * n, 2 * n);
-    a.view_mut((0, 0), (n, n)).copy_from(&d);
-    a.view_mut((n, n), (n, n)).copy_from(&d);
-    a.view_mut((0, n), (n, n)).copy_from(&(-&c));
-    a.view_mut((n, 0), (n, n)).copy_from(&c);
-    let mut rhs = DVector::zeros(2 * n);
-    rhs.rows_mut(0, n).copy_from(&gr);
-    rhs.rows_mut(n, n).copy_from(&gi);
-    let s = a.lu().solve(&rhs).unwrap();
-    // x = Re(X e^{iΩt}) = Re X cos Ωt − Im X sin Ωt
-    (s.rows(0, n).into_owned(), -s.rows(n, n).into_owned())
+    lin.harmonic_response(w, &gr, &gi).unwrap()
 }
 
 #[test]

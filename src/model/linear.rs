@@ -79,4 +79,25 @@ impl Linear {
         };
         Linear { m, k, c, f0, f0s, in_phase: sys.phases.is_none() }
     }
+
+    /// The steady harmonic response of eq. (7)'s linear part to the load `Re(G e^{iΩt})`,
+    /// `G = gr + i gi`: `x(t) = xc cos Ωt + xs sin Ωt` from the complex dynamic stiffness
+    /// `(K − Ω² M + iΩ C) X = G` solved in real form `[D −ΩC; ΩC D] [Re X; Im X] = [gr; gi]`
+    /// (`D = K − Ω² M`), so `xc = Re X`, `xs = −Im X`. None where the real form is singular
+    /// (undamped, Ω at a natural frequency).
+    pub fn harmonic_response(&self, big_omega: f64, gr: &DVector<f64>, gi: &DVector<f64>) -> Option<(DVector<f64>, DVector<f64>)> {
+        let n = self.m.nrows();
+        let d = &self.k - &self.m * (big_omega * big_omega);
+        let c = &self.c * big_omega;
+        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        a.view_mut((0, 0), (n, n)).copy_from(&d);
+        a.view_mut((n, n), (n, n)).copy_from(&d);
+        a.view_mut((0, n), (n, n)).copy_from(&(-&c));
+        a.view_mut((n, 0), (n, n)).copy_from(&c);
+        let mut rhs = DVector::zeros(2 * n);
+        rhs.rows_mut(0, n).copy_from(gr);
+        rhs.rows_mut(n, n).copy_from(gi);
+        let s = a.lu().solve(&rhs)?;
+        Some((s.rows(0, n).into_owned(), -s.rows(n, n).into_owned()))
+    }
 }

@@ -334,8 +334,13 @@ pub fn exact_agreement(p: &Params) -> Result<Claim, ApiError> {
 /// Share of the exact stable Ω range of mode 1's FRC (λ = 8.27e−3, Ω ∈ [0.30, 0.40]) where eq.
 /// (33) is within 5 % of it, under `load`: each compared point counts for half the Ω distance to
 /// its neighbours, at most 0.002 each side (a step across an unstable stretch counts no more).
+///
+/// The claim is about the paper's equations, whose asymptotics (eq. 33) are bilateral: the
+/// exact FRC is computed under the bilateral law whatever `params.contact` says (the unilateral
+/// harmonic balance would compare a different model with eq. 33, at many times the cost).
 fn agreement(p: &Params, load: crate::api::SweepLoad) -> Result<(f64, crate::api::Comparison), ApiError> {
     use crate::api::{periodic_response, PeriodicOptions};
+    let p = &Params { contact: crate::model::params::ContactLaw::Bilateral, ..p.clone() };
     // the stable stretches only (undecided points are left out of the comparison): the coarser
     // monodromy levels 64/128 with refinement to 256 suffice and keep the check at the cost it
     // had before the two-level verdicts (issue 20)
