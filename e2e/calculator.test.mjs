@@ -285,9 +285,11 @@ test('the time sweep runs in the worker: progress, frame rate, cancel', async ()
   const cancel = await page.evaluate(async () => {
     const t0 = performance.now();
     document.getElementById('sweep-cancel').click();
-    while (!/^Cancelled/.test(document.getElementById('sweep-status').textContent)) await new Promise((r) => setTimeout(r, 1));
+    // capped: a sweep that ended otherwise (an error) fails the test instead of hanging it
+    while (!/^Cancelled/.test(document.getElementById('sweep-status').textContent) && performance.now() - t0 < 10000) await new Promise((r) => setTimeout(r, 1));
     return performance.now() - t0;
   });
+  assert.match(await page.textContent('#sweep-status'), /^Cancelled/);
   const after1 = await page.textContent('#sweep-status');
   await page.waitForTimeout(1500);
   assert.equal(await page.textContent('#sweep-status'), after1, 'no progress after the cancel');
