@@ -97,18 +97,24 @@ fn modal_forces_api_ranges_and_errors() {
     assert!((inphase.modes[0].re - -1.2168e-2).abs() < 1e-5 && inphase.modes[0].im == 0.0);
 }
 
-/// The exact-FRC claim is about the paper's (bilateral) equations: under `contact:
-/// "unilateral"` it is the bilateral one (fuzz case 4071 of seed 20251215 ran the unilateral
-/// harmonic balance here for 197 s before).
+/// The exact-FRC claim is about the paper's equations (bilateral, no end stops): under `contact:
+/// "unilateral"` or with the stops on it is the paper's one (fuzz cases 4071 and 3328 of seed
+/// 20251215 ran the other laws here for 197 s and over 30 s before).
 #[test]
 fn exact_claim_is_evaluated_under_the_bilateral_law() {
     let p = roller_battery::model::Params::default();
-    let q = roller_battery::model::Params { contact: roller_battery::model::params::ContactLaw::Unilateral, ..p.clone() };
     let t = std::time::Instant::now();
-    let (a, b) = (paper_claims(&p, true).unwrap(), paper_claims(&q, true).unwrap());
-    let (ca, cb) = (get(&a, "fig6Exact"), get(&b, "fig6Exact"));
+    let a = paper_claims(&p, true).unwrap();
+    let ca = get(&a, "fig6Exact");
     assert!(ca.value.is_some(), "{}", ca.ours);
-    assert_eq!(ca.ours, cb.ours);
-    assert_eq!(ca.value, cb.value);
+    for q in [
+        roller_battery::model::Params { contact: roller_battery::model::params::ContactLaw::Unilateral, ..p.clone() },
+        roller_battery::model::Params { stops: roller_battery::model::params::Stops::on(), ..p.clone() },
+    ] {
+        let b = paper_claims(&q, true).unwrap();
+        let cb = get(&b, "fig6Exact");
+        assert_eq!(ca.ours, cb.ours);
+        assert_eq!(ca.value, cb.value);
+    }
     eprintln!("both exact claims in {:.1} s", t.elapsed().as_secs_f64());
 }

@@ -335,12 +335,14 @@ pub fn exact_agreement(p: &Params) -> Result<Claim, ApiError> {
 /// (33) is within 5 % of it, under `load`: each compared point counts for half the Ω distance to
 /// its neighbours, at most 0.002 each side (a step across an unstable stretch counts no more).
 ///
-/// The claim is about the paper's equations, whose asymptotics (eq. 33) are bilateral: the
-/// exact FRC is computed under the bilateral law whatever `params.contact` says (the unilateral
-/// harmonic balance would compare a different model with eq. 33, at many times the cost).
+/// The claim is about the paper's equations, whose asymptotics (eq. 33) are bilateral and know
+/// no end stops: the exact FRC is computed under the bilateral law without stops whatever
+/// `params.contact` and `params.stops` say (another law would compare a different model with
+/// eq. 33, at many times the cost: fuzz cases 4071 and 3328 of seed 20251215 took 197 s and
+/// over 30 s).
 fn agreement(p: &Params, load: crate::api::SweepLoad) -> Result<(f64, crate::api::Comparison), ApiError> {
     use crate::api::{periodic_response, PeriodicOptions};
-    let p = &Params { contact: crate::model::params::ContactLaw::Bilateral, ..p.clone() };
+    let p = &Params { contact: crate::model::params::ContactLaw::Bilateral, stops: crate::model::params::Stops::off(), ..p.clone() };
     // the stable stretches only (undecided points are left out of the comparison): the coarser
     // monodromy levels 64/128 with refinement to 256 suffice and keep the check at the cost it
     // had before the two-level verdicts (issue 20)
