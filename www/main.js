@@ -293,7 +293,9 @@ async function main() {
     if (!target) return;
     e.preventDefault();
     for (let d = target.closest('details'); d; d = d.parentElement?.closest('details')) d.open = true;
-    target.scrollIntoView({ block: 'start' });
+    // a field in the middle of the screen, its label and group above it in view (at the top
+    // edge a sub-pixel rounding put it just off screen); a section at the top
+    target.scrollIntoView({ block: target.matches('input, select, textarea') ? 'center' : 'start' });
     if (target.matches('input, select, button, textarea')) target.focus({ preventScroll: true });
     else {
       if (!target.hasAttribute('tabindex')) target.setAttribute('tabindex', '-1');
