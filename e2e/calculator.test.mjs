@@ -160,12 +160,13 @@ test('editing a parameter updates the plots, within the time budget', async () =
         const t0 = performance.now();
         input.value = v;
         input.dispatchEvent(new Event('input', { bubbles: true }));
-        while (window.__rb.recomputes.length === n) await sleep(1);
+        while (window.__rb.recomputes.length === n && performance.now() - t0 < 30000) await sleep(1);
+        if (window.__rb.recomputes.length === n) throw new Error(`no recompute within 30 s of the input ${v}`);
         // the page's own measure: input event → wasm calls, tables and drawings done
         const sync = window.__rb.lastRecompute.ms;
-        while (pendingCount().visible > 0) await sleep(1);
+        while (pendingCount().visible > 0 && performance.now() - t0 < 60000) await sleep(1);
         const visible = performance.now() - t0;
-        while (pendingCount().all > 0) await sleep(1);
+        while (pendingCount().all > 0 && performance.now() - t0 < 60000) await sleep(1);
         return { sync, visible, all: performance.now() - t0 };
       }, { selector, v }));
       await page.waitForTimeout(150);
@@ -710,7 +711,8 @@ test('exact overlay on the 2:1 force response: a long run is cancelled, a short 
   const latency = await page.evaluate(async () => {
     const t0 = performance.now();
     document.getElementById('ir-exact-cancel').click();
-    while (!/^Cancelled/.test(document.getElementById('ir-exact-status').textContent)) await new Promise((r) => setTimeout(r, 1));
+    // capped as the time sweep's: a run that ended otherwise fails the test instead of hanging it
+    while (!/^Cancelled/.test(document.getElementById('ir-exact-status').textContent) && performance.now() - t0 < 10000) await new Promise((r) => setTimeout(r, 1));
     return performance.now() - t0;
   });
   const after1 = await page.textContent('#ir-exact-status');
