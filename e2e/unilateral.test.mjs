@@ -58,6 +58,10 @@ test('unilateral contact: the exact curve with lift-off / landing of roller P7 l
   // the summary and the figure note say what the curves are
   assert.match(await page.textContent('#pr-exact-summary'), /Unilateral contact .*lift-off P7 at Ω = 0\.3332.*landing P7 at Ω = 0\.3337/);
   assert.match(await page.textContent('[data-plot-id="pr.frc"] .plot-note'), /Unilateral contact: the purple curve is the exact response/);
+  // the validity banner and the summary name the asymptotic curve, not the exact response
+  const banner = await page.evaluate(() => Array.from(document.querySelectorAll('[data-plot-id="pr.frc"] .annotation')).map((a) => a.textContent).filter((t) => /validity/.test(t)));
+  assert.deepEqual(banner, ["⚠ asymptotic curve outside the model's validity"], JSON.stringify(banner));
+  assert.match(await page.textContent('#pr-summary'), /asymptotic curve outside the model's validity: the rope lifts off a roller on the asymptotic \(bilateral\) curve \(first at Ω = 0\.3\d+, P\d\)/);
   await page.screenshot({ path: join(SHOTS, 'primary-unilateral.png'), fullPage: true });
   assert.deepEqual(errors, []);
   await context.close();

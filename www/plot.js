@@ -6,6 +6,7 @@ import { el } from './util.js';
 import { engineering } from './units.js';
 import { download, exportTools, toCSV, toJSON, exportInfo, exportName, dataUrlBlob } from './export.js';
 import { placeLabels, placedPositions } from './labels.js';
+import { asymptoticOnly } from './validity.js';
 
 export { Plotly };
 
@@ -260,7 +261,7 @@ export class PlotCard {
       layout = {
         ...layout,
         margin: { ...m, t: Math.max(m.t ?? 0, 16) + 22 + lift },
-        annotations: [...(layout.annotations ?? []), { name: 'validity', xref: 'paper', yref: 'paper', x: 0, y: 1, xanchor: 'left', yanchor: 'bottom', yshift: 4 + lift, showarrow: false, text: `⚠ ${err ? 'far ' : ''}outside the model's validity`, font: { color: '#8a1c12', size: 12 }, bgcolor: 'rgba(253,236,234,0.95)', bordercolor: '#8a1c12', borderwidth: 1 }],
+        annotations: [...(layout.annotations ?? []), { name: 'validity', xref: 'paper', yref: 'paper', x: 0, y: 1, xanchor: 'left', yanchor: 'bottom', yshift: 4 + lift, showarrow: false, text: `⚠ ${asymptoticOnly(this.warnings) ? 'asymptotic curve ' : ''}${err ? 'far ' : ''}outside the model's validity`, font: { color: '#8a1c12', size: 12 }, bgcolor: 'rgba(253,236,234,0.95)', bordercolor: '#8a1c12', borderwidth: 1 }],
       };
     }
     this.pending = null;

@@ -61,14 +61,14 @@ function rotationCheck(input) {
   const rot = ps.reduce((s, p) => s + p.a * rotationPerAmplitude(modal, p.mode), 0);
   if (!(rot > ROTATION_BOUND)) return [];
   const where = ps.filter((p) => p.at).map((p) => `a${ps.length > 1 ? `(mode ${p.mode})` : ''} = ${fmtShort(p.a)} at ${p.at}`).join(', ');
-  return [{ level: rot > 10 * ROTATION_BOUND ? 'error' : 'warning', short: `rotations up to ${fmtShort(rot)} rad (bound ${ROTATION_BOUND} rad)`, text: `Rotations up to ${fmtShort(rot)} rad on a stable branch (${where}): beyond the small-rotation bound of ${ROTATION_BOUND} rad of the third-order model; the curves are drawn as computed but are outside the model's assumptions.` }];
+  return [{ level: rot > 10 * ROTATION_BOUND ? 'error' : 'warning', scope: 'asymptotic', short: `rotations up to ${fmtShort(rot)} rad (bound ${ROTATION_BOUND} rad)`, text: `Rotations up to ${fmtShort(rot)} rad on a stable branch (${where}): beyond the small-rotation bound of ${ROTATION_BOUND} rad of the third-order model; the curves are drawn as computed but are outside the model's assumptions.` }];
 }
 
 /** Modal amplitudes that are not small (the multiple-scales ordering a = O(ε)). */
 function orderingCheck(input) {
   const ps = peaks(input).filter((p) => p.a > AMPLITUDE_BOUND);
   if (!ps.length) return [];
-  return [{ level: 'warning', short: `modal amplitude ${fmtShort(Math.max(...ps.map((p) => p.a)))} (bound ${AMPLITUDE_BOUND})`, text: `Modal amplitude ${ps.map((p) => `${fmtShort(p.a)} (mode ${p.mode})`).join(', ')} > ${AMPLITUDE_BOUND}: far above the asymptotic ordering a ≪ 1 of the multiple-scales solution.` }];
+  return [{ level: 'warning', scope: 'asymptotic', short: `modal amplitude ${fmtShort(Math.max(...ps.map((p) => p.a)))} (bound ${AMPLITUDE_BOUND})`, text: `Modal amplitude ${ps.map((p) => `${fmtShort(p.a)} (mode ${p.mode})`).join(', ')} > ${AMPLITUDE_BOUND}: far above the asymptotic ordering a ≪ 1 of the multiple-scales solution.` }];
 }
 
 /** A load per roller above the cable tension: not a perturbation of the prestressed cable. */
@@ -78,7 +78,7 @@ function loadCheck(input) {
   if (!(lambda > 0)) return [];
   const F = lambda * modal.forceScale;
   if (!(F > LOAD_BOUND * params.cableTension)) return [];
-  return [{ level: 'warning', short: `load per roller ${fmtShort(F / params.cableTension)} N0 (bound ${LOAD_BOUND} N0)`, text: `Load per roller F = λ fc = ${fmtShort(F / 1e3)} kN is ${fmtShort(F / params.cableTension)} times the cable tension N0 = ${fmtShort(params.cableTension / 1e3)} kN (λ = ${fmtShort(lambda)}; bound ${LOAD_BOUND} N0): far above the asymptotic ordering of the load.` }];
+  return [{ level: 'warning', scope: 'asymptotic', short: `load per roller ${fmtShort(F / params.cableTension)} N0 (bound ${LOAD_BOUND} N0)`, text: `Load per roller F = λ fc = ${fmtShort(F / 1e3)} kN is ${fmtShort(F / params.cableTension)} times the cable tension N0 = ${fmtShort(params.cableTension / 1e3)} kN (λ = ${fmtShort(lambda)}; bound ${LOAD_BOUND} N0): far above the asymptotic ordering of the load.` }];
 }
 
 /**
@@ -92,10 +92,21 @@ function liftOffCheck(input) {
   const f = s.firstLiftOff;
   const at = f ? `${s.parameter === 'lambda' ? 'λ' : 'Ω'} = ${fmtShort(f.param)}, P${f.roller}` : '';
   const m = s.minMarginStable;
+  const where = `${at ? `, first at ${at}` : ''}${m ? `; smallest margin min N/N_static = ${fmtShort(m.value)} at P${m.roller}` : ''}`;
+  // under unilateral contact the model follows the rope off the roller: only the asymptotic
+  // (bilateral, smooth) curve is outside its validity there, not the exact response
+  if (input.state?.params?.contact === 'unilateral') {
+    return [{
+      level: 'warning',
+      scope: 'asymptotic',
+      short: `the rope lifts off a roller on the asymptotic (bilateral) curve${at ? ` (first at ${at})` : ''}`,
+      text: `On the asymptotic curve (a bilateral, smooth theory) a roller's contact force reaches zero on ${s.invalidStablePoints} stable point(s)${where}: the asymptotic curve is outside its validity there (orange ×). The exact response under the selected unilateral contact (Compute exact) follows the rope off the roller and back.`,
+    }];
+  }
   return [{
     level: 'warning',
     short: `the rope lifts off a roller${at ? ` (first at ${at})` : ''}`,
-    text: `A roller's contact force reaches zero on ${s.invalidStablePoints} stable point(s)${at ? `, first at ${at}` : ''}${m ? `; smallest margin min N/N_static = ${fmtShort(m.value)} at P${m.roller}` : ''}: the rope lifts off there, outside the model (bilateral contact springs; orange ×, Roller loads view).`,
+    text: `A roller's contact force reaches zero on ${s.invalidStablePoints} stable point(s)${where}: the rope lifts off there, outside the model (bilateral contact springs; orange ×, Roller loads view).`,
   }];
 }
 
@@ -104,7 +115,17 @@ export const CHECKS = [rotationCheck, orderingCheck, loadCheck, liftOffCheck];
 
 /** One line for a view's summary: "outside the model's validity: rotations up to …; …". */
 export function validitySummary(list) {
-  return list.length ? `outside the model's validity: ${list.map((w) => w.short ?? w.text).join('; ')} (details on the figure).` : '';
+  return list.length ? `${asymptoticOnly(list) ? 'asymptotic curve ' : ''}outside the model's validity: ${list.map((w) => w.short ?? w.text).join('; ')} (details on the figure).` : '';
+}
+
+/**
+ * True when every warning concerns the asymptotic theory alone (scope 'asymptotic': the
+ * third-order expansion, the multiple-scales ordering, lift-off under the unilateral law whose
+ * exact response follows the rope) and the list says so under the unilateral law: the banner
+ * then names the asymptotic curve instead of reading as if about the exact response.
+ */
+export function asymptoticOnly(list) {
+  return list.length > 0 && list.some((w) => w.short && /asymptotic \(bilateral\) curve/.test(w.short)) && list.every((w) => w.scope === 'asymptotic');
 }
 
 /**
