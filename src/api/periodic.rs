@@ -279,6 +279,10 @@ pub struct PeriodicBranch {
     pub top_share: Vec<f64>,
     /// Contact forces of the rollers per point (exact state over the period).
     pub rollers: super::loads::RollerSeries,
+    /// End-stop engagement per point from the solution's time samples (issue 26; only with
+    /// `params.stops.enabled`, null otherwise): per hinge A1..A4, B1, B2, C the impacts per
+    /// period and the peak stop moment [kN m] (`harmonic::stop_events`).
+    pub stops: Option<StopSeries>,
     /// Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
     /// when undecided (a multiplier within its error of the unit circle: a bifurcation point,
     /// or the step cap) or without stability. At a point whose monodromy was skipped
@@ -317,6 +321,17 @@ pub struct PeriodicBranch {
     pub rejected: usize,
     /// Jacobian evaluations.
     pub jacobians: usize,
+}
+
+/// End-stop engagement along a branch (per point, per hinge A1..A4, B1, B2, C).
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[derive(Clone, Debug, Default, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct StopSeries {
+    /// Stop engagements per period, per point and hinge.
+    pub impacts_per_period: Vec<[usize; 7]>,
+    /// Largest stop moment [kN m] over the period, per point and hinge (0: not engaged).
+    pub peak_moment_knm: Vec<[f64; 7]>,
 }
 
 /// A special point.
@@ -773,6 +788,7 @@ fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super
             max_angle: vec![],
             top_share: vec![],
             rollers: Default::default(),
+            stops: if sys.stops_on { Some(StopSeries::default()) } else { None },
             stable: vec![],
             verdict: vec![],
             max_multiplier: vec![],
@@ -813,6 +829,12 @@ fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super
             out.max_angle.push(so.max_angle);
             out.top_share.push(so.top_share);
             stats.push(law.stats(&so.contact));
+            if let Some(ss) = out.stops.as_mut() {
+                let ev = crate::harmonic::stop_events::stop_events(sys, hh, &x, pt.big_omega / nu as f64, h_b.basis.n.max(512));
+                let knm = sys.scales.force * sys.scales.length * 1e-3;
+                ss.impacts_per_period.push(ev.impacts);
+                ss.peak_moment_knm.push(ev.peak_moment.map(|m| m * knm));
+            }
             out.stable.push(pt.stable);
             out.verdict.push(pt.verdict);
             out.multiplier_error.push(pt.multiplier_error);
@@ -838,7 +860,7 @@ fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super
                 roller: s.contact.map(|c| c + 1),
             });
         }
-        if let Some(why) = lost_rope(h_b, br, p.stops.enabled) {
+        if let Some(why) = lost_rope(sys, h_b, br, o.max_angle) {
             notes.push(format!("branch {bi}: {why}"));
         }
         branches.push(out);
@@ -1028,7 +1050,7 @@ fn states_at<M: HbModel>(sys: &crate::model::System, law: &crate::loads::Contact
 /// at its last point, the rollers released over the whole period (largest unclipped contact
 /// force < 0) and those lifted over part of it, with the stop reason; None for a branch that
 /// reached its range or of a model without contacts.
-fn lost_rope<M: HbModel>(hb: &Hb<M>, br: &HbBranch, stops: bool) -> Option<String> {
+fn lost_rope<M: HbModel>(sys: &crate::model::System, hb: &Hb<M>, br: &HbBranch, max_angle: f64) -> Option<String> {
     let nc = hb.model.n_contacts();
     if nc == 0 || matches!(br.stop, ArcStop::RangeEnd | ArcStop::Cancelled) {
         return None;
@@ -1057,13 +1079,31 @@ fn lost_rope<M: HbModel>(hb: &Hb<M>, br: &HbBranch, stops: bool) -> Option<Strin
         (true, false) => format!("{} lifted off over part of the period", rollers(&lifted)),
         (false, false) => format!("{} released over the whole period, {} lifted off over part of it", rollers(&released), join(&lifted)),
     };
-    let held = if stops {
-        "the end stops hold the balancers, but the motion beyond need not be periodic: timeSweep integrates it"
+    // the balancers at the last point (issue 26: the one that reaches its stop, or the
+    // largest angle against the runaway bound maxAngle)
+    let x = full_coefficients(hb, &last.z, last.big_omega, last.lambda).ok()?;
+    let ev = crate::harmonic::stop_events::stop_events(sys, hb.basis.h, &x, last.big_omega / br.nu as f64, hb.basis.n.max(512));
+    let names = crate::integrator::generalized_alpha::HINGE_NAMES;
+    let top = (0..7).fold(0, |b, k| if ev.max_angle[k] > ev.max_angle[b] { k } else { b });
+    let balancers = if sys.stops_on {
+        let hit: Vec<usize> = (0..7).filter(|&k| ev.impacts[k] > 0).collect();
+        let knm = sys.scales.force * sys.scales.length * 1e-3;
+        if hit.is_empty() {
+            format!("no balancer reaches its stop (largest angle {} rad at {}, travel {} rad)", num(ev.max_angle[top]), names[top], num(sys.stop_angle[top]))
+        } else {
+            let each: Vec<String> = hit.iter().map(|&k| format!("{} ({} rad against the {} rad travel, {} impacts per period, peak stop moment {} kN m)", names[k], num(ev.max_angle[k]), num(sys.stop_angle[k]), ev.impacts[k], num(ev.peak_moment[k] * knm))).collect();
+            format!("balancer {} {} its stop", join(&each), if hit.len() == 1 { "reaches" } else { "reach" })
+        }
+    } else {
+        format!("balancer {} swings to {} rad (runaway bound maxAngle = {} rad)", names[top], num(ev.max_angle[top]), num(max_angle))
+    };
+    let held = if sys.stops_on {
+        "the end stops hold the balancers, but the motion beyond need not be periodic: timeSweep integrates it and says whether it is"
     } else {
         "with params.stops off a balancer whose rollers are released is a free mechanism"
     };
     Some(format!(
-        "the continuation ended ({:?}) at Omega = {}, lambda = {} with {what}: the battery loses the rope here (no periodic response was found beyond this point; {held})",
+        "the continuation ended ({:?}) at Omega = {}, lambda = {} with {what}; {balancers}: the battery loses the rope here (no periodic response was found beyond this point; {held})",
         br.stop,
         num(last.big_omega),
         num(last.lambda)

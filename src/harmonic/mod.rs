@@ -35,6 +35,7 @@ pub mod residual;
 pub mod schedule;
 pub mod shooting;
 pub mod stability;
+pub mod stop_events;
 pub mod switching;
 pub mod tongue;
 pub mod unilateral;

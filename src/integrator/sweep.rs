@@ -15,6 +15,11 @@
 //!   [`super::generalized_alpha::EventStats`]): contact fraction, largest separation gap,
 //!   largest landing force, lift-offs, end-stop impacts and peak stop moment.
 //!
+//! - the periodicity of the final motion ([`super::poincare`]): the Poincaré differences of the
+//!   last period-end states and a note when the motion is not T-periodic (issue 26: beyond
+//!   lift-off the battery with end stops can bounce irregularly; its amplitudes are then not a
+//!   steady state and the point says so).
+//!
 //! A runaway (a balancer beyond [`super::generalized_alpha::RUNAWAY_ANGLE`], issue 26) ends the
 //! sweep with [`SweepError::Integration`] carrying [`IntegrationError::Runaway`]: the verdict,
 //! never a drawn point.
@@ -24,6 +29,7 @@
 //! below `early_stop` (e.g. 1e-4) — with `None` the paper protocol (all periods) is used.
 
 use super::generalized_alpha::{GenAlpha, GenAlphaOptions, IntegrationError};
+use super::poincare::{Periodicity, PoincareRecorder};
 use crate::model::{Linear, System};
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
@@ -119,6 +125,15 @@ pub struct SweepPoint {
     pub contact_max: [f64; 8],
     /// Contact and end-stop events over the window, in physical units ([`ContactReport`]).
     pub events: ContactReport,
+    /// Periodicity of the final motion at this Ω from its Poincaré sections (issue 26,
+    /// [`super::poincare`]): the relative differences of the last period-end state from the
+    /// 1st … 8th before it and the smallest period multiple within 1 %.
+    pub periodicity: Periodicity,
+    /// Set when the final motion is not T-periodic: "not periodic after 500 periods: Poincaré
+    /// differences …" (an irregular motion: its amplitudes are not a steady state) or
+    /// "period-2 response …" ([`Periodicity::note`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
 }
 
 /// Per roller and per hinge events over a sweep point's measurement window (the last
@@ -283,6 +298,7 @@ pub fn time_sweep(
         // Ring of the states of the last period, at the recorded frequency only.
         let record = frames_w == Some(w) && o.frame_samples > 0;
         let mut ring: std::collections::VecDeque<Vec<f64>> = std::collections::VecDeque::with_capacity(if record { spp } else { 0 });
+        let mut sections = PoincareRecorder::new(&ig.x);
         while periods_done < o.periods {
             let block = mp.min(o.periods - periods_done);
             let measuring = o.early_stop.is_some() || periods_done + block >= o.periods;
@@ -293,6 +309,11 @@ pub fn time_sweep(
             for _ in 0..block * spp {
                 ig.step().map_err(|e| SweepError::Integration { big_omega: w, error: e })?;
                 steps_here += 1;
+                if steps_here % spp == 0 {
+                    sections.section(&ig.x);
+                } else {
+                    sections.sample(&ig.x);
+                }
                 if record {
                     // reuse the oldest buffer once the ring is full: no allocation per step
                     let mut b = if ring.len() == spp { ring.pop_front().unwrap() } else { vec![0.0; n] };
@@ -331,6 +352,7 @@ pub fn time_sweep(
                 prev_block = Some(amp);
             }
         }
+        let periodicity = sections.verdict();
         let point = SweepPoint {
             big_omega: w,
             modal_amplitude: last.0,
@@ -352,6 +374,8 @@ pub fn time_sweep(
             contact_min: last_contact.min,
             contact_max: last_contact.max,
             events: last_events,
+            note: periodicity.note(periods_done),
+            periodicity,
         };
         res.steps += ig.stats.steps;
         res.newton_iterations += ig.stats.iterations;

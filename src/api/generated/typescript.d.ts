@@ -1157,6 +1157,12 @@ topShare: Float64Array,
  */
 rollers: RollerSeries, 
 /**
+ * End-stop engagement per point from the solution's time samples (issue 26; only with
+ * `params.stops.enabled`, null otherwise): per hinge A1..A4, B1, B2, C the impacts per
+ * period and the peak stop moment [kN m] (`harmonic::stop_events`).
+ */
+stops: StopSeries | null, 
+/**
  * Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
  * when undecided (a multiplier within its error of the unit circle: a bifurcation point,
  * or the step cap) or without stability. At a point whose monodromy was skipped
@@ -1513,6 +1519,16 @@ frames: Array<Array<number>>,
  * Contact forces of the rollers over the period.
  */
 rollers: RollerStats, };
+export type Periodicity = { 
+/**
+ * d_m for m = 1 … (up to [`MAX_MULTIPLE`], fewer when fewer periods were run).
+ */
+differences: Array<number>, 
+/**
+ * The smallest period multiple m with d_m ≤ [`PERIODIC_TOL`] (1: T-periodic; 2: period
+ * doubled); `None`: not periodic within the sections recorded.
+ */
+multiple: number | null, };
 export type PointOutputs = { 
 /**
  * P8.
@@ -1982,6 +1998,15 @@ maxDisplacement: number,
  */
 rollers: RollerStats, };
 export type Stop = "rangeEnd" | "branchPoint" | "loop" | "runaway" | "maxSteps" | "stepTooSmall";
+export type StopSeries = { 
+/**
+ * Stop engagements per period, per point and hinge.
+ */
+impactsPerPeriod: Array<[number, number, number, number, number, number, number]>, 
+/**
+ * Largest stop moment [kN m] over the period, per point and hinge (0: not engaged).
+ */
+peakMomentKnm: Array<[number, number, number, number, number, number, number]>, };
 export type Stops = { 
 /**
  * Stops on (default false, see above); false: the balancers rotate freely beyond any
@@ -2065,7 +2090,19 @@ contactMax: [number, number, number, number, number, number, number, number],
 /**
  * Contact and end-stop events over the window, in physical units ([`ContactReport`]).
  */
-events: ContactReport, };
+events: ContactReport, 
+/**
+ * Periodicity of the final motion at this Ω from its Poincaré sections (issue 26,
+ * [`super::poincare`]): the relative differences of the last period-end state from the
+ * 1st … 8th before it and the smallest period multiple within 1 %.
+ */
+periodicity: Periodicity, 
+/**
+ * Set when the final motion is not T-periodic: "not periodic after 500 periods: Poincaré
+ * differences …" (an irregular motion: its amplitudes are not a steady state) or
+ * "period-2 response …" ([`Periodicity::note`]).
+ */
+note: string | null, };
 export type SweepRollerLoads = { 
 /**
  * Per up point.
