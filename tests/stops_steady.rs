@@ -35,6 +35,7 @@ fn irregular_bouncing_beyond_lift_off_is_reported_as_not_periodic() {
     assert!(q.periodicity.differences.iter().all(|&d| d > PERIODIC_TOL), "{:?}", q.periodicity);
     let note = q.note.as_deref().expect("a note");
     assert!(note.starts_with("not periodic after 500 periods: Poincaré differences"), "{note}");
+    assert!(note.ends_with("the rope excites a roller only through its lining (profileMm)"), "{note}");
     assert!(q.events.liftoffs_per_period.iter().any(|&c| c > 1.0), "{:?}", q.events);
     let bil = sweep_at(&Params::default(), 0.35, 1e-3, 500, 40);
     assert_eq!(bil.periodicity.multiple, Some(1), "{:?}", bil.periodicity);
@@ -101,5 +102,38 @@ fn gap_and_landing_force_equal_an_independent_computation() {
         assert!(rep.max_gap_mm[i] >= gap[i] * (1.0 - 1e-12) && rep.max_gap_mm[i] <= 1.01 * gap[i], "P{}: gap report {} mm, independent {} mm", i + 1, rep.max_gap_mm[i], gap[i]);
         assert!(land[i] > 0.0, "P{} never lands", i + 1);
         assert!(rep.landing_force_kn[i] >= land[i] * (1.0 - 1e-12) && rep.landing_force_kn[i] <= 1.01 * land[i], "P{}: landing force report {} kN, independent {} kN", i + 1, rep.landing_force_kn[i], land[i]);
+    }
+}
+
+/// The unilateral harmonic balance at the paper's load past the lower branch's lift-off
+/// (Ω from 0.30 up, H = 7, N = 64, no stability): the branch folds back with growing lift-off
+/// and ends before its range; the note names the rollers and the balancers (issue 26): with
+/// stops off the largest angle against the runaway bound maxAngle, with the default stops the
+/// balancers at their stops (or none), and every drawn amplitude is finite and inside maxAngle.
+#[test]
+fn lost_rope_note_names_rollers_and_balancers() {
+    use roller_battery::api::{periodic_response, PeriodicOptions};
+    let o = PeriodicOptions { harmonics: 7, samples: Some(64), omega: [0.30, 0.40], subharmonic: 1, stability: false, convergence: false, compare: false, ..PeriodicOptions::default() };
+    for stops in [Stops::off(), Stops::on()] {
+        let on = stops.enabled;
+        let p = Params { contact: ContactLaw::Unilateral, stops, ..Params::default() };
+        let t = std::time::Instant::now();
+        let r = periodic_response(&p, &o, &mut |_| true).expect("periodic response");
+        let b = &r.branches[0];
+        println!("stops {on}: {} points, stop {:?}, {:.1} s; notes {:?}", b.big_omega.len(), b.stop, t.elapsed().as_secs_f64(), r.notes);
+        assert_ne!(b.stop, roller_battery::continuation::problem::ArcStop::RangeEnd);
+        assert!(b.amplitude.iter().chain(&b.max_angle).all(|v| v.is_finite()));
+        assert!(b.max_angle.iter().all(|&a| a <= o.max_angle), "{:?}", b.max_angle);
+        let lost = r.notes.iter().find(|n| n.contains("the battery loses the rope here")).expect("lost-rope note");
+        assert!(lost.contains("roller"), "{lost}");
+        if on {
+            assert!(lost.contains("its stop"), "{lost}");
+            let s = b.stops.as_ref().expect("stop series with stops on");
+            assert_eq!(s.impacts_per_period.len(), b.big_omega.len());
+        } else {
+            assert!(lost.contains("swings to") && lost.contains("runaway bound maxAngle"), "{lost}");
+            assert!(b.stops.is_none());
+        }
+        assert!(r.notes.iter().any(|n| n.starts_with("the roller loads (lambda, forceKn) are external forces")), "{:?}", r.notes);
     }
 }

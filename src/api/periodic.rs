@@ -865,6 +865,11 @@ fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super
         }
         branches.push(out);
     }
+    // the roller loads act on a released roller too (issue 26, docs/VALIDATION.md): a warning
+    // where the rope leaves a roller under them
+    if p.contact == crate::model::params::ContactLaw::Unilateral && !sys.profile && special_points.iter().any(|s| matches!(s.kind, SpecialKind::LiftOff | SpecialKind::Touch | SpecialKind::Release | SpecialKind::Landing)) {
+        notes.push("the roller loads (lambda, forceKn) are external forces that keep acting on a released roller, which drives it far from the rope; physically the rope excites a roller only through its lining: options.profileMm models that (a lifted roller no longer feels it)".to_string());
+    }
     // truncation check at the largest amplitude of branch 0 away from its special points:
     // Newton at fixed parameters is singular at a fold, and next to one the H + 2 solution may
     // lie beyond it; so points within 2 % of the range (in the free parameter) of a special
@@ -1091,7 +1096,7 @@ fn lost_rope<M: HbModel>(sys: &crate::model::System, hb: &Hb<M>, br: &HbBranch, 
         if hit.is_empty() {
             format!("no balancer reaches its stop (largest angle {} rad at {}, travel {} rad)", num(ev.max_angle[top]), names[top], num(sys.stop_angle[top]))
         } else {
-            let each: Vec<String> = hit.iter().map(|&k| format!("{} ({} rad against the {} rad travel, {} impacts per period, peak stop moment {} kN m)", names[k], num(ev.max_angle[k]), num(sys.stop_angle[k]), ev.impacts[k], num(ev.peak_moment[k] * knm))).collect();
+            let each: Vec<String> = hit.iter().map(|&k| format!("{} ({} rad against the {} rad travel, {} impact{} per period, peak stop moment {} kN m)", names[k], num(ev.max_angle[k]), num(sys.stop_angle[k]), ev.impacts[k], if ev.impacts[k] == 1 { "" } else { "s" }, num(ev.peak_moment[k] * knm))).collect();
             format!("balancer {} {} its stop", join(&each), if hit.len() == 1 { "reaches" } else { "reach" })
         }
     } else {

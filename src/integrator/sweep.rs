@@ -353,6 +353,14 @@ pub fn time_sweep(
             }
         }
         let periodicity = sections.verdict();
+        // the roller loads act on a released roller too (issue 26): a short warning
+        let lifted = sys.unilateral && !sys.profile && !o.modal_load && last_events.liftoffs_per_period.iter().any(|&c| c > 0.0);
+        let warn = "the roller loads (lambda) keep acting on a released roller; the rope excites a roller only through its lining (profileMm)";
+        let note = match (periodicity.note(periods_done), lifted) {
+            (Some(n), true) => Some(format!("{n}; {warn}")),
+            (None, true) => Some(warn.to_string()),
+            (n, false) => n,
+        };
         let point = SweepPoint {
             big_omega: w,
             modal_amplitude: last.0,
@@ -374,7 +382,7 @@ pub fn time_sweep(
             contact_min: last_contact.min,
             contact_max: last_contact.max,
             events: last_events,
-            note: periodicity.note(periods_done),
+            note,
             periodicity,
         };
         res.steps += ig.stats.steps;
