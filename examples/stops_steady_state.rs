@@ -38,6 +38,7 @@ fn main() {
     if a.get(6).map_or(false, |s| s == "liftoff") {
         // bisection of the lift-off load of the bilateral steady state (1500 periods from rest)
         let (mut lo, mut hi) = (0.2 * load, 3.0 * load);
+        let top = hi;
         for _ in 0..40 {
             let mid = 0.5 * (lo + hi);
             let mut ig = GenAlpha::new(&sb, &Linear::new(&sb), GenAlphaOptions { rho_inf: 0.8, h: 2.0 * std::f64::consts::PI / w / spp as f64, tol: 1e-10, atol: 1e-14, max_iter: 30, refresh_after: 5 }, mid, w);
@@ -55,6 +56,10 @@ fn main() {
             }
         }
         let l = sb.scales.length;
+        if hi == top {
+            println!("no lift-off at Ω {w}, T/{spp}, profile {profile} up to {top:.6e}{} (the bracket's top)", if profile { format!(", δ = {:.4} mm", top * l * 1e3) } else { String::new() });
+            return;
+        }
         println!("lift-off load at Ω {w}, T/{spp}, profile {profile}: {:.6e} (λ-equivalent {:.6e}{})", 0.5 * (lo + hi), 0.5 * (lo + hi) * load.recip() * lambda, if profile { format!(", δ = {:.4} mm", 0.5 * (lo + hi) * l * 1e3) } else { String::new() });
         return;
     }
