@@ -5,11 +5,11 @@
 //! perturbed by ε (relative, every coordinate), P periods at T/SPP: the distance
 //! d = |x(kT) − x_HB(0)|∞ / max|x_HB| at the last period end and its largest value. A stable
 //! orbit stays (d stays near the HB truncation error), an unstable one leaves (d grows).
-//! `cargo run --release --example stability_vs_integration -- [H] [N] [K] [P] [SPP] [eps]`
+//! `cargo run --release --example stability_vs_integration -- [H] [N] [K] [P] [SPP] [eps] [omega_min] [omega_max]`
 use roller_battery::harmonic::battery_unilateral::UnilateralBatteryModel;
 use roller_battery::harmonic::branch::{continue_branch, BranchOptions, StabilityMethod, Start};
 use roller_battery::harmonic::model::BatteryLoad;
-use roller_battery::harmonic::outputs::initial_state;
+use roller_battery::harmonic::outputs::{initial_state, state_at};
 use roller_battery::harmonic::problem::Free;
 use roller_battery::harmonic::residual::Hb;
 use roller_battery::harmonic::stability::{MonodromyOptions, Verdict};
@@ -30,7 +30,7 @@ fn main() {
     let hb = Hb::new(&model, h, n, 1);
     let o = BranchOptions {
         free: Free::Omega { lambda },
-        range: [0.30, 0.40],
+        range: [arg(7, 0.30), arg(8, 0.40)],
         from_max: false,
         h_max: 0.05,
         max_steps: 400,
@@ -60,7 +60,8 @@ fn main() {
         let w = q.big_omega;
         let x = model.full_coefficients(&hb, &q.z, w, lambda).unwrap();
         let (x0, v0) = initial_state(h, &x, sys.n, w);
-        let scale = x0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        // the largest |x| over the HB period (not at t = 0, where a component may cross zero)
+        let scale = (0..64).map(|j| state_at(h, &x, sys.n, std::f64::consts::TAU * j as f64 / 64.0)).fold(0.0f64, |m, s| s.iter().fold(m, |m, v| m.max(v.abs())));
         let xp: Vec<f64> = x0.iter().enumerate().map(|(j, v)| v + eps * scale * if j % 2 == 0 { 1.0 } else { -1.0 }).collect();
         let per = 2.0 * std::f64::consts::PI / w;
         let go = GenAlphaOptions { rho_inf: 0.8, h: per / spp as f64, tol: 1e-10, atol: 1e-14, max_iter: 30, refresh_after: 5 };
