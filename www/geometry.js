@@ -3,7 +3,7 @@
 // Positions come from the library's configuration(params, { x }) (the exact kinematics of
 // src/model/system.rs, the cable mesh of src/model/mesh.rs and the cantilever basis of
 // src/model/beam.rs; about 0.3 ms a call): the page does not re-implement the model.
-// DOFs: [θA1..θA4, θB1, θB2, θC, p2..p_ne, q1..q_Nb]. Everything is in metres, battery frame,
+// DOFs: [θA1..θA4, θB1, θB2, θC, p2..p_ne, q1..q_Nb] (p1..p_ne+1 with radiating ends). Everything is in metres, battery frame,
 // relative to C. main.js hands the loaded wasm module over with setLibrary().
 
 let lib = null;
@@ -15,7 +15,8 @@ export function setLibrary(module) {
 
 /** Reference geometry of a (valid) parameter set. */
 export function batteryGeometry(p) {
-  const n = 7 + (p.ne - 1) + p.nb;
+  // radiating cable ends (params.cableEnds) make the two end nodes DOFs too (issue 25)
+  const n = 7 + (p.cableEnds === "radiating" ? p.ne + 1 : p.ne - 1) + p.nb;
   const r = lib.configuration(p, { x: new Float64Array(n) });
   return { p, n, ref: r.reference.points, cableRef: r.reference.cable.map((c) => c[1]), reference: r.reference };
 }

@@ -64,7 +64,8 @@ fn config_of(sys: &System, x: &[f64]) -> Configuration {
     let refp = sys.reference_positions();
     let points = pos.iter().map(|r| [r[0] * l, r[1] * l]).collect();
     // Cable: straight along e1 through the contact points' reference heights (linear between
-    // them, constant beyond P1 and P8); node i (0 = left support) has DOF 7 + i − 1.
+    // them, constant beyond P1 and P8); node i (0 = left end) has DOF `sys.node_dof(i)` (none
+    // at a fixed support).
     let xp: Vec<f64> = (0..8).map(|i| refp[i][0] * l).collect();
     let yp: Vec<f64> = (0..8).map(|i| refp[i][1] * l).collect();
     let yref = |xn: f64| -> f64 {
@@ -79,14 +80,13 @@ fn config_of(sys: &System, x: &[f64]) -> Configuration {
         }
         yp[7]
     };
-    let ne = sys.ne;
     let cable = sys
         .mesh
         .node_x
         .iter()
         .enumerate()
         .map(|(i, &xn)| {
-            let w = if i == 0 || i == ne { 0.0 } else { x[7 + i - 1] };
+            let w = sys.node_dof(i).map_or(0.0, |d| x[d]);
             [xn, yref(xn) + w * l]
         })
         .collect();

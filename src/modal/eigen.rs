@@ -215,7 +215,7 @@ fn extreme_dofs(sys: &System, lin: &Linear) -> (usize, usize, f64) {
 
 /// The DOF's name (`θA1`, `p5`, `q2`).
 fn dof_name(sys: &System, i: usize) -> String {
-    crate::model::dof_names(sys.ne, sys.nb).swap_remove(i)
+    sys.dof_names().swap_remove(i)
 }
 
 /// The parameter that sets DOF i's stiffness first, and every field that enters its

@@ -1,5 +1,6 @@
 //! Linear modal analysis (paper §3, eq. 8) and the frequency-ratio analysis of Fig. 3.
 
+pub mod damped;
 pub mod eigen;
 pub mod ratios;
 

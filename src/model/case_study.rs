@@ -93,6 +93,7 @@ pub fn table1_exact() -> Params {
         l_per: 0.0,
         contact: super::params::ContactLaw::Bilateral,
         stops: super::params::Stops::default(),
+        cable_ends: super::params::CableEnds::Fixed,
     }
 }
 
@@ -137,6 +138,7 @@ pub fn case_study_joint_fit() -> Params {
         l_per: 0.0,
         contact: super::params::ContactLaw::Bilateral,
         stops: super::params::Stops::default(),
+        cable_ends: super::params::CableEnds::Fixed,
     }
 }
 

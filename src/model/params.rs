@@ -42,6 +42,7 @@
 //! | `stops.angle` | rad | [0.001, 1.5] | travel of each hinge A1..A4, B1, B2, C before its buffer touches (default 5° = 0.0873) |
 //! | `stops.stiffness` | N m/rad | [1, 1e12] | buffer stiffness per hinge (default 5e6 for A, 5e7 for B, 5e8 for C) |
 //! | `stops.damping` | N m s/rad | 0 or [1e−9, 1e9] | buffer damping per hinge, acting only while engaged (default 0) |
+//! | `cableEnds` | – | `"fixed"` or `"radiating"` | the line beyond the battery ([`CableEnds`]); default `"fixed"` (the paper's supports) |
 
 pub use super::error::ParamError;
 use serde::{Deserialize, Serialize};
@@ -92,6 +93,38 @@ pub enum ContactLaw {
     Bilateral,
     /// Springs that only push: `N_i = max(0, N_i,static + K_i f_c Δ_i)`.
     Unilateral,
+}
+
+/// What the cable model ends in, at L1 before P1 and L2 after P8 (SPEC §11, issue 25).
+///
+/// - `fixed` (the paper's §2.1): the end nodes are fixed supports, `p_1 = p_{ne+1} = 0`; the
+///   modes above the eighth then depend on the truncation L1, L2.
+/// - `radiating`: beyond each end node a semi-infinite taut string (tension N0, mass ρA_c)
+///   continues the line. Its exact impedance (d'Alembert: an outgoing wave `w = f(t ∓ x/c_w)`,
+///   `c_w = √(N0/ρA_c)`, so the string's force on the end node `N0 ∂w/∂x = ∓(N0/c_w) ẇ`) is a
+///   dashpot to ground `c = √(N0 ρA_c)` [N s/m] at the end node, nondimensionalized as the
+///   translational damping `c L_hb² / (t_c f_c L_hb)`. The two end nodes become DOFs (N_s grows
+///   by 2: `p_1 … p_{ne+1}`), with no static stiffness of their own (the semi-infinite string
+///   has none). Waves reaching the ends leave and do not come back: the dashpot adds radiation
+///   damping to every mode that moves the end nodes. The dashpot is exact for the continuous
+///   string; on the discretized side span it absorbs up to the mesh's cut-off (measured in
+///   `tests/radiating_ends.rs`).
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum CableEnds {
+    /// Fixed supports at the end nodes (the paper's).
+    #[default]
+    Fixed,
+    /// A semi-infinite string beyond each end node: the dashpot `√(N0 ρA_c)` there.
+    Radiating,
+}
+
+impl CableEnds {
+    /// The impedance `c = √(N0 ρA_c)` [N s/m] of a semi-infinite taut string.
+    pub fn string_impedance(tension: f64, mass_per_length: f64) -> f64 {
+        (tension * mass_per_length).sqrt()
+    }
 }
 
 /// Balancer end stops (rubber buffers, issue 26): a one-sided spring, with an optional damper
@@ -245,6 +278,10 @@ pub struct Params {
     /// Balancer end stops ([`Stops`]; issue 26); absent: the defaults (5° travel).
     #[serde(default)]
     pub stops: Stops,
+    /// The line beyond the battery, `"fixed"` (default, the paper's supports) or `"radiating"`
+    /// (a semi-infinite string beyond each end node, [`CableEnds`]; SPEC §11, issue 25).
+    #[serde(default)]
+    pub cable_ends: CableEnds,
 }
 
 fn finite(field: &str, v: f64) -> Result<(), ParamError> {

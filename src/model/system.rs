@@ -1,6 +1,10 @@
 //! The nondimensional roller battery system and its exact equations of motion (paper §2.2–2.3).
 //!
 //! DOF order (SPEC §2): `x = [θA1..θA4, θB1, θB2, θC, p2..p_ne, q1..q_Nb]`, N_s = 7 + (ne−1) + N_b.
+//! With radiating cable ends ([`crate::model::params::CableEnds::Radiating`], issue 25) the end
+//! nodes are DOFs too: `x = [θ…, p1..p_{ne+1}, q…]`, N_s = 7 + (ne+1) + N_b, and each end node
+//! carries the dashpot `√(N0 ρA_c)` of the semi-infinite string beyond it in the per-DOF
+//! damping `D` (so `D ẋ` stays diagonal; it is no longer proportional to M or K).
 //! Lengths are scaled by L_hb, time by `t_c = sqrt(ρA_hb L_hb⁴ / EI_hb)`, forces by
 //! `f_c = ρA_hb L_hb² / t_c²`, energies by `f_c L_hb`.
 //!
@@ -199,18 +203,42 @@ pub struct System {
     /// `F_i = K_i (Δ_i + δ̂_i(t))` (clipped as a whole under the unilateral law), not external
     /// loads at P_i. false (the default): external loads `f_i e2` at P_i (the paper's).
     pub profile: bool,
+    /// Radiating cable ends ([`crate::model::params::CableEnds::Radiating`]): the end nodes are
+    /// DOFs with the dashpot [`Self::end_dashpot`] each; false: fixed supports (the paper's).
+    pub radiating: bool,
+    /// Nondimensional end dashpot `√(N0 ρA_c) L_hb² / (t_c f_c L_hb)` of a semi-infinite string
+    /// (0 with fixed ends).
+    pub end_dashpot: f64,
 }
 
 /// DOF names in SPEC order.
 pub fn dof_names(ne: usize, nb: usize) -> Vec<String> {
+    dof_names_ends(ne, nb, false)
+}
+
+/// DOF names in SPEC order, with the end nodes p1 and p_{ne+1} among them when `radiating`.
+pub fn dof_names_ends(ne: usize, nb: usize, radiating: bool) -> Vec<String> {
     let mut v: Vec<String> = ["θA1", "θA2", "θA3", "θA4", "θB1", "θB2", "θC"].iter().map(|s| s.to_string()).collect();
-    for i in 2..=ne {
+    let (first, last) = if radiating { (1, ne + 1) } else { (2, ne) };
+    for i in first..=last {
         v.push(format!("p{i}"));
     }
     for b in 1..=nb {
         v.push(format!("q{b}"));
     }
     v
+}
+
+/// DOF of cable node `node` of `ne` elements: the fixed supports (nodes 0 and ne) have none
+/// unless the ends radiate; the interior node i is DOF `7 + i − 1` (fixed) or `7 + i`.
+fn node_dof_of(node: usize, ne: usize, radiating: bool) -> Option<usize> {
+    if radiating {
+        Some(7 + node)
+    } else if node == 0 || node == ne {
+        None
+    } else {
+        Some(7 + node - 1)
+    }
 }
 
 impl System {
@@ -250,8 +278,10 @@ impl System {
         let mesh = CableMesh::new(&xp, p.span_left, p.span_right, p.ne);
         let ne = p.ne;
         let nb = p.nb;
-        let n = 7 + (ne - 1) + nb;
-        let node_dof = |node: usize| if node == 0 || node == ne { None } else { Some(7 + node - 1) };
+        let radiating = p.cable_ends == super::params::CableEnds::Radiating;
+        let n_cable = if radiating { ne + 1 } else { ne - 1 };
+        let n = 7 + n_cable + nb;
+        let node_dof = |node: usize| node_dof_of(node, ne, radiating);
         let mut cable_elements = Vec::with_capacity(ne);
         for e in 0..ne {
             cable_elements.push((node_dof(e), node_dof(e + 1), (mesh.node_x[e + 1] - mesh.node_x[e]) / l));
@@ -274,11 +304,22 @@ impl System {
             damping[4 + k] = p.damping.theta_b[k] / (tc * e0);
         }
         damping[6] = p.damping.theta_c / (tc * e0);
-        for d in damping.iter_mut().take(7 + ne - 1).skip(7) {
+        for d in damping.iter_mut().take(7 + n_cable).skip(7) {
             *d = p.damping.cable * l * l / (tc * e0);
         }
-        for d in damping.iter_mut().skip(7 + ne - 1) {
+        for d in damping.iter_mut().skip(7 + n_cable) {
             *d = p.damping.beam * l * l / (tc * e0);
+        }
+        // Radiating ends (issue 25): the semi-infinite string's impedance c = √(N0 ρA_c)
+        // [N s/m] as a dashpot to ground at each end node, scaled as the translational damping.
+        let end_dashpot = if radiating {
+            super::params::CableEnds::string_impedance(p.cable_tension, p.cable_mass) * l * l / (tc * e0)
+        } else {
+            0.0
+        };
+        if radiating {
+            damping[7] += end_dashpot;
+            damping[7 + ne] += end_dashpot;
         }
         let sys = System {
             n,
@@ -300,6 +341,8 @@ impl System {
             mesh,
             phases: roller_phases(p),
             profile: false,
+            radiating,
+            end_dashpot,
             unilateral: p.contact == super::params::ContactLaw::Unilateral,
             preload: p.static_loads.per_roller_loads(p.cable_tension, &xp).map(|n| n / fc),
             stops_on: p.stops.enabled,
@@ -313,7 +356,22 @@ impl System {
     /// First beam DOF index.
     #[inline]
     pub fn beam_dof(&self) -> usize {
-        7 + self.ne - 1
+        if self.radiating {
+            7 + self.ne + 1
+        } else {
+            7 + self.ne - 1
+        }
+    }
+
+    /// DOF of cable node `node` (0 = left end, ne = right end); `None` for a fixed support.
+    #[inline]
+    pub fn node_dof(&self, node: usize) -> Option<usize> {
+        node_dof_of(node, self.ne, self.radiating)
+    }
+
+    /// DOF names in SPEC order (with p1, p_{ne+1} under radiating ends).
+    pub fn dof_names(&self) -> Vec<String> {
+        dof_names_ends(self.ne, self.nb, self.radiating)
     }
 
     /// Beam tip displacement `v_C = Σ φ_b(1) q_b`.
