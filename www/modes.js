@@ -4,6 +4,7 @@ import { el, fmt } from './util.js';
 import { PlotCard, COLORS } from './plot.js';
 import { DrawingCard } from './drawing.js';
 import { batteryGeometry, configuration, maxDisplacement, span } from './geometry.js';
+import { truncationNote } from './truncation.js';
 
 /** Paper Table 1, ω1..ω8. */
 export const TABLE1 = [0.376, 0.581, 0.734, 0.96, 1.02, 1.109, 1.163, 1.757];
@@ -13,13 +14,15 @@ export function createModesView(ctx) {
   const panel = el('section', { class: 'view', id: 'view-modes', role: 'tabpanel', 'aria-labelledby': 'tab-modes' });
   const table = el('table', { id: 'modes-table' }, [
     el('caption', { text: 'Natural frequencies (Table 1): ω nondimensional (time unit tc), f = ω/(2π tc)' }),
-    el('thead', {}, [el('tr', {}, ['Mode', 'ω (model)', 'ω (paper, Table 1)', 'rel. error', 'f [Hz]', 'symmetry', 'ζ', 'ψᵀf0'].map((t) => el('th', { scope: 'col', text: t })))]),
+    el('thead', {}, [el('tr', {}, ['Mode', 'ω (model)', 'ω (paper, Table 1)', 'rel. error', 'f [Hz]', 'symmetry', 'ζ (ψᵀCψ/2ω)', 'ψᵀf0', 'ζ exact', 'ζ radiation', 'S = d ln ω/d ln L'].map((t) => el('th', { scope: 'col', text: t })))]),
     el('tbody'),
   ]);
   const scales = el('p', { class: 'hint', id: 'modes-scales' });
+  const truncation = el('p', { class: 'hint', id: 'modes-truncation' });
   const shapesGrid = el('div', { class: 'grid shapes' });
   const ratiosGrid = el('div', { class: 'grid' });
-  panel.append(el('h2', { text: 'Linear modes' }), scales, el('div', { class: 'table-wrap' }, [table]),
+  panel.append(el('h2', { text: 'Linear modes' }), scales, el('div', { class: 'table-wrap' }, [table]), truncation,
+    el('p', { class: 'hint', text: 'ζ (ψᵀCψ/2ω): the modal projection of the damping (what the asymptotic solutions take; exact only for proportional damping). ζ exact: from the complex eigenvalue of the damped linear system assigned to the mode. ζ radiation: the part of the projection from the end dashpots of radiating cable ends. S: how the frequency moves with the side spans L1, L2 (0: a mode of the battery, −1: a mode of the free cable).' }),
     el('h3', { text: 'Mode shapes (Fig. 2)' }),
     el('p', { class: 'hint', text: 'Battery frame (e1 along the cable, metres); grey dotted: reference; blue: the mode shape through the exact kinematics, scaled so that the largest displacement is 12 % of the battery span. The hoisting beam (brown) runs horizontally to its clamp; the cable is drawn through its mesh nodes.' }),
     shapesGrid, el('h3', { text: 'Frequency ratios (Fig. 3)' }), ratiosGrid);
@@ -152,9 +155,13 @@ export function createModesView(ctx) {
         el('td', { text: modal.symmetry[s] }),
         el('td', { class: 'num', text: `${(100 * modal.dampingRatio[s]).toFixed(3)} %` }),
         el('td', { class: 'num', text: fmt(modal.modalForce[s], 4) }),
+        el('td', { class: 'num zeta-exact', text: modal.dampingRatioExact[s] === null ? '—' : `${(100 * modal.dampingRatioExact[s]).toFixed(3)} %` }),
+        el('td', { class: 'num zeta-rad', text: `${(100 * modal.radiationDampingRatio[s]).toFixed(3)} %` }),
+        el('td', { class: modal.truncationDependent[s] ? 'num span off' : 'num span', text: modal.spanSensitivity[s].toFixed(3) }),
       ]);
       body.appendChild(tr);
     });
+    truncation.textContent = truncationNote(modal, 16);
     scales.textContent = `tc = ${fmt(modal.tc * 1e3, 5)} ms, Lhb = ${fmt(modal.lengthScale, 5)} m, Lhb/tc = ${fmt(modal.lengthScale / modal.tc, 5)} m/s, fc = ${fmt(modal.forceScale, 4)} N, ${modal.dofs.length} DOFs; the table shows the lowest ${NSHOW} of ${modal.omega.length} modes.`;
     const geo = batteryGeometry(params);
     const target = 0.12 * span(geo);

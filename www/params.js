@@ -27,6 +27,12 @@ export const FIELD_META = {
   spanLeft: { group: 'cable', label: 'L1: free span to P1', unit: 'm' },
   spanRight: { group: 'cable', label: 'L2: free span from P8', unit: 'm' },
   ne: { group: 'cable', label: 'ne: cable elements', unit: '–', integer: true },
+  cableEnds: {
+    group: 'cable',
+    label: 'the line beyond L1, L2',
+    unit: '–',
+    choice: [['fixed', 'fixed supports (the paper; modes of the side spans depend on L1, L2)'], ['radiating', 'radiating: the rope goes on (a semi-infinite string, dashpot √(N0 ρAc) at each end)']],
+  },
   beamEi: { group: 'beam', label: 'EIhb: flexural stiffness', unit: 'N·m²' },
   beamMass: { group: 'beam', label: 'ρAhb: mass per length', unit: 'kg/m' },
   beamLength: { group: 'beam', label: 'Lhb: length', unit: 'm' },

@@ -8,6 +8,7 @@ import { numberInput } from './url-state.js';
 import { PAPER } from './excitation.js';
 import { kmhFromOmega } from './units.js';
 import { LIFTOFF_COLOR } from './rollers.js';
+import { truncationNote } from './truncation.js';
 
 const NMODES = 8;
 
@@ -17,11 +18,12 @@ export function createSpeedMapView(ctx) {
   const tol = textField(controls, { id: 'sm-tol', label: '“near”: |Ω/ω − 1| ≤', placeholder: 'library ratio tolerance', size: 8, onInput: ctx.schedule });
   ctx.url.add('sm.tol', numberInput(tol.input, { def: '', allowEmpty: true, min: 0 }));
   const summary = el('p', { class: 'hint', id: 'sm-summary' });
+  const truncation = el('p', { class: 'hint', id: 'sm-truncation' });
   const table = el('table', { id: 'speed-table' });
   const grid = el('div', { class: 'grid' });
   panel.append(el('h2', { text: 'Cable-speed map' }),
     el('p', { class: 'hint', text: 'Ω = 2π Vc tc / Lper (paper §2): with the interwire distance Lper of the Excitation group, each band below is the range of cable speeds that puts Ω within the tolerance of a natural frequency, of a 2:1 pair, or inside the multistable band (between the folds of the primary-resonance FRC at the chosen λ and ξ).' }),
-    controls, summary, grid, el('div', { class: 'table-wrap' }, [table]));
+    controls, summary, truncation, grid, el('div', { class: 'table-wrap' }, [table]));
   // on a phone the service-range label goes one line up (beside the Vc label it would collide)
   const narrow = (layout) => ({ layout: { ...layout, margin: { ...layout.margin, t: 46 }, annotations: layout.annotations.map((a) => (a.name === 'service' ? { ...a, yshift: 18 } : a)) } });
   const card = new PlotCard(grid, { id: 'sm.map', title: 'Cable speeds that excite each mode, 2:1 pair and multistable band', height: 520, wide: true, narrow });
@@ -48,6 +50,8 @@ export function createSpeedMapView(ctx) {
       options: { lambda: exc.lambda, xi: exc.xi, lper: exc.lper, tolerance: t, tc },
       curves: rows.map((r) => ({ name: r.label, columns: { vcLow_kmh: [r.lo], vcHigh_kmh: [r.hi], vcCenter_kmh: [r.center] } })),
     });
+    // the modes in the map: every mode with a row (at least the lowest eight)
+    truncation.textContent = truncationNote(modal, Math.max(8, ...rows.map((r) => r.mode || 0)));
     const vPaper = kmhFromOmega(PAPER.maxOmega, exc.lper, tc);
     summary.textContent = `Lper = ${fmt(exc.lper, 4)} m, tc = ${fmt(tc * 1e3, 4)} ms: 1 km/h ↔ ΔΩ = ${fmt(PAPER.maxOmega / vPaper, 4)}. The paper's largest cable speed (nondimensional 2.8e−2, Ω = 7.5) is ${fmt(vPaper, 4)} km/h here; the map covers the service range up to ${fmt(vmax, 3)} km/h (Excitation group). Rope-passing excitations: strand passing f = Vc / ${fmt(exc.pitch, 3)} m, rope lay f = Vc / ${fmt(exc.lay, 3)} m (Excitation group); in the row of mode s the strand-passing lane is the speed Vc = f_s · pitch (every range in the table below). Lift-off on the stable FRC of mode(s): ${liftoff.length ? liftoff.join(', ') : 'none'} (Roller loads group: static and allowable loads). Multistable bands found for mode(s): ${bands.length ? bands.join(', ') : 'none'} (primary resonance, Γ in the full basis, folds searched in ω/2 < Ω < 3ω/2).${single.length ? ` ${single.join('; ')}.` : ''}`;
     table.replaceChildren(

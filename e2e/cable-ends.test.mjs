@@ -1,0 +1,67 @@
+// Browser tests of the line beyond the battery (issue 25): the cable-ends choice in the Cable
+// group, the Modes table's damping columns (projected, exact, radiation) and span sensitivity,
+// and the line beside the modes table and the speed map that names the modes depending on the
+// truncation, for fixed and for radiating ends.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, openPage, settled } from './helpers.mjs';
+
+let browser;
+before(async () => {
+  browser = await launch();
+});
+after(async () => browser?.close());
+
+const open = (hash = '') => openPage(browser, hash);
+
+const row = (page, s) => page.evaluate((s) => {
+  const tr = document.querySelectorAll('#modes-table tbody tr')[s];
+  return { exact: tr.querySelector('td.zeta-exact').textContent, rad: tr.querySelector('td.zeta-rad').textContent, span: tr.querySelector('td.span').textContent };
+}, s);
+
+test('modes table and speed map say which modes depend on the truncation; radiating ends from the Cable group', async () => {
+  const { page, context, errors } = await open('view=modes');
+  // fixed (the paper's default): the note names the truncated modes, mode 9 among them
+  const m = await page.evaluate(async () => {
+    const lib = await import('./pkg/roller_battery.js');
+    const r = lib.modal(lib.defaultParams());
+    return { dep: r.truncationDependent.slice(0, 16), s: r.spanSensitivity.slice(0, 8), ends: r.cableEnds };
+  });
+  assert.equal(m.ends, 'fixed');
+  assert.equal(await page.inputValue('#in-cableEnds'), 'fixed');
+  const note = await page.textContent('#modes-truncation');
+  assert.match(note, /Cable ends fixed/);
+  const listed = (s) => new RegExp(`[:,] ${s + 1} \\(`).test(note);
+  m.dep.forEach((d, s) => assert.equal(listed(s), d, `mode ${s + 1} listed ${listed(s)}, flagged ${d}`));
+  assert.ok(m.dep[8], 'mode 9 depends on the 1 m spans');
+  const r0 = await row(page, 0);
+  assert.equal(r0.rad, '0.000 %');
+  assert.equal(Number(r0.span), Number(m.s[0].toFixed(3)));
+  await page.click('#tab-speedmap');
+  await settled(page);
+  assert.match(await page.textContent('#sm-truncation'), /Cable ends fixed.*: 1 \(/);
+
+  // radiating: the table's radiation column and the exact ζ follow, the notes say so
+  await page.click('#tab-modes');
+  await page.selectOption('#in-cableEnds', 'radiating');
+  await settled(page);
+  const mr = await page.evaluate(async () => {
+    const lib = await import('./pkg/roller_battery.js');
+    const p = lib.defaultParams();
+    p.cableEnds = 'radiating';
+    const r = lib.modal(p);
+    return { z: r.dampingRatioExact[0], rad: r.radiationDampingRatio[0], n: r.dofs.length };
+  });
+  assert.equal(mr.n, 32);
+  const r1 = await row(page, 0);
+  assert.equal(r1.exact, `${(100 * mr.z).toFixed(3)} %`);
+  assert.equal(r1.rad, `${(100 * mr.rad).toFixed(3)} %`);
+  assert.ok(mr.rad > 0.05, `mode 1 radiates (ζ_rad ${mr.rad})`);
+  assert.match(await page.textContent('#modes-truncation'), /Cable ends radiating/);
+  assert.match(await page.textContent('#modes-scales'), /32 DOFs/);
+  await page.click('#tab-speedmap');
+  await settled(page);
+  assert.match(await page.textContent('#sm-truncation'), /Cable ends radiating/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
