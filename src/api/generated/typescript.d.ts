@@ -57,6 +57,7 @@ omegaNl: Float64Array,
 shape: NonlinearShape | null, };
 export type Basis = "full" | "oneMode";
 export type BranchKind = "singleMode" | "twoMode" | "coupled";
+export type CableEnds = "fixed" | "radiating";
 export type CaseStudy = { id: string, name: string, reproduces: string, givesUp: string, params: Params, };
 export type Claim = { 
 /**
@@ -815,9 +816,44 @@ symmetryIndex: Array<number>,
  */
 ratios: RatioReport, 
 /**
- * Modal damping ratios ζ_s = ψ_sᵀ C ψ_s / (2 ω_s).
+ * Modal damping ratios ζ_s = ψ_sᵀ C ψ_s / (2 ω_s) (the modal projection: exact for
+ * proportional damping only; what the multiple-scales solutions take).
  */
 dampingRatio: Array<number>, 
+/**
+ * Radiation part of [`Self::damping_ratio`]: ψ_sᵀ C_rad ψ_s / (2 ω_s), C_rad the end
+ * dashpots √(N0 ρA_c) of radiating cable ends (`params.cableEnds`); all 0 with fixed ends.
+ */
+radiationDampingRatio: Array<number>, 
+/**
+ * Exact damping ratio per mode from the complex eigenvalue s of the damped linear system
+ * assigned to it (ζ = −Re s/|s|, `crate::modal::damped`); null where no underdamped
+ * eigenvalue was assigned, all null for models above 120 DOFs (not computed).
+ */
+dampingRatioExact: Array<number | null>, 
+/**
+ * Damped frequency Im s/(2π t_c) [Hz] of that eigenvalue (null as above).
+ */
+freqHzDamped: Array<number | null>, 
+/**
+ * How cleanly the damped eigenvector matches the mode: |ψᵀMu|²/(uᴴMu) in [0, 1] (1: the
+ * same shape; low: the damping mixes modes and the assignment is loose); 0 where null.
+ */
+dampedParticipation: Array<number>, 
+/**
+ * Span sensitivity S_s = d ln ω_s / d ln L of both side spans L1, L2: ≈ 0 for a mode of the
+ * battery, ≈ −1 for a mode of the free cable beyond P1, P8 (`crate::modal::damped`).
+ */
+spanSensitivity: Array<number>, 
+/**
+ * Per mode: |S_s| ≥ 0.05 (a 10 % longer side span moves ω_s by 0.5 % or more): the mode
+ * depends on where the cable model ends (with fixed ends an artefact of the truncation).
+ */
+truncationDependent: Array<boolean>, 
+/**
+ * `"fixed"` or `"radiating"`: the cable ends of the parameters.
+ */
+cableEnds: string, 
 /**
  * Modal forcing per unit λ: ψ_sᵀ f0 (signed) for the in-phase loads; under the
  * travelling-wave load (`params.lPer > 0`) the modulus of the complex modal force
@@ -1092,7 +1128,12 @@ contact: ContactLaw,
 /**
  * Balancer end stops ([`Stops`]; issue 26); absent: the defaults (5° travel).
  */
-stops: Stops, };
+stops: Stops, 
+/**
+ * The line beyond the battery, `"fixed"` (default, the paper's supports) or `"radiating"`
+ * (a semi-infinite string beyond each end node, [`CableEnds`]; SPEC §11, issue 25).
+ */
+cableEnds: CableEnds, };
 export type ParentRef = { 
 /**
  * Parent branch index.
