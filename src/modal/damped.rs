@@ -13,7 +13,7 @@
 //!    Computations*, 4th ed., §7.5; Tisseur & Meerbergen, SIAM Rev. 43 (2001) for the
 //!    quadratic eigenproblem). For an underdamped pair `s = −ζ ω_n ± i ω_n √(1 − ζ²)`:
 //!    `ω_n = |s|`, `ζ = −Re s / |s|`. Each eigenvalue (Im s > 0) gets its displacement vector u
-//!    by two steps of inverse iteration, `u ← Q(s̃)⁻¹ M u`, `s̃ = s (1 + 1e−9)`, and is assigned
+//!    by one step of inverse iteration, `u ← Q(s̃)⁻¹ M u`, `s̃ = s (1 + 1e−9)`, and is assigned
 //!    to the undamped mode m with the largest participation `|ψ_mᵀ M u|² / (uᴴ M u)` (greedy over
 //!    all pairs, largest first). A mode left without a pair (overdamped: real eigenvalues) gets
 //!    none. Computed for N ≤ [`MAX_EXACT_DOFS`] only (cost O(N³) per eigenvalue).
@@ -112,14 +112,13 @@ pub fn damped_modes(lin: &Linear, psi: &DMatrix<f64>) -> Option<DampedModes> {
         let q = &mc * (st * st) + &cc * st + &kc;
         let lu = q.lu();
         let mut u = DVector::from_fn(n, |i, _| C64::new(1.0 + 0.01 * i as f64, 0.0));
-        for _ in 0..2 {
-            u = lu.solve(&(&mc * &u))?;
-            let nrm = u.norm();
-            if !(nrm.is_finite() && nrm > 0.0) {
-                return None;
-            }
-            u /= C64::new(nrm, 0.0);
+        // one step: the shift 1e−9 amplifies the eigenvector ~1e9 over the others
+        u = lu.solve(&(&mc * &u))?;
+        let nrm = u.norm();
+        if !(nrm.is_finite() && nrm > 0.0) {
+            return None;
         }
+        u /= C64::new(nrm, 0.0);
         let mu = &mc * &u;
         let umu = u.iter().zip(mu.iter()).map(|(a, b)| (a.conj() * b).re).sum::<f64>();
         for m in 0..nm {
