@@ -247,6 +247,15 @@ pub fn paper_claims(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsV
     out(&api::paper_claims(&p, &o).map_err(api_error)?, "options")
 }
 
+/// `fitDamping(params, { ratiosPct })`: the dashpots that give modes 1..k the modal damping
+/// ratios ζ [%] (issue 25): `{ damping, targetPct, achievedPct, exactPct, worstRelative, note }`.
+#[wasm_bindgen(js_name = fitDamping, unchecked_return_type = "FitDampingResult")]
+pub fn fit_damping(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "FitDampingOptions")] options: JsValue) -> Result<JsValue, JsError> {
+    let p = params_in(&params)?;
+    let o: api::FitDampingOptions = options_in(&options)?;
+    out(&api::fit_damping(&p, &o).map_err(api_error)?, "options")
+}
+
 /// `modalForces(params, { modes, tolerance })`: the complex modal forces of the roller loads
 /// per mode and their range over a ± position tolerance [m] of every roller (issue 14).
 #[wasm_bindgen(js_name = modalForces, unchecked_return_type = "ModalForcesResult")]

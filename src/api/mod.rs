@@ -9,7 +9,8 @@
 //!   `configuration.rs` (configuration, primaryConfigurations), `internal.rs`
 //!   (internalResonance), `periodic.rs` (periodicResponse), `tongue.rs` (instabilityTongue), `loads.rs`
 //!   (rollerLoads and the roller loads of every result), `load.rs` (modalForces), `claims/`
-//!   (paperClaims; `claims/evaluate.rs` the claims themselves), `cases.rs` (caseStudies);
+//!   (paperClaims; `claims/evaluate.rs` the claims themselves), `cases.rs` (caseStudies),
+//!   `damping_fit.rs` (fitDamping);
 //! - a rule shared by several calls (mode numbers, λ, ξ, σ windows, finite numbers, states,
 //!   shared defaults, [`Basis`]): `checks.rs`; the error type: `error.rs`;
 //! - reading JS values (unknown keys, types): `input.rs`; the NaN guard of results:
@@ -26,6 +27,7 @@ mod backbone;
 pub mod cases;
 pub mod claims;
 mod configuration;
+pub mod damping_fit;
 mod fold_loci;
 pub mod finite;
 pub mod input;
@@ -45,6 +47,7 @@ pub use backbone::{backbone, BackboneOptions, BackboneResult, NonlinearShape};
 pub use checks::{Basis, LAMBDA_RANGE, XI_RANGE};
 pub use claims::{paper_claims, PaperClaimsOptions, PaperClaimsResult};
 pub use configuration::{configuration, primary_configurations, Configuration, ConfigurationOptions, ConfigurationResult, PrimaryConfigurationOptions, PrimaryConfigurationResult, SteadyState};
+pub use damping_fit::{fit_damping, FitDampingOptions, FitDampingResult};
 pub use error::ApiError;
 pub use fold_loci::{fold_loci, FoldLociOptions, FoldLocus, FoldLociResult};
 pub use internal::{internal_resonance, internal_resonance_presets, ExcitedMode, InternalBranch, InternalOptions, InternalPreset, InternalResult, InternalSpecialPoint};

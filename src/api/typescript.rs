@@ -73,6 +73,8 @@ mod tests {
         c.visit::<tongue::TongueResult>();
         c.visit::<tongue::TongueProgress>();
         c.visit::<cases::CaseStudy>();
+        c.visit::<api::FitDampingOptions>();
+        c.visit::<api::FitDampingResult>();
         let mut out = String::from(
             "// Generated from the Rust structs by src/api/typescript.rs (ts-rs); do not edit.\n\
              // `UPDATE_TS=1 cargo test --lib typescript` rewrites it.\n",

@@ -312,6 +312,37 @@ roller: number,
  */
 stable: boolean | null, };
 export type FailureKind = "liftOff" | "overload";
+export type FitDampingOptions = { 
+/**
+ * Modal damping ratios ζ_1..ζ_k of modes 1..k [%], 1 to 8 values, each in [0.01, 30].
+ */
+ratiosPct: Array<number>, };
+export type FitDampingResult = { 
+/**
+ * The fitted dashpots (SI, as `params.damping`).
+ */
+damping: Damping, 
+/**
+ * The ratios asked for [%].
+ */
+targetPct: Array<number>, 
+/**
+ * The projected ratios ψᵀCψ/(2ω) the fitted dashpots give modes 1..k [%].
+ */
+achievedPct: Array<number>, 
+/**
+ * The exact damped ratios of modes 1..k with the fitted dashpots [%] (null where not
+ * computed, see `modal().dampingRatioExact`).
+ */
+exactPct: Array<number | null>, 
+/**
+ * Largest relative misfit of the projected ratios.
+ */
+worstRelative: number, 
+/**
+ * What was fitted and what it cannot do, in words.
+ */
+note: string, };
 export type FoldLociOptions = { 
 /**
  * 1-based mode (default 1).
