@@ -65,3 +65,22 @@ test('modes table and speed map say which modes depend on the truncation; radiat
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('modal damping ratios in %: "Fit dashpots" fills the Damping group, the modes table shows them', async () => {
+  const { page, context, errors } = await open('view=modes');
+  await page.fill('#in-zeta-fit', '0.5, 1');
+  await page.click('#btn-zeta-fit');
+  await settled(page);
+  assert.match(await page.textContent('#zeta-fit-result'), /^Fitted: ζ = 0\.5, 1 % \(asked 0\.5, 1 %/);
+  const zetas = await page.evaluate(() => [...document.querySelectorAll('#modes-table tbody tr')].slice(0, 2).map((tr) => tr.children[6].textContent));
+  assert.deepEqual(zetas, ['0.500 %', '1.000 %']);
+  assert.notEqual(await page.inputValue('#in-damping-thetaC'), '10', 'the dashpot fields hold the fitted values');
+  // a bad ratio is named at the field, nothing changes
+  const before = await page.inputValue('#in-damping-thetaC');
+  await page.fill('#in-zeta-fit', '1, 50');
+  await page.click('#btn-zeta-fit');
+  assert.match(await page.textContent('#in-zeta-fit-err'), /ζ: modal damping ratios.*: must be a damping ratio in \[0\.01, 30\] % \(got 50\)/);
+  assert.equal(await page.inputValue('#in-damping-thetaC'), before);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -44,3 +44,19 @@ fn joint_fit_is_within_its_stated_residuals() {
         assert!(t2.gamma[k].all < 0.0, "Gamma{} softening", k + 1);
     }
 }
+
+#[test]
+fn the_worked_case_gives_up_what_its_line_says() {
+    // "radiating ends damp modes 1, 2 and 4 to 5–13 % and move mode 1 from 5.9 to 3.6 Hz"
+    let c = case_studies().into_iter().find(|c| c.id == "service-6ms").unwrap();
+    let m = roller_battery::api::modal(&c.params).unwrap();
+    let m0 = roller_battery::api::modal(&case_study()).unwrap();
+    assert!((m0.freq_hz[0] - 5.9).abs() < 0.05, "fixed f1 = {}", m0.freq_hz[0]);
+    assert!((m.freq_hz_damped[0].unwrap() - 3.6).abs() < 0.05, "radiating f1 = {:?}", m.freq_hz_damped[0]);
+    for s in [0, 1, 3] {
+        let z = m.damping_ratio_exact[s].unwrap();
+        assert!((0.045..=0.135).contains(&z), "mode {}: ζ = {z}", s + 1);
+    }
+    let sv = c.service.unwrap();
+    assert_eq!((sv.force_kn, sv.speed_ms), (1.0, 6.0));
+}

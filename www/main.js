@@ -1,6 +1,7 @@
 // The calculator page: parameter editor, views, URL state. ES modules, no framework; the
 // asymptotic views call the wasm API on the main thread (a few ms each), the time integrator
 // runs in a module worker (sweep.js / worker.js).
+import { addDampingFit } from './damping-fit.js';
 import { el, $, errorMessage, rafDebounce, cap, fmt } from './util.js';
 import { ParamEditor, pageMessage, narrowScreen } from './params.js';
 import { UrlState } from './url-state.js';
@@ -78,6 +79,7 @@ async function main() {
   };
 
   const editor = new ParamEditor(form, defaults, schedule);
+  addDampingFit(form, lib, editor, schedule);
   // case studies (caseStudies() of the library): the selected one is the editor's defaults, so
   // a link holds `case=<id>` and only the fields that differ from it
   const cases = typeof lib.caseStudies === 'function' ? lib.caseStudies() : [{ id: 'joint-fit', name: 'Case study', reproduces: '', givesUp: '', params: defaults }];

@@ -33,6 +33,42 @@ pub struct CaseStudy {
     /// What it gives up, measured.
     pub gives_up: &'static str,
     pub params: Params,
+    /// Service conditions of a worked case (None: a calibration of the paper's case, studied
+    /// with the paper's excitation).
+    pub service: Option<ServiceConditions>,
+}
+
+/// The operating point of a worked case at service conditions (issue 25): a physical force per
+/// roller and a cable speed, every assumed input listed with its source or marked as an
+/// assumption.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ServiceConditions {
+    /// Force amplitude F per roller [kN] (λ = F / f_c).
+    pub force_kn: f64,
+    /// Cable speed V_c [m/s] (Ω = 2π V_c t_c / L_per with `params.lPer`).
+    pub speed_ms: f64,
+    /// Every input beyond the paper's case: what it is and where it comes from.
+    pub assumptions: &'static [&'static str],
+}
+
+/// The worked case's inputs beyond the joint fit, with their sources (issue 25).
+pub const SERVICE_ASSUMPTIONS: &[&str] = &[
+    "battery: the joint fit of Tables 1 and 2 (the default case; geometry, masses, stiffnesses identified from the paper, SPEC §3)",
+    "cable ends radiating: the rope goes on beyond L1 = L2 = 1 m as a semi-infinite string of the same N0 = 455 kN, ρAc = 11.7 kg/m (SPEC §11); a real line's next support, its sag and its other batteries are not modelled",
+    "cable speed 6 m/s (21.6 km/h): a typical service speed of a detachable gondola or chair lift (assumption; the paper's largest speed, 28 km/h, is 7.8 m/s)",
+    "travelling-wave roller load with L_per = 75.1 mm, the interwire distance implied by the paper's data (2π·0.028/7.5 L_hb, SPEC §3): at 6 m/s the rollers are excited at 80 Hz",
+    "force per roller F = 1 kN: an assumption, no published value exists; it is the order of K_i f_c δ for a rope-profile amplitude δ ≈ 0.1–0.3 mm (3.07 kN/mm at P1, P2, P7, P8 and 15.3 kN/mm at P3–P6; plausible δ 0.01–0.5 mm, README 'Excitation in physical units'), against static roller loads of 13.65 kN",
+    "damping: the joint fit's dashpots (ζ 0.07–0.2 % with fixed ends), plus the radiation of the ends",
+    "contact bilateral and no end stops (the paper's law): lift-off is reported by the roller loads, not simulated",
+];
+
+/// The worked case at service conditions (issue 25): the joint fit with radiating cable ends
+/// and the paper's interwire distance; its excitation in [`SERVICE_ASSUMPTIONS`].
+pub fn case_study_service() -> Params {
+    let mut p = case_study_joint_fit();
+    p.cable_ends = super::params::CableEnds::Radiating;
+    p.l_per = 0.0751;
+    p
 }
 
 /// The case studies, the default first. One list: a new calibration is one more entry.
@@ -44,6 +80,7 @@ pub fn case_studies() -> Vec<CaseStudy> {
             reproduces: "Table 1 within 1.82 % (σ2 = ω3 − 2ω1 = −0.0180); one-mode Γ1..Γ4 softening and stiffness-dominated at 1.27, 0.51, 1.75, 0.61 times Table 2, with the paper's split signs; Fig. 6 multistable at Ω = 0.3623 (λ = 8.27e−3)",
             gives_up: "Table 1 to 1.8 % instead of exactly; several values at their bounds (the 0.30 m pitch of P4–P5); three Fig. 5 coefficient signs",
             params: case_study(),
+            service: None,
         },
         CaseStudy {
             id: "table1-exact",
@@ -51,6 +88,7 @@ pub fn case_studies() -> Vec<CaseStudy> {
             reproduces: "Table 1: all eight ω within 1.3e−8 relative (worst ω7, 1.23e−8), σ2 = ω3 − 2ω1 = −0.0180 (symmetric family, contact stiffness ≥ 1e8 N/m)",
             gives_up: "Table 2: the one-mode Γ is hardening (the paper's is softening), the full-basis Γ softening; the damping was set for ζ1 ≈ 0.3 %, not for Fig. 6 at the paper's λ: at λ = 8.27e−3 the exact model has no periodic response connected to rest on the mode-1 window (the force response at Ω = 0.3 folds back 36 times below λ = 4.4e−3, and a time integration from rest runs away within two periods), so its exact responses need λ below 2.5e−3 (the first fold at Ω = 0.3)",
             params: table1_exact(),
+            service: None,
         },
         CaseStudy {
             id: "recalibrated",
@@ -58,6 +96,15 @@ pub fn case_studies() -> Vec<CaseStudy> {
             reproduces: "the joint fit's Table 1 (1.8 %) and Table 2 (factor 1.96) under the travelling-wave roller load (L_per = 0.0776 m) with damping ×6.2 (ζ1..ζ4 0.47–0.89 %): Fig. 6 multistable at Ω = 0.3623 (exact model too), Fig. 7b nested fold loci, Fig. 9b a_m/a_n > 10, Fig. 11c λ* = 0.0189 above 8.27e−3, Figs. 11b/12b D, A, C, B inside σ1 ∈ [−0.1, 0.1]",
             gives_up: "the Fig. 5 signs (21 of 24, the joint fit's geometry); the exact FRC within 5 % of eq. (33) on 63 % of the stable range only (eq. 33's detuning below Ω = 0.33); the claims need roller positions within about ±0.2 mm (docs/CASE_STUDY.md)",
             params: case_study_recalibrated(),
+            service: None,
+        },
+        CaseStudy {
+            id: "service-6ms",
+            name: "Worked case: the joint fit at 6 m/s, radiating cable ends, 1 kN per roller",
+            reproduces: "nothing of the paper beyond the joint fit's battery: a service-condition question (is this battery safe from 0 to 6 m/s?) with every assumed input listed under its excitation",
+            gives_up: "the paper's figures (radiating ends damp modes 1, 2 and 4 to 5–13 % and move mode 1 from 5.9 to 3.6 Hz); the 1 kN force and the 6 m/s speed are assumptions",
+            params: case_study_service(),
+            service: Some(ServiceConditions { force_kn: 1.0, speed_ms: 6.0, assumptions: SERVICE_ASSUMPTIONS }),
         },
     ]
 }
