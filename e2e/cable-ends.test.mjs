@@ -84,3 +84,51 @@ test('modal damping ratios in %: "Fit dashpots" fills the Damping group, the mod
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the worked case at service conditions is one selector entry away: its excitation, its assumptions, its link', async () => {
+  const { page, context, errors } = await open('view=modes');
+  const sv = await page.evaluate(async () => {
+    const lib = await import('./pkg/roller_battery.js');
+    return lib.caseStudies().find((c) => c.id === 'service-6ms').service;
+  });
+  await page.selectOption('#case', 'service-6ms');
+  await settled(page);
+  assert.equal(Number(await page.inputValue('#x-lambda')), sv.lambda);
+  assert.equal(Number(await page.inputValue('#x-omega')), sv.omega);
+  assert.ok(Math.abs(Number(await page.inputValue('#x-vc')) - 21.6) < 1e-3, await page.inputValue('#x-vc'));
+  assert.equal(await page.inputValue('#x-mode'), String(sv.nearestMode));
+  const info = await page.textContent('#case-info');
+  assert.match(info, /F = 1 kN per roller .* at 6 m\/s \(21\.6 km\/h/);
+  assert.match(info, /Assumed inputs: \(1\) battery: the joint fit/);
+  assert.match(await page.textContent('#modes-truncation'), /Cable ends radiating/);
+  // the link holds the case only (its excitation is the case's default) and comes back whole
+  await page.click('#tab-speedmap');
+  await settled(page);
+  const hash = await page.evaluate(() => location.hash);
+  assert.match(hash, /case=service-6ms/);
+  assert.doesNotMatch(hash, /x\.lambda/);
+  const again = await open(hash.slice(1));
+  assert.equal(Number(await again.page.inputValue('#x-lambda')), sv.lambda);
+  assert.equal(await again.page.inputValue('#in-cableEnds'), 'radiating');
+  // back to the default case: the paper's excitation again
+  await page.selectOption('#case', 'joint-fit');
+  await settled(page);
+  assert.equal(await page.inputValue('#x-lambda'), '0.00827');
+  assert.deepEqual(errors, []);
+  assert.deepEqual(again.errors, []);
+  await again.context.close();
+  await context.close();
+});
+
+test('plain words: every term of issue 25 has a help text, on hover at its field and on tap in the Terms list', async () => {
+  const { page, context, errors } = await open();
+  assert.match(await page.getAttribute('#x-lambda', 'title'), /force amplitude per roller F/);
+  assert.match(await page.getAttribute('#x-omega', 'title'), /Ω = 2π Vc tc \/ Lper/);
+  await page.click('#glossary summary');
+  const terms = await page.evaluate(() => [...document.querySelectorAll('#glossary dt')].map((d) => [d.textContent, d.nextElementSibling.textContent.length]));
+  assert.deepEqual(terms.map((t) => t[0]), ['λ', 'ξ', 'Ω', 'a', 'Γ', 'σ', 'saturation', 'margin', 'load ratio', 'outside the model']);
+  terms.forEach(([k, n]) => assert.ok(n > 40, `${k}: help of ${n} characters`));
+  assert.ok(await page.isVisible('#glossary dd'));
+  assert.deepEqual(errors, []);
+  await context.close();
+});

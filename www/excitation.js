@@ -7,6 +7,7 @@ import { dangerBox, SERVICE_KMH } from './danger.js';
 import { collapsible } from './params.js';
 import { textField } from './controls.js';
 import { numberInput } from './url-state.js';
+import { help, glossaryBox } from './glossary.js';
 
 /** Paper values (SPEC §4 / paper §3 and §5.1): not model outputs, they are the case's data. */
 export const PAPER = {
@@ -46,15 +47,17 @@ export class Excitation {
     // L_per implied by the paper: Ω = 2π V/L_per with V = 2.8e−2 and Ω = 7.5 (nondimensional)
     const lperDefault = ((2 * Math.PI * PAPER.maxCableSpeedNd) / PAPER.maxOmega) * defaults.beamLength;
     this.defaults = { mode: '1', lambda: String(PAPER.lambda), xi: '1', omega: String(PAPER.omegaMultistable), lper: lperDefault.toPrecision(6) };
+    // the paper's excitation; a worked case at service conditions replaces it (setCaseDefaults)
+    this.paperDefaults = { ...this.defaults };
     const fs = el('fieldset', { class: 'group', 'data-group': 'excitation' }, [el('legend', { text: 'Excitation' })]);
     form.prepend(collapsible(fs, 'Excitation'));
     const edit = () => this.onChange();
     this.mode = textField(fs, { id: 'x-mode', label: 'Excited mode m', unit: '–', value: this.defaults.mode, onInput: edit, size: 4 });
-    this.lambda = textField(fs, { id: 'x-lambda', label: 'λ: load per roller F/fc', unit: '–', value: this.defaults.lambda, onInput: edit });
-    this.xi = textField(fs, { id: 'x-xi', label: 'ξ: damping scale', unit: '–', value: this.defaults.xi, onInput: edit });
+    this.lambda = textField(fs, { id: 'x-lambda', label: 'λ: load per roller F/fc', unit: '–', value: this.defaults.lambda, onInput: edit, hint: help('λ') });
+    this.xi = textField(fs, { id: 'x-xi', label: 'ξ: damping scale', unit: '–', value: this.defaults.xi, onInput: edit, hint: help('ξ') });
     this.vc = textField(fs, { id: 'x-vc', label: 'Vc: cable speed', unit: 'km/h', onInput: () => this.fromSpeed() });
     this.lper = textField(fs, { id: 'x-lper', label: 'Lper: interwire distance', unit: 'm', value: this.defaults.lper, onInput: () => this.fromOmega(true) });
-    this.omega = textField(fs, { id: 'x-omega', label: 'Ω = 2π Vc tc/Lper', unit: '–', value: this.defaults.omega, onInput: () => this.fromOmega(true) });
+    this.omega = textField(fs, { id: 'x-omega', label: 'Ω = 2π Vc tc/Lper', unit: '–', value: this.defaults.omega, onInput: () => this.fromOmega(true), hint: help('Ω') });
     // rope-passing excitations (SPEC §9, Kopanakis): strand passing V/pitch and lay V/lay length
     this.pitch = textField(fs, { id: 'x-pitch', label: 'strand pitch (f = Vc / pitch)', unit: 'm', value: ROPE.strandPitch, onInput: () => this.fromOmega(true) });
     this.lay = textField(fs, { id: 'x-lay', label: 'rope lay length (f = Vc / lay)', unit: 'm', value: ROPE.layLength, onInput: () => this.fromOmega(true) });
@@ -69,16 +72,17 @@ export class Excitation {
     this.vmax = textField(fs, { id: 'x-vmax', label: 'Service speeds up to', unit: 'km/h', value: String(SERVICE_KMH), onInput: edit });
     this.engNote = el('p', { class: 'hint', id: 'x-eng' });
     this.danger = dangerBox();
-    fs.append(this.engNote, this.danger.element);
-    const d = this.defaults;
-    url.add('x.mode', numberInput(this.mode.input, { def: d.mode, integer: true, min: 1 }));
-    url.add('x.lambda', numberInput(this.lambda.input, { def: d.lambda }));
-    url.add('x.xi', numberInput(this.xi.input, { def: d.xi }));
-    url.add('x.lper', numberInput(this.lper.input, { def: d.lper }));
+    fs.append(this.engNote, this.danger.element, glossaryBox());
+    // defaults read when asked: a worked case's service excitation moves them (setCaseDefaults)
+    const d = (k) => () => this.defaults[k];
+    url.add('x.mode', numberInput(this.mode.input, { def: d('mode'), integer: true, min: 1 }));
+    url.add('x.lambda', numberInput(this.lambda.input, { def: d('lambda') }));
+    url.add('x.xi', numberInput(this.xi.input, { def: d('xi') }));
+    url.add('x.lper', numberInput(this.lper.input, { def: d('lper') }));
     url.add('x.pitch', numberInput(this.pitch.input, { def: ROPE.strandPitch }));
     url.add('x.lay', numberInput(this.lay.input, { def: ROPE.layLength }));
     url.add('x.vmax', { get: () => this.vmax.input.value.trim(), set: (v) => (this.vmax.input.value = v), def: () => String(SERVICE_KMH), check: (v) => parseQuantity(v, 'km/h').error ?? null });
-    const om = numberInput(this.omega.input, { def: d.omega });
+    const om = numberInput(this.omega.input, { def: d('omega') });
     url.add('x.omega', { ...om, set: (v) => { this.omega.input.value = v; this.fromOmega(false); } });
     this.fromOmega(false);
   }
@@ -107,6 +111,28 @@ export class Excitation {
       this.speedNote.textContent = `Vc = ${fmt(v, 5)} km/h ↔ Ω = ${this.omega.input.value}`;
     }
     this.onChange();
+  }
+
+  /**
+   * The excitation defaults of a case study: its `service` excitation (caseStudies(): λ of the
+   * physical force, Ω of the service speed, L_per, the nearest mode) or the paper's. When they
+   * change, the fields are set to them (the user's excitation stays while the case keeps the
+   * paper's). Returns true if they changed.
+   */
+  setCaseDefaults(service) {
+    const next = service
+      ? { ...this.paperDefaults, mode: String(service.nearestMode), lambda: String(service.lambda), omega: String(service.omega), lper: String(service.lPer) }
+      : { ...this.paperDefaults };
+    const changed = ['mode', 'lambda', 'omega', 'lper'].some((k) => next[k] !== this.defaults[k]);
+    this.defaults = next;
+    if (changed) {
+      this.mode.input.value = next.mode;
+      this.lambda.input.value = next.lambda;
+      this.lper.input.value = next.lper;
+      this.omega.input.value = next.omega;
+      this.fromOmega(false);
+    }
+    return changed;
   }
 
   /** Set fields from a loaded case ({ mode, lambda, xi, omega, lper, vmax }, numbers). */

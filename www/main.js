@@ -94,11 +94,17 @@ async function main() {
     if (!caseOmega.has(c.id)) caseOmega.set(c.id, Array.from(lib.modal(c.params).omega));
     return caseOmega.get(c.id);
   };
+  let excRef = null; // the Excitation group, once built (a worked case sets its defaults)
   function selectCase(id) {
     caseSel.value = cases.some((c) => c.id === id) ? id : cases[0].id;
     const c = currentCase();
     editor.setDefaults(c.params);
     caseInfo.textContent = c.reproduces ? `Reproduces: ${c.reproduces}. Gives up: ${c.givesUp}.` : '';
+    if (c.service) {
+      const s = c.service;
+      caseInfo.textContent += ` Service conditions: F = ${fmt(s.forceKn, 4)} kN per roller (λ = F/fc = ${fmt(s.lambda, 4)}) at ${fmt(s.speedMs, 3)} m/s (${fmt(s.speedKmh, 4)} km/h; with Lper = ${fmt(s.lPer * 1e3, 4)} mm the rollers are excited at ${fmt(s.freqHz, 4)} Hz, Ω = ${fmt(s.omega, 5)}, nearest mode ${s.nearestMode}), set in the Excitation group. Assumed inputs: ${s.assumptions.map((a, i) => `(${i + 1}) ${a}`).join('; ')}.`;
+    }
+    excRef?.setCaseDefaults(c.service ?? null);
   }
   url.add('case', { first: true, get: () => caseSel.value, set: (v) => selectCase(v), def: () => cases[0].id, check: (v) => (cases.some((c) => c.id === v) ? null : `must be one of ${cases.map((c) => c.id).join(', ')}`) });
   caseSel.addEventListener('change', () => {
@@ -118,6 +124,8 @@ async function main() {
     });
   }
   const exc = new Excitation(form, url, defaults, modal0.tc, schedule);
+  excRef = exc;
+  exc.setCaseDefaults(currentCase().service ?? null);
 
   let state = null; // last valid { params, modal, exc, version }
   const ctx = {
