@@ -58,7 +58,7 @@ shape: NonlinearShape | null, };
 export type Basis = "full" | "oneMode";
 export type BranchKind = "singleMode" | "twoMode" | "coupled";
 export type CableEnds = "fixed" | "radiating";
-export type CaseStudy = { id: string, name: string, reproduces: string, givesUp: string, params: Params, };
+export type CaseStudy = { id: string, name: string, reproduces: string, givesUp: string, params: Params, service: ServiceExcitation | null, };
 export type Claim = { 
 /**
  * Identifier (module table).
@@ -2003,6 +2003,44 @@ amTwoMode: Array<number>,
  * Amplitude a_n of the single-mode solution at this λ.
  */
 anSingleMode: number, };
+export type ServiceExcitation = { 
+/**
+ * Force amplitude per roller [kN].
+ */
+forceKn: number, 
+/**
+ * λ = F / f_c.
+ */
+lambda: number, 
+/**
+ * Cable speed [m/s].
+ */
+speedMs: number, 
+/**
+ * The same in km/h.
+ */
+speedKmh: number, 
+/**
+ * Interwire distance L_per [m] (`params.lPer`).
+ */
+lPer: number, 
+/**
+ * Ω = 2π V_c t_c / L_per.
+ */
+omega: number, 
+/**
+ * Excitation frequency V_c / L_per [Hz].
+ */
+freqHz: number, 
+/**
+ * The mode (1-based) whose natural frequency is nearest to Ω (for the views that study one
+ * mode).
+ */
+nearestMode: number, 
+/**
+ * Every assumed input, with its source or marked as an assumption.
+ */
+assumptions: Array<string>, };
 export type Shares = "equal" | "pitch";
 export type SpecialKind = "LP" | "BP" | "HB";
 export type StartKind = "rest" | "loadRamp" | "loadPath" | "harmonics" | "given" | "window" | "switch";
