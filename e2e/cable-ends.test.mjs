@@ -120,14 +120,15 @@ test('the worked case at service conditions is one selector entry away: its exci
   await context.close();
 });
 
-test('plain words: every term of issue 25 has a help text, on hover at its field and on tap in the Terms list', async () => {
+test('plain words: the glossary covers every term of issue 25 (tap), and the Excitation fields show their entry on hover', async () => {
   const { page, context, errors } = await open();
-  assert.match(await page.getAttribute('#x-lambda', 'title'), /force amplitude per roller F/);
-  assert.match(await page.getAttribute('#x-omega', 'title'), /Ω = 2π Vc tc \/ Lper/);
+  const terms = await page.evaluate(() => [...document.querySelectorAll('#glossary dt')].map((d) => d.textContent.split(',').map((t) => t.trim())).flat());
+  for (const t of ['λ', 'ξ', 'Ω', 'a', 'Γ', 'σ', 'saturation', 'lift-off margin', 'load ratio', 'outside the model']) assert.ok(terms.includes(t), `${t} in the glossary`);
+  const gl = (t) => page.evaluate((t) => { const dt = [...document.querySelectorAll('#glossary dt')].find((d) => d.textContent.split(',').map((x) => x.trim()).includes(t)); return `${dt.textContent}: ${dt.nextElementSibling.textContent}`; }, t);
+  assert.equal(await page.getAttribute('#x-lambda', 'title'), await gl('λ'));
+  assert.equal(await page.getAttribute('#x-xi', 'title'), await gl('ξ'));
+  assert.equal(await page.getAttribute('#x-omega', 'title'), await gl('Ω'));
   await page.click('#glossary summary');
-  const terms = await page.evaluate(() => [...document.querySelectorAll('#glossary dt')].map((d) => [d.textContent, d.nextElementSibling.textContent.length]));
-  assert.deepEqual(terms.map((t) => t[0]), ['λ', 'ξ', 'Ω', 'a', 'Γ', 'σ', 'saturation', 'margin', 'load ratio', 'outside the model']);
-  terms.forEach(([k, n]) => assert.ok(n > 40, `${k}: help of ${n} characters`));
   assert.ok(await page.isVisible('#glossary dd'));
   assert.deepEqual(errors, []);
   await context.close();

@@ -7,7 +7,7 @@ import { dangerBox, SERVICE_KMH } from './danger.js';
 import { collapsible } from './params.js';
 import { textField } from './controls.js';
 import { numberInput } from './url-state.js';
-import { help, glossaryBox } from './glossary.js';
+import { help } from './glossary.js';
 
 /** Paper values (SPEC §4 / paper §3 and §5.1): not model outputs, they are the case's data. */
 export const PAPER = {
@@ -72,7 +72,7 @@ export class Excitation {
     this.vmax = textField(fs, { id: 'x-vmax', label: 'Service speeds up to', unit: 'km/h', value: String(SERVICE_KMH), onInput: edit });
     this.engNote = el('p', { class: 'hint', id: 'x-eng' });
     this.danger = dangerBox();
-    fs.append(this.engNote, this.danger.element, glossaryBox());
+    fs.append(this.engNote, this.danger.element);
     // defaults read when asked: a worked case's service excitation moves them (setCaseDefaults)
     const d = (k) => () => this.defaults[k];
     url.add('x.mode', numberInput(this.mode.input, { def: d('mode'), integer: true, min: 1 }));
