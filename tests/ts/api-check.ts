@@ -2,7 +2,7 @@
 // this file against the built Node package): the API is typed from the Rust structs, so these
 // uses compile and the `@ts-expect-error` lines must fail to (they would not if a type were any).
 import * as rb from '../../pkg-node/roller_battery.js';
-import type { Params, ModalResult, PrimaryResult, InternalResult, CaseStudy, NonlinearityResult, RollerLoadResult, PaperClaimsResult } from '../../pkg-node/roller_battery.js';
+import type { Params, ModalResult, PrimaryResult, InternalResult, CaseStudy, NonlinearityResult, RollerLoadResult, PaperClaimsResult, FitDampingResult } from '../../pkg-node/roller_battery.js';
 
 const p: Params = rb.defaultParams();
 const tension: number = p.cableTension;
@@ -20,6 +20,13 @@ const ir: InternalResult = rb.internalResonance(p, { m: 1, n: 3, excited: 'n', s
 const lstar: number | undefined = ir.saturation?.lambdaStar;
 const cases: CaseStudy[] = rb.caseStudies();
 const gives: string = cases[0].givesUp;
+// issue 25: the line beyond the battery, the damping per mode, the worked case, fitted dashpots
+const ends: 'fixed' | 'radiating' = p.cableEnds;
+const zetaExact: (number | null)[] = m.dampingRatioExact;
+const spanS: number[] = m.spanSensitivity;
+const serviceKn: number | undefined = cases[0].service?.forceKn;
+const fit: FitDampingResult = rb.fitDamping(p, { ratiosPct: [0.5, 1] });
+const fitted: Params = { ...p, damping: fit.damping };
 const sweep = rb.timeSweep(p, { omega: [0.3, 0.4], n: 3 }, (pg) => pg.done < pg.total);
 const up: number = sweep.up.length;
 // roller loads (issue 13): per point and as a summary, with the static loads in the params
