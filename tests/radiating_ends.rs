@@ -178,3 +178,64 @@ fn radiating_ends_add_the_end_nodes_and_only_the_dashpot() {
     assert_eq!(sr.dof_names()[7], "p1");
     assert_eq!(sr.dof_names()[7 + pf.ne], format!("p{}", pf.ne + 1));
 }
+
+/// The exact paths take the end dashpot: at small λ the harmonic-balance solution of the exact
+/// equations equals the linear response (K − Ω²M + iΩC)⁻¹ λ B(0) with the dashpot in C, and the
+/// time integrator started on that orbit stays on it.
+#[test]
+fn harmonic_balance_and_integrator_carry_the_radiation_damping() {
+    use roller_battery::harmonic::model::{BatteryLoad, BatteryModel};
+    use roller_battery::harmonic::outputs::{full_coefficients, initial_state, state_at};
+    use roller_battery::harmonic::problem::solve_fixed;
+    use roller_battery::harmonic::residual::Hb;
+    use roller_battery::integrator::{GenAlpha, GenAlphaOptions};
+    let mut p = Params::default();
+    p.cable_ends = CableEnds::Radiating;
+    let sys = System::new(&p).unwrap();
+    let lin = Linear::new(&sys);
+    let n = sys.n;
+    let lambda = 1e-7;
+    let m = BatteryModel::new(&sys, &lin, BatteryLoad::rollers(&sys));
+    for w in [0.25, 0.55, 1.3] {
+        // in-phase loads: eq. (7) reads … + λ f0 cos Ωt = 0, so the forcing is −λ f0
+        let (xc, xs) = lin.harmonic_response(w, &(-&lin.f0 * lambda), &DVector::zeros(n)).unwrap();
+        let hb = Hb::new(&m, 5, 32, 1);
+        let z = solve_fixed(&hb, &vec![0.0; hb.dim()], w, lambda, 1e-11, 1e-14, 40).expect("converges").z;
+        let x = full_coefficients(&hb, &z, w, lambda).unwrap();
+        let scale = xc.amax().max(xs.amax());
+        let mut diff: f64 = 0.0;
+        for i in 0..n {
+            diff = diff.max((x[n + i] - xc[i]).abs()).max((x[2 * n + i] - xs[i]).abs());
+        }
+        // and the dashpot matters: without it the response differs
+        let mut lf = lin.clone();
+        for e in [7, 7 + p.ne] {
+            lf.c[(e, e)] -= sys.end_dashpot;
+        }
+        let (xc0, xs0) = lf.harmonic_response(w, &(-&lin.f0 * lambda), &DVector::zeros(n)).unwrap();
+        let effect = (0..n).map(|i| (xc0[i] - xc[i]).abs().max((xs0[i] - xs[i]).abs())).fold(0.0, f64::max);
+        eprintln!("Ω {w}: HB against linear {:.2e}, the dashpot's effect {:.2e} (relative)", diff / scale, effect / scale);
+        assert!(scale > 0.0 && diff < 1e-6 * scale, "Ω {w}: {:e}", diff / scale);
+        assert!(effect > 1e-3 * scale, "Ω {w}: the dashpot changes the response by {:e} only", effect / scale);
+        if w == 0.55 {
+            let h = 5;
+            let (x0, v0) = initial_state(h, &x, n, w);
+            let spp = 400;
+            let per = 2.0 * PI / w;
+            let go = GenAlphaOptions { rho_inf: 0.9, h: per / spp as f64, tol: 1e-12, atol: 1e-18, max_iter: 30, refresh_after: 5 };
+            let mut ig = GenAlpha::new(&sys, &lin, go, lambda, w);
+            ig.set_state(0.0, &x0, &v0).unwrap();
+            let (mut dev, mut xmax) = (0.0f64, 0.0f64);
+            for _ in 0..2 * spp {
+                ig.step().unwrap();
+                let xr = state_at(h, &x, n, (w * ig.t).rem_euclid(2.0 * PI));
+                for i in 0..n {
+                    dev = dev.max((ig.x[i] - xr[i]).abs());
+                    xmax = xmax.max(xr[i].abs());
+                }
+            }
+            eprintln!("integrator on the orbit over 2 periods: deviation {:.2e} relative", dev / xmax);
+            assert!(dev < 1e-3 * xmax, "{:e}", dev / xmax);
+        }
+    }
+}
