@@ -3,7 +3,7 @@
 
 use js_sys::{Array, Float64Array, Object, Reflect};
 use roller_battery::model::Params;
-use roller_battery::wasm::{backbone, case_studies, configuration, default_params, roller_loads, fold_loci, init, internal_resonance, internal_resonance_presets, instability_tongue, modal, modal_forces, nonlinearity, paper_claims, periodic_response, primary_configurations, primary_resonance, time_sweep};
+use roller_battery::wasm::{backbone, case_studies, fit_damping, configuration, default_params, roller_loads, fold_loci, init, internal_resonance, internal_resonance_presets, instability_tongue, modal, modal_forces, nonlinearity, paper_claims, periodic_response, primary_configurations, primary_resonance, time_sweep};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
@@ -987,4 +987,26 @@ fn periodic_response_unilateral_lift_off_from_js() {
     assert!((lift[0].0 - 0.333239).abs() < 2e-6 && (land[0].0 - 0.333704).abs() < 2e-6, "{lift:?} {land:?}");
     // the other special points carry no roller
     assert!(sp.iter().filter(|s| get(s, "kind").as_string().as_deref() == Some("LP")).all(|s| get(&s, "roller").is_undefined()));
+}
+
+#[wasm_bindgen_test]
+fn radiating_ends_and_fitted_damping_through_the_binding() {
+    // issue 25: cableEnds adds the two end nodes and their radiation damping; fitDamping's
+    // dashpots give modal() the ratios asked for; a bad ratio is named
+    let p = defaults();
+    assert_eq!(get(&p, "cableEnds").as_string().as_deref(), Some("fixed"));
+    set(&p, "cableEnds", JsValue::from_str("radiating"));
+    let m = modal(p.clone()).expect("modal, radiating ends");
+    assert_eq!(numbers(&get(&m, "omega")).len(), 32);
+    assert!(numbers(&get(&m, "radiationDampingRatio"))[0] > 0.05);
+    let q = defaults();
+    let r = fit_damping(q.clone(), obj(&[("ratiosPct", Array::of2(&JsValue::from_f64(0.5), &JsValue::from_f64(1.0)).into())])).expect("fitDamping");
+    set(&q, "damping", get(&r, "damping"));
+    let z = numbers(&get(&modal(q.clone()).unwrap(), "dampingRatio"));
+    assert!((z[0] - 0.005).abs() < 1e-9 && (z[1] - 0.01).abs() < 1e-9, "{z:?}");
+    let e = error_message(fit_damping(q, obj(&[("ratiosPct", Array::of1(&JsValue::from_f64(50.0)).into())])));
+    assert!(e.starts_with("options.ratiosPct[0]: must be a damping ratio in [0.01, 30] %"), "{e}");
+    let cs = Array::from(&case_studies().unwrap());
+    let sv = cs.iter().find(|c| get(c, "id").as_string().as_deref() == Some("service-6ms")).expect("the worked case");
+    assert_eq!(get(&get(&sv, "service"), "speedMs").as_f64(), Some(6.0));
 }

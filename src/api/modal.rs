@@ -40,7 +40,7 @@ pub struct ModalResult {
     pub radiation_damping_ratio: Vec<f64>,
     /// Exact damping ratio per mode from the complex eigenvalue s of the damped linear system
     /// assigned to it (ζ = −Re s/|s|, `crate::modal::damped`); null where no underdamped
-    /// eigenvalue was assigned, all null for models above 120 DOFs (not computed).
+    /// eigenvalue was assigned, all null for models above 64 DOFs (not computed).
     pub damping_ratio_exact: Vec<Option<f64>>,
     /// Damped frequency Im s/(2π t_c) [Hz] of that eigenvalue (null as above).
     pub freq_hz_damped: Vec<Option<f64>>,

@@ -30,8 +30,10 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 type C64 = Complex<f64>;
 
-/// Largest model (DOFs) for which the exact damped eigenvalues are computed.
-pub const MAX_EXACT_DOFS: usize = 120;
+/// Largest model (DOFs) for which the exact damped eigenvalues are computed: the cost grows as
+/// N³ (about 3 ms native, 12–17 ms in wasm at N = 32; N = 64 is 8 times that), and modal()
+/// runs on every edit of the page.
+pub const MAX_EXACT_DOFS: usize = 64;
 
 /// |S| from which a mode is said to depend on the truncation of the cable model (a 10 %
 /// longer span moves its frequency by 0.5 % or more).

@@ -859,7 +859,7 @@ radiationDampingRatio: Array<number>,
 /**
  * Exact damping ratio per mode from the complex eigenvalue s of the damped linear system
  * assigned to it (ζ = −Re s/|s|, `crate::modal::damped`); null where no underdamped
- * eigenvalue was assigned, all null for models above 120 DOFs (not computed).
+ * eigenvalue was assigned, all null for models above 64 DOFs (not computed).
  */
 dampingRatioExact: Array<number | null>, 
 /**
