@@ -27,7 +27,7 @@ fn main() {
         if stops {
             p.stops = Stops::on();
         }
-        let o = PeriodicOptions { lambda: 8.27e-3, omega: [0.30, 0.40], harmonics: h, samples: Some(n), max_step, subharmonic: 1, convergence: false, compare: false, ..PeriodicOptions::default() };
+        let o = PeriodicOptions { lambda: 8.27e-3, omega: [0.30, 0.40], harmonics: Some(h), samples: Some(n), max_step, subharmonic: 1, convergence: false, compare: false, ..PeriodicOptions::default() };
         let t0 = Instant::now();
         let mut last = Instant::now();
         let mut by_stage: BTreeMap<&'static str, (f64, usize)> = BTreeMap::new();

@@ -58,7 +58,7 @@ fn main() {
     }
     if on("h25") {
         let g = Rc::new(RefCell::new(Gaps::new()));
-        let _ = with_beat(&g, || periodic_response(&p, &PeriodicOptions { harmonics: 25, omega: [0.30, 0.34], ..Default::default() }, &mut |_| g.borrow_mut().tick()));
+        let _ = with_beat(&g, || periodic_response(&p, &PeriodicOptions { harmonics: Some(25), omega: [0.30, 0.34], ..Default::default() }, &mut |_| g.borrow_mut().tick()));
         g.borrow().print("periodicResponse H = 25, [0.30, 0.34]");
     }
     if on("tongue") {
@@ -95,7 +95,7 @@ fn main() {
             }));
             let ok = match run {
                 0 => periodic_response(&p, &PeriodicOptions::default(), &mut |_| true).map(|r| r.branches.len()).map_err(|e| e.message),
-                1 => periodic_response(&p, &PeriodicOptions { harmonics: 25, ..Default::default() }, &mut |_| true).map(|r| r.branches.len()).map_err(|e| e.message),
+                1 => periodic_response(&p, &PeriodicOptions { harmonics: Some(25), ..Default::default() }, &mut |_| true).map(|r| r.branches.len()).map_err(|e| e.message),
                 _ => instability_tongue(&p, &serde_json::from_str::<TongueOptions>("{}").unwrap(), &mut |_, _| true).map(|r| r.evaluations).map_err(|e| e.message),
             };
             drop(s);

@@ -9,7 +9,7 @@ fn main() {
     let h: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(7);
     let ns: Option<usize> = args.get(4).and_then(|s| s.parse().ok());
     let c = case_studies().into_iter().find(|c| c.id == id).unwrap();
-    let o = PeriodicOptions { continuation: Continuation::Lambda, big_omega: Some(w), lambda_range: [1e-5, 8.27e-3], harmonics: h, samples: ns, max_steps: std::env::var("MS").ok().and_then(|s| s.parse().ok()).unwrap_or(500), stability: false, compare: false, ..Default::default() };
+    let o = PeriodicOptions { continuation: Continuation::Lambda, big_omega: Some(w), lambda_range: [1e-5, 8.27e-3], harmonics: Some(h), samples: ns, max_steps: std::env::var("MS").ok().and_then(|s| s.parse().ok()).unwrap_or(500), stability: false, compare: false, ..Default::default() };
     let t = std::time::Instant::now();
     match periodic_response(&c.params, &o, &mut |_| true) {
         Ok(r) => {

@@ -367,7 +367,9 @@ pub fn time_sweep(#[wasm_bindgen(unchecked_param_type = "Params")] params: JsVal
 /// Per branch, `bigOmega`, `lambda`, `amplitude`, `maxAngle`, `topShare`, `residual` and the
 /// `outputs` are Float64Array, `amplitudes`, `subAmplitudes`, `harmonicContent` Arrays of
 /// Float64Array, `multipliers` an Array (per point) of Float64Array [re0, im0, re1, im1, …],
-/// `stable` and `maxMultiplier` Arrays (null without stability). `onProgress(progress)`
+/// `stable` and `maxMultiplier` Arrays (null without stability), `contact` (per point and
+/// roller: `contactFraction`, `maxGapMm`, `landingForceKn` Arrays of Float64Array(8),
+/// `minForceKn` a Float64Array, `minForceRoller` an Array). `onProgress(progress)`
 /// (optional) is called after every point with `{ branch, points, bigOmega, lambda, stage,
 /// stabilitySteps, harmonics }` and, in between (before the first point, inside a point's
 /// Newton iterations and monodromy), about every 10 ms of work with the last report
@@ -401,7 +403,18 @@ pub fn periodic_response(#[wasm_bindgen(unchecked_param_type = "Params")] params
         let (amps, subs, hc) = (std::mem::take(&mut b.amplitudes), std::mem::take(&mut b.sub_amplitudes), std::mem::take(&mut b.harmonic_content));
         let outs = b.outputs.take();
         let mults = b.multipliers.take();
+        let contact = std::mem::take(&mut b.contact);
         let o = to_js(&b)?;
+        {
+            let q = Object::new();
+            let rows = |v: &[[f64; 8]]| float64_arrays(&v.iter().map(|r| r.to_vec()).collect::<Vec<_>>());
+            set(&q, "contactFraction", &rows(&contact.contact_fraction))?;
+            set(&q, "maxGapMm", &rows(&contact.max_gap_mm))?;
+            set(&q, "landingForceKn", &rows(&contact.landing_force_kn))?;
+            set(&q, "minForceKn", &Float64Array::from(&contact.min_force_kn[..]))?;
+            set(&q, "minForceRoller", &to_js(&contact.min_force_roller)?)?;
+            set(&o, "contact", &q)?;
+        }
         set(&o, "bigOmega", &Float64Array::from(&w[..]))?;
         set(&o, "lambda", &Float64Array::from(&l[..]))?;
         set(&o, "amplitude", &Float64Array::from(&a[..]))?;

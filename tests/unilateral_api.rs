@@ -11,7 +11,7 @@ use roller_battery::model::Params;
 fn unilateral_below_lift_off_equals_bilateral() {
     // λ = 4e−4: below the first lift-off (λ = 6.6e−4 at the mode-1 peak), the rope stays on
     // every roller over the whole window; the same discretization for both laws
-    let o = PeriodicOptions { lambda: 4e-4, omega: [0.33, 0.37], harmonics: 5, samples: Some(32), max_steps: 400, subharmonic: 1, frames_at: Some(0.35), frame_samples: 4, convergence: false, compare: false, ..PeriodicOptions::default() };
+    let o = PeriodicOptions { lambda: 4e-4, omega: [0.33, 0.37], harmonics: Some(5), samples: Some(32), max_steps: 400, subharmonic: 1, frames_at: Some(0.35), frame_samples: 4, convergence: false, compare: false, ..PeriodicOptions::default() };
     let run = |law: ContactLaw| {
         let mut p = Params::default();
         p.contact = law;
@@ -50,7 +50,7 @@ fn lift_off_and_landing_points_carry_their_roller() {
     // the paper's load on the lower branch: the contact force of roller P7 dips below zero over
     // Ω ∈ (0.333239, 0.333704) (docs/VALIDATION.md, the bilateral orbit's margin located by
     // locate_lift_off at H = 7 and H = 21 alike)
-    let o = PeriodicOptions { harmonics: 7, samples: Some(64), omega: [0.330, 0.337], subharmonic: 1, convergence: false, compare: false, ..PeriodicOptions::default() };
+    let o = PeriodicOptions { harmonics: Some(7), samples: Some(64), omega: [0.330, 0.337], subharmonic: 1, convergence: false, compare: false, ..PeriodicOptions::default() };
     let mut p = Params::default();
     p.contact = ContactLaw::Unilateral;
     let t = std::time::Instant::now();

@@ -9,7 +9,8 @@ use super::{check_mode, finite_opt, one, one_f, prepare, ApiError, SweepLoad};
 use crate::harmonic::branch::{continue_branch, BranchError, BranchOptions, HbBranch, LoadPathEnd, SpecialKind, StabilityMethod, Start};
 use crate::harmonic::battery_unilateral::UnilateralBatteryModel;
 use crate::harmonic::model::{BatteryLoad, BatteryModel, HbModel};
-use crate::harmonic::unilateral::contact_samples;
+use crate::harmonic::convergence::{discretization_runs, samples_for, Discretized};
+use crate::harmonic::unilateral::{contact_samples, lift_off_margin};
 use crate::harmonic::outputs::{frames, full_coefficients, solution_outputs};
 use crate::harmonic::problem::{solve_fixed, Free};
 use crate::harmonic::residual::Hb;
@@ -66,11 +67,16 @@ pub struct PeriodicOptions {
     /// Ω window [min, max] for `continuation: "omega"` (default [0.30, 0.40]).
     #[serde(default = "default_omega")]
     pub omega: [f64; 2],
-    /// Highest harmonic H of Ω, in [1, 25] (default 7: converged to 0.1 % in amplitude on the
-    /// default case, README); the Ω/2 branches use 2H harmonics of Ω/2 (the same resolution).
-    #[serde(default = "default_h")]
-    pub harmonics: usize,
-    /// AFT time samples per period of Ω, in [2H + 2, 512] (default 4H + 4).
+    /// Highest harmonic H of Ω: in [1, 25] under `params.contact: "bilateral"` (default 7:
+    /// converged to 0.1 % in amplitude on the default case, README), in [1, 40] under
+    /// "unilateral" (default [`UNILATERAL_HARMONICS`], chosen by measurement, docs/VALIDATION.md
+    /// "Convergence in H and N under unilateral contact"); the Ω/2 branches use 2H harmonics of
+    /// Ω/2 (the same resolution).
+    #[serde(default)]
+    pub harmonics: Option<usize>,
+    /// AFT time samples per period of Ω: in [2H + 2, 512] under the bilateral law (default
+    /// 4H + 4), in [2H + 2, 4096] under the unilateral one (default
+    /// max([`UNILATERAL_SAMPLES`], 4H + 4)).
     #[serde(default)]
     pub samples: Option<usize>,
     /// 1: Ω-periodic responses only; 2 (default): also the Ω/2 subharmonic branches that
@@ -144,7 +150,9 @@ pub struct PeriodicOptions {
     #[serde(default = "default_max_angle")]
     pub max_angle: f64,
     /// Re-solve the largest-amplitude point with H + 2 harmonics and report the change
-    /// (default true).
+    /// (default true); under the unilateral law also the report of H against H + ΔH and N
+    /// against 2N on the amplitude and the smallest contact force at that point and at the
+    /// point with the most contact loss (`convergence.unilateral`).
     #[serde(default = "yes")]
     pub convergence: bool,
 }
@@ -203,7 +211,7 @@ impl Default for PeriodicOptions {
         profile_mm: None,
         xi: 1.0,
         omega: default_omega(),
-        harmonics: default_h(),
+        harmonics: None,
         samples: None,
         subharmonic: 2,
         load: SweepLoad::Rollers,
@@ -279,6 +287,9 @@ pub struct PeriodicBranch {
     pub top_share: Vec<f64>,
     /// Contact forces of the rollers per point (exact state over the period).
     pub rollers: super::loads::RollerSeries,
+    /// Contact events per point and roller over the period (the definitions of timeSweep's
+    /// `events`; under the bilateral law those of the unclipped force).
+    pub contact: ContactSeries,
     /// Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
     /// when undecided (a multiplier within its error of the unit circle: a bifurcation point,
     /// or the step cap) or without stability. At a point whose monodromy was skipped
@@ -317,6 +328,67 @@ pub struct PeriodicBranch {
     pub rejected: usize,
     /// Jacobian evaluations.
     pub jacobians: usize,
+}
+
+/// Per point of a branch, per roller P1..P8: the contact over the period of the exact
+/// periodic state, from [`CONTACT_SAMPLES`]·ν instants per base period with the definitions of
+/// timeSweep's `events` ([`crate::integrator::generalized_alpha::EventStats::of_periodic`],
+/// [`crate::integrator::sweep::ContactReport`]).
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[derive(Clone, Debug, Default, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ContactSeries {
+    /// Fraction of the period each roller is in contact (N_i ≥ 0), in [0, 1] (8 per point).
+    #[cfg_attr(test, ts(type = "Float64Array[]"))]
+    pub contact_fraction: Vec<[f64; 8]>,
+    /// Largest separation gap of each roller from the rope beyond the unloaded lining [mm]
+    /// (the negative part of `N_i,static/k_i + L Δ_i`; 0 while in contact).
+    #[cfg_attr(test, ts(type = "Float64Array[]"))]
+    pub max_gap_mm: Vec<[f64; 8]>,
+    /// Largest contact force N_i [kN] in the contact phases that begin with a landing (0: the
+    /// roller does not leave the rope).
+    #[cfg_attr(test, ts(type = "Float64Array[]"))]
+    pub landing_force_kn: Vec<[f64; 8]>,
+    /// Smallest contact force over the period and the rollers [kN] (the law's: 0 where a
+    /// roller is lifted under the unilateral law, the unclipped value under the bilateral one).
+    #[cfg_attr(test, ts(type = "Float64Array"))]
+    pub min_force_kn: Vec<f64>,
+    /// Its roller (1–8).
+    pub min_force_roller: Vec<usize>,
+}
+
+/// Instants per base period of the per-point contact events ([`ContactSeries`]).
+pub const CONTACT_SAMPLES: usize = 512;
+
+impl ContactSeries {
+    /// Appends the point with full coefficients `x` (H harmonics of Ω/ν) at (Ω, λ), and its
+    /// roller stats `st` (for the smallest force).
+    #[allow(clippy::too_many_arguments)]
+    fn push(&mut self, sys: &crate::model::System, h: usize, x: &[f64], big_omega: f64, lambda: f64, nu: usize, st: &crate::loads::RollerStats) {
+        let n = sys.n;
+        let k = CONTACT_SAMPLES * nu;
+        let wb = big_omega / nu as f64;
+        let samples: Vec<(Vec<f64>, Vec<f64>, [f64; 8])> = (0..k)
+            .map(|j| {
+                let tau = 2.0 * std::f64::consts::PI * j as f64 / k as f64;
+                let (mut xs, mut vs) = (vec![0.0; n], vec![0.0; n]);
+                crate::harmonic::basis::eval_coefficients(h, x, n, tau, 0, &mut xs);
+                crate::harmonic::basis::eval_coefficients(h, x, n, tau, 1, &mut vs);
+                vs.iter_mut().for_each(|v| *v *= wb);
+                // t = τ/ω_b: the roller values (profile offsets) at Ωt = ν τ
+                let f = sys.roller_loads(lambda, big_omega, tau / wb);
+                (xs, vs, f)
+            })
+            .collect();
+        let e = crate::integrator::generalized_alpha::EventStats::of_periodic(sys, 2.0 * std::f64::consts::PI / wb, &samples);
+        let r = crate::integrator::sweep::ContactReport::of(sys, &e, 1);
+        self.contact_fraction.push(r.contact_fraction);
+        self.max_gap_mm.push(r.max_gap_mm);
+        self.landing_force_kn.push(r.landing_force_kn);
+        let (i, v) = st.min.iter().enumerate().fold((0, f64::INFINITY), |b, (i, &v)| if v < b.1 { (i, v) } else { b });
+        self.min_force_kn.push(v * 1e-3);
+        self.min_force_roller.push(i + 1);
+    }
 }
 
 /// A special point.
@@ -371,6 +443,71 @@ pub struct Convergence {
     pub relative_change: Option<f64>,
     /// Largest top-harmonic share over all points.
     pub top_share_max: f64,
+    /// Under `params.contact: "unilateral"`: H against H + ΔH and N against 2N on the
+    /// amplitude and on the smallest contact force (absent under the bilateral law).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(test, ts(optional))]
+    pub unilateral: Option<UnilateralConvergence>,
+}
+
+/// The discretization report under the unilateral law ([`crate::harmonic::convergence`]): at
+/// each point checked, the solution re-solved by Newton at fixed (Ω, λ) with (H + ΔH, N) and
+/// with (H, 2N).
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct UnilateralConvergence {
+    /// ΔH of the harmonics check ([`UNILATERAL_HARMONICS_STEP`]).
+    pub harmonics_step: usize,
+    /// Relative change below which a point is converged (0.005).
+    pub tolerance: f64,
+    /// The points checked: the largest amplitude (the same point as the H + 2 check), and the
+    /// point of branch 0 with the most contact loss (the most negative smallest unclipped
+    /// contact force) farther than 2 % of the range from its special points, if any point
+    /// loses contact.
+    pub points: Vec<DiscretizationCheck>,
+    /// Every point converged (false if one is not, or could not be re-solved).
+    pub converged: bool,
+}
+
+/// One point of [`UnilateralConvergence`].
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct DiscretizationCheck {
+    /// "largestAmplitude" or "contactLoss".
+    pub point: String,
+    /// Branch (0) and point index.
+    pub branch: usize,
+    /// Point index.
+    pub index: usize,
+    /// Ω.
+    pub big_omega: f64,
+    /// λ.
+    pub lambda: f64,
+    /// H of the three runs: H, H + ΔH, H.
+    pub harmonics: [usize; 3],
+    /// N of the three runs: N, N (4(H + ΔH) + 4 if N ≤ 2(H + ΔH)), 2N.
+    pub samples: [usize; 3],
+    /// Amplitude at Ω of `mode` in the three runs (null where a re-solve did not converge).
+    pub amplitude: [Option<f64>; 3],
+    /// The smallest unclipped contact force over the period and the rollers [kN]
+    /// (N_i,static + K_i f_c Δ_i; < 0: the roller is lifted off over part of the period) in the
+    /// three runs (null where a re-solve did not converge).
+    pub min_force_kn: [Option<f64>; 3],
+    /// The roller (1–8) of that smallest force at (H, N).
+    pub roller: usize,
+    /// |a(H + ΔH, N) − a(H, N)| / a(H, N).
+    pub amplitude_change_h: Option<f64>,
+    /// |a(H, 2N) − a(H, N)| / a(H, N).
+    pub amplitude_change_n: Option<f64>,
+    /// |min N(H + ΔH, N) − min N(H, N)| / N_static of the roller (the static load is the
+    /// scale: near grazing the smallest force itself is ≈ 0).
+    pub min_force_change_h: Option<f64>,
+    /// |min N(H, 2N) − min N(H, N)| / N_static of the roller.
+    pub min_force_change_n: Option<f64>,
+    /// All four changes ≤ `tolerance` (false also when a re-solve did not converge).
+    pub converged: bool,
 }
 
 /// The asymptotic FRC against the exact stable branch.
@@ -496,7 +633,7 @@ impl PeriodicProgress {
             Continuation::Omega => (o.omega[0], o.lambda),
             Continuation::Lambda => (o.big_omega.unwrap_or(o.omega[0]), o.lambda_range[0]),
         };
-        PeriodicProgress { branch: 0, points: 0, big_omega, lambda, stage: "start", stability_steps: 0, harmonics: o.harmonics }
+        PeriodicProgress { branch: 0, points: 0, big_omega, lambda, stage: "start", stability_steps: 0, harmonics: o.harmonics.unwrap_or_else(default_h) }
     }
 
     /// Whether it reports an added point (always forwarded; the others may be throttled).
@@ -511,7 +648,7 @@ struct Checked {
     n: usize,
 }
 
-fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
+fn check(o: &PeriodicOptions, nmodes: usize, unilateral: bool) -> Result<Checked, ApiError> {
     check_mode("options.mode", o.mode, nmodes)?;
     let modes = o.modes.clone().unwrap_or_else(|| vec![o.mode]);
     if modes.is_empty() || modes.len() > nmodes {
@@ -520,13 +657,17 @@ fn check(o: &PeriodicOptions, nmodes: usize) -> Result<Checked, ApiError> {
     for (i, &m) in modes.iter().enumerate() {
         check_mode(&format!("options.modes[{i}]"), m, nmodes)?;
     }
-    if o.harmonics < 1 || o.harmonics > 25 {
-        return Err(ApiError::option("options.harmonics", format!("must be an integer in [1, 25] (got {})", num(o.harmonics as f64))));
+    // the ranges and defaults of H and N by contact law (issue 23: the kinks of the clipped
+    // force need more harmonics and samples once contact is lost; docs/VALIDATION.md)
+    let (h_max, n_max, h_default) = if unilateral { (40, 4096, UNILATERAL_HARMONICS) } else { (25, 512, default_h()) };
+    let law = if unilateral { "under params.contact \"unilateral\"" } else { "under params.contact \"bilateral\"" };
+    let h = o.harmonics.unwrap_or(h_default);
+    if h < 1 || h > h_max {
+        return Err(ApiError::option("options.harmonics", format!("must be an integer in [1, {h_max}] {law} (got {})", num(h as f64))));
     }
-    let h = o.harmonics;
-    let n = o.samples.unwrap_or(4 * h + 4);
-    if n < 2 * h + 2 || n > 512 {
-        return Err(ApiError::option("options.samples", format!("must lie in [2H + 2, 512] = [{}, 512] (got {})", 2 * h + 2, num(n as f64))));
+    let n = o.samples.unwrap_or(if unilateral { UNILATERAL_SAMPLES.max(4 * h + 4) } else { 4 * h + 4 });
+    if n < 2 * h + 2 || n > n_max {
+        return Err(ApiError::option("options.samples", format!("must lie in [2H + 2, {n_max}] = [{}, {n_max}] {law} (got {})", 2 * h + 2, num(n as f64))));
     }
     if o.subharmonic != 1 && o.subharmonic != 2 {
         return Err(ApiError::option("options.subharmonic", format!("must be 1 or 2 (got {})", num(o.subharmonic as f64))));
@@ -649,12 +790,8 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
     let p = &o.load.params(p);
     let c0 = prepare(p)?;
     let nmodes = c0.sys.n;
-    let mut ck = check(o, nmodes)?;
     let unilateral = p.contact == crate::model::params::ContactLaw::Unilateral;
-    if unilateral && o.samples.is_none() {
-        // the clipped force's kinks: N = 512 (2⁹) time samples unless given (module doc)
-        ck.n = UNILATERAL_SAMPLES.max(4 * ck.h + 4);
-    }
+    let ck = check(o, nmodes, unilateral)?;
     let mut pr = if o.xi == 1.0 { c0 } else { prepare(&damping_scaled(p, o.xi))? };
     if ex.profile {
         pr.sys.set_profile_excitation();
@@ -674,8 +811,19 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
 }
 
 /// AFT samples per period under `params.contact: "unilateral"` when `options.samples` is not
-/// given (the kinks of the clipped force need N ≫ 4H + 4; issue 23: ≥ 2⁹ with contact loss).
+/// given (the kinks of the clipped force need N ≫ 4H + 4; issue 23: ≥ 2⁹ with contact loss;
+/// measured in docs/VALIDATION.md "Convergence in H and N under unilateral contact").
 pub const UNILATERAL_SAMPLES: usize = 512;
+
+/// Harmonics H under `params.contact: "unilateral"` when `options.harmonics` is not given
+/// (measured in docs/VALIDATION.md "Convergence in H and N under unilateral contact").
+pub const UNILATERAL_HARMONICS: usize = 21;
+
+/// ΔH of the unilateral convergence report (H against H + ΔH).
+pub const UNILATERAL_HARMONICS_STEP: usize = 10;
+
+/// Relative change below which the unilateral convergence report calls a point converged.
+pub const UNILATERAL_TOLERANCE: f64 = 5e-3;
 
 /// [`periodic_response`] on the harmonic-balance model `model` (the bilateral
 /// [`BatteryModel`], or [`UnilateralBatteryModel`] under the unilateral law).
@@ -773,6 +921,7 @@ fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super
             max_angle: vec![],
             top_share: vec![],
             rollers: Default::default(),
+            contact: Default::default(),
             stable: vec![],
             verdict: vec![],
             max_multiplier: vec![],
@@ -813,6 +962,7 @@ fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super
             out.max_angle.push(so.max_angle);
             out.top_share.push(so.top_share);
             stats.push(law.stats(&so.contact));
+            out.contact.push(sys, hh, &x, pt.big_omega, pt.lambda, nu, stats.last().expect("pushed"));
             out.stable.push(pt.stable);
             out.verdict.push(pt.verdict);
             out.multiplier_error.push(pt.multiplier_error);
@@ -880,7 +1030,25 @@ fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super
         }
         found.map(|(idx, check)| {
             let amp = b.amplitude[idx];
+            let unilateral = (model.n_contacts() > 0).then(|| {
+                // the point with the most contact loss among those away from special points
+                let loss = cands
+                    .iter()
+                    .filter_map(|&i| {
+                        let pt = &raw[0].0.points[i];
+                        lift_off_margin(&hb, &pt.z, pt.big_omega, pt.lambda).map(|m| (i, m.0))
+                    })
+                    .filter(|&(_, m)| m < 0.0)
+                    .min_by(|a, b| a.1.total_cmp(&b.1))
+                    .map(|(i, _)| i);
+                let mut points = vec![discretization_check(sys, &hb, &raw[0].0.points[idx], idx, "largestAmplitude", &mpsi[nm])];
+                if let Some(i) = loss.filter(|&i| i != idx) {
+                    points.push(discretization_check(sys, &hb, &raw[0].0.points[i], i, "contactLoss", &mpsi[nm]));
+                }
+                UnilateralConvergence { harmonics_step: UNILATERAL_HARMONICS_STEP, tolerance: UNILATERAL_TOLERANCE, converged: points.iter().all(|c| c.converged), points }
+            });
             Convergence {
+                unilateral,
                 harmonics: ck.h,
                 check_harmonics: h2,
                 branch: 0,
@@ -1022,6 +1190,48 @@ fn states_at<M: HbModel>(sys: &crate::model::System, law: &crate::loads::Contact
         }
     }
     out
+}
+
+/// The unilateral convergence report at the point `pt` (index `idx`) of branch 0
+/// ([`crate::harmonic::convergence::discretization_runs`] with ΔH =
+/// [`UNILATERAL_HARMONICS_STEP`] on the amplitude at Ω of the mode of `mpsi` = M0 ψ).
+fn discretization_check<M: HbModel>(sys: &crate::model::System, hb: &Hb<M>, pt: &crate::harmonic::branch::HbPoint, idx: usize, what: &str, mpsi: &DVector<f64>) -> DiscretizationCheck {
+    let (w, l) = (pt.big_omega, pt.lambda);
+    let n = sys.n;
+    let amplitude = |b: &Hb<M>, z: &[f64]| -> Option<f64> {
+        let x = full_coefficients(b, z, w, l).ok()?;
+        let proj = |sl: usize| (0..n).map(|i| mpsi[i] * x[sl * n + i]).sum::<f64>();
+        Some(proj(1).hypot(proj(2)))
+    };
+    let roller = lift_off_margin(hb, &pt.z, w, l).map_or(0, |m| m.1);
+    let runs = discretization_runs(hb, &pt.z, w, l, UNILATERAL_HARMONICS_STEP, true, &amplitude);
+    let (h, nn) = (hb.basis.h, hb.basis.n);
+    let h2 = h + UNILATERAL_HARMONICS_STEP;
+    let kn = sys.scales.force * 1e-3;
+    let n_static = sys.preload[roller].abs().max(1e-300);
+    let change = |k: usize, f: &dyn Fn(&Discretized, &Discretized) -> f64| Some(f(runs[k].as_ref()?, runs[0].as_ref()?));
+    let amp_rel = |x: &Discretized, b: &Discretized| (x.amplitude - b.amplitude).abs() / b.amplitude.abs();
+    let force_rel = |x: &Discretized, b: &Discretized| (x.margin - b.margin).abs() / n_static;
+    let (amplitude_change_h, amplitude_change_n) = (change(1, &amp_rel), change(2, &amp_rel));
+    let (min_force_change_h, min_force_change_n) = (change(1, &force_rel), change(2, &force_rel));
+    let converged = [amplitude_change_h, amplitude_change_n, min_force_change_h, min_force_change_n].iter().all(|c| c.is_some_and(|v| v <= UNILATERAL_TOLERANCE));
+    DiscretizationCheck {
+        point: what.into(),
+        branch: 0,
+        index: idx,
+        big_omega: w,
+        lambda: l,
+        harmonics: [h, h2, h],
+        samples: [nn, samples_for(h, nn, UNILATERAL_HARMONICS_STEP), 2 * nn],
+        amplitude: runs.map(|r| r.map(|r| r.amplitude)),
+        min_force_kn: runs.map(|r| r.map(|r| r.margin * kn)),
+        roller: roller + 1,
+        amplitude_change_h,
+        amplitude_change_n,
+        min_force_change_h,
+        min_force_change_n,
+        converged,
+    }
 }
 
 /// Why a branch of a model with contacts ended before its range (a named reason, issue 26):

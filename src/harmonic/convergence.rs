@@ -55,22 +55,17 @@ pub fn harmonic_amplitude(z: &[f64], nq: usize, k: usize, i: usize) -> f64 {
 /// harmonic k of coordinate i (module doc); None if a re-solve fails (each: Newton to 1e−12,
 /// at most 40 iterations).
 pub fn convergence_report<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f64, lambda: f64, dh: usize, k: usize, i: usize) -> Option<ConvergenceReport> {
-    let model = hb.model;
-    let nq = model.nq();
-    let (h, n) = (hb.basis.h, hb.basis.n);
-    let scale = z.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-12);
-    let run = |b: &Hb<M>, z: &[f64]| -> Option<Discretized> {
-        let mut zz = z.to_vec();
-        zz.resize(b.dim(), 0.0);
-        let s = solve_fixed(b, &zz, big_omega, lambda, 1e-12, scale, 40)?;
-        let margin = lift_off_margin(b, &s.z, big_omega, lambda)?.0;
-        Some(Discretized { h: b.basis.h, n: b.basis.n, amplitude: harmonic_amplitude(&s.z, nq, k, i), margin })
-    };
-    let base = run(hb, z)?;
-    // more harmonics on the same N (the default rule's N if N is too small for H + ΔH)
-    let n_h = if n > 2 * (h + dh) { n } else { super::options::default_samples(h + dh) };
-    let more_h = run(&Hb::new(model, h + dh, n_h, hb.nu), z)?;
-    let more_n = run(&Hb::new(model, h, 2 * n, hb.nu), z)?;
+    let nq = hb.model.nq();
+    convergence_report_by(hb, z, big_omega, lambda, dh, false, &|_, z| Some(harmonic_amplitude(z, nq, k, i)))
+}
+
+/// [`convergence_report`] for any amplitude `amplitude(hb, z)` of a solution z of `hb` (e.g. a
+/// modal amplitude of the full coefficients; None: not available, the report is None).
+/// `damped`: a re-solve whose undamped Newton fails is retried by the damped Newton of
+/// [`super::damped_newton`] (at most 60 iterations; stiff contacts near grazing).
+pub fn convergence_report_by<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f64, lambda: f64, dh: usize, damped: bool, amplitude: &dyn Fn(&Hb<M>, &[f64]) -> Option<f64>) -> Option<ConvergenceReport> {
+    let [base, more_h, more_n] = discretization_runs(hb, z, big_omega, lambda, dh, damped, amplitude);
+    let (base, more_h, more_n) = (base?, more_h?, more_n?);
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
     Some(ConvergenceReport {
         runs: [base, more_h, more_n],
@@ -79,4 +74,31 @@ pub fn convergence_report<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega
         margin_h: rel(more_h.margin, base.margin),
         margin_n: rel(more_n.margin, base.margin),
     })
+}
+
+/// The three runs of the report at (H, N), (H + ΔH, N_h), (H, 2N) (N_h = N if N > 2(H + ΔH),
+/// else the default rule's), each None if its Newton fails (the second and third start from
+/// z, zero-padded).
+pub fn discretization_runs<M: Contacts + ?Sized>(hb: &Hb<M>, z: &[f64], big_omega: f64, lambda: f64, dh: usize, damped: bool, amplitude: &dyn Fn(&Hb<M>, &[f64]) -> Option<f64>) -> [Option<Discretized>; 3] {
+    let model = hb.model;
+    let (h, n) = (hb.basis.h, hb.basis.n);
+    let scale = z.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-12);
+    let run = |b: &Hb<M>, z: &[f64]| -> Option<Discretized> {
+        let mut zz = z.to_vec();
+        zz.resize(b.dim(), 0.0);
+        let s = solve_fixed(b, &zz, big_omega, lambda, 1e-12, scale, 40).or_else(|| if damped { super::damped_newton::solve_damped(b, &zz, big_omega, lambda, 1e-12, 1e-9, scale, 60) } else { None })?;
+        let margin = lift_off_margin(b, &s.z, big_omega, lambda)?.0;
+        Some(Discretized { h: b.basis.h, n: b.basis.n, amplitude: amplitude(b, &s.z)?, margin })
+    };
+    // more harmonics on the same N (the default rule's N if N is too small for H + ΔH)
+    [run(hb, z), run(&Hb::new(model, h + dh, samples_for(h, n, dh), hb.nu), z), run(&Hb::new(model, h, 2 * n, hb.nu), z)]
+}
+
+/// N of the run with H + ΔH: N if N > 2(H + ΔH), else the default rule's for H + ΔH.
+pub fn samples_for(h: usize, n: usize, dh: usize) -> usize {
+    if n > 2 * (h + dh) {
+        n
+    } else {
+        super::options::default_samples(h + dh)
+    }
 }

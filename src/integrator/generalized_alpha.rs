@@ -246,6 +246,27 @@ impl EventStats {
     }
 }
 
+impl EventStats {
+    /// The events of one period of a periodic motion (e.g. a harmonic-balance orbit) from
+    /// `samples` = (x, ẋ, roller values f) at K evenly spaced instants over the period `period`,
+    /// with the definitions of the integrator's pieces ([`Self::add`]): the samples are passed
+    /// twice, the first pass only to set the contact phases at the start of the period (so a
+    /// landing of the periodic motion counts wherever the period is cut); the counters are those
+    /// of the second pass. The gap and forces are the samples' extremes (no refinement).
+    pub fn of_periodic(sys: &System, period: f64, samples: &[(Vec<f64>, Vec<f64>, [f64; 8])]) -> EventStats {
+        let dt = period / samples.len().max(1) as f64;
+        let mut e = EventStats::default();
+        for (x, v, f) in samples {
+            e.add(sys, dt, x, v, f);
+        }
+        let mut e = EventStats { landed: e.landed, prev: e.prev, ..EventStats::default() };
+        for (x, v, f) in samples {
+            e.add(sys, dt, x, v, f);
+        }
+        e
+    }
+}
+
 /// A state to go back to (a step retaken up to a switching instant).
 struct Snapshot {
     t: f64,

@@ -197,6 +197,30 @@ stopImpactsPerPeriod: [number, number, number, number, number, number, number],
  * Largest end-stop moment of each hinge [kN m] (0: never engaged).
  */
 stopPeakMomentKnm: [number, number, number, number, number, number, number], };
+export type ContactSeries = { 
+/**
+ * Fraction of the period each roller is in contact (N_i ≥ 0), in [0, 1] (8 per point).
+ */
+contactFraction: Float64Array[], 
+/**
+ * Largest separation gap of each roller from the rope beyond the unloaded lining [mm]
+ * (the negative part of `N_i,static/k_i + L Δ_i`; 0 while in contact).
+ */
+maxGapMm: Float64Array[], 
+/**
+ * Largest contact force N_i [kN] in the contact phases that begin with a landing (0: the
+ * roller does not leave the rope).
+ */
+landingForceKn: Float64Array[], 
+/**
+ * Smallest contact force over the period and the rollers [kN] (the law's: 0 where a
+ * roller is lifted under the unilateral law, the unclipped value under the bilateral one).
+ */
+minForceKn: Float64Array, 
+/**
+ * Its roller (1–8).
+ */
+minForceRoller: Array<number>, };
 export type Continuation = "omega" | "lambda";
 export type Convergence = { 
 /**
@@ -231,7 +255,12 @@ relativeChange: number | null,
 /**
  * Largest top-harmonic share over all points.
  */
-topShareMax: number, };
+topShareMax: number, 
+/**
+ * Under `params.contact: "unilateral"`: H against H + ΔH and N against 2N on the
+ * amplitude and on the smallest contact force (absent under the bilateral law).
+ */
+unilateral?: UnilateralConvergence, };
 export type Damping = { 
 /**
  * Rotational damping of the balancers A1..A4 [N·m·s/rad], each 0 or in [1e−9, 1e9].
@@ -254,6 +283,70 @@ cable: number,
  */
 beam: number, };
 export type Direction = "up" | "down" | "both";
+export type DiscretizationCheck = { 
+/**
+ * "largestAmplitude" or "contactLoss".
+ */
+point: string, 
+/**
+ * Branch (0) and point index.
+ */
+branch: number, 
+/**
+ * Point index.
+ */
+index: number, 
+/**
+ * Ω.
+ */
+bigOmega: number, 
+/**
+ * λ.
+ */
+lambda: number, 
+/**
+ * H of the three runs: H, H + ΔH, H.
+ */
+harmonics: [number, number, number], 
+/**
+ * N of the three runs: N, N (4(H + ΔH) + 4 if N ≤ 2(H + ΔH)), 2N.
+ */
+samples: [number, number, number], 
+/**
+ * Amplitude at Ω of `mode` in the three runs (null where a re-solve did not converge).
+ */
+amplitude: [number | null, number | null, number | null], 
+/**
+ * The smallest unclipped contact force over the period and the rollers [kN]
+ * (N_i,static + K_i f_c Δ_i; < 0: the roller is lifted off over part of the period) in the
+ * three runs (null where a re-solve did not converge).
+ */
+minForceKn: [number | null, number | null, number | null], 
+/**
+ * The roller (1–8) of that smallest force at (H, N).
+ */
+roller: number, 
+/**
+ * |a(H + ΔH, N) − a(H, N)| / a(H, N).
+ */
+amplitudeChangeH: number | null, 
+/**
+ * |a(H, 2N) − a(H, N)| / a(H, N).
+ */
+amplitudeChangeN: number | null, 
+/**
+ * |min N(H + ΔH, N) − min N(H, N)| / N_static of the roller (the static load is the
+ * scale: near grazing the smallest force itself is ≈ 0).
+ */
+minForceChangeH: number | null, 
+/**
+ * |min N(H, 2N) − min N(H, N)| / N_static of the roller.
+ */
+minForceChangeN: number | null, 
+/**
+ * All four changes ≤ `tolerance` (false also when a re-solve did not converge).
+ */
+converged: boolean, };
 export type ExcitedMode = "m" | "n";
 export type Extreme = { 
 /**
@@ -1157,6 +1250,11 @@ topShare: Float64Array,
  */
 rollers: RollerSeries, 
 /**
+ * Contact events per point and roller over the period (the definitions of timeSweep's
+ * `events`; under the bilateral law those of the unclipped force).
+ */
+contact: ContactSeries, 
+/**
  * Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
  * when undecided (a multiplier within its error of the unit circle: a bifurcation point,
  * or the step cap) or without stability. At a point whose monodromy was skipped
@@ -1255,12 +1353,17 @@ xi: number,
  */
 omega: [number, number], 
 /**
- * Highest harmonic H of Ω, in [1, 25] (default 7: converged to 0.1 % in amplitude on the
- * default case, README); the Ω/2 branches use 2H harmonics of Ω/2 (the same resolution).
+ * Highest harmonic H of Ω: in [1, 25] under `params.contact: "bilateral"` (default 7:
+ * converged to 0.1 % in amplitude on the default case, README), in [1, 40] under
+ * "unilateral" (default [`UNILATERAL_HARMONICS`], chosen by measurement, docs/VALIDATION.md
+ * "Convergence in H and N under unilateral contact"); the Ω/2 branches use 2H harmonics of
+ * Ω/2 (the same resolution).
  */
-harmonics: number, 
+harmonics: number | null, 
 /**
- * AFT time samples per period of Ω, in [2H + 2, 512] (default 4H + 4).
+ * AFT time samples per period of Ω: in [2H + 2, 512] under the bilateral law (default
+ * 4H + 4), in [2H + 2, 4096] under the unilateral one (default
+ * max([`UNILATERAL_SAMPLES`], 4H + 4)).
  */
 samples: number | null, 
 /**
@@ -1353,7 +1456,9 @@ tolerance: number,
 maxAngle: number, 
 /**
  * Re-solve the largest-amplitude point with H + 2 harmonics and report the change
- * (default true).
+ * (default true); under the unilateral law also the report of H against H + ΔH and N
+ * against 2N on the amplitude and the smallest contact force at that point and at the
+ * point with the most contact loss (`convergence.unilateral`).
  */
 convergence: boolean, };
 export type PeriodicParent = { 
@@ -2288,4 +2393,24 @@ lambda: number,
  * asymptotic one).
  */
 amplitudeN: number, };
+export type UnilateralConvergence = { 
+/**
+ * ΔH of the harmonics check ([`UNILATERAL_HARMONICS_STEP`]).
+ */
+harmonicsStep: number, 
+/**
+ * Relative change below which a point is converged (0.005).
+ */
+tolerance: number, 
+/**
+ * The points checked: the largest amplitude (the same point as the H + 2 check), and the
+ * point of branch 0 with the most contact loss (the most negative smallest unclipped
+ * contact force) farther than 2 % of the range from its special points, if any point
+ * loses contact.
+ */
+points: Array<DiscretizationCheck>, 
+/**
+ * Every point converged (false if one is not, or could not be re-solved).
+ */
+converged: boolean, };
 export type Verdict = "stable" | "unstable" | "undecided";
