@@ -59,6 +59,16 @@ test('unilateral contact: the exact curve with lift-off / landing of roller P7 l
   assert.match(await page.textContent('#pr-exact-summary'), /Unilateral contact .*lift-off P7 at Ω = 0\.3332.*landing P7 at Ω = 0\.3337/);
   assert.match(await page.textContent('[data-plot-id="pr.frc"] .plot-note'), /Unilateral contact: the purple curve is the exact response/);
   await page.screenshot({ path: join(SHOTS, 'primary-unilateral.png'), fullPage: true });
+  // the Roller loads view: the exact response's separation gap and landing force per roller
+  // (branch hbconv; P7 leaves the rope inside the dip)
+  await page.click('#tab-loads');
+  await settled(page);
+  const rl = await page.textContent('#rl-summary');
+  const mx = /Unilateral contact, exact periodic responses \(H = 7, (\d+) of (\d+) points with a roller off the rope\): largest separation gap per roller P1…P8 ([^m]+) mm; largest landing force ([^k]+) kN/.exec(rl);
+  assert.ok(mx, rl.slice(0, 2000));
+  const [gapX, landX] = [mx[3], mx[4]].map((t) => t.split(', ').map(Number));
+  assert.equal(gapX.length, 8);
+  assert.ok(Number(mx[1]) >= 1 && gapX[6] > 0 && landX[6] > 0 && gapX.every((g) => g >= 0), mx[0]);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -988,3 +988,38 @@ fn periodic_response_unilateral_lift_off_from_js() {
     // the other special points carry no roller
     assert!(sp.iter().filter(|s| get(s, "kind").as_string().as_deref() == Some("LP")).all(|s| get(&s, "roller").is_undefined()));
 }
+
+/// `periodicResponse` under the unilateral law from JS (branch `hbconv`): the per-point
+/// contact events as Float64Arrays (roller P7 leaves the rope inside the lower-branch dip), the
+/// convergence report of H against H + 10 and N against 2N, and H beyond the bilateral cap
+/// refused by name with the unilateral range.
+#[wasm_bindgen_test]
+fn periodic_response_unilateral_contact_outputs_from_js() {
+    let p = defaults();
+    set(&p, "contact", "unilateral".into());
+    let o = obj(&[("harmonics", 7.into()), ("samples", 128.into()), ("stability", false.into()), ("omega", Array::of2(&0.330.into(), &0.337.into()).into()), ("compare", false.into()), ("subharmonic", 1.into())]);
+    let r = periodic_response(p.clone(), o, JsValue::UNDEFINED).expect("periodicResponse unilateral");
+    let b0 = Array::from(&get(&r, "branches")).get(0);
+    let n = f64s(&get(&b0, "bigOmega")).len();
+    let c = get(&b0, "contact");
+    let rows = |k: &str| Array::from(&get(&c, k)).iter().map(|v| f64s(&v)).collect::<Vec<_>>();
+    let (frac, gap, land) = (rows("contactFraction"), rows("maxGapMm"), rows("landingForceKn"));
+    let minf = f64s(&get(&c, "minForceKn"));
+    assert_eq!((frac.len(), gap.len(), land.len(), minf.len()), (n, n, n, n));
+    assert!(frac.iter().chain(&gap).chain(&land).all(|r| r.len() == 8));
+    // some point of the dip: P7 off the rope over part of the period, a gap and a landing
+    let lifted: Vec<usize> = (0..n).filter(|&i| frac[i][6] < 1.0).collect();
+    assert!(!lifted.is_empty());
+    for &i in &lifted {
+        assert!(gap[i][6] > 0.0 && land[i][6] > 0.0 && minf[i] == 0.0, "point {i}: {:?} {:?} {}", gap[i], land[i], minf[i]);
+    }
+    assert!((0..n).filter(|i| !lifted.contains(i)).all(|i| gap[i].iter().all(|&g| g == 0.0) && minf[i] > 0.0));
+    let u = get(&get(&r, "convergence"), "unilateral");
+    assert_eq!(get(&u, "harmonicsStep").as_f64(), Some(10.0));
+    let pts = Array::from(&get(&u, "points"));
+    assert_eq!(get(&pts.get(0), "point").as_string().as_deref(), Some("largestAmplitude"));
+    assert!(pts.iter().any(|q| get(&q, "point").as_string().as_deref() == Some("contactLoss")));
+    assert!(get(&u, "converged").as_bool().is_some());
+    let m = error_message(periodic_response(p, obj(&[("harmonics", 41.into())]), JsValue::UNDEFINED));
+    assert!(m.starts_with("options.harmonics: must be an integer in [1, 40] under params.contact \"unilateral\""), "{m}");
+}

@@ -126,13 +126,21 @@ export function createLoadsView(ctx) {
       exact ? summaryText(exact.rollerLoads, { what: `Exact periodic responses (harmonic balance, ${ex.options.load === 'mode' ? 'load on mode m only' : 'load at the rollers'})`, kmh }) : 'Exact periodic responses: not computed (Primary view, “Compute exact”).',
     ];
     if (params.contact === 'unilateral') {
-      // separation gap and landing force per roller (issue 23): the time sweep's events carry
-      // them; periodicResponse returns the contact forces only (min / max over the period)
+      // separation gap and landing force per roller (issue 23): the exact periodic responses'
+      // per-point `contact` (the definitions of the time sweep's `events`) and the time sweep's
       const ev = (sw?.points ?? []).map((p) => p.events).filter((e) => e && e.maxGapMm && e.landingForceKn);
       const per = (k) => Array.from({ length: 8 }, (_, i) => Math.max(...ev.map((e) => e[k][i])));
+      const xc = (exact?.branches ?? []).filter((b) => b.kind === 'periodic' && b.contact?.maxGapMm?.length);
+      if (xc.length) {
+        const rows = (k) => xc.flatMap((b) => Array.from(b.contact[k], (row) => Array.from(row)));
+        const top = (k) => Array.from({ length: 8 }, (_, i) => Math.max(...rows(k).map((row) => row[i])));
+        const least = Array.from({ length: 8 }, (_, i) => Math.min(...rows('contactFraction').map((row) => row[i])));
+        const lifted = rows('contactFraction').filter((row) => row.some((f) => f < 1)).length;
+        lines.push(`Unilateral contact, exact periodic responses (H = ${exact.harmonics}, ${lifted} of ${rows('contactFraction').length} points with a roller off the rope): largest separation gap per roller P1…P8 ${top('maxGapMm').map((v) => fmt(v, 3)).join(', ')} mm; largest landing force ${top('landingForceKn').map((v) => fmt(v, 3)).join(', ')} kN; smallest contact fraction of the period ${least.map((v) => fmt(v, 3)).join(', ')}.`);
+      }
       lines.push(ev.length
         ? `Unilateral contact, time sweep (λ = ${fmt(sw.lambda, 3)}, ${ev.length} point${ev.length === 1 ? '' : 's'}): largest separation gap per roller P1…P8 ${per('maxGapMm').map((v) => fmt(v, 3)).join(', ')} mm; largest landing force ${per('landingForceKn').map((v) => fmt(v, 3)).join(', ')} kN.`
-        : 'Unilateral contact: separation gap and landing force per roller come from a time sweep (Primary view); the exact periodic responses give the contact forces only.');
+        : `Unilateral contact: the time sweep's separation gap and landing force per roller come from a time sweep (Primary view)${xc.length ? '' : '; the exact periodic responses give them once computed (Primary view, “Compute exact”)'}.`);
     }
     if (sw && sw.points.length) {
       const loads = sw.points.map((p) => sweepPointLoads(law, p)).filter(Boolean);

@@ -40,6 +40,25 @@ export function buildCase(api, seed, i, { huge = true } = {}) {
     params.stops.enabled = true;
     what.push('stops on');
   }
+  // (branch hbconv) contact law strings that are not a law, and the static preloads (which
+  // enter the unilateral law) over and beyond their ranges
+  if (r.chance(0.03)) {
+    params.contact = r.pick(['Unilateral', 'unilateral ', '', 'none', 'one-sided', 'bilateral\u0000', 1, null, true, ['unilateral'], { law: 'unilateral' }]);
+    what.push(`contact ${JSON.stringify(params.contact)}`);
+  }
+  if (params.staticLoads && typeof params.staticLoads === 'object' && r.chance(0.05)) {
+    const k = r.next();
+    if (k < 0.4) {
+      params.staticLoads.perRoller = Array.from({ length: 8 }, () => r.pick([r.log(1e-3, 1e10), 1, 1e8, 0, -1, 13650]));
+      what.push('staticLoads.perRoller');
+    } else if (k < 0.7) {
+      params.staticLoads.deflectionAngle = r.pick([r.log(1e-6, 10), 1e-4, 1.5, 0, -0.1]);
+      what.push(`staticLoads.deflectionAngle ${params.staticLoads.deflectionAngle}`);
+    } else {
+      params.staticLoads.allowableLoad = r.pick([r.log(1e-2, 1e12), 1, 1e9, 0]);
+      what.push(`staticLoads.allowableLoad ${params.staticLoads.allowableLoad}`);
+    }
+  }
   const dofs = 7 + params.ne - 1 + params.nb;
   const quiet = entry.name === 'timeSweep' && r.chance(0.1); // sweep without a cancelling callback
   if (!quiet) {
@@ -66,6 +85,23 @@ export function buildCase(api, seed, i, { huge = true } = {}) {
       for (const [k, g] of Object.entries(entry.options)) if (r.chance(0.5) || entry.required?.includes(k)) options[k] = g(r, dofs);
       if (entry.atLeastOne && !entry.atLeastOne.some((k) => k in options)) options[entry.atLeastOne[0]] = entry.options[entry.atLeastOne[0]](r, dofs);
       if (quiet) Object.assign(options, { n: r.int(1, 2), periods: r.int(1, 3), stepsPerPeriod: r.int(8, 40), measurePeriods: 1 });
+    }
+    // (branch hbconv) H and N under the unilateral law: ranges [1, 40] and [2H + 2, 4096]; the
+    // out-of-range values are refused by name at once; without a given H the unilateral default
+    // (H = 21, N = 512) is too slow for a fuzz case, so a small H is always given
+    if (entry.name === 'periodicResponse' && params?.contact === 'unilateral' && options && typeof options === 'object' && !Array.isArray(options)) {
+      const k = r.next();
+      if (k < 0.25) {
+        options.harmonics = r.pick([0, 41, 100, 26, 40.5, -1]);
+        if (options.harmonics === 26) options.samples = r.pick([53, 4097, 1e6]); // H 26 is valid: a bad N
+        what.push(`unilateral harmonics ${options.harmonics} samples ${options.samples}`);
+      } else if (k < 0.4) {
+        options.harmonics = r.int(1, 4);
+        options.samples = r.pick([2 * options.harmonics + 1, 4097, 8192, 0]);
+        what.push(`unilateral harmonics ${options.harmonics} samples ${options.samples}`);
+      } else {
+        options.harmonics ??= r.int(1, 4);
+      }
     }
     if (!quiet && options && typeof options === 'object') {
       const nm = r.chance(0.4) ? 0 : r.int(1, 3);
