@@ -69,8 +69,9 @@ pub struct PeriodicOptions {
     pub omega: [f64; 2],
     /// Highest harmonic H of Ω: in [1, 25] under `params.contact: "bilateral"` (default 7:
     /// converged to 0.1 % in amplitude on the default case, README), in [1, 40] under
-    /// "unilateral" (default [`UNILATERAL_HARMONICS`], chosen by measurement, docs/VALIDATION.md
-    /// "Convergence in H and N under unilateral contact"); the Ω/2 branches use 2H harmonics of
+    /// "unilateral" (default [`UNILATERAL_HARMONICS`] = 7, the best affordable by measurement
+    /// and not converged beyond lift-off, docs/VALIDATION.md "Convergence in H and N under
+    /// unilateral contact"); the Ω/2 branches use 2H harmonics of
     /// Ω/2 (the same resolution).
     #[serde(default)]
     pub harmonics: Option<usize>,
@@ -815,9 +816,13 @@ pub fn periodic_response(p: &Params, o: &PeriodicOptions, progress: &mut dyn FnM
 /// measured in docs/VALIDATION.md "Convergence in H and N under unilateral contact").
 pub const UNILATERAL_SAMPLES: usize = 512;
 
-/// Harmonics H under `params.contact: "unilateral"` when `options.harmonics` is not given
-/// (measured in docs/VALIDATION.md "Convergence in H and N under unilateral contact").
-pub const UNILATERAL_HARMONICS: usize = 21;
+/// Harmonics H under `params.contact: "unilateral"` when `options.harmonics` is not given:
+/// the best affordable, not a converged one (docs/VALIDATION.md "Convergence in H and N under
+/// unilateral contact": at the paper's load H = 7 is 0.8–1.6 % off H = 21–40 in amplitude where
+/// the rope lifts off, but its continuation crosses the window, while at H = 15 and 21 (N = 512)
+/// the continuation stalls at Ω ≈ 0.327 and at the first grazing 0.33324; the convergence report
+/// `convergence.unilateral` says so in every result).
+pub const UNILATERAL_HARMONICS: usize = 7;
 
 /// ΔH of the unilateral convergence report (H against H + ΔH).
 pub const UNILATERAL_HARMONICS_STEP: usize = 10;
