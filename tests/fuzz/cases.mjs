@@ -88,7 +88,7 @@ export function buildCase(api, seed, i, { huge = true } = {}) {
     }
     // (branch hbconv) H and N under the unilateral law: ranges [1, 40] and [2H + 2, 4096]; the
     // out-of-range values are refused by name at once; without a given H the unilateral default
-    // (H = 21, N = 512) is too slow for a fuzz case, so a small H is always given
+    // (H = 7 with N = 512 samples) is too slow for a fuzz case, so a small H is always given
     // (params may be a hostile proxy by now: read it guarded)
     const unilateral = (() => { try { return params?.contact === 'unilateral'; } catch { return false; } })();
     if (entry.name === 'periodicResponse' && unilateral && options && typeof options === 'object' && !Array.isArray(options)) {
