@@ -1355,8 +1355,9 @@ omega: [number, number],
 /**
  * Highest harmonic H of Ω: in [1, 25] under `params.contact: "bilateral"` (default 7:
  * converged to 0.1 % in amplitude on the default case, README), in [1, 40] under
- * "unilateral" (default [`UNILATERAL_HARMONICS`], chosen by measurement, docs/VALIDATION.md
- * "Convergence in H and N under unilateral contact"); the Ω/2 branches use 2H harmonics of
+ * "unilateral" (default [`UNILATERAL_HARMONICS`] = 7, the best affordable by measurement
+ * and not converged beyond lift-off, docs/VALIDATION.md "Convergence in H and N under
+ * unilateral contact"); the Ω/2 branches use 2H harmonics of
  * Ω/2 (the same resolution).
  */
 harmonics: number | null, 
