@@ -57,8 +57,7 @@ omegaNl: Float64Array,
 shape: NonlinearShape | null, };
 export type Basis = "full" | "oneMode";
 export type BranchKind = "singleMode" | "twoMode" | "coupled";
-export type CableEnds = "fixed" | "radiating";
-export type CaseStudy = { id: string, name: string, reproduces: string, givesUp: string, params: Params, service: ServiceExcitation | null, };
+export type CaseStudy = { id: string, name: string, reproduces: string, givesUp: string, params: Params, };
 export type Claim = { 
 /**
  * Identifier (module table).
@@ -198,6 +197,30 @@ stopImpactsPerPeriod: [number, number, number, number, number, number, number],
  * Largest end-stop moment of each hinge [kN m] (0: never engaged).
  */
 stopPeakMomentKnm: [number, number, number, number, number, number, number], };
+export type ContactSeries = { 
+/**
+ * Fraction of the period each roller is in contact (N_i ≥ 0), in [0, 1] (8 per point).
+ */
+contactFraction: Float64Array[], 
+/**
+ * Largest separation gap of each roller from the rope beyond the unloaded lining [mm]
+ * (the negative part of `N_i,static/k_i + L Δ_i`; 0 while in contact).
+ */
+maxGapMm: Float64Array[], 
+/**
+ * Largest contact force N_i [kN] in the contact phases that begin with a landing (0: the
+ * roller does not leave the rope).
+ */
+landingForceKn: Float64Array[], 
+/**
+ * Smallest contact force over the period and the rollers [kN] (the law's: 0 where a
+ * roller is lifted under the unilateral law, the unclipped value under the bilateral one).
+ */
+minForceKn: Float64Array, 
+/**
+ * Its roller (1–8).
+ */
+minForceRoller: Array<number>, };
 export type Continuation = "omega" | "lambda";
 export type Convergence = { 
 /**
@@ -232,7 +255,12 @@ relativeChange: number | null,
 /**
  * Largest top-harmonic share over all points.
  */
-topShareMax: number, };
+topShareMax: number, 
+/**
+ * Under `params.contact: "unilateral"`: H against H + ΔH and N against 2N on the
+ * amplitude and on the smallest contact force (absent under the bilateral law).
+ */
+unilateral?: UnilateralConvergence, };
 export type Damping = { 
 /**
  * Rotational damping of the balancers A1..A4 [N·m·s/rad], each 0 or in [1e−9, 1e9].
@@ -255,6 +283,70 @@ cable: number,
  */
 beam: number, };
 export type Direction = "up" | "down" | "both";
+export type DiscretizationCheck = { 
+/**
+ * "largestAmplitude" or "contactLoss".
+ */
+point: string, 
+/**
+ * Branch (0) and point index.
+ */
+branch: number, 
+/**
+ * Point index.
+ */
+index: number, 
+/**
+ * Ω.
+ */
+bigOmega: number, 
+/**
+ * λ.
+ */
+lambda: number, 
+/**
+ * H of the three runs: H, H + ΔH, H.
+ */
+harmonics: [number, number, number], 
+/**
+ * N of the three runs: N, N (4(H + ΔH) + 4 if N ≤ 2(H + ΔH)), 2N.
+ */
+samples: [number, number, number], 
+/**
+ * Amplitude at Ω of `mode` in the three runs (null where a re-solve did not converge).
+ */
+amplitude: [number | null, number | null, number | null], 
+/**
+ * The smallest unclipped contact force over the period and the rollers [kN]
+ * (N_i,static + K_i f_c Δ_i; < 0: the roller is lifted off over part of the period) in the
+ * three runs (null where a re-solve did not converge).
+ */
+minForceKn: [number | null, number | null, number | null], 
+/**
+ * The roller (1–8) of that smallest force at (H, N).
+ */
+roller: number, 
+/**
+ * |a(H + ΔH, N) − a(H, N)| / a(H, N).
+ */
+amplitudeChangeH: number | null, 
+/**
+ * |a(H, 2N) − a(H, N)| / a(H, N).
+ */
+amplitudeChangeN: number | null, 
+/**
+ * |min N(H + ΔH, N) − min N(H, N)| / N_static of the roller (the static load is the
+ * scale: near grazing the smallest force itself is ≈ 0).
+ */
+minForceChangeH: number | null, 
+/**
+ * |min N(H, 2N) − min N(H, N)| / N_static of the roller.
+ */
+minForceChangeN: number | null, 
+/**
+ * All four changes ≤ `tolerance` (false also when a re-solve did not converge).
+ */
+converged: boolean, };
 export type ExcitedMode = "m" | "n";
 export type Extreme = { 
 /**
@@ -312,37 +404,6 @@ roller: number,
  */
 stable: boolean | null, };
 export type FailureKind = "liftOff" | "overload";
-export type FitDampingOptions = { 
-/**
- * Modal damping ratios ζ_1..ζ_k of modes 1..k [%], 1 to 8 values, each in [0.01, 30].
- */
-ratiosPct: Array<number>, };
-export type FitDampingResult = { 
-/**
- * The fitted dashpots (SI, as `params.damping`).
- */
-damping: Damping, 
-/**
- * The ratios asked for [%].
- */
-targetPct: Array<number>, 
-/**
- * The projected ratios ψᵀCψ/(2ω) the fitted dashpots give modes 1..k [%].
- */
-achievedPct: Array<number>, 
-/**
- * The exact damped ratios of modes 1..k with the fitted dashpots [%] (null where not
- * computed, see `modal().dampingRatioExact`).
- */
-exactPct: Array<number | null>, 
-/**
- * Largest relative misfit of the projected ratios.
- */
-worstRelative: number, 
-/**
- * What was fitted and what it cannot do, in words.
- */
-note: string, };
 export type FoldLociOptions = { 
 /**
  * 1-based mode (default 1).
@@ -847,44 +908,9 @@ symmetryIndex: Array<number>,
  */
 ratios: RatioReport, 
 /**
- * Modal damping ratios ζ_s = ψ_sᵀ C ψ_s / (2 ω_s) (the modal projection: exact for
- * proportional damping only; what the multiple-scales solutions take).
+ * Modal damping ratios ζ_s = ψ_sᵀ C ψ_s / (2 ω_s).
  */
 dampingRatio: Array<number>, 
-/**
- * Radiation part of [`Self::damping_ratio`]: ψ_sᵀ C_rad ψ_s / (2 ω_s), C_rad the end
- * dashpots √(N0 ρA_c) of radiating cable ends (`params.cableEnds`); all 0 with fixed ends.
- */
-radiationDampingRatio: Array<number>, 
-/**
- * Exact damping ratio per mode from the complex eigenvalue s of the damped linear system
- * assigned to it (ζ = −Re s/|s|, `crate::modal::damped`); null where no underdamped
- * eigenvalue was assigned, all null for models above 64 DOFs (not computed).
- */
-dampingRatioExact: Array<number | null>, 
-/**
- * Damped frequency Im s/(2π t_c) [Hz] of that eigenvalue (null as above).
- */
-freqHzDamped: Array<number | null>, 
-/**
- * How cleanly the damped eigenvector matches the mode: |ψᵀMu|²/(uᴴMu) in [0, 1] (1: the
- * same shape; low: the damping mixes modes and the assignment is loose); 0 where null.
- */
-dampedParticipation: Array<number>, 
-/**
- * Span sensitivity S_s = d ln ω_s / d ln L of both side spans L1, L2: ≈ 0 for a mode of the
- * battery, ≈ −1 for a mode of the free cable beyond P1, P8 (`crate::modal::damped`).
- */
-spanSensitivity: Array<number>, 
-/**
- * Per mode: |S_s| ≥ 0.05 (a 10 % longer side span moves ω_s by 0.5 % or more): the mode
- * depends on where the cable model ends (with fixed ends an artefact of the truncation).
- */
-truncationDependent: Array<boolean>, 
-/**
- * `"fixed"` or `"radiating"`: the cable ends of the parameters.
- */
-cableEnds: string, 
 /**
  * Modal forcing per unit λ: ψ_sᵀ f0 (signed) for the in-phase loads; under the
  * travelling-wave load (`params.lPer > 0`) the modulus of the complex modal force
@@ -1159,12 +1185,7 @@ contact: ContactLaw,
 /**
  * Balancer end stops ([`Stops`]; issue 26); absent: the defaults (5° travel).
  */
-stops: Stops, 
-/**
- * The line beyond the battery, `"fixed"` (default, the paper's supports) or `"radiating"`
- * (a semi-infinite string beyond each end node, [`CableEnds`]; SPEC §11, issue 25).
- */
-cableEnds: CableEnds, };
+stops: Stops, };
 export type ParentRef = { 
 /**
  * Parent branch index.
@@ -1229,11 +1250,10 @@ topShare: Float64Array,
  */
 rollers: RollerSeries, 
 /**
- * End-stop engagement per point from the solution's time samples (issue 26; only with
- * `params.stops.enabled`, null otherwise): per hinge A1..A4, B1, B2, C the impacts per
- * period and the peak stop moment [kN m] (`harmonic::stop_events`).
+ * Contact events per point and roller over the period (the definitions of timeSweep's
+ * `events`; under the bilateral law those of the unclipped force).
  */
-stops: StopSeries | null, 
+contact: ContactSeries, 
 /**
  * Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
  * when undecided (a multiplier within its error of the unit circle: a bifurcation point,
@@ -1333,12 +1353,18 @@ xi: number,
  */
 omega: [number, number], 
 /**
- * Highest harmonic H of Ω, in [1, 25] (default 7: converged to 0.1 % in amplitude on the
- * default case, README); the Ω/2 branches use 2H harmonics of Ω/2 (the same resolution).
+ * Highest harmonic H of Ω: in [1, 25] under `params.contact: "bilateral"` (default 7:
+ * converged to 0.1 % in amplitude on the default case, README), in [1, 40] under
+ * "unilateral" (default [`UNILATERAL_HARMONICS`] = 7, the best affordable by measurement
+ * and not converged beyond lift-off, docs/VALIDATION.md "Convergence in H and N under
+ * unilateral contact"); the Ω/2 branches use 2H harmonics of
+ * Ω/2 (the same resolution).
  */
-harmonics: number, 
+harmonics: number | null, 
 /**
- * AFT time samples per period of Ω, in [2H + 2, 512] (default 4H + 4).
+ * AFT time samples per period of Ω: in [2H + 2, 512] under the bilateral law (default
+ * 4H + 4), in [2H + 2, 4096] under the unilateral one (default
+ * max([`UNILATERAL_SAMPLES`], 4H + 4)).
  */
 samples: number | null, 
 /**
@@ -1431,7 +1457,9 @@ tolerance: number,
 maxAngle: number, 
 /**
  * Re-solve the largest-amplitude point with H + 2 harmonics and report the change
- * (default true).
+ * (default true); under the unilateral law also the report of H against H + ΔH and N
+ * against 2N on the amplitude and the smallest contact force at that point and at the
+ * point with the most contact loss (`convergence.unilateral`).
  */
 convergence: boolean, };
 export type PeriodicParent = { 
@@ -1591,16 +1619,6 @@ frames: Array<Array<number>>,
  * Contact forces of the rollers over the period.
  */
 rollers: RollerStats, };
-export type Periodicity = { 
-/**
- * d_m for m = 1 … (up to [`MAX_MULTIPLE`], fewer when fewer periods were run).
- */
-differences: Array<number>, 
-/**
- * The smallest period multiple m with d_m ≤ [`PERIODIC_TOL`] (1: T-periodic; 2: period
- * doubled); `None`: not periodic within the sections recorded.
- */
-multiple: number | null, };
 export type PointOutputs = { 
 /**
  * P8.
@@ -2019,44 +2037,6 @@ amTwoMode: Array<number>,
  * Amplitude a_n of the single-mode solution at this λ.
  */
 anSingleMode: number, };
-export type ServiceExcitation = { 
-/**
- * Force amplitude per roller [kN].
- */
-forceKn: number, 
-/**
- * λ = F / f_c.
- */
-lambda: number, 
-/**
- * Cable speed [m/s].
- */
-speedMs: number, 
-/**
- * The same in km/h.
- */
-speedKmh: number, 
-/**
- * Interwire distance L_per [m] (`params.lPer`).
- */
-lPer: number, 
-/**
- * Ω = 2π V_c t_c / L_per.
- */
-omega: number, 
-/**
- * Excitation frequency V_c / L_per [Hz].
- */
-freqHz: number, 
-/**
- * The mode (1-based) whose natural frequency is nearest to Ω (for the views that study one
- * mode).
- */
-nearestMode: number, 
-/**
- * Every assumed input, with its source or marked as an assumption.
- */
-assumptions: Array<string>, };
 export type Shares = "equal" | "pitch";
 export type SpecialKind = "LP" | "BP" | "HB";
 export type StartKind = "rest" | "loadRamp" | "loadPath" | "harmonics" | "given" | "window" | "switch";
@@ -2108,15 +2088,6 @@ maxDisplacement: number,
  */
 rollers: RollerStats, };
 export type Stop = "rangeEnd" | "branchPoint" | "loop" | "runaway" | "maxSteps" | "stepTooSmall";
-export type StopSeries = { 
-/**
- * Stop engagements per period, per point and hinge.
- */
-impactsPerPeriod: Array<[number, number, number, number, number, number, number]>, 
-/**
- * Largest stop moment [kN m] over the period, per point and hinge (0: not engaged).
- */
-peakMomentKnm: Array<[number, number, number, number, number, number, number]>, };
 export type Stops = { 
 /**
  * Stops on (default false, see above); false: the balancers rotate freely beyond any
@@ -2200,19 +2171,7 @@ contactMax: [number, number, number, number, number, number, number, number],
 /**
  * Contact and end-stop events over the window, in physical units ([`ContactReport`]).
  */
-events: ContactReport, 
-/**
- * Periodicity of the final motion at this Ω from its Poincaré sections (issue 26,
- * [`super::poincare`]): the relative differences of the last period-end state from the
- * 1st … 8th before it and the smallest period multiple within 1 %.
- */
-periodicity: Periodicity, 
-/**
- * Set when the final motion is not T-periodic: "not periodic after 500 periods: Poincaré
- * differences …" (an irregular motion: its amplitudes are not a steady state) or
- * "period-2 response …" ([`Periodicity::note`]).
- */
-note: string | null, };
+events: ContactReport, };
 export type SweepRollerLoads = { 
 /**
  * Per up point.
@@ -2435,4 +2394,24 @@ lambda: number,
  * asymptotic one).
  */
 amplitudeN: number, };
+export type UnilateralConvergence = { 
+/**
+ * ΔH of the harmonics check ([`UNILATERAL_HARMONICS_STEP`]).
+ */
+harmonicsStep: number, 
+/**
+ * Relative change below which a point is converged (0.005).
+ */
+tolerance: number, 
+/**
+ * The points checked: the largest amplitude (the same point as the H + 2 check), and the
+ * point of branch 0 with the most contact loss (the most negative smallest unclipped
+ * contact force) farther than 2 % of the range from its special points, if any point
+ * loses contact.
+ */
+points: Array<DiscretizationCheck>, 
+/**
+ * Every point converged (false if one is not, or could not be re-solved).
+ */
+converged: boolean, };
 export type Verdict = "stable" | "unstable" | "undecided";
