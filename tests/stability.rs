@@ -136,6 +136,7 @@ fn verdicts_follow_the_reported_multipliers() {
     let lin = Linear::new(&case.sys);
     let model = BatteryModel::new(&case.sys, &lin, BatteryLoad::rollers(&case.sys));
     let mut counts = [0usize; 3];
+    let mut conflicts = 0;
     for window in [[0.30, 0.40], [0.68, 0.78]] {
         let (_, _, brs) = branches(&model, window);
         for b in &brs {
@@ -145,9 +146,11 @@ fn verdicts_follow_the_reported_multipliers() {
                 let v = p.verdict.unwrap();
                 match v {
                     Verdict::Stable => assert!(mx < 1.0 - e && p.stable == Some(true)),
-                    Verdict::Unstable => assert!(mx > 1.0 + e && p.stable == Some(false)),
-                    Verdict::Undecided => assert!((mx - 1.0).abs() <= e && p.stable.is_none()),
+                    Verdict::Unstable => assert!(mx > 1.0 + e && p.stable == Some(false) && (!p.conflict || p.multipliers.iter().any(|r| !(r.im == 0.0 && r.re > 0.0) && r.norm() > 1.0 + e))),
+                    // or the determinant count contradicts the multipliers (harmonic::stability)
+                    Verdict::Undecided => assert!(((mx - 1.0).abs() <= e || p.conflict) && p.stable.is_none()),
                 }
+                conflicts += p.conflict as usize;
                 counts[v as usize] += 1;
                 // no point is a copy of its predecessor (special points lie between)
                 if i > 0 {
@@ -164,7 +167,7 @@ fn verdicts_follow_the_reported_multipliers() {
             }
         }
     }
-    println!("stable {}, unstable {}, undecided {}", counts[0], counts[1], counts[2]);
+    println!("stable {}, unstable {}, undecided {} ({conflicts} by the determinant count or at a fold)", counts[0], counts[1], counts[2]);
     assert!(counts[0] > 20 && counts[1] > 20, "both verdicts present");
     assert!(counts[2] * 10 < counts[0] + counts[1], "undecided points are few (bifurcation points)");
 }

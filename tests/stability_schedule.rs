@@ -1,7 +1,8 @@
 //! The stability schedule (`harmonic::schedule`, issue 24) against the multipliers of every
 //! point computed before it: `tests/data/frc_default_multipliers.json` is the output of
-//! `examples/multipliers_reference.rs` on main 5fcd30c (the monodromy at every point) for the
-//! default exact FRC. With the schedule (default `stabilitySkip` 6) the points, the special
+//! `examples/multipliers_reference.rs` (the monodromy at every point, `stabilitySkip` 0; written
+//! on main 5fcd30c, regenerated on branch speed2 with the determinant count, which made the two
+//! points before the lower fold and that fold undecided) for the default exact FRC. With the schedule (default `stabilitySkip` 6) the points, the special
 //! points and every point's verdict (carried or computed) must be the same, the multipliers of
 //! every computed point the same to 1e−6, and a third of the points at least skipped; with
 //! `stabilitySkip: 0` every point is computed and agrees.

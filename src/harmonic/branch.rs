@@ -13,8 +13,17 @@
 //! - **Stability** of each point: the multipliers ρ of the monodromy matrix at two or more
 //!   resolutions with their error e ([`super::stability::floquet`]): *stable* iff every
 //!   |ρ| < 1 − e, *unstable* iff one |ρ| > 1 + e, *undecided* otherwise (a bifurcation point
-//!   itself, or a multiplier the step cap cannot separate from the unit circle). The verdict
-//!   is read off the reported multipliers only, so the two never contradict each other.
+//!   itself, or a multiplier the step cap cannot separate from the unit circle). The
+//!   determinant count checks it ([`super::stability::count_conflict`]): the sign of
+//!   det ∂R/∂Q (from the point's own Jacobian) is `(−1)^r`, r the number of real multipliers
+//!   beyond +1; where the multipliers contradict it they are refined to the step cap, and if
+//!   they still do the point is *undecided* too (`Floquet::conflict`; measured next to the
+//!   lower fold of the default exact FRC, where the monodromy about the H = 7 orbit misses
+//!   the real multiplier beyond +1 that the converged harmonic balance has). A located fold
+//!   or branch point (LP, BP: the zero of the determinant, a multiplier +1 of the harmonic
+//!   balance) is undecided too. Either way a complex or negative multiplier beyond 1 + e
+//!   still makes the point unstable. Otherwise the verdict is read off the reported
+//!   multipliers, so the two never contradict each other.
 //! - **Special points** (test functions, refined where they change sign):
 //!   - LP, fold: the parameter component of the tangent (a real multiplier through +1);
 //!   - BP, branch point: `det [R_Q R_p; tᵀ]` (the continuation's own test);
@@ -41,7 +50,7 @@ use super::model::HbModel;
 use super::problem::{solve_fixed, Free, HbArc};
 use super::residual::{Hb, HbEval, Want};
 use super::schedule::Schedule;
-use super::stability::{eigenvalues, floquet, floquet_to, level_multipliers, monodromy_with_breaks, Floquet, MonodromyOptions, OrbitView, Verdict};
+use super::stability::{count_conflict, eigenvalues, floquet_to, level_multipliers, monodromy_with_breaks, Floquet, MonodromyOptions, OrbitView, Verdict};
 use super::unilateral::{contact_extremes, floquet_located, floquet_located_to, located_breaks, ContactExtremes};
 use nalgebra::{Complex, DVector};
 use std::cell::{Cell, RefCell};
@@ -172,6 +181,10 @@ pub struct HbPoint {
     pub verdict: Option<Verdict>,
     /// Stable: Some(true) or Some(false) when decided, None when undecided or without stability.
     pub stable: Option<bool>,
+    /// The multipliers contradict the determinant count after refinement, or this is a located
+    /// fold or branch point (module doc, "Stability"; false without stability): undecided
+    /// unless a complex or negative multiplier lies beyond 1 + error.
+    pub conflict: bool,
     /// Newton iterations of its corrector.
     pub iterations: usize,
     /// ‖R‖∞.
@@ -347,17 +360,47 @@ fn orbit_view<'a, M: HbModel + ?Sized>(hb: &Hb<M>, z: &'a [f64], u: &'a [f64], b
 /// [`super::unilateral::floquet_located`], the step grids cut at the switching instants);
 /// `tick` after each monodromy level.
 pub fn orbit_floquet<M: HbModel + ?Sized>(hb: &Hb<M>, z: &[f64], u: &[f64], big_omega: f64, lambda: f64, o: &MonodromyOptions, tick: &mut dyn FnMut(usize) -> bool) -> Option<Floquet> {
+    orbit_floquet_to(hb, z, u, big_omega, lambda, o, 0, tick)
+}
+
+/// [`orbit_floquet`] refined at least until the finest level has `min_steps` steps (within
+/// the cap `o.max_steps`; [`floquet_to`], [`floquet_located_to`]).
+#[allow(clippy::too_many_arguments)]
+pub fn orbit_floquet_to<M: HbModel + ?Sized>(hb: &Hb<M>, z: &[f64], u: &[f64], big_omega: f64, lambda: f64, o: &MonodromyOptions, min_steps: usize, tick: &mut dyn FnMut(usize) -> bool) -> Option<Floquet> {
     let orb = orbit_view(hb, z, u, big_omega, lambda);
     let mut n = o.steps / 2;
     let mut t = || {
         n *= 2;
         tick(n)
     };
-    if hb.model.n_contacts() > 0 {
-        floquet_located(hb.model, &orb, o, &mut t)
-    } else {
-        floquet(hb.model, &orb, o, &mut t)
+    match (hb.model.n_contacts() > 0, min_steps) {
+        (true, 0) => floquet_located(hb.model, &orb, o, &mut t),
+        (true, _) => floquet_located_to(hb.model, &orb, o, min_steps, &mut t),
+        (false, _) => floquet_to(hb.model, &orb, o, min_steps, &mut t),
     }
+}
+
+/// The sign of det ∂R/∂Q of an evaluation with the Jacobian (0 without one, or singular):
+/// the determinant count of [`super::stability::count_conflict`].
+pub fn jacobian_det_sign(e: &HbEval) -> f64 {
+    e.jac.as_ref().map_or(0.0, |j| {
+        let d = normalized_det(j.clone());
+        if d.is_finite() { d.signum() * (d != 0.0) as u8 as f64 } else { 0.0 }
+    })
+}
+
+/// The determinant count of a point's multipliers (module doc, "Stability"): where the
+/// count of real multipliers beyond +1 contradicts `det_sign`, the multipliers refined to the
+/// step cap by `refine` (None: cancelled or failed, the first ones kept), and the point
+/// marked `conflict` (undecided) if they still contradict it.
+pub fn settle_count(f: &mut Floquet, det_sign: f64, refine: impl FnOnce() -> Option<Floquet>) {
+    if !count_conflict(&f.multipliers, det_sign) {
+        return;
+    }
+    if let Some(g) = refine() {
+        *f = g;
+    }
+    f.conflict = count_conflict(&f.multipliers, det_sign);
 }
 
 /// The multipliers of one monodromy level of `steps` per base period (the NS test's base
@@ -710,6 +753,17 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
                     fl = point_floquet(e, &mo);
                     ns = fl.as_ref().map_or(1.0, |f| ns_test(&f.base));
                 }
+                // the determinant count (module doc, "Stability"): a contradiction refined to
+                // the step cap, and undecided if it stays (the NS test keeps the base level)
+                if let Some(f) = fl.as_mut() {
+                    let pts = points_seen.get();
+                    settle_count(f, jacobian_det_sign(e), || {
+                        if cancelled.get() {
+                            return None;
+                        }
+                        orbit_floquet_to(hb, z, &e.u, w, l, &mo, mo.max_steps, &mut |n| report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: n }))
+                    });
+                }
                 let mut sc = sched.borrow_mut();
                 if let Some(f) = &fl {
                     sc.computed(f, [lp, pd, ns], &genuinely_complex);
@@ -771,18 +825,30 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
             }
             let (w, l) = prob.params(&s.point.y);
             let z = &s.point.y.as_slice()[..m];
-            let Ok(e) = hb.eval(z, w, l, Want::default()) else { continue };
+            let Ok(e) = hb.eval(z, w, l, Want { jac: true, ..Default::default() }) else { continue };
             let orb = orbit_view(hb, z, &e.u, w, l);
             let pts = s.index;
             let mut tick = || report(&BranchProgress { points: pts, big_omega: w, lambda: l, stage: Stage::Stability, stability_steps: 0 });
             let refined = if contacts { floquet_located_to(hb.model, &orb, &mo, 4 * mo.steps, &mut tick) } else { floquet_to(hb.model, &orb, &mo, 4 * mo.steps, &mut tick) };
-            if let Some(f) = refined {
+            if let Some(mut f) = refined {
+                // the determinant count at this level (no further refinement)
+                f.conflict = count_conflict(&f.multipliers, jacobian_det_sign(&e));
                 let idx = s.index + 1;
                 if let Some(p) = curve.points.get_mut(idx) {
                     p.obs.payload.floquet = Some(f.clone());
                 }
                 s.point.obs.payload.floquet = Some(f);
             }
+        }
+    }
+    // a fold or a branch point itself: the located zero of the determinant, where the harmonic
+    // balance has a multiplier +1; undecided whatever the monodromy's (module doc, "Stability")
+    for s in curve.special.iter_mut().filter(|s| s.test == 0 || s.test == TEST_BP) {
+        if let Some(f) = s.point.obs.payload.floquet.as_mut() {
+            f.conflict = true;
+        }
+        if let Some(f) = curve.points.get_mut(s.index + 1).and_then(|p| p.obs.payload.floquet.as_mut()) {
+            f.conflict = true;
         }
     }
     let with_stability = o.stability != StabilityMethod::Off;
@@ -801,6 +867,7 @@ pub fn continue_branch<M: HbModel + ?Sized>(hb: &Hb<M>, o: &BranchOptions, start
                 multiplier_error: fl.map(|f| f.error),
                 stability_steps: fl.map_or(0, |f| f.steps),
                 verdict,
+                conflict: fl.is_some_and(|f| f.conflict),
                 stable: match verdict {
                     Some(Verdict::Stable) => Some(true),
                     Some(Verdict::Unstable) => Some(false),

@@ -27,9 +27,11 @@
 //! Why rules 1 and 2 look ahead of the folds: the multipliers are those of the time-continuous
 //! linearization about the harmonic-balance orbit, whose fold lies a little off the harmonic
 //! balance's own (the LP test): measured on the default FRC, the two points before the lower
-//! fold (LP at Ω = 0.34906) already have max|ρ| = 0.9926 (0.9987 at 4096 steps) while the
-//! point before them has 1.0247 (`examples/fold_verdict_probe.rs`), so their verdict comes
-//! from their own monodromy.
+//! fold (LP at Ω = 0.34906) have a complex pair of modulus 0.9925 as their largest multipliers
+//! while the point before them has 1.0247 (`examples/fold_verdict_probe.rs`). Their own
+//! monodromy is computed, and contradicts their determinant count (one real multiplier beyond
+//! +1, which the H = 15 orbits confirm): they are undecided (`super::stability`, "The
+//! determinant count"), and an undecided point is never the last computed one of a skip.
 //!
 //! A skipped point carries the verdict of the last computed point and has no multipliers
 //! (`stability_steps` 0); the NS test keeps its last value there. What the rules do not see:

@@ -50,6 +50,36 @@
 //! the partly resolved modes come out of `(4Φ₂ₙ − Φₙ)/3` with spurious multipliers up to 5/3
 //! larger (measured: +0.3 on max|ρ| near Ω = 0.72).
 //!
+//! **The determinant count** ([`count_conflict`]): `det(I − Φ) = Π (1 − ρ)` has the sign
+//! `(−1)^r`, r the number of real multipliers beyond +1 (a complex pair gives |1 − ρ|² > 0, a
+//! real multiplier below +1 a positive factor). The harmonic-balance Jacobian ∂R/∂Q is the
+//! Hill matrix of the truncated variational equations, and its determinant has the sign of
+//! det(I − Φ): both vanish where a real multiplier passes +1 (a fold, a branch point; a
+//! multiplier through −1 changes neither), and both are positive at small amplitude (each
+//! harmonic block k ≥ 1 of a damped linear system has the determinant
+//! |det(K − k²Ω²M + ikΩC)|² > 0, the mean block det K > 0, and the condensed subsystem's
+//! blocks divide out with the same signs). Measured: the signs agree at every point with no
+//! multiplier within 0.05 of +1 on the default exact FRC (109 points) and on the Duffing
+//! branches at H = 1 and 7 (`examples/count_sign_probe.rs`). The two counts are of different
+//! approximations, though: the monodromy is that of the exact variational equations about the
+//! harmonic-balance orbit, the determinant that of the truncated ones at the same orbit, and
+//! near a fold they can disagree: there the critical real multiplier has just split off a
+//! complex pair (the pair's modulus is √(ρ₁ρ₂)), and near that collision the multipliers
+//! move as the square root of a perturbation of the orbit, so the orbit's truncation error
+//! moves the monodromy's fold off the harmonic balance's. Measured on the default exact FRC
+//! (H = 7, `examples/fold_verdict_probe.rs`): the two points before the lower fold (LP test
+//! −0.067, −0.015) have a complex pair of modulus 0.9925 as their largest multipliers at 256
+//! to 16384 steps (converged in the steps: no refinement changes it), while the determinant
+//! says one real multiplier beyond +1 (Hill's method at H = 7: 1.0174, 1.0060). With H = 15
+//! the harmonic-balance fold moves from Ω = 0.3490637 to 0.3490319 (0.3490319 at H = 11), and
+//! the monodromy about the H = 15 orbit has a real multiplier 1.0131 at LP test −0.045 and
+//! 0.99971 at the fold: the two points are on the unstable middle branch, which the monodromy
+//! about their H = 7 orbits does not show. So along a branch, where the multipliers' count
+//! contradicts the sign of the determinant, they are refined to the step cap (`max_steps`),
+//! and if they still contradict it the point is *undecided* ([`Floquet::conflict`]): neither
+//! count is trustworthy there without more harmonics. (Unless a complex or negative
+//! multiplier lies beyond 1 + e: the point is unstable whatever its real positive ones.)
+//!
 //! **Hill's method** ([`hill_exponents`]): with `δx = e^{μt} Σ_{k=−H..H} p_k e^{ikω_b t}` and the
 //! complex Fourier coefficients M̂_m, Ĉ_m, K̂_m of the matrices, the harmonic rows give the
 //! quadratic eigenproblem `Σ_k [(μ + ikω)² M̂_{j−k} + (μ + ikω) Ĉ_{j−k} + K̂_{j−k}] p_k = 0`
@@ -190,6 +220,11 @@ pub struct Floquet {
     /// Multipliers of the second level (2 `steps` of the options), the same resolution at every
     /// point of a branch, for test functions that must be continuous along it (NS).
     pub base: Vec<Complex<f64>>,
+    /// The determinant count disagrees with these multipliers, or they are those of a located
+    /// fold or branch point (module doc, "The determinant count"; set along a branch by
+    /// [`super::branch::continue_branch`], false elsewhere): the verdict is undecided unless a
+    /// complex or negative multiplier lies beyond 1 + `error`.
+    pub conflict: bool,
 }
 
 /// Stability verdict of a periodic orbit from its multipliers and their error.
@@ -201,14 +236,25 @@ pub enum Verdict {
     Stable,
     /// max|ρ| > 1 + error.
     Unstable,
-    /// max|ρ| within its error of 1 (a bifurcation point, or the step cap).
+    /// max|ρ| within its error of 1 (a bifurcation point, or the step cap), or the
+    /// multipliers' count of real ones beyond +1 contradicts the harmonic-balance determinant
+    /// (module doc, "The determinant count").
     Undecided,
 }
 
 impl Floquet {
-    /// The verdict (module doc).
+    /// The verdict (module doc). Where the determinant count disagrees (`conflict`), the real
+    /// multipliers beyond 0 are in doubt: unstable if another multiplier (complex or negative)
+    /// lies beyond 1 + error, else undecided.
     pub fn verdict(&self) -> Verdict {
-        if self.max_abs > 1.0 + self.error {
+        if self.conflict {
+            let other = self.multipliers.iter().any(|r| !(r.im == 0.0 && r.re > 0.0) && r.norm() > 1.0 + self.error);
+            if other {
+                Verdict::Unstable
+            } else {
+                Verdict::Undecided
+            }
+        } else if self.max_abs > 1.0 + self.error {
             Verdict::Unstable
         } else if self.max_abs < 1.0 - self.error {
             Verdict::Stable
@@ -216,6 +262,20 @@ impl Floquet {
             Verdict::Undecided
         }
     }
+}
+
+/// Whether the multipliers have an odd number of real ones beyond +1 (`det(I − Φ) < 0`,
+/// module doc, "The determinant count").
+pub fn odd_beyond_one(mult: &[Complex<f64>]) -> bool {
+    mult.iter().filter(|r| r.im == 0.0 && r.re > 1.0).count() % 2 == 1
+}
+
+/// Whether the sign `det_sign` of det ∂R/∂Q of the harmonic balance at the orbit contradicts
+/// the count of the multipliers' real ones beyond +1 (module doc, "The determinant count");
+/// a zero or non-finite `det_sign` (no determinant, or a singular Jacobian: a fold itself)
+/// contradicts nothing.
+pub fn count_conflict(mult: &[Complex<f64>], det_sign: f64) -> bool {
+    det_sign != 0.0 && det_sign.is_finite() && (det_sign < 0.0) != odd_beyond_one(mult)
 }
 
 /// Compare two levels (module doc): the largest modulus of `fine`, the largest difference of
@@ -270,7 +330,7 @@ pub fn floquet_with_breaks<M: HbModel + ?Sized>(model: &M, orb: &OrbitView, o: &
     loop {
         let (max_abs, delta, unresolved) = compare_levels(&fine, &coarse);
         let error = 3.0 * delta;
-        let f = Floquet { multipliers: fine, max_abs, error, unresolved, steps: n, levels, base: base.clone() };
+        let f = Floquet { multipliers: fine, max_abs, error, unresolved, steps: n, levels, base: base.clone(), conflict: false };
         go = go && tick();
         // levels k that would bring the error e/4^k below d (the cap bounds the loop: n doubles)
         let d = (max_abs - 1.0).abs();
