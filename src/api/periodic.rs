@@ -281,12 +281,18 @@ pub struct PeriodicBranch {
     pub rollers: super::loads::RollerSeries,
     /// Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
     /// when undecided (a multiplier within its error of the unit circle: a bifurcation point,
-    /// or the step cap) or without stability. At a point whose monodromy was skipped
-    /// (`stabilitySteps` 0 there, see `stabilitySkip`), the last computed point's.
+    /// or the step cap; or `verdictConflict`) or without stability. At a point whose monodromy
+    /// was skipped (`stabilitySteps` 0 there, see `stabilitySkip`), the last computed point's.
     pub stable: Vec<Option<bool>>,
     /// Verdict per point: "stable", "unstable" or "undecided" (null without stability); the
     /// same as `stable` in words.
     pub verdict: Vec<Option<crate::harmonic::stability::Verdict>>,
+    /// Per point: the monodromy's count of real multipliers beyond +1 contradicts the sign of
+    /// the harmonic-balance determinant det ∂R/∂Q even at `stabilityMaxSteps`, or the point is
+    /// a located fold or branch point (`harmonic::stability`, "The determinant count"): its
+    /// verdict is "undecided" unless a complex or negative multiplier lies beyond 1 + error
+    /// (false without stability and where the monodromy was skipped).
+    pub verdict_conflict: Vec<bool>,
     /// Largest |ρ| of the monodromy multipliers per point (null without stability, and where
     /// the monodromy was skipped: `stabilitySkip`).
     pub max_multiplier: Vec<Option<f64>>,
@@ -775,6 +781,7 @@ fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super
             rollers: Default::default(),
             stable: vec![],
             verdict: vec![],
+            verdict_conflict: vec![],
             max_multiplier: vec![],
             multiplier_error: vec![],
             stability_steps: vec![],
@@ -815,6 +822,7 @@ fn respond<M: HbModel>(p: &Params, o: &PeriodicOptions, ck: &Checked, pr: &super
             stats.push(law.stats(&so.contact));
             out.stable.push(pt.stable);
             out.verdict.push(pt.verdict);
+            out.verdict_conflict.push(pt.conflict);
             out.multiplier_error.push(pt.multiplier_error);
             out.stability_steps.push(pt.stability_steps);
             out.max_multiplier.push(if pt.multipliers.is_empty() { None } else { Some(pt.multipliers.iter().map(|r| r.norm()).fold(0.0, f64::max)) });

@@ -1159,8 +1159,8 @@ rollers: RollerSeries,
 /**
  * Stable per point: true if every |ρ| < 1 − error, false if one |ρ| > 1 + error, null
  * when undecided (a multiplier within its error of the unit circle: a bifurcation point,
- * or the step cap) or without stability. At a point whose monodromy was skipped
- * (`stabilitySteps` 0 there, see `stabilitySkip`), the last computed point's.
+ * or the step cap; or `verdictConflict`) or without stability. At a point whose monodromy
+ * was skipped (`stabilitySteps` 0 there, see `stabilitySkip`), the last computed point's.
  */
 stable: Array<boolean | null>, 
 /**
@@ -1168,6 +1168,14 @@ stable: Array<boolean | null>,
  * same as `stable` in words.
  */
 verdict: Array<Verdict | null>, 
+/**
+ * Per point: the monodromy's count of real multipliers beyond +1 contradicts the sign of
+ * the harmonic-balance determinant det ∂R/∂Q even at `stabilityMaxSteps`, or the point is
+ * a located fold or branch point (`harmonic::stability`, "The determinant count"): its
+ * verdict is "undecided" unless a complex or negative multiplier lies beyond 1 + error
+ * (false without stability and where the monodromy was skipped).
+ */
+verdictConflict: Array<boolean>, 
 /**
  * Largest |ρ| of the monodromy multipliers per point (null without stability, and where
  * the monodromy was skipped: `stabilitySkip`).
