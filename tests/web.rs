@@ -550,7 +550,16 @@ fn periodic_response_from_js() {
         assert_eq!(v.as_str(), match s { Some(true) => "stable", Some(false) => "unstable", None => "undecided" });
     }
     assert!(stable[0] == Some(true) && *stable.last().unwrap() == Some(true) && stable.iter().any(|s| *s == Some(false)));
-    assert!(stable.iter().filter(|s| s.is_none()).count() <= 4, "undecided only next to the folds");
+    // undecided by the determinant count (verdictConflict: the monodromy about the H = 5 orbit
+    // misses the real multiplier beyond +1 there, measured natively at 4 points before the
+    // lower fold) and at the located folds: within 2.5e−3 of a fold; the others at most 4
+    let conflict: Vec<bool> = Array::from(&get(&b0, "verdictConflict")).iter().map(|v| v.as_bool().expect("verdictConflict")).collect();
+    let wb = f64s(&get(&b0, "bigOmega"));
+    assert_eq!(conflict.len(), stable.len());
+    for (i, c) in conflict.iter().enumerate() {
+        assert!(!c || (stable[i].is_none() && folds.iter().any(|f| (wb[i] - f).abs() < 2.5e-3)), "point {i} (Omega {}): verdictConflict away from the folds", wb[i]);
+    }
+    assert!(stable.iter().zip(&conflict).filter(|(s, c)| s.is_none() && !**c).count() <= 4, "undecided only next to the folds");
     // the error where the monodromy was computed (stabilitySteps > 0), null where the schedule
     // skipped it (the point carries the last computed verdict: stabilitySkip)
     let steps: Vec<f64> = Array::from(&get(&b0, "stabilitySteps")).iter().map(|v| v.as_f64().expect("stabilitySteps")).collect();
