@@ -57,7 +57,8 @@ omegaNl: Float64Array,
 shape: NonlinearShape | null, };
 export type Basis = "full" | "oneMode";
 export type BranchKind = "singleMode" | "twoMode" | "coupled";
-export type CaseStudy = { id: string, name: string, reproduces: string, givesUp: string, params: Params, };
+export type CableEnds = "fixed" | "radiating";
+export type CaseStudy = { id: string, name: string, reproduces: string, givesUp: string, params: Params, service: ServiceExcitation | null, };
 export type Claim = { 
 /**
  * Identifier (module table).
@@ -404,6 +405,37 @@ roller: number,
  */
 stable: boolean | null, };
 export type FailureKind = "liftOff" | "overload";
+export type FitDampingOptions = { 
+/**
+ * Modal damping ratios ζ_1..ζ_k of modes 1..k [%], 1 to 8 values, each in [0.01, 30].
+ */
+ratiosPct: Array<number>, };
+export type FitDampingResult = { 
+/**
+ * The fitted dashpots (SI, as `params.damping`).
+ */
+damping: Damping, 
+/**
+ * The ratios asked for [%].
+ */
+targetPct: Array<number>, 
+/**
+ * The projected ratios ψᵀCψ/(2ω) the fitted dashpots give modes 1..k [%].
+ */
+achievedPct: Array<number>, 
+/**
+ * The exact damped ratios of modes 1..k with the fitted dashpots [%] (null where not
+ * computed, see `modal().dampingRatioExact`).
+ */
+exactPct: Array<number | null>, 
+/**
+ * Largest relative misfit of the projected ratios.
+ */
+worstRelative: number, 
+/**
+ * What was fitted and what it cannot do, in words.
+ */
+note: string, };
 export type FoldLociOptions = { 
 /**
  * 1-based mode (default 1).
@@ -908,9 +940,44 @@ symmetryIndex: Array<number>,
  */
 ratios: RatioReport, 
 /**
- * Modal damping ratios ζ_s = ψ_sᵀ C ψ_s / (2 ω_s).
+ * Modal damping ratios ζ_s = ψ_sᵀ C ψ_s / (2 ω_s) (the modal projection: exact for
+ * proportional damping only; what the multiple-scales solutions take).
  */
 dampingRatio: Array<number>, 
+/**
+ * Radiation part of [`Self::damping_ratio`]: ψ_sᵀ C_rad ψ_s / (2 ω_s), C_rad the end
+ * dashpots √(N0 ρA_c) of radiating cable ends (`params.cableEnds`); all 0 with fixed ends.
+ */
+radiationDampingRatio: Array<number>, 
+/**
+ * Exact damping ratio per mode from the complex eigenvalue s of the damped linear system
+ * assigned to it (ζ = −Re s/|s|, `crate::modal::damped`); null where no underdamped
+ * eigenvalue was assigned, all null for models above 64 DOFs (not computed).
+ */
+dampingRatioExact: Array<number | null>, 
+/**
+ * Damped frequency Im s/(2π t_c) [Hz] of that eigenvalue (null as above).
+ */
+freqHzDamped: Array<number | null>, 
+/**
+ * How cleanly the damped eigenvector matches the mode: |ψᵀMu|²/(uᴴMu) in [0, 1] (1: the
+ * same shape; low: the damping mixes modes and the assignment is loose); 0 where null.
+ */
+dampedParticipation: Array<number>, 
+/**
+ * Span sensitivity S_s = d ln ω_s / d ln L of both side spans L1, L2: ≈ 0 for a mode of the
+ * battery, ≈ −1 for a mode of the free cable beyond P1, P8 (`crate::modal::damped`).
+ */
+spanSensitivity: Array<number>, 
+/**
+ * Per mode: |S_s| ≥ 0.05 (a 10 % longer side span moves ω_s by 0.5 % or more): the mode
+ * depends on where the cable model ends (with fixed ends an artefact of the truncation).
+ */
+truncationDependent: Array<boolean>, 
+/**
+ * `"fixed"` or `"radiating"`: the cable ends of the parameters.
+ */
+cableEnds: string, 
 /**
  * Modal forcing per unit λ: ψ_sᵀ f0 (signed) for the in-phase loads; under the
  * travelling-wave load (`params.lPer > 0`) the modulus of the complex modal force
@@ -1185,7 +1252,12 @@ contact: ContactLaw,
 /**
  * Balancer end stops ([`Stops`]; issue 26); absent: the defaults (5° travel).
  */
-stops: Stops, };
+stops: Stops, 
+/**
+ * The line beyond the battery, `"fixed"` (default, the paper's supports) or `"radiating"`
+ * (a semi-infinite string beyond each end node, [`CableEnds`]; SPEC §11, issue 25).
+ */
+cableEnds: CableEnds, };
 export type ParentRef = { 
 /**
  * Parent branch index.
@@ -1249,6 +1321,12 @@ topShare: Float64Array,
  * Contact forces of the rollers per point (exact state over the period).
  */
 rollers: RollerSeries, 
+/**
+ * End-stop engagement per point from the solution's time samples (issue 26; only with
+ * `params.stops.enabled`, null otherwise): per hinge A1..A4, B1, B2, C the impacts per
+ * period and the peak stop moment [kN m] (`harmonic::stop_events`).
+ */
+stops: StopSeries | null, 
 /**
  * Contact events per point and roller over the period (the definitions of timeSweep's
  * `events`; under the bilateral law those of the unclipped force).
@@ -1627,6 +1705,16 @@ frames: Array<Array<number>>,
  * Contact forces of the rollers over the period.
  */
 rollers: RollerStats, };
+export type Periodicity = { 
+/**
+ * d_m for m = 1 … (up to [`MAX_MULTIPLE`], fewer when fewer periods were run).
+ */
+differences: Array<number>, 
+/**
+ * The smallest period multiple m with d_m ≤ [`PERIODIC_TOL`] (1: T-periodic; 2: period
+ * doubled); `None`: not periodic within the sections recorded.
+ */
+multiple: number | null, };
 export type PointOutputs = { 
 /**
  * P8.
@@ -2045,6 +2133,44 @@ amTwoMode: Array<number>,
  * Amplitude a_n of the single-mode solution at this λ.
  */
 anSingleMode: number, };
+export type ServiceExcitation = { 
+/**
+ * Force amplitude per roller [kN].
+ */
+forceKn: number, 
+/**
+ * λ = F / f_c.
+ */
+lambda: number, 
+/**
+ * Cable speed [m/s].
+ */
+speedMs: number, 
+/**
+ * The same in km/h.
+ */
+speedKmh: number, 
+/**
+ * Interwire distance L_per [m] (`params.lPer`).
+ */
+lPer: number, 
+/**
+ * Ω = 2π V_c t_c / L_per.
+ */
+omega: number, 
+/**
+ * Excitation frequency V_c / L_per [Hz].
+ */
+freqHz: number, 
+/**
+ * The mode (1-based) whose natural frequency is nearest to Ω (for the views that study one
+ * mode).
+ */
+nearestMode: number, 
+/**
+ * Every assumed input, with its source or marked as an assumption.
+ */
+assumptions: Array<string>, };
 export type Shares = "equal" | "pitch";
 export type SpecialKind = "LP" | "BP" | "HB";
 export type StartKind = "rest" | "loadRamp" | "loadPath" | "harmonics" | "given" | "window" | "switch";
@@ -2096,6 +2222,15 @@ maxDisplacement: number,
  */
 rollers: RollerStats, };
 export type Stop = "rangeEnd" | "branchPoint" | "loop" | "runaway" | "maxSteps" | "stepTooSmall";
+export type StopSeries = { 
+/**
+ * Stop engagements per period, per point and hinge.
+ */
+impactsPerPeriod: Array<[number, number, number, number, number, number, number]>, 
+/**
+ * Largest stop moment [kN m] over the period, per point and hinge (0: not engaged).
+ */
+peakMomentKnm: Array<[number, number, number, number, number, number, number]>, };
 export type Stops = { 
 /**
  * Stops on (default false, see above); false: the balancers rotate freely beyond any
@@ -2179,7 +2314,19 @@ contactMax: [number, number, number, number, number, number, number, number],
 /**
  * Contact and end-stop events over the window, in physical units ([`ContactReport`]).
  */
-events: ContactReport, };
+events: ContactReport, 
+/**
+ * Periodicity of the final motion at this Ω from its Poincaré sections (issue 26,
+ * [`super::poincare`]): the relative differences of the last period-end state from the
+ * 1st … 8th before it and the smallest period multiple within 1 %.
+ */
+periodicity: Periodicity, 
+/**
+ * Set when the final motion is not T-periodic: "not periodic after 500 periods: Poincaré
+ * differences …" (an irregular motion: its amplitudes are not a steady state) or
+ * "period-2 response …" ([`Periodicity::note`]).
+ */
+note: string | null, };
 export type SweepRollerLoads = { 
 /**
  * Per up point.
