@@ -3,7 +3,7 @@
 //! where a multiplier lies within 0.05 of +1), and the verdict below it (S, U, ? undecided), on
 //! the default exact FRC and the forced Duffing branches at H = 1 and H = 7.
 //! `cargo run --release --example count_sign_probe`
-use roller_battery::api::PeriodicOptions;
+use roller_battery::api::{PeriodicOptions, BILATERAL_HARMONICS};
 use roller_battery::harmonic::branch::{continue_branch, normalized_det, BranchOptions, StabilityMethod, Start, HbBranch};
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel, HbModel};
 use roller_battery::harmonic::problem::Free;
@@ -33,7 +33,7 @@ fn main() {
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     let model = BatteryModel::new(&sys, &lin, BatteryLoad::rollers_in_phase());
-    let hb = Hb::new(&model, o.harmonics, 4 * o.harmonics + 4, 1);
+    let hb = Hb::new(&model, o.harmonics.unwrap_or(BILATERAL_HARMONICS), 4 * o.harmonics.unwrap_or(BILATERAL_HARMONICS) + 4, 1);
     let mo = MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8, ..Default::default() };
     let bo = BranchOptions { free: Free::Omega { lambda: o.lambda }, range: o.omega, from_max: false, h_max: o.max_step, max_steps: o.max_steps,
         stability: StabilityMethod::Monodromy(mo), detect_pd: true, max_amplitude: o.max_angle, tol: 1e-6, stop_at_pd: false };

@@ -3,7 +3,7 @@
 //! against the generalized-α monodromy at 256 to 16384 steps per period (`harmonic::stability`,
 //! "The determinant count"). Slow (Hill's method is dense: ~25 s a point at hh = 7).
 //! `cargo run --release --example fold_hill_probe -- [first=83] [last=87] [hh=7]`
-use roller_battery::api::PeriodicOptions;
+use roller_battery::api::{PeriodicOptions, BILATERAL_HARMONICS};
 use roller_battery::harmonic::branch::{continue_branch, BranchOptions, StabilityMethod, Start};
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel};
 use roller_battery::harmonic::problem::Free;
@@ -27,7 +27,7 @@ fn main() {
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     let model = BatteryModel::new(&sys, &lin, BatteryLoad::rollers_in_phase());
-    let hb = Hb::new(&model, o.harmonics, 4 * o.harmonics + 4, 1);
+    let hb = Hb::new(&model, o.harmonics.unwrap_or(BILATERAL_HARMONICS), 4 * o.harmonics.unwrap_or(BILATERAL_HARMONICS) + 4, 1);
     let mo = MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8, ..Default::default() };
     let bo = BranchOptions { free: Free::Omega { lambda: o.lambda }, range: o.omega, from_max: false, h_max: o.max_step, max_steps: o.max_steps,
         stability: StabilityMethod::Off, detect_pd: true, max_amplitude: o.max_angle, tol: 1e-6, stop_at_pd: false };

@@ -1,7 +1,7 @@
 //! The largest multiplier moduli at the points next to the lower fold of the default exact FRC
 //! at 256, 1024 and 4096 monodromy steps per period (whether the old per-point verdict there is
 //! converged). `cargo run --release --example fold_verdict_probe -- [first=80] [last=88]`
-use roller_battery::api::PeriodicOptions;
+use roller_battery::api::{PeriodicOptions, BILATERAL_HARMONICS};
 use roller_battery::harmonic::branch::{continue_branch, BranchOptions, StabilityMethod, Start};
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel};
 use roller_battery::harmonic::problem::Free;
@@ -17,7 +17,7 @@ fn main() {
     let sys = System::new(&p).unwrap();
     let lin = Linear::new(&sys);
     let model = BatteryModel::new(&sys, &lin, BatteryLoad::rollers_in_phase());
-    let hb = Hb::new(&model, o.harmonics, 4 * o.harmonics + 4, 1);
+    let hb = Hb::new(&model, o.harmonics.unwrap_or(BILATERAL_HARMONICS), 4 * o.harmonics.unwrap_or(BILATERAL_HARMONICS) + 4, 1);
     let mo = MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8, ..Default::default() };
     let bo = BranchOptions { free: Free::Omega { lambda: o.lambda }, range: o.omega, from_max: false, h_max: o.max_step, max_steps: o.max_steps,
         stability: StabilityMethod::Monodromy(mo), detect_pd: true, max_amplitude: o.max_angle, tol: 1e-6, stop_at_pd: false };

@@ -28,7 +28,7 @@ fn main() {
             "bigOmega" => o.big_omega = Some(f()),
             "lambda0" => o.lambda_range[0] = f(),
             "lambda1" => o.lambda_range[1] = f(),
-            "harmonics" => o.harmonics = v.parse().unwrap(),
+            "harmonics" => o.harmonics = Some(v.parse().unwrap()),
             "mode" => o.mode = v.parse().unwrap(),
             "modes" => o.modes = Some(v.split(',').map(|s| s.parse().unwrap()).collect()),
             "load" => o.load = if v == "mode" { SweepLoad::Mode } else { SweepLoad::Rollers },

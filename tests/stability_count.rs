@@ -11,7 +11,7 @@
 //!   the exact one, a real pair inside the unit circle) is undecided, never stable; at H = 7
 //!   every decided point agrees with its determinant.
 use nalgebra::Complex;
-use roller_battery::api::PeriodicOptions;
+use roller_battery::api::{PeriodicOptions, BILATERAL_HARMONICS};
 use roller_battery::harmonic::branch::{continue_branch, jacobian_det_sign, BranchOptions, HbBranch, SpecialKind, StabilityMethod, Start};
 use roller_battery::harmonic::model::{BatteryLoad, BatteryModel, HbModel};
 use roller_battery::harmonic::problem::Free;
@@ -63,7 +63,7 @@ fn default_frc_is_undecided_where_the_monodromy_misses_the_fold() {
     let (sys, o) = battery();
     let lin = Linear::new(&sys);
     let model = BatteryModel::new(&sys, &lin, BatteryLoad::rollers_in_phase());
-    let hb = Hb::new(&model, o.harmonics, 4 * o.harmonics + 4, 1);
+    let hb = Hb::new(&model, o.harmonics.unwrap_or(BILATERAL_HARMONICS), 4 * o.harmonics.unwrap_or(BILATERAL_HARMONICS) + 4, 1);
     // the periodicResponse defaults, every point's monodromy (no schedule)
     let mo = MonodromyOptions { steps: o.stability_steps, rho_inf: 0.8, ..Default::default() };
     let b = continue_branch(&hb, &frc_options(&o, StabilityMethod::Monodromy(mo)), Start::Rest, &mut |_| true).expect("branch");

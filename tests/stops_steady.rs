@@ -113,7 +113,7 @@ fn gap_and_landing_force_equal_an_independent_computation() {
 #[test]
 fn lost_rope_note_names_rollers_and_balancers() {
     use roller_battery::api::{periodic_response, PeriodicOptions};
-    let o = PeriodicOptions { harmonics: 7, samples: Some(64), omega: [0.30, 0.40], subharmonic: 1, stability: false, convergence: false, compare: false, ..PeriodicOptions::default() };
+    let o = PeriodicOptions { harmonics: Some(7), samples: Some(64), omega: [0.30, 0.40], subharmonic: 1, stability: false, convergence: false, compare: false, ..PeriodicOptions::default() };
     for stops in [Stops::off(), Stops::on()] {
         let on = stops.enabled;
         let p = Params { contact: ContactLaw::Unilateral, stops, ..Params::default() };

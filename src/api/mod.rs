@@ -56,7 +56,7 @@ pub use loads::{roller_loads, RollerLoadOptions, RollerLoadResult, RollerSeries,
 pub use modal::{modal, ModalResult};
 pub use nonlinearity::{nonlinearity, ModeNonlinearity, NonlinearityOptions, NonlinearityResult};
 pub use tongue::{instability_tongue, TongueOptions, TongueProgress, TongueResult, TongueTip};
-pub use periodic::{periodic_response, Comparison, Continuation, Convergence, PeriodicBranch, PeriodicOptions, PeriodicParent, PeriodicProgress, PeriodicResult, PeriodicSpecialPoint, PeriodicState};
+pub use periodic::{periodic_response, BILATERAL_HARMONICS, Comparison, Continuation, Convergence, PeriodicBranch, PeriodicOptions, PeriodicParent, PeriodicProgress, PeriodicResult, PeriodicSpecialPoint, PeriodicState};
 pub use primary::{primary_resonance, FoldPoint, FrcBranch, PointOutputs, PrimaryOptions, PrimaryResult};
 pub use sweep::{time_sweep, SweepLoad, TimeSweepOptions, SWEEP_OMEGA_RANGE};
 

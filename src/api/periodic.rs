@@ -170,8 +170,11 @@ fn default_lambda() -> f64 {
 fn default_omega() -> [f64; 2] {
     [0.30, 0.40]
 }
+/// The default H of the bilateral law (7: converged to 0.1 % in amplitude on the default case).
+pub const BILATERAL_HARMONICS: usize = 7;
+
 pub(super) fn default_h() -> usize {
-    7
+    BILATERAL_HARMONICS
 }
 fn default_lambda_range() -> [f64; 2] {
     [1e-4, 3e-2]
