@@ -86,7 +86,7 @@ export class ExactOverlay {
     const box = el('div', { class: 'controls exact-controls', id: `${prefix}-exact-controls`, role: 'group', 'aria-label': title });
     // on by default (issue 24): the exact curves are the answer, the asymptotic ones the comparison
     this.toggle = checkbox(box, { id: `${prefix}-exact`, label: 'exact (harmonic balance)', checked: EXACT_DEFAULT_ON, onChange: s });
-    this.h = textField(box, { id: `${prefix}-exact-h`, label: 'harmonics H', value: String(defaultH), size: 4, onInput: s, hint: 'highest harmonic of Ω, 1 to 25 (7: converged to 0.1 % on the case study)' });
+    this.h = textField(box, { id: `${prefix}-exact-h`, label: 'harmonics H', value: String(defaultH), size: 4, onInput: s, hint: 'highest harmonic of Ω: 1 to 25 under the bilateral law (7: converged to 0.1 % on the case study), 1 to 40 under the unilateral one (7: not converged where the rope lifts off, README)' });
     this.fields = fields ? fields(box, s) : {};
     this.runBtn = el('button', { type: 'button', id: `${prefix}-exact-run`, text: 'Recompute', title: 'Run the harmonic balance again for the current inputs' });
     this.cancelBtn = el('button', { type: 'button', id: `${prefix}-exact-cancel`, text: 'Cancel', disabled: true });
