@@ -64,6 +64,9 @@ export const EXPORTS = [
       sigma2: (r) => (r.chance(0.3) ? null : r.real(-0.05, 0.05)), xi: (r) => r.log(0.1, 10), lambda: (r) => r.log(1e-4, 3),
       sigma1: (r) => r.real(-0.05, 0.05), lambdaRange: (r) => { const a = r.log(1e-6, 0.1); return [a, a * r.log(2, 1e4)]; },
       sigma1Range: (r) => { const a = r.real(-0.1, 0.05); return [a, a + r.log(1e-3, 0.15)]; }, maxSteps: (r) => r.int(10, 3000),
+      // issue 25: the force per roller in kN (instead of λ); the rope profile is refused by name
+      // (the asymptotic theory takes external roller loads); both keys are in the presets
+      forceKn: (r) => r.log(0.01, 200), profileMm: (r) => r.log(0.005, 1),
     },
     // lambda and sigma1 together are an error; presets are the realistic cases
     preset: (r, api) => r.pick(api.internalResonancePresets()).options,
