@@ -758,7 +758,7 @@ test('exact overlay on the 2:1 force response: a long run is cancelled, a short 
   await settled(page);
   assert.ok((await traces(page, 'ir.frequency')).some((t) => /previous inputs/.test(t.name)));
   // the library's rule, named as the page labels the field
-  assert.match(await page.textContent('#ir-exact-h-err'), /^harmonics H: must be an integer in \[1, 25\] \(got 30\)/);
+  assert.match(await page.textContent('#ir-exact-h-err'), /^harmonics H: must be an integer in \[1, 25\] under params.contact "bilateral" \(got 30\)/);
   // the page stays usable
   await page.click('#tab-primary');
   await page.waitForFunction(() => window.__rb.lastRecompute.view === 'primary');
